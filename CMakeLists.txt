@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(gaplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GAPLAN_BUILD_TESTS "Build the tests" ON)
+option(GAPLAN_BUILD_BENCH "Build the micro-benchmarks" ON)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# Modules, each its own target, each using only those before it:
+# geometry -> world -> costmap -> planning -> ga, baselines -> sim -> io, suite -> apps
+set(GAPLAN_MODULES geometry world costmap planning ga baselines sim io suite)
+set(_prev "")
+foreach(m IN LISTS GAPLAN_MODULES)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
+  add_library(gaplan_${m} STATIC ${_src})
+  add_library(gaplan::${m} ALIAS gaplan_${m})
+  target_include_directories(gaplan_${m} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_compile_features(gaplan_${m} PUBLIC cxx_std_20)
+  set_target_properties(gaplan_${m} PROPERTIES EXPORT_NAME ${m})
+  if(_prev)
+    target_link_libraries(gaplan_${m} PUBLIC ${_prev})
+  endif()
+  set(_prev gaplan_${m})
+endforeach()
+target_compile_definitions(gaplan_geometry PRIVATE GAPLAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gaplan_planning PUBLIC fmt::fmt)
+target_link_libraries(gaplan_io PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(gaplan INTERFACE)
+add_library(gaplan::gaplan ALIAS gaplan)
+target_link_libraries(gaplan INTERFACE gaplan_suite)
+
+add_subdirectory(apps)
+if(GAPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GAPLAN_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

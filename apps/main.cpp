@@ -1,0 +1,46 @@
+// gaplan: a local path planner among moving obstacles (the paper's GA and baselines).
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "gaplan/gaplan.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{fmt::format("gaplan {}: plans a robot's path among moving obstacles with the genetic "
+                           "algorithm of Koryakovskiy, Nguyen and Lee, and compares it with baselines.",
+                           gaplan::version())};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(gaplan::version()));
+  gaplan::cli::Action action;
+  gaplan::cli::addGen(app, action);
+  gaplan::cli::addRun(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const gaplan::cli::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: internal: %s\n", e.what());
+    return 3;
+  }
+}

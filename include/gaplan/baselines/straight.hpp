@@ -1,0 +1,15 @@
+#pragma once
+// The floor: drive straight at the goal and ignore obstacles.
+
+#include "gaplan/planning/planner.hpp"
+
+namespace gaplan {
+
+class StraightPlanner final : public Planner {
+ public:
+  std::string_view name() const override { return "straight"; }
+  void reset(std::uint64_t) override {}
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+};
+
+}  // namespace gaplan

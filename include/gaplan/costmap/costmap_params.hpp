@@ -1,0 +1,53 @@
+#pragma once
+// Parameters of the local cost map (the paper's equation 1). Distances are in
+// map cells; a cell is one robot step (max_speed x time_step) unless `resolution`
+// says otherwise, so the same numbers fit a 1 m/s point robot and a 1.5 m/s
+// robot among pedestrians.
+
+#include <string>
+
+namespace gaplan {
+
+enum class Fitness {
+  kPaper,      // one snapshot map: every path cell scored against obstacles as they are now
+  kSpaceTime,  // the k-th cell of a path is scored against where obstacles will be k steps ahead
+};
+
+struct CostMapParams {
+  // S, cells per side (odd). 0: just enough to cover the sensor range. Cost O(S^2).
+  int size = 0;
+  // World units per cell. 0: one robot step. Smaller is finer and slower.
+  double resolution = 0.0;
+  // Which fitness the map serves (see Fitness).
+  Fitness fitness = Fitness::kPaper;
+  // Obstacles(p): added to every cell whose centre is inside an obstacle disc grown by
+  // the robot radius and `inflation` cells. The paper's "prohibitive" cost. > 0.
+  double obstacle_cost = 1000.0;
+  // Extra clearance, cells, >= 0: covers the robot cutting corners between cell centres.
+  double inflation = 0.5;
+  // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge,
+  double gauss_height = 40.0;
+  // its width across the obstacle's motion and behind it, cells (> 0),
+  double gauss_sigma = 1.5;
+  // and its stretch ahead: sigma_ahead = gauss_sigma + gauss_lookahead x (obstacle
+  // speed in cells per step). Steps, >= 0.
+  double gauss_lookahead = 6.0;
+  // Path(p): cost of one cell of travel (times the step length, so a diagonal costs sqrt 2). >= 0.
+  double step_cost = 1.0;
+  // Path(p): weight of each cell's distance to the goal (the per-cell reading). >= 0.
+  double path_weight = 0.0;
+  // Border penalty: weight of the end cell's distance to the goal, in cells (the
+  // end-cell reading). With step_cost 1 and this 1, a path's cost estimates its
+  // total steps to the goal. >= 0.
+  double border_weight = 1.0;
+  // Space-time fitness: predicted discs grow by this many cells per step of lookahead
+  // (the prediction's uncertainty), >= 0,
+  double prediction_growth = 0.05;
+  // and the map holds this many time layers (cells beyond use the last). 0: S / 2 + 2.
+  int layers = 0;
+
+  // Empty when valid, else the name of the bad field and why.
+  std::string validate() const;
+};
+
+}  // namespace gaplan

@@ -1,0 +1,67 @@
+#pragma once
+// The local cost map: an S x S grid centred on the robot (the paper's equation 1),
+// with time layers when the fitness is space-time.
+
+#include <optional>
+#include <vector>
+
+#include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/observation.hpp"
+
+namespace gaplan {
+
+class LocalMap {
+ public:
+  // Fills the map for this cycle. Buffers grow only when S or the layer count does.
+  void build(const PlanningProblem& problem, const CostMapParams& params);
+
+  int size() const { return size_; }
+  int layers() const { return layers_; }
+  double resolution() const { return res_; }
+  Cell centre() const { return {half_, half_}; }
+  bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < size_ && c.y < size_; }
+  bool isBorder(Cell c) const {
+    return c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1;
+  }
+  Vec2 toWorld(Cell c) const { return origin_ + Vec2{c.x * res_, c.y * res_}; }
+  Cell toCell(Vec2 p) const;  // nearest cell, may lie outside
+
+  // map(p) at time layer `layer` (0 = now): Path + Obstacles + ObstacleClear.
+  float cost(int layer, Cell c) const {
+    return cost_[(static_cast<std::size_t>(layer) * size_ + c.y) * size_ + c.x];
+  }
+  // The border penalty of a path that ends in c.
+  float endCost(Cell c) const { return end_[static_cast<std::size_t>(c.y) * size_ + c.x]; }
+  // The goal's cell when it lies on the map: a path that reaches it ends there.
+  std::optional<Cell> goalCell() const { return goal_cell_; }
+  Vec2 goal() const { return goal_; }
+  // Of the border cells (and the goal cell), the one with the smallest end cost.
+  Cell bestEnd() const { return best_end_; }
+
+  // The layer a path cell falls in, from the path length up to it (in cells).
+  int layerAt(double arc_cells) const;
+
+  // The fitness of a path (cells from the centre): the sum of the map over its cells
+  // after the start, each at its time layer, plus step_cost per cell of length, plus
+  // the end penalty. A path that enters the goal cell stops there. Lower is better.
+  double pathCost(const std::vector<Cell>& path) const;
+
+  // Number of path cells that count (up to and including the goal cell).
+  std::size_t effectiveLength(const std::vector<Cell>& path) const;
+
+ private:
+  void addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth);
+
+  CostMapParams p_;
+  int size_ = 0, half_ = 0, layers_ = 1;
+  double res_ = 1.0, steps_per_cell_ = 1.0, dt_ = 1.0, robot_radius_ = 0.0;
+  Vec2 origin_, goal_;
+  std::optional<Cell> goal_cell_;
+  Cell best_end_;
+  std::vector<float> base_;  // layer-independent: walls and Path(p)
+  std::vector<float> cost_;  // layers x S x S
+  std::vector<float> end_;   // S x S, meaningful on the border and the goal cell
+};
+
+}  // namespace gaplan

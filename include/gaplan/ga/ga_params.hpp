@@ -1,0 +1,47 @@
+#pragma once
+// Parameters of the paper's GA. Defaults were chosen by measurement on the
+// table1 suite (see BENCHMARKS.md); each line says what it costs.
+
+#include <string>
+
+#include "gaplan/costmap/costmap_params.hpp"
+
+namespace gaplan {
+
+struct GaParams {
+  // The local map (S, resolution, the three terms, the border penalty).
+  CostMapParams map;
+  // N, paths in the population, [4, 1000]. Cost O(N) per generation.
+  int population = 40;
+  // t, generations per planning cycle, [0, 10000]. Cost linear.
+  int generations = 25;
+  // n, how many of the best paths may be chosen as A, [1, population].
+  int elite = 10;
+  // MAX_ITER, selections (step 5.1) per generation, [1, 10000]. Cost linear.
+  int max_iter = 10;
+  // k, iterations a crossed parent stays taboo, [0, 10000].
+  int taboo = 3;
+  // Mutation moves the middle gene by up to this many cells on each axis, [1, S].
+  int mutation_radius = 4;
+  // Share of the initial paths aimed at the best end cell (the rest end at random
+  // border cells), [0, 1].
+  double goal_bias = 0.25;
+  // Initial control points lie within this share of the half map around the chord's
+  // midpoint, [0, 1].
+  double control_spread = 0.6;
+  // Warm start: seed the population with the previous cycle's best path, shifted by
+  // the step taken, and mutants of it.
+  bool warm_start = false;
+
+  std::string validate() const;
+};
+
+}  // namespace gaplan
+
+#include "gaplan/planning/params.hpp"
+
+namespace gaplan {
+// Applies named values (scenario "params", --param) to a GaParams; returns "" or
+// "key: what is wrong". Unknown keys are errors.
+std::string applyGaParams(const ParamSet& set, GaParams& p);
+}  // namespace gaplan

@@ -1,0 +1,71 @@
+#pragma once
+// The genetic algorithm of Koryakovskiy, Nguyen and Lee with a local map: a
+// population of 3-point Bezier paths from the robot to the map's border, evolved
+// by crossover where two paths intersect, Bezier mutation and taboo.
+
+#include <vector>
+
+#include "gaplan/costmap/local_map.hpp"
+#include "gaplan/ga/ga_params.hpp"
+#include "gaplan/geometry/random.hpp"
+#include "gaplan/planning/planner.hpp"
+
+namespace gaplan {
+
+class GaPlanner final : public Planner {
+ public:
+  explicit GaPlanner(GaParams params = {}, std::uint64_t seed = 1);
+
+  std::string_view name() const override { return "ga"; }
+  void reset(std::uint64_t seed) override;
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+  const LocalMap* localMap() const override { return &map_; }
+
+  const GaParams& params() const { return params_; }
+
+  // The pieces of the algorithm, public so that tests can check each one.
+  struct Individual {
+    std::vector<Cell> cells;  // from the map centre to an end cell, 8-connected
+    double cost = 0.0;
+    bool used = false;
+    int taboo_until = -1;  // taboo while the iteration counter is below this
+  };
+  // Builds the map and the initial population (steps 1 and 2).
+  void initialise(const PlanningProblem& problem);
+  // One generation (steps 4 and 5); returns its min and mean cost.
+  GenerationStats generation();
+  const std::vector<Individual>& population() const { return pop_; }
+  const Individual& best() const;
+  // Crossover at a random common cell other than the start; false when none.
+  bool crossover(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
+                 std::vector<Cell>& c2);
+  // Bezier mutation of a middle gene; false when the path is too short.
+  bool mutate(const std::vector<Cell>& in, std::vector<Cell>& out);
+
+ private:
+  void ensureBuffers();
+  void randomPath(Cell end, std::vector<Cell>& out);
+  bool seedFromPrevious(std::vector<Cell>& out);
+  void removeLoops(std::vector<Cell>& path);
+  bool intersects(const std::vector<Cell>& a, const std::vector<Cell>& b);
+  void markCells(const std::vector<Cell>& a);
+  std::size_t maxLength() const { return static_cast<std::size_t>(6 * map_.size()); }
+  Vec2 clampToMap(Vec2 p) const;
+
+  GaParams params_;
+  Rng rng_;
+  LocalMap map_;
+  std::vector<Individual> pop_;
+  std::vector<int> order_;
+  std::vector<Cell> child_[2], mutant_, scratch_;
+  std::vector<Vec2> polyline_;
+  std::vector<std::pair<int, int>> cuts_;
+  std::vector<int> stamp_, stamp_index_;
+  int stamp_id_ = 0;
+  int iteration_ = 0;
+  // Warm start: the previous best path, in world coordinates.
+  std::vector<Vec2> previous_;
+  int buffer_size_ = -1;
+};
+
+}  // namespace gaplan

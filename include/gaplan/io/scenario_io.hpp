@@ -1,0 +1,43 @@
+#pragma once
+// Scenario files (format "gaplan-scenario/1"): strict reading and exact writing.
+// Every bad input becomes one message "FILE: /json/pointer: what is wrong".
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gaplan/sim/scenario.hpp"
+
+namespace gaplan {
+
+// Limits enforced before memory is taken (documented in docs/scenario-format.md).
+struct ScenarioLimits {
+  static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
+  static constexpr std::size_t kMaxObstacles = 5'000'000;
+  static constexpr std::size_t kMaxTrackPoints = 20'000'000;  // over all tracks
+  static constexpr int kMaxSteps = 10'000'000;
+  static constexpr int kMaxDepth = 64;  // JSON nesting
+  static constexpr double kMaxCoordinate = 1e9;
+  static constexpr double kMaxSpeed = 1e6;
+  static constexpr double kMaxMapHalfCells = 500;  // sensor_range / step
+};
+
+struct LoadedScenario {
+  std::optional<Scenario> scenario;
+  std::string error;  // "" when loaded; else "NAME: /pointer: message"
+};
+
+// Parses scenario JSON text; `name` is the file name used in messages.
+LoadedScenario parseScenario(std::string_view text, std::string_view name);
+// Reads and parses a file (a regular file no larger than kMaxFileBytes).
+LoadedScenario loadScenario(const std::string& path);
+
+// The scenario as JSON text that parseScenario reads back to the same values, bit for bit.
+std::string scenarioToJson(const Scenario& s, int indent = 2);
+
+// Checks a scenario built in code against the same rules as a file ("" when valid,
+// else "/pointer: message").
+std::string validateScenario(const Scenario& s);
+
+}  // namespace gaplan

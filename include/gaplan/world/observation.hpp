@@ -1,0 +1,47 @@
+#pragma once
+// What a planner is given at each cycle: the robot, what it knows of the goal,
+// and the obstacles its sensor sees now (present position and velocity only).
+
+#include <cstdint>
+#include <span>
+
+#include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/world.hpp"
+
+namespace gaplan {
+
+struct ObservedObstacle {
+  std::int64_t id = 0;
+  Vec2 position;
+  Vec2 velocity;  // estimated: true velocity, or a finite difference of past sightings
+  double radius = 0.0;
+};
+
+enum class GoalKnowledge {
+  kPosition,  // the planner knows where the goal is
+  kBearing,   // only the direction towards it, never the distance
+  kNone,      // nothing until it comes within sensor range
+};
+
+struct GoalInfo {
+  // What the planner is told this cycle (kNone turns into kPosition once the goal is seen).
+  GoalKnowledge knowledge = GoalKnowledge::kPosition;
+  Vec2 position;  // valid for kPosition
+  Vec2 bearing;   // unit vector, valid for kBearing
+};
+
+struct PlanningProblem {
+  double time = 0.0;        // s since the start of the run
+  Vec2 robot;               // robot centre, world units
+  double robot_radius = 0;  // >= 0
+  double max_speed = 1.0;   // world units per s, > 0
+  double time_step = 1.0;   // s per plan-and-move cycle, > 0
+  double sensor_range = 15; // world units, > 0
+  Bounds bounds;            // the robot may not leave them
+  GoalInfo goal;
+  std::span<const ObservedObstacle> obstacles;
+
+  double step() const { return max_speed * time_step; }  // the longest move of one cycle
+};
+
+}  // namespace gaplan

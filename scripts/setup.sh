@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gaplan builds and tests with, only those missing.
+# Usage: scripts/setup.sh [--browser]   (--browser adds chromium for the replay-page test)
+set -euo pipefail
+pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev
+      libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,160 @@
+#include "gaplan/costmap/local_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gaplan {
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+}
+
+Cell LocalMap::toCell(Vec2 p) const {
+  const Vec2 q = (p - origin_) / res_;
+  return {static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y))};
+}
+
+int LocalMap::layerAt(double arc_cells) const {
+  if (layers_ == 1) return 0;
+  const long l = std::lround(arc_cells * steps_per_cell_);
+  return static_cast<int>(std::min<long>(l, layers_ - 1));
+}
+
+void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
+  p_ = params;
+  const double step = pr.step();
+  res_ = params.resolution > 0 ? params.resolution : step;
+  steps_per_cell_ = res_ / step;
+  dt_ = pr.time_step;
+  robot_radius_ = pr.robot_radius;
+  if (params.size > 0) {
+    size_ = params.size;
+  } else {
+    const int half = static_cast<int>(std::ceil(pr.sensor_range / res_ - 1e-9));
+    size_ = 2 * std::clamp(half, 2, 500) + 1;
+  }
+  half_ = size_ / 2;
+  layers_ = params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : half_ + 2);
+  origin_ = pr.robot - Vec2{half_ * res_, half_ * res_};
+  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
+  base_.resize(plane);
+  end_.resize(plane);
+  cost_.resize(plane * layers_);
+
+  const bool knows_goal = pr.goal.knowledge == GoalKnowledge::kPosition;
+  goal_ = pr.goal.position;
+  goal_cell_.reset();
+  if (knows_goal) {
+    const Cell g = toCell(goal_);
+    if (inside(g)) goal_cell_ = g;
+  }
+
+  // Walls: cells where the robot's centre may not be.
+  const Bounds& b = pr.bounds;
+  const double r = pr.robot_radius;
+  for (int y = 0; y < size_; ++y) {
+    for (int x = 0; x < size_; ++x) {
+      const Vec2 w = toWorld({x, y});
+      const bool out = w.x < b.min.x + r || w.x > b.max.x - r || w.y < b.min.y + r ||
+                       w.y > b.max.y - r;
+      float c = out ? static_cast<float>(params.obstacle_cost) : 0.0f;
+      if (knows_goal && params.path_weight > 0)
+        c += static_cast<float>(params.path_weight * distance(w, goal_) / res_);
+      base_[static_cast<std::size_t>(y) * size_ + x] = c;
+      float e = 0.0f;
+      if (knows_goal) {
+        e = static_cast<float>(params.border_weight * distance(w, goal_) / res_);
+      } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
+        // Only the direction is known: reward progress along it, up to the map's reach.
+        const Vec2 d = Vec2{double(x - half_), double(y - half_)};
+        e = static_cast<float>(params.border_weight * (half_ - dot(d, pr.goal.bearing)));
+      }
+      end_[static_cast<std::size_t>(y) * size_ + x] = e;
+    }
+  }
+  if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
+
+  best_end_ = goal_cell_.value_or(Cell{size_ - 1, half_});
+  if (!goal_cell_) {
+    float best = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < size_; ++i) {
+      for (const Cell c : {Cell{i, 0}, Cell{i, size_ - 1}, Cell{0, i}, Cell{size_ - 1, i}}) {
+        const float e = endCost(c) + base_[static_cast<std::size_t>(c.y) * size_ + c.x];
+        if (e < best) {
+          best = e;
+          best_end_ = c;
+        }
+      }
+    }
+  }
+
+  for (int l = 0; l < layers_; ++l) {
+    std::copy(base_.begin(), base_.end(), cost_.begin() + static_cast<std::ptrdiff_t>(plane * l));
+    const double ahead = l * dt_;  // seconds of prediction for this layer
+    for (const auto& o : pr.obstacles) {
+      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
+                  params.prediction_growth * l);
+    }
+  }
+}
+
+void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth) {
+  const Vec2 q = (centre - origin_) / res_;
+  const Vec2 vc = velocity * (dt_ / res_);  // cells per step
+  const double speed = norm(vc);
+  const Vec2 dir = speed > 1e-12 ? vc / speed : Vec2{1.0, 0.0};
+  const double rc = (radius + robot_radius_) / res_ + p_.inflation + growth;
+  const double sig = p_.gauss_sigma;
+  const double sig_ahead = p_.gauss_sigma + p_.gauss_lookahead * speed;
+  const double reach = rc + 3.0 * std::max(sig, sig_ahead);
+  const int x0 = std::max(0, static_cast<int>(std::floor(q.x - reach)));
+  const int x1 = std::min(size_ - 1, static_cast<int>(std::ceil(q.x + reach)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(q.y - reach)));
+  const int y1 = std::min(size_ - 1, static_cast<int>(std::ceil(q.y + reach)));
+  if (x0 > x1 || y0 > y1) return;
+  const double inv_side = 1.0 / (2.0 * sig * sig);
+  const double inv_ahead = 1.0 / (2.0 * sig_ahead * sig_ahead);
+  float* plane = cost_.data() + static_cast<std::size_t>(layer) * size_ * size_;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const Vec2 d{x - q.x, y - q.y};
+      const double dist = norm(d);
+      double c;
+      if (dist < rc) {
+        c = p_.obstacle_cost + p_.gauss_height;
+      } else {
+        // The Gaussian starts at the grown disc's edge, stretched along the motion.
+        const double rho = dist - rc;
+        const Vec2 e = d * (rho / dist);
+        const double u = dot(e, dir), w = cross(dir, e);
+        const double z = u * u * (u > 0 ? inv_ahead : inv_side) + w * w * inv_side;
+        if (z > 4.5) continue;  // beyond 3 sigma
+        c = p_.gauss_height * std::exp(-z);
+      }
+      plane[static_cast<std::size_t>(y) * size_ + x] += static_cast<float>(c);
+    }
+  }
+}
+
+double LocalMap::pathCost(const std::vector<Cell>& path) const {
+  double total = 0.0, arc = 0.0;
+  const std::size_t n = path.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const Cell a = path[k - 1], c = path[k];
+    const double d = (a.x != c.x && a.y != c.y) ? kSqrt2 : 1.0;
+    arc += d;
+    total += p_.step_cost * d + cost(layerAt(arc), c);
+    if (goal_cell_ && c == *goal_cell_) return total;
+  }
+  return total + endCost(path[n - 1]);
+}
+
+std::size_t LocalMap::effectiveLength(const std::vector<Cell>& path) const {
+  if (goal_cell_) {
+    for (std::size_t k = 1; k < path.size(); ++k)
+      if (path[k] == *goal_cell_) return k + 1;
+  }
+  return path.size();
+}
+
+}  // namespace gaplan

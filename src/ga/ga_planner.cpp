@@ -1,0 +1,359 @@
+#include "gaplan/ga/ga_planner.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include "gaplan/geometry/bezier.hpp"
+
+namespace gaplan {
+
+GaPlanner::GaPlanner(GaParams params, std::uint64_t seed) : params_(params), rng_(seed) {}
+
+void GaPlanner::reset(std::uint64_t seed) {
+  rng_.reseed(seed);
+  previous_.clear();
+}
+
+void GaPlanner::ensureBuffers() {
+  const int s = map_.size();
+  if (buffer_size_ == s && static_cast<int>(pop_.size()) == params_.population) return;
+  buffer_size_ = s;
+  const std::size_t cap = maxLength() + 8;
+  pop_.resize(params_.population);
+  for (auto& ind : pop_) ind.cells.reserve(cap);
+  for (auto& c : child_) c.reserve(cap);
+  mutant_.reserve(cap);
+  scratch_.reserve(cap);
+  polyline_.reserve(cap);
+  previous_.reserve(cap);
+  cuts_.reserve(cap);
+  order_.resize(params_.population);
+  stamp_.assign(static_cast<std::size_t>(s) * s, 0);
+  stamp_index_.assign(static_cast<std::size_t>(s) * s, 0);
+  stamp_id_ = 0;
+}
+
+Vec2 GaPlanner::clampToMap(Vec2 p) const {
+  const double hi = map_.size() - 1;
+  return {std::clamp(p.x, 0.0, hi), std::clamp(p.y, 0.0, hi)};
+}
+
+void GaPlanner::randomPath(Cell end, std::vector<Cell>& out) {
+  out.clear();
+  const Cell start = map_.centre();
+  const double spread = params_.control_spread * (map_.size() / 2);
+  const Vec2 mid{(start.x + end.x) * 0.5, (start.y + end.y) * 0.5};
+  const Vec2 ctrl = clampToMap(mid + Vec2{rng_.uniform(-spread, spread), rng_.uniform(-spread, spread)});
+  if (!appendBezier(start, ctrl, end, out, maxLength())) {
+    out.clear();
+    out.push_back(start);
+    appendLine(start, end, out);
+  }
+  removeLoops(out);
+}
+
+void GaPlanner::removeLoops(std::vector<Cell>& path) {
+  if (stamp_id_ == INT_MAX) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_id_ = 0;
+  }
+  const int id = ++stamp_id_;
+  const int s = map_.size();
+  std::size_t w = 0;
+  for (std::size_t r = 0; r < path.size(); ++r) {
+    const Cell c = path[r];
+    const std::size_t idx = static_cast<std::size_t>(c.y) * s + c.x;
+    if (stamp_[idx] == id) {
+      // Back at a cell already on the path: cut the loop out.
+      const std::size_t keep = static_cast<std::size_t>(stamp_index_[idx]);
+      for (std::size_t q = keep + 1; q < w; ++q)
+        stamp_[static_cast<std::size_t>(path[q].y) * s + path[q].x] = 0;
+      w = keep + 1;
+    } else {
+      stamp_[idx] = id;
+      stamp_index_[idx] = static_cast<int>(w);
+      path[w++] = c;
+    }
+  }
+  path.resize(w);
+}
+
+void GaPlanner::markCells(const std::vector<Cell>& a) {
+  if (stamp_id_ == INT_MAX) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_id_ = 0;
+  }
+  const int id = ++stamp_id_;
+  const int s = map_.size();
+  // The shared start cell never counts as an intersection.
+  for (std::size_t k = 1; k < a.size(); ++k) {
+    const std::size_t idx = static_cast<std::size_t>(a[k].y) * s + a[k].x;
+    if (stamp_[idx] != id) {
+      stamp_[idx] = id;
+      stamp_index_[idx] = static_cast<int>(k);
+    }
+  }
+}
+
+bool GaPlanner::intersects(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+  (void)a;  // marked by the caller
+  const int s = map_.size();
+  for (std::size_t k = 1; k < b.size(); ++k) {
+    if (stamp_[static_cast<std::size_t>(b[k].y) * s + b[k].x] == stamp_id_) return true;
+  }
+  return false;
+}
+
+bool GaPlanner::crossover(const std::vector<Cell>& a, const std::vector<Cell>& b,
+                          std::vector<Cell>& c1, std::vector<Cell>& c2) {
+  markCells(a);
+  const int s = map_.size();
+  cuts_.clear();
+  for (std::size_t j = 1; j < b.size(); ++j) {
+    const std::size_t idx = static_cast<std::size_t>(b[j].y) * s + b[j].x;
+    if (stamp_[idx] == stamp_id_) cuts_.emplace_back(stamp_index_[idx], static_cast<int>(j));
+  }
+  if (cuts_.empty()) return false;
+  const auto [i, j] = cuts_[rng_.below(cuts_.size())];
+  const std::size_t la = a.size(), lb = b.size();
+  if (static_cast<std::size_t>(i) + 1 + (lb - j - 1) > maxLength() ||
+      static_cast<std::size_t>(j) + 1 + (la - i - 1) > maxLength())
+    return false;
+  c1.assign(a.begin(), a.begin() + i + 1);
+  c1.insert(c1.end(), b.begin() + j + 1, b.end());
+  c2.assign(b.begin(), b.begin() + j + 1);
+  c2.insert(c2.end(), a.begin() + i + 1, a.end());
+  removeLoops(c1);
+  removeLoops(c2);
+  return true;
+}
+
+bool GaPlanner::mutate(const std::vector<Cell>& in, std::vector<Cell>& out) {
+  const std::size_t n = in.size();
+  if (n < 3) return false;
+  // Three different genes i < j < k; the middle one moves, and a Bezier through it
+  // re-joins i and k.
+  const std::size_t i = rng_.below(n - 2);
+  const std::size_t k = i + 2 + rng_.below(n - i - 2);
+  const std::size_t j = i + 1 + rng_.below(k - i - 1);
+  const int r = params_.mutation_radius;
+  const Vec2 moved = clampToMap({static_cast<double>(in[j].x + rng_.belowInt(2 * r + 1) - r),
+                                 static_cast<double>(in[j].y + rng_.belowInt(2 * r + 1) - r)});
+  // The quadratic through `moved` at its middle has this control point.
+  const Vec2 p0{double(in[i].x), double(in[i].y)}, p2{double(in[k].x), double(in[k].y)};
+  const Vec2 ctrl = clampToMap(moved * 2.0 - (p0 + p2) * 0.5);
+  out.assign(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+  if (!appendBezier(in[i], ctrl, in[k], out, maxLength())) return false;
+  if (out.size() + (n - k - 1) > maxLength()) return false;
+  out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(k) + 1, in.end());
+  removeLoops(out);
+  return true;
+}
+
+bool GaPlanner::seedFromPrevious(std::vector<Cell>& out) {
+  out.clear();
+  if (previous_.size() < 2) return false;
+  const Cell centre = map_.centre();
+  out.push_back(centre);
+  // Continue from the previous path's point nearest the robot's new position.
+  const Vec2 robot = map_.toWorld(centre);
+  std::size_t m = 0;
+  double best = INFINITY;
+  for (std::size_t q = 0; q < previous_.size(); ++q) {
+    const double d = distance(previous_[q], robot);
+    if (d < best) {
+      best = d;
+      m = q;
+    }
+  }
+  for (std::size_t q = m + 1; q < previous_.size(); ++q) {
+    const Cell c = map_.toCell(previous_[q]);
+    if (!map_.inside(c)) break;
+    if (c == out.back()) continue;
+    if (out.size() + static_cast<std::size_t>(chebyshev(c, out.back())) > maxLength()) return false;
+    appendLine(out.back(), c, out);
+  }
+  if (out.size() < 2) return false;
+  // Reach the border again along the last direction.
+  const Cell last = out.back();
+  if (!map_.isBorder(last) && !(map_.goalCell() && last == *map_.goalCell())) {
+    const Cell prev = out[out.size() - 2];
+    const Cell dir{last.x - prev.x, last.y - prev.y};
+    Cell c = last;
+    while (!map_.isBorder(c) && out.size() < maxLength()) {
+      c = {std::clamp(c.x + dir.x, 0, map_.size() - 1), std::clamp(c.y + dir.y, 0, map_.size() - 1)};
+      out.push_back(c);
+    }
+  }
+  removeLoops(out);
+  return out.size() >= 2;
+}
+
+void GaPlanner::initialise(const PlanningProblem& problem) {
+  map_.build(problem, params_.map);
+  ensureBuffers();
+  const int s = map_.size();
+  const int border = 4 * (s - 1);
+  int filled = 0;
+  if (params_.warm_start && seedFromPrevious(pop_[0].cells)) {
+    filled = 1;
+    for (int m = 0; m < 3 && filled < params_.population; ++m) {
+      if (mutate(pop_[0].cells, pop_[filled].cells)) ++filled;
+    }
+  }
+  if (filled < params_.population) {
+    // The straight chord to the best end cell: the degenerate 3-point curve, so the
+    // obvious answer is always in the population.
+    auto& cells = pop_[filled++].cells;
+    cells.clear();
+    cells.push_back(map_.centre());
+    appendLine(map_.centre(), map_.bestEnd(), cells);
+  }
+  for (int i = filled; i < params_.population; ++i) {
+    Cell end;
+    if (rng_.uniform() < params_.goal_bias) {
+      end = map_.bestEnd();
+    } else {
+      const int k = rng_.belowInt(border), side = k / (s - 1), off = k % (s - 1);
+      switch (side) {
+        case 0: end = {off, 0}; break;
+        case 1: end = {s - 1, off}; break;
+        case 2: end = {s - 1 - off, s - 1}; break;
+        default: end = {0, s - 1 - off}; break;
+      }
+    }
+    randomPath(end, pop_[i].cells);
+  }
+  for (auto& ind : pop_) {
+    ind.cost = map_.pathCost(ind.cells);
+    ind.used = false;
+    ind.taboo_until = -1;
+  }
+}
+
+const GaPlanner::Individual& GaPlanner::best() const {
+  std::size_t b = 0;
+  for (std::size_t i = 1; i < pop_.size(); ++i)
+    if (pop_[i].cost < pop_[b].cost) b = i;
+  return pop_[b];
+}
+
+namespace {
+GenerationStats statsOf(const std::vector<GaPlanner::Individual>& pop) {
+  GenerationStats s{pop.front().cost, 0.0};
+  for (const auto& ind : pop) {
+    s.min = std::min(s.min, ind.cost);
+    s.mean += ind.cost;
+  }
+  s.mean /= static_cast<double>(pop.size());
+  return s;
+}
+}  // namespace
+
+GenerationStats GaPlanner::generation() {
+  const int n = params_.population;
+  for (auto& ind : pop_) {
+    ind.used = false;
+    ind.taboo_until = -1;
+  }
+  auto available = [&](const Individual& ind, int it) { return !ind.used && ind.taboo_until <= it; };
+  for (int it = 0; it < params_.max_iter; ++it) {
+    for (int i = 0; i < n; ++i) order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&](int x, int y) {
+      return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
+    });
+    // 5.1: the best unused path among the n best, and its best unused partner.
+    int a = -1;
+    for (int r = 0; r < params_.elite; ++r) {
+      if (available(pop_[order_[r]], it)) {
+        a = order_[r];
+        break;
+      }
+    }
+    if (a < 0) break;
+    Individual& A = pop_[a];
+    markCells(A.cells);
+    int b = -1;
+    for (int r = 0; r < n; ++r) {
+      const int c = order_[r];
+      if (c != a && available(pop_[c], it) && intersects(A.cells, pop_[c].cells)) {
+        b = c;
+        break;
+      }
+    }
+    A.used = true;
+    if (b < 0) {
+      // 5.3: mutate A; the mutant replaces it only when better.
+      if (mutate(A.cells, mutant_)) {
+        const double c = map_.pathCost(mutant_);
+        if (c < A.cost) {
+          A.cells.swap(mutant_);
+          A.cost = c;
+          A.used = false;
+        }
+      }
+      continue;
+    }
+    // 5.4: crossover, then mutation of each child; keep the 3 best of the four.
+    Individual& B = pop_[b];
+    B.used = true;
+    if (!crossover(A.cells, B.cells, child_[0], child_[1])) continue;
+    double cc[2];
+    for (int q = 0; q < 2; ++q) {
+      if (mutate(child_[q], mutant_)) child_[q].swap(mutant_);
+      cc[q] = map_.pathCost(child_[q]);
+    }
+    int w = -1;
+    for (int i = 0; i < n; ++i) {
+      if (i == a || i == b) continue;
+      if (w < 0 || pop_[i].cost > pop_[w].cost) w = i;
+    }
+    // The one of the four left out: the worse child, unless a parent is worse still.
+    const int worse_child = cc[1] > cc[0] ? 1 : 0;
+    const double parent_worst = std::max(A.cost, B.cost);
+    auto take = [&](Individual& slot, int q) {
+      slot.cells.swap(child_[q]);
+      slot.cost = cc[q];
+      slot.used = false;
+      slot.taboo_until = -1;
+    };
+    auto keepParent = [&](Individual& p) {
+      p.used = false;
+      p.taboo_until = it + 1 + params_.taboo;
+    };
+    if (cc[worse_child] >= parent_worst) {
+      // Both parents survive with the better child, which overwrites the worst path.
+      keepParent(A);
+      keepParent(B);
+      take(pop_[w], 1 - worse_child);
+    } else {
+      // The worse parent gives way to one child; the other child overwrites the worst.
+      Individual& loser = A.cost >= B.cost ? A : B;
+      Individual& keeper = A.cost >= B.cost ? B : A;
+      keepParent(keeper);
+      take(loser, 0);
+      take(pop_[w], 1);
+    }
+  }
+  return statsOf(pop_);
+}
+
+bool GaPlanner::plan(const PlanningProblem& problem, Plan& out) {
+  out.clear();
+  initialise(problem);
+  out.history.push_back(statsOf(pop_));
+  for (int g = 0; g < params_.generations; ++g) out.history.push_back(generation());
+  const Individual& b = best();
+  const std::size_t len = map_.effectiveLength(b.cells);
+  polyline_.clear();
+  polyline_.push_back(problem.robot);
+  for (std::size_t k = 1; k < len; ++k) polyline_.push_back(map_.toWorld(b.cells[k]));
+  if (map_.goalCell() && b.cells[len - 1] == *map_.goalCell()) polyline_.back() = map_.goal();
+  resampleAtSteps(polyline_, problem.step(), out.path);
+  out.cost = b.cost;
+  previous_.assign(polyline_.begin(), polyline_.end());
+  return true;
+}
+
+}  // namespace gaplan

@@ -1,0 +1,78 @@
+#include "gaplan/geometry/bezier.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gaplan {
+namespace {
+
+Cell roundCell(Vec2 p) {
+  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+}
+
+Vec2 toVec(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
+
+// Pushes c, first dropping the previous cell when it is a needless corner.
+bool pushCell(Cell c, std::vector<Cell>& out, std::size_t floor_index, std::size_t max_size) {
+  while (out.size() >= 2 && out.size() - 1 > floor_index &&
+         chebyshev(out[out.size() - 2], c) <= 1) {
+    out.pop_back();
+  }
+  if (!out.empty() && out.back() == c) return true;
+  if (out.size() >= max_size) return false;
+  out.push_back(c);
+  return true;
+}
+
+}  // namespace
+
+void appendLine(Cell from, Cell to, std::vector<Cell>& out) {
+  const int dx = to.x - from.x, dy = to.y - from.y;
+  const int n = std::max(std::abs(dx), std::abs(dy));
+  for (int i = 1; i <= n; ++i) {
+    // Rounding the exact line at each of n evenly spaced steps moves at most one
+    // cell per axis per step, so the run is 8-connected.
+    const double s = static_cast<double>(i) / n;
+    out.push_back({from.x + static_cast<int>(std::lround(dx * s)),
+                   from.y + static_cast<int>(std::lround(dy * s))});
+  }
+}
+
+bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size_t max_size) {
+  if (out.empty()) {
+    if (max_size == 0) return false;
+    out.push_back(p0);
+  }
+  const std::size_t floor_index = out.size() - 1;  // cells before this are fixed
+  const Vec2 a = toVec(p0), c = toVec(p2);
+  const double len = distance(a, ctrl) + distance(ctrl, c);
+  const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * len)));
+  Cell last = p0;
+  for (int i = 1; i <= samples; ++i) {
+    const Cell cell = (i == samples) ? p2 : roundCell(bezierPoint(a, ctrl, c, double(i) / samples));
+    if (cell == last) continue;
+    if (chebyshev(cell, last) > 1) {
+      // Dense sampling rarely skips; when it does, bridge with a straight run.
+      const int dx = cell.x - last.x, dy = cell.y - last.y;
+      const int n = std::max(std::abs(dx), std::abs(dy));
+      for (int k = 1; k < n; ++k) {
+        const double s = static_cast<double>(k) / n;
+        const Cell mid{last.x + static_cast<int>(std::lround(dx * s)),
+                       last.y + static_cast<int>(std::lround(dy * s))};
+        if (!pushCell(mid, out, floor_index, max_size)) return false;
+      }
+    }
+    if (!pushCell(cell, out, floor_index, max_size)) return false;
+    last = cell;
+  }
+  return true;
+}
+
+bool isEightConnected(const std::vector<Cell>& path) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (chebyshev(path[i - 1], path[i]) != 1) return false;
+  }
+  return true;
+}
+
+}  // namespace gaplan

@@ -1,0 +1,48 @@
+#include "gaplan/io/result_io.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace gaplan {
+
+using json = nlohmann::json;
+
+std::string runResultToJson(const Scenario& s, std::string_view planner, const RunResult& r) {
+  const Timing t = timingOf(r.plan_ms);
+  json j;
+  j["scenario"] = s.name;
+  j["planner"] = std::string(planner);
+  j["seed"] = s.planner.seed;
+  j["reached"] = r.reached;
+  j["steps"] = r.steps;
+  j["path_length"] = r.path_length;
+  j["collisions"] = r.collisions;
+  j["collision_steps"] = r.collision_steps;
+  // JSON has no infinity: no obstacle was ever in range.
+  j["min_clearance"] = std::isfinite(r.min_clearance) ? json(r.min_clearance) : json(nullptr);
+  j["final_position"] = {r.final_position.x, r.final_position.y};
+  j["plan_ms"] = {{"median", t.median}, {"p99", t.p99}, {"max", t.max}};
+  return j.dump();
+}
+
+std::string traceLine(const StepRecord& rec) {
+  fmt::memory_buffer b;
+  auto out = std::back_inserter(b);
+  fmt::format_to(out, "{{\"step\":{},\"t\":{},\"robot\":[{},{}],\"next\":[{},{}],\"contact\":{},\"cost\":{},\"path\":[",
+                 rec.step, rec.time, rec.robot.x, rec.robot.y, rec.next.x, rec.next.y, rec.contact,
+                 std::isfinite(rec.plan->cost) ? rec.plan->cost : 0.0);
+  for (std::size_t i = 0; i < rec.plan->path.size(); ++i)
+    fmt::format_to(out, "{}[{},{}]", i ? "," : "", rec.plan->path[i].x, rec.plan->path[i].y);
+  fmt::format_to(out, "],\"obstacles\":[");
+  for (std::size_t i = 0; i < rec.visible.size(); ++i) {
+    const auto& o = rec.visible[i];
+    fmt::format_to(out, "{}{{\"id\":{},\"p\":[{},{}],\"v\":[{},{}],\"r\":{}}}", i ? "," : "", o.id,
+                   o.position.x, o.position.y, o.velocity.x, o.velocity.y, o.radius);
+  }
+  fmt::format_to(out, "]}}");
+  return fmt::to_string(b);
+}
+
+}  // namespace gaplan

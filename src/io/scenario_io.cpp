@@ -1,0 +1,384 @@
+#include "gaplan/io/scenario_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <unordered_set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace gaplan {
+namespace {
+
+using json = nlohmann::json;
+
+struct Bad {
+  std::string pointer;
+  std::string message;
+};
+
+[[noreturn]] void fail(const std::string& ptr, const std::string& msg) { throw Bad{ptr.empty() ? "/" : ptr, msg}; }
+
+std::string typeName(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::binary: return "binary";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+// One JSON value with its pointer, for messages that name where it is.
+struct Node {
+  const json& j;
+  std::string ptr;
+
+  Node at(std::string_view key) const { return {j.at(std::string(key)), ptr + "/" + std::string(key)}; }
+  Node at(std::size_t i) const { return {j.at(i), ptr + "/" + std::to_string(i)}; }
+  bool has(std::string_view key) const { return j.contains(std::string(key)); }
+
+  void object(std::initializer_list<std::string_view> allowed) const {
+    if (!j.is_object()) fail(ptr, "must be an object, not " + typeName(j));
+    for (const auto& [k, v] : j.items()) {
+      bool ok = false;
+      for (auto a : allowed) ok = ok || k == a;
+      if (!ok) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(ptr + "/" + k, fmt::format("unknown key (allowed here: {})", list));
+      }
+    }
+  }
+  double number(double lo, double hi, bool lo_open = false) const {
+    if (!j.is_number()) fail(ptr, "must be a number, not " + typeName(j));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(ptr, "must be finite");
+    if (v < lo || v > hi || (lo_open && v == lo))
+      fail(ptr, fmt::format("must be {} {} and <= {} (got {})", lo_open ? ">" : ">=", lo, hi, v));
+    return v;
+  }
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) const {
+    if (!j.is_number_integer() && !(j.is_number_float() && std::floor(j.get<double>()) == j.get<double>()))
+      fail(ptr, "must be an integer, not " + (j.is_number() ? std::string("a fraction") : typeName(j)));
+    if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+      fail(ptr, fmt::format("must be in [{}, {}]", lo, hi));
+    const double d = j.get<double>();
+    if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)))
+      fail(ptr, fmt::format("must be in [{}, {}]", lo, hi));
+    return j.is_number_float() ? static_cast<std::int64_t>(d) : j.get<std::int64_t>();
+  }
+  std::string string() const {
+    if (!j.is_string()) fail(ptr, "must be a string, not " + typeName(j));
+    return j.get<std::string>();
+  }
+  Vec2 point(double limit) const {
+    if (!j.is_array() || j.size() != 2) fail(ptr, "must be an array of two numbers [x, y]");
+    return {at(0).number(-limit, limit), at(1).number(-limit, limit)};
+  }
+  const json& array(std::size_t max, const char* what) const {
+    if (!j.is_array()) fail(ptr, "must be an array, not " + typeName(j));
+    if (j.size() > max) fail(ptr, fmt::format("has {} {}, more than the limit {}", j.size(), what, max));
+    return j;
+  }
+};
+
+// Parser callback: limits nesting, refuses duplicate keys, and keeps the pointer of
+// where it is so those errors can name it.
+class Guard {
+ public:
+  bool operator()(int depth, json::parse_event_t ev, json& parsed) {
+    using E = json::parse_event_t;
+    if (depth > ScenarioLimits::kMaxDepth) fail(pointer(), fmt::format("nested deeper than {} levels", ScenarioLimits::kMaxDepth));
+    switch (ev) {
+      case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
+      case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
+      case E::key: {
+        auto& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) fail(pointer(), "duplicate key");
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        advance();
+        break;
+      case E::value: advance(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void advance() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::string pointer() const {
+    std::string p;
+    for (const auto& f : frames_) p += "/" + (f.array ? std::to_string(f.index) : f.key);
+    return p;
+  }
+  std::vector<Frame> frames_;
+};
+
+constexpr double L = ScenarioLimits::kMaxCoordinate;
+
+Obstacle readObstacle(const Node& n, const World& world, std::size_t& track_points) {
+  n.object({"id", "radius", "position", "velocity", "track"});
+  Obstacle o;
+  if (n.has("id")) o.id = n.at("id").integer(std::numeric_limits<std::int64_t>::min() / 2,
+                                              std::numeric_limits<std::int64_t>::max() / 2);
+  if (!n.has("radius")) fail(n.ptr, "missing \"radius\"");
+  o.radius = n.at("radius").number(0.0, L, true);
+  const bool linear = n.has("position") || n.has("velocity");
+  if (linear && n.has("track")) fail(n.ptr, "has both position/velocity and track; give one");
+  if (!linear && !n.has("track")) fail(n.ptr, "needs position and velocity, or a track");
+  if (linear) {
+    if (!n.has("position")) fail(n.ptr, "missing \"position\" (velocity needs it)");
+    if (!n.has("velocity")) fail(n.ptr, "missing \"velocity\" (position needs it)");
+    o.position = n.at("position").point(L);
+    o.velocity = n.at("velocity").point(ScenarioLimits::kMaxSpeed);
+    if (norm(o.velocity) > ScenarioLimits::kMaxSpeed)
+      fail(n.ptr + "/velocity", fmt::format("speed must be <= {}", ScenarioLimits::kMaxSpeed));
+    if (world.walls == Walls::kBounce && !world.bounds.contains(o.position))
+      fail(n.ptr + "/position", "must be inside the world when its walls bounce");
+    return o;
+  }
+  const Node tr = n.at("track");
+  const json& rows = tr.array(ScenarioLimits::kMaxTrackPoints, "points");
+  if (rows.empty()) fail(tr.ptr, "must have at least one [t, x, y] point");
+  track_points += rows.size();
+  if (track_points > ScenarioLimits::kMaxTrackPoints)
+    fail(tr.ptr, fmt::format("the scenario has more than {} track points", ScenarioLimits::kMaxTrackPoints));
+  o.track.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Node row = tr.at(i);
+    if (!row.j.is_array() || row.j.size() != 3) fail(row.ptr, "must be [t, x, y]");
+    TrackPoint q{row.at(0).number(-L, L), {row.at(1).number(-L, L), row.at(2).number(-L, L)}};
+    if (!o.track.empty() && !(q.t > o.track.back().t))
+      fail(row.ptr + "/0", fmt::format("times must increase strictly ({} after {})", q.t, o.track.back().t));
+    if (!o.track.empty() &&
+        distance(q.p, o.track.back().p) / (q.t - o.track.back().t) > ScenarioLimits::kMaxSpeed)
+      fail(row.ptr, fmt::format("moves faster than {} from the point before", ScenarioLimits::kMaxSpeed));
+    o.track.push_back(q);
+  }
+  return o;
+}
+
+ParamValue readParam(const Node& n) {
+  if (n.j.is_boolean()) return n.j.get<bool>();
+  if (n.j.is_string()) return n.j.get<std::string>();
+  if (n.j.is_number()) {
+    const double v = n.j.get<double>();
+    if (!std::isfinite(v)) fail(n.ptr, "must be finite");
+    return v;
+  }
+  fail(n.ptr, "must be a number, a boolean or a string, not " + typeName(n.j));
+}
+
+Scenario readScenario(const json& root) {
+  const Node n{root, ""};
+  n.object({"format", "name", "world", "time_step", "max_steps", "robot", "obstacles", "planner"});
+  if (!n.has("format")) fail("/format", "missing; must be \"gaplan-scenario/1\"");
+  if (n.at("format").string() != "gaplan-scenario/1")
+    fail("/format", "must be \"gaplan-scenario/1\"");
+  Scenario s;
+  if (n.has("name")) s.name = n.at("name").string();
+  if (!n.has("world")) fail("/world", "missing");
+  {
+    const Node w = n.at("world");
+    w.object({"min", "max", "walls"});
+    if (!w.has("min")) fail("/world/min", "missing");
+    if (!w.has("max")) fail("/world/max", "missing");
+    s.world.bounds.min = w.at("min").point(L);
+    s.world.bounds.max = w.at("max").point(L);
+    if (!(s.world.bounds.min.x < s.world.bounds.max.x) || !(s.world.bounds.min.y < s.world.bounds.max.y))
+      fail("/world", "min must be below max on both axes");
+    if (w.has("walls")) {
+      const std::string walls = w.at("walls").string();
+      if (walls == "bounce") s.world.walls = Walls::kBounce;
+      else if (walls == "open") s.world.walls = Walls::kOpen;
+      else fail("/world/walls", "must be \"bounce\" or \"open\"");
+    }
+  }
+  if (n.has("time_step")) s.time_step = n.at("time_step").number(0.0, 1e6, true);
+  if (n.has("max_steps")) s.max_steps = static_cast<int>(n.at("max_steps").integer(1, ScenarioLimits::kMaxSteps));
+  if (!n.has("robot")) fail("/robot", "missing");
+  {
+    const Node r = n.at("robot");
+    r.object({"start", "goal", "max_speed", "radius", "sensor_range", "goal_tolerance", "goal_knowledge"});
+    if (!r.has("start")) fail("/robot/start", "missing");
+    if (!r.has("goal")) fail("/robot/goal", "missing");
+    s.robot.start = r.at("start").point(L);
+    s.robot.goal = r.at("goal").point(L);
+    if (!s.world.bounds.contains(s.robot.start)) fail("/robot/start", "must be inside the world");
+    if (!s.world.bounds.contains(s.robot.goal)) fail("/robot/goal", "must be inside the world");
+    if (r.has("max_speed")) s.robot.max_speed = r.at("max_speed").number(0.0, ScenarioLimits::kMaxSpeed, true);
+    if (r.has("radius")) s.robot.radius = r.at("radius").number(0.0, L);
+    if (r.has("sensor_range")) s.robot.sensor_range = r.at("sensor_range").number(0.0, L, true);
+    if (r.has("goal_tolerance")) s.robot.goal_tolerance = r.at("goal_tolerance").number(0.0, L);
+    if (r.has("goal_knowledge")) {
+      const std::string k = r.at("goal_knowledge").string();
+      if (k == "position") s.robot.goal_knowledge = GoalKnowledge::kPosition;
+      else if (k == "bearing") s.robot.goal_knowledge = GoalKnowledge::kBearing;
+      else if (k == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
+      else fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
+    }
+  }
+  if (n.has("obstacles")) {
+    const Node os = n.at("obstacles");
+    const json& arr = os.array(ScenarioLimits::kMaxObstacles, "obstacles");
+    s.obstacles.reserve(arr.size());
+    std::size_t track_points = 0;
+    std::unordered_set<std::int64_t> ids;
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      const Node on = os.at(i);
+      s.obstacles.push_back(readObstacle(on, s.world, track_points));
+      if (on.has("id") && !ids.insert(s.obstacles.back().id).second)
+        fail(on.ptr + "/id", fmt::format("duplicate id {}", s.obstacles.back().id));
+    }
+    // Obstacles without an id are numbered after the largest given one.
+    std::int64_t next = 1;
+    for (auto id : ids) next = std::max(next, id + 1);
+    for (std::size_t i = 0; i < arr.size(); ++i)
+      if (!os.at(i).has("id")) s.obstacles[i].id = next++;
+  }
+  if (n.has("planner")) {
+    const Node p = n.at("planner");
+    p.object({"name", "seed", "params"});
+    if (p.has("name")) s.planner.name = p.at("name").string();
+    if (p.has("seed")) s.planner.seed = static_cast<std::uint64_t>(p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+    if (p.has("params")) {
+      const Node ps = p.at("params");
+      if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
+      for (const auto& [k, v] : ps.j.items()) s.planner.params.push_back({k, readParam(ps.at(k))});
+    }
+  }
+  if (auto e = validateScenario(s); !e.empty()) {
+    const auto colon = e.find(": ");
+    fail(e.substr(0, colon), e.substr(colon + 2));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string validateScenario(const Scenario& s) {
+  const double half_cells = s.robot.sensor_range / s.step();
+  if (half_cells > ScenarioLimits::kMaxMapHalfCells)
+    return fmt::format("/robot/sensor_range: sensor_range / (max_speed x time_step) is {:.0f}; at most {} "
+                       "(the local map would be too large)", half_cells, ScenarioLimits::kMaxMapHalfCells);
+  if (static_cast<double>(s.max_steps) * s.time_step > 1e12) return "/max_steps: max_steps x time_step is too large";
+  return {};
+}
+
+LoadedScenario parseScenario(std::string_view text, std::string_view name) {
+  LoadedScenario out;
+  try {
+    Guard guard;
+    json root = json::parse(text.begin(), text.end(), std::ref(guard), true, false);
+    out.scenario = readScenario(root);
+  } catch (const Bad& b) {
+    out.error = fmt::format("{}: {}: {}", name, b.pointer, b.message);
+  } catch (const json::parse_error& e) {
+    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
+  } catch (const json::exception& e) {
+    // Number overflow and the like: also a malformed file.
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
+  } catch (const std::bad_alloc&) {
+    out.error = fmt::format("{}: /: out of memory", name);
+  }
+  return out;
+}
+
+LoadedScenario loadScenario(const std::string& path) {
+  namespace fs = std::filesystem;
+  LoadedScenario out;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) {
+    out.error = fmt::format("{}: cannot read: no such file", path);
+    return out;
+  }
+  if (!fs::is_regular_file(st)) {
+    out.error = fmt::format("{}: cannot read: not a regular file", path);
+    return out;
+  }
+  const auto size = fs::file_size(path, ec);
+  if (ec || size > ScenarioLimits::kMaxFileBytes) {
+    out.error = fmt::format("{}: cannot read: larger than the limit of {} bytes", path, ScenarioLimits::kMaxFileBytes);
+    return out;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    out.error = fmt::format("{}: cannot read: permission denied or unreadable", path);
+    return out;
+  }
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::size_t>(in.gcount()) != size) {
+    out.error = fmt::format("{}: cannot read: read failed", path);
+    return out;
+  }
+  return parseScenario(text, path);
+}
+
+std::string scenarioToJson(const Scenario& s, int indent) {
+  json j;
+  j["format"] = "gaplan-scenario/1";
+  if (!s.name.empty()) j["name"] = s.name;
+  j["world"] = {{"min", {s.world.bounds.min.x, s.world.bounds.min.y}},
+                {"max", {s.world.bounds.max.x, s.world.bounds.max.y}},
+                {"walls", s.world.walls == Walls::kBounce ? "bounce" : "open"}};
+  j["time_step"] = s.time_step;
+  j["max_steps"] = s.max_steps;
+  json r = {{"start", {s.robot.start.x, s.robot.start.y}},
+            {"goal", {s.robot.goal.x, s.robot.goal.y}},
+            {"max_speed", s.robot.max_speed},
+            {"radius", s.robot.radius},
+            {"sensor_range", s.robot.sensor_range},
+            {"goal_tolerance", s.goalTolerance()}};
+  if (s.robot.goal_knowledge != GoalKnowledge::kPosition)
+    r["goal_knowledge"] = s.robot.goal_knowledge == GoalKnowledge::kBearing ? "bearing" : "none";
+  j["robot"] = r;
+  json os = json::array();
+  for (const auto& o : s.obstacles) {
+    json jo = {{"id", o.id}, {"radius", o.radius}};
+    if (o.tracked()) {
+      json tr = json::array();
+      for (const auto& q : o.track) tr.push_back({q.t, q.p.x, q.p.y});
+      jo["track"] = tr;
+    } else {
+      jo["position"] = {o.position.x, o.position.y};
+      jo["velocity"] = {o.velocity.x, o.velocity.y};
+    }
+    os.push_back(jo);
+  }
+  j["obstacles"] = os;
+  json params = json::object();
+  for (const auto& p : s.planner.params)
+    std::visit([&](const auto& v) { params[p.key] = v; }, p.value);
+  j["planner"] = {{"name", s.planner.name}, {"seed", s.planner.seed}, {"params", params}};
+  return j.dump(indent);
+}
+
+}  // namespace gaplan

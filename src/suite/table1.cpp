@@ -1,0 +1,56 @@
+#include "gaplan/suite/table1.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "gaplan/geometry/random.hpp"
+
+namespace gaplan {
+
+double table1Density(int obstacles) {
+  switch (obstacles) {
+    case 20: return 0.01;
+    case 200: return 0.12;
+    default: return 0.04;
+  }
+}
+
+Scenario table1Scenario(int obstacles, std::uint64_t seed, int run) {
+  Scenario s;
+  s.name = fmt::format("table1-n{}-seed{}-run{}", obstacles, seed, run);
+  s.world.bounds = {{0.0, 0.0}, {100.0, 100.0}};
+  s.world.walls = Walls::kBounce;
+  s.time_step = 1.0;
+  s.max_steps = 400;
+  s.robot.start = {5.5, 50.0};
+  s.robot.goal = {94.5, 50.0};
+  s.robot.max_speed = 1.0;
+  s.robot.radius = 0.0;
+  s.robot.sensor_range = 15.0;
+  s.robot.goal_tolerance = 0.5;
+  s.planner.seed = Rng::mix(seed, 0x7ab1e1, static_cast<std::uint64_t>(run)) >> 16;
+  const double density = table1Density(obstacles);
+  // Total disc area over world area is the density.
+  const double radius = std::sqrt(density * 10000.0 / (obstacles * std::numbers::pi));
+  Rng rng(Rng::mix(seed, static_cast<std::uint64_t>(obstacles), static_cast<std::uint64_t>(run)));
+  s.obstacles.reserve(static_cast<std::size_t>(obstacles));
+  for (int i = 0; i < obstacles; ++i) {
+    Vec2 c;
+    do {
+      c = {rng.uniform(0.0, 100.0), rng.uniform(0.0, 100.0)};
+    } while (distance(c, s.robot.start) < radius + 2.0 || distance(c, s.robot.goal) < radius + 2.0);
+    const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    const double speed = rng.uniform(0.2, 0.6);
+    Obstacle o;
+    o.id = i + 1;
+    o.radius = radius;
+    o.position = c;
+    o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
+    s.obstacles.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace gaplan

@@ -1,0 +1,115 @@
+#include "gaplan/world/obstacle_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gaplan {
+namespace {
+
+// The grid is capped so that a huge world with a fine pitch cannot take the memory.
+constexpr int kMaxCellsPerAxis = 2048;
+
+struct Box {
+  Vec2 lo, hi;
+};
+
+// The box the obstacle's disc stays in during [t0, t1], or false when it does not exist then.
+bool windowBox(const Obstacle& o, const World& w, double t0, double t1, Box& box) {
+  if (!o.tracked()) {
+    const auto s = stateAt(o, w, t0);
+    // Folding at the walls is 1-Lipschitz, so the centre stays within |v| (t1 - t0).
+    const double reach = norm(o.velocity) * (t1 - t0) + o.radius;
+    box = {s->p - Vec2{reach, reach}, s->p + Vec2{reach, reach}};
+    return true;
+  }
+  const double a = std::max(t0, o.track.front().t), b = std::min(t1, o.track.back().t);
+  if (a > b) return false;
+  const Vec2 pa = stateAt(o, w, a)->p, pb = stateAt(o, w, b)->p;
+  box = {{std::min(pa.x, pb.x), std::min(pa.y, pb.y)}, {std::max(pa.x, pb.x), std::max(pa.y, pb.y)}};
+  for (const auto& q : o.track) {
+    if (q.t > a && q.t < b) {
+      box.lo = {std::min(box.lo.x, q.p.x), std::min(box.lo.y, q.p.y)};
+      box.hi = {std::max(box.hi.x, q.p.x), std::max(box.hi.y, q.p.y)};
+    }
+  }
+  box.lo -= Vec2{o.radius, o.radius};
+  box.hi += Vec2{o.radius, o.radius};
+  return true;
+}
+
+}  // namespace
+
+int ObstacleIndex::cellX(double x) const {
+  const double c = std::floor((x - origin_.x) / cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
+}
+
+int ObstacleIndex::cellY(double y) const {
+  const double c = std::floor((y - origin_.y) / cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+}
+
+void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& world, double t0,
+                          double window, double cell_size) {
+  t0_ = t0;
+  window_ = window;
+  origin_ = world.bounds.min;
+  const Vec2 size = world.bounds.size();
+  cell_ = std::max({cell_size, size.x / kMaxCellsPerAxis, size.y / kMaxCellsPerAxis});
+  nx_ = std::max(1, static_cast<int>(std::ceil(size.x / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(size.y / cell_)));
+  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
+  start_.assign(cells + 1, 0);
+  // Two passes (count, then fill) keep the layout flat and the rebuild allocation-free
+  // once the buffers have grown.
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+      items_.resize(start_[cells]);
+      cursor_.assign(start_.begin(), start_.end() - 1);
+    }
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      Box box;
+      if (!windowBox(obstacles[i], world, t0, t0 + window, box)) continue;
+      const int x0 = cellX(box.lo.x), x1 = cellX(box.hi.x);
+      const int y0 = cellY(box.lo.y), y1 = cellY(box.hi.y);
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+          if (pass == 0) {
+            ++start_[c + 1];
+          } else {
+            items_[cursor_[c]++] = static_cast<std::uint32_t>(i);
+          }
+        }
+      }
+    }
+  }
+  stamp_.assign(obstacles.size(), 0);
+  query_id_ = 0;
+  built_ = true;
+}
+
+void ObstacleIndex::query(Vec2 centre, double reach, std::vector<std::uint32_t>& out) const {
+  if (!built_) return;
+  if (++query_id_ == 0) {  // wrapped: forget every stamp
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    query_id_ = 1;
+  }
+  const int x0 = cellX(centre.x - reach), x1 = cellX(centre.x + reach);
+  const int y0 = cellY(centre.y - reach), y1 = cellY(centre.y + reach);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+        const std::uint32_t i = items_[k];
+        if (stamp_[i] != query_id_) {
+          stamp_[i] = query_id_;
+          out.push_back(i);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace gaplan

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include "gaplan/geometry/random.hpp"
+#include "gaplan/world/obstacle.hpp"
+#include "gaplan/world/obstacle_index.hpp"
+
+namespace gaplan {
+namespace {
+
+// Brute-force reflection: step in tiny increments, flipping velocity at walls.
+Vec2 bruteBounce(Vec2 p, Vec2 v, double t, const Bounds& b) {
+  const int n = 200000;
+  const double h = t / n;
+  for (int i = 0; i < n; ++i) {
+    p += v * h;
+    if (p.x < b.min.x) { p.x = 2 * b.min.x - p.x; v.x = -v.x; }
+    if (p.x > b.max.x) { p.x = 2 * b.max.x - p.x; v.x = -v.x; }
+    if (p.y < b.min.y) { p.y = 2 * b.min.y - p.y; v.y = -v.y; }
+    if (p.y > b.max.y) { p.y = 2 * b.max.y - p.y; v.y = -v.y; }
+  }
+  return p;
+}
+
+TEST(Bounce, HandWorkedReflection) {
+  World w{{{0, 0}, {10, 10}}, Walls::kBounce};
+  Obstacle o;
+  o.position = {8, 5};
+  o.velocity = {1, 0};
+  // After 3 s it has gone 2 to the wall and 1 back: x = 9, moving left.
+  const auto s = stateAt(o, w, 3.0);
+  ASSERT_TRUE(s);
+  EXPECT_DOUBLE_EQ(s->p.x, 9.0);
+  EXPECT_DOUBLE_EQ(s->p.y, 5.0);
+  EXPECT_DOUBLE_EQ(s->v.x, -1.0);
+  std::vector<double> br;
+  appendBreakpoints(o, w, 0.0, 3.0, br);
+  ASSERT_EQ(br.size(), 1u);
+  EXPECT_DOUBLE_EQ(br[0], 2.0);
+}
+
+TEST(Bounce, MatchesBruteForceAndNegativeCoordinates) {
+  World w{{{-20, -5}, {13, 40}}, Walls::kBounce};
+  Rng rng(5);
+  for (int i = 0; i < 20; ++i) {
+    Obstacle o;
+    o.position = {rng.uniform(-20, 13), rng.uniform(-5, 40)};
+    o.velocity = {rng.uniform(-3, 3), rng.uniform(-3, 3)};
+    const double t = rng.uniform(0, 100);
+    const Vec2 want = bruteBounce(o.position, o.velocity, t, w.bounds);
+    const auto got = stateAt(o, w, t);
+    EXPECT_NEAR(got->p.x, want.x, 1e-2);
+    EXPECT_NEAR(got->p.y, want.y, 1e-2);
+  }
+}
+
+TEST(Open, FliesOn) {
+  World w{{{0, 0}, {10, 10}}, Walls::kOpen};
+  Obstacle o;
+  o.position = {8, 5};
+  o.velocity = {1, 0};
+  EXPECT_DOUBLE_EQ(stateAt(o, w, 3.0)->p.x, 11.0);
+}
+
+TEST(Track, InterpolatesAndExistsOnlyInItsSpan) {
+  World w;
+  Obstacle o;
+  o.track = {{1.0, {0, 0}}, {3.0, {4, 2}}, {4.0, {4, 3}}};
+  EXPECT_FALSE(stateAt(o, w, 0.5));
+  EXPECT_FALSE(stateAt(o, w, 4.5));
+  const auto s = stateAt(o, w, 2.0);
+  EXPECT_DOUBLE_EQ(s->p.x, 2.0);
+  EXPECT_DOUBLE_EQ(s->p.y, 1.0);
+  EXPECT_DOUBLE_EQ(s->v.x, 2.0);
+  EXPECT_DOUBLE_EQ(stateAt(o, w, 4.0)->p.y, 3.0);
+  EXPECT_DOUBLE_EQ(maxSpeed(o), std::sqrt(5.0));
+}
+
+TEST(Index, QueryIsSupersetOfBruteForce) {
+  World w{{{0, 0}, {100, 100}}, Walls::kBounce};
+  Rng rng(9);
+  std::vector<Obstacle> obs(2000);
+  for (auto& o : obs) {
+    o.radius = rng.uniform(0.1, 2);
+    o.position = {rng.uniform(0, 100), rng.uniform(0, 100)};
+    o.velocity = {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)};
+  }
+  ObstacleIndex index;
+  index.build(obs, w, 10.0, 8.0, 7.5);
+  std::vector<std::uint32_t> got;
+  for (int q = 0; q < 50; ++q) {
+    const Vec2 c{rng.uniform(0, 100), rng.uniform(0, 100)};
+    const double t = rng.uniform(10, 18), reach = rng.uniform(1, 15);
+    got.clear();
+    index.query(c, reach, got);
+    std::vector<std::uint8_t> in(obs.size(), 0);
+    for (auto i : got) {
+      EXPECT_EQ(in[i], 0) << "returned twice";
+      in[i] = 1;
+    }
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const double d = distance(stateAt(obs[i], w, t)->p, c) - obs[i].radius;
+      if (d <= reach) EXPECT_TRUE(in[i]) << "missed obstacle " << i;
+    }
+  }
+}
+
+TEST(Index, EmptyWorld) {
+  ObstacleIndex index;
+  index.build({}, World{}, 0, 10, 5);
+  std::vector<std::uint32_t> got;
+  index.query({50, 50}, 20, got);
+  EXPECT_TRUE(got.empty());
+}
+
+}  // namespace
+}  // namespace gaplan
