@@ -1,0 +1,60 @@
+#pragma once
+// The benchmark harness: every planner on the same scenarios of a suite, with
+// the paper's statistics (best / worst / avg / sample std) per row.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gaplan/planning/params.hpp"
+#include "gaplan/sim/simulator.hpp"
+
+namespace gaplan {
+
+// One run's outcome, kept so that shards merge exactly.
+struct RunRecord {
+  int run = 0;
+  bool reached = false;
+  int steps = 0;  // max_steps when not reached
+  int collisions = 0;
+  int collision_steps = 0;
+  double path_length = 0.0;
+  double min_clearance = 0.0;  // infinity when no obstacle came in range
+  std::vector<double> plan_ms;  // every planning cycle
+  std::vector<GenerationStats> convergence;  // per generation, averaged over the run's cycles
+};
+
+struct Stat {
+  double best = 0, worst = 0, avg = 0, std = 0;  // std: sample (n - 1)
+};
+Stat statOf(const std::vector<double>& values);
+
+struct RowResult {
+  std::string label;  // "20", "80", "200" for table1; a scene name for crowds
+  int obstacles = 0;
+  double density = 0.0;
+  std::vector<RunRecord> runs;  // sorted by run index
+
+  int reached() const;
+  Stat steps() const;
+  Stat collisions() const;
+  Stat pathLength() const;
+  Timing planMs() const;
+  // Per generation: the mean over the row's runs of each run's per-cycle average.
+  std::vector<GenerationStats> convergence() const;
+};
+
+struct PlannerResult {
+  std::string name;
+  std::vector<RowResult> rows;
+};
+
+struct BenchResult {
+  std::string suite;
+  int runs = 0;
+  std::uint64_t seed = 0;
+  std::vector<PlannerResult> planners;
+};
+
+}  // namespace gaplan
