@@ -19,8 +19,9 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 # Modules, each its own target, each using only those before it:
-# geometry -> world -> costmap -> planning -> ga, baselines -> sim -> io, suite -> apps
-set(GAPLAN_MODULES geometry world costmap planning ga baselines sim io suite)
+# geometry -> world -> costmap -> planning -> ga, baselines -> sim -> suite (scenario
+# generators, the bench harness) -> io (JSON) -> render -> apps
+set(GAPLAN_MODULES geometry world costmap planning ga baselines sim suite io)
 set(_prev "")
 foreach(m IN LISTS GAPLAN_MODULES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
@@ -41,7 +42,7 @@ target_link_libraries(gaplan_io PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(gaplan INTERFACE)
 add_library(gaplan::gaplan ALIAS gaplan)
-target_link_libraries(gaplan INTERFACE gaplan_suite)
+target_link_libraries(gaplan INTERFACE ${_prev})
 
 add_subdirectory(apps)
 if(GAPLAN_BUILD_TESTS)
