@@ -11,5 +11,7 @@ using Action = std::function<int()>;
 // Each adds a subcommand to `app` and returns what to run when it is chosen.
 void addGen(CLI::App& app, Action& action);
 void addRun(CLI::App& app, Action& action);
+void addBench(CLI::App& app, Action& action);
+void addMerge(CLI::App& app, Action& action);
 
 }  // namespace gaplan::cli

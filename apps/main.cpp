@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   gaplan::cli::Action action;
   gaplan::cli::addGen(app, action);
   gaplan::cli::addRun(app, action);
+  gaplan::cli::addBench(app, action);
+  gaplan::cli::addMerge(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

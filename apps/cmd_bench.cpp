@@ -1,0 +1,157 @@
+// gaplan bench: every planner on the same scenarios of a suite; gaplan merge: shards into one.
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "gaplan/io/bench_io.hpp"
+#include "gaplan/suite/harness.hpp"
+#include "gaplan/suite/table1.hpp"
+
+namespace gaplan::cli {
+namespace {
+
+// The paper's Table 1, printed beside ours.
+struct PaperRow {
+  int obstacles;
+  Stat steps, collisions;
+};
+constexpr PaperRow kPaper[] = {{20, {89, 95, 91.2, 1.69}, {0, 0, 0.0, 0.00}},
+                               {80, {97, 187, 120.4, 25.67}, {0, 1, 0.2, 0.42}},
+                               {200, {143, 301, 211.3, 53.49}, {1, 18, 9.1, 5.63}}};
+
+std::string statText(const Stat& s, int prec) {
+  return fmt::format("{:>7.{}f} {:>7.{}f} {:>7.2f} {:>7.2f}", s.best, prec, s.worst, prec, s.avg, s.std);
+}
+
+void printTable(const BenchResult& b) {
+  fmt::print("suite {}  seed {}  runs {}  (collisions = contact episodes per run; steps of a run that "
+             "misses the goal count as max_steps)\n",
+             b.suite, b.seed, b.runs);
+  const std::string head = fmt::format(
+      "{:<10} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
+      "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
+  auto block = [&](const std::string& title) {
+    fmt::print("\n{}\n{:<18} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
+  };
+  if (b.suite == "table1") {
+    block("paper (Koryakovskiy et al., Table 1)");
+    for (const auto& r : kPaper)
+      fmt::print("{:<10} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
+                 statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
+  }
+  for (const auto& p : b.planners) {
+    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
+    for (const auto& r : p.rows) {
+      const Timing t = r.planMs();
+      fmt::print("{:<10} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
+                 statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median, t.p99);
+    }
+  }
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+void addBench(CLI::App& app, Action& action) {
+  struct Opts {
+    std::string suite = "table1";
+    int runs = 30;
+    std::uint64_t seed = 1;
+    std::string planners = "ga";
+    int jobs = 1;
+    std::string json;
+    std::string shard;
+    std::vector<int> rows{20, 80, 200};
+    bool quiet = false;
+    bool convergence = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
+  sub->add_option("--suite", o->suite, "Suite (table1)")->check(CLI::IsMember({"table1"}));
+  sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
+  sub->add_option("--seed", o->seed, "Suite seed");
+  sub->add_option("--planner", o->planners,
+                  "Comma-separated planners; a variant adds parameters: ga:warm_start=false:population=20");
+  sub->add_option("--jobs", o->jobs, "Scenarios run in parallel (results do not depend on it)")
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--json", o->json, "Write the result (with every run) to this file");
+  sub->add_option("--shard", o->shard, "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
+  sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
+  sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
+  sub->add_flag("--quiet", o->quiet, "No progress output");
+  sub->callback([o, &action] {
+    action = [o] {
+      BenchOptions opt;
+      opt.runs = o->runs;
+      opt.jobs = o->jobs;
+      if (!o->shard.empty()) {
+        int k = -1, m = -1;
+        char slash = 0;
+        std::istringstream in(o->shard);
+        if (!(in >> k >> slash >> m) || slash != '/' || !in.eof() || m < 1 || k < 0 || k >= m)
+          throw InputError(fmt::format("--shard {}: expected K/M with 0 <= K < M", o->shard));
+        opt.shard_index = k;
+        opt.shard_count = m;
+      }
+      std::vector<PlannerVariant> planners;
+      std::stringstream list(o->planners);
+      for (std::string item; std::getline(list, item, ',');) {
+        PlannerVariant v;
+        if (auto e = parsePlannerVariant(item, v); !e.empty()) throw InputError("--planner: " + e);
+        planners.push_back(v);
+      }
+      if (planners.empty()) throw InputError("--planner: no planner given");
+      for (int n : o->rows)
+        if (n < 0 || n > 1000000) throw InputError(fmt::format("--rows: {} is out of range", n));
+      const SuiteDef suite = table1Suite(o->seed, o->rows);
+      BenchResult result;
+      if (auto e = runBench(suite, planners, opt, result); !e.empty()) throw InputError(e);
+      printTable(result);
+      if (o->convergence) {
+        for (const auto& p : result.planners) {
+          for (const auto& r : p.rows) {
+            const auto c = r.convergence();
+            if (c.empty()) continue;
+            fmt::print("\nconvergence {} row {} (generation: min mean, averaged over cycles and runs)\n", p.name, r.label);
+            for (std::size_t g = 0; g < c.size(); ++g) fmt::print("{:>3} {:>12.3f} {:>12.3f}\n", g, c[g].min, c[g].mean);
+          }
+        }
+      }
+      if (!o->json.empty()) writeFileAtomically(o->json, benchToJson(result) + "\n");
+      return 0;
+    };
+  });
+}
+
+void addMerge(CLI::App& app, Action& action) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto* sub = app.add_subcommand("merge", "Combine bench shards (--shard K/M) into one result on stdout");
+  sub->add_option("files", *files, "Bench JSON files")->required();
+  sub->callback([files, &action] {
+    action = [files] {
+      std::vector<BenchResult> parts;
+      for (const auto& f : *files) {
+        LoadedBench l = benchFromJson(readFile(f), f);
+        if (!l.error.empty()) throw InputError(l.error);
+        parts.push_back(std::move(l.bench));
+      }
+      BenchResult merged;
+      if (auto e = mergeBench(parts, merged); !e.empty()) throw InputError("merge: " + e);
+      fmt::print("{}\n", benchToJson(merged));
+      return 0;
+    };
+  });
+}
+
+}  // namespace gaplan::cli

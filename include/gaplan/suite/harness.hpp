@@ -1,0 +1,56 @@
+#pragma once
+// Runs every planner on the same scenarios of a suite, in parallel if asked;
+// the result does not depend on the number of jobs.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gaplan/planning/params.hpp"
+#include "gaplan/sim/scenario.hpp"
+#include "gaplan/suite/bench.hpp"
+
+namespace gaplan {
+
+struct SuiteRow {
+  std::string label;
+  int obstacles = 0;
+  double density = 0.0;
+};
+
+struct SuiteDef {
+  std::string name;
+  std::uint64_t seed = 1;
+  std::vector<SuiteRow> rows;
+  // Scenario of run `run` in row `row`; must be safe to call from several threads.
+  std::function<Scenario(std::size_t row, int run)> make;
+};
+
+// A planner as the bench names it: "ga", or a variant "ga:warm_start=false:population=20".
+struct PlannerVariant {
+  std::string label;  // as given
+  std::string name;   // the planner
+  ParamSet params;
+};
+
+// Parses "name[:key=value]..."; "" on success, else an error.
+std::string parsePlannerVariant(const std::string& text, PlannerVariant& out);
+
+struct BenchOptions {
+  int runs = 30;
+  int shard_index = 0;  // runs shard_index, shard_index + shard_count, ...
+  int shard_count = 1;
+  int jobs = 1;
+  std::function<void()> on_run_done;  // called once per finished run, from any thread
+};
+
+// The table1 suite: rows of 20, 80 and 200 obstacles.
+SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows = {20, 80, 200});
+
+// Runs the suite. Planner construction errors are reported before anything runs: the
+// returned string is "" or the error.
+std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
+                     const BenchOptions& options, BenchResult& out);
+
+}  // namespace gaplan

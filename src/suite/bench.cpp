@@ -1,0 +1,190 @@
+#include "gaplan/suite/bench.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/suite/harness.hpp"
+#include "gaplan/suite/table1.hpp"
+
+namespace gaplan {
+
+Stat statOf(const std::vector<double>& v) {
+  Stat s;
+  if (v.empty()) return s;
+  s.best = *std::min_element(v.begin(), v.end());
+  s.worst = *std::max_element(v.begin(), v.end());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.avg = sum / static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - s.avg) * (x - s.avg);
+    s.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+namespace {
+template <class F>
+Stat statBy(const std::vector<RunRecord>& runs, F f) {
+  std::vector<double> v;
+  v.reserve(runs.size());
+  for (const auto& r : runs) v.push_back(f(r));
+  return statOf(v);
+}
+}  // namespace
+
+int RowResult::reached() const {
+  int n = 0;
+  for (const auto& r : runs) n += r.reached ? 1 : 0;
+  return n;
+}
+Stat RowResult::steps() const { return statBy(runs, [](const RunRecord& r) { return double(r.steps); }); }
+Stat RowResult::collisions() const {
+  return statBy(runs, [](const RunRecord& r) { return double(r.collisions); });
+}
+Stat RowResult::pathLength() const {
+  return statBy(runs, [](const RunRecord& r) { return r.path_length; });
+}
+Timing RowResult::planMs() const {
+  std::vector<double> all;
+  for (const auto& r : runs) all.insert(all.end(), r.plan_ms.begin(), r.plan_ms.end());
+  return timingOf(std::move(all));
+}
+std::vector<GenerationStats> RowResult::convergence() const {
+  std::vector<GenerationStats> out;
+  int n = 0;
+  for (const auto& r : runs) {
+    if (r.convergence.empty()) continue;
+    if (out.size() < r.convergence.size()) out.resize(r.convergence.size());
+    for (std::size_t g = 0; g < r.convergence.size(); ++g) {
+      out[g].min += r.convergence[g].min;
+      out[g].mean += r.convergence[g].mean;
+    }
+    ++n;
+  }
+  for (auto& g : out) {
+    g.min /= n;
+    g.mean /= n;
+  }
+  return out;
+}
+
+std::string parsePlannerVariant(const std::string& text, PlannerVariant& out) {
+  out = {};
+  out.label = text;
+  std::size_t pos = text.find(':');
+  out.name = text.substr(0, pos);
+  if (out.name.empty()) return fmt::format("planner \"{}\": empty name", text);
+  while (pos != std::string::npos) {
+    const std::size_t next = text.find(':', pos + 1);
+    const std::string kv = text.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) return fmt::format("planner \"{}\": expected key=value after ':'", text);
+    Param p{kv.substr(0, eq), {}};
+    const std::string v = kv.substr(eq + 1);
+    if (v == "true" || v == "false") {
+      p.value = v == "true";
+    } else {
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (!v.empty() && end == v.c_str() + v.size()) p.value = d;
+      else p.value = v;
+    }
+    out.params.push_back(p);
+    pos = next;
+  }
+  return {};
+}
+
+SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {
+  SuiteDef s;
+  s.name = "table1";
+  s.seed = seed;
+  for (int n : rows) s.rows.push_back({std::to_string(n), n, table1Density(n)});
+  s.make = [seed, rows](std::size_t row, int run) { return table1Scenario(rows[row], seed, run); };
+  return s;
+}
+
+std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
+                     const BenchOptions& opt, BenchResult& out) {
+  out = {};
+  out.suite = suite.name;
+  out.runs = opt.runs;
+  out.seed = suite.seed;
+  // Check every planner once before anything runs.
+  if (!suite.rows.empty()) {
+    const Scenario probe = suite.make(0, 0);
+    for (const auto& p : planners) {
+      MadePlanner m = makePlanner(p.name, p.params, probe);
+      if (!m.planner) return fmt::format("planner \"{}\": {}", p.label, m.error);
+    }
+  }
+  struct Task {
+    std::size_t planner, row;
+    int run;
+  };
+  std::vector<Task> tasks;
+  // Scenario-major order: with several jobs the slow planners spread out.
+  for (std::size_t r = 0; r < suite.rows.size(); ++r)
+    for (int run = opt.shard_index; run < opt.runs; run += opt.shard_count)
+      for (std::size_t p = 0; p < planners.size(); ++p) tasks.push_back({p, r, run});
+  out.planners.resize(planners.size());
+  for (std::size_t p = 0; p < planners.size(); ++p) {
+    out.planners[p].name = planners[p].label;
+    for (const auto& row : suite.rows) {
+      RowResult rr;
+      rr.label = row.label;
+      rr.obstacles = row.obstacles;
+      rr.density = row.density;
+      out.planners[p].rows.push_back(rr);
+    }
+  }
+  std::vector<RunRecord> records(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::string error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      const Task& t = tasks[i];
+      const Scenario s = suite.make(t.row, t.run);
+      MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
+      if (!m.planner) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        error = m.error;
+        continue;
+      }
+      const RunResult res = simulate(s, *m.planner);
+      RunRecord& rec = records[i];
+      rec.run = t.run;
+      rec.reached = res.reached;
+      rec.steps = res.steps;
+      rec.collisions = res.collisions;
+      rec.collision_steps = res.collision_steps;
+      rec.path_length = res.path_length;
+      rec.min_clearance = res.min_clearance;
+      rec.plan_ms = res.plan_ms;
+      rec.convergence = res.convergence;
+      if (opt.on_run_done) opt.on_run_done();
+    }
+  };
+  const int jobs = std::max(1, opt.jobs);
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& th : threads) th.join();
+  if (!error.empty()) return error;
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    out.planners[tasks[i].planner].rows[tasks[i].row].runs.push_back(std::move(records[i]));
+  return {};
+}
+
+}  // namespace gaplan
