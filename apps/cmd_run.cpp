@@ -2,12 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaplan/io/result_io.hpp"
 #include "gaplan/io/scenario_io.hpp"
+#include "gaplan/render/charts.hpp"
+#include "gaplan/render/recorder.hpp"
+#include "gaplan/render/replay_html.hpp"
+#include "gaplan/render/run_svg.hpp"
 #include "gaplan/sim/planner_factory.hpp"
 #include "gaplan/sim/simulator.hpp"
+#include "progress.hpp"
 
 namespace gaplan::cli {
 
@@ -19,6 +26,11 @@ void addRun(CLI::App& app, Action& action) {
     bool json = false;
     std::string trace;
     std::vector<std::string> params;
+    std::string svg;
+    int map_step = -1;
+    std::string convergence_svg;
+    std::string html;
+    bool quiet = false;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("run", "Drive a scenario file to the end and report the run");
@@ -28,6 +40,17 @@ void addRun(CLI::App& app, Action& action) {
   sub->add_flag("--json", o->json, "Print the result as one JSON object");
   sub->add_option("--trace", o->trace, "Write one JSON line per step to this file");
   sub->add_option("--param", o->params, "Planner parameter key=value (repeatable; overrides the file's)");
+  auto* svg_opt = sub->add_option("--svg", o->svg,
+                                  "Write a picture of the run (SVG): obstacle trails, the robot's path by time, "
+                                  "contacts");
+  sub->add_option("--map-step", o->map_step, "With --svg: also draw the local cost map of step K as a heat map")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()))
+      ->needs(svg_opt);
+  sub->add_option("--convergence-svg", o->convergence_svg,
+                  "Write the GA's min and mean cost per generation, averaged over the cycles (SVG)");
+  sub->add_option("--html", o->html,
+                  "Write a self-contained replay page (HTML): play, pause, step, slider, toggles");
+  sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
   sub->callback([o, planner_opt, seed_opt, &action] {
     const bool planner_given = planner_opt->count() > 0, seed_given = seed_opt->count() > 0;
     action = [o, planner_given, seed_given] {
@@ -42,13 +65,55 @@ void addRun(CLI::App& app, Action& action) {
       for (const auto& p : o->params) s.planner.params.push_back(parseParamArg(p));
       MadePlanner made = makePlanner(s.planner.name, s.planner.params, s);
       if (!made.planner) throw InputError(fmt::format("{}: /planner: {}", o->file, made.error));
+      if (o->map_step >= s.max_steps)
+        throw InputError(fmt::format("--map-step {}: the scenario has at most {} steps (0 to {})", o->map_step,
+                                     s.max_steps, s.max_steps - 1));
 
-      std::unique_ptr<AtomicFile> trace;
+      // Every output is opened first (a bad path fails before the run) and
+      // committed only when all of them have been made.
+      std::unique_ptr<AtomicFile> trace, svg, conv, html;
       if (!o->trace.empty()) trace = std::make_unique<AtomicFile>(o->trace);
+      if (!o->svg.empty()) svg = std::make_unique<AtomicFile>(o->svg);
+      if (!o->convergence_svg.empty()) conv = std::make_unique<AtomicFile>(o->convergence_svg);
+      if (!o->html.empty()) html = std::make_unique<AtomicFile>(o->html);
+
+      RecorderOptions ro;
+      ro.plans = static_cast<bool>(html) || o->map_step >= 0;
+      ro.map_step = o->map_step;
+      ro.map_budget = html ? 4'000'000 : 0;
+      ro.expected_steps = s.max_steps;
+      Recorder recorder(*made.planner, ro);
+      const bool record = svg || html;
+      Progress progress(s.max_steps, !o->quiet, "steps (at most)");
       RunOptions opts;
-      if (trace) opts.on_step = [&](const StepRecord& r) { trace->write(traceLine(r) + "\n"); };
+      opts.on_step = [&](const StepRecord& r) {
+        if (trace) trace->write(traceLine(r) + "\n");
+        if (record) recorder(r);
+        progress.tick();
+      };
       const RunResult r = simulate(s, *made.planner, opts);
-      if (trace) trace->commit();
+      progress.finish();
+
+      const std::string title = fmt::format("{}{}planner {}, seed {}", s.name, s.name.empty() ? "" : ": ",
+                                            s.planner.name, s.planner.seed);
+      if (svg) {
+        if (o->map_step >= 0) {
+          if (!made.planner->localMap())
+            throw InputError(fmt::format("--map-step: planner {} builds no cost map", s.planner.name));
+          if (o->map_step >= r.steps)
+            throw InputError(fmt::format("--map-step {}: the run ended after {} steps (0 to {})", o->map_step,
+                                         r.steps, r.steps - 1));
+        }
+        RunSvgOptions so;
+        so.map_step = o->map_step;
+        svg->write(runSvg(s, recorder.recording(), r, so));
+      }
+      if (conv) conv->write(convergenceSvg(r.convergence, fmt::format("convergence: {}{}planner {}", s.name,
+                                                                      s.name.empty() ? "" : ", ", s.planner.name)));
+      if (html) html->write(replayHtml(s, recorder.recording(), r, title));
+      for (auto* f : {trace.get(), svg.get(), conv.get(), html.get()})
+        if (f) f->commit();
+
       if (o->json) {
         fmt::print("{}\n", runResultToJson(s, s.planner.name, r));
       } else {

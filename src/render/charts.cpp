@@ -1,0 +1,192 @@
+#include "gaplan/render/charts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "svg.hpp"
+
+namespace gaplan {
+namespace {
+
+using svg::num;
+
+std::string legendBox(double x, double y, const std::vector<std::pair<std::string, std::string>>& items,
+                      bool lines) {
+  std::string o;
+  double w = 0;
+  for (const auto& it : items) w = std::max(w, 7.0 * static_cast<double>(it.first.size()));
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.9\" "
+                   "stroke=\"#999\"/>\n",
+                   num(x), num(y), num(w + 42), num(items.size() * 20.0 + 8));
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const double yy = y + 16 + 20.0 * static_cast<double>(i);
+    if (lines)
+      o += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"2.5\"/>",
+                       num(x + 8), num(x + 30), num(yy - 4), num(yy - 4), items[i].second);
+    else
+      o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"16\" height=\"12\" fill=\"{}\"/>", num(x + 10),
+                       num(yy - 10), items[i].second);
+    o += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(x + 36), num(yy), svg::escape(items[i].first));
+  }
+  return o;
+}
+
+struct Bar {
+  double value = 0, whisker = std::numeric_limits<double>::quiet_NaN();  // whisker: absolute top
+  bool present = false;
+};
+
+double meanOf(const std::vector<double>& v) {
+  double s = 0;
+  for (const double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sampleStd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = meanOf(v);
+  double s = 0;
+  for (const double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+std::string convergenceSvg(const std::vector<GenerationStats>& history, std::string_view title) {
+  const double W = 760, H = 420;
+  svg::Frame f{80, 56, 640, 296, 0, 1, 0, 1};
+  std::string o = svg::header(W, H, title);
+  o += fmt::format("<text x=\"{}\" y=\"26\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(f.left),
+                   svg::escape(title));
+  o += fmt::format("<text x=\"{}\" y=\"44\" fill=\"#444\">cost of the population per generation, averaged over "
+                   "the planning cycles</text>\n",
+                   num(f.left));
+  if (history.empty()) {
+    o += f.axes("generation", "cost");
+    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#666\">no generations "
+                     "(this planner has no population)</text>\n",
+                     num(f.left + f.width / 2), num(f.top + f.height / 2));
+    return o + svg::footer();
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& g : history) {
+    for (const double v : {g.min, g.mean}) {
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  if (hi - lo < 1e-9) hi = lo + 1;
+  const double pad = 0.06 * (hi - lo);
+  const auto yt = svg::ticks(lo - pad, hi + pad);
+  f.y0 = std::min(lo - pad, yt.front());
+  f.y1 = hi + pad;
+  f.x0 = 1;
+  f.x1 = std::max<double>(2, static_cast<double>(history.size()));
+  o += f.axes("generation", "cost");
+  const std::string colours[2] = {svg::series(0), svg::series(1)};
+  for (int which = 0; which < 2; ++which) {
+    std::string pts;
+    for (std::size_t g = 0; g < history.size(); ++g) {
+      const double v = which == 0 ? history[g].min : history[g].mean;
+      if (!std::isfinite(v)) continue;
+      pts += fmt::format("{},{} ", num(f.px(static_cast<double>(g + 1))), num(f.py(v)));
+    }
+    o += fmt::format("<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.2\"/>\n",
+                     which == 0 ? "min" : "mean", pts, colours[which]);
+  }
+  o += legendBox(f.left + f.width - 150, f.top + 10, {{"min cost", colours[0]}, {"mean cost", colours[1]}}, true);
+  return o + svg::footer();
+}
+
+std::string benchSvg(const BenchResult& result) {
+  // Rows in the order of the first planner that has them, then any others.
+  std::vector<std::string> rows;
+  for (const auto& p : result.planners)
+    for (const auto& r : p.rows)
+      if (std::find(rows.begin(), rows.end(), r.label) == rows.end()) rows.push_back(r.label);
+  const int np = static_cast<int>(result.planners.size()), nr = static_cast<int>(rows.size());
+
+  // bars[metric][planner][row]
+  std::vector<std::vector<std::vector<Bar>>> bars(
+      3, std::vector<std::vector<Bar>>(np, std::vector<Bar>(nr)));
+  for (int p = 0; p < np; ++p) {
+    for (const RowResult& row : result.planners[p].rows) {
+      const int ri = static_cast<int>(std::find(rows.begin(), rows.end(), row.label) - rows.begin());
+      if (row.runs.empty()) continue;
+      std::vector<double> steps, coll, ms;
+      for (const RunRecord& run : row.runs) {
+        steps.push_back(run.steps);
+        coll.push_back(run.collisions);
+        ms.insert(ms.end(), run.plan_ms.begin(), run.plan_ms.end());
+      }
+      bars[0][p][ri] = {meanOf(steps), meanOf(steps) + sampleStd(steps), true};
+      bars[1][p][ri] = {meanOf(coll), meanOf(coll) + sampleStd(coll), true};
+      const Timing t = timingOf(ms);
+      bars[2][p][ri] = {t.median, t.p99, true};
+    }
+  }
+
+  const char* titles[3] = {"average steps", "average collisions", "planning time, median (ms)"};
+  const char* whiskers[3] = {"+1 sample std", "+1 sample std", "p99"};
+  const double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
+  const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70;
+  const std::string title = fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
+  std::string o = svg::header(W, H, title);
+  o += fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(left),
+                   svg::escape(title));
+  // Planner legend along the top.
+  double lx = left;
+  for (int p = 0; p < np; ++p) {
+    o += fmt::format("<rect x=\"{}\" y=\"38\" width=\"16\" height=\"12\" fill=\"{}\"/><text x=\"{}\" y=\"49\">{}</text>\n",
+                     num(lx), svg::series(p), num(lx + 22), svg::escape(result.planners[p].name));
+    lx += 40 + 7.5 * static_cast<double>(result.planners[p].name.size());
+  }
+  o += fmt::format("<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: {} / {} / {}</text>\n", num(lx + 10),
+                   whiskers[0], whiskers[1], whiskers[2]);
+  if (np == 0 || nr == 0) {
+    o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left), num(top + 40));
+    return o + svg::footer();
+  }
+  for (int m = 0; m < 3; ++m) {
+    double hi = 0;
+    for (int p = 0; p < np; ++p)
+      for (int r = 0; r < nr; ++r) {
+        const Bar& b = bars[m][p][r];
+        if (!b.present) continue;
+        hi = std::max(hi, b.value);
+        if (std::isfinite(b.whisker)) hi = std::max(hi, b.whisker);
+      }
+    if (hi <= 0) hi = 1;
+    const auto yt = svg::ticks(0, hi * 1.05);
+    svg::Frame f{left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), 0,
+                 std::max(hi * 1.05, yt.back())};
+    o += fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
+                     num(f.left + f.width / 2), num(top - 10), titles[m]);
+    o += f.axes("row (obstacles or scene)", titles[m], false);
+    const double group = f.width / nr, bw = group * 0.8 / np;
+    for (int r = 0; r < nr; ++r) {
+      o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(f.left + group * (r + 0.5)),
+                       num(f.top + f.height + 18), svg::escape(rows[r]));
+      for (int p = 0; p < np; ++p) {
+        const Bar& b = bars[m][p][r];
+        if (!b.present) continue;
+        const double x = f.left + group * r + group * 0.1 + bw * p;
+        o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: {}</title></rect>\n",
+                         num(x), num(f.py(b.value)), num(std::max(1.0, bw - 2)), num(f.py(0) - f.py(b.value)),
+                         svg::series(p), svg::escape(result.planners[p].name), svg::escape(rows[r]),
+                         svg::tickLabel(b.value));
+        if (std::isfinite(b.whisker) && b.whisker > b.value) {
+          const double cx = x + (bw - 2) / 2;
+          o += fmt::format("<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n", num(cx),
+                           num(f.py(b.value)), num(f.py(b.whisker)), num(cx - 3), num(cx + 3));
+        }
+      }
+    }
+  }
+  return o + svg::footer();
+}
+
+}  // namespace gaplan

@@ -1,0 +1,304 @@
+#include "gaplan/render/replay_html.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "svg.hpp"
+
+namespace gaplan {
+namespace {
+
+using svg::num;
+
+// Above this many obstacle positions the page keeps only the obstacles the robot saw.
+constexpr long long kMaxObstaclePositions = 2'500'000;
+
+// A JavaScript string literal that is also safe inside <script>.
+std::string jsString(std::string_view s) {
+  std::string o = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (c == '<' || c == '>' || c == '&' || u < 0x20) {
+      o += fmt::format("\\u{:04x}", u);
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string base64(const std::vector<unsigned char>& in) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string o;
+  o.reserve((in.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const unsigned v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) | (i + 2 < in.size() ? in[i + 2] : 0);
+    o += kAlphabet[(v >> 18) & 63];
+    o += kAlphabet[(v >> 12) & 63];
+    o += i + 1 < in.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    o += i + 2 < in.size() ? kAlphabet[v & 63] : '=';
+  }
+  return o;
+}
+
+std::string point(Vec2 p) { return fmt::format("[{},{}]", num(p.x, 3), num(p.y, 3)); }
+
+constexpr const char* kPage = R"HTML(<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>@TITLE@</title>
+<style>
+body { font-family: DejaVu Sans, Helvetica, Arial, sans-serif; margin: 16px; color: #222; }
+h1 { font-size: 18px; margin: 0 0 4px 0; }
+#summary { color: #555; margin-bottom: 8px; }
+#controls { display: flex; flex-wrap: wrap; gap: 8px; align-items: center; margin-bottom: 8px; }
+#controls button { min-width: 56px; }
+#time { width: 320px; }
+canvas { border: 1px solid #999; background: #f7f7f4; max-width: 100%; }
+#status { font-variant-numeric: tabular-nums; min-width: 16em; }
+#legend span { margin-right: 14px; }
+.sw { display: inline-block; width: 12px; height: 12px; vertical-align: middle; margin-right: 4px; }
+</style>
+</head>
+<body>
+<h1 id="title"></h1>
+<div id="summary"></div>
+<div id="controls">
+  <button id="play" type="button">Play</button>
+  <button id="pause" type="button">Pause</button>
+  <button id="back" type="button">&#9664; Step</button>
+  <button id="step" type="button">Step &#9654;</button>
+  <input id="time" type="range" min="0" max="0" value="0" aria-label="time">
+  <label>speed <select id="speed"><option value="5">5/s</option><option value="15" selected>15/s</option><option value="40">40/s</option><option value="120">120/s</option></select></label>
+  <label><input id="show-plan" type="checkbox" checked> planned path</label>
+  <label><input id="show-sensor" type="checkbox" checked> sensor range</label>
+  <label><input id="show-map" type="checkbox"> cost map</label>
+  <span id="status"></span>
+</div>
+<canvas id="view" width="720" height="720"></canvas>
+<div id="legend">
+  <span><i class="sw" style="background:#2ca02c"></i>start</span>
+  <span><i class="sw" style="background:#c000c0"></i>goal</span>
+  <span><i class="sw" style="background:#1f5fbf"></i>robot and its path</span>
+  <span><i class="sw" style="background:#ff7f0e"></i>planned path</span>
+  <span><i class="sw" style="background:#d62728"></i>obstacle in sensor range</span>
+  <span><i class="sw" style="background:#9a9a9a"></i>other obstacle</span>
+  <span><i class="sw" style="border:2px solid #e00000;box-sizing:border-box"></i>contact</span>
+</div>
+<script>
+"use strict";
+const DATA = @DATA@;
+(function () {
+  const D = DATA;
+  const n = D.robot.length - 1;  // frames 0..n; frame k is the start of step k
+  const canvas = document.getElementById("view");
+  const ctx = canvas.getContext("2d");
+  const slider = document.getElementById("time");
+  const status = document.getElementById("status");
+  const showPlan = document.getElementById("show-plan");
+  const showSensor = document.getElementById("show-sensor");
+  const showMap = document.getElementById("show-map");
+  document.getElementById("title").textContent = D.title;
+  document.getElementById("summary").textContent = D.summary;
+  slider.max = String(n);
+  if (D.maps.length === 0) { showMap.disabled = true; showMap.parentElement.title = "no cost maps in this file"; }
+
+  const W = D.world.max[0] - D.world.min[0], H = D.world.max[1] - D.world.min[1];
+  const scale = Math.min(canvas.width / W, canvas.height / H);
+  canvas.height = Math.ceil(H * scale);
+  const X = (x) => (x - D.world.min[0]) * scale;
+  const Y = (y) => canvas.height - (y - D.world.min[1]) * scale;
+
+  // Cost maps: decoded once into small canvases, drawn scaled.
+  const heatStops = [[255,255,255],[255,237,140],[252,140,61],[204,26,26],[64,0,13]];
+  function heat(s) {
+    const x = s * (heatStops.length - 1), i = Math.min(Math.floor(x), heatStops.length - 2), f = x - i;
+    return heatStops[i].map((a, c) => Math.round(a + (heatStops[i + 1][c] - a) * f));
+  }
+  const mapImages = D.maps.map((m) => {
+    const bytes = atob(m.data), c = document.createElement("canvas");
+    c.width = m.size; c.height = m.size;
+    const g = c.getContext("2d"), img = g.createImageData(m.size, m.size);
+    for (let y = 0; y < m.size; y++) for (let x = 0; x < m.size; x++) {
+      const v = bytes.charCodeAt(y * m.size + x) / 255, rgb = heat(v), k = ((m.size - 1 - y) * m.size + x) * 4;
+      img.data[k] = rgb[0]; img.data[k + 1] = rgb[1]; img.data[k + 2] = rgb[2]; img.data[k + 3] = 215;
+    }
+    g.putImageData(img, 0, 0);
+    return c;
+  });
+  function mapFor(frame) {
+    let best = -1;
+    for (let i = 0; i < D.maps.length; i++) if (D.maps[i].step <= frame) best = i;
+    return best;
+  }
+
+  let cur = 0, timer = null;
+  function circle(x, y, r) { ctx.beginPath(); ctx.arc(X(x), Y(y), r, 0, 2 * Math.PI); }
+  function draw() {
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    const step = Math.min(cur, n - 1);
+    if (showMap.checked && !showMap.disabled) {
+      const i = mapFor(cur);
+      if (i >= 0) {
+        const m = D.maps[i], half = m.res / 2;
+        ctx.imageSmoothingEnabled = false;
+        ctx.drawImage(mapImages[i], X(m.origin[0] - half), Y(m.origin[1] + (m.size - 1) * m.res + half),
+                      m.size * m.res * scale, m.size * m.res * scale);
+      }
+    }
+    // Obstacles at this frame; those the robot saw at this step in red.
+    const pos = D.obstacles.pos[cur], seen = new Set(n > 0 ? D.visible[step] : []);
+    for (let i = 0; i < D.obstacles.r.length; i++) {
+      const x = pos[2 * i], y = pos[2 * i + 1];
+      if (x === null) continue;
+      circle(x, y, Math.max(1.5, D.obstacles.r[i] * scale));
+      const s = seen.has(D.obstacles.id[i]);
+      ctx.fillStyle = s ? "rgba(214,39,40,0.55)" : "rgba(120,120,120,0.45)";
+      ctx.fill();
+      ctx.strokeStyle = s ? "#a01010" : "#555"; ctx.lineWidth = 0.8; ctx.stroke();
+    }
+    // Robot path so far.
+    ctx.strokeStyle = "#1f5fbf"; ctx.lineWidth = 2; ctx.beginPath();
+    ctx.moveTo(X(D.robot[0][0]), Y(D.robot[0][1]));
+    for (let k = 1; k <= cur; k++) ctx.lineTo(X(D.robot[k][0]), Y(D.robot[k][1]));
+    ctx.stroke();
+    ctx.strokeStyle = "#e00000"; ctx.lineWidth = 1.6;
+    for (let k = 0; k < cur && k < n; k++) if (D.contact[k]) { circle(D.robot[k + 1][0], D.robot[k + 1][1], 6); ctx.stroke(); }
+    const r = D.robot[cur];
+    if (showPlan.checked && cur < n && D.plan[cur].length > 0) {
+      const p = D.plan[cur];
+      ctx.strokeStyle = "#ff7f0e"; ctx.lineWidth = 2; ctx.setLineDash([6, 4]); ctx.beginPath();
+      ctx.moveTo(X(p[0]), Y(p[1]));
+      for (let i = 2; i < p.length; i += 2) ctx.lineTo(X(p[i]), Y(p[i + 1]));
+      ctx.stroke(); ctx.setLineDash([]);
+    }
+    if (showSensor.checked) {
+      circle(r[0], r[1], D.sensor * scale);
+      ctx.strokeStyle = "rgba(31,95,191,0.7)"; ctx.lineWidth = 1; ctx.setLineDash([3, 3]); ctx.stroke(); ctx.setLineDash([]);
+    }
+    circle(D.start[0], D.start[1], 6); ctx.fillStyle = "#2ca02c"; ctx.fill();
+    circle(D.goal[0], D.goal[1], Math.max(6, D.tol * scale)); ctx.fillStyle = "#c000c0"; ctx.fill();
+    circle(r[0], r[1], Math.max(4, D.robotRadius * scale)); ctx.fillStyle = "#1f5fbf"; ctx.fill();
+    ctx.strokeStyle = "#000"; ctx.lineWidth = 1; ctx.stroke();
+    status.textContent = "step " + cur + " / " + n + ", t = " + (cur * D.dt).toFixed(2) + " s, robot (" +
+      r[0].toFixed(2) + ", " + r[1].toFixed(2) + ")" + (cur > 0 && D.contact[cur - 1] ? ", contact" : "");
+    slider.value = String(cur);
+    document.body.dataset.frame = String(cur);
+  }
+  function show(k) { cur = Math.max(0, Math.min(n, k)); draw(); }
+  function pause() { if (timer !== null) { clearInterval(timer); timer = null; } }
+  function play() {
+    pause();
+    if (cur >= n) show(0);
+    timer = setInterval(() => { if (cur >= n) { pause(); return; } show(cur + 1); },
+                        1000 / Number(document.getElementById("speed").value));
+  }
+  document.getElementById("play").addEventListener("click", play);
+  document.getElementById("pause").addEventListener("click", pause);
+  document.getElementById("step").addEventListener("click", () => { pause(); show(cur + 1); });
+  document.getElementById("back").addEventListener("click", () => { pause(); show(cur - 1); });
+  document.getElementById("speed").addEventListener("change", () => { if (timer !== null) play(); });
+  slider.addEventListener("input", () => { pause(); show(Number(slider.value)); });
+  for (const c of [showPlan, showSensor, showMap]) c.addEventListener("change", draw);
+  document.addEventListener("keydown", (e) => {
+    if (e.key === " ") { e.preventDefault(); if (timer === null) play(); else pause(); }
+    else if (e.key === "ArrowRight") { pause(); show(cur + 1); }
+    else if (e.key === "ArrowLeft") { pause(); show(cur - 1); }
+  });
+  window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show };
+  draw();
+})();
+</script>
+</body>
+</html>
+)HTML";
+
+}  // namespace
+
+std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult& r, std::string_view title) {
+  const int n = static_cast<int>(rec.steps.size());
+  std::string d = "{";
+  d += fmt::format("\"title\":{},", jsString(title));
+  d += fmt::format("\"summary\":{},",
+                   jsString(fmt::format("planner {}, seed {}: {} in {} steps, path {:.2f}, {} collisions, {} obstacles",
+                                        s.planner.name, s.planner.seed,
+                                        r.reached ? "reached the goal" : "did not reach the goal", r.steps,
+                                        r.path_length, r.collisions, s.obstacles.size())));
+  d += fmt::format("\"world\":{{\"min\":{},\"max\":{}}},", point(s.world.bounds.min), point(s.world.bounds.max));
+  d += fmt::format("\"dt\":{},\"robotRadius\":{},\"sensor\":{},\"tol\":{},\"start\":{},\"goal\":{},\n",
+                   num(s.time_step, 6), num(s.robot.radius, 4), num(s.robot.sensor_range, 4),
+                   num(s.goalTolerance(), 4), point(s.robot.start), point(s.robot.goal));
+  // Robot: frame k is the start of step k; the last frame is where it ended.
+  d += "\"robot\":[";
+  for (int k = 0; k < n; ++k) d += point(rec.steps[k].robot) + ",";
+  d += point(n > 0 ? rec.steps.back().next : s.robot.start) + "],\n\"contact\":[";
+  for (int k = 0; k < n; ++k) d += fmt::format("{}{}", k ? "," : "", rec.steps[k].contact ? 1 : 0);
+  d += "],\n\"plan\":[";
+  for (int k = 0; k < n; ++k) {
+    d += k ? ",[" : "[";
+    const auto& p = rec.steps[k].plan;
+    for (std::size_t i = 0; i < p.size(); ++i) d += fmt::format("{}{},{}", i ? "," : "", num(p[i].x, 3), num(p[i].y, 3));
+    d += "]";
+  }
+  d += "],\n\"visible\":[";
+  std::unordered_set<std::int64_t> ever_seen;
+  for (int k = 0; k < n; ++k) {
+    d += k ? ",[" : "[";
+    const auto& v = rec.steps[k].visible;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      d += fmt::format("{}{}", i ? "," : "", v[i]);
+      ever_seen.insert(v[i]);
+    }
+    d += "]";
+  }
+  d += "],\n";
+  std::vector<const Obstacle*> shown;
+  const bool all = static_cast<long long>(s.obstacles.size()) * (n + 1) <= kMaxObstaclePositions;
+  for (const auto& o : s.obstacles)
+    if (all || ever_seen.count(o.id)) shown.push_back(&o);
+  d += "\"obstacles\":{\"id\":[";
+  for (std::size_t i = 0; i < shown.size(); ++i) d += fmt::format("{}{}", i ? "," : "", shown[i]->id);
+  d += "],\"r\":[";
+  for (std::size_t i = 0; i < shown.size(); ++i) d += fmt::format("{}{}", i ? "," : "", num(shown[i]->radius, 3));
+  d += "],\"pos\":[\n";
+  for (int k = 0; k <= n; ++k) {
+    d += k ? ",[" : "[";
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      const auto st = stateAt(*shown[i], s.world, k * s.time_step);
+      if (i) d += ',';
+      d += st ? fmt::format("{},{}", num(st->p.x, 2), num(st->p.y, 2)) : std::string("null,null");
+    }
+    d += "]\n";
+  }
+  d += "]},\n\"maps\":[";
+  bool first = true;
+  for (const MapSnapshot& m : rec.maps) {
+    float hi = 0;
+    for (const float c : m.cost) hi = std::max(hi, c);
+    std::vector<unsigned char> bytes(m.cost.size());
+    for (std::size_t i = 0; i < m.cost.size(); ++i) {
+      const double v = hi > 0 ? std::log1p(std::max(0.0f, m.cost[i])) / std::log1p(hi) : 0.0;
+      bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+    }
+    d += fmt::format("{}{{\"step\":{},\"size\":{},\"res\":{},\"origin\":{},\"max\":{},\"data\":\"{}\"}}\n",
+                     first ? "" : ",", m.step, m.size, num(m.resolution, 6), point(m.origin), num(hi, 3), base64(bytes));
+    first = false;
+  }
+  d += "]}";
+
+  std::string page = kPage;
+  const auto t = page.find("@TITLE@");
+  page.replace(t, 7, svg::escape(title));
+  const auto p = page.find("@DATA@");
+  page.replace(p, 6, d);
+  return page;
+}
+
+}  // namespace gaplan
