@@ -89,53 +89,164 @@ struct Node {
   }
 };
 
-// Parser callback: limits nesting, refuses duplicate keys, and keeps the pointer of
-// where it is so those errors can name it.
-class Guard {
+constexpr double L = ScenarioLimits::kMaxCoordinate;
+
+Obstacle readObstacle(const Node& n, std::size_t rows_seen, std::size_t& track_points);
+
+// SAX reader. It builds a DOM of everything but the obstacles, which it turns into
+// Obstacle values one at a time as each one ends, so a file of 10^6 obstacles never
+// holds 10^6 JSON objects (nlohmann's callback parser also rescans the parent array
+// at every object end, which is quadratic). It limits nesting, refuses duplicate
+// keys, and keeps the pointer of where it is so those errors can name it. An error
+// in an obstacle is kept and raised by readScenario in the place the file order
+// gives it, so every message is the one a whole-document reading gives.
+class Reader {
  public:
-  bool operator()(int depth, json::parse_event_t ev, json& parsed) {
-    using E = json::parse_event_t;
-    if (depth > ScenarioLimits::kMaxDepth) fail(pointer(), fmt::format("nested deeper than {} levels", ScenarioLimits::kMaxDepth));
-    switch (ev) {
-      case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
-      case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
-      case E::key: {
-        auto& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second) fail(pointer(), "duplicate key");
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        frames_.pop_back();
-        advance();
-        break;
-      case E::value: advance(); break;
-    }
+  using string_t = json::string_t;
+
+  json root;
+  std::vector<Obstacle> obstacles;  // converted, in file order, up to the first bad one
+  std::vector<std::uint8_t> id_given;
+  std::size_t obstacle_count = 0;   // elements of /obstacles, stored or not
+  std::optional<Bad> obstacle_error;
+  std::size_t obstacle_error_index = 0;
+  std::string syntax_error;  // nlohmann's what() when the text is not JSON
+
+  bool null() { return value(json(nullptr)); }
+  bool boolean(bool v) { return value(json(v)); }
+  bool number_integer(json::number_integer_t v) { return value(json(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return value(json(v)); }
+  bool number_float(json::number_float_t v, const string_t&) { return value(json(v)); }
+  bool string(string_t& v) { return value(json(std::move(v))); }
+  bool binary(json::binary_t& v) { return value(json(json::binary_t(std::move(v)))); }
+
+  bool start_object(std::size_t) {
+    checkDepth();
+    json* node = put(json::object());
+    frames_.push_back({node, false, Kind::kPlain, 0, {}, {}});
     return true;
+  }
+  bool start_array(std::size_t) {
+    checkDepth();
+    Kind kind = Kind::kPlain;
+    const std::size_t d = frames_.size();
+    if (d == 1 && !frames_[0].array && frames_[0].key == "obstacles") kind = Kind::kObstacles;
+    if (d == 3 && frames_[1].kind == Kind::kObstacles && !frames_[2].array && frames_[2].key == "track" &&
+        frames_[2].node != nullptr) {
+      kind = Kind::kTrack;
+      track_rows_ = 0;
+    }
+    json* node = put(json::array());
+    frames_.push_back({node, true, kind, 0, {}, {}});
+    return true;
+  }
+  bool key(string_t& k) {
+    checkDepth();
+    Frame& f = frames_.back();
+    f.key = k;
+    const bool dup = f.node ? f.node->contains(k) : !f.keys.insert(k).second;
+    if (dup) fail(pointer(), "duplicate key");
+    if (f.node) slot_ = &(*f.node)[k];
+    return true;
+  }
+  bool end_object() { return end(); }
+  bool end_array() { return end(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    syntax_error = e.what();
+    return false;
   }
 
  private:
+  enum class Kind { kPlain, kObstacles, kTrack };
   struct Frame {
+    json* node;  // nullptr: not stored (an obstacle past a limit or an error)
     bool array;
+    Kind kind;
     std::size_t index;
     std::string key;
-    std::set<std::string> keys;
+    std::set<std::string> keys;  // duplicate check where there is no node
   };
-  void advance() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+
+  void checkDepth() const {
+    if (frames_.size() > static_cast<std::size_t>(ScenarioLimits::kMaxDepth))
+      fail(pointer(), fmt::format("nested deeper than {} levels", ScenarioLimits::kMaxDepth));
+  }
+  bool value(json&& v) {
+    checkDepth();
+    put(std::move(v));
+    completed();
+    return true;
+  }
+  bool end() {
+    frames_.pop_back();
+    completed();
+    return true;
+  }
+  // A value has ended at the top frame: an obstacle is whole, or an index moves on.
+  void completed() {
+    if (frames_.empty()) return;
+    if (frames_.back().kind == Kind::kObstacles) convertElement();
+    if (frames_.back().array) ++frames_.back().index;
+  }
+  json* put(json&& v) {
+    if (frames_.empty()) {
+      root = std::move(v);
+      return &root;
+    }
+    Frame& f = frames_.back();
+    if (f.kind == Kind::kObstacles) {
+      ++obstacle_count;
+      track_rows_ = 0;
+      element_stored_ = obstacle_count <= ScenarioLimits::kMaxObstacles && !obstacle_error;
+      if (!element_stored_) return nullptr;
+      element_ = std::move(v);
+      return &element_;
+    }
+    if (!f.node) return nullptr;
+    if (f.kind == Kind::kTrack) {
+      // Rows past the limit are counted, not kept: readObstacle refuses the track.
+      if (++track_rows_ + track_points_ > ScenarioLimits::kMaxTrackPoints) return nullptr;
+    }
+    if (f.array) {
+      auto& arr = f.node->get_ref<json::array_t&>();
+      arr.push_back(std::move(v));
+      return &arr.back();
+    }
+    *slot_ = std::move(v);
+    return slot_;
+  }
+  void convertElement() {
+    if (!element_stored_) return;
+    const std::size_t i = frames_.back().index;
+    try {
+      const Node n{element_, "/obstacles/" + std::to_string(i)};
+      obstacles.push_back(readObstacle(n, track_rows_, track_points_));
+      id_given.push_back(n.has("id") ? 1 : 0);
+    } catch (const Bad& b) {
+      obstacle_error = b;
+      obstacle_error_index = i;
+    }
+    element_ = json();
+    element_stored_ = false;
   }
   std::string pointer() const {
     std::string p;
     for (const auto& f : frames_) p += "/" + (f.array ? std::to_string(f.index) : f.key);
     return p;
   }
+
   std::vector<Frame> frames_;
+  json* slot_ = nullptr;  // where the value after a key goes
+  json element_;          // the obstacle being read
+  bool element_stored_ = false;
+  std::size_t track_rows_ = 0;    // rows of the current obstacle's track, stored or not
+  std::size_t track_points_ = 0;  // rows of the obstacles converted so far
 };
 
-constexpr double L = ScenarioLimits::kMaxCoordinate;
 
-Obstacle readObstacle(const Node& n, const World& world, std::size_t& track_points) {
+// `rows_seen`: how many rows the track array has (the reader keeps only those within
+// the limit). The wall check, which needs the world, is made by readScenario.
+Obstacle readObstacle(const Node& n, std::size_t rows_seen, std::size_t& track_points) {
   n.object({"id", "radius", "position", "velocity", "track"});
   Obstacle o;
   if (n.has("id")) o.id = n.at("id").integer(std::numeric_limits<std::int64_t>::min() / 2,
@@ -152,14 +263,15 @@ Obstacle readObstacle(const Node& n, const World& world, std::size_t& track_poin
     o.velocity = n.at("velocity").point(ScenarioLimits::kMaxSpeed);
     if (norm(o.velocity) > ScenarioLimits::kMaxSpeed)
       fail(n.ptr + "/velocity", fmt::format("speed must be <= {}", ScenarioLimits::kMaxSpeed));
-    if (world.walls == Walls::kBounce && !world.bounds.contains(o.position))
-      fail(n.ptr + "/position", "must be inside the world when its walls bounce");
     return o;
   }
   const Node tr = n.at("track");
-  const json& rows = tr.array(ScenarioLimits::kMaxTrackPoints, "points");
-  if (rows.empty()) fail(tr.ptr, "must have at least one [t, x, y] point");
-  track_points += rows.size();
+  if (!tr.j.is_array()) fail(tr.ptr, "must be an array, not " + typeName(tr.j));
+  if (rows_seen > ScenarioLimits::kMaxTrackPoints)
+    fail(tr.ptr, fmt::format("has {} points, more than the limit {}", rows_seen, ScenarioLimits::kMaxTrackPoints));
+  const json& rows = tr.j;
+  if (rows_seen == 0) fail(tr.ptr, "must have at least one [t, x, y] point");
+  track_points += rows_seen;
   if (track_points > ScenarioLimits::kMaxTrackPoints)
     fail(tr.ptr, fmt::format("the scenario has more than {} track points", ScenarioLimits::kMaxTrackPoints));
   o.track.reserve(rows.size());
@@ -188,7 +300,7 @@ ParamValue readParam(const Node& n) {
   fail(n.ptr, "must be a number, a boolean or a string, not " + typeName(n.j));
 }
 
-Scenario readScenario(const json& root) {
+Scenario readScenario(const json& root, Reader& rd) {
   const Node n{root, ""};
   n.object({"format", "name", "world", "time_step", "max_steps", "robot", "obstacles", "planner"});
   if (!n.has("format")) fail("/format", "missing; must be \"gaplan-scenario/1\"");
@@ -239,21 +351,25 @@ Scenario readScenario(const json& root) {
   }
   if (n.has("obstacles")) {
     const Node os = n.at("obstacles");
-    const json& arr = os.array(ScenarioLimits::kMaxObstacles, "obstacles");
-    s.obstacles.reserve(arr.size());
-    std::size_t track_points = 0;
+    if (!os.j.is_array()) fail(os.ptr, "must be an array, not " + typeName(os.j));
+    if (rd.obstacle_count > ScenarioLimits::kMaxObstacles)
+      fail(os.ptr, fmt::format("has {} obstacles, more than the limit {}", rd.obstacle_count,
+                               ScenarioLimits::kMaxObstacles));
     std::unordered_set<std::int64_t> ids;
-    for (std::size_t i = 0; i < arr.size(); ++i) {
-      const Node on = os.at(i);
-      s.obstacles.push_back(readObstacle(on, s.world, track_points));
-      if (on.has("id") && !ids.insert(s.obstacles.back().id).second)
-        fail(on.ptr + "/id", fmt::format("duplicate id {}", s.obstacles.back().id));
+    for (std::size_t i = 0; i < rd.obstacle_count; ++i) {
+      if (rd.obstacle_error && rd.obstacle_error_index == i) throw *rd.obstacle_error;
+      const Obstacle& o = rd.obstacles[i];
+      const std::string ptr = "/obstacles/" + std::to_string(i);
+      if (!o.tracked() && s.world.walls == Walls::kBounce && !s.world.bounds.contains(o.position))
+        fail(ptr + "/position", "must be inside the world when its walls bounce");
+      if (rd.id_given[i] && !ids.insert(o.id).second) fail(ptr + "/id", fmt::format("duplicate id {}", o.id));
     }
+    s.obstacles = std::move(rd.obstacles);
     // Obstacles without an id are numbered after the largest given one.
     std::int64_t next = 1;
     for (auto id : ids) next = std::max(next, id + 1);
-    for (std::size_t i = 0; i < arr.size(); ++i)
-      if (!os.at(i).has("id")) s.obstacles[i].id = next++;
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      if (!rd.id_given[i]) s.obstacles[i].id = next++;
   }
   if (n.has("planner")) {
     const Node p = n.at("planner");
@@ -287,9 +403,16 @@ std::string validateScenario(const Scenario& s) {
 LoadedScenario parseScenario(std::string_view text, std::string_view name) {
   LoadedScenario out;
   try {
-    Guard guard;
-    json root = json::parse(text.begin(), text.end(), std::ref(guard), true, false);
-    out.scenario = readScenario(root);
+    Reader rd;
+    if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json, true, false)) {
+      // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
+      std::string what = rd.syntax_error;
+      const auto pos = what.find("] ");
+      if (pos != std::string::npos) what = what.substr(pos + 2);
+      out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
+      return out;
+    }
+    out.scenario = readScenario(rd.root, rd);
   } catch (const Bad& b) {
     out.error = fmt::format("{}: {}: {}", name, b.pointer, b.message);
   } catch (const json::parse_error& e) {
