@@ -4,7 +4,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "crowd_data.hpp"
 #include "gaplan/io/scenario_io.hpp"
+#include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/table1.hpp"
 
 namespace gaplan::cli {
@@ -15,16 +17,27 @@ void addGen(CLI::App& app, Action& action) {
     int obstacles = 80;
     std::uint64_t seed = 1;
     int run = 0;
+    std::string scene;  // crowds
+    std::string data;   // crowds
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
-  sub->add_option("--suite", o->suite, "Suite name (table1)")->check(CLI::IsMember({"table1"}));
+  sub->add_option("--suite", o->suite, "Suite name (table1, crowds)")->check(CLI::IsMember({"table1", "crowds"}));
   sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed");
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
+  sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
+  sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
   sub->callback([o, &action] {
     action = [o] {
+      if (o->suite == "crowds") {
+        if (o->scene.empty()) throw InputError("gen --suite crowds: give --scene");
+        LoadedRecording rec = loadCrowdScene(pedestrianDataDir(o->data), o->scene);
+        if (!rec.recording) throw InputError(rec.error);
+        fmt::print("{}\n", scenarioToJson(crowdsRunScenario(*rec.recording, o->run)));
+        return 0;
+      }
       const Scenario s = table1Scenario(o->obstacles, o->seed, o->run);
       fmt::print("{}\n", scenarioToJson(s));
       return 0;

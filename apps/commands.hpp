@@ -13,5 +13,6 @@ void addGen(CLI::App& app, Action& action);
 void addRun(CLI::App& app, Action& action);
 void addBench(CLI::App& app, Action& action);
 void addMerge(CLI::App& app, Action& action);
+void addImportTracks(CLI::App& app, Action& action);
 
 }  // namespace gaplan::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   gaplan::cli::addRun(app, action);
   gaplan::cli::addBench(app, action);
   gaplan::cli::addMerge(app, action);
+  gaplan::cli::addImportTracks(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
