@@ -40,6 +40,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   base_.resize(plane);
   end_.resize(plane);
   cost_.resize(plane * layers_);
+  window_.resize(static_cast<std::size_t>(layers_));
 
   const bool knows_goal = pr.goal.knowledge == GoalKnowledge::kPosition;
   goal_ = pr.goal.position;
@@ -89,7 +90,19 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   }
 
   for (int l = 0; l < layers_; ++l) {
-    std::copy(base_.begin(), base_.end(), cost_.begin() + static_cast<std::ptrdiff_t>(plane * l));
+    // A path reaches layer l only l steps out, so the cells of layer l > 0 lie within
+    // Chebyshev distance l (in steps) of the centre: only those are filled. Layer 0,
+    // the snapshot, is filled whole (pictures and the A* baseline read it).
+    int h = half_;
+    if (l > 0) h = std::min(half_, static_cast<int>(std::ceil((l + 0.5) / steps_per_cell_)) + 1);
+    window_[l] = h;
+    const std::size_t off = plane * static_cast<std::size_t>(l);
+    for (int y = half_ - h; y <= half_ + h; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * size_;
+      std::copy(base_.begin() + static_cast<std::ptrdiff_t>(row + half_ - h),
+                base_.begin() + static_cast<std::ptrdiff_t>(row + half_ + h + 1),
+                cost_.begin() + static_cast<std::ptrdiff_t>(off + row + half_ - h));
+    }
     const double ahead = l * dt_;  // seconds of prediction for this layer
     for (const auto& o : pr.obstacles) {
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
@@ -106,11 +119,23 @@ void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius,
   const double rc = (radius + robot_radius_) / res_ + p_.inflation + growth;
   const double sig = p_.gauss_sigma;
   const double sig_ahead = p_.gauss_sigma + p_.gauss_lookahead * speed;
-  const double reach = rc + 3.0 * std::max(sig, sig_ahead);
-  const int x0 = std::max(0, static_cast<int>(std::floor(q.x - reach)));
-  const int x1 = std::min(size_ - 1, static_cast<int>(std::ceil(q.x + reach)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(q.y - reach)));
-  const int y1 = std::min(size_ - 1, static_cast<int>(std::ceil(q.y + reach)));
+  // The Gaussian is cut at 3 sigma: a rectangle in the obstacle's frame, from 3 sigma
+  // behind to 3 sigma_ahead in front and 3 sigma to each side (plus the disc).
+  const double back = rc + 3.0 * sig, front = rc + 3.0 * sig_ahead, side = rc + 3.0 * sig;
+  const Vec2 perp{-dir.y, dir.x};
+  Vec2 bl{INFINITY, INFINITY}, bh{-INFINITY, -INFINITY};
+  for (const double u : {-back, front}) {
+    for (const double w : {-side, side}) {
+      const Vec2 c = q + dir * u + perp * w;
+      bl = {std::min(bl.x, c.x), std::min(bl.y, c.y)};
+      bh = {std::max(bh.x, c.x), std::max(bh.y, c.y)};
+    }
+  }
+  const int lo = half_ - window_[layer], hi = half_ + window_[layer];
+  const int x0 = std::max(lo, static_cast<int>(std::floor(bl.x)));
+  const int x1 = std::min(hi, static_cast<int>(std::ceil(bh.x)));
+  const int y0 = std::max(lo, static_cast<int>(std::floor(bl.y)));
+  const int y1 = std::min(hi, static_cast<int>(std::ceil(bh.y)));
   if (x0 > x1 || y0 > y1) return;
   const double inv_side = 1.0 / (2.0 * sig * sig);
   const double inv_ahead = 1.0 / (2.0 * sig_ahead * sig_ahead);
@@ -136,8 +161,12 @@ void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius,
   }
 }
 
-double LocalMap::pathCost(const std::vector<Cell>& path) const {
-  double total = 0.0, arc = 0.0;
+double LocalMap::pathCost(const std::vector<Cell>& path, int delay) const {
+  double total = 0.0;
+  const Cell start = path.front();
+  // Waiting in the start cell costs time, and whatever comes by meanwhile.
+  for (int w = 1; w <= delay; ++w) total += p_.step_cost + cost(layerAt(w / steps_per_cell_), start);
+  double arc = delay / steps_per_cell_;
   const std::size_t n = path.size();
   for (std::size_t k = 1; k < n; ++k) {
     const Cell a = path[k - 1], c = path[k];

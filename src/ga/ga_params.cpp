@@ -14,6 +14,9 @@ std::string GaParams::validate() const {
   if (mutation_radius < 1 || mutation_radius > 1001) return "mutation_radius: must be in [1, 1001]";
   if (!(goal_bias >= 0 && goal_bias <= 1)) return "goal_bias: must be in [0, 1]";
   if (!(control_spread >= 0 && control_spread <= 1)) return "control_spread: must be in [0, 1]";
+  if (max_wait < 0 || max_wait > 20) return "max_wait: must be in [0, 20]";
+  if (smooth_lookahead < 0 || smooth_lookahead > 1000) return "smooth_lookahead: must be in [0, 1000]";
+  if (!(wait_mutation >= 0 && wait_mutation <= 1)) return "wait_mutation: must be in [0, 1]";
   return {};
 }
 
@@ -35,6 +38,9 @@ std::string applyGaParams(const ParamSet& set, GaParams& p) {
     else if (k == "goal_bias") e = readNumber(q, 0, 1, p.goal_bias);
     else if (k == "control_spread") e = readNumber(q, 0, 1, p.control_spread);
     else if (k == "warm_start") e = readBool(q, p.warm_start);
+    else if (k == "max_wait") e = readInt(q, 0, 20, p.max_wait);
+    else if (k == "smooth_lookahead") e = readInt(q, 0, 1000, p.smooth_lookahead);
+    else if (k == "wait_mutation") e = readNumber(q, 0, 1, p.wait_mutation);
     else if (k == "size") e = readInt(q, 0, 1001, m.size);
     else if (k == "resolution") e = readNumber(q, 0, 1e9, m.resolution);
     else if (k == "obstacle_cost") e = readNumber(q, 1e-9, 1e12, m.obstacle_cost);

@@ -13,6 +13,12 @@ GaPlanner::GaPlanner(GaParams params, std::uint64_t seed) : params_(params), rng
 void GaPlanner::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   previous_.clear();
+  previous_delay_ = 0;
+}
+
+int GaPlanner::mutateDelay(int delay) {
+  if (params_.max_wait == 0 || rng_.uniform() >= params_.wait_mutation) return delay;
+  return std::clamp(delay + (rng_.below(2) ? 1 : -1), 0, params_.max_wait);
 }
 
 void GaPlanner::ensureBuffers() {
@@ -196,10 +202,12 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   const int s = map_.size();
   const int border = 4 * (s - 1);
   int filled = 0;
+  for (auto& ind : pop_) ind.delay = 0;
   if (params_.warm_start && seedFromPrevious(pop_[0].cells)) {
+    pop_[0].delay = std::max(0, previous_delay_ - 1);
     filled = 1;
     for (int m = 0; m < 3 && filled < params_.population; ++m) {
-      if (mutate(pop_[0].cells, pop_[filled].cells)) ++filled;
+      if (mutate(pop_[0].cells, pop_[filled].cells)) pop_[filled++].delay = mutateDelay(pop_[0].delay);
     }
   }
   if (filled < params_.population) {
@@ -224,9 +232,10 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
       }
     }
     randomPath(end, pop_[i].cells);
+    if (params_.max_wait > 0 && rng_.uniform() < 0.3) pop_[i].delay = rng_.belowInt(params_.max_wait + 1);
   }
   for (auto& ind : pop_) {
-    ind.cost = map_.pathCost(ind.cells);
+    ind.cost = map_.pathCost(ind.cells, ind.delay);
     ind.used = false;
     ind.taboo_until = -1;
   }
@@ -286,9 +295,11 @@ GenerationStats GaPlanner::generation() {
     if (b < 0) {
       // 5.3: mutate A; the mutant replaces it only when better.
       if (mutate(A.cells, mutant_)) {
-        const double c = map_.pathCost(mutant_);
+        const int delay = mutateDelay(A.delay);
+        const double c = map_.pathCost(mutant_, delay);
         if (c < A.cost) {
           A.cells.swap(mutant_);
+          A.delay = delay;
           A.cost = c;
           A.used = false;
         }
@@ -300,9 +311,11 @@ GenerationStats GaPlanner::generation() {
     B.used = true;
     if (!crossover(A.cells, B.cells, child_[0], child_[1])) continue;
     double cc[2];
+    int cd[2] = {A.delay, B.delay};  // a child waits like the parent it starts with
     for (int q = 0; q < 2; ++q) {
       if (mutate(child_[q], mutant_)) child_[q].swap(mutant_);
-      cc[q] = map_.pathCost(child_[q]);
+      cd[q] = mutateDelay(cd[q]);
+      cc[q] = map_.pathCost(child_[q], cd[q]);
     }
     int w = -1;
     for (int i = 0; i < n; ++i) {
@@ -315,6 +328,7 @@ GenerationStats GaPlanner::generation() {
     auto take = [&](Individual& slot, int q) {
       slot.cells.swap(child_[q]);
       slot.cost = cc[q];
+      slot.delay = cd[q];
       slot.used = false;
       slot.taboo_until = -1;
     };
@@ -339,20 +353,71 @@ GenerationStats GaPlanner::generation() {
   return statsOf(pop_);
 }
 
+double GaPlanner::segmentCost(Cell a, Cell b, double arc0, double& arc_out) {
+  // The map along the straight run a -> b, each cell at its time layer.
+  scratch_.clear();
+  scratch_.push_back(a);
+  appendLine(a, b, scratch_);
+  double total = 0.0, arc = arc0;
+  for (std::size_t k = 1; k < scratch_.size(); ++k) {
+    const Cell p = scratch_[k - 1], c = scratch_[k];
+    arc += (p.x != c.x && p.y != c.y) ? 1.4142135623730951 : 1.0;
+    total += map_.cost(map_.layerAt(arc), c);
+  }
+  arc_out = arc;
+  return total;
+}
+
+void GaPlanner::buildPolyline(const Individual& b, const PlanningProblem& problem) {
+  const std::size_t len = map_.effectiveLength(b.cells);
+  const bool at_goal = map_.goalCell() && b.cells[len - 1] == *map_.goalCell();
+  polyline_.clear();
+  polyline_.push_back(problem.robot);
+  if (len == 1) {
+    // The robot already stands in the goal's cell: step onto the goal.
+    if (at_goal) polyline_.push_back(map_.goal());
+    return;
+  }
+  // Map cost and arc length up to each cell of the path (after the wait).
+  prefix_cost_.assign(len, 0.0);
+  prefix_arc_.assign(len, b.delay / (map_.resolution() / problem.step()));
+  for (std::size_t k = 1; k < len; ++k) {
+    const Cell p = b.cells[k - 1], c = b.cells[k];
+    prefix_arc_[k] = prefix_arc_[k - 1] + ((p.x != c.x && p.y != c.y) ? 1.4142135623730951 : 1.0);
+    prefix_cost_[k] = prefix_cost_[k - 1] + map_.cost(map_.layerAt(prefix_arc_[k]), c);
+  }
+  // Greedy shortcuts: from cell i, jump to the farthest j whose straight run costs no
+  // more on the map than the cells it replaces (so smoothing never adds risk).
+  std::size_t i = 0;
+  const std::size_t look = static_cast<std::size_t>(params_.smooth_lookahead);
+  while (i + 1 < len) {
+    std::size_t next = i + 1;
+    for (std::size_t j = std::min(len - 1, i + look); j > i + 1; --j) {
+      double arc_end = 0.0;
+      const double c = segmentCost(b.cells[i], b.cells[j], prefix_arc_[i], arc_end);
+      if (c <= prefix_cost_[j] - prefix_cost_[i] + 1e-6) {
+        next = j;
+        break;
+      }
+    }
+    polyline_.push_back(map_.toWorld(b.cells[next]));
+    i = next;
+  }
+  if (at_goal) polyline_.back() = map_.goal();
+}
+
 bool GaPlanner::plan(const PlanningProblem& problem, Plan& out) {
   out.clear();
   initialise(problem);
   out.history.push_back(statsOf(pop_));
   for (int g = 0; g < params_.generations; ++g) out.history.push_back(generation());
   const Individual& b = best();
-  const std::size_t len = map_.effectiveLength(b.cells);
-  polyline_.clear();
-  polyline_.push_back(problem.robot);
-  for (std::size_t k = 1; k < len; ++k) polyline_.push_back(map_.toWorld(b.cells[k]));
-  if (map_.goalCell() && b.cells[len - 1] == *map_.goalCell()) polyline_.back() = map_.goal();
+  buildPolyline(b, problem);
+  for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path);
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());
+  previous_delay_ = b.delay;
   return true;
 }
 

@@ -27,7 +27,8 @@ class LocalMap {
   Vec2 toWorld(Cell c) const { return origin_ + Vec2{c.x * res_, c.y * res_}; }
   Cell toCell(Vec2 p) const;  // nearest cell, may lie outside
 
-  // map(p) at time layer `layer` (0 = now): Path + Obstacles + ObstacleClear.
+  // map(p) at time layer `layer` (0 = now): Path + Obstacles + ObstacleClear. Layers
+  // after 0 hold only the cells a path can reach by then (see layerWindow).
   float cost(int layer, Cell c) const {
     return cost_[(static_cast<std::size_t>(layer) * size_ + c.y) * size_ + c.x];
   }
@@ -39,13 +40,17 @@ class LocalMap {
   // Of the border cells (and the goal cell), the one with the smallest end cost.
   Cell bestEnd() const { return best_end_; }
 
+  // Layer l is filled within this Chebyshev distance of the centre.
+  int layerWindow(int layer) const { return window_[static_cast<std::size_t>(layer)]; }
+
   // The layer a path cell falls in, from the path length up to it (in cells).
   int layerAt(double arc_cells) const;
 
-  // The fitness of a path (cells from the centre): the sum of the map over its cells
-  // after the start, each at its time layer, plus step_cost per cell of length, plus
-  // the end penalty. A path that enters the goal cell stops there. Lower is better.
-  double pathCost(const std::vector<Cell>& path) const;
+  // The fitness of a path (cells from the centre) that starts after waiting `delay`
+  // steps in the centre: the sum of the map over its cells after the start, each at
+  // its time layer, plus step_cost per cell of length and per step waited, plus the
+  // end penalty. A path that enters the goal cell stops there. Lower is better.
+  double pathCost(const std::vector<Cell>& path, int delay = 0) const;
 
   // Number of path cells that count (up to and including the goal cell).
   std::size_t effectiveLength(const std::vector<Cell>& path) const;
@@ -62,6 +67,7 @@ class LocalMap {
   std::vector<float> base_;  // layer-independent: walls and Path(p)
   std::vector<float> cost_;  // layers x S x S
   std::vector<float> end_;   // S x S, meaningful on the border and the goal cell
+  std::vector<int> window_;  // per layer: the half-width around the centre that is filled
 };
 
 }  // namespace gaplan

@@ -29,6 +29,15 @@ struct GaParams {
   // Initial control points lie within this share of the half map around the chord's
   // midpoint, [0, 1].
   double control_spread = 0.6;
+  // Waiting: a path may start after up to this many steps of waiting in place, [0, 20].
+  // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
+  int max_wait = 0;
+  // Chance that a mutation also changes the wait by one step, [0, 1].
+  double wait_mutation = 0.3;
+  // Smoothing of the returned path: shortcut the best path's cells along straight
+  // lines wherever that does not raise its map cost (8-connected cells zigzag; the
+  // robot need not). Up to this many cells ahead, [0, 1000]; 0 turns it off.
+  int smooth_lookahead = 8;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = false;

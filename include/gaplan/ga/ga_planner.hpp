@@ -26,6 +26,7 @@ class GaPlanner final : public Planner {
   // The pieces of the algorithm, public so that tests can check each one.
   struct Individual {
     std::vector<Cell> cells;  // from the map centre to an end cell, 8-connected
+    int delay = 0;  // steps to wait in the centre before setting off
     double cost = 0.0;
     bool used = false;
     int taboo_until = -1;  // taboo while the iteration counter is below this
@@ -44,6 +45,9 @@ class GaPlanner final : public Planner {
 
  private:
   void ensureBuffers();
+  void buildPolyline(const Individual& best, const PlanningProblem& problem);
+  double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
+  int mutateDelay(int delay);
   void randomPath(Cell end, std::vector<Cell>& out);
   bool seedFromPrevious(std::vector<Cell>& out);
   void removeLoops(std::vector<Cell>& path);
@@ -59,12 +63,14 @@ class GaPlanner final : public Planner {
   std::vector<int> order_;
   std::vector<Cell> child_[2], mutant_, scratch_;
   std::vector<Vec2> polyline_;
+  std::vector<double> prefix_cost_, prefix_arc_;  // along the best path, for smoothing
   std::vector<std::pair<int, int>> cuts_;
   std::vector<int> stamp_, stamp_index_;
   int stamp_id_ = 0;
   int iteration_ = 0;
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
+  int previous_delay_ = 0;
   int buffer_size_ = -1;
 };
 
