@@ -42,4 +42,31 @@ check "binary junk: exit 2" '[ $rc -eq 2 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ]'
 python3 -c 'print("["*100000 + "]"*100000)' > "$tmp/deep.json" 2>/dev/null || printf '%*s' 100000 '' | tr ' ' '[' > "$tmp/deep.json"
 "$g" run "$tmp/deep.json" 2> "$tmp/err"; rc=$?
 check "deep nesting: exit 2" '[ $rc -eq 2 ] && grep -q "nested deeper" "$tmp/err"'
+# Reliability (docs/bad-inputs.md): a file over the size limit is refused before it is read
+# (sparse, so it takes no disk), a FIFO does not hang, and no partial trace is left.
+truncate -s 1100M "$tmp/huge.json"
+"$g" run "$tmp/huge.json" --trace "$tmp/huge.jsonl" 2> "$tmp/err"; rc=$?
+check "huge file: exit 2" '[ $rc -eq 2 ] && grep -q "larger than the limit of 1073741824 bytes" "$tmp/err" && [ ! -e "$tmp/huge.jsonl" ]'
+rm -f "$tmp/huge.json"
+mkfifo "$tmp/fifo.json"
+timeout 10 "$g" run "$tmp/fifo.json" 2> "$tmp/err"; rc=$?
+check "fifo: exit 2" '[ $rc -eq 2 ] && grep -q "not a regular file" "$tmp/err"'
+# Determinism for several planners: the same seed gives the same trace, byte for byte.
+for p in ga ga-paper straight; do
+  "$g" run "$tmp/s.json" --planner "$p" --trace "$tmp/p1.jsonl" > /dev/null
+  "$g" run "$tmp/s.json" --planner "$p" --trace "$tmp/p2.jsonl" > /dev/null
+  check "same seed same trace: $p" '[ -s "$tmp/p1.jsonl" ] && cmp -s "$tmp/p1.jsonl" "$tmp/p2.jsonl"'
+done
+# bench: the JSON does not depend on --jobs, apart from timings (plan_ms).
+if "$g" bench --help > /dev/null 2>&1; then
+  "$g" bench --runs 2 --rows 20 --planner ga,straight --jobs 1 --json "$tmp/b1.json" --quiet > /dev/null
+  "$g" bench --runs 2 --rows 20 --planner ga,straight --jobs 2 --json "$tmp/b2.json" --quiet > /dev/null
+  strip='import json,sys
+def s(o):
+    if isinstance(o, dict): return {k: s(v) for k, v in o.items() if not k.endswith("_ms") and k not in ("jobs", "wall_s", "elapsed_s", "host", "date")}
+    if isinstance(o, list): return [s(v) for v in o]
+    return o
+print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'
+  check "bench --jobs 1 and --jobs 2 agree" '[ -s "$tmp/b1.json" ] && [ "$(python3 -c "$strip" "$tmp/b1.json")" = "$(python3 -c "$strip" "$tmp/b2.json")" ]'
+fi
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }
