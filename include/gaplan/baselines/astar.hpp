@@ -1,0 +1,56 @@
+#pragma once
+// A* over the GA's own local map: the best 8-connected path on the same snapshot
+// the GA searches with its population, from the robot to a border cell (plus that
+// cell's border penalty) or to the goal cell. What the GA would find with an
+// exhaustive search of its own cost function.
+
+#include <cstdint>
+#include <vector>
+
+#include "gaplan/costmap/local_map.hpp"
+#include "gaplan/planning/planner.hpp"
+
+namespace gaplan {
+
+class AstarPlanner final : public Planner {
+ public:
+  // The GA's default map (GaParams{}.map) scored with the paper's snapshot fitness.
+  static CostMapParams defaultMap();
+
+  // `map` is the cost map to search; its fitness is forced to the paper's snapshot.
+  explicit AstarPlanner(CostMapParams map = defaultMap());
+
+  std::string_view name() const override { return "astar"; }
+  void reset(std::uint64_t seed) override;
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+  const LocalMap* localMap() const override { return &map_; }
+
+  // The cells of the last path found, from the map centre to its end cell.
+  const std::vector<Cell>& cells() const { return cells_; }
+  // Nodes expanded in the last cycle (for tests and benchmarks).
+  std::size_t expanded() const { return expanded_; }
+
+ private:
+  struct HeapItem {
+    double f;
+    int node;
+  };
+  void ensureBuffers();
+  double heuristic(Cell c) const;
+
+  CostMapParams params_;
+  LocalMap map_;
+  // Per node (S x S cells, then the sink that every end cell leads to): best cost so
+  // far, parent, and the stamp of the cycle that last touched it.
+  std::vector<double> g_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> seen_, closed_;
+  std::uint32_t cycle_ = 0;
+  std::vector<HeapItem> heap_;
+  std::vector<Cell> cells_;
+  std::vector<Vec2> polyline_;
+  std::size_t expanded_ = 0;
+  int buffer_size_ = -1;
+};
+
+}  // namespace gaplan

@@ -1,0 +1,60 @@
+#pragma once
+// The dynamic window approach (Fox, Burgard and Thrun) for a point robot: sample
+// velocities (speed x heading) inside the window the robot can reach this cycle,
+// roll each out over a horizon against constant-velocity predictions of the
+// visible obstacles, drop those that collide, and keep the best weighted sum of
+// heading to the goal, clearance and speed.
+
+#include <cstdint>
+#include <string>
+
+#include "gaplan/planning/params.hpp"
+#include "gaplan/planning/planner.hpp"
+
+namespace gaplan {
+
+struct DwaParams {
+  // Rollout horizon, s, (0, 100]. Longer sees collisions earlier; cost unchanged
+  // (rollouts are straight lines, scored in closed form).
+  double horizon = 4.0;
+  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still, [1, 100].
+  int speeds = 6;
+  // Candidate headings, evenly spaced around the goal direction, [4, 1440].
+  int headings = 48;
+  // Largest change of velocity per cycle, world units per s per s; 0: unlimited
+  // (the point robot of the suite). > 0 restricts the window around the last velocity.
+  double max_accel = 0.0;
+  // Score weights, each >= 0: heading (1 towards the goal, 0 away), clearance
+  // (smallest gap over the horizon, capped at clearance_cap and divided by it) and
+  // speed (as a share of max_speed).
+  double heading_weight = 1.0;
+  double clearance_weight = 0.6;
+  double speed_weight = 0.3;
+  // The clearance that scores full marks, world units, > 0.
+  double clearance_cap = 3.0;
+  // Extra clearance added to every obstacle's radius, world units, [0, 100].
+  double margin = 0.1;
+
+  std::string validate() const;
+};
+
+// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+std::string applyDwaParams(const ParamSet& set, DwaParams& p);
+
+class DwaPlanner final : public Planner {
+ public:
+  explicit DwaPlanner(DwaParams params = {});
+
+  std::string_view name() const override { return "dwa"; }
+  void reset(std::uint64_t seed) override;
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+
+  const DwaParams& params() const { return params_; }
+  Vec2 chosen() const { return last_velocity_; }
+
+ private:
+  DwaParams params_;
+  Vec2 last_velocity_;
+};
+
+}  // namespace gaplan

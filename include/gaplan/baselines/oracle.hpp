@@ -1,0 +1,125 @@
+#pragma once
+// The oracle: knows every obstacle's whole future and searches space-time for the
+// fewest steps to the goal without a contact. The limit any planner that sees only
+// the present could reach. Slow by design: it plans once, at the first cycle (or
+// when the robot is not where its plan says), and then serves that plan.
+//
+// The search: A* over (x, y, t) with t in whole cycles. From each state the robot
+// may wait or move one full step in `directions` evenly spaced directions (or
+// straight onto the goal when it is that close). A state is closed on a fine grid
+// x cycle. Every move is checked exactly against every obstacle over the whole
+// cycle, both moving linearly between breakpoints (wall bounces, track points),
+// the way the simulator counts contacts. The cost is (contacts, steps) in that
+// order, so when no contact-free path exists within the budget it still returns
+// the path with the fewest contacts, and failing that the state closest to the goal.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gaplan/planning/params.hpp"
+#include "gaplan/planning/planner.hpp"
+#include "gaplan/world/obstacle.hpp"
+
+namespace gaplan {
+
+struct OracleParams {
+  // Pitch of the closed-set grid as a share of one step, [0.01, 1]. Two states in
+  // the same cell at the same cycle count as one. Finer keeps more distinct paths
+  // (fewer missed gaps) and costs more nodes.
+  double resolution = 0.25;
+  // Move directions, evenly spaced from +x, [4, 256]. Cost linear per node.
+  int directions = 16;
+  // Clearance kept beyond contact, world units, [0, 10]: covers the rounding between
+  // the planned points and where the simulator puts the robot.
+  double margin = 1e-6;
+  // Search budget: the most states kept, [1000, 50000000]. Memory about 40 bytes each.
+  int max_nodes = 4000000;
+  // Cycles searched ahead, [0, 100000]; 0: up to the scenario's max_steps.
+  int horizon = 0;
+
+  std::string validate() const;
+};
+
+// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+std::string applyOracleParams(const ParamSet& set, OracleParams& p);
+
+// What the oracle knows beyond a planning problem (a scenario's truth).
+struct OracleKnowledge {
+  std::span<const Obstacle> obstacles;  // every obstacle; must outlive the planner
+  World world;
+  Vec2 goal;                  // where the goal is, whatever the robot is told
+  double goal_tolerance = 0;  // reached within this distance, world units
+  int max_steps = 1000;       // the run's length, cycles
+};
+
+class OraclePlanner final : public Planner {
+ public:
+  explicit OraclePlanner(OracleKnowledge knowledge, OracleParams params = {});
+
+  std::string_view name() const override { return "oracle"; }
+  void reset(std::uint64_t seed) override;
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+
+  const OracleParams& params() const { return params_; }
+  // The last search: the planned positions from its start cycle on, whether it
+  // reached the goal, its contacts and the states it kept.
+  const std::vector<Vec2>& plannedPath() const { return path_; }
+  int planStart() const { return path_start_; }
+  bool planReachesGoal() const { return reaches_goal_; }
+  int planContacts() const { return plan_contacts_; }
+  std::size_t searches() const { return searches_; }
+  std::size_t lastNodes() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    Vec2 p;
+    int k;         // cycle
+    int parent;    // index in nodes_, -1 for the start
+    int contacts;  // along the path to here
+  };
+  struct OpenItem {
+    int contacts;
+    int f;         // steps so far + lower bound of steps left
+    double left;   // distance left to the goal: the tie-break
+    int node;
+  };
+  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds);
+  void prepareLayers(int k0, int k1, double step, double robot_radius);
+  int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
+  int lowerBound(Vec2 p, double step) const;
+  // Closed set: cell x cycle -> fewest contacts seen; returns true when (key, contacts) is new or better.
+  bool visit(std::uint64_t key, int contacts);
+  void growTable();
+
+  OracleKnowledge know_;
+  OracleParams params_;
+  double dt_ = 1.0, vmax_obstacles_ = 0.0, rmax_ = 0.0;
+
+  // Obstacle positions at each cycle of the searched window, and a uniform grid of
+  // them per cycle (CSR), so a move only looks at obstacles that can reach it.
+  int layer_k0_ = 0, layers_ = 0;
+  std::vector<Vec2> pos_;                 // layers x obstacles
+  std::vector<std::uint8_t> exact_;       // layers x obstacles: 1 = bounces in the cycle
+  std::vector<std::uint32_t> tracked_;    // track obstacles: always checked piecewise
+  double grid_cell_ = 1.0;
+  Vec2 grid_origin_;
+  int gx_ = 1, gy_ = 1;
+  std::vector<std::uint32_t> grid_start_, grid_items_, grid_cursor_;
+  std::vector<double> breaks_;
+
+  std::vector<Node> nodes_;
+  std::vector<OpenItem> open_;
+  std::vector<std::uint64_t> table_keys_;  // 0 = empty
+  std::vector<int> table_contacts_;
+  std::size_t table_used_ = 0;
+
+  std::vector<Vec2> path_;  // planned positions at cycles path_start_, path_start_ + 1, ...
+  int path_start_ = -1;
+  bool reaches_goal_ = false;
+  int plan_contacts_ = 0;
+  std::size_t searches_ = 0;
+};
+
+}  // namespace gaplan

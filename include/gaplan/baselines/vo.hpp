@@ -1,0 +1,60 @@
+#pragma once
+// Velocity obstacles for moving discs (Fiorini and Shiller; non-reciprocal: the
+// obstacles do not react). Each cycle samples candidate velocities and keeps the
+// admissible one closest to the preferred velocity (at max_speed towards the
+// goal); a velocity is admissible when it touches no visible obstacle, each
+// assumed to keep its present velocity, within the time horizon. When none is,
+// it takes the one that puts the first contact furthest away.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gaplan/planning/params.hpp"
+#include "gaplan/planning/planner.hpp"
+
+namespace gaplan {
+
+struct VoParams {
+  // Time horizon, s, (0, 1000]: a velocity is admissible when its first contact is
+  // further away than this. Longer is more cautious: it dodges earlier and wider.
+  double time_horizon = 10.0;
+  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still, [1, 100].
+  // Cost linear.
+  int speeds = 8;
+  // Candidate headings, evenly spaced around the preferred one, [4, 1440]. Cost linear.
+  int headings = 72;
+  // Extra clearance added to every obstacle's radius, world units, [0, 100]: covers
+  // the obstacles turning at walls, which the constant-velocity prediction misses.
+  double margin = 0.1;
+  // Steps of the chosen velocity written into Plan::path, [1, 1000].
+  int path_steps = 10;
+
+  std::string validate() const;
+};
+
+// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+std::string applyVoParams(const ParamSet& set, VoParams& p);
+
+class VoPlanner final : public Planner {
+ public:
+  explicit VoPlanner(VoParams params = {});
+
+  std::string_view name() const override { return "vo"; }
+  void reset(std::uint64_t) override {}
+  bool plan(const PlanningProblem& problem, Plan& out) override;
+
+  const VoParams& params() const { return params_; }
+  // The velocity chosen in the last cycle, and the preferred one it was measured against.
+  Vec2 chosen() const { return chosen_; }
+  Vec2 preferred() const { return preferred_; }
+  // The first contact of velocity v with the problem's obstacles (grown by the
+  // margin), s; infinity when none.
+  double timeToFirstContact(const PlanningProblem& problem, Vec2 v) const;
+
+ private:
+  VoParams params_;
+  Vec2 chosen_, preferred_;
+};
+
+}  // namespace gaplan

@@ -1,0 +1,155 @@
+#include "gaplan/baselines/astar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gaplan/ga/ga_params.hpp"
+
+namespace gaplan {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+// The goal lies within half a cell diagonal of its cell's centre.
+constexpr double kHalfDiagonal = 0.5 * kSqrt2 + 1e-9;
+
+// A min-heap on f; equal f pops the lower node index, so runs are reproducible.
+struct HeapLess {
+  template <class T>
+  bool operator()(const T& a, const T& b) const {
+    return a.f > b.f || (a.f == b.f && a.node > b.node);
+  }
+};
+
+}  // namespace
+
+CostMapParams AstarPlanner::defaultMap() {
+  CostMapParams m = GaParams{}.map;
+  m.fitness = Fitness::kPaper;
+  return m;
+}
+
+AstarPlanner::AstarPlanner(CostMapParams map) : params_(map) { params_.fitness = Fitness::kPaper; }
+
+void AstarPlanner::reset(std::uint64_t) {
+  cells_.clear();
+  expanded_ = 0;
+}
+
+void AstarPlanner::ensureBuffers() {
+  const int s = map_.size();
+  if (buffer_size_ == s) return;
+  buffer_size_ = s;
+  const std::size_t n = static_cast<std::size_t>(s) * s + 1;
+  g_.assign(n, 0.0);
+  parent_.assign(n, -1);
+  seen_.assign(n, 0);
+  closed_.assign(n, 0);
+  cycle_ = 0;
+  // Every node is pushed at most once per improvement; 9 per node bounds it.
+  heap_.reserve(9 * n);
+  cells_.reserve(n);
+  polyline_.reserve(n);
+}
+
+double AstarPlanner::heuristic(Cell c) const {
+  // Any path on to an end cell e costs at least step_cost |c - e| + border_weight
+  // |e - goal|, so at least min(step_cost, border_weight) |c - goal| (less half a
+  // cell diagonal when e is the goal cell, whose end cost is 0). Consistent: it
+  // changes by at most step_cost per cell of travel.
+  const Vec2 gc = (map_.goal() - map_.toWorld({0, 0})) / map_.resolution();
+  const double d = distance(Vec2{double(c.x), double(c.y)}, gc);
+  const double w = std::min(params_.step_cost, params_.border_weight);
+  return w * std::max(0.0, d - kHalfDiagonal);
+}
+
+bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
+  out.clear();
+  out.path.push_back(pr.robot);
+  cells_.clear();
+  expanded_ = 0;
+  map_.build(pr, params_);
+  ensureBuffers();
+  if (pr.goal.knowledge == GoalKnowledge::kNone) return false;
+  const bool use_h = pr.goal.knowledge == GoalKnowledge::kPosition;
+
+  const int s = map_.size();
+  const int sink = s * s;
+  if (++cycle_ == 0) {
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    cycle_ = 1;
+  }
+  const auto goal_cell = map_.goalCell();
+  auto index = [s](Cell c) { return c.y * s + c.x; };
+  auto relax = [&](int node, int from, double g, double h) {
+    if (closed_[node] == cycle_) return;
+    if (seen_[node] == cycle_ && g_[node] <= g) return;
+    seen_[node] = cycle_;
+    g_[node] = g;
+    parent_[node] = from;
+    heap_.push_back({g + h, node});
+    std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
+  };
+
+  // Every path ends exactly once, so shifting all end costs by their minimum keeps
+  // the order of paths and makes the last edge non-negative (the bearing penalty
+  // can be negative at the corners), as Dijkstra and A* need.
+  float min_end = goal_cell ? map_.endCost(*goal_cell) : std::numeric_limits<float>::infinity();
+  for (int i = 0; i < s; ++i)
+    for (const Cell c : {Cell{i, 0}, Cell{i, s - 1}, Cell{0, i}, Cell{s - 1, i}})
+      min_end = std::min(min_end, map_.endCost(c));
+  const double shift = min_end;
+  auto h = [&](Cell c) { return use_h ? std::max(0.0, heuristic(c) - shift) : 0.0; };
+
+  heap_.clear();
+  const Cell start = map_.centre();
+  relax(index(start), -1, 0.0, h(start));
+  bool found = false;
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), HeapLess{});
+    const int node = heap_.back().node;
+    heap_.pop_back();
+    if (closed_[node] == cycle_) continue;
+    closed_[node] = cycle_;
+    ++expanded_;
+    if (node == sink) {
+      found = true;
+      break;
+    }
+    const Cell c{node % s, node / s};
+    const double g = g_[node];
+    const bool is_goal = goal_cell && c == *goal_cell;
+    // An end cell leads to the sink at its border penalty (0 for the goal cell).
+    if (is_goal || map_.isBorder(c)) relax(sink, node, g + (map_.endCost(c) - shift), 0.0);
+    if (is_goal) continue;  // a path that enters the goal cell stops there
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const Cell n{c.x + dx, c.y + dy};
+        if (!map_.inside(n)) continue;
+        const double d = (dx != 0 && dy != 0) ? kSqrt2 : 1.0;
+        // The same sum as LocalMap::pathCost, term by term.
+        relax(index(n), node, g + (params_.step_cost * d + map_.cost(0, n)), h(n));
+      }
+    }
+  }
+  if (!found) return false;
+
+  for (int node = parent_[sink]; node >= 0; node = parent_[node]) cells_.push_back({node % s, node / s});
+  std::reverse(cells_.begin(), cells_.end());
+  // The same sum as LocalMap::pathCost: the path's cells, then its end penalty.
+  out.cost = g_[parent_[sink]] + map_.endCost(cells_.back());
+  polyline_.clear();
+  polyline_.push_back(pr.robot);
+  for (std::size_t k = 1; k < cells_.size(); ++k) polyline_.push_back(map_.toWorld(cells_[k]));
+  if (goal_cell && cells_.back() == *goal_cell) {
+    if (cells_.size() > 1) polyline_.back() = map_.goal();
+    else polyline_.push_back(map_.goal());
+  }
+  out.path.clear();
+  resampleAtSteps(polyline_, pr.step(), out.path);
+  return true;
+}
+
+}  // namespace gaplan

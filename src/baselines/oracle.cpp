@@ -1,0 +1,306 @@
+#include "gaplan/baselines/oracle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "gaplan/geometry/sweep.hpp"
+
+namespace gaplan {
+namespace {
+
+// A min-heap on (contacts, f, distance left, node): fewest contacts first, then the
+// A* order, then the state nearest the goal; the node index makes it total.
+struct OpenGreater {
+  template <class T>
+  bool operator()(const T& a, const T& b) const {
+    if (a.contacts != b.contacts) return a.contacts > b.contacts;
+    if (a.f != b.f) return a.f > b.f;
+    if (a.left != b.left) return a.left > b.left;
+    return a.node > b.node;
+  }
+};
+
+std::uint64_t hashKey(std::uint64_t k) {
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdULL;
+  k ^= k >> 33;
+  return k;
+}
+
+}  // namespace
+
+std::string OracleParams::validate() const {
+  if (!(std::isfinite(resolution) && resolution >= 0.01 && resolution <= 1))
+    return "resolution: must be in [0.01, 1]";
+  if (directions < 4 || directions > 256) return "directions: must be in [4, 256]";
+  if (!(std::isfinite(margin) && margin >= 0 && margin <= 10)) return "margin: must be in [0, 10]";
+  if (max_nodes < 1000 || max_nodes > 50000000) return "max_nodes: must be in [1000, 50000000]";
+  if (horizon < 0 || horizon > 100000) return "horizon: must be in [0, 100000]";
+  return {};
+}
+
+std::string applyOracleParams(const ParamSet& set, OracleParams& p) {
+  for (const auto& q : set) {
+    std::string e;
+    if (q.key == "resolution") e = readNumber(q, 0.01, 1, p.resolution);
+    else if (q.key == "directions") e = readInt(q, 4, 256, p.directions);
+    else if (q.key == "margin") e = readNumber(q, 0, 10, p.margin);
+    else if (q.key == "max_nodes") e = readInt(q, 1000, 50000000, p.max_nodes);
+    else if (q.key == "horizon") e = readInt(q, 0, 100000, p.horizon);
+    else e = q.key + ": unknown parameter of planner oracle";
+    if (!e.empty()) return e;
+  }
+  return p.validate();
+}
+
+OraclePlanner::OraclePlanner(OracleKnowledge knowledge, OracleParams params)
+    : know_(knowledge), params_(params) {
+  for (std::size_t i = 0; i < know_.obstacles.size(); ++i) {
+    const Obstacle& o = know_.obstacles[i];
+    vmax_obstacles_ = std::max(vmax_obstacles_, maxSpeed(o));
+    rmax_ = std::max(rmax_, o.radius);
+    if (o.tracked()) tracked_.push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+void OraclePlanner::reset(std::uint64_t) {
+  path_.clear();
+  path_start_ = -1;
+  reaches_goal_ = false;
+  plan_contacts_ = 0;
+  searches_ = 0;
+  layers_ = 0;
+}
+
+int OraclePlanner::lowerBound(Vec2 p, double step) const {
+  const double left = distance(p, know_.goal) - know_.goal_tolerance;
+  return left <= 0 ? 0 : static_cast<int>(std::ceil(left / step - 1e-9));
+}
+
+void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radius) {
+  const std::size_t n = know_.obstacles.size();
+  layer_k0_ = k0;
+  layers_ = k1 - k0 + 1;
+  const std::size_t cells = static_cast<std::size_t>(layers_) * n;
+  pos_.resize(cells);
+  exact_.resize(cells);
+  for (int l = 0; l < layers_; ++l) {
+    const double t = (k0 + l) * dt_;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Obstacle& o = know_.obstacles[i];
+      const std::size_t at = static_cast<std::size_t>(l) * n + i;
+      if (o.tracked()) {
+        pos_[at] = Vec2{std::numeric_limits<double>::quiet_NaN(), 0.0};
+        exact_[at] = 1;
+        continue;
+      }
+      pos_[at] = stateAt(o, know_.world, t)->p;
+      breaks_.clear();
+      appendBreakpoints(o, know_.world, t, t + dt_, breaks_);
+      exact_[at] = breaks_.empty() ? 0 : 1;
+    }
+  }
+  // A move can only touch an obstacle that starts its cycle within this of the
+  // robot, so a grid of this pitch needs the robot's cell and its 8 neighbours.
+  const Bounds& b = know_.world.bounds;
+  grid_cell_ = std::max(1e-6, step + robot_radius + rmax_ + params_.margin + vmax_obstacles_ * dt_);
+  grid_origin_ = b.min;
+  gx_ = std::clamp(static_cast<int>(std::ceil(b.size().x / grid_cell_)) + 1, 1, 4096);
+  gy_ = std::clamp(static_cast<int>(std::ceil(b.size().y / grid_cell_)) + 1, 1, 4096);
+  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
+  grid_start_.assign(plane * layers_ + 1, 0);
+  grid_items_.resize(cells);
+  auto cellOf = [&](Vec2 p) {
+    const int cx = std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+    const int cy = std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+    return static_cast<std::size_t>(cy) * gx_ + cx;
+  };
+  for (int l = 0; l < layers_; ++l)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!know_.obstacles[i].tracked()) ++grid_start_[plane * l + cellOf(pos_[l * n + i]) + 1];
+  for (std::size_t c = 1; c < grid_start_.size(); ++c) grid_start_[c] += grid_start_[c - 1];
+  grid_cursor_.assign(grid_start_.begin(), grid_start_.end() - 1);
+  for (int l = 0; l < layers_; ++l)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!know_.obstacles[i].tracked())
+        grid_items_[grid_cursor_[plane * l + cellOf(pos_[l * n + i])]++] = static_cast<std::uint32_t>(i);
+}
+
+int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius) {
+  const std::size_t n = know_.obstacles.size();
+  const double t = k * dt_;
+  // The simulator's own test, piece by piece between breakpoints (bounces, track points).
+  auto piecewise = [&](const Obstacle& o) {
+    double a = t, b = t + dt_;
+    if (o.tracked()) {
+      a = std::max(a, o.track.front().t);
+      b = std::min(b, o.track.back().t);
+      if (a >= b) return false;
+    }
+    breaks_.clear();
+    breaks_.push_back(a);
+    appendBreakpoints(o, know_.world, a, b, breaks_);
+    breaks_.push_back(b);
+    const double reach = robot_radius + o.radius + params_.margin;
+    for (std::size_t s = 1; s < breaks_.size(); ++s) {
+      const double ta = breaks_[s - 1], tb = breaks_[s];
+      const Vec2 ra = p + (q - p) * ((ta - t) / dt_), rb = p + (q - p) * ((tb - t) / dt_);
+      const Vec2 d0 = stateAt(o, know_.world, ta)->p - ra, d1 = stateAt(o, know_.world, tb)->p - rb;
+      if (sweepContact(d0, d1, reach)) return true;
+    }
+    return false;
+  };
+  int contacts = 0;
+  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
+  const int cx = std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+  const int cy = std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+  const Vec2* now = pos_.data() + static_cast<std::size_t>(layer) * n;
+  const Vec2* next = now + n;
+  const std::uint8_t* exact = exact_.data() + static_cast<std::size_t>(layer) * n;
+  for (int y = std::max(0, cy - 1); y <= std::min(gy_ - 1, cy + 1); ++y) {
+    for (int x = std::max(0, cx - 1); x <= std::min(gx_ - 1, cx + 1); ++x) {
+      const std::size_t c = plane * layer + static_cast<std::size_t>(y) * gx_ + x;
+      for (std::uint32_t j = grid_start_[c]; j < grid_start_[c + 1]; ++j) {
+        const std::uint32_t i = grid_items_[j];
+        const Obstacle& o = know_.obstacles[i];
+        if (exact[i]) {
+          contacts += piecewise(o) ? 1 : 0;
+        } else if (sweepContact(now[i] - p, next[i] - q, robot_radius + o.radius + params_.margin)) {
+          ++contacts;
+        }
+      }
+    }
+  }
+  for (const std::uint32_t i : tracked_) contacts += piecewise(know_.obstacles[i]) ? 1 : 0;
+  return contacts;
+}
+
+void OraclePlanner::growTable() {
+  std::vector<std::uint64_t> keys;
+  std::vector<int> contacts;
+  keys.swap(table_keys_);
+  contacts.swap(table_contacts_);
+  const std::size_t cap = std::max<std::size_t>(1 << 16, keys.size() * 2);
+  table_keys_.assign(cap, 0);
+  table_contacts_.assign(cap, 0);
+  table_used_ = 0;
+  for (std::size_t s = 0; s < keys.size(); ++s)
+    if (keys[s] != 0) visit(keys[s], contacts[s]);
+}
+
+bool OraclePlanner::visit(std::uint64_t key, int contacts) {
+  if ((table_used_ + 1) * 2 > table_keys_.size()) growTable();
+  const std::size_t mask = table_keys_.size() - 1;
+  for (std::size_t s = hashKey(key) & mask;; s = (s + 1) & mask) {
+    if (table_keys_[s] == key) {
+      if (table_contacts_[s] <= contacts) return false;
+      table_contacts_[s] = contacts;
+      return true;
+    }
+    if (table_keys_[s] == 0) {
+      table_keys_[s] = key;
+      table_contacts_[s] = contacts;
+      ++table_used_;
+      return true;
+    }
+  }
+}
+
+void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b) {
+  ++searches_;
+  const int k_end = params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
+  const int k1 = std::max(k0, k_end);
+  prepareLayers(k0, k1, step, robot_radius);
+
+  // Closed set: a grid of `resolution` steps over the world, per cycle.
+  const double pitch = params_.resolution * step;
+  const auto nx = static_cast<std::uint64_t>(std::ceil(b.size().x / pitch)) + 2;
+  const auto ny = static_cast<std::uint64_t>(std::ceil(b.size().y / pitch)) + 2;
+  auto keyOf = [&](Vec2 p, int k) {
+    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - b.min.x) / pitch)));
+    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - b.min.y) / pitch)));
+    return ((static_cast<std::uint64_t>(k - k0) * ny + std::min(iy, ny - 1)) * nx + std::min(ix, nx - 1)) + 1;
+  };
+  auto inside = [&](Vec2 p) {
+    return p.x >= b.min.x + robot_radius && p.x <= b.max.x - robot_radius &&
+           p.y >= b.min.y + robot_radius && p.y <= b.max.y - robot_radius;
+  };
+  std::fill(table_keys_.begin(), table_keys_.end(), 0);
+  table_used_ = 0;
+  nodes_.clear();
+  open_.clear();
+
+  auto push = [&](Vec2 p, int k, int parent, int contacts) {
+    const int idx = static_cast<int>(nodes_.size());
+    nodes_.push_back({p, k, parent, contacts});
+    open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
+    std::push_heap(open_.begin(), open_.end(), OpenGreater{});
+  };
+  visit(keyOf(start, k0), 0);
+  push(start, k0, -1, 0);
+
+  const int nd = params_.directions;
+  int found = -1, best = 0;
+  double best_left = std::numeric_limits<double>::infinity();
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
+    const OpenItem item = open_.back();
+    open_.pop_back();
+    const Node node = nodes_[item.node];
+    if (item.left <= know_.goal_tolerance) {
+      found = item.node;
+      break;
+    }
+    // The fallback: fewest contacts, then closest to the goal, then earliest.
+    const Node& bn = nodes_[best];
+    if (node.contacts < bn.contacts || (node.contacts == bn.contacts && item.left < best_left)) {
+      best = item.node;
+      best_left = item.left;
+    }
+    if (node.k >= k1) continue;
+    if (nodes_.size() + nd + 2 > static_cast<std::size_t>(params_.max_nodes)) break;  // budget spent
+    const int layer = node.k - layer_k0_;
+    auto expand = [&](Vec2 q) {
+      if (!inside(q)) return;
+      const std::uint64_t key = keyOf(q, node.k + 1);
+      const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
+      if (visit(key, c)) push(q, node.k + 1, item.node, c);
+    };
+    expand(node.p);  // wait
+    if (item.left <= step) expand(know_.goal);
+    for (int d = 0; d < nd; ++d) {
+      const double a = 2.0 * std::numbers::pi * d / nd;
+      expand(node.p + Vec2{std::cos(a), std::sin(a)} * step);
+    }
+  }
+  const int end = found >= 0 ? found : best;
+  reaches_goal_ = found >= 0;
+  plan_contacts_ = nodes_[end].contacts;
+  path_.clear();
+  for (int i = end; i >= 0; i = nodes_[i].parent) path_.push_back(nodes_[i].p);
+  std::reverse(path_.begin(), path_.end());
+  path_start_ = k0;
+}
+
+bool OraclePlanner::plan(const PlanningProblem& pr, Plan& out) {
+  out.clear();
+  out.path.push_back(pr.robot);
+  dt_ = pr.time_step;
+  const double step = pr.step();
+  const int k = static_cast<int>(std::lround(pr.time / dt_));
+  const long idx = static_cast<long>(k) - path_start_;
+  const bool on_plan = path_start_ >= 0 && idx >= 0 && idx + 1 < static_cast<long>(path_.size()) &&
+                       distance(pr.robot, path_[static_cast<std::size_t>(idx)]) <= 1e-6 * step + 1e-12;
+  std::size_t from = static_cast<std::size_t>(idx);
+  if (!on_plan) {
+    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds);
+    from = 0;
+  }
+  for (std::size_t j = from + 1; j < path_.size(); ++j) out.path.push_back(path_[j]);
+  out.cost = static_cast<double>(path_.size() - 1 - from);
+  return out.path.size() > 1;
+}
+
+}  // namespace gaplan

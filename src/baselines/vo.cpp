@@ -1,0 +1,126 @@
+#include "gaplan/baselines/vo.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "gaplan/baselines/time_to_contact.hpp"
+
+namespace gaplan {
+
+std::string VoParams::validate() const {
+  if (!(std::isfinite(time_horizon) && time_horizon > 0 && time_horizon <= 1000))
+    return "time_horizon: must be in (0, 1000]";
+  if (speeds < 1 || speeds > 100) return "speeds: must be in [1, 100]";
+  if (headings < 4 || headings > 1440) return "headings: must be in [4, 1440]";
+  if (!(std::isfinite(margin) && margin >= 0 && margin <= 100)) return "margin: must be in [0, 100]";
+  if (path_steps < 1 || path_steps > 1000) return "path_steps: must be in [1, 1000]";
+  return {};
+}
+
+std::string applyVoParams(const ParamSet& set, VoParams& p) {
+  for (const auto& q : set) {
+    std::string e;
+    if (q.key == "time_horizon") e = readNumber(q, 1e-9, 1000, p.time_horizon);
+    else if (q.key == "speeds") e = readInt(q, 1, 100, p.speeds);
+    else if (q.key == "headings") e = readInt(q, 4, 1440, p.headings);
+    else if (q.key == "margin") e = readNumber(q, 0, 100, p.margin);
+    else if (q.key == "path_steps") e = readInt(q, 1, 1000, p.path_steps);
+    else e = q.key + ": unknown parameter of planner vo";
+    if (!e.empty()) return e;
+  }
+  return p.validate();
+}
+
+VoPlanner::VoPlanner(VoParams params) : params_(params) {}
+
+double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
+  double first = std::numeric_limits<double>::infinity();
+  for (const auto& o : pr.obstacles) {
+    const double t = timeToContact(o.position - pr.robot, v - o.velocity,
+                                   pr.robot_radius + o.radius + params_.margin);
+    first = std::min(first, t);
+  }
+  return first;
+}
+
+bool VoPlanner::plan(const PlanningProblem& pr, Plan& out) {
+  out.clear();
+  out.path.push_back(pr.robot);
+  chosen_ = preferred_ = Vec2{};
+  Vec2 dir;
+  double dist = 0.0;
+  if (pr.goal.knowledge == GoalKnowledge::kPosition) {
+    dir = pr.goal.position - pr.robot;
+    dist = norm(dir);
+    if (dist > 0) dir = dir / dist;
+  } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
+    dir = pr.goal.bearing;
+    dist = std::numeric_limits<double>::infinity();
+  } else {
+    return false;  // nothing to head for
+  }
+  if (dist == 0.0) return true;
+  // At max_speed towards the goal, slowing so as to stop on it.
+  const double pref_speed = std::min(pr.max_speed, dist / pr.time_step);
+  preferred_ = dir * pref_speed;
+  const double pref_angle = std::atan2(dir.y, dir.x);
+  const Bounds& b = pr.bounds;
+  const double r = pr.robot_radius;
+  auto stays_inside = [&](Vec2 v) {
+    const Vec2 p = pr.robot + v * pr.time_step;
+    return p.x >= b.min.x + r && p.x <= b.max.x - r && p.y >= b.min.y + r && p.y <= b.max.y - r;
+  };
+
+  // Candidates in a fixed order (the preferred velocity first, then standing still,
+  // then speed rings), so equal scores keep the first: deterministic.
+  bool have_admissible = false;
+  Vec2 best_ok, best_any;
+  double best_ok_d2 = std::numeric_limits<double>::infinity();
+  double best_any_t = -1.0, best_any_d2 = std::numeric_limits<double>::infinity();
+  auto consider = [&](Vec2 v) {
+    if (!stays_inside(v) && !(v == Vec2{})) return;
+    const double d2 = norm2(v - preferred_);
+    if (have_admissible && d2 >= best_ok_d2) return;  // cannot win: skip the obstacle loop
+    const double t = timeToFirstContact(pr, v);
+    if (t > params_.time_horizon) {
+      have_admissible = true;
+      best_ok = v;
+      best_ok_d2 = d2;
+    } else if (!have_admissible && (t > best_any_t || (t == best_any_t && d2 < best_any_d2))) {
+      best_any = v;
+      best_any_t = t;
+      best_any_d2 = d2;
+    }
+  };
+  consider(preferred_);
+  consider(Vec2{});
+  const int ns = params_.speeds, nh = params_.headings;
+  for (int i = ns; i >= 1; --i) {
+    const double speed = pr.max_speed * i / ns;
+    for (int j = 0; j < nh; ++j) {
+      const double a = pref_angle + 2.0 * std::numbers::pi * j / nh;
+      consider(Vec2{std::cos(a), std::sin(a)} * speed);
+    }
+  }
+  chosen_ = have_admissible ? best_ok : best_any;
+
+  // The chosen velocity held for path_steps steps, stopping at the goal.
+  const double speed = norm(chosen_);
+  const double len = std::min(speed * pr.time_step * params_.path_steps, dist);
+  if (speed > 0.0) {
+    const Vec2 u = chosen_ / speed;
+    const double step = speed * pr.time_step;
+    for (int k = 1; k <= params_.path_steps; ++k) {
+      const double s = std::min(k * step, len);
+      out.path.push_back(b.clamp(pr.robot + u * s));
+      if (s >= len) break;
+    }
+  } else {
+    out.path.push_back(pr.robot);  // a wait
+  }
+  out.cost = have_admissible ? std::sqrt(best_ok_d2) : -best_any_t;
+  return true;
+}
+
+}  // namespace gaplan

@@ -1,0 +1,114 @@
+#include "gaplan/baselines/dwa.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "gaplan/geometry/random.hpp"
+#include "gaplan/sim/simulator.hpp"
+#include "gaplan/suite/table1.hpp"
+
+namespace gaplan {
+namespace {
+
+PlanningProblem crossing(Vec2 robot, Vec2 goal) {
+  PlanningProblem pr;
+  pr.robot = robot;
+  pr.max_speed = 1.0;
+  pr.time_step = 1.0;
+  pr.bounds = {{0, 0}, {100, 100}};
+  pr.goal.knowledge = GoalKnowledge::kPosition;
+  pr.goal.position = goal;
+  return pr;
+}
+
+TEST(Dwa, NeverExceedsMaxSpeed) {
+  Rng rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    PlanningProblem pr = crossing({rng.uniform(5, 95), rng.uniform(5, 95)},
+                                  {rng.uniform(0, 100), rng.uniform(0, 100)});
+    pr.max_speed = rng.uniform(0.5, 2.0);
+    pr.time_step = rng.uniform(0.2, 1.5);
+    std::vector<ObservedObstacle> obs;
+    for (int i = 0; i < 10; ++i)
+      obs.push_back({i, pr.robot + Vec2{rng.uniform(-15, 15), rng.uniform(-15, 15)},
+                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)}, rng.uniform(0.5, 2.0)});
+    pr.obstacles = obs;
+    DwaPlanner dwa;
+    Plan plan;
+    ASSERT_TRUE(dwa.plan(pr, plan));
+    EXPECT_LE(norm(dwa.chosen()), pr.max_speed * (1 + 1e-12));
+    ASSERT_GE(plan.path.size(), 2u);
+    EXPECT_EQ(plan.path[0], pr.robot);
+    for (std::size_t k = 1; k < plan.path.size(); ++k)
+      EXPECT_LE(distance(plan.path[k - 1], plan.path[k]), pr.step() * (1 + 1e-12)) << trial;
+  }
+}
+
+TEST(Dwa, GoesStraightAtFullSpeedWhenNothingIsNear) {
+  DwaPlanner dwa;
+  const PlanningProblem pr = crossing({10, 50}, {90, 50});
+  Plan plan;
+  ASSERT_TRUE(dwa.plan(pr, plan));
+  EXPECT_NEAR(dwa.chosen().x, 1.0, 1e-12);
+  EXPECT_NEAR(dwa.chosen().y, 0.0, 1e-12);
+  // The rollout: one point per second over the 4 s horizon.
+  ASSERT_EQ(plan.path.size(), 5u);
+  EXPECT_NEAR(plan.path[4].x, 14.0, 1e-12);
+}
+
+TEST(Dwa, ChosenRolloutClearsAHeadOnObstacle) {
+  DwaPlanner dwa;
+  PlanningProblem pr = crossing({50, 50}, {90, 50});
+  const std::vector<ObservedObstacle> obs{{1, {54, 50}, {-0.5, 0}, 1.0}};
+  pr.obstacles = obs;
+  Plan plan;
+  ASSERT_TRUE(dwa.plan(pr, plan));
+  // Brute force over the horizon: the gap stays above the margin.
+  const Vec2 v = dwa.chosen();
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = 4.0 * i / 4000;
+    EXPECT_GE(distance(pr.robot + v * t, obs[0].position + obs[0].velocity * t) - obs[0].radius,
+              dwa.params().margin - 1e-9);
+  }
+  EXPECT_GT(norm(v), 0.0);
+}
+
+TEST(Dwa, AccelerationLimitKeepsTheWindow) {
+  DwaParams p;
+  p.max_accel = 0.25;
+  DwaPlanner dwa(p);
+  dwa.reset(1);
+  PlanningProblem pr = crossing({10, 50}, {90, 50});
+  Plan plan;
+  Vec2 last;
+  for (int k = 0; k < 6; ++k) {
+    ASSERT_TRUE(dwa.plan(pr, plan));
+    EXPECT_LE(norm(dwa.chosen() - last), 0.25 + 1e-9) << k;
+    last = dwa.chosen();
+    pr.robot = plan.path[1];
+  }
+  EXPECT_GT(last.x, 0.5);  // it did speed up towards the goal
+}
+
+TEST(Dwa, EmptySuiteRunTakesTheStraightLine) {
+  Scenario s = table1Scenario(20, 1, 0);
+  s.obstacles.clear();
+  DwaPlanner dwa;
+  const RunResult r = simulate(s, dwa);
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, 89);  // 89 units at one unit per step
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(Dwa, ParamsNameTheBadField) {
+  DwaParams p;
+  EXPECT_EQ(applyDwaParams({{"horizon", 2.0}, {"max_accel", 0.5}}, p), "");
+  EXPECT_DOUBLE_EQ(p.horizon, 2.0);
+  EXPECT_NE(applyDwaParams({{"clearance_cap", 0.0}}, p).find("clearance_cap"), std::string::npos);
+  EXPECT_NE(applyDwaParams({{"nope", 1.0}}, p).find("nope"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gaplan
