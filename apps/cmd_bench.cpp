@@ -8,8 +8,13 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaplan/io/bench_io.hpp"
+#include "gaplan/render/charts.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "progress.hpp"
+
+#include <cctype>
+#include <filesystem>
 
 namespace gaplan::cli {
 namespace {
@@ -75,6 +80,7 @@ void addBench(CLI::App& app, Action& action) {
     std::vector<int> rows{20, 80, 200};
     bool quiet = false;
     bool convergence = false;
+    std::string svg_dir;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
@@ -90,6 +96,9 @@ void addBench(CLI::App& app, Action& action) {
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
   sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
+  sub->add_option("--svg", o->svg_dir,
+                  "Write pictures to this folder: <suite>.svg (planners per row: steps, collisions, planning "
+                  "time) and <suite>-convergence-<planner>-<row>.svg");
   sub->callback([o, &action] {
     action = [o] {
       BenchOptions opt;
@@ -115,8 +124,21 @@ void addBench(CLI::App& app, Action& action) {
       for (int n : o->rows)
         if (n < 0 || n > 1000000) throw InputError(fmt::format("--rows: {} is out of range", n));
       const SuiteDef suite = table1Suite(o->seed, o->rows);
+      if (!o->svg_dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(o->svg_dir, ec);
+        if (ec || !std::filesystem::is_directory(o->svg_dir))
+          throw InputError(fmt::format("--svg {}: cannot make the folder", o->svg_dir));
+      }
+      int runs_here = 0;  // runs of one row in this shard
+      for (int r = opt.shard_index; r < opt.runs; r += opt.shard_count) ++runs_here;
+      Progress progress(static_cast<long long>(runs_here) * static_cast<long long>(suite.rows.size()) *
+                            static_cast<long long>(planners.size()),
+                        !o->quiet);
+      opt.on_run_done = [&progress] { progress.tick(); };
       BenchResult result;
       if (auto e = runBench(suite, planners, opt, result); !e.empty()) throw InputError(e);
+      progress.finish();
       printTable(result);
       if (o->convergence) {
         for (const auto& p : result.planners) {
@@ -129,6 +151,22 @@ void addBench(CLI::App& app, Action& action) {
         }
       }
       if (!o->json.empty()) writeFileAtomically(o->json, benchToJson(result) + "\n");
+      if (!o->svg_dir.empty()) {
+        const std::filesystem::path dir(o->svg_dir);
+        writeFileAtomically((dir / (result.suite + ".svg")).string(), benchSvg(result));
+        for (const auto& p : result.planners) {
+          for (const auto& r : p.rows) {
+            const auto c = r.convergence();
+            if (c.empty()) continue;
+            std::string safe = p.name;  // variants hold ':' and '='
+            for (char& ch : safe)
+              if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+            writeFileAtomically((dir / fmt::format("{}-convergence-{}-{}.svg", result.suite, safe, r.label)).string(),
+                                convergenceSvg(c, fmt::format("convergence: {} row {}, planner {}", result.suite,
+                                                              r.label, p.name)));
+          }
+        }
+      }
       return 0;
     };
   });
