@@ -4,6 +4,8 @@
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev
       libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
+# Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
+pkgs+=(clang-14 libclang-rt-14-dev time)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
