@@ -53,9 +53,9 @@ TEST(Dwa, GoesStraightAtFullSpeedWhenNothingIsNear) {
   ASSERT_TRUE(dwa.plan(pr, plan));
   EXPECT_NEAR(dwa.chosen().x, 1.0, 1e-12);
   EXPECT_NEAR(dwa.chosen().y, 0.0, 1e-12);
-  // The rollout: one point per second over the 4 s horizon.
-  ASSERT_EQ(plan.path.size(), 5u);
-  EXPECT_NEAR(plan.path[4].x, 14.0, 1e-12);
+  // The rollout: one point per second over the 2 s horizon.
+  ASSERT_EQ(plan.path.size(), 3u);
+  EXPECT_NEAR(plan.path[2].x, 12.0, 1e-12);
 }
 
 TEST(Dwa, ChosenRolloutClearsAHeadOnObstacle) {
@@ -67,8 +67,9 @@ TEST(Dwa, ChosenRolloutClearsAHeadOnObstacle) {
   ASSERT_TRUE(dwa.plan(pr, plan));
   // Brute force over the horizon: the gap stays above the margin.
   const Vec2 v = dwa.chosen();
+  const double horizon = dwa.params().horizon;
   for (int i = 0; i <= 4000; ++i) {
-    const double t = 4.0 * i / 4000;
+    const double t = horizon * i / 4000;
     EXPECT_GE(distance(pr.robot + v * t, obs[0].position + obs[0].velocity * t) - obs[0].radius,
               dwa.params().margin - 1e-9);
   }

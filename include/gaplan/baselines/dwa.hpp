@@ -14,9 +14,10 @@
 namespace gaplan {
 
 struct DwaParams {
-  // Rollout horizon, s, (0, 100]. Longer sees collisions earlier; cost unchanged
-  // (rollouts are straight lines, scored in closed form).
-  double horizon = 4.0;
+  // Rollout horizon, s, (0, 100]. Longer sees collisions earlier but rejects more
+  // velocities: on table1 (seeds 1 and 4) 2 s took 99 / 98 steps in the 200 row,
+  // 4 s 105 / 107, all without contact. Cost unchanged (closed-form rollouts).
+  double horizon = 2.0;
   // Candidate speeds, evenly spaced in (0, max_speed], plus standing still, [1, 100].
   int speeds = 6;
   // Candidate headings, evenly spaced around the goal direction, [4, 1440].

@@ -29,7 +29,9 @@ struct OracleParams {
   // the same cell at the same cycle count as one. Finer keeps more distinct paths
   // (fewer missed gaps) and costs more nodes.
   double resolution = 0.25;
-  // Move directions, evenly spaced from +x, [4, 256]. Cost linear per node.
+  // Move directions, evenly spaced from +x, [4, 256]. Cost linear per node. On the
+  // table1 200 row (seed 1) 16 directions at resolution 0.25 average 90.5 steps with
+  // at most 0.4 s per run; 32 at 0.1 average 90.1 at up to 2 s.
   int directions = 16;
   // Clearance kept beyond contact, world units, [0, 10]: covers the rounding between
   // the planned points and where the simulator puts the robot.
