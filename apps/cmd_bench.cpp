@@ -10,7 +10,9 @@
 #include "gaplan/io/bench_io.hpp"
 #include "gaplan/render/charts.hpp"
 #include "gaplan/suite/harness.hpp"
+#include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "crowd_data.hpp"
 #include "progress.hpp"
 
 #include <cctype>
@@ -37,22 +39,22 @@ void printTable(const BenchResult& b) {
              "misses the goal count as max_steps)\n",
              b.suite, b.seed, b.runs);
   const std::string head = fmt::format(
-      "{:<10} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
+      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
       "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
   auto block = [&](const std::string& title) {
-    fmt::print("\n{}\n{:<18} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
+    fmt::print("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
   };
   if (b.suite == "table1") {
     block("paper (Koryakovskiy et al., Table 1)");
     for (const auto& r : kPaper)
-      fmt::print("{:<10} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
+      fmt::print("{:<14} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
                  statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
   }
   for (const auto& p : b.planners) {
     block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
     for (const auto& r : p.rows) {
       const Timing t = r.planMs();
-      fmt::print("{:<10} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
+      fmt::print("{:<14} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
                  statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median, t.p99);
     }
   }
@@ -71,6 +73,7 @@ std::string readFile(const std::string& path) {
 void addBench(CLI::App& app, Action& action) {
   struct Opts {
     std::string suite = "table1";
+    std::string data;
     int runs = 30;
     std::uint64_t seed = 1;
     std::string planners = "ga";
@@ -84,7 +87,9 @@ void addBench(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
-  sub->add_option("--suite", o->suite, "Suite (table1)")->check(CLI::IsMember({"table1"}));
+  sub->add_option("--suite", o->suite, "Suite: table1 (the paper's) or crowds (ETH/UCY recordings)")
+      ->check(CLI::IsMember({"table1", "crowds"}));
+  sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed");
   sub->add_option("--planner", o->planners,
@@ -123,7 +128,18 @@ void addBench(CLI::App& app, Action& action) {
       if (planners.empty()) throw InputError("--planner: no planner given");
       for (int n : o->rows)
         if (n < 0 || n > 1000000) throw InputError(fmt::format("--rows: {} is out of range", n));
-      const SuiteDef suite = table1Suite(o->seed, o->rows);
+      SuiteDef suite;
+      if (o->suite == "crowds") {
+        auto crowds = std::make_shared<LoadedCrowds>(loadCrowds(pedestrianDataDir(o->data)));
+        if (!crowds->error.empty()) throw InputError(crowds->error);
+        suite.name = "crowds";
+        suite.seed = o->seed;
+        for (const auto& r : crowds->recordings) suite.rows.push_back({r.name, 0, 0.0});
+        // Windows depend on the run index only; the seed does not change them.
+        suite.make = [crowds](std::size_t row, int run) { return crowdsRunScenario(crowds->recordings[row], run); };
+      } else {
+        suite = table1Suite(o->seed, o->rows);
+      }
       if (!o->svg_dir.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(o->svg_dir, ec);

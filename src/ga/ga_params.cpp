@@ -24,6 +24,19 @@ std::string GaParams::validate() const {
 
 namespace gaplan {
 
+GaParams GaParams::paper() {
+  GaParams p;
+  p.map.fitness = Fitness::kPaper;
+  p.map.gauss_height = 2.0;
+  p.map.gauss_sigma = 1.0;
+  p.map.gauss_lookahead = 4.0;
+  p.map.inflation = 0.5;
+  p.max_wait = 0;
+  p.warm_start = false;
+  p.smooth_lookahead = 0;
+  return p;
+}
+
 std::string applyGaParams(const ParamSet& set, GaParams& p) {
   for (const auto& q : set) {
     const std::string& k = q.key;

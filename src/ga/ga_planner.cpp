@@ -267,11 +267,20 @@ GenerationStats GaPlanner::generation() {
     ind.taboo_until = -1;
   }
   auto available = [&](const Individual& ind, int it) { return !ind.used && ind.taboo_until <= it; };
+  auto before = [&](int x, int y) {
+    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
+  };
+  for (int i = 0; i < n; ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.end(), before);
   for (int it = 0; it < params_.max_iter; ++it) {
-    for (int i = 0; i < n; ++i) order_[i] = i;
-    std::sort(order_.begin(), order_.end(), [&](int x, int y) {
-      return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
-    });
+    // Each iteration changes at most three paths, so the order is nearly sorted:
+    // insertion sort restores it in about linear time.
+    for (int i = 1; i < n; ++i) {
+      const int v = order_[i];
+      int j = i - 1;
+      for (; j >= 0 && before(v, order_[j]); --j) order_[j + 1] = order_[j];
+      order_[j + 1] = v;
+    }
     // 5.1: the best unused path among the n best, and its best unused partner.
     int a = -1;
     for (int r = 0; r < params_.elite; ++r) {

@@ -21,8 +21,7 @@ MadePlanner makePlanner(std::string_view name, const ParamSet& params, const Sce
   (void)scenario;
   MadePlanner m;
   if (name == "ga" || name == "ga-paper") {
-    GaParams p;
-    if (name == "ga-paper") p.map.fitness = Fitness::kPaper;
+    GaParams p = name == "ga-paper" ? GaParams::paper() : GaParams{};
     m.error = applyGaParams(params, p);
     if (m.error.empty()) m.planner = std::make_unique<GaPlanner>(p, scenario.planner.seed);
     return m;

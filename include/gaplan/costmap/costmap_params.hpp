@@ -19,19 +19,22 @@ struct CostMapParams {
   // World units per cell. 0: one robot step. Smaller is finer and slower.
   double resolution = 0.0;
   // Which fitness the map serves (see Fitness).
-  Fitness fitness = Fitness::kPaper;
+  Fitness fitness = Fitness::kSpaceTime;
   // Obstacles(p): added to every cell whose centre is inside an obstacle disc grown by
   // the robot radius and `inflation` cells. The paper's "prohibitive" cost. > 0.
   double obstacle_cost = 1000.0;
   // Extra clearance, cells, >= 0: covers the robot cutting corners between cell centres.
-  double inflation = 0.5;
-  // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge,
-  double gauss_height = 40.0;
+  double inflation = 0.3;
+  // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge.
+  // 0 by default: with the space-time fitness the prediction already keeps paths off
+  // where obstacles go, and on table1 every height > 0 cost steps and no contacts
+  // (BENCHMARKS.md, ablation). The paper's snapshot fitness needs it (GaParams::paper()).
+  double gauss_height = 0.0;
   // its width across the obstacle's motion and behind it, cells (> 0),
-  double gauss_sigma = 1.5;
+  double gauss_sigma = 1.0;
   // and its stretch ahead: sigma_ahead = gauss_sigma + gauss_lookahead x (obstacle
   // speed in cells per step). Steps, >= 0.
-  double gauss_lookahead = 6.0;
+  double gauss_lookahead = 2.0;
   // Path(p): cost of one cell of travel (times the step length, so a diagonal costs sqrt 2). >= 0.
   double step_cost = 1.0;
   // Path(p): weight of each cell's distance to the goal (the per-cell reading). >= 0.

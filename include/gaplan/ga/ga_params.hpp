@@ -31,7 +31,7 @@ struct GaParams {
   double control_spread = 0.6;
   // Waiting: a path may start after up to this many steps of waiting in place, [0, 20].
   // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
-  int max_wait = 0;
+  int max_wait = 3;
   // Chance that a mutation also changes the wait by one step, [0, 1].
   double wait_mutation = 0.3;
   // Smoothing of the returned path: shortcut the best path's cells along straight
@@ -40,9 +40,13 @@ struct GaParams {
   int smooth_lookahead = 8;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
-  bool warm_start = false;
+  bool warm_start = true;
 
   std::string validate() const;
+
+  // The paper's GA as closely as it can be read: one snapshot map with directed
+  // Gaussians, no waiting, no warm start, no smoothing of the returned path.
+  static GaParams paper();
 };
 
 }  // namespace gaplan
