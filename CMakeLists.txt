@@ -45,6 +45,23 @@ add_library(gaplan::gaplan ALIAS gaplan)
 target_link_libraries(gaplan INTERFACE ${_prev})
 
 add_subdirectory(apps)
+include(cmake/install.cmake)
+
+# Python bindings, by default when pybind11 is there. Debian's python3 unless told
+# otherwise (a pyenv python3 first on PATH has no numpy or pytest from Debian).
+option(GAPLAN_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
+if(GAPLAN_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "gaplan: pybind11 not found; the Python module is not built")
+  endif()
+endif()
 if(GAPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian packages gaplan builds and tests with, only those missing.
-# Usage: scripts/setup.sh [--browser]   (--browser adds chromium for the replay-page test)
+# Usage: scripts/setup.sh [--no-browser]   (by default also chromium, node and playwright-core
+# for the replay-page test in tests/browser; --no-browser skips them)
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev
       libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 # Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
 pkgs+=(clang-14 libclang-rt-14-dev time)
+browser=1
+for a in "$@"; do if [ "$a" = "--no-browser" ]; then browser=0; fi; done
+if [ "$browser" -eq 1 ]; then
+  pkgs+=(chromium)
+  command -v node >/dev/null 2>&1 || pkgs+=(nodejs npm)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,4 +23,10 @@ if [ "${#missing[@]}" -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# playwright-core for the browser test, from the lock file (node_modules is not committed).
+here="$(cd "$(dirname "$0")/.." && pwd)"
+if [ "$browser" -eq 1 ] && [ ! -e "$here/tests/browser/node_modules/playwright-core/package.json" ]; then
+  echo "setup: npm ci in tests/browser"
+  (cd "$here/tests/browser" && npm ci --no-audit --no-fund --loglevel=error)
 fi

@@ -9,3 +9,32 @@ gtest_discover_tests(gaplan_tests DISCOVERY_TIMEOUT 60)
 # Command-line tests: bad input, determinism, the documented examples.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:gaplan_cli>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
+find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GAPLAN_SYSTEM_PYTHON)
+  add_test(NAME render_pictures COMMAND ${GAPLAN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render/check_pictures.py
+           $<TARGET_FILE:gaplan_cli>)
+endif()
+# Skips (77) without /usr/bin/chromium, node or playwright-core (scripts/setup.sh installs them).
+add_test(NAME browser_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh $<TARGET_FILE:gaplan_cli>)
+set_tests_properties(browser_replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+if(TARGET gaplan_python AND GAPLAN_SYSTEM_PYTHON)
+  add_test(NAME python_tests COMMAND ${GAPLAN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
+           ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>")
+endif()
+if(GAPLAN_SYSTEM_PYTHON)
+  set(_doc_libs)
+  foreach(m IN LISTS GAPLAN_MODULES)
+    list(PREPEND _doc_libs $<TARGET_FILE:gaplan_${m}>)
+  endforeach()
+  add_test(NAME docs_examples COMMAND ${GAPLAN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.py
+           --gaplan $<TARGET_FILE:gaplan_cli> --python-path ${PROJECT_BINARY_DIR}/python
+           --include ${PROJECT_SOURCE_DIR}/include --libs "${_doc_libs}" ${PROJECT_SOURCE_DIR}/docs)
+  set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+endif()

@@ -28,3 +28,7 @@
 #include "gaplan/io/result_io.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "gaplan/render/charts.hpp"
+#include "gaplan/render/recorder.hpp"
+#include "gaplan/render/replay_html.hpp"
+#include "gaplan/render/run_svg.hpp"

@@ -125,12 +125,12 @@ std::string benchSvg(const BenchResult& result) {
       bars[0][p][ri] = {meanOf(steps), meanOf(steps) + sampleStd(steps), true};
       bars[1][p][ri] = {meanOf(coll), meanOf(coll) + sampleStd(coll), true};
       const Timing t = timingOf(ms);
-      bars[2][p][ri] = {t.median, t.p99, true};
+      bars[2][p][ri] = {t.median, std::numeric_limits<double>::quiet_NaN(), true};  // p99 would dwarf it
     }
   }
 
   const char* titles[3] = {"average steps", "average collisions", "planning time, median (ms)"};
-  const char* whiskers[3] = {"+1 sample std", "+1 sample std", "p99"};
+  
   const double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
   const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70;
   const std::string title = fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
@@ -144,8 +144,8 @@ std::string benchSvg(const BenchResult& result) {
                      num(lx), svg::series(p), num(lx + 22), svg::escape(result.planners[p].name));
     lx += 40 + 7.5 * static_cast<double>(result.planners[p].name.size());
   }
-  o += fmt::format("<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: {} / {} / {}</text>\n", num(lx + 10),
-                   whiskers[0], whiskers[1], whiskers[2]);
+  o += fmt::format("<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: +1 sample std over the runs</text>\n",
+                   num(lx + 10));
   if (np == 0 || nr == 0) {
     o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left), num(top + 40));
     return o + svg::footer();

@@ -15,8 +15,8 @@ namespace gaplan {
 std::string convergenceSvg(const std::vector<GenerationStats>& history, std::string_view title);
 
 // One panel each for average steps, average collisions and median planning time
-// (ms); per row of the suite, one bar per planner (whiskers: sample std for steps
-// and collisions, p99 for time).
+// (ms); per row of the suite, one bar per planner (whiskers: + one sample std for
+// steps and collisions).
 std::string benchSvg(const BenchResult& result);
 
 }  // namespace gaplan
