@@ -22,7 +22,8 @@ void addGen(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
-  sub->add_option("--suite", o->suite, "Suite name (table1, crowds)")->check(CLI::IsMember({"table1", "crowds"}));
+  sub->add_option("--suite", o->suite, "Suite name (table1, crowds, scale)")
+      ->check(CLI::IsMember({"table1", "crowds", "scale"}));
   sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed");
@@ -38,7 +39,8 @@ void addGen(CLI::App& app, Action& action) {
         fmt::print("{}\n", scenarioToJson(crowdsRunScenario(*rec.recording, o->run)));
         return 0;
       }
-      const Scenario s = table1Scenario(o->obstacles, o->seed, o->run);
+      const Scenario s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
+                                             : table1Scenario(o->obstacles, o->seed, o->run);
       fmt::print("{}\n", scenarioToJson(s));
       return 0;
     };

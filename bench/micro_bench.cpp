@@ -56,6 +56,20 @@ void BM_PlanningCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanningCycle)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
 
+// A whole 89-step crossing in a world of N obstacles at density 0.04: the cost
+// must follow what the robot sees, not N (the spatial index).
+void BM_Crossing(benchmark::State& state) {
+  const Scenario s = scaleScenario(static_cast<int>(state.range(0)), 1, 0);
+  for (auto _ : state) {
+    GaPlanner ga;
+    const RunResult r = simulate(s, ga);
+    benchmark::DoNotOptimize(r.steps);
+    state.counters["steps"] = r.steps;
+    state.counters["plan_ms_median"] = timingOf(r.plan_ms).median;
+  }
+}
+BENCHMARK(BM_Crossing)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 }  // namespace gaplan
 

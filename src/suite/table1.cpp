@@ -54,3 +54,36 @@ Scenario table1Scenario(int obstacles, std::uint64_t seed, int run) {
 }
 
 }  // namespace gaplan
+
+namespace gaplan {
+
+Scenario scaleScenario(int obstacles, std::uint64_t seed, int run) {
+  Scenario s = table1Scenario(0, seed, run);
+  s.name = fmt::format("scale-n{}-seed{}-run{}", obstacles, seed, run);
+  constexpr double kDensity = 0.04;
+  const double radius = std::sqrt(kDensity * 10000.0 / (80 * std::numbers::pi));  // table1's medium row
+  const double side = std::max(100.0, std::sqrt(obstacles * std::numbers::pi * radius * radius / kDensity));
+  s.world.bounds = {{0.0, 0.0}, {side, side}};
+  const Vec2 mid{side / 2, side / 2};
+  s.robot.start = mid - Vec2{44.5, 0.0};
+  s.robot.goal = mid + Vec2{44.5, 0.0};
+  Rng rng(Rng::mix(seed, 0x5ca1e, static_cast<std::uint64_t>(run)));
+  s.obstacles.reserve(static_cast<std::size_t>(obstacles));
+  for (int i = 0; i < obstacles; ++i) {
+    Vec2 c;
+    do {
+      c = {rng.uniform(0.0, side), rng.uniform(0.0, side)};
+    } while (distance(c, s.robot.start) < radius + 2.0 || distance(c, s.robot.goal) < radius + 2.0);
+    const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    const double speed = rng.uniform(0.2, 0.6);
+    Obstacle o;
+    o.id = i + 1;
+    o.radius = radius;
+    o.position = c;
+    o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
+    s.obstacles.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace gaplan

@@ -60,33 +60,33 @@ void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& w
   ny_ = std::max(1, static_cast<int>(std::ceil(size.y / cell_)));
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
   start_.assign(cells + 1, 0);
-  // Two passes (count, then fill) keep the layout flat and the rebuild allocation-free
-  // once the buffers have grown.
-  for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1) {
-      for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-      items_.resize(start_[cells]);
-      cursor_.assign(start_.begin(), start_.end() - 1);
+  // Each obstacle's cell range once, then two passes over them (count, then fill):
+  // the layout stays flat and the rebuild allocation-free once the buffers have grown.
+  ranges_.resize(obstacles.size());
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    Box box;
+    if (!windowBox(obstacles[i], world, t0, t0 + window, box)) {
+      ranges_[i] = {1, 0, 0, 0};  // empty: x0 > x1
+      continue;
     }
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      Box box;
-      if (!windowBox(obstacles[i], world, t0, t0 + window, box)) continue;
-      const int x0 = cellX(box.lo.x), x1 = cellX(box.hi.x);
-      const int y0 = cellY(box.lo.y), y1 = cellY(box.hi.y);
-      for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) {
-          const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-          if (pass == 0) {
-            ++start_[c + 1];
-          } else {
-            items_[cursor_[c]++] = static_cast<std::uint32_t>(i);
-          }
-        }
-      }
-    }
+    ranges_[i] = {cellX(box.lo.x), cellX(box.hi.x), cellY(box.lo.y), cellY(box.hi.y)};
   }
-  stamp_.assign(obstacles.size(), 0);
-  query_id_ = 0;
+  for (const auto& r : ranges_)
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x) ++start_[static_cast<std::size_t>(y) * nx_ + x + 1];
+  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  items_.resize(start_[cells]);
+  cursor_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < ranges_.size(); ++i) {
+    const auto& r = ranges_[i];
+    for (int y = r[2]; y <= r[3]; ++y)
+      for (int x = r[0]; x <= r[1]; ++x)
+        items_[cursor_[static_cast<std::size_t>(y) * nx_ + x]++] = static_cast<std::uint32_t>(i);
+  }
+  if (stamp_.size() != obstacles.size()) {
+    stamp_.assign(obstacles.size(), 0);
+    query_id_ = 0;
+  }
   built_ = true;
 }
 

@@ -15,3 +15,12 @@ double table1Density(int obstacles);
 Scenario table1Scenario(int obstacles, std::uint64_t seed, int run);
 
 }  // namespace gaplan
+
+namespace gaplan {
+
+// The scaling suite: the table1 crossing (89 steps, through the middle of the world)
+// in a square world grown so that `obstacles` discs of the medium row's radius keep
+// density 0.04. Only the few near the robot matter; the rest test the spatial index.
+Scenario scaleScenario(int obstacles, std::uint64_t seed, int run);
+
+}  // namespace gaplan

@@ -6,6 +6,7 @@
 // that cost is shared by the steps, so a run's cost follows what the robot sees,
 // not how many obstacles exist.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -40,6 +41,7 @@ class ObstacleIndex {
   mutable std::vector<std::uint32_t> stamp_;  // per obstacle: last query that returned it
   mutable std::uint32_t query_id_ = 0;
   std::vector<std::uint32_t> cursor_;  // scratch for building
+  std::vector<std::array<int, 4>> ranges_;  // per obstacle: x0, x1, y0, y1 cells
 };
 
 }  // namespace gaplan
