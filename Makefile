@@ -11,10 +11,15 @@ build: setup
 	@cmake --preset release >/dev/null
 	@cmake --build --preset release -j $(JOBS)
 
-# Builds Release and runs the main job on the embedded default scenario.
+# Builds Release and runs the main job: the GA across the paper's medium-density
+# scenario (run 0 of the table1 row with 80 obstacles), writing a picture, a replay
+# page and a trace under out/.
 run: build
 	@mkdir -p out
-	$(BUILD)/release/apps/gaplan demo --trace out/demo-trace.jsonl --svg out/demo.svg
+	@$(BUILD)/release/apps/gaplan gen --suite table1 --obstacles 80 --seed 1 --run 0 > out/demo-scenario.json
+	@$(BUILD)/release/apps/gaplan run out/demo-scenario.json --svg out/demo.svg --html out/demo.html \
+	  --trace out/demo-trace.jsonl --convergence-svg out/demo-convergence.svg
+	@echo "wrote out/demo.svg (picture), out/demo.html (replay page), out/demo-convergence.svg, out/demo-trace.jsonl"
 
 # Builds and runs every test with ctest.
 test: build
