@@ -96,7 +96,16 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
   }
   o += "</g>\n";
 
-  // At the cost map's step: the obstacles then, the robot then and its plan.
+  // The robot's path, each step coloured by its time.
+  o += "<g class=\"robot-path\" stroke-width=\"2.6\" stroke-linecap=\"round\">\n";
+  for (int k = 0; k < n; ++k) {
+    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
+    o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\"/>\n", num(f.px(st.robot.x)),
+                     num(f.py(st.robot.y)), num(f.px(st.next.x)), num(f.py(st.next.y)),
+                     svg::viridis(n > 1 ? static_cast<double>(k) / (n - 1) : 0.0));
+  }
+  o += "</g>\n";
+  // At the cost map's step: the obstacles then, the robot then and its plan (over the path).
   if (map) {
     const double tm = map->step * s.time_step;
     o += "<g class=\"map-step\">\n";
@@ -122,15 +131,6 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
     o += "</g>\n";
   }
 
-  // The robot's path, each step coloured by its time.
-  o += "<g class=\"robot-path\" stroke-width=\"2.6\" stroke-linecap=\"round\">\n";
-  for (int k = 0; k < n; ++k) {
-    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
-    o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\"/>\n", num(f.px(st.robot.x)),
-                     num(f.py(st.robot.y)), num(f.px(st.next.x)), num(f.py(st.next.y)),
-                     svg::viridis(n > 1 ? static_cast<double>(k) / (n - 1) : 0.0));
-  }
-  o += "</g>\n";
   o += "<g class=\"contacts\" stroke=\"#e00000\" stroke-width=\"1.8\" fill=\"none\">\n";
   for (const RecordedStep& st : rec.steps) {
     if (!st.contact) continue;
