@@ -68,5 +68,15 @@ def s(o):
     return o
 print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'
   check "bench --jobs 1 and --jobs 2 agree" '[ -s "$tmp/b1.json" ] && [ "$(python3 -c "$strip" "$tmp/b1.json")" = "$(python3 -c "$strip" "$tmp/b2.json")" ]'
+  # Shards merge into exactly the unsharded result (timings aside).
+  "$g" bench --runs 3 --rows 20,80 --planner ga,straight --json "$tmp/all.json" --quiet > /dev/null
+  "$g" bench --runs 3 --rows 20,80 --planner ga,straight --shard 0/2 --json "$tmp/s0.json" --quiet > /dev/null
+  "$g" bench --runs 3 --rows 20,80 --planner ga,straight --shard 1/2 --json "$tmp/s1.json" --quiet > /dev/null
+  "$g" merge "$tmp/s1.json" "$tmp/s0.json" > "$tmp/merged.json"
+  check "merge of shards equals the whole sweep" '[ -s "$tmp/merged.json" ] && [ "$(python3 -c "$strip" "$tmp/all.json")" = "$(python3 -c "$strip" "$tmp/merged.json")" ]'
+  "$g" merge "$tmp/s0.json" "$tmp/s0.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "merge refuses a shard twice" '[ $rc -eq 2 ] && grep -q "^error: merge: run 0" "$tmp/err" && [ ! -s "$tmp/out" ]'
+  "$g" merge "$tmp/missing.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "merge of a missing file: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err"'
 fi
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }
