@@ -34,6 +34,7 @@ GaParams GaParams::paper() {
   p.max_wait = 0;
   p.warm_start = false;
   p.smooth_lookahead = 0;
+  p.safety_filter = false;
   return p;
 }
 
@@ -52,6 +53,8 @@ std::string applyGaParams(const ParamSet& set, GaParams& p) {
     else if (k == "control_spread") e = readNumber(q, 0, 1, p.control_spread);
     else if (k == "warm_start") e = readBool(q, p.warm_start);
     else if (k == "max_wait") e = readInt(q, 0, 20, p.max_wait);
+    else if (k == "safety_filter") e = readBool(q, p.safety_filter);
+    else if (k == "safety_margin") e = readNumber(q, 0, 10, p.safety_margin);
     else if (k == "smooth_lookahead") e = readInt(q, 0, 1000, p.smooth_lookahead);
     else if (k == "wait_mutation") e = readNumber(q, 0, 1, p.wait_mutation);
     else if (k == "size") e = readInt(q, 0, 1001, m.size);

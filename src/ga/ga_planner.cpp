@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gaplan/geometry/bezier.hpp"
+#include "gaplan/planning/safety.hpp"
 
 namespace gaplan {
 
@@ -424,6 +425,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, Plan& out) {
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path);
+  if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24}, out.path);
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());
   previous_delay_ = b.delay;

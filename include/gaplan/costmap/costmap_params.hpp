@@ -24,7 +24,7 @@ struct CostMapParams {
   // the robot radius and `inflation` cells. The paper's "prohibitive" cost. > 0.
   double obstacle_cost = 1000.0;
   // Extra clearance, cells, >= 0: covers the robot cutting corners between cell centres.
-  double inflation = 0.3;
+  double inflation = 0.2;
   // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge.
   // 0 by default: with the space-time fitness the prediction already keeps paths off
   // where obstacles go, and on table1 every height > 0 cost steps and no contacts
@@ -45,9 +45,11 @@ struct CostMapParams {
   double border_weight = 1.0;
   // Space-time fitness: predicted discs grow by this many cells per step of lookahead
   // (the prediction's uncertainty), >= 0,
-  double prediction_growth = 0.05;
+  double prediction_growth = 0.02;
   // and the map holds this many time layers (cells beyond use the last). 0: S / 2 + 2.
-  int layers = 0;
+  // 10 by default: predictions further ahead are too unsure to plan around, and fewer
+  // layers are faster (BENCHMARKS.md).
+  int layers = 10;
 
   // Empty when valid, else the name of the bad field and why.
   std::string validate() const;

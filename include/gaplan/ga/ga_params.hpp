@@ -38,6 +38,12 @@ struct GaParams {
   // lines wherever that does not raise its map cost (8-connected cells zigzag; the
   // robot need not). Up to this many cells ahead, [0, 1000]; 0 turns it off.
   int smooth_lookahead = 8;
+  // Safety filter: check the first step exactly (swept against the visible obstacles'
+  // constant-velocity prediction) and replace it by the nearest admissible step when it
+  // would touch one (include/gaplan/planning/safety.hpp). Off in GaParams::paper().
+  bool safety_filter = true;
+  // Clearance the filter demands, in robot steps, [0, 10].
+  double safety_margin = 0.05;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

@@ -1,0 +1,31 @@
+#pragma once
+// A one-step safety filter for any planner: the receding horizon executes only the
+// first step of a plan, so that step alone is checked exactly (swept, against the
+// constant-velocity prediction of every visible obstacle) and, when it would touch
+// one, replaced by the admissible step closest to it.
+
+#include <vector>
+
+#include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/observation.hpp"
+
+namespace gaplan {
+
+struct SafetyParams {
+  // Extra clearance demanded of the first step, in robot steps (>= 0).
+  double margin = 0.05;
+  // Candidate headings tried when the planned step is unsafe (>= 4).
+  int headings = 24;
+};
+
+// True when the straight move robot -> to over one time step keeps every visible
+// obstacle (moving at its observed velocity) farther than radii + margin.
+bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin);
+
+// Checks path[1]; when unsafe, replaces the plan by {robot, best admissible step}
+// (waiting, shorter or turned steps, nearest to the planned point; when nothing is
+// admissible, the one that keeps the largest clearance). Returns true when it changed
+// the plan. Allocates nothing when the path already has capacity for two points.
+bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path);
+
+}  // namespace gaplan

@@ -1,0 +1,64 @@
+#include "gaplan/planning/safety.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "gaplan/geometry/sweep.hpp"
+
+namespace gaplan {
+namespace {
+
+// Smallest gap to any visible obstacle over the move (negative: overlap).
+double stepClearance(const PlanningProblem& pr, Vec2 to) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : pr.obstacles) {
+    const Vec2 d0 = o.position - pr.robot;
+    const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
+    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius);
+  }
+  return best;
+}
+
+}  // namespace
+
+bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin) {
+  return stepClearance(pr, to) > margin * pr.step();
+}
+
+bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {
+  if (path.size() < 2 || pr.obstacles.empty()) return false;
+  const Vec2 planned = path[1];
+  if (stepIsSafe(pr, planned, params.margin)) return false;
+  const double step = pr.step();
+  Vec2 best = pr.robot;
+  double best_dist = std::numeric_limits<double>::infinity();
+  Vec2 fallback = pr.robot;
+  double fallback_clear = stepClearance(pr, pr.robot);
+  auto consider = [&](Vec2 to) {
+    if (!pr.bounds.contains(to)) return;
+    const double clear = stepClearance(pr, to);
+    if (clear > params.margin * step) {
+      const double d = distance(to, planned);
+      if (d < best_dist) {
+        best_dist = d;
+        best = to;
+      }
+    } else if (clear > fallback_clear) {
+      fallback_clear = clear;
+      fallback = to;
+    }
+  };
+  consider(pr.robot);  // waiting
+  for (const double frac : {1.0, 0.5}) {
+    for (int h = 0; h < params.headings; ++h) {
+      const double a = 2.0 * std::numbers::pi * h / params.headings;
+      consider(pr.robot + Vec2{std::cos(a), std::sin(a)} * (step * frac));
+    }
+  }
+  path.resize(2);
+  path[1] = std::isfinite(best_dist) ? best : fallback;
+  return true;
+}
+
+}  // namespace gaplan
