@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Reproduces every number in BENCHMARKS.md into out/bench/ (about 10 minutes on 2 cores).
+# Usage: scripts/benchmarks.sh [BUILD_DIR]   (default build/release; run `make build` first)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+b=${1:-build/release}
+g=$b/apps/gaplan
+out=out/bench
+mkdir -p "$out"
+all=ga,ga-paper,straight,astar,dwa,vo,oracle
+{ uname -srm; lscpu | grep -E 'Model name|^CPU\(s\)'; g++ --version | head -1; git rev-parse --short HEAD; } > "$out/machine.txt"
+
+# Table 1 on a seed no default was tuned on (tuning used seed 1), every planner.
+$g bench --suite table1 --runs 30 --seed 2026 --planner $all --jobs 2 --quiet \
+  --json "$out/table1.json" --svg "$out/svg" --convergence > "$out/table1.txt"
+# The same on the tuning seed and one more, GA only.
+for s in 1 7; do
+  $g bench --suite table1 --runs 30 --seed $s --planner ga,ga-paper --jobs 2 --quiet > "$out/table1-seed$s.txt"
+done
+# Real crowds.
+$g bench --suite crowds --runs 30 --planner $all --jobs 2 --quiet --json "$out/crowds.json" --svg "$out/svg" \
+  > "$out/crowds.txt"
+# Ablation: paper fitness vs space-time, with and without each addition.
+abl=ga,ga:fitness=paper,ga:warm_start=false,ga:max_wait=0,ga:smooth_lookahead=0,ga:safety_filter=false
+abl=$abl,ga:warm_start=false:max_wait=0:smooth_lookahead=0:safety_filter=false,ga-paper
+$g bench --suite table1 --runs 30 --seed 2026 --planner $abl --jobs 2 --quiet > "$out/ablation-table1.txt"
+$g bench --suite crowds --runs 30 --planner $abl --jobs 2 --quiet > "$out/ablation-crowds.txt"
+# Speed: the whole suite, GA alone, and the micro-benchmarks (medians of 5).
+/usr/bin/time -f "%e s wall" $g bench --suite table1 --runs 30 --seed 2026 --planner ga --jobs 2 --quiet \
+  > /dev/null 2> "$out/suite-time.txt"
+$b/bench/gaplan_microbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  > "$out/micro.txt" 2>&1
+echo "wrote $out/"
