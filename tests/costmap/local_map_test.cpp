@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gaplan/costmap/local_map.hpp"
+
+namespace gaplan {
+namespace {
+
+// The paper setup: robot at (5.5, 50), goal (94.5, 50), one-unit steps, range 15.
+PlanningProblem paperProblem(std::span<const ObservedObstacle> obs = {}) {
+  PlanningProblem pr;
+  pr.robot = {5.5, 50};
+  pr.goal.position = {94.5, 50};
+  pr.bounds = {{0, 0}, {100, 100}};
+  pr.obstacles = obs;
+  return pr;
+}
+
+CostMapParams paperMap() {
+  CostMapParams p;
+  p.fitness = Fitness::kPaper;
+  p.gauss_height = 5.0;
+  p.gauss_sigma = 1.0;
+  p.gauss_lookahead = 2.0;
+  p.inflation = 0.2;
+  return p;
+}
+
+TEST(LocalMap, SizeCoversTheSensorRangeAndCentreIsTheRobot) {
+  LocalMap m;
+  m.build(paperProblem(), paperMap());
+  EXPECT_EQ(m.size(), 31);  // 2 * ceil(15 / 1) + 1
+  EXPECT_EQ(m.centre(), (Cell{15, 15}));
+  EXPECT_EQ(m.toWorld(m.centre()), (Vec2{5.5, 50}));
+  EXPECT_EQ(m.layers(), 1);
+}
+
+TEST(LocalMap, BorderPenaltyIsTheEndCellsDistanceToTheGoal) {
+  LocalMap m;
+  m.build(paperProblem(), paperMap());
+  // Cell (30, 15) is at (20.5, 50): 74 from the goal.
+  EXPECT_FLOAT_EQ(m.endCost({30, 15}), 74.0f);
+  // Cell (30, 0) is at (20.5, 35): hypot(74, 15).
+  EXPECT_FLOAT_EQ(m.endCost({30, 0}), static_cast<float>(std::hypot(74.0, 15.0)));
+  EXPECT_EQ(m.bestEnd(), (Cell{30, 15}));
+  EXPECT_FALSE(m.goalCell());
+}
+
+TEST(LocalMap, CellsOutsideTheWorldCostAsWalls) {
+  LocalMap m;
+  m.build(paperProblem(), paperMap());
+  // x index 9 is at world x = -0.5 (outside); index 10 at 0.5 (inside).
+  EXPECT_FLOAT_EQ(m.cost(0, {9, 15}), 1000.0f);
+  EXPECT_FLOAT_EQ(m.cost(0, {10, 15}), 0.0f);
+}
+
+TEST(LocalMap, ObstacleTermsHandWorked) {
+  // A still disc of radius 1.26 three cells ahead: grown radius 1.26 + 0.2 = 1.46.
+  const ObservedObstacle o{1, {8.5, 50}, {0, 0}, 1.26};
+  LocalMap m;
+  m.build(paperProblem({&o, 1}), paperMap());
+  const Cell c{18, 15};
+  EXPECT_FLOAT_EQ(m.cost(0, c), 1005.0f);                // inside: Obstacles + the Gaussian's peak
+  EXPECT_FLOAT_EQ(m.cost(0, {19, 16}), 1005.0f);         // sqrt 2 = 1.414 < 1.46
+  // Two cells away: 0.54 beyond the edge, behind (a still disc points along +x):
+  // 5 exp(-0.54^2 / 2) = 4.3212...
+  EXPECT_NEAR(m.cost(0, {16, 15}), 5.0 * std::exp(-0.54 * 0.54 / 2.0), 1e-5);
+  EXPECT_FLOAT_EQ(m.cost(0, {4, 15}), 1000.0f);  // a wall, untouched by the far disc
+  EXPECT_FLOAT_EQ(m.cost(0, {15, 0}), 0.0f);     // beyond 3 sigma
+}
+
+TEST(LocalMap, GaussianIsStretchedAlongTheVelocity) {
+  // Moving +x at 0.5 cells per step: sigma ahead = 1 + 2 x 0.5 = 2, behind 1.
+  const ObservedObstacle o{1, {5.5 + 6, 50}, {0.5, 0}, 1.0};
+  LocalMap m;
+  m.build(paperProblem({&o, 1}), paperMap());
+  const double rho = 3.0 - 1.2;  // three cells from the centre, minus the grown radius
+  EXPECT_NEAR(m.cost(0, {24, 15}), 5.0 * std::exp(-rho * rho / (2 * 4.0)), 1e-5);  // ahead
+  EXPECT_NEAR(m.cost(0, {18, 15}), 5.0 * std::exp(-rho * rho / 2.0), 1e-5);        // behind
+  EXPECT_NEAR(m.cost(0, {21, 18}), 5.0 * std::exp(-rho * rho / 2.0), 1e-5);        // beside
+}
+
+TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
+  // Ten cells ahead, coming at one cell per step.
+  const ObservedObstacle o{1, {15.5, 50}, {-1.0, 0}, 0.5};
+  CostMapParams p = paperMap();
+  p.fitness = Fitness::kSpaceTime;
+  p.gauss_height = 0.0;
+  p.prediction_growth = 0.0;
+  p.layers = 10;
+  LocalMap m;
+  m.build(paperProblem({&o, 1}), p);
+  EXPECT_EQ(m.layers(), 10);
+  EXPECT_FLOAT_EQ(m.cost(0, {25, 15}), 1000.0f);  // now at offset 10
+  EXPECT_FLOAT_EQ(m.cost(4, {21, 15}), 1000.0f);  // at step 4 at offset 6
+  EXPECT_FLOAT_EQ(m.cost(4, {20, 15}), 0.0f);     // 1 > 0.5 + 0.2 from it
+  // Layer l is filled only where a path can be by then: l + 2 cells around the centre.
+  EXPECT_EQ(m.layerWindow(4), 6);
+  EXPECT_EQ(m.layerWindow(0), 15);
+  EXPECT_EQ(m.layerAt(0.4), 0);
+  EXPECT_EQ(m.layerAt(2.6), 3);
+  EXPECT_EQ(m.layerAt(40.0), 9);
+}
+
+TEST(LocalMap, PathCostHandWorked) {
+  LocalMap m;
+  m.build(paperProblem(), paperMap());
+  // Three straight cells and one diagonal on an empty map: 3 + sqrt 2 of travel, then
+  // the end cell (19, 16) at (9.5, 51): hypot(85, 1) from the goal.
+  const std::vector<Cell> path{{15, 15}, {16, 15}, {17, 15}, {18, 15}, {19, 16}};
+  EXPECT_NEAR(m.pathCost(path), 3.0 + std::sqrt(2.0) + std::hypot(85.0, 1.0), 1e-4);
+  // Waiting two steps first costs two more steps.
+  EXPECT_NEAR(m.pathCost(path, 2), 5.0 + std::sqrt(2.0) + std::hypot(85.0, 1.0), 1e-4);
+}
+
+TEST(LocalMap, APathThatReachesTheGoalStopsThere) {
+  PlanningProblem pr = paperProblem();
+  pr.robot = {90.5, 50};
+  LocalMap m;
+  m.build(pr, paperMap());
+  ASSERT_TRUE(m.goalCell());
+  EXPECT_EQ(*m.goalCell(), (Cell{19, 15}));
+  EXPECT_FLOAT_EQ(m.endCost(*m.goalCell()), 0.0f);
+  std::vector<Cell> path{{15, 15}};
+  for (int x = 16; x <= 30; ++x) path.push_back({x, 15});
+  EXPECT_NEAR(m.pathCost(path), 4.0, 1e-9);  // the cells after the goal do not count
+  EXPECT_EQ(m.effectiveLength(path), 5u);
+}
+
+}  // namespace
+}  // namespace gaplan

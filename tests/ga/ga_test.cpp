@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include "gaplan/geometry/bezier.hpp"
+#include "gaplan/ga/ga_planner.hpp"
+#include "gaplan/suite/table1.hpp"
+
+namespace gaplan {
+namespace {
+
+struct Busy {
+  Scenario s = table1Scenario(200, 5, 1);
+  std::vector<ObservedObstacle> visible;
+  PlanningProblem pr;
+  Busy() {
+    pr.robot = {50, 50};
+    pr.bounds = s.world.bounds;
+    pr.goal.position = s.robot.goal;
+    for (const auto& o : s.obstacles)
+      if (distance(o.position, pr.robot) < 16) visible.push_back({o.id, o.position, o.velocity, o.radius});
+    pr.obstacles = visible;
+  }
+};
+
+void expectValidPath(const std::vector<Cell>& p, const LocalMap& m) {
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p.front(), m.centre());
+  EXPECT_TRUE(isEightConnected(p));
+  for (const Cell c : p) EXPECT_TRUE(m.inside(c));
+}
+
+TEST(Ga, InitialPopulationIsValidBezierPaths) {
+  Busy b;
+  GaPlanner ga(GaParams{}, 3);
+  ga.initialise(b.pr);
+  ASSERT_EQ(ga.population().size(), 40u);
+  for (const auto& ind : ga.population()) {
+    expectValidPath(ind.cells, *ga.localMap());
+    const Cell e = ind.cells.back();
+    EXPECT_TRUE(ga.localMap()->isBorder(e) || (ga.localMap()->goalCell() && e == *ga.localMap()->goalCell()));
+    EXPECT_DOUBLE_EQ(ind.cost, ga.localMap()->pathCost(ind.cells, ind.delay));
+  }
+}
+
+TEST(Ga, CrossoverAndMutationKeepPathsContinuousAndInside) {
+  Busy b;
+  GaPlanner ga(GaParams{}, 4);
+  ga.initialise(b.pr);
+  const auto& pop = ga.population();
+  std::vector<Cell> c1, c2, m;
+  int crossed = 0, mutated = 0;
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    for (std::size_t j = i + 1; j < pop.size(); ++j) {
+      if (ga.crossover(pop[i].cells, pop[j].cells, c1, c2)) {
+        ++crossed;
+        expectValidPath(c1, *ga.localMap());
+        expectValidPath(c2, *ga.localMap());
+        // Children end where their parents did, swapped.
+        EXPECT_TRUE(c1.back() == pop[j].cells.back() || c1.back() == pop[i].cells.back());
+      }
+    }
+    if (ga.mutate(pop[i].cells, m)) {
+      ++mutated;
+      expectValidPath(m, *ga.localMap());
+      EXPECT_EQ(m.back(), pop[i].cells.back());  // mutation keeps both ends
+    }
+  }
+  EXPECT_GT(crossed, 10);
+  EXPECT_GT(mutated, 30);
+}
+
+TEST(Ga, TheSharedStartIsNoCutPoint) {
+  Busy b;
+  GaPlanner ga(GaParams{}, 4);
+  ga.initialise(b.pr);
+  const Cell c = ga.localMap()->centre();
+  // One path east, one west: only the centre in common.
+  std::vector<Cell> east{c}, west{c}, c1, c2;
+  appendLine(c, {30, c.y}, east);
+  appendLine(c, {0, c.y}, west);
+  EXPECT_FALSE(ga.crossover(east, west, c1, c2));
+  // Crossing paths (east and north-east through (20, 15)) do cross over.
+  std::vector<Cell> bend{c};
+  appendLine(c, {20, c.y}, bend);
+  appendLine({20, c.y}, {30, 25}, bend);
+  ASSERT_TRUE(ga.crossover(east, bend, c1, c2));
+}
+
+TEST(Ga, NeverWorseThanItsBestInitialPathAndMinNeverRises) {
+  Busy b;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    GaPlanner ga(GaParams{}, seed);
+    ga.initialise(b.pr);
+    double best0 = ga.best().cost;
+    double last = best0;
+    for (int g = 0; g < 25; ++g) {
+      const GenerationStats st = ga.generation();
+      EXPECT_LE(st.min, last);
+      EXPECT_LE(st.mean * 1.0, 1e12);
+      last = st.min;
+    }
+    EXPECT_LE(ga.best().cost, best0);
+    Plan plan;
+    ga.reset(seed);
+    ga.plan(b.pr, plan);
+    ASSERT_EQ(plan.history.size(), 26u);  // the initial population and 25 generations
+    EXPECT_LE(plan.history.back().min, plan.history.front().min);
+    EXPECT_EQ(plan.path.front(), b.pr.robot);
+    for (std::size_t k = 1; k < plan.path.size(); ++k)
+      EXPECT_LE(distance(plan.path[k - 1], plan.path[k]), b.pr.step() + 1e-9);
+  }
+}
+
+TEST(Ga, SameSeedSamePlan) {
+  Busy b;
+  GaPlanner a(GaParams{}, 9), c(GaParams{}, 9);
+  Plan pa, pc;
+  a.plan(b.pr, pa);
+  c.plan(b.pr, pc);
+  EXPECT_EQ(pa.path, pc.path);
+  EXPECT_EQ(pa.cost, pc.cost);
+}
+
+TEST(Ga, ParamsAreValidatedByName) {
+  GaParams p;
+  EXPECT_EQ(applyGaParams({{"population", 3.0}}, p), "population: must be in [4, 1000]");
+  EXPECT_EQ(applyGaParams({{"fitness", std::string("nope")}}, p), "fitness: must be \"paper\" or \"spacetime\"");
+  EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p), "populaton: unknown parameter of planner ga");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be in [1, population]");
+  p = GaParams{};
+  EXPECT_TRUE(applyGaParams({{"population", 20.0}, {"warm_start", false}}, p).empty());
+  EXPECT_EQ(p.population, 20);
+  EXPECT_FALSE(p.warm_start);
+}
+
+}  // namespace
+}  // namespace gaplan
