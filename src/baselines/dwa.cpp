@@ -49,19 +49,13 @@ void DwaPlanner::reset(std::uint64_t) { last_velocity_ = Vec2{}; }
 bool DwaPlanner::plan(const PlanningProblem& pr, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
-  Vec2 dir;
-  double dist = 0.0;
-  if (pr.goal.knowledge == GoalKnowledge::kPosition) {
-    dir = pr.goal.position - pr.robot;
-    dist = norm(dir);
-    if (dist > 0) dir = dir / dist;
-  } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
-    dir = pr.goal.bearing;
-    dist = std::numeric_limits<double>::infinity();
-  } else {
+  const auto heading = goalHeading(pr);
+  if (!heading) {
     last_velocity_ = Vec2{};
     return false;
   }
+  const Vec2 dir = heading->dir;
+  const double dist = heading->distance;
   if (dist == 0.0) {
     last_velocity_ = Vec2{};
     return true;

@@ -48,18 +48,10 @@ bool VoPlanner::plan(const PlanningProblem& pr, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   chosen_ = preferred_ = Vec2{};
-  Vec2 dir;
-  double dist = 0.0;
-  if (pr.goal.knowledge == GoalKnowledge::kPosition) {
-    dir = pr.goal.position - pr.robot;
-    dist = norm(dir);
-    if (dist > 0) dir = dir / dist;
-  } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
-    dir = pr.goal.bearing;
-    dist = std::numeric_limits<double>::infinity();
-  } else {
-    return false;  // nothing to head for
-  }
+  const auto heading = goalHeading(pr);
+  if (!heading) return false;  // nothing to head for
+  const Vec2 dir = heading->dir;
+  const double dist = heading->distance;
   if (dist == 0.0) return true;
   // At max_speed towards the goal, slowing so as to stop on it.
   const double pref_speed = std::min(pr.max_speed, dist / pr.time_step);

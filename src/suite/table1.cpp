@@ -8,6 +8,30 @@
 #include "gaplan/geometry/random.hpp"
 
 namespace gaplan {
+namespace {
+
+// n discs of one radius, centres uniform in the world but not within radius + 2 of
+// the start or the goal, heading uniform, speed uniform in [0.2, 0.6].
+void addMovingDiscs(Scenario& s, int n, double radius, Rng& rng) {
+  const Bounds& b = s.world.bounds;
+  s.obstacles.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    Vec2 c;
+    do {
+      c = {rng.uniform(b.min.x, b.max.x), rng.uniform(b.min.y, b.max.y)};
+    } while (distance(c, s.robot.start) < radius + 2.0 || distance(c, s.robot.goal) < radius + 2.0);
+    const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    const double speed = rng.uniform(0.2, 0.6);
+    Obstacle o;
+    o.id = i + 1;
+    o.radius = radius;
+    o.position = c;
+    o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
+    s.obstacles.push_back(o);
+  }
+}
+
+}  // namespace
 
 double table1Density(int obstacles) {
   switch (obstacles) {
@@ -35,27 +59,9 @@ Scenario table1Scenario(int obstacles, std::uint64_t seed, int run) {
   // Total disc area over world area is the density.
   const double radius = std::sqrt(density * 10000.0 / (obstacles * std::numbers::pi));
   Rng rng(Rng::mix(seed, static_cast<std::uint64_t>(obstacles), static_cast<std::uint64_t>(run)));
-  s.obstacles.reserve(static_cast<std::size_t>(obstacles));
-  for (int i = 0; i < obstacles; ++i) {
-    Vec2 c;
-    do {
-      c = {rng.uniform(0.0, 100.0), rng.uniform(0.0, 100.0)};
-    } while (distance(c, s.robot.start) < radius + 2.0 || distance(c, s.robot.goal) < radius + 2.0);
-    const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
-    const double speed = rng.uniform(0.2, 0.6);
-    Obstacle o;
-    o.id = i + 1;
-    o.radius = radius;
-    o.position = c;
-    o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
-    s.obstacles.push_back(o);
-  }
+  addMovingDiscs(s, obstacles, radius, rng);
   return s;
 }
-
-}  // namespace gaplan
-
-namespace gaplan {
 
 Scenario scaleScenario(int obstacles, std::uint64_t seed, int run) {
   Scenario s = table1Scenario(0, seed, run);
@@ -68,21 +74,7 @@ Scenario scaleScenario(int obstacles, std::uint64_t seed, int run) {
   s.robot.start = mid - Vec2{44.5, 0.0};
   s.robot.goal = mid + Vec2{44.5, 0.0};
   Rng rng(Rng::mix(seed, 0x5ca1e, static_cast<std::uint64_t>(run)));
-  s.obstacles.reserve(static_cast<std::size_t>(obstacles));
-  for (int i = 0; i < obstacles; ++i) {
-    Vec2 c;
-    do {
-      c = {rng.uniform(0.0, side), rng.uniform(0.0, side)};
-    } while (distance(c, s.robot.start) < radius + 2.0 || distance(c, s.robot.goal) < radius + 2.0);
-    const double heading = rng.uniform(0.0, 2.0 * std::numbers::pi);
-    const double speed = rng.uniform(0.2, 0.6);
-    Obstacle o;
-    o.id = i + 1;
-    o.radius = radius;
-    o.position = c;
-    o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
-    s.obstacles.push_back(o);
-  }
+  addMovingDiscs(s, obstacles, radius, rng);
   return s;
 }
 

@@ -3,6 +3,8 @@
 // and the obstacles its sensor sees now (present position and velocity only).
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <span>
 
 #include "gaplan/geometry/vec2.hpp"
@@ -43,5 +45,20 @@ struct PlanningProblem {
 
   double step() const { return max_speed * time_step; }  // the longest move of one cycle
 };
+
+// Where to head for with what the planner is told: the unit direction and the
+// distance (infinite when only the bearing is known). Nothing when the goal is unknown.
+struct GoalHeading {
+  Vec2 dir;
+  double distance = 0.0;
+};
+inline std::optional<GoalHeading> goalHeading(const PlanningProblem& pr) {
+  if (pr.goal.knowledge == GoalKnowledge::kBearing)
+    return GoalHeading{pr.goal.bearing, std::numeric_limits<double>::infinity()};
+  if (pr.goal.knowledge != GoalKnowledge::kPosition) return std::nullopt;
+  const Vec2 d = pr.goal.position - pr.robot;
+  const double dist = norm(d);
+  return GoalHeading{dist > 0 ? d / dist : Vec2{}, dist};
+}
 
 }  // namespace gaplan
