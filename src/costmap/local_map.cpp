@@ -66,28 +66,22 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
       if (knows_goal) {
         e = static_cast<float>(params.border_weight * distance(w, goal_) / res_);
       } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
-        // Only the direction is known: reward progress along it, up to the map's reach.
+        // Only the direction is known: reward progress along it, measured as the distance
+        // to a stand-in goal twice the map's reach ahead (not the real distance, which is
+        // unknown). Straight ahead this is half - progress; unlike the progress alone it
+        // also ranks border cells of equal progress, so bestEnd() lies on the bearing
+        // (with progress alone every cell of a side tied and bestEnd() was a corner).
+        const double ahead = 2.0 * half_;
         const Vec2 d = Vec2{double(x - half_), double(y - half_)};
-        e = static_cast<float>(params.border_weight * (half_ - dot(d, pr.goal.bearing)));
+        e = static_cast<float>(params.border_weight *
+                               (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
       }
       end_[static_cast<std::size_t>(y) * size_ + x] = e;
     }
   }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
 
-  best_end_ = goal_cell_.value_or(Cell{size_ - 1, half_});
-  if (!goal_cell_) {
-    float best = std::numeric_limits<float>::infinity();
-    for (int i = 0; i < size_; ++i) {
-      for (const Cell c : {Cell{i, 0}, Cell{i, size_ - 1}, Cell{0, i}, Cell{size_ - 1, i}}) {
-        const float e = endCost(c) + base_[static_cast<std::size_t>(c.y) * size_ + c.x];
-        if (e < best) {
-          best = e;
-          best_end_ = c;
-        }
-      }
-    }
-  }
+  updateBestEnd();
 
   for (int l = 0; l < layers_; ++l) {
     // A path reaches layer l only l steps out, so the cells of layer l > 0 lie within
@@ -107,6 +101,21 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
     for (const auto& o : pr.obstacles) {
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
                   params.prediction_growth * l);
+    }
+  }
+}
+
+void LocalMap::updateBestEnd() {
+  best_end_ = goal_cell_.value_or(Cell{size_ - 1, half_});
+  if (goal_cell_) return;
+  float best = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < size_; ++i) {
+    for (const Cell c : {Cell{i, 0}, Cell{i, size_ - 1}, Cell{0, i}, Cell{size_ - 1, i}}) {
+      const float e = endCost(c) + base_[static_cast<std::size_t>(c.y) * size_ + c.x];
+      if (e < best) {
+        best = e;
+        best_end_ = c;
+      }
     }
   }
 }

@@ -39,6 +39,10 @@ class LocalMap {
   Vec2 goal() const { return goal_; }
   // Of the border cells (and the goal cell), the one with the smallest end cost.
   Cell bestEnd() const { return best_end_; }
+  // Overrides the border penalty of c (planner-side goal models, e.g. exploring without
+  // a known goal). Call updateBestEnd() after the last change so bestEnd() agrees.
+  void setEndCost(Cell c, float e) { end_[static_cast<std::size_t>(c.y) * size_ + c.x] = e; }
+  void updateBestEnd();
 
   // Layer l is filled within this Chebyshev distance of the centre.
   int layerWindow(int layer) const { return window_[static_cast<std::size_t>(layer)]; }
