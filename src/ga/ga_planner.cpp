@@ -15,6 +15,22 @@ void GaPlanner::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   previous_.clear();
   previous_delay_ = 0;
+  explore_.reset();
+}
+
+void GaPlanner::setExplorationEnds(const PlanningProblem& problem) {
+  // No goal known: head for unseen places. Each border cell's penalty is its distance to
+  // the exploration target, as if that were the goal; cells outside the world already
+  // carry the wall cost, so paths that leave it lose.
+  explore_.observe(problem);
+  const Vec2 target = explore_.target(problem);
+  const int s = map_.size();
+  const double w = params_.map.border_weight / map_.resolution();
+  for (int i = 0; i < s; ++i) {
+    for (const Cell c : {Cell{i, 0}, Cell{i, s - 1}, Cell{0, i}, Cell{s - 1, i}})
+      map_.setEndCost(c, static_cast<float>(w * distance(map_.toWorld(c), target)));
+  }
+  map_.updateBestEnd();
 }
 
 int GaPlanner::mutateDelay(int delay) {
@@ -199,6 +215,7 @@ bool GaPlanner::seedFromPrevious(std::vector<Cell>& out) {
 
 void GaPlanner::initialise(const PlanningProblem& problem) {
   map_.build(problem, params_.map);
+  if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();
   const int s = map_.size();
   const int border = 4 * (s - 1);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
+#include "gaplan/ga/exploration.hpp"
 #include "gaplan/ga/ga_params.hpp"
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/planning/planner.hpp"
@@ -22,6 +23,8 @@ class GaPlanner final : public Planner {
   const LocalMap* localMap() const override { return &map_; }
 
   const GaParams& params() const { return params_; }
+  // Goal knowledge "none": what the planner has seen so far (reset by reset()).
+  const ExplorationMemory& exploration() const { return explore_; }
 
   // The pieces of the algorithm, public so that tests can check each one.
   struct Individual {
@@ -45,6 +48,7 @@ class GaPlanner final : public Planner {
 
  private:
   void ensureBuffers();
+  void setExplorationEnds(const PlanningProblem& problem);
   void buildPolyline(const Individual& best, const PlanningProblem& problem);
   double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
   int mutateDelay(int delay);
@@ -72,6 +76,7 @@ class GaPlanner final : public Planner {
   std::vector<Vec2> previous_;
   int previous_delay_ = 0;
   int buffer_size_ = -1;
+  ExplorationMemory explore_;
 };
 
 }  // namespace gaplan
