@@ -19,6 +19,8 @@ void addGen(CLI::App& app, Action& action) {
     int run = 0;
     std::string scene;  // crowds
     std::string data;   // crowds
+    std::string goal_knowledge;  // empty: the suite's (position)
+    int max_steps = 0;           // 0: the suite's
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
@@ -30,6 +32,10 @@ void addGen(CLI::App& app, Action& action) {
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
   sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
   sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
+  sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
+      ->check(CLI::IsMember({"position", "bearing", "none"}));
+  sub->add_option("--max-steps", o->max_steps, "Steps before a run counts as failed (0: the suite's)")
+      ->check(CLI::Range(0, 100000000));
   sub->callback([o, &action] {
     action = [o] {
       if (o->suite == "crowds") {
@@ -39,8 +45,11 @@ void addGen(CLI::App& app, Action& action) {
         fmt::print("{}\n", scenarioToJson(crowdsRunScenario(*rec.recording, o->run)));
         return 0;
       }
-      const Scenario s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
-                                             : table1Scenario(o->obstacles, o->seed, o->run);
+      Scenario s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
+                                       : table1Scenario(o->obstacles, o->seed, o->run);
+      if (o->goal_knowledge == "bearing") s.robot.goal_knowledge = GoalKnowledge::kBearing;
+      if (o->goal_knowledge == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
+      if (o->max_steps > 0) s.max_steps = o->max_steps;
       fmt::print("{}\n", scenarioToJson(s));
       return 0;
     };
