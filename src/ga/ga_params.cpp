@@ -15,6 +15,7 @@ std::string GaParams::validate() const {
   if (!(goal_bias >= 0 && goal_bias <= 1)) return "goal_bias: must be in [0, 1]";
   if (!(control_spread >= 0 && control_spread <= 1)) return "control_spread: must be in [0, 1]";
   if (max_wait < 0 || max_wait > 20) return "max_wait: must be in [0, 20]";
+  if (warm_start_paths < 0 || warm_start_paths > 10) return "warm_start_paths: must be in [0, 10]";
   if (smooth_lookahead < 0 || smooth_lookahead > 1000) return "smooth_lookahead: must be in [0, 1000]";
   if (!(wait_mutation >= 0 && wait_mutation <= 1)) return "wait_mutation: must be in [0, 1]";
   return {};
@@ -53,6 +54,7 @@ std::string applyGaParams(const ParamSet& set, GaParams& p) {
     else if (k == "control_spread") e = readNumber(q, 0, 1, p.control_spread);
     else if (k == "warm_start") e = readBool(q, p.warm_start);
     else if (k == "max_wait") e = readInt(q, 0, 20, p.max_wait);
+    else if (k == "warm_start_paths") e = readInt(q, 0, 10, p.warm_start_paths);
     else if (k == "safety_filter") e = readBool(q, p.safety_filter);
     else if (k == "safety_margin") e = readNumber(q, 0, 10, p.safety_margin);
     else if (k == "smooth_lookahead") e = readInt(q, 0, 1000, p.smooth_lookahead);

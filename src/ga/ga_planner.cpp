@@ -15,6 +15,7 @@ void GaPlanner::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   previous_.clear();
   previous_delay_ = 0;
+  runners_up_count_ = 0;
   explore_.reset();
 }
 
@@ -174,7 +175,7 @@ bool GaPlanner::mutate(const std::vector<Cell>& in, std::vector<Cell>& out) {
   return true;
 }
 
-bool GaPlanner::seedFromPrevious(std::vector<Cell>& out) {
+bool GaPlanner::seedFrom(const std::vector<Vec2>& previous_, std::vector<Cell>& out) {
   out.clear();
   if (previous_.size() < 2) return false;
   const Cell centre = map_.centre();
@@ -221,11 +222,15 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   const int border = 4 * (s - 1);
   int filled = 0;
   for (auto& ind : pop_) ind.delay = 0;
-  if (params_.warm_start && seedFromPrevious(pop_[0].cells)) {
+  if (params_.warm_start && seedFrom(previous_, pop_[0].cells)) {
     pop_[0].delay = std::max(0, previous_delay_ - 1);
     filled = 1;
     for (int m = 0; m < 3 && filled < params_.population; ++m) {
       if (mutate(pop_[0].cells, pop_[filled].cells)) pop_[filled++].delay = mutateDelay(pop_[0].delay);
+    }
+    for (int r = 0; r < runners_up_count_ && filled < params_.population; ++r) {
+      if (seedFrom(runners_up_[r], pop_[filled].cells))
+        pop_[filled++].delay = std::max(0, runners_up_delay_[r] - 1);
     }
   }
   if (filled < params_.population) {
@@ -446,7 +451,37 @@ bool GaPlanner::plan(const PlanningProblem& problem, Plan& out) {
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());
   previous_delay_ = b.delay;
+  if (params_.warm_start) rememberRunnersUp(static_cast<std::size_t>(&b - pop_.data()));
   return true;
+}
+
+void GaPlanner::rememberRunnersUp(std::size_t best_index) {
+  const int want = params_.warm_start_paths;
+  if (static_cast<int>(runners_up_.size()) < want) {
+    runners_up_.resize(want);
+    runners_up_delay_.resize(want);
+    for (auto& r : runners_up_) r.reserve(maxLength() + 8);
+  }
+  // The `want` cheapest paths after the best, by cost then index (no sort needed for a few).
+  runners_up_count_ = 0;
+  std::size_t last = best_index;
+  for (int r = 0; r < want; ++r) {
+    std::size_t pick = pop_.size();
+    for (std::size_t i = 0; i < pop_.size(); ++i) {
+      if (i == best_index) continue;
+      const bool after_last = r == 0 || pop_[i].cost > pop_[last].cost ||
+                              (pop_[i].cost == pop_[last].cost && i > last);
+      if (!after_last) continue;
+      if (pick == pop_.size() || pop_[i].cost < pop_[pick].cost) pick = i;
+    }
+    if (pick == pop_.size()) break;
+    auto& poly = runners_up_[runners_up_count_];
+    poly.clear();
+    const std::size_t len = map_.effectiveLength(pop_[pick].cells);
+    for (std::size_t k = 0; k < len; ++k) poly.push_back(map_.toWorld(pop_[pick].cells[k]));
+    runners_up_delay_[runners_up_count_++] = pop_[pick].delay;
+    last = pick;
+  }
 }
 
 }  // namespace gaplan

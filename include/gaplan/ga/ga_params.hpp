@@ -47,6 +47,8 @@ struct GaParams {
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;
+  // Warm start also seeds this many of the previous cycle's next best paths, [0, 10].
+  int warm_start_paths = 2;
 
   std::string validate() const;
 

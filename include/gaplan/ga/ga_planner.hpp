@@ -53,7 +53,10 @@ class GaPlanner final : public Planner {
   double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
   int mutateDelay(int delay);
   void randomPath(Cell end, std::vector<Cell>& out);
-  bool seedFromPrevious(std::vector<Cell>& out);
+  // The cells of a path of the previous cycle (world points), continued from the
+  // robot's new position to the border.
+  bool seedFrom(const std::vector<Vec2>& previous, std::vector<Cell>& out);
+  void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   bool intersects(const std::vector<Cell>& a, const std::vector<Cell>& b);
   void markCells(const std::vector<Cell>& a);
@@ -75,6 +78,10 @@ class GaPlanner final : public Planner {
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
   int previous_delay_ = 0;
+  // The next best paths of the previous cycle (world points of their cells) and waits.
+  std::vector<std::vector<Vec2>> runners_up_;
+  std::vector<int> runners_up_delay_;
+  int runners_up_count_ = 0;
   int buffer_size_ = -1;
   ExplorationMemory explore_;
 };
