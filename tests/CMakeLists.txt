@@ -19,16 +19,21 @@ endif()
 # Skips (77) without /usr/bin/chromium, node or playwright-core (scripts/setup.sh installs them).
 add_test(NAME browser_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_test.sh $<TARGET_FILE:gaplan_cli>)
 set_tests_properties(browser_replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR}
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The installed package and the doc examples build plain programs against the
+# libraries, which cannot link a sanitized build (presets asan, tsan).
+option(GAPLAN_SANITIZED "Built with sanitizers (presets asan, tsan)" OFF)
+if(NOT GAPLAN_SANITIZED)
+  add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 if(TARGET gaplan_python AND GAPLAN_SYSTEM_PYTHON)
   add_test(NAME python_tests COMMAND ${GAPLAN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>")
 endif()
-if(GAPLAN_SYSTEM_PYTHON)
+if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
   set(_doc_libs)
   foreach(m IN LISTS GAPLAN_MODULES)
     list(PREPEND _doc_libs $<TARGET_FILE:gaplan_${m}>)
