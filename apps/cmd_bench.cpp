@@ -83,6 +83,8 @@ void addBench(CLI::App& app, Action& action) {
     std::vector<int> rows{20, 80, 200};
     bool quiet = false;
     bool convergence = false;
+    std::string convergence_svg;
+    std::string convergence_row;
     std::string svg_dir;
   };
   auto o = std::make_shared<Opts>();
@@ -101,6 +103,10 @@ void addBench(CLI::App& app, Action& action) {
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
   sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
+  sub->add_option("--convergence-svg", o->convergence_svg,
+                  "Write the paper's Figure 2 (min and mean GA cost per generation, averaged over the cycles of "
+                  "a row) for the first planner that has generations");
+  sub->add_option("--convergence-row", o->convergence_row, "With --convergence-svg: the row (default: the first)");
   sub->add_option("--svg", o->svg_dir,
                   "Write pictures to this folder: <suite>.svg (planners per row: steps, collisions, planning "
                   "time) and <suite>-convergence-<planner>-<row>.svg");
@@ -165,6 +171,31 @@ void addBench(CLI::App& app, Action& action) {
             for (std::size_t g = 0; g < c.size(); ++g) fmt::print("{:>3} {:>12.3f} {:>12.3f}\n", g, c[g].min, c[g].mean);
           }
         }
+      }
+      if (!o->convergence_svg.empty()) {
+        const RowResult* row = nullptr;
+        const PlannerResult* planner = nullptr;
+        for (const auto& p : result.planners) {
+          for (const auto& r : p.rows) {
+            if (r.convergence().empty()) break;  // a planner without generations
+            if (o->convergence_row.empty() || r.label == o->convergence_row) {
+              row = &r;
+              break;
+            }
+          }
+          if (row) {
+            planner = &p;
+            break;
+          }
+        }
+        if (!row)
+          throw InputError(o->convergence_row.empty()
+                               ? std::string("--convergence-svg: no planner in the run has generations (a GA)")
+                               : "--convergence-svg: no GA row \"" + o->convergence_row + "\"");
+        writeFileAtomically(o->convergence_svg,
+                            convergenceSvg(row->convergence(), fmt::format("{} row {}, planner {}: min and mean cost "
+                                                                           "per generation", result.suite,
+                                                                           row->label, planner->name)));
       }
       if (!o->json.empty()) writeFileAtomically(o->json, benchToJson(result) + "\n");
       if (!o->svg_dir.empty()) {

@@ -14,7 +14,7 @@ all=ga,ga-paper,straight,astar,dwa,vo,oracle
 $g bench --suite table1 --runs 30 --seed 2026 --planner $all --jobs 2 --quiet \
   --json "$out/table1.json" --svg "$out/svg" --convergence > "$out/table1.txt"
 # The same on the tuning seed and one more, GA only.
-for s in 1 7; do
+for s in 1 7 31337; do
   $g bench --suite table1 --runs 30 --seed $s --planner ga,ga-paper --jobs 2 --quiet > "$out/table1-seed$s.txt"
 done
 # Real crowds.
@@ -30,4 +30,5 @@ $g bench --suite crowds --runs 30 --planner $abl --jobs 2 --quiet > "$out/ablati
   > /dev/null 2> "$out/suite-time.txt"
 $b/bench/gaplan_microbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   > "$out/micro.txt" 2>&1
+scripts/goal_knowledge.sh "$g" 20 > "$out/goal-knowledge.txt"
 echo "wrote $out/"

@@ -24,7 +24,7 @@ struct CostMapParams {
   // the robot radius and `inflation` cells. The paper's "prohibitive" cost. > 0.
   double obstacle_cost = 1000.0;
   // Extra clearance, cells, >= 0: covers the robot cutting corners between cell centres.
-  double inflation = 0.2;
+  double inflation = 0.1;
   // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge.
   // 0 by default: with the space-time fitness the prediction already keeps paths off
   // where obstacles go, and on table1 every height > 0 cost steps and no contacts
