@@ -92,8 +92,12 @@ TEST(Sweep, ContactAgreesWithBruteForce) {
     const bool brute = bruteMin(d0, d1) < reach - 1e-9;
     const bool none = bruteMin(d0, d1) > reach + 1e-9;
     const auto iv = sweepContact(d0, d1, reach);
-    if (brute) EXPECT_TRUE(iv);
-    if (none) EXPECT_FALSE(iv);
+    if (brute) {
+      EXPECT_TRUE(iv);
+    }
+    if (none) {
+      EXPECT_FALSE(iv);
+    }
   }
 }
 

@@ -222,7 +222,9 @@ TEST(CrowdsScenario, RobotCrossesAgainstTheFlow) {
   // The start is clear of every pedestrian at t = 0 (0.6 m contact + one step).
   for (const auto& o : s.obstacles) {
     const auto st = stateAt(o, s.world, 0.0);
-    if (st) EXPECT_GT(distance(st->p, s.robot.start), 1.2);
+    if (st) {
+      EXPECT_GT(distance(st->p, s.robot.start), 1.2);
+    }
   }
 }
 

@@ -99,7 +99,9 @@ TEST(Index, QueryIsSupersetOfBruteForce) {
     }
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const double d = distance(stateAt(obs[i], w, t)->p, c) - obs[i].radius;
-      if (d <= reach) EXPECT_TRUE(in[i]) << "missed obstacle " << i;
+      if (d <= reach) {
+        EXPECT_TRUE(in[i]) << "missed obstacle " << i;
+      }
     }
   }
 }
