@@ -10,6 +10,10 @@ for f in bin/gaplan include/gaplan/gaplan.hpp lib/cmake/gaplan/gaplanConfig.cmak
   [ -e "$tmp/prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 "$tmp/prefix/bin/gaplan" --version
+# The Python module, when it was built, imports from the prefix.
+if ls "$build"/python/gaplan*.so > /dev/null 2>&1; then
+  PYTHONPATH="$tmp/prefix/lib/python3/dist-packages" /usr/bin/python3 -c 'import gaplan; print("ok: python", gaplan.__version__)'
+fi
 gen=(); command -v ninja > /dev/null && gen=(-G Ninja)
 cmake -S "$src/examples/consumer" -B "$tmp/consumer" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log" || { cat "$tmp/configure.log"; exit 1; }
