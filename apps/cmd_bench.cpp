@@ -132,6 +132,10 @@ void addBench(CLI::App& app, Action& action) {
         planners.push_back(v);
       }
       if (planners.empty()) throw InputError("--planner: no planner given");
+      for (std::size_t a = 0; a < planners.size(); ++a)
+        for (std::size_t b = a + 1; b < planners.size(); ++b)
+          if (planners[a].label == planners[b].label)
+            throw InputError(fmt::format("--planner: \"{}\" is given twice", planners[a].label));
       for (int n : o->rows)
         if (n < 0 || n > 1000000) throw InputError(fmt::format("--rows: {} is out of range", n));
       SuiteDef suite;

@@ -86,9 +86,11 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   for (int l = 0; l < layers_; ++l) {
     // A path reaches layer l only l steps out, so the cells of layer l > 0 lie within
     // Chebyshev distance l (in steps) of the centre: only those are filled. Layer 0,
-    // the snapshot, is filled whole (pictures and the A* baseline read it).
+    // the snapshot, is filled whole (pictures and the A* baseline read it), and so is
+    // the last layer, which every cell further along the path reads.
     int h = half_;
-    if (l > 0) h = std::min(half_, static_cast<int>(std::ceil((l + 0.5) / steps_per_cell_)) + 1);
+    if (l > 0 && l < layers_ - 1)
+      h = std::min(half_, static_cast<int>(std::ceil((l + 0.5) / steps_per_cell_)) + 1);
     window_[l] = h;
     const std::size_t off = plane * static_cast<std::size_t>(l);
     for (int y = half_ - h; y <= half_ + h; ++y) {

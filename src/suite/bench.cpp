@@ -1,12 +1,12 @@
 #include "gaplan/suite/bench.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "gaplan/sim/planner_factory.hpp"
 #include "gaplan/suite/harness.hpp"
@@ -45,7 +45,9 @@ int RowResult::reached() const {
   for (const auto& r : runs) n += r.reached ? 1 : 0;
   return n;
 }
-Stat RowResult::steps() const { return statBy(runs, [](const RunRecord& r) { return double(r.steps); }); }
+Stat RowResult::steps() const {
+  return statBy(runs, [](const RunRecord& r) { return double(r.steps); });
+}
 Stat RowResult::collisions() const {
   return statBy(runs, [](const RunRecord& r) { return double(r.collisions); });
 }
@@ -84,9 +86,11 @@ std::string parsePlannerVariant(const std::string& text, PlannerVariant& out) {
   if (out.name.empty()) return fmt::format("planner \"{}\": empty name", text);
   while (pos != std::string::npos) {
     const std::size_t next = text.find(':', pos + 1);
-    const std::string kv = text.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    const std::string kv =
+        text.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) return fmt::format("planner \"{}\": expected key=value after ':'", text);
+    if (eq == std::string::npos || eq == 0)
+      return fmt::format("planner \"{}\": expected key=value after ':'", text);
     Param p{kv.substr(0, eq), {}};
     const std::string v = kv.substr(eq + 1);
     if (v == "true" || v == "false") {
@@ -94,8 +98,10 @@ std::string parsePlannerVariant(const std::string& text, PlannerVariant& out) {
     } else {
       char* end = nullptr;
       const double d = std::strtod(v.c_str(), &end);
-      if (!v.empty() && end == v.c_str() + v.size()) p.value = d;
-      else p.value = v;
+      if (!v.empty() && end == v.c_str() + v.size())
+        p.value = d;
+      else
+        p.value = v;
     }
     out.params.push_back(p);
     pos = next;
@@ -155,25 +161,32 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks.size()) return;
       const Task& t = tasks[i];
-      const Scenario s = suite.make(t.row, t.run);
-      MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
-      if (!m.planner) {
+      try {
+        const Scenario s = suite.make(t.row, t.run);
+        MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
+        if (!m.planner) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          error = m.error;
+          continue;
+        }
+        const RunResult res = simulate(s, *m.planner);
+        RunRecord& rec = records[i];
+        rec.run = t.run;
+        rec.reached = res.reached;
+        rec.steps = res.steps;
+        rec.collisions = res.collisions;
+        rec.collision_steps = res.collision_steps;
+        rec.path_length = res.path_length;
+        rec.min_clearance = res.min_clearance;
+        rec.plan_ms = res.plan_ms;
+        rec.convergence = res.convergence;
+        if (opt.on_run_done) opt.on_run_done();
+      } catch (const std::exception& e) {
+        // An exception must not escape a thread (that terminates the process).
         std::lock_guard<std::mutex> lock(error_mutex);
-        error = m.error;
-        continue;
+        if (error.empty())
+          error = fmt::format("run {} of row {}: {}", t.run, suite.rows[t.row].label, e.what());
       }
-      const RunResult res = simulate(s, *m.planner);
-      RunRecord& rec = records[i];
-      rec.run = t.run;
-      rec.reached = res.reached;
-      rec.steps = res.steps;
-      rec.collisions = res.collisions;
-      rec.collision_steps = res.collision_steps;
-      rec.path_length = res.path_length;
-      rec.min_clearance = res.min_clearance;
-      rec.plan_ms = res.plan_ms;
-      rec.convergence = res.convergence;
-      if (opt.on_run_done) opt.on_run_done();
     }
   };
   const int jobs = std::max(1, opt.jobs);
