@@ -21,7 +21,7 @@ done
 $g bench --suite crowds --runs 30 --planner $all --jobs 2 --quiet --json "$out/crowds.json" --svg "$out/svg" \
   > "$out/crowds.txt"
 # Ablation: paper fitness vs space-time, with and without each addition.
-abl=ga,ga:fitness=paper,ga:warm_start=false,ga:warm_start_paths=0,ga:max_wait=0,ga:smooth_lookahead=0,ga:safety_filter=false
+abl=ga,ga:fitness=paper,ga:warm_start=false,ga:warm_start_paths=0,ga:max_wait=0,ga:smooth_lookahead=0,ga:safety_filter=false,ga:beyond_horizon=true
 abl=$abl,ga:warm_start=false:max_wait=0:smooth_lookahead=0:safety_filter=false,ga-paper
 $g bench --suite table1 --runs 30 --seed 2026 --planner $abl --jobs 2 --quiet > "$out/ablation-table1.txt"
 $g bench --suite crowds --runs 30 --planner $abl --jobs 2 --quiet > "$out/ablation-crowds.txt"

@@ -100,6 +100,9 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
                 cost_.begin() + static_cast<std::ptrdiff_t>(off + row + half_ - h));
     }
     const double ahead = l * dt_;  // seconds of prediction for this layer
+    // Past the horizon (the last layer) obstacles are predicted too poorly to plan
+    // around: only walls and Path(p) count there, unless asked otherwise.
+    if (l == layers_ - 1 && layers_ > 1 && !params.beyond_horizon) continue;
     for (const auto& o : pr.obstacles) {
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
                   params.prediction_growth * l);

@@ -71,6 +71,7 @@ std::string applyGaParams(const ParamSet& set, GaParams& p) {
     else if (k == "border_weight") e = readNumber(q, 0, 1e12, m.border_weight);
     else if (k == "prediction_growth") e = readNumber(q, 0, 1e6, m.prediction_growth);
     else if (k == "layers") e = readInt(q, 0, 256, m.layers);
+    else if (k == "beyond_horizon") e = readBool(q, m.beyond_horizon);
     else if (k == "fitness") {
       const auto* s = std::get_if<std::string>(&q.value);
       if (s && *s == "paper") m.fitness = Fitness::kPaper;

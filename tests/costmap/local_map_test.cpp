@@ -95,9 +95,18 @@ TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   EXPECT_FLOAT_EQ(m.cost(0, {25, 15}), 1000.0f);  // now at offset 10
   EXPECT_FLOAT_EQ(m.cost(4, {21, 15}), 1000.0f);  // at step 4 at offset 6
   EXPECT_FLOAT_EQ(m.cost(4, {20, 15}), 0.0f);     // 1 > 0.5 + 0.2 from it
-  // Layer l is filled only where a path can be by then: l + 2 cells around the centre.
+  // Layer l is filled only where a path can be by then: l + 2 cells around the centre;
+  // the first and the last layer whole.
   EXPECT_EQ(m.layerWindow(4), 6);
   EXPECT_EQ(m.layerWindow(0), 15);
+  EXPECT_EQ(m.layerWindow(9), 15);
+  // Past the horizon (the last layer) only walls count, unless beyond_horizon.
+  EXPECT_FLOAT_EQ(m.cost(9, {16, 15}), 0.0f);      // the disc is at offset 1 at step 9
+  EXPECT_FLOAT_EQ(m.cost(9, {4, 15}), 1000.0f);    // a wall, 11 cells out
+  p.beyond_horizon = true;
+  m.build(paperProblem({&o, 1}), p);
+  EXPECT_FLOAT_EQ(m.cost(9, {16, 15}), 1000.0f);
+  EXPECT_FLOAT_EQ(m.cost(9, {4, 15}), 1000.0f);
   EXPECT_EQ(m.layerAt(0.4), 0);
   EXPECT_EQ(m.layerAt(2.6), 3);
   EXPECT_EQ(m.layerAt(40.0), 9);

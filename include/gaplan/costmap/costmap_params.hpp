@@ -50,6 +50,10 @@ struct CostMapParams {
   // 10 by default: predictions further ahead are too unsure to plan around, and fewer
   // layers are faster (BENCHMARKS.md).
   int layers = 10;
+  // Space-time: whether path cells past the last layer see the obstacles predicted
+  // there. false: only walls and Path(p), since a constant-velocity prediction that
+  // far ahead misleads more than it helps (BENCHMARKS.md, ablation).
+  bool beyond_horizon = false;
 
   // Empty when valid, else the name of the bad field and why.
   std::string validate() const;
