@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces every number in BENCHMARKS.md into out/bench/ (about 10 minutes on 2 cores).
+# Reproduces every number in BENCHMARKS.md into out/bench/ (about 2 minutes on 2 cores).
 # Usage: scripts/benchmarks.sh [BUILD_DIR]   (default build/release; run `make build` first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
