@@ -1,5 +1,6 @@
 # The two commands the README shows first.
-BUILD ?= build
+# Build trees are the presets' (CMakePresets.json): build/release, build/asan, build/tsan.
+BUILD := build
 JOBS ?= $(shell nproc)
 
 .PHONY: run test build setup clean check-sanitize fuzz-smoke soak-smoke
