@@ -96,9 +96,7 @@ bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
   // the order of paths and makes the last edge non-negative (the bearing penalty
   // can be negative at the corners), as Dijkstra and A* need.
   float min_end = goal_cell ? map_.endCost(*goal_cell) : std::numeric_limits<float>::infinity();
-  for (int i = 0; i < s; ++i)
-    for (const Cell c : {Cell{i, 0}, Cell{i, s - 1}, Cell{0, i}, Cell{s - 1, i}})
-      min_end = std::min(min_end, map_.endCost(c));
+  for (int k = 0, n = map_.borderCount(); k < n; ++k) min_end = std::min(min_end, map_.endCost(map_.borderCell(k)));
   const double shift = min_end;
   auto h = [&](Cell c) { return use_h ? std::max(0.0, heuristic(c) - shift) : 0.0; };
 

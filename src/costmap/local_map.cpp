@@ -50,9 +50,14 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
     if (inside(g)) goal_cell_ = g;
   }
 
-  // Walls: cells where the robot's centre may not be.
+  // Walls: cells where the robot's centre may not be. The rest is a rectangle.
   const Bounds& b = pr.bounds;
   const double r = pr.robot_radius;
+  auto first = [&](double lo, double o) { return static_cast<int>(std::ceil((lo - o) / res_ - 1e-9)); };
+  auto last = [&](double hi, double o) { return static_cast<int>(std::floor((hi - o) / res_ + 1e-9)); };
+  lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_), std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
+  hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
+         std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
   for (int y = 0; y < size_; ++y) {
     for (int x = 0; x < size_; ++x) {
       const Vec2 w = toWorld({x, y});
@@ -110,17 +115,37 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   }
 }
 
+int LocalMap::borderCount() const {
+  const int w = hi_.x - lo_.x, h = hi_.y - lo_.y;
+  if (w == 0 || h == 0) return (w + 1) * (h + 1);  // a line (or the centre alone)
+  return 2 * (w + h);
+}
+
+Cell LocalMap::borderCell(int k) const {
+  const int w = hi_.x - lo_.x, h = hi_.y - lo_.y;
+  if (w == 0) return {lo_.x, lo_.y + k};
+  if (h == 0) return {lo_.x + k, lo_.y};
+  // Anticlockwise from the low corner: bottom, right, top, left.
+  if (k < w) return {lo_.x + k, lo_.y};
+  k -= w;
+  if (k < h) return {hi_.x, lo_.y + k};
+  k -= h;
+  if (k < w) return {hi_.x - k, hi_.y};
+  k -= w;
+  return {lo_.x, hi_.y - k};
+}
+
 void LocalMap::updateBestEnd() {
-  best_end_ = goal_cell_.value_or(Cell{size_ - 1, half_});
+  best_end_ = goal_cell_.value_or(borderCell(0));
   if (goal_cell_) return;
   float best = std::numeric_limits<float>::infinity();
-  for (int i = 0; i < size_; ++i) {
-    for (const Cell c : {Cell{i, 0}, Cell{i, size_ - 1}, Cell{0, i}, Cell{size_ - 1, i}}) {
-      const float e = endCost(c) + base_[static_cast<std::size_t>(c.y) * size_ + c.x];
-      if (e < best) {
-        best = e;
-        best_end_ = c;
-      }
+  const int n = borderCount();
+  for (int k = 0; k < n; ++k) {
+    const Cell c = borderCell(k);
+    const float e = endCost(c) + base_[static_cast<std::size_t>(c.y) * size_ + c.x];
+    if (e < best) {
+      best = e;
+      best_end_ = c;
     }
   }
 }

@@ -25,11 +25,10 @@ void GaPlanner::setExplorationEnds(const PlanningProblem& problem) {
   // carry the wall cost, so paths that leave it lose.
   explore_.observe(problem);
   const Vec2 target = explore_.target(problem);
-  const int s = map_.size();
   const double w = params_.map.border_weight / map_.resolution();
-  for (int i = 0; i < s; ++i) {
-    for (const Cell c : {Cell{i, 0}, Cell{i, s - 1}, Cell{0, i}, Cell{s - 1, i}})
-      map_.setEndCost(c, static_cast<float>(w * distance(map_.toWorld(c), target)));
+  for (int k = 0, n = map_.borderCount(); k < n; ++k) {
+    const Cell c = map_.borderCell(k);
+    map_.setEndCost(c, static_cast<float>(w * distance(map_.toWorld(c), target)));
   }
   map_.updateBestEnd();
 }
@@ -202,13 +201,17 @@ bool GaPlanner::seedFrom(const std::vector<Vec2>& previous_, std::vector<Cell>& 
   // Reach the border again along the last direction.
   const Cell last = out.back();
   if (!map_.isBorder(last) && !(map_.goalCell() && last == *map_.goalCell())) {
+    const Cell lo = map_.clipLow(), hi = map_.clipHigh();
+    // Ended in the walls: no way to a border cell along it.
+    if (last.x < lo.x || last.y < lo.y || last.x > hi.x || last.y > hi.y) return false;
     const Cell prev = out[out.size() - 2];
     const Cell dir{last.x - prev.x, last.y - prev.y};
     Cell c = last;
     while (!map_.isBorder(c) && out.size() < maxLength()) {
-      c = {std::clamp(c.x + dir.x, 0, map_.size() - 1), std::clamp(c.y + dir.y, 0, map_.size() - 1)};
+      c = {std::clamp(c.x + dir.x, lo.x, hi.x), std::clamp(c.y + dir.y, lo.y, hi.y)};
       out.push_back(c);
     }
+    if (!map_.isBorder(out.back())) return false;
   }
   removeLoops(out);
   return out.size() >= 2;
@@ -218,8 +221,7 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   map_.build(problem, params_.map);
   if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();
-  const int s = map_.size();
-  const int border = 4 * (s - 1);
+  const int border = map_.borderCount();
   int filled = 0;
   for (auto& ind : pop_) ind.delay = 0;
   if (params_.warm_start && seedFrom(previous_, pop_[0].cells)) {
@@ -246,13 +248,7 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
     if (rng_.uniform() < params_.goal_bias) {
       end = map_.bestEnd();
     } else {
-      const int k = rng_.belowInt(border), side = k / (s - 1), off = k % (s - 1);
-      switch (side) {
-        case 0: end = {off, 0}; break;
-        case 1: end = {s - 1, off}; break;
-        case 2: end = {s - 1 - off, s - 1}; break;
-        default: end = {0, s - 1 - off}; break;
-      }
+      end = map_.borderCell(rng_.belowInt(border));
     }
     randomPath(end, pop_[i].cells);
     if (params_.max_wait > 0 && rng_.uniform() < 0.3) pop_[i].delay = rng_.belowInt(params_.max_wait + 1);

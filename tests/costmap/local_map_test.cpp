@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "gaplan/costmap/local_map.hpp"
 
@@ -110,6 +111,41 @@ TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   EXPECT_EQ(m.layerAt(0.4), 0);
   EXPECT_EQ(m.layerAt(2.6), 3);
   EXPECT_EQ(m.layerAt(40.0), 9);
+}
+
+TEST(LocalMap, DestinationsAreTheBorderClippedToTheWorld) {
+  LocalMap m;
+  m.build(paperProblem(), paperMap());
+  // x index 10 is the first cell inside the world (world x 0.5): the border starts there.
+  EXPECT_EQ(m.clipLow(), (Cell{10, 0}));
+  EXPECT_EQ(m.clipHigh(), (Cell{30, 30}));
+  EXPECT_TRUE(m.isBorder({10, 15}));
+  EXPECT_FALSE(m.isBorder({0, 15}));  // the map's own border, outside the world
+  EXPECT_TRUE(m.isBorder({20, 0}));
+  EXPECT_FALSE(m.isBorder({20, 15}));
+  ASSERT_EQ(m.borderCount(), 2 * (20 + 30));
+  std::set<std::pair<int, int>> seen;
+  for (int k = 0; k < m.borderCount(); ++k) {
+    const Cell c = m.borderCell(k);
+    EXPECT_TRUE(m.isBorder(c)) << k;
+    EXPECT_TRUE(seen.insert({c.x, c.y}).second) << "twice: " << k;
+  }
+}
+
+TEST(LocalMap, BearingOnlyDestinationsNearACornerAreInsideTheWorld) {
+  // The map's border past the corner is all wall: the destinations must be the
+  // border of the part inside the world, or the robot wanders along the walls.
+  PlanningProblem pr;
+  pr.robot = {97.5, 97.0};
+  pr.bounds = {{0, 0}, {100, 100}};
+  pr.sensor_range = 3.0;
+  pr.goal.knowledge = GoalKnowledge::kBearing;
+  pr.goal.bearing = Vec2{2.5, 3.0} / std::hypot(2.5, 3.0);
+  LocalMap m;
+  m.build(pr, paperMap());
+  EXPECT_EQ(m.clipHigh(), (Cell{5, 6}));  // world x <= 100 is cell 5 (x = 99.5), y cell 6 (y = 100)
+  EXPECT_TRUE(m.isBorder(m.bestEnd()));
+  EXPECT_LT(m.cost(0, m.bestEnd()), 1000.0f);  // not a wall
 }
 
 TEST(LocalMap, PathCostHandWorked) {

@@ -21,9 +21,18 @@ class LocalMap {
   double resolution() const { return res_; }
   Cell centre() const { return {half_, half_}; }
   bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < size_ && c.y < size_; }
+  // The local destinations: the border of the map clipped to where the robot may be
+  // (cells outside the world are walls, so the map's own border may lie beyond reach).
   bool isBorder(Cell c) const {
-    return c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1;
+    return c.x >= lo_.x && c.x <= hi_.x && c.y >= lo_.y && c.y <= hi_.y &&
+           (c.x == lo_.x || c.y == lo_.y || c.x == hi_.x || c.y == hi_.y);
   }
+  // The border cells, numbered 0 .. borderCount() - 1 (each once).
+  int borderCount() const;
+  Cell borderCell(int k) const;
+  // The clipped map: the cells where the robot's centre may be, and the centre.
+  Cell clipLow() const { return lo_; }
+  Cell clipHigh() const { return hi_; }
   Vec2 toWorld(Cell c) const { return origin_ + Vec2{c.x * res_, c.y * res_}; }
   Cell toCell(Vec2 p) const;  // nearest cell, may lie outside
 
@@ -66,6 +75,7 @@ class LocalMap {
   int size_ = 0, half_ = 0, layers_ = 1;
   double res_ = 1.0, steps_per_cell_ = 1.0, dt_ = 1.0, robot_radius_ = 0.0;
   Vec2 origin_, goal_;
+  Cell lo_, hi_;  // the map clipped to the world (inclusive), always holding the centre
   std::optional<Cell> goal_cell_;
   Cell best_end_;
   std::vector<float> base_;  // layer-independent: walls and Path(p)
