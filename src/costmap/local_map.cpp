@@ -55,9 +55,19 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   const double r = pr.robot_radius;
   auto first = [&](double lo, double o) { return static_cast<int>(std::ceil((lo - o) / res_ - 1e-9)); };
   auto last = [&](double hi, double o) { return static_cast<int>(std::floor((hi - o) / res_ + 1e-9)); };
-  lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_), std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
-  hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
-         std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
+  if (knows_goal) {
+    // The paper's destinations: the map's own border (cells past a wall cost as walls).
+    // Clipping here measurably hurt the snapshot planners: ends next to a wall are
+    // short paths whose straight-line remainder skips every obstacle on the way.
+    lo_ = {0, 0};
+    hi_ = {size_ - 1, size_ - 1};
+  } else {
+    // Bearing or nothing known: the stand-in target may lie past a wall (a goal in a
+    // corner), so the destinations are the border of the part inside the world.
+    lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_), std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
+    hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
+           std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
+  }
   for (int y = 0; y < size_; ++y) {
     for (int x = 0; x < size_; ++x) {
       const Vec2 w = toWorld({x, y});

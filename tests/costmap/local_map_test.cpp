@@ -113,9 +113,17 @@ TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   EXPECT_EQ(m.layerAt(40.0), 9);
 }
 
-TEST(LocalMap, DestinationsAreTheBorderClippedToTheWorld) {
+TEST(LocalMap, DestinationsAreTheBorderClippedToTheWorldWithoutTheGoalsPosition) {
   LocalMap m;
   m.build(paperProblem(), paperMap());
+  // Goal known: the paper's border, the map's own.
+  EXPECT_EQ(m.clipLow(), (Cell{0, 0}));
+  EXPECT_TRUE(m.isBorder({0, 15}));
+  EXPECT_EQ(m.borderCount(), 4 * 30);
+  PlanningProblem pr = paperProblem();
+  pr.goal.knowledge = GoalKnowledge::kBearing;
+  pr.goal.bearing = {1, 0};
+  m.build(pr, paperMap());
   // x index 10 is the first cell inside the world (world x 0.5): the border starts there.
   EXPECT_EQ(m.clipLow(), (Cell{10, 0}));
   EXPECT_EQ(m.clipHigh(), (Cell{30, 30}));

@@ -21,8 +21,8 @@ class LocalMap {
   double resolution() const { return res_; }
   Cell centre() const { return {half_, half_}; }
   bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < size_ && c.y < size_; }
-  // The local destinations: the border of the map clipped to where the robot may be
-  // (cells outside the world are walls, so the map's own border may lie beyond reach).
+  // The local destinations: the map's border; without the goal's position, the border
+  // of the part inside the world (the map's own border may lie past a wall).
   bool isBorder(Cell c) const {
     return c.x >= lo_.x && c.x <= hi_.x && c.y >= lo_.y && c.y <= hi_.y &&
            (c.x == lo_.x || c.y == lo_.y || c.x == hi_.x || c.y == hi_.y);
