@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "crossing_fixture.hpp"
+
 #include <limits>
 #include <vector>
 
@@ -12,16 +14,7 @@
 namespace gaplan {
 namespace {
 
-PlanningProblem crossing(Vec2 robot, Vec2 goal) {
-  PlanningProblem pr;
-  pr.robot = robot;
-  pr.max_speed = 1.0;
-  pr.time_step = 1.0;
-  pr.bounds = {{0, 0}, {100, 100}};
-  pr.goal.knowledge = GoalKnowledge::kPosition;
-  pr.goal.position = goal;
-  return pr;
-}
+using testing::crossing;
 
 TEST(Dwa, NeverExceedsMaxSpeed) {
   Rng rng(3);

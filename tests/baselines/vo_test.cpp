@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "crossing_fixture.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,16 +15,7 @@
 namespace gaplan {
 namespace {
 
-PlanningProblem crossing(Vec2 robot, Vec2 goal) {
-  PlanningProblem pr;
-  pr.robot = robot;
-  pr.max_speed = 1.0;
-  pr.time_step = 1.0;
-  pr.bounds = {{0, 0}, {100, 100}};
-  pr.goal.knowledge = GoalKnowledge::kPosition;
-  pr.goal.position = goal;
-  return pr;
-}
+using testing::crossing;
 
 // The smallest gap between robot and obstacle over [0, horizon], sampled finely.
 double bruteMinGap(Vec2 robot, Vec2 v, const ObservedObstacle& o, double horizon) {
