@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gaplan/geometry/numeric.hpp"
+
 namespace gaplan {
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
@@ -11,13 +13,12 @@ constexpr double kSqrt2 = 1.4142135623730951;
 
 Cell LocalMap::toCell(Vec2 p) const {
   const Vec2 q = (p - origin_) / res_;
-  return {static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y))};
+  return {cellRound(q.x), cellRound(q.y)};
 }
 
 int LocalMap::layerAt(double arc_cells) const {
   if (layers_ == 1) return 0;
-  const long l = std::lround(arc_cells * steps_per_cell_);
-  return static_cast<int>(std::min<long>(l, layers_ - 1));
+  return clampToInt(std::round(arc_cells * steps_per_cell_), 0, layers_ - 1);
 }
 
 void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
@@ -30,8 +31,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   if (params.size > 0) {
     size_ = params.size;
   } else {
-    const int half = static_cast<int>(std::ceil(pr.sensor_range / res_ - 1e-9));
-    size_ = 2 * std::clamp(half, 2, 500) + 1;
+    // In double first: a resolution far below the sensor range must not overflow int.
+    size_ = 2 * clampToInt(std::ceil(pr.sensor_range / res_ - 1e-9), 2, 500) + 1;
   }
   half_ = size_ / 2;
   layers_ = params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : half_ + 2);
@@ -53,8 +54,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   // Walls: cells where the robot's centre may not be. The rest is a rectangle.
   const Bounds& b = pr.bounds;
   const double r = pr.robot_radius;
-  auto first = [&](double lo, double o) { return static_cast<int>(std::ceil((lo - o) / res_ - 1e-9)); };
-  auto last = [&](double hi, double o) { return static_cast<int>(std::floor((hi - o) / res_ + 1e-9)); };
+  auto first = [&](double lo, double o) { return cellIndex(std::ceil((lo - o) / res_ - 1e-9)); };
+  auto last = [&](double hi, double o) { return cellIndex(std::floor((hi - o) / res_ + 1e-9)); };
   if (knows_goal) {
     // The paper's destinations: the map's own border (cells past a wall cost as walls).
     // Clipping here measurably hurt the snapshot planners: ends next to a wall are
@@ -105,7 +106,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
     // the last layer, which every cell further along the path reads.
     int h = half_;
     if (l > 0 && l < layers_ - 1)
-      h = std::min(half_, static_cast<int>(std::ceil((l + 0.5) / steps_per_cell_)) + 1);
+      h = clampToInt(std::ceil((l + 0.5) / steps_per_cell_) + 1, 0, half_);
     window_[l] = h;
     const std::size_t off = plane * static_cast<std::size_t>(l);
     for (int y = half_ - h; y <= half_ + h; ++y) {
@@ -181,10 +182,10 @@ void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius,
     }
   }
   const int lo = half_ - window_[layer], hi = half_ + window_[layer];
-  const int x0 = std::max(lo, static_cast<int>(std::floor(bl.x)));
-  const int x1 = std::min(hi, static_cast<int>(std::ceil(bh.x)));
-  const int y0 = std::max(lo, static_cast<int>(std::floor(bl.y)));
-  const int y1 = std::min(hi, static_cast<int>(std::ceil(bh.y)));
+  const int x0 = clampToInt(std::floor(bl.x), lo, hi + 1);
+  const int x1 = clampToInt(std::ceil(bh.x), lo - 1, hi);
+  const int y0 = clampToInt(std::floor(bl.y), lo, hi + 1);
+  const int y1 = clampToInt(std::ceil(bh.y), lo - 1, hi);
   if (x0 > x1 || y0 > y1) return;
   const double inv_side = 1.0 / (2.0 * sig * sig);
   const double inv_ahead = 1.0 / (2.0 * sig_ahead * sig_ahead);

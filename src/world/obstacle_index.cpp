@@ -3,11 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaplan/geometry/numeric.hpp"
+
 namespace gaplan {
 namespace {
 
 // The grid is capped so that a huge world with a fine pitch cannot take the memory.
 constexpr int kMaxCellsPerAxis = 2048;
+// An obstacle whose window box covers more cells than this is not filed per cell but
+// kept in one list every query returns (a superset is allowed). So the filed items
+// stay below kMaxCellsPerObstacle per obstacle: without the cap, discs as large as
+// the world filed 2048^2 items each (1.7 GB for 100 of them, and 32-bit offsets
+// wrapped past 1,024).
+constexpr long long kMaxCellsPerObstacle = 16;
 
 struct Box {
   Vec2 lo, hi;
@@ -39,15 +47,9 @@ bool windowBox(const Obstacle& o, const World& w, double t0, double t1, Box& box
 
 }  // namespace
 
-int ObstacleIndex::cellX(double x) const {
-  const double c = std::floor((x - origin_.x) / cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
-}
+int ObstacleIndex::cellX(double x) const { return clampToInt(std::floor((x - origin_.x) / cell_), 0, nx_ - 1); }
 
-int ObstacleIndex::cellY(double y) const {
-  const double c = std::floor((y - origin_.y) / cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
-}
+int ObstacleIndex::cellY(double y) const { return clampToInt(std::floor((y - origin_.y) / cell_), 0, ny_ - 1); }
 
 void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& world, double t0,
                           double window, double cell_size) {
@@ -56,13 +58,14 @@ void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& w
   origin_ = world.bounds.min;
   const Vec2 size = world.bounds.size();
   cell_ = std::max({cell_size, size.x / kMaxCellsPerAxis, size.y / kMaxCellsPerAxis});
-  nx_ = std::max(1, static_cast<int>(std::ceil(size.x / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(size.y / cell_)));
+  nx_ = clampToInt(std::ceil(size.x / cell_), 1, kMaxCellsPerAxis);
+  ny_ = clampToInt(std::ceil(size.y / cell_), 1, kMaxCellsPerAxis);
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
   start_.assign(cells + 1, 0);
   // Each obstacle's cell range once, then two passes over them (count, then fill):
   // the layout stays flat and the rebuild allocation-free once the buffers have grown.
   ranges_.resize(obstacles.size());
+  everywhere_.clear();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     Box box;
     if (!windowBox(obstacles[i], world, t0, t0 + window, box)) {
@@ -70,6 +73,11 @@ void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& w
       continue;
     }
     ranges_[i] = {cellX(box.lo.x), cellX(box.hi.x), cellY(box.lo.y), cellY(box.hi.y)};
+    const auto& r = ranges_[i];
+    if (static_cast<long long>(r[1] - r[0] + 1) * (r[3] - r[2] + 1) > kMaxCellsPerObstacle) {
+      everywhere_.push_back(static_cast<std::uint32_t>(i));
+      ranges_[i] = {1, 0, 0, 0};
+    }
   }
   for (const auto& r : ranges_)
     for (int y = r[2]; y <= r[3]; ++y)
@@ -95,6 +103,10 @@ void ObstacleIndex::query(Vec2 centre, double reach, std::vector<std::uint32_t>&
   if (++query_id_ == 0) {  // wrapped: forget every stamp
     std::fill(stamp_.begin(), stamp_.end(), 0);
     query_id_ = 1;
+  }
+  for (const std::uint32_t i : everywhere_) {
+    stamp_[i] = query_id_;
+    out.push_back(i);
   }
   const int x0 = cellX(centre.x - reach), x1 = cellX(centre.x + reach);
   const int y0 = cellY(centre.y - reach), y1 = cellY(centre.y + reach);

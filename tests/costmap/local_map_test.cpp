@@ -37,6 +37,22 @@ TEST(LocalMap, SizeCoversTheSensorRangeAndCentreIsTheRobot) {
   EXPECT_EQ(m.layers(), 1);
 }
 
+// Issue 14: resolution 1e-9 made sensor_range / resolution overflow int (a negative
+// size, then a negative-size copy). The map is capped at 1001 cells instead, and
+// every layer window stays inside it.
+TEST(LocalMap, ATinyResolutionIsCappedNotOverflowed) {
+  LocalMap m;
+  CostMapParams p;
+  p.resolution = 1e-9;
+  const ObservedObstacle o{1, {5.6, 50}, {0.5, 0}, 1.0};
+  m.build(paperProblem({&o, 1}), p);
+  EXPECT_EQ(m.size(), 1001);
+  for (int l = 0; l < m.layers(); ++l) EXPECT_LE(m.layerWindow(l), 500);
+  EXPECT_GE(m.cost(0, m.centre()), p.obstacle_cost);  // the robot's cell lies in the disc
+  // The goal is 1e11 cells away: its cell must not wrap into the map.
+  EXPECT_FALSE(m.goalCell().has_value());
+}
+
 TEST(LocalMap, BorderPenaltyIsTheEndCellsDistanceToTheGoal) {
   LocalMap m;
   m.build(paperProblem(), paperMap());

@@ -106,6 +106,42 @@ TEST(Index, QueryIsSupersetOfBruteForce) {
   }
 }
 
+// The attack of issue 14: 1,025 discs as large as a 1e9 world. Filed per cell, they
+// needed 1,025 x 2048^2 items and wrapped the 32-bit offsets (a heap overflow); kept
+// in the everywhere list they cost one entry each. Small discs beside them are still
+// filed per cell, and every query is a superset of brute force, each obstacle once.
+TEST(Index, WorldSizedDiscsDoNotFloodTheGrid) {
+  World w{{{0, 0}, {1e9, 1e9}}, Walls::kBounce};
+  Rng rng(4);
+  std::vector<Obstacle> obs(1025 + 200);
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    obs[i].radius = i < 1025 ? 1e9 : 1e6;
+    obs[i].position = {rng.uniform(0, 1e9), rng.uniform(0, 1e9)};
+  }
+  ObstacleIndex index;
+  index.build(obs, w, 0.0, 10.0, 1.0);
+  std::vector<std::uint32_t> got;
+  for (int q = 0; q < 20; ++q) {
+    const Vec2 c{rng.uniform(0, 1e9), rng.uniform(0, 1e9)};
+    got.clear();
+    index.query(c, 15.0, got);
+    std::vector<std::uint8_t> in(obs.size(), 0);
+    for (auto i : got) {
+      EXPECT_EQ(in[i], 0) << "returned twice";
+      in[i] = 1;
+    }
+    std::size_t small = 0;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (distance(obs[i].position, c) - obs[i].radius <= 15.0) {
+        EXPECT_TRUE(in[i]) << "missed obstacle " << i;
+      }
+      small += i >= 1025 && in[i];
+    }
+    // The grid still prunes: the small discs returned lie in the query's few cells.
+    EXPECT_LT(small, 200u);
+  }
+}
+
 TEST(Index, EmptyWorld) {
   ObstacleIndex index;
   index.build({}, World{}, 0, 10, 5);
