@@ -19,9 +19,9 @@ find_package(CLI11 REQUIRED)
 add_compile_options(-Wall -Wextra)
 
 # Modules, each its own target, each using only those before it:
-# geometry -> world -> costmap -> planning -> ga, baselines -> sim -> suite (scenario
+# geometry -> world -> costmap -> planning -> ga, baselines -> registry -> sim -> suite (scenario
 # generators, the bench harness) -> io (JSON) -> render -> apps
-set(GAPLAN_MODULES geometry world costmap planning ga baselines sim suite io render)
+set(GAPLAN_MODULES geometry world costmap planning ga baselines registry sim suite io render)
 set(_prev "")
 foreach(m IN LISTS GAPLAN_MODULES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)

@@ -10,24 +10,9 @@
 namespace gaplan::cli {
 
 Param parseParamArg(const std::string& arg) {
-  const auto eq = arg.find('=');
-  if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--param {}: expected key=value", arg));
-  Param p{arg.substr(0, eq), {}};
-  const std::string v = arg.substr(eq + 1);
-  if (v == "true" || v == "false") {
-    p.value = (v == "true");
-    return p;
-  }
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used == v.size()) {
-      p.value = d;
-      return p;
-    }
-  } catch (const std::exception&) {
-  }
-  p.value = v;
+  Param p;
+  if (!parseParamAssignment(arg, "--param " + arg, p).empty())
+    throw InputError(fmt::format("--param {}: expected key=value", arg));
   return p;
 }
 

@@ -12,7 +12,7 @@
 #include "gaplan/render/recorder.hpp"
 #include "gaplan/render/replay_html.hpp"
 #include "gaplan/render/run_svg.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 #include "progress.hpp"
 
@@ -64,7 +64,11 @@ void addRun(CLI::App& app, Action& action) {
       if (seed_given) s.planner.seed = o->seed;
       for (const auto& p : o->params) s.planner.params.push_back(parseParamArg(p));
       MadePlanner made = makePlanner(s.planner.name, s.planner.params, s);
-      if (!made.planner) throw InputError(fmt::format("{}: /planner: {}", o->file, made.error));
+      if (!made.planner) {
+        if (findPlanner(s.planner.name)) throw InputError(made.error);  // names the file's key or the flag
+        throw InputError(planner_given ? fmt::format("--planner {}: {}", o->planner, made.error)
+                                       : fmt::format("{}: /planner/name: {}", o->file, made.error));
+      }
       if (o->map_step >= s.max_steps)
         throw InputError(fmt::format("--map-step {}: the scenario has at most {} steps (0 to {})", o->map_step,
                                      s.max_steps, s.max_steps - 1));

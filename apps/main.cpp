@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   gaplan::cli::addBench(app, action);
   gaplan::cli::addMerge(app, action);
   gaplan::cli::addImportTracks(app, action);
+  gaplan::cli::addPlanners(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

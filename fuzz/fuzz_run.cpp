@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "gaplan/io/scenario_io.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -22,7 +22,7 @@
 #include "gaplan/baselines/vo.hpp"
 #include "gaplan/baselines/oracle.hpp"
 #include "gaplan/baselines/time_to_contact.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/registry/registry.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 #include "gaplan/io/result_io.hpp"

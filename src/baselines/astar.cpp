@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "gaplan/ga/ga_params.hpp"
 
 namespace gaplan {
 namespace {
@@ -24,7 +23,7 @@ struct HeapLess {
 }  // namespace
 
 CostMapParams AstarPlanner::defaultMap() {
-  CostMapParams m = GaParams{}.map;
+  CostMapParams m;  // the GA's default map (GaParams::map is a default CostMapParams)
   m.fitness = Fitness::kPaper;
   return m;
 }
@@ -63,7 +62,7 @@ double AstarPlanner::heuristic(Cell c) const {
   return w * std::max(0.0, d - kHalfDiagonal);
 }
 
-bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
+bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   cells_.clear();
@@ -103,8 +102,13 @@ bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
   heap_.clear();
   const Cell start = map_.centre();
   relax(index(start), -1, 0.0, h(start));
-  bool found = false;
+  bool found = false, stopped = false;
+  int last = -1;  // the last cell expanded: A*'s most promising so far
   while (!heap_.empty()) {
+    if ((expanded_ & 255) == 255 && deadline.passed()) {
+      stopped = true;
+      break;
+    }
     std::pop_heap(heap_.begin(), heap_.end(), HeapLess{});
     const int node = heap_.back().node;
     heap_.pop_back();
@@ -115,6 +119,7 @@ bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
       found = true;
       break;
     }
+    last = node;
     const Cell c{node % s, node / s};
     const double g = g_[node];
     const bool is_goal = goal_cell && c == *goal_cell;
@@ -132,12 +137,14 @@ bool AstarPlanner::plan(const PlanningProblem& pr, Plan& out) {
       }
     }
   }
-  if (!found) return false;
+  if (!found && !(stopped && last >= 0)) return false;
 
-  for (int node = parent_[sink]; node >= 0; node = parent_[node]) cells_.push_back({node % s, node / s});
+  // Out of time: the path to the last cell expanded, scored without its end penalty.
+  const int end = found ? parent_[sink] : last;
+  for (int node = end; node >= 0; node = parent_[node]) cells_.push_back({node % s, node / s});
   std::reverse(cells_.begin(), cells_.end());
   // The same sum as LocalMap::pathCost: the path's cells, then its end penalty.
-  out.cost = g_[parent_[sink]] + map_.endCost(cells_.back());
+  out.cost = g_[end] + map_.endCost(cells_.back());
   polyline_.clear();
   polyline_.push_back(pr.robot);
   for (std::size_t k = 1; k < cells_.size(); ++k) polyline_.push_back(map_.toWorld(cells_[k]));

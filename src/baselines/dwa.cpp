@@ -10,43 +10,43 @@
 
 namespace gaplan {
 
-std::string DwaParams::validate() const {
-  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  if (!(in(horizon, 0, 100) && horizon > 0)) return "horizon: must be in (0, 100]";
-  if (speeds < 1 || speeds > 100) return "speeds: must be in [1, 100]";
-  if (headings < 4 || headings > 1440) return "headings: must be in [4, 1440]";
-  if (!in(max_accel, 0, 1e9)) return "max_accel: must be >= 0 (0 = unlimited)";
-  if (!in(heading_weight, 0, 1e9)) return "heading_weight: must be >= 0";
-  if (!in(clearance_weight, 0, 1e9)) return "clearance_weight: must be >= 0";
-  if (!in(speed_weight, 0, 1e9)) return "speed_weight: must be >= 0";
-  if (!(in(clearance_cap, 0, 1e9) && clearance_cap > 0)) return "clearance_cap: must be > 0";
-  if (!in(margin, 0, 100)) return "margin: must be in [0, 100]";
-  return {};
-}
+namespace {
+using D = DwaParams;
+// clang-format off
+const ParamTable<DwaParams> kTable{
+  numberParam<D>("horizon", [](D& p) -> double& { return p.horizon; }, 0, 100, "s",
+                 "rollout horizon; longer sees collisions earlier but rejects more velocities", true),
+  intParam<D>("speeds", [](D& p) -> int& { return p.speeds; }, 1, 100, "",
+              "candidate speeds in (0, max_speed], plus standing still; cost linear"),
+  intParam<D>("headings", [](D& p) -> int& { return p.headings; }, 4, 1440, "",
+              "candidate headings around the goal direction; cost linear"),
+  numberParam<D>("max_accel", [](D& p) -> double& { return p.max_accel; }, 0, 1e9, "world units/s^2",
+                 "largest change of velocity per cycle; 0: unlimited"),
+  numberParam<D>("heading_weight", [](D& p) -> double& { return p.heading_weight; }, 0, 1e9, "",
+                 "score weight of heading to the goal"),
+  numberParam<D>("clearance_weight", [](D& p) -> double& { return p.clearance_weight; }, 0, 1e9, "",
+                 "score weight of clearance over the horizon"),
+  numberParam<D>("speed_weight", [](D& p) -> double& { return p.speed_weight; }, 0, 1e9, "",
+                 "score weight of speed"),
+  numberParam<D>("clearance_cap", [](D& p) -> double& { return p.clearance_cap; }, 0, 1e9, "world units",
+                 "the clearance that scores full marks", true),
+  numberParam<D>("margin", [](D& p) -> double& { return p.margin; }, 0, 100, "world units",
+                 "extra clearance added to every obstacle's radius"),
+};
+// clang-format on
+}  // namespace
 
-std::string applyDwaParams(const ParamSet& set, DwaParams& p) {
-  for (const auto& q : set) {
-    std::string e;
-    if (q.key == "horizon") e = readNumber(q, 1e-9, 100, p.horizon);
-    else if (q.key == "speeds") e = readInt(q, 1, 100, p.speeds);
-    else if (q.key == "headings") e = readInt(q, 4, 1440, p.headings);
-    else if (q.key == "max_accel") e = readNumber(q, 0, 1e9, p.max_accel);
-    else if (q.key == "heading_weight") e = readNumber(q, 0, 1e9, p.heading_weight);
-    else if (q.key == "clearance_weight") e = readNumber(q, 0, 1e9, p.clearance_weight);
-    else if (q.key == "speed_weight") e = readNumber(q, 0, 1e9, p.speed_weight);
-    else if (q.key == "clearance_cap") e = readNumber(q, 1e-9, 1e9, p.clearance_cap);
-    else if (q.key == "margin") e = readNumber(q, 0, 100, p.margin);
-    else e = q.key + ": unknown parameter of planner dwa";
-    if (!e.empty()) return e;
-  }
-  return p.validate();
-}
+const ParamTable<DwaParams>& dwaParamTable() { return kTable; }
+
+std::string DwaParams::validate() const { return validateParams(kTable, *this); }
+
+std::string applyDwaParams(const ParamSet& set, DwaParams& p) { return applyParams(kTable, set, p, "dwa"); }
 
 DwaPlanner::DwaPlanner(DwaParams params) : params_(params) {}
 
 void DwaPlanner::reset(std::uint64_t) { last_velocity_ = Vec2{}; }
 
-bool DwaPlanner::plan(const PlanningProblem& pr, Plan& out) {
+bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   const auto heading = goalHeading(pr);
@@ -102,7 +102,7 @@ bool DwaPlanner::plan(const PlanningProblem& pr, Plan& out) {
   };
   score(Vec2{});
   const int ns = params_.speeds, nh = params_.headings;
-  for (int i = 1; i <= ns; ++i) {
+  for (int i = 1; i <= ns && !deadline.passed(); ++i) {  // a ring at a time
     // Never faster than stops on the goal this cycle, when it is that close.
     const double speed = std::min(vmax * i / ns, arrive);
     for (int j = 0; j < nh; ++j) {

@@ -31,31 +31,31 @@ std::uint64_t hashKey(std::uint64_t k) {
 
 }  // namespace
 
-std::string OracleParams::validate() const {
-  if (!(std::isfinite(resolution) && resolution >= 0.01 && resolution <= 1))
-    return "resolution: must be in [0.01, 1]";
-  if (directions < 4 || directions > 256) return "directions: must be in [4, 256]";
-  if (!(std::isfinite(margin) && margin >= 0 && margin <= 10)) return "margin: must be in [0, 10]";
-  if (max_nodes < 1000 || max_nodes > 50000000) return "max_nodes: must be in [1000, 50000000]";
-  if (horizon < 0 || horizon > 100000) return "horizon: must be in [0, 100000]";
-  return {};
-}
+namespace {
+using O = OracleParams;
+// clang-format off
+const ParamTable<OracleParams> kTable{
+  numberParam<O>("resolution", [](O& p) -> double& { return p.resolution; }, 0.01, 1, "steps",
+                 "pitch of the closed-set grid; finer keeps more distinct paths and costs more nodes"),
+  intParam<O>("directions", [](O& p) -> int& { return p.directions; }, 4, 256, "",
+              "move directions, evenly spaced; cost linear per node"),
+  numberParam<O>("margin", [](O& p) -> double& { return p.margin; }, 0, 10, "world units",
+                 "clearance kept beyond contact"),
+  intParam<O>("max_nodes", [](O& p) -> int& { return p.max_nodes; }, 1000, 50000000, "",
+              "search budget: the most states kept, about 40 bytes each"),
+  intParam<O>("horizon", [](O& p) -> int& { return p.horizon; }, 0, 100000, "cycles",
+              "cycles searched ahead; 0: up to the scenario's max_steps"),
+};
+// clang-format on
+}  // namespace
 
-std::string applyOracleParams(const ParamSet& set, OracleParams& p) {
-  for (const auto& q : set) {
-    std::string e;
-    if (q.key == "resolution") e = readNumber(q, 0.01, 1, p.resolution);
-    else if (q.key == "directions") e = readInt(q, 4, 256, p.directions);
-    else if (q.key == "margin") e = readNumber(q, 0, 10, p.margin);
-    else if (q.key == "max_nodes") e = readInt(q, 1000, 50000000, p.max_nodes);
-    else if (q.key == "horizon") e = readInt(q, 0, 100000, p.horizon);
-    else e = q.key + ": unknown parameter of planner oracle";
-    if (!e.empty()) return e;
-  }
-  return p.validate();
-}
+const ParamTable<OracleParams>& oracleParamTable() { return kTable; }
 
-OraclePlanner::OraclePlanner(OracleKnowledge knowledge, OracleParams params)
+std::string OracleParams::validate() const { return validateParams(kTable, *this); }
+
+std::string applyOracleParams(const ParamSet& set, OracleParams& p) { return applyParams(kTable, set, p, "oracle"); }
+
+OraclePlanner::OraclePlanner(WorldTruth knowledge, OracleParams params)
     : know_(knowledge), params_(params) {
   for (std::size_t i = 0; i < know_.obstacles.size(); ++i) {
     const Obstacle& o = know_.obstacles[i];
@@ -208,7 +208,7 @@ bool OraclePlanner::visit(std::uint64_t key, int contacts) {
   }
 }
 
-void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b) {
+void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b, const Deadline& deadline) {
   ++searches_;
   const int k_end = params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
   const int k1 = std::max(k0, k_end);
@@ -244,7 +244,9 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   const int nd = params_.directions;
   int found = -1, best = 0;
   double best_left = std::numeric_limits<double>::infinity();
+  std::size_t pops = 0;
   while (!open_.empty()) {
+    if ((++pops & 1023) == 0 && deadline.passed()) break;  // out of time: the fallback below
     std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
     const OpenItem item = open_.back();
     open_.pop_back();
@@ -284,7 +286,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   path_start_ = k0;
 }
 
-bool OraclePlanner::plan(const PlanningProblem& pr, Plan& out) {
+bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   dt_ = pr.time_step;
@@ -295,7 +297,7 @@ bool OraclePlanner::plan(const PlanningProblem& pr, Plan& out) {
                        distance(pr.robot, path_[static_cast<std::size_t>(idx)]) <= 1e-6 * step + 1e-12;
   std::size_t from = static_cast<std::size_t>(idx);
   if (!on_plan) {
-    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds);
+    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline);
     from = 0;
   }
   for (std::size_t j = from + 1; j < path_.size(); ++j) out.path.push_back(path_[j]);

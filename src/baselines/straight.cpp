@@ -2,7 +2,7 @@
 
 namespace gaplan {
 
-bool StraightPlanner::plan(const PlanningProblem& pr, Plan& out) {
+bool StraightPlanner::plan(const PlanningProblem& pr, const Deadline& /*one unit of work*/, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   const auto heading = goalHeading(pr);

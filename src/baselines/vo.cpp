@@ -8,29 +8,30 @@
 
 namespace gaplan {
 
-std::string VoParams::validate() const {
-  if (!(std::isfinite(time_horizon) && time_horizon > 0 && time_horizon <= 1000))
-    return "time_horizon: must be in (0, 1000]";
-  if (speeds < 1 || speeds > 100) return "speeds: must be in [1, 100]";
-  if (headings < 4 || headings > 1440) return "headings: must be in [4, 1440]";
-  if (!(std::isfinite(margin) && margin >= 0 && margin <= 100)) return "margin: must be in [0, 100]";
-  if (path_steps < 1 || path_steps > 1000) return "path_steps: must be in [1, 1000]";
-  return {};
-}
+namespace {
+using V = VoParams;
+// clang-format off
+const ParamTable<VoParams> kTable{
+  numberParam<V>("time_horizon", [](V& p) -> double& { return p.time_horizon; }, 0, 1000, "s",
+                 "a velocity is admissible when its first contact is further away; longer dodges earlier and wider",
+                 true),
+  intParam<V>("speeds", [](V& p) -> int& { return p.speeds; }, 1, 100, "",
+              "candidate speeds in (0, max_speed], plus standing still; cost linear"),
+  intParam<V>("headings", [](V& p) -> int& { return p.headings; }, 4, 1440, "",
+              "candidate headings around the preferred one; cost linear"),
+  numberParam<V>("margin", [](V& p) -> double& { return p.margin; }, 0, 100, "world units",
+                 "extra clearance added to every obstacle's radius (covers turns at walls)"),
+  intParam<V>("path_steps", [](V& p) -> int& { return p.path_steps; }, 1, 1000, "steps",
+              "steps of the chosen velocity written into the plan"),
+};
+// clang-format on
+}  // namespace
 
-std::string applyVoParams(const ParamSet& set, VoParams& p) {
-  for (const auto& q : set) {
-    std::string e;
-    if (q.key == "time_horizon") e = readNumber(q, 1e-9, 1000, p.time_horizon);
-    else if (q.key == "speeds") e = readInt(q, 1, 100, p.speeds);
-    else if (q.key == "headings") e = readInt(q, 4, 1440, p.headings);
-    else if (q.key == "margin") e = readNumber(q, 0, 100, p.margin);
-    else if (q.key == "path_steps") e = readInt(q, 1, 1000, p.path_steps);
-    else e = q.key + ": unknown parameter of planner vo";
-    if (!e.empty()) return e;
-  }
-  return p.validate();
-}
+const ParamTable<VoParams>& voParamTable() { return kTable; }
+
+std::string VoParams::validate() const { return validateParams(kTable, *this); }
+
+std::string applyVoParams(const ParamSet& set, VoParams& p) { return applyParams(kTable, set, p, "vo"); }
 
 VoPlanner::VoPlanner(VoParams params) : params_(params) {}
 
@@ -44,7 +45,7 @@ double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
   return first;
 }
 
-bool VoPlanner::plan(const PlanningProblem& pr, Plan& out) {
+bool VoPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
   chosen_ = preferred_ = Vec2{};
@@ -88,7 +89,7 @@ bool VoPlanner::plan(const PlanningProblem& pr, Plan& out) {
   consider(preferred_);
   consider(Vec2{});
   const int ns = params_.speeds, nh = params_.headings;
-  for (int i = ns; i >= 1; --i) {
+  for (int i = ns; i >= 1 && !deadline.passed(); --i) {  // a ring at a time
     const double speed = pr.max_speed * i / ns;
     for (int j = 0; j < nh; ++j) {
       const double a = pref_angle + 2.0 * std::numbers::pi * j / nh;

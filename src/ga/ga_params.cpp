@@ -1,29 +1,97 @@
 #include "gaplan/ga/ga_params.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace gaplan {
+namespace {
 
-std::string GaParams::validate() const {
-  if (auto m = map.validate(); !m.empty()) return m;
-  if (population < 4 || population > 1000) return "population: must be in [4, 1000]";
-  if (generations < 0 || generations > 10000) return "generations: must be in [0, 10000]";
-  if (elite < 1 || elite > population) return "elite: must be in [1, population]";
-  if (max_iter < 1 || max_iter > 10000) return "max_iter: must be in [1, 10000]";
-  if (taboo < 0 || taboo > 10000) return "taboo: must be in [0, 10000]";
-  if (mutation_radius < 1 || mutation_radius > 1001) return "mutation_radius: must be in [1, 1001]";
-  if (!(goal_bias >= 0 && goal_bias <= 1)) return "goal_bias: must be in [0, 1]";
-  if (!(control_spread >= 0 && control_spread <= 1)) return "control_spread: must be in [0, 1]";
-  if (max_wait < 0 || max_wait > 20) return "max_wait: must be in [0, 20]";
-  if (warm_start_paths < 0 || warm_start_paths > 10) return "warm_start_paths: must be in [0, 10]";
-  if (smooth_lookahead < 0 || smooth_lookahead > 1000) return "smooth_lookahead: must be in [0, 1000]";
-  if (!(wait_mutation >= 0 && wait_mutation <= 1)) return "wait_mutation: must be in [0, 1]";
+constexpr std::array<std::string_view, 2> kFitnessNames{"paper", "spacetime"};
+
+using G = GaParams;
+// clang-format off
+const ParamTable<GaParams> kTable{
+  intParam<G>("population", [](G& p) -> int& { return p.population; }, 4, 1000, "",
+              "N, paths in the population; cost O(N) per generation"),
+  intParam<G>("generations", [](G& p) -> int& { return p.generations; }, 0, 10000, "",
+              "t, generations per planning cycle; cost linear"),
+  intParam<G>("elite", [](G& p) -> int& { return p.elite; }, 1, 1000, "",
+              "n, how many of the best paths may be chosen as parent A; at most population"),
+  intParam<G>("max_iter", [](G& p) -> int& { return p.max_iter; }, 1, 10000, "",
+              "MAX_ITER, selections per generation; cost linear"),
+  intParam<G>("taboo", [](G& p) -> int& { return p.taboo; }, 0, 10000, "",
+              "k, iterations a crossed parent stays taboo"),
+  intParam<G>("mutation_radius", [](G& p) -> int& { return p.mutation_radius; }, 1, 1001, "cells",
+              "a mutation moves the middle gene by up to this on each axis"),
+  numberParam<G>("goal_bias", [](G& p) -> double& { return p.goal_bias; }, 0, 1, "",
+                 "share of initial paths aimed at the best end cell"),
+  numberParam<G>("control_spread", [](G& p) -> double& { return p.control_spread; }, 0, 1, "",
+                 "initial control points lie within this share of the half map around the chord's midpoint"),
+  intParam<G>("max_wait", [](G& p) -> int& { return p.max_wait; }, 0, 20, "steps",
+              "a path may start with up to this many steps of waiting (space-time fitness only)"),
+  numberParam<G>("wait_mutation", [](G& p) -> double& { return p.wait_mutation; }, 0, 1, "",
+                 "chance a mutation also changes the wait by one step"),
+  intParam<G>("smooth_lookahead", [](G& p) -> int& { return p.smooth_lookahead; }, 0, 1000, "cells",
+              "shortcut the best path along straight lines up to this far ahead when that does not raise its cost; 0: off"),
+  boolParam<G>("warm_start", [](G& p) -> bool& { return p.warm_start; },
+               "seed the population with the last cycle's best path, shifted by the step taken"),
+  intParam<G>("warm_start_paths", [](G& p) -> int& { return p.warm_start_paths; }, 0, 10, "",
+              "with warm start, also seed this many of the last cycle's next best paths"),
+  boolParam<G>("safety_filter", [](G& p) -> bool& { return p.safety_filter; },
+               "check the executed first step exactly (swept against the visible obstacles' prediction) and "
+               "replace it by the nearest admissible step when it would touch one"),
+  numberParam<G>("safety_margin", [](G& p) -> double& { return p.safety_margin; }, 0, 10, "steps",
+                 "clearance the safety filter demands"),
+  // The local map (CostMapParams, GaParams::map).
+  intParam<G>("size", [](G& p) -> int& { return p.map.size; }, 0, 1001, "cells",
+              "S, cells per side, 0 or odd; 0: just enough for the sensor range. Cost O(S^2)"),
+  numberParam<G>("resolution", [](G& p) -> double& { return p.map.resolution; }, 0, 1e9, "world units",
+                 "per cell; 0: one robot step"),
+  choiceParam<G>("fitness", kFitnessNames, [](const G& p) { return p.map.fitness == Fitness::kPaper ? 0 : 1; },
+                 [](G& p, int i) { p.map.fitness = i == 0 ? Fitness::kPaper : Fitness::kSpaceTime; },
+                 "snapshot map, or the k-th path cell scored against where obstacles will be k steps ahead"),
+  numberParam<G>("obstacle_cost", [](G& p) -> double& { return p.map.obstacle_cost; }, 0, 1e12, "",
+                 "added inside each obstacle disc grown by the robot radius and inflation", true),
+  numberParam<G>("inflation", [](G& p) -> double& { return p.map.inflation; }, 0, 1e6, "cells",
+                 "extra clearance (cutting corners between cell centres)"),
+  numberParam<G>("gauss_height", [](G& p) -> double& { return p.map.gauss_height; }, 0, 1e12, "",
+                 "peak of the directed Gaussian around each obstacle (0: off)"),
+  numberParam<G>("gauss_sigma", [](G& p) -> double& { return p.map.gauss_sigma; }, 0, 1e6, "cells",
+                 "its width across the motion and behind", true),
+  numberParam<G>("gauss_lookahead", [](G& p) -> double& { return p.map.gauss_lookahead; }, 0, 1e6, "steps",
+                 "its stretch ahead, times the obstacle's speed in cells per step"),
+  numberParam<G>("step_cost", [](G& p) -> double& { return p.map.step_cost; }, 0, 1e12, "",
+                 "cost of one cell of travel (a diagonal costs sqrt 2)"),
+  numberParam<G>("path_weight", [](G& p) -> double& { return p.map.path_weight; }, 0, 1e12, "",
+                 "weight of each cell's distance to the goal"),
+  numberParam<G>("border_weight", [](G& p) -> double& { return p.map.border_weight; }, 0, 1e12, "",
+                 "weight of the end cell's distance to the goal, in cells"),
+  numberParam<G>("prediction_growth", [](G& p) -> double& { return p.map.prediction_growth; }, 0, 1e6,
+                 "cells per step", "space-time: predicted discs grow by this per step of lookahead"),
+  intParam<G>("layers", [](G& p) -> int& { return p.map.layers; }, 0, 256, "",
+              "space-time: time layers (cells further along use the last); 0: S / 2 + 2"),
+  boolParam<G>("beyond_horizon", [](G& p) -> bool& { return p.map.beyond_horizon; },
+               "space-time: whether cells past the last layer see the obstacles predicted there (false: only "
+               "walls and Path)"),
+};
+// clang-format on
+
+// What one parameter's range cannot say.
+std::string crossChecks(const GaParams& p) {
+  if (p.elite > p.population) return fmt::format("elite: must be <= population ({}) (got {})", p.population, p.elite);
+  if (p.map.size != 0 && p.map.size % 2 == 0) return fmt::format("size: must be 0 or odd (got {})", p.map.size);
+  if (p.map.size != 0 && p.map.size < 5) return fmt::format("size: must be 0 or at least 5 (got {})", p.map.size);
   return {};
 }
 
-}  // namespace gaplan
+}  // namespace
 
-namespace gaplan {
+const ParamTable<GaParams>& gaParamTable() { return kTable; }
+
+std::string GaParams::validate() const {
+  if (auto e = validateParams(kTable, *this); !e.empty()) return e;
+  return crossChecks(*this);
+}
 
 GaParams GaParams::paper() {
   GaParams p;
@@ -39,50 +107,18 @@ GaParams GaParams::paper() {
   return p;
 }
 
-std::string applyGaParams(const ParamSet& set, GaParams& p) {
-  for (const auto& q : set) {
-    const std::string& k = q.key;
-    std::string e;
-    auto& m = p.map;
-    if (k == "population") e = readInt(q, 4, 1000, p.population);
-    else if (k == "generations") e = readInt(q, 0, 10000, p.generations);
-    else if (k == "elite") e = readInt(q, 1, 1000, p.elite);
-    else if (k == "max_iter") e = readInt(q, 1, 10000, p.max_iter);
-    else if (k == "taboo") e = readInt(q, 0, 10000, p.taboo);
-    else if (k == "mutation_radius") e = readInt(q, 1, 1001, p.mutation_radius);
-    else if (k == "goal_bias") e = readNumber(q, 0, 1, p.goal_bias);
-    else if (k == "control_spread") e = readNumber(q, 0, 1, p.control_spread);
-    else if (k == "warm_start") e = readBool(q, p.warm_start);
-    else if (k == "max_wait") e = readInt(q, 0, 20, p.max_wait);
-    else if (k == "warm_start_paths") e = readInt(q, 0, 10, p.warm_start_paths);
-    else if (k == "safety_filter") e = readBool(q, p.safety_filter);
-    else if (k == "safety_margin") e = readNumber(q, 0, 10, p.safety_margin);
-    else if (k == "smooth_lookahead") e = readInt(q, 0, 1000, p.smooth_lookahead);
-    else if (k == "wait_mutation") e = readNumber(q, 0, 1, p.wait_mutation);
-    else if (k == "size") e = readInt(q, 0, 1001, m.size);
-    else if (k == "resolution") e = readNumber(q, 0, 1e9, m.resolution);
-    else if (k == "obstacle_cost") e = readNumber(q, 1e-9, 1e12, m.obstacle_cost);
-    else if (k == "inflation") e = readNumber(q, 0, 1e6, m.inflation);
-    else if (k == "gauss_height") e = readNumber(q, 0, 1e12, m.gauss_height);
-    else if (k == "gauss_sigma") e = readNumber(q, 1e-6, 1e6, m.gauss_sigma);
-    else if (k == "gauss_lookahead") e = readNumber(q, 0, 1e6, m.gauss_lookahead);
-    else if (k == "step_cost") e = readNumber(q, 0, 1e12, m.step_cost);
-    else if (k == "path_weight") e = readNumber(q, 0, 1e12, m.path_weight);
-    else if (k == "border_weight") e = readNumber(q, 0, 1e12, m.border_weight);
-    else if (k == "prediction_growth") e = readNumber(q, 0, 1e6, m.prediction_growth);
-    else if (k == "layers") e = readInt(q, 0, 256, m.layers);
-    else if (k == "beyond_horizon") e = readBool(q, m.beyond_horizon);
-    else if (k == "fitness") {
-      const auto* s = std::get_if<std::string>(&q.value);
-      if (s && *s == "paper") m.fitness = Fitness::kPaper;
-      else if (s && *s == "spacetime") m.fitness = Fitness::kSpaceTime;
-      else e = "fitness: must be \"paper\" or \"spacetime\"";
-    } else {
-      e = k + ": unknown parameter of planner ga";
-    }
-    if (!e.empty()) return e;
-  }
-  return p.validate();
+std::string applyGaParams(const ParamSet& set, GaParams& p, std::string_view planner) {
+  if (auto e = applyParams(kTable, set, p, planner); !e.empty()) return e;
+  std::string e = crossChecks(p);
+  if (e.empty()) return e;
+  // Name a value that was given: the field itself, or else what it was checked against
+  // (elite's default against a population given too small).
+  const std::string field = e.substr(0, e.find(':'));
+  for (const auto& q : set)
+    if (q.key == field) return (q.origin.empty() ? q.key : q.origin) + e.substr(field.size());
+  for (const auto& q : set)
+    if (q.key == "population" && field == "elite") return fmt::format("{}: {}", q.origin.empty() ? q.key : q.origin, e);
+  return e;
 }
 
 }  // namespace gaplan

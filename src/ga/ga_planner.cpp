@@ -434,11 +434,11 @@ void GaPlanner::buildPolyline(const Individual& b, const PlanningProblem& proble
   if (at_goal) polyline_.back() = map_.goal();
 }
 
-bool GaPlanner::plan(const PlanningProblem& problem, Plan& out) {
+bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) {
   out.clear();
   initialise(problem);
   out.history.push_back(statsOf(pop_));
-  for (int g = 0; g < params_.generations; ++g) out.history.push_back(generation());
+  for (int g = 0; g < params_.generations && !deadline.passed(); ++g) out.history.push_back(generation());
   const Individual& b = best();
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits

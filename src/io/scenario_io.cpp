@@ -379,7 +379,7 @@ Scenario readScenario(const json& root, Reader& rd) {
     if (p.has("params")) {
       const Node ps = p.at("params");
       if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
-      for (const auto& [k, v] : ps.j.items()) s.planner.params.push_back({k, readParam(ps.at(k))});
+      for (const auto& [k, v] : ps.j.items()) s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
     }
   }
   if (auto e = validateScenario(s); !e.empty()) {
@@ -413,6 +413,8 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
       return out;
     }
     out.scenario = readScenario(rd.root, rd);
+    // Parameters are checked when the planner is made; their messages name the file.
+    for (auto& p : out.scenario->planner.params) p.origin = fmt::format("{}: {}", name, p.origin);
   } catch (const Bad& b) {
     out.error = fmt::format("{}: {}: {}", name, b.pointer, b.message);
   } catch (const json::parse_error& e) {

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
 
@@ -88,21 +88,10 @@ std::string parsePlannerVariant(const std::string& text, PlannerVariant& out) {
     const std::size_t next = text.find(':', pos + 1);
     const std::string kv =
         text.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
+    Param p;
+    if (!parseParamAssignment(kv, "", p).empty())
       return fmt::format("planner \"{}\": expected key=value after ':'", text);
-    Param p{kv.substr(0, eq), {}};
-    const std::string v = kv.substr(eq + 1);
-    if (v == "true" || v == "false") {
-      p.value = v == "true";
-    } else {
-      char* end = nullptr;
-      const double d = std::strtod(v.c_str(), &end);
-      if (!v.empty() && end == v.c_str() + v.size())
-        p.value = d;
-      else
-        p.value = v;
-    }
+    p.origin = fmt::format("--planner {}: {}", text, p.key);
     out.params.push_back(p);
     pos = next;
   }
@@ -129,7 +118,8 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
     const Scenario probe = suite.make(0, 0);
     for (const auto& p : planners) {
       MadePlanner m = makePlanner(p.name, p.params, probe);
-      if (!m.planner) return fmt::format("planner \"{}\": {}", p.label, m.error);
+      if (!m.planner)
+        return m.error.rfind("--planner ", 0) == 0 ? m.error : fmt::format("--planner {}: {}", p.label, m.error);
     }
   }
   struct Task {

@@ -11,7 +11,7 @@
 namespace gaplan {
 namespace {
 
-OracleKnowledge knowledgeOf(const Scenario& s) {
+WorldTruth knowledgeOf(const Scenario& s) {
   return {s.obstacles, s.world, s.robot.goal, s.goalTolerance(), s.max_steps};
 }
 

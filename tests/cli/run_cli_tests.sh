@@ -33,7 +33,11 @@ check "/dev/zero: exit 2" '[ $rc -eq 2 ] && grep -q "not a regular file" "$tmp/e
 "$g" run "$tmp/s.json" --planner nosuch 2> "$tmp/err"; rc=$?
 check "unknown planner: exit 2" '[ $rc -eq 2 ] && grep -q "unknown planner" "$tmp/err"'
 "$g" run "$tmp/s.json" --param nosuch=1 2> "$tmp/err"; rc=$?
-check "unknown param: exit 2" '[ $rc -eq 2 ] && grep -q "nosuch: unknown parameter" "$tmp/err"'
+check "unknown param: exit 2" '[ $rc -eq 2 ] && grep -q "^error: --param nosuch=1: unknown parameter of planner ga" "$tmp/err"'
+"$g" run "$tmp/s.json" --param population=2 2> "$tmp/err"; rc=$?
+check "param out of range names the flag" '[ $rc -eq 2 ] && grep -qx "error: --param population=2: must be in \[4, 1000\] (got 2)" "$tmp/err"'
+"$g" run "$tmp/s.json" --param population=0x10 2> "$tmp/err"; rc=$?
+check "hex param refused" '[ $rc -eq 2 ] && grep -q "population=0x10: must be an integer" "$tmp/err"'
 "$g" frobnicate 2> "$tmp/err"; rc=$?
 check "unknown command: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err"'
 head -c 3000 /dev/urandom > "$tmp/junk.json"

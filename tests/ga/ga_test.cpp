@@ -122,14 +122,25 @@ TEST(Ga, SameSeedSamePlan) {
 
 TEST(Ga, ParamsAreValidatedByName) {
   GaParams p;
-  EXPECT_EQ(applyGaParams({{"population", 3.0}}, p), "population: must be in [4, 1000]");
+  EXPECT_EQ(applyGaParams({{"population", 3.0}}, p), "population: must be in [4, 1000] (got 3)");
   EXPECT_EQ(applyGaParams({{"fitness", std::string("nope")}}, p), "fitness: must be \"paper\" or \"spacetime\"");
-  EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p), "populaton: unknown parameter of planner ga");
-  EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be in [1, population]");
+  EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p).substr(0, 51), "populaton: unknown parameter of planner ga (known: ");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be <= population (40) (got 50)");
+  // The message names where the value came from.
+  EXPECT_EQ(applyGaParams({{"population", 2.0, "s.json: /planner/params/population"}}, p),
+            "s.json: /planner/params/population: must be in [4, 1000] (got 2)");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0, "--param elite=50"}}, p), "--param elite=50: must be <= population (40) (got 50)");
   p = GaParams{};
   EXPECT_TRUE(applyGaParams({{"population", 20.0}, {"warm_start", false}}, p).empty());
   EXPECT_EQ(p.population, 20);
   EXPECT_FALSE(p.warm_start);
+  // validate() checks every declared field (safety_margin was once left out).
+  p = GaParams{};
+  p.safety_margin = 11;
+  EXPECT_EQ(p.validate(), "safety_margin: must be in [0, 10] (got 11)");
+  p = GaParams{};
+  p.map.size = 8;
+  EXPECT_EQ(p.validate(), "size: must be 0 or odd (got 8)");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include "gaplan/geometry/bezier.hpp"
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/ga/ga_planner.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 
 namespace gaplan {

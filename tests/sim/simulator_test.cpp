@@ -3,7 +3,7 @@
 #include "gaplan/baselines/straight.hpp"
 #include "gaplan/ga/ga_planner.hpp"
 #include "gaplan/io/result_io.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 #include "gaplan/suite/table1.hpp"
 
@@ -99,7 +99,7 @@ TEST(Simulator, TrackVelocityIsAFiniteDifferenceOfWhatWasSeen) {
     std::vector<Vec2> seen;
     std::string_view name() const override { return "spy"; }
     void reset(std::uint64_t) override {}
-    bool plan(const PlanningProblem& pr, Plan& out) override {
+    bool plan(const PlanningProblem& pr, const Deadline&, Plan& out) override {
       out.clear();
       out.path.push_back(pr.robot);
       for (const auto& o : pr.obstacles) seen.push_back(o.velocity);
@@ -125,7 +125,7 @@ TEST(Simulator, TheRobotNeverLeavesTheWorldNorExceedsItsSpeed) {
   struct Runaway final : Planner {
     std::string_view name() const override { return "runaway"; }
     void reset(std::uint64_t) override {}
-    bool plan(const PlanningProblem& pr, Plan& out) override {
+    bool plan(const PlanningProblem& pr, const Deadline&, Plan& out) override {
       out.clear();
       out.path = {pr.robot, pr.robot + Vec2{-50, 3}};
       return true;

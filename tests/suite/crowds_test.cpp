@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "gaplan/io/scenario_io.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 #include "gaplan/suite/crowds.hpp"
 

@@ -14,7 +14,7 @@ namespace gaplan {
 
 class AstarPlanner final : public Planner {
  public:
-  // The GA's default map (GaParams{}.map) scored with the paper's snapshot fitness.
+  // The GA's default map (a default CostMapParams) scored with the paper's snapshot fitness.
   static CostMapParams defaultMap();
 
   // `map` is the cost map to search; its fitness is forced to the paper's snapshot.
@@ -22,7 +22,8 @@ class AstarPlanner final : public Planner {
 
   std::string_view name() const override { return "astar"; }
   void reset(std::uint64_t seed) override;
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
   const LocalMap* localMap() const override { return &map_; }
 
   // The cells of the last path found, from the map centre to its end cell.

@@ -14,13 +14,13 @@
 namespace gaplan {
 
 struct DwaParams {
-  // Rollout horizon, s, (0, 100]. Longer sees collisions earlier but rejects more
+  // Rollout horizon, s. Longer sees collisions earlier but rejects more
   // velocities: on table1 (seeds 1 and 4) 2 s took 99 / 98 steps in the 200 row,
   // 4 s 105 / 107, all without contact. Cost unchanged (closed-form rollouts).
   double horizon = 2.0;
-  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still, [1, 100].
+  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still.
   int speeds = 6;
-  // Candidate headings, evenly spaced around the goal direction, [4, 1440].
+  // Candidate headings, evenly spaced around the goal direction.
   int headings = 48;
   // Largest change of velocity per cycle, world units per s per s; 0: unlimited
   // (the point robot of the suite). > 0 restricts the window around the last velocity.
@@ -31,15 +31,17 @@ struct DwaParams {
   double heading_weight = 1.0;
   double clearance_weight = 0.6;
   double speed_weight = 0.3;
-  // The clearance that scores full marks, world units, > 0.
+  // The clearance that scores full marks, world units.
   double clearance_cap = 3.0;
-  // Extra clearance added to every obstacle's radius, world units, [0, 100].
+  // Extra clearance added to every obstacle's radius, world units.
   double margin = 0.1;
 
   std::string validate() const;
 };
 
-// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+// Its parameters, declared once (ranges, units, docs).
+const ParamTable<DwaParams>& dwaParamTable();
+// Applies named values (scenario "params", --param); returns "" or "ORIGIN: what is wrong".
 std::string applyDwaParams(const ParamSet& set, DwaParams& p);
 
 class DwaPlanner final : public Planner {
@@ -48,7 +50,8 @@ class DwaPlanner final : public Planner {
 
   std::string_view name() const override { return "dwa"; }
   void reset(std::uint64_t seed) override;
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 
   const DwaParams& params() const { return params_; }
   Vec2 chosen() const { return last_velocity_; }

@@ -20,49 +20,43 @@
 
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
-#include "gaplan/world/obstacle.hpp"
+#include "gaplan/world/truth.hpp"
 
 namespace gaplan {
 
 struct OracleParams {
-  // Pitch of the closed-set grid as a share of one step, [0.01, 1]. Two states in
+  // Pitch of the closed-set grid as a share of one step. Two states in
   // the same cell at the same cycle count as one. Finer keeps more distinct paths
   // (fewer missed gaps) and costs more nodes.
   double resolution = 0.25;
-  // Move directions, evenly spaced from +x, [4, 256]. Cost linear per node. On the
+  // Move directions, evenly spaced from +x. Cost linear per node. On the
   // table1 200 row (seed 1) 16 directions at resolution 0.25 average 90.5 steps with
   // at most 0.4 s per run; 32 at 0.1 average 90.1 at up to 2 s.
   int directions = 16;
-  // Clearance kept beyond contact, world units, [0, 10]: covers the rounding between
+  // Clearance kept beyond contact, world units: covers the rounding between
   // the planned points and where the simulator puts the robot.
   double margin = 1e-6;
-  // Search budget: the most states kept, [1000, 50000000]. Memory about 40 bytes each.
+  // Search budget: the most states kept. Memory about 40 bytes each.
   int max_nodes = 4000000;
-  // Cycles searched ahead, [0, 100000]; 0: up to the scenario's max_steps.
+  // Cycles searched ahead; 0: up to the scenario's max_steps.
   int horizon = 0;
 
   std::string validate() const;
 };
 
-// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+// Its parameters, declared once (ranges, units, docs).
+const ParamTable<OracleParams>& oracleParamTable();
+// Applies named values (scenario "params", --param); returns "" or "ORIGIN: what is wrong".
 std::string applyOracleParams(const ParamSet& set, OracleParams& p);
-
-// What the oracle knows beyond a planning problem (a scenario's truth).
-struct OracleKnowledge {
-  std::span<const Obstacle> obstacles;  // every obstacle; must outlive the planner
-  World world;
-  Vec2 goal;                  // where the goal is, whatever the robot is told
-  double goal_tolerance = 0;  // reached within this distance, world units
-  int max_steps = 1000;       // the run's length, cycles
-};
 
 class OraclePlanner final : public Planner {
  public:
-  explicit OraclePlanner(OracleKnowledge knowledge, OracleParams params = {});
+  explicit OraclePlanner(WorldTruth knowledge, OracleParams params = {});
 
   std::string_view name() const override { return "oracle"; }
   void reset(std::uint64_t seed) override;
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 
   const OracleParams& params() const { return params_; }
   // The last search: the planned positions from its start cycle on, whether it
@@ -87,7 +81,7 @@ class OraclePlanner final : public Planner {
     double left;   // distance left to the goal: the tie-break
     int node;
   };
-  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds);
+  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds, const Deadline& deadline);
   void prepareLayers(int k0, int k1, double step, double robot_radius);
   int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
   int lowerBound(Vec2 p, double step) const;
@@ -95,7 +89,7 @@ class OraclePlanner final : public Planner {
   bool visit(std::uint64_t key, int contacts);
   void growTable();
 
-  OracleKnowledge know_;
+  WorldTruth know_;
   OracleParams params_;
   double dt_ = 1.0, vmax_obstacles_ = 0.0, rmax_ = 0.0;
 

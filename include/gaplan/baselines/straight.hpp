@@ -9,7 +9,8 @@ class StraightPlanner final : public Planner {
  public:
   std::string_view name() const override { return "straight"; }
   void reset(std::uint64_t) override {}
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 };
 
 }  // namespace gaplan

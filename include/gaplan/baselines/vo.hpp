@@ -16,24 +16,26 @@
 namespace gaplan {
 
 struct VoParams {
-  // Time horizon, s, (0, 1000]: a velocity is admissible when its first contact is
+  // Time horizon, s: a velocity is admissible when its first contact is
   // further away than this. Longer is more cautious: it dodges earlier and wider.
   double time_horizon = 10.0;
-  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still, [1, 100].
+  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still.
   // Cost linear.
   int speeds = 8;
-  // Candidate headings, evenly spaced around the preferred one, [4, 1440]. Cost linear.
+  // Candidate headings, evenly spaced around the preferred one. Cost linear.
   int headings = 72;
-  // Extra clearance added to every obstacle's radius, world units, [0, 100]: covers
+  // Extra clearance added to every obstacle's radius, world units: covers
   // the obstacles turning at walls, which the constant-velocity prediction misses.
   double margin = 0.1;
-  // Steps of the chosen velocity written into Plan::path, [1, 1000].
+  // Steps of the chosen velocity written into Plan::path.
   int path_steps = 10;
 
   std::string validate() const;
 };
 
-// Applies named values (scenario "params", --param); returns "" or "key: what is wrong".
+// Its parameters, declared once (ranges, units, docs).
+const ParamTable<VoParams>& voParamTable();
+// Applies named values (scenario "params", --param); returns "" or "ORIGIN: what is wrong".
 std::string applyVoParams(const ParamSet& set, VoParams& p);
 
 class VoPlanner final : public Planner {
@@ -42,7 +44,8 @@ class VoPlanner final : public Planner {
 
   std::string_view name() const override { return "vo"; }
   void reset(std::uint64_t) override {}
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 
   const VoParams& params() const { return params_; }
   // The velocity chosen in the last cycle, and the preferred one it was measured against.

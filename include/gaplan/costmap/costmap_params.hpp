@@ -1,10 +1,10 @@
 #pragma once
-// Parameters of the local cost map (the paper's equation 1). Distances are in
+// Parameters of the local cost map (the paper's equation 1). Their ranges are
+// declared once, in the GA's parameter table (gaParamTable(), ga_params.cpp),
+// where they are set and validated. Distances are in
 // map cells; a cell is one robot step (max_speed x time_step) unless `resolution`
 // says otherwise, so the same numbers fit a 1 m/s point robot and a 1.5 m/s
 // robot among pedestrians.
-
-#include <string>
 
 namespace gaplan {
 
@@ -21,30 +21,30 @@ struct CostMapParams {
   // Which fitness the map serves (see Fitness).
   Fitness fitness = Fitness::kSpaceTime;
   // Obstacles(p): added to every cell whose centre is inside an obstacle disc grown by
-  // the robot radius and `inflation` cells. The paper's "prohibitive" cost. > 0.
+  // the robot radius and `inflation` cells. The paper's "prohibitive" cost.
   double obstacle_cost = 1000.0;
-  // Extra clearance, cells, >= 0: covers the robot cutting corners between cell centres.
+  // Extra clearance, cells: covers the robot cutting corners between cell centres.
   double inflation = 0.1;
-  // ObstacleClear(p), the directed Gaussian: peak height (>= 0) at the disc's edge.
+  // ObstacleClear(p), the directed Gaussian: peak height at the disc's edge.
   // 0 by default: with the space-time fitness the prediction already keeps paths off
   // where obstacles go, and on table1 every height > 0 cost steps and no contacts
   // (BENCHMARKS.md, ablation). The paper's snapshot fitness needs it (GaParams::paper()).
   double gauss_height = 0.0;
-  // its width across the obstacle's motion and behind it, cells (> 0),
+  // its width across the obstacle's motion and behind it, cells,
   double gauss_sigma = 1.0;
   // and its stretch ahead: sigma_ahead = gauss_sigma + gauss_lookahead x (obstacle
-  // speed in cells per step). Steps, >= 0.
+  // speed in cells per step). Steps.
   double gauss_lookahead = 2.0;
-  // Path(p): cost of one cell of travel (times the step length, so a diagonal costs sqrt 2). >= 0.
+  // Path(p): cost of one cell of travel (times the step length, so a diagonal costs sqrt 2).
   double step_cost = 1.0;
-  // Path(p): weight of each cell's distance to the goal (the per-cell reading). >= 0.
+  // Path(p): weight of each cell's distance to the goal (the per-cell reading).
   double path_weight = 0.0;
   // Border penalty: weight of the end cell's distance to the goal, in cells (the
   // end-cell reading). With step_cost 1 and this 1, a path's cost estimates its
-  // total steps to the goal. >= 0.
+  // total steps to the goal.
   double border_weight = 1.0;
   // Space-time fitness: predicted discs grow by this many cells per step of lookahead
-  // (the prediction's uncertainty), >= 0,
+  // (the prediction's uncertainty),
   double prediction_growth = 0.02;
   // and the map holds this many time layers (cells beyond use the last). 0: S / 2 + 2.
   // 10 by default: predictions further ahead are too unsure to plan around, and fewer
@@ -54,9 +54,6 @@ struct CostMapParams {
   // there. false: only walls and Path(p), since a constant-velocity prediction that
   // far ahead misleads more than it helps (BENCHMARKS.md, ablation).
   bool beyond_horizon = false;
-
-  // Empty when valid, else the name of the bad field and why.
-  std::string validate() const;
 };
 
 }  // namespace gaplan

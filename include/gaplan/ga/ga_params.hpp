@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the paper's GA. Defaults were chosen by measurement on the
-// table1 suite (see BENCHMARKS.md); each line says what it costs.
+// table1 suite (see BENCHMARKS.md); each line says what it costs. Ranges, units
+// and the keys of scenario files and --param are declared once, in gaParamTable().
 
 #include <string>
 
@@ -11,45 +12,46 @@ namespace gaplan {
 struct GaParams {
   // The local map (S, resolution, the three terms, the border penalty).
   CostMapParams map;
-  // N, paths in the population, [4, 1000]. Cost O(N) per generation.
+  // N, paths in the population. Cost O(N) per generation.
   int population = 40;
-  // t, generations per planning cycle, [0, 10000]. Cost linear.
+  // t, generations per planning cycle. Cost linear.
   int generations = 25;
-  // n, how many of the best paths may be chosen as A, [1, population].
+  // n, how many of the best paths may be chosen as A.
   int elite = 10;
-  // MAX_ITER, selections (step 5.1) per generation, [1, 10000]. Cost linear.
+  // MAX_ITER, selections (step 5.1) per generation. Cost linear.
   int max_iter = 10;
-  // k, iterations a crossed parent stays taboo, [0, 10000].
+  // k, iterations a crossed parent stays taboo.
   int taboo = 3;
-  // Mutation moves the middle gene by up to this many cells on each axis, [1, S].
+  // Mutation moves the middle gene by up to this many cells on each axis.
   int mutation_radius = 4;
   // Share of the initial paths aimed at the best end cell (the rest end at random
-  // border cells), [0, 1].
+  // border cells).
   double goal_bias = 0.25;
   // Initial control points lie within this share of the half map around the chord's
-  // midpoint, [0, 1].
+  // midpoint.
   double control_spread = 0.6;
-  // Waiting: a path may start after up to this many steps of waiting in place, [0, 20].
+  // Waiting: a path may start after up to this many steps of waiting in place.
   // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
   int max_wait = 3;
-  // Chance that a mutation also changes the wait by one step, [0, 1].
+  // Chance that a mutation also changes the wait by one step.
   double wait_mutation = 0.3;
   // Smoothing of the returned path: shortcut the best path's cells along straight
   // lines wherever that does not raise its map cost (8-connected cells zigzag; the
-  // robot need not). Up to this many cells ahead, [0, 1000]; 0 turns it off.
+  // robot need not). Up to this many cells ahead; 0 turns it off.
   int smooth_lookahead = 8;
   // Safety filter: check the first step exactly (swept against the visible obstacles'
   // constant-velocity prediction) and replace it by the nearest admissible step when it
   // would touch one (include/gaplan/planning/safety.hpp). Off in GaParams::paper().
   bool safety_filter = true;
-  // Clearance the filter demands, in robot steps, [0, 10].
+  // Clearance the filter demands, in robot steps.
   double safety_margin = 0.05;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;
-  // Warm start also seeds this many of the previous cycle's next best paths, [0, 10].
+  // Warm start also seeds this many of the previous cycle's next best paths.
   int warm_start_paths = 2;
 
+  // "" when every field is in its declared range, else "key: must be ... (got v)".
   std::string validate() const;
 
   // The paper's GA as closely as it can be read: one snapshot map with directed
@@ -62,7 +64,9 @@ struct GaParams {
 #include "gaplan/planning/params.hpp"
 
 namespace gaplan {
+// The GA's parameters (with its map's), in the order tables show them.
+const ParamTable<GaParams>& gaParamTable();
 // Applies named values (scenario "params", --param) to a GaParams; returns "" or
-// "key: what is wrong". Unknown keys are errors.
-std::string applyGaParams(const ParamSet& set, GaParams& p);
+// "ORIGIN: what is wrong". Unknown keys are errors.
+std::string applyGaParams(const ParamSet& set, GaParams& p, std::string_view planner = "ga");
 }  // namespace gaplan

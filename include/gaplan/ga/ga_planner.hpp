@@ -19,7 +19,8 @@ class GaPlanner final : public Planner {
 
   std::string_view name() const override { return "ga"; }
   void reset(std::uint64_t seed) override;
-  bool plan(const PlanningProblem& problem, Plan& out) override;
+  using Planner::plan;
+  bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
   const LocalMap* localMap() const override { return &map_; }
 
   const GaParams& params() const { return params_; }

@@ -2,6 +2,7 @@
 // The one planner interface: the GA and every baseline implement it; the
 // simulator and the benchmark know only this.
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,15 +37,43 @@ struct Plan {
   }
 };
 
+// When a planning cycle must end (OMPL's termination condition, reduced to a time):
+// a robot's control loop has a period. Planners check it between units of work (a
+// GA generation, a batch of A* expansions, a ring of candidate velocities) and then
+// return their best answer so far; the first unit always runs, so a plan exists.
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // No limit: the planner does all its work (the simulator's default, so runs
+  // repeat bit for bit whatever the machine's speed).
+  static Deadline none() { return Deadline(); }
+  static Deadline at(Clock::time_point t) { return Deadline(t); }
+  static Deadline after(std::chrono::nanoseconds budget) { return Deadline(Clock::now() + budget); }
+
+  bool limited() const { return limited_; }
+  // Reads the clock only when limited.
+  bool passed() const { return limited_ && Clock::now() >= at_; }
+  Clock::time_point time() const { return at_; }
+
+ private:
+  Deadline() = default;
+  explicit Deadline(Clock::time_point t) : at_(t), limited_(true) {}
+  Clock::time_point at_{};
+  bool limited_ = false;
+};
+
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string_view name() const = 0;
   // Forget everything from an earlier run and reseed the planner's own generator.
   virtual void reset(std::uint64_t seed) = 0;
-  // Plans one cycle into `out` (cleared first). Returns false when it has no path,
-  // in which case out.path holds just the robot (stay).
-  virtual bool plan(const PlanningProblem& problem, Plan& out) = 0;
+  // Plans one cycle into `out` (cleared first), stopping at `deadline` with the best
+  // plan so far. Returns false when it has no path, in which case out.path holds
+  // just the robot (stay).
+  virtual bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) = 0;
+  // Without a deadline. (Derived classes say `using Planner::plan;` to keep it.)
+  bool plan(const PlanningProblem& problem, Plan& out) { return plan(problem, Deadline::none(), out); }
   // The cost map of the last cycle, for planners that build one (pictures, replay).
   virtual const LocalMap* localMap() const { return nullptr; }
 };

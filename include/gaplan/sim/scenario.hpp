@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "gaplan/planning/params.hpp"
+#include "gaplan/registry/registry.hpp"
 #include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/observation.hpp"
+#include "gaplan/world/truth.hpp"
 
 namespace gaplan {
 
@@ -39,5 +41,14 @@ struct Scenario {
   double step() const { return robot.max_speed * time_step; }
   double goalTolerance() const { return robot.goal_tolerance >= 0 ? robot.goal_tolerance : 0.5 * step(); }
 };
+
+// The scenario's truth (for planners that know the future); refers to its obstacles.
+WorldTruth truthOf(const Scenario& s);
+
+// A planner made for `s` through the registry, with s's planner seed (the oracle
+// gets the scenario's truth). `s` must outlive the planner.
+MadePlanner makePlanner(std::string_view name, const ParamSet& params, const Scenario& s);
+// The scenario's own planner.
+inline MadePlanner makePlanner(const Scenario& s) { return makePlanner(s.planner.name, s.planner.params, s); }
 
 }  // namespace gaplan
