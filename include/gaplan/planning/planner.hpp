@@ -2,6 +2,7 @@
 // The one planner interface: the GA and every baseline implement it; the
 // simulator and the benchmark know only this.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,8 +50,16 @@ class Planner {
   virtual const LocalMap* localMap() const { return nullptr; }
 };
 
+// The most points resampleAtSteps appends (64 MiB). At the default map resolution (one
+// cell a step) a path through every cell of the largest map (1001 x 1001) stays below
+// it; a longer one (a coarse resolution over a tiny step, a step under the precision
+// of the coordinates) is cut there, every gap still within one step.
+inline constexpr std::size_t kMaxResampledPoints = std::size_t{1} << 22;
+
 // Appends to `out` the points of the polyline `points` at arc lengths 0, step,
-// 2 step, ... and finally its end (so the last gap may be shorter).
+// 2 step, ... and finally its end (so the last gap may be shorter). Appends at most
+// kMaxResampledPoints points (the first ones: every gap stays at most one step); a
+// step that is not a positive finite number appends just the first point (stay).
 void resampleAtSteps(const std::vector<Vec2>& points, double step, std::vector<Vec2>& out);
 
 }  // namespace gaplan

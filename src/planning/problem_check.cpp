@@ -1,0 +1,101 @@
+#include "gaplan/planning/problem_check.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gaplan {
+namespace {
+
+using L = ProblemLimits;
+
+// "" when lo < v <= hi (lo_open) or lo <= v <= hi, else the message for `field`.
+std::string checkNumber(const std::string& field, double v, double lo, double hi, bool lo_open) {
+  if (!std::isfinite(v)) return fmt::format("{}: must be finite (got {})", field, v);
+  if (v < lo || v > hi || (lo_open && v == lo))
+    return fmt::format("{}: must be {} {} and <= {} (got {})", field, lo_open ? ">" : ">=", lo, hi,
+                       v);
+  return {};
+}
+
+std::string checkPoint(const std::string& field, Vec2 p) {
+  if (!isFinite(p)) return fmt::format("{}: must be finite (got [{}, {}])", field, p.x, p.y);
+  if (std::abs(p.x) > L::kMaxCoordinate || std::abs(p.y) > L::kMaxCoordinate)
+    return fmt::format("{}: |x| and |y| must be <= {} (got [{}, {}])", field, L::kMaxCoordinate,
+                       p.x, p.y);
+  return {};
+}
+
+}  // namespace
+
+std::string validateProblem(const PlanningProblem& pr) {
+  std::string e;
+  if (!(e = checkNumber("time", pr.time, 0.0, L::kMaxTime, false)).empty()) return e;
+  if (!(e = checkPoint("robot", pr.robot)).empty()) return e;
+  if (!(e = checkNumber("robot_radius", pr.robot_radius, 0.0, L::kMaxCoordinate, false)).empty())
+    return e;
+  if (!(e = checkNumber("max_speed", pr.max_speed, 0.0, L::kMaxSpeed, true)).empty()) return e;
+  if (!(e = checkNumber("time_step", pr.time_step, 0.0, L::kMaxTimeStep, true)).empty()) return e;
+  if (!(e = checkNumber("sensor_range", pr.sensor_range, 0.0, L::kMaxCoordinate, true)).empty())
+    return e;
+  const double step = pr.step();
+  const double half_cells = pr.sensor_range / step;
+  if (!(half_cells <= L::kMaxMapHalfCells))
+    return fmt::format(
+        "sensor_range: sensor_range / (max_speed x time_step) is {:.3g}; at most {} (the local "
+        "map would be too large)",
+        half_cells, L::kMaxMapHalfCells);
+  const double scale = std::max({1.0, std::abs(pr.robot.x), std::abs(pr.robot.y)});
+  if (!(step >= L::kMinStepFraction * scale))
+    return fmt::format(
+        "max_speed: max_speed x time_step is {:.3g}; at least {:.3g} for a robot at [{}, {}] "
+        "(smaller steps fall under the precision of its coordinates)",
+        step, L::kMinStepFraction * scale, pr.robot.x, pr.robot.y);
+  if (!(e = checkPoint("bounds.min", pr.bounds.min)).empty()) return e;
+  if (!(e = checkPoint("bounds.max", pr.bounds.max)).empty()) return e;
+  if (!(pr.bounds.min.x < pr.bounds.max.x) || !(pr.bounds.min.y < pr.bounds.max.y))
+    return fmt::format("bounds: min must be below max on both axes (got [{}, {}] to [{}, {}])",
+                       pr.bounds.min.x, pr.bounds.min.y, pr.bounds.max.x, pr.bounds.max.y);
+  if (!pr.bounds.contains(pr.robot))
+    return fmt::format("robot: must be inside the bounds (got [{}, {}])", pr.robot.x, pr.robot.y);
+  switch (pr.goal.knowledge) {
+    case GoalKnowledge::kPosition:
+      if (!(e = checkPoint("goal.position", pr.goal.position)).empty()) return e;
+      if (!pr.bounds.contains(pr.goal.position))
+        return fmt::format("goal.position: must be inside the bounds (got [{}, {}])",
+                           pr.goal.position.x, pr.goal.position.y);
+      break;
+    case GoalKnowledge::kBearing:
+      if (!isFinite(pr.goal.bearing) || !(std::abs(norm(pr.goal.bearing) - 1.0) <= 1e-6))
+        return fmt::format("goal.bearing: must be a finite unit vector (got [{}, {}])",
+                           pr.goal.bearing.x, pr.goal.bearing.y);
+      break;
+    case GoalKnowledge::kNone:
+      break;
+    default:
+      return "goal.knowledge: must be position, bearing or none";
+  }
+  if (pr.obstacles.size() > L::kMaxObstacles)
+    return fmt::format("obstacles: {} of them, more than the limit {}", pr.obstacles.size(),
+                       L::kMaxObstacles);
+  for (std::size_t i = 0; i < pr.obstacles.size(); ++i) {
+    const ObservedObstacle& o = pr.obstacles[i];
+    // The quick test first, so a valid list of millions builds no names.
+    const bool ok = isFinite(o.position) && std::abs(o.position.x) <= L::kMaxCoordinate &&
+                    std::abs(o.position.y) <= L::kMaxCoordinate && isFinite(o.velocity) &&
+                    norm(o.velocity) <= L::kMaxSpeed && o.radius > 0 &&
+                    o.radius <= L::kMaxCoordinate;
+    if (ok) continue;
+    const std::string at = fmt::format("obstacles[{}]", i);
+    if (!(e = checkPoint(at + ".position", o.position)).empty()) return e;
+    if (!isFinite(o.velocity) || !(norm(o.velocity) <= L::kMaxSpeed))
+      return fmt::format("{}.velocity: must be finite with a speed <= {} (got [{}, {}])", at,
+                         L::kMaxSpeed, o.velocity.x, o.velocity.y);
+    if (!(e = checkNumber(at + ".radius", o.radius, 0.0, L::kMaxCoordinate, true)).empty())
+      return e;
+  }
+  return {};
+}
+
+}  // namespace gaplan
