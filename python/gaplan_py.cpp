@@ -6,11 +6,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "gaplan/gaplan.hpp"
+#include "gaplan/planning/problem_check.hpp"
 #include "gaplan/render/recorder.hpp"
 
 namespace py = pybind11;
@@ -27,7 +30,11 @@ Scenario scenarioFrom(const py::object& src) {
   if (py::isinstance<py::dict>(src)) {
     l = parseScenario(jsonDumps(src), "<dict>");
   } else {
-    const std::string path = py::str(py::module_::import("os").attr("fspath")(src));
+    // os.fspath gives str or bytes; str(bytes) would be "b'...'", not the path.
+    const py::object fs = py::module_::import("os").attr("fspath")(src);
+    const std::string path = py::isinstance<py::bytes>(fs) ? fs.cast<std::string>() : py::str(fs).cast<std::string>();
+    // The C library would read up to the NUL: another file than the one named.
+    if (path.find('\0') != std::string::npos) throw py::value_error("scenario: the path contains a NUL character");
     l = loadScenario(path);
   }
   if (!l.scenario) throw py::value_error(l.error);
@@ -40,7 +47,11 @@ ParamSet paramsFrom(const py::object& params) {
   for (const auto& [k, v] : params.cast<py::dict>()) {
     Param p{py::str(k), {}};
     if (py::isinstance<py::bool_>(v)) p.value = v.cast<bool>();
-    else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) p.value = v.cast<double>();
+    else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) {
+      const double d = v.cast<double>();
+      if (!std::isfinite(d)) throw py::value_error("params: " + p.key + " must be finite");  // as in files
+      p.value = d;
+    }
     else if (py::isinstance<py::str>(v)) p.value = v.cast<std::string>();
     else throw py::type_error("params: " + p.key + " must be a number, a bool or a str");
     out.push_back(std::move(p));
@@ -88,6 +99,25 @@ Vec2 point(const py::object& o, const char* what) {
   return {v[0], v[1]};
 }
 
+// validateProblem's field names in the words of Planner.plan's arguments:
+// "obstacles[3].radius: ..." -> "radii[3]: ...".
+std::string inArgumentNames(std::string e) {
+  if (e.rfind("obstacles[", 0) == 0) {
+    const auto close = e.find(']');
+    const std::string index = e.substr(9, close - 8);  // "[3]"
+    for (auto [field, arg] : {std::pair{".position", "positions"}, {".velocity", "velocities"}, {".radius", "radii"}})
+      if (e.compare(close + 1, std::string_view(field).size(), field) == 0)
+        return arg + index + e.substr(close + 1 + std::string_view(field).size());
+    return e;
+  }
+  for (auto [field, arg] : {std::pair{"goal.position", "goal"}, {"bounds.min", "bounds"}, {"bounds.max", "bounds"}})
+    if (e.rfind(field, 0) == 0) return arg + e.substr(std::string_view(field).size());
+  return e;
+}
+
+// One planner behind a mutex: Python threads may share a Planner (plan() runs with
+// the GIL released). The mutex is only ever taken, and held, with the GIL released,
+// so a thread waiting for it never holds the GIL another needs to finish.
 class PyPlanner {
  public:
   PyPlanner(const std::string& name, const py::object& params, std::uint64_t seed, const py::object& scenario) {
@@ -95,18 +125,28 @@ class PyPlanner {
     scenario_.planner.name = name;
     scenario_.planner.seed = seed;
     scenario_.planner.params = paramsFrom(params);
-    MadePlanner made = makePlanner(name, scenario_.planner.params, scenario_);
+    MadePlanner made;
+    {
+      py::gil_scoped_release release;  // the oracle precomputes a whole scenario
+      made = makePlanner(name, scenario_.planner.params, scenario_);
+    }
     if (!made.planner) throw py::value_error("planner: " + made.error);
     planner_ = std::move(made.planner);
     planner_->reset(seed);
   }
 
-  std::string name() const { return std::string(planner_->name()); }
-  void reset(std::uint64_t seed) { planner_->reset(seed); }
+  std::string name() const { return std::string(planner_->name()); }  // fixed at construction
+
+  void reset(std::uint64_t seed) {
+    py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    planner_->reset(seed);
+  }
 
   py::dict plan(const py::object& robot, const py::object& goal, const py::object& positions,
                 const py::object& velocities, const py::object& radii, double robot_radius, double max_speed,
                 double time_step, double sensor_range, const py::object& bounds, double time, const py::object& ids) {
+    // Everything is read into locals with the GIL held; nothing shared is touched.
     const std::vector<Vec2> pos = points(positions, "positions"), vel = points(velocities, "velocities");
     std::vector<double> rad;
     if (!radii.is_none()) {
@@ -123,14 +163,10 @@ class PyPlanner {
     std::vector<std::int64_t> id;
     if (!ids.is_none()) id = ids.cast<std::vector<std::int64_t>>();
     if (!id.empty() && id.size() != pos.size()) throw py::value_error("ids: must have one value per position");
-    if (!(max_speed > 0) || !(time_step > 0) || !(sensor_range > 0) || !(robot_radius >= 0))
-      throw py::value_error("max_speed, time_step and sensor_range must be > 0 and robot_radius >= 0");
 
-    obstacles_.clear();
-    for (std::size_t i = 0; i < pos.size(); ++i) {
-      if (!(rad[i] > 0)) throw py::value_error("radii: must be > 0");
-      obstacles_.push_back({id.empty() ? static_cast<std::int64_t>(i) : id[i], pos[i], vel[i], rad[i]});
-    }
+    std::vector<ObservedObstacle> obstacles(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i)
+      obstacles[i] = {id.empty() ? static_cast<std::int64_t>(i) : id[i], pos[i], vel[i], rad[i]};
     PlanningProblem pr;
     pr.time = time;
     pr.robot = point(robot, "robot");
@@ -146,35 +182,49 @@ class PyPlanner {
     }
     pr.goal.knowledge = GoalKnowledge::kPosition;
     pr.goal.position = point(goal, "goal");
-    pr.obstacles = obstacles_;
+    pr.obstacles = obstacles;
+    if (std::string e = validateProblem(pr); !e.empty()) throw py::value_error(inArgumentNames(std::move(e)));
+
     bool ok = false;
+    std::vector<Vec2> path_points;
+    std::vector<GenerationStats> stats;
+    double cost = 0.0;
     {
       py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);
       ok = planner_->plan(pr, plan_);
+      path_points = plan_.path;  // copied out under the lock: the next call reuses plan_
+      stats = plan_.history;
+      cost = plan_.cost;
     }
-    py::array_t<double> path({static_cast<py::ssize_t>(plan_.path.size()), static_cast<py::ssize_t>(2)});
+    py::array_t<double> path({static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
     auto w = path.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < plan_.path.size(); ++i) {
-      w(static_cast<py::ssize_t>(i), 0) = plan_.path[i].x;
-      w(static_cast<py::ssize_t>(i), 1) = plan_.path[i].y;
+    for (std::size_t i = 0; i < path_points.size(); ++i) {
+      w(static_cast<py::ssize_t>(i), 0) = path_points[i].x;
+      w(static_cast<py::ssize_t>(i), 1) = path_points[i].y;
     }
     py::list history;
-    for (const auto& g : plan_.history) history.append(py::make_tuple(g.min, g.mean));
-    const Vec2 next = plan_.path.size() > 1 ? plan_.path[1] : pr.robot;
+    for (const auto& g : stats) history.append(py::make_tuple(g.min, g.mean));
+    const Vec2 next = path_points.size() > 1 ? path_points[1] : pr.robot;
     py::dict out;
     out["ok"] = ok;
     out["path"] = path;
     out["next"] = py::make_tuple(next.x, next.y);
-    out["cost"] = plan_.cost;
+    out["cost"] = cost;
     out["history"] = history;
     return out;
   }
 
   // Layer 0 of the last cycle's cost map as an (S, S) array indexed [y, x], or None.
-  py::object localMap() const {
-    const LocalMap* m = planner_->localMap();
-    if (!m || m->size() == 0) return py::none();
-    const MapSnapshot s = snapshotOf(*m, 0);
+  py::object localMap() {
+    MapSnapshot s;
+    {
+      py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const LocalMap* m = planner_->localMap();
+      if (m && m->size() > 0) s = snapshotOf(*m, 0);
+    }
+    if (s.size == 0) return py::none();
     py::array_t<float> a({static_cast<py::ssize_t>(s.size), static_cast<py::ssize_t>(s.size)});
     std::copy(s.cost.begin(), s.cost.end(), a.mutable_data());
     py::dict out;
@@ -187,8 +237,8 @@ class PyPlanner {
  private:
   Scenario scenario_;  // outlives planner_ (the oracle reads it)
   std::unique_ptr<Planner> planner_;
+  std::mutex mutex_;   // guards planner_'s state and plan_
   Plan plan_;
-  std::vector<ObservedObstacle> obstacles_;
 };
 
 }  // namespace
@@ -198,6 +248,18 @@ PYBIND11_MODULE(gaplan, m) {
   using namespace gaplan;
   using namespace pybind11::literals;
   m.doc() = "gaplan: a genetic-algorithm local planner among moving disc obstacles";
+  // pybind11 2.10 imports numpy lazily inside a function-local static (npy_api::get). The
+  // import lets other threads take the GIL, and one of them that reaches the same static
+  // then waits on its guard holding the GIL the importer needs: a deadlock of threads
+  // planning at once when numpy was not imported yet. So it runs here, once, at import.
+  try {
+    py::detail::npy_api::get();
+    (void)py::dtype::of<double>();
+    (void)py::dtype::of<float>();
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ImportError)) throw;
+    // Without numpy the module still runs whole scenarios; Planner.plan raises ImportError.
+  }
   m.attr("__version__") = std::string(version());
   m.def("run", &run, "scenario"_a, "planner"_a = py::none(), "seed"_a = py::none(), "params"_a = py::none(),
         "Drives a scenario (file path or dict in the gaplan-scenario/1 format) to the end and returns the\n"

@@ -1,0 +1,236 @@
+"""Hostile input to the Python module (issue 14, item 5): threads, NaN/inf, huge and tiny
+numbers, NUL in paths. Each attack must raise ValueError or work, never crash or hang."""
+import json
+import os
+import subprocess
+import sys
+import textwrap
+import threading
+
+import numpy as np
+import pytest
+
+import gaplan
+
+# One problem per index: the robot starts on a different row, obstacles cross ahead.
+def problem(k):
+    y = 20.0 + (k % 60)
+    return dict(robot=(10.0, y), goal=(90.0, y),
+                positions=np.array([[14.0, y], [20.0, y + 2.0]]),
+                velocities=np.array([[0.0, 0.0], [-1.0, 0.0]]), radii=np.array([1.0, 2.0]))
+
+
+def run_threads(n, target):
+    errors = []
+
+    def wrapped(t):
+        try:
+            target(t)
+        except BaseException as e:  # reported by the test, not lost in the thread
+            errors.append(e)
+
+    threads = [threading.Thread(target=wrapped, args=(t,)) for t in range(n)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join(timeout=300)
+    assert not any(th.is_alive() for th in threads), "a thread hung"
+    assert not errors, errors
+
+
+def check_path(out, robot, step=1.0):
+    path = out["path"]
+    assert path.shape[1] == 2 and tuple(path[0]) == tuple(robot)
+    assert np.all(np.isfinite(path))
+    if len(path) > 1:
+        assert np.all(np.linalg.norm(np.diff(path, axis=0), axis=1) <= step + 1e-9)
+
+
+def test_threads_sharing_a_deterministic_planner_get_the_serial_answers():
+    planner = gaplan.Planner("astar")
+    serial = [planner.plan(**problem(k)) for k in range(200)]
+    results = [None] * 200
+
+    def work(t):
+        for i in range(50):
+            k = t * 50 + i
+            results[k] = planner.plan(**problem(k))
+            if i % 10 == 0:
+                planner.local_map()  # reads the map another thread may be rebuilding
+
+    run_threads(4, work)
+    for k in range(200):
+        assert np.array_equal(results[k]["path"], serial[k]["path"]), k
+        assert results[k]["cost"] == serial[k]["cost"] and results[k]["ok"] == serial[k]["ok"]
+
+
+def test_threads_sharing_one_ga_planner_do_not_crash():
+    # The GA keeps runners-up between cycles (warm start): it segfaulted shared by threads.
+    planner = gaplan.Planner("ga", params={"generations": 5}, seed=2)
+
+    def work(t):
+        for i in range(50):
+            pr = problem(t * 50 + i)
+            out = planner.plan(**pr)
+            check_path(out, pr["robot"])
+            if i % 17 == 0:
+                planner.reset(i)
+
+    run_threads(4, work)
+
+
+def test_threads_with_their_own_planners_match_serial_runs():
+    def runs():
+        p = gaplan.Planner("ga", params={"generations": 5}, seed=4)
+        return [p.plan(**problem(k)) for k in range(30)]
+
+    serial = runs()
+    results = [None] * 4
+
+    def work(t):
+        results[t] = runs()
+
+    run_threads(4, work)
+    for r in results:
+        for a, b in zip(r, serial):
+            assert np.array_equal(a["path"], b["path"]) and a["cost"] == b["cost"]
+
+
+# Run in a fresh interpreter that has not imported numpy: the lazy numpy import inside
+# a function-local static deadlocked four planning threads. The timeout turns a
+# deadlock into a failure instead of a hung test run.
+FRESH = textwrap.dedent("""
+    import sys, threading
+    assert "numpy" not in sys.modules
+    import gaplan
+    done = []
+    def work(t):
+        p = gaplan.Planner("ga", params={"generations": 3}, seed=t)
+        for i in range(20):
+            y = 20.0 + t + i
+            out = p.plan([10.0, y], [90.0, y], [[14.0, y], [20.0, y + 2.0]], [[0, 0], [-1, 0]], [1.0, 2.0])
+            assert out["path"].shape[1] == 2
+        done.append(t)
+    threads = [threading.Thread(target=work, args=(t,)) for t in range(4)]
+    for th in threads: th.start()
+    for th in threads: th.join()
+    assert sorted(done) == [0, 1, 2, 3], done
+    print("ok")
+""")
+
+
+def test_four_threads_without_numpy_imported_first_do_not_deadlock():
+    # Before the fix the first attempt hung; a few make a rarer hang likelier to show.
+    for attempt in range(3):
+        try:
+            r = subprocess.run([sys.executable, "-c", FRESH], capture_output=True, text=True, timeout=60)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"deadlock: four planning threads did not finish in 60 s (attempt {attempt})")
+        assert r.returncode == 0, r.stderr
+        assert r.stdout.strip() == "ok"
+
+
+NAN, INF = float("nan"), float("inf")
+BASE = dict(robot=(10.0, 50.0), goal=(90.0, 50.0), positions=[[20.0, 50.0]], velocities=[[0.0, 0.0]],
+            radii=[1.0])
+
+
+def with_(**changes):
+    kw = dict(BASE)
+    kw.update(changes)
+    return kw
+
+
+BAD = [
+    # (what, keyword changes, the start of the message)
+    ("robot nan", dict(robot=(NAN, 50.0)), "robot: must be finite"),
+    ("robot inf", dict(robot=(10.0, INF)), "robot: must be finite"),
+    ("robot 1e300", dict(robot=(1e300, 50.0)), "robot: |x| and |y| must be <= 1000000000"),
+    ("robot outside", dict(robot=(-5.0, 50.0)), "robot: must be inside the bounds"),
+    ("goal nan", dict(goal=(NAN, 50.0)), "goal: must be finite"),
+    ("goal -inf", dict(goal=(90.0, -INF)), "goal: must be finite"),
+    ("position nan", dict(positions=[[NAN, 50.0]]), "positions[0]: must be finite"),
+    ("position 1e300", dict(positions=[[1e300, 50.0]]), "positions[0]: |x| and |y|"),
+    ("velocity inf", dict(velocities=[[INF, 0.0]]), "velocities[0]: must be finite with a speed <= 1000000"),
+    ("speed 2e6", dict(velocities=[[2e6, 0.0]]), "velocities[0]: must be finite with a speed <= 1000000"),
+    ("radius nan", dict(radii=[NAN]), "radii[0]: must be finite"),
+    ("radius inf", dict(radii=[INF]), "radii[0]: must be finite"),
+    ("radius 0", dict(radii=[0.0]), "radii[0]: must be > 0"),
+    ("max_speed nan", dict(max_speed=NAN), "max_speed: must be finite"),
+    ("max_speed inf", dict(max_speed=INF), "max_speed: must be finite"),
+    ("max_speed 1e-300", dict(max_speed=1e-300), "sensor_range: sensor_range / (max_speed x time_step)"),
+    ("max_speed 2e6", dict(max_speed=2e6), "max_speed: must be > 0 and <= 1000000"),
+    ("time_step nan", dict(time_step=NAN), "time_step: must be finite"),
+    ("time_step inf", dict(time_step=INF), "time_step: must be finite"),
+    ("time_step 0", dict(time_step=0.0), "time_step: must be > 0"),
+    ("sensor_range nan", dict(sensor_range=NAN), "sensor_range: must be finite"),
+    ("sensor_range inf", dict(sensor_range=INF), "sensor_range: must be finite"),
+    ("sensor_range / step 501", dict(sensor_range=501.0), "sensor_range: sensor_range / (max_speed x time_step)"),
+    ("robot_radius nan", dict(robot_radius=NAN), "robot_radius: must be finite"),
+    ("robot_radius -1", dict(robot_radius=-1.0), "robot_radius: must be >= 0"),
+    ("time nan", dict(time=NAN), "time: must be finite"),
+    ("bounds nan", dict(bounds=((0.0, NAN), (100.0, 100.0))), "bounds: must be finite"),
+    ("bounds inf", dict(bounds=((0.0, 0.0), (INF, 100.0))), "bounds: must be finite"),
+    ("bounds inverted", dict(bounds=((100.0, 0.0), (0.0, 100.0))), "bounds: min must be below max"),
+]
+
+
+@pytest.mark.parametrize("planner", ["ga", "astar", "straight", "dwa", "vo"])
+@pytest.mark.parametrize("what,changes,message", BAD, ids=[b[0] for b in BAD])
+def test_bad_numbers_raise_value_error(planner, what, changes, message):
+    p = gaplan.Planner(planner)
+    with pytest.raises(ValueError) as e:
+        p.plan(**with_(**changes))
+    assert str(e.value).startswith(message), str(e.value)
+    assert "\n" not in str(e.value)
+    # The planner is still usable after a refused call.
+    assert p.plan(**BASE)["path"].shape[1] == 2
+
+
+def test_far_robot_and_tiny_speed_raise_instead_of_eating_memory():
+    # Both grew memory without end in resampleAtSteps (length / step points).
+    p = gaplan.Planner("ga")
+    with pytest.raises(ValueError, match="robot"):
+        p.plan((1e300, 1e300), (1e300, 1e300), bounds=((-1e300, -1e300), (1e300, 1e300)))
+    with pytest.raises(ValueError, match="sensor_range"):
+        p.plan((10, 50), (90, 50), max_speed=1e-300)
+    with pytest.raises(ValueError, match="max_speed"):  # a map of 15 cells, each below the precision
+        p.plan((1e9, 1e9), (1e9 - 1, 1e9), max_speed=1e-12, sensor_range=1e-11,
+               bounds=((0, 0), (1e9, 1e9)))
+
+
+def test_limits_are_inclusive():
+    p = gaplan.Planner("straight")
+    # |x| = 1e9 and sensor_range / step = 500 are allowed, as in files.
+    out = p.plan((1e9, 50), (1e9 - 5, 50), bounds=((0, 0), (1e9, 100)), max_speed=2.0, sensor_range=1000.0)
+    assert out["ok"] and out["next"] == (1e9 - 2, 50.0)
+
+
+def test_nan_in_params_raises():
+    with pytest.raises(ValueError, match="params: generations must be finite"):
+        gaplan.Planner("ga", params={"generations": NAN})
+    with pytest.raises(ValueError, match="params: resolution must be finite"):
+        gaplan.run(gaplan.gen(obstacles=2), params={"resolution": INF})
+
+
+@pytest.fixture
+def scenario_file(tmp_path):
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(gaplan.gen(obstacles=2, seed=1)))
+    return path
+
+
+def test_a_nul_in_a_path_raises_instead_of_cutting_it(scenario_file):
+    # The path up to the NUL names a file that exists: a silent cut would load it.
+    cut = str(scenario_file) + "\0.other"
+    for call in (gaplan.load_scenario, gaplan.run, lambda s: gaplan.Planner("ga", scenario=s)):
+        with pytest.raises(ValueError, match="NUL"):
+            call(cut)
+    with pytest.raises(ValueError, match="NUL"):
+        gaplan.load_scenario(os.fsencode(cut))
+
+
+def test_bytes_and_pathlike_paths_load(scenario_file):
+    a = gaplan.load_scenario(scenario_file)
+    assert gaplan.load_scenario(os.fsencode(str(scenario_file))) == a
+    assert gaplan.load_scenario(str(scenario_file)) == a
