@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -59,6 +60,15 @@ ParamSet paramsFrom(const py::object& params) {
   return out;
 }
 
+// A seed as in files: an int in [0, 2^63 - 1] (pybind11's own cast says only "Unable to cast").
+std::uint64_t seedFrom(const py::object& seed) {
+  if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed))
+    throw py::type_error("seed: must be an int");
+  const py::int_ lo(0), hi(std::numeric_limits<std::int64_t>::max());
+  if (seed < lo || seed > hi) throw py::value_error("seed: must be in [0, 9223372036854775807]");
+  return seed.cast<std::uint64_t>();
+}
+
 py::dict run(const py::object& src, const py::object& planner, const py::object& seed, const py::object& params) {
   Scenario s = scenarioFrom(src);
   if (!planner.is_none()) {
@@ -68,7 +78,7 @@ py::dict run(const py::object& src, const py::object& planner, const py::object&
       s.planner.params.clear();  // as `gaplan run --planner`: the file's parameters are its own planner's
     }
   }
-  if (!seed.is_none()) s.planner.seed = seed.cast<std::uint64_t>();
+  if (!seed.is_none()) s.planner.seed = seedFrom(seed);
   for (auto& p : paramsFrom(params)) s.planner.params.push_back(std::move(p));
   MadePlanner made = makePlanner(s.planner.name, s.planner.params, s);
   if (!made.planner) throw py::value_error("planner: " + made.error);
@@ -267,7 +277,10 @@ PYBIND11_MODULE(gaplan, m) {
         "says otherwise); params: planner parameters added to the file's.");
   m.def("load_scenario", [](const py::object& src) { return jsonLoads(scenarioToJson(scenarioFrom(src))); },
         "scenario"_a, "Reads and checks a scenario (path or dict); returns it as a dict with every default filled in.");
-  m.def("gen", [](int obstacles, std::uint64_t seed, int run) { return jsonLoads(scenarioToJson(table1Scenario(obstacles, seed, run))); },
+  m.def("gen", [](int obstacles, std::uint64_t seed, int run) {
+          if (obstacles < 0) throw py::value_error("obstacles: must be >= 0");
+          return jsonLoads(scenarioToJson(table1Scenario(obstacles, seed, run)));
+        },
         "obstacles"_a = 80, "seed"_a = 1, "run"_a = 0, "The scenario `gaplan gen` prints, as a dict.");
   m.def("planners", &plannerNames, "The planner names gaplan knows.");
   py::class_<PyPlanner>(m, "Planner",

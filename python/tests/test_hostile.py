@@ -234,3 +234,15 @@ def test_bytes_and_pathlike_paths_load(scenario_file):
     a = gaplan.load_scenario(scenario_file)
     assert gaplan.load_scenario(os.fsencode(str(scenario_file))) == a
     assert gaplan.load_scenario(str(scenario_file)) == a
+
+
+@pytest.mark.parametrize("seed,error", [(-1, ValueError), (2**63, ValueError), (2**64, ValueError),
+                                        (1.5, TypeError), ("1", TypeError), (True, TypeError)])
+def test_run_refuses_a_seed_a_file_refuses(seed, error):
+    with pytest.raises(error, match="seed: must be"):
+        gaplan.run(gaplan.gen(obstacles=2), seed=seed)
+
+
+def test_gen_refuses_a_negative_count():
+    with pytest.raises(ValueError, match="obstacles: must be >= 0"):
+        gaplan.gen(obstacles=-1)
