@@ -60,14 +60,6 @@ void printTable(const BenchResult& b) {
   }
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 void addBench(CLI::App& app, Action& action) {
@@ -229,15 +221,9 @@ void addMerge(CLI::App& app, Action& action) {
   sub->add_option("files", *files, "Bench JSON files")->required();
   sub->callback([files, &action] {
     action = [files] {
-      std::vector<BenchResult> parts;
-      for (const auto& f : *files) {
-        LoadedBench l = benchFromJson(readFile(f), f);
-        if (!l.error.empty()) throw InputError(l.error);
-        parts.push_back(std::move(l.bench));
-      }
-      BenchResult merged;
-      if (auto e = mergeBench(parts, merged); !e.empty()) throw InputError("merge: " + e);
-      fmt::print("{}\n", benchToJson(merged));
+      LoadedBench merged = mergeBenchFiles(*files);
+      if (!merged.error.empty()) throw InputError(merged.error);
+      fmt::print("{}\n", benchToJson(merged.bench));
       return 0;
     };
   });

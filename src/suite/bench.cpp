@@ -11,6 +11,7 @@
 #include "gaplan/sim/planner_factory.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "gaplan/version.hpp"
 
 namespace gaplan {
 
@@ -124,6 +125,9 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   out.suite = suite.name;
   out.runs = opt.runs;
   out.seed = suite.seed;
+  out.shard_index = opt.shard_index;
+  out.shard_count = opt.shard_count;
+  out.version = std::string(version());
   // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
     const Scenario probe = suite.make(0, 0);

@@ -75,7 +75,7 @@ print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'
   "$g" merge "$tmp/s1.json" "$tmp/s0.json" > "$tmp/merged.json"
   check "merge of shards equals the whole sweep" '[ -s "$tmp/merged.json" ] && [ "$(python3 -c "$strip" "$tmp/all.json")" = "$(python3 -c "$strip" "$tmp/merged.json")" ]'
   "$g" merge "$tmp/s0.json" "$tmp/s0.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
-  check "merge refuses a shard twice" '[ $rc -eq 2 ] && grep -q "^error: merge: run 0" "$tmp/err" && [ ! -s "$tmp/out" ]'
+  check "merge refuses a shard twice" '[ $rc -eq 2 ] && grep -q "^error: .*s0.json: /shard/index: shard 0/2 is given twice" "$tmp/err" && [ ! -s "$tmp/out" ]'
   "$g" merge "$tmp/missing.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
   check "merge of a missing file: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err"'
 fi

@@ -54,6 +54,11 @@ struct BenchResult {
   std::string suite;
   int runs = 0;
   std::uint64_t seed = 0;
+  // The runs this result holds: shard_index, shard_index + shard_count, ... below runs
+  // (0 and 1 for a whole sweep), so that a merge can tell a missing shard.
+  int shard_index = 0;
+  int shard_count = 1;
+  std::string version;  // of the gaplan that ran it: planner defaults depend on it
   std::vector<PlannerResult> planners;
 };
 
