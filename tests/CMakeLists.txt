@@ -9,6 +9,8 @@ gtest_discover_tests(gaplan_tests DISCOVERY_TIMEOUT 60)
 # Command-line tests: bad input, determinism, the documented examples.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:gaplan_cli>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# merge against hostile shards (issue 14.7).
+add_test(NAME merge_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_merge_tests.sh $<TARGET_FILE:gaplan_cli>)
 
 # Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
 find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

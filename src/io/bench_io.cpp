@@ -275,11 +275,11 @@ std::size_t runsInShard(int runs, int k, int m) {
   return k >= runs ? 0 : static_cast<std::size_t>((runs - 1 - k) / m + 1);
 }
 
-RunRecord readRun(const Node& n, int expected_run) {
+RunRecord readRun(const Node& n, int runs, int expected_run) {
   n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
             "convergence", "plan_ms"});
   RunRecord rr;
-  rr.run = n.at("run").int32(0, BenchLimits::kMaxRuns - 1);
+  rr.run = n.at("run").int32(0, runs - 1);
   if (rr.run != expected_run)
     fail(n.ptr + "/run", fmt::format("must be {} (got {}): a shard holds its runs once each, in order", expected_run,
                                      rr.run));
@@ -375,7 +375,7 @@ RowResult readRow(const Node& n, const BenchResult& b) {
                              b.shard_count, b.runs, want));
   r.runs.reserve(want);
   for (std::size_t i = 0; i < want; ++i)
-    r.runs.push_back(readRun(pr.at(i), b.shard_index + static_cast<int>(i) * b.shard_count));
+    r.runs.push_back(readRun(pr.at(i), b.runs, b.shard_index + static_cast<int>(i) * b.shard_count));
   // The summaries must be what per_run gives (an edited step count or collision shows here).
   const json recomputed = json::parse(rowSummaryJson(r).dump());  // non-finite numbers as the writer writes them
   for (const auto& [k, v] : recomputed.items()) {
