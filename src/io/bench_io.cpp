@@ -437,7 +437,7 @@ void readBench(const json& root, BenchResult& b) {
 
 LoadedBench parseBench(std::string_view text, std::string_view name, std::size_t& budget) {
   LoadedBench out;
-  const std::string file = printable(name);
+  const std::string file = printable(name, 4096);
   const auto nlohmannText = [](const std::string& what) {
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
     const auto pos = what.find("] ");
@@ -465,7 +465,7 @@ LoadedBench loadBenchWithin(const std::string& path, std::size_t& budget) {
   std::string text;
   if (auto e = io_detail::readRegularFile(path, BenchLimits::kMaxFileBytes, text); !e.empty()) {
     LoadedBench out;
-    out.error = printable(e, 400);
+    out.error = printable(e, 4400);
     return out;
   }
   return parseBench(text, path, budget);
@@ -525,7 +525,9 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
                        BenchResult& out) {
   out = {};
   if (parts.empty()) return "nothing to merge";
-  const auto name = [&](std::size_t k) { return printable(k < names.size() ? names[k] : fmt::format("part {}", k + 1)); };
+  const auto name = [&](std::size_t k) {
+    return printable(k < names.size() ? names[k] : fmt::format("part {}", k + 1), 4096);
+  };
   const BenchResult& ref = parts.front();
   if (ref.shard_count < 1 || ref.shard_count > BenchLimits::kMaxRuns)
     return fmt::format("{}: /shard/count: must be in [1, {}]", name(0), BenchLimits::kMaxRuns);
