@@ -63,7 +63,7 @@ refused "a missing file" "missing.json: cannot read: no such file" "$tmp/missing
 truncate -s 300M "$tmp/huge.json"  # sparse: no disk
 refused "a file over 256 MiB" "huge.json: cannot read: larger than the limit of 268435456 bytes" "$tmp/huge.json"
 rm -f "$tmp/huge.json"
-# 17 million numbers in 34 MB: refused while parsing, before the DOM passes about 270 MB.
+# 17 million numbers in 34 MB: refused while parsing (peak 540 MB).
 python3 -c 'import sys; sys.stdout.write("[" + "0," * 17000000 + "0]")' > "$tmp/values.json"
 refused "too many values" "values.json: /15999999: more than 16000000 JSON values in the files of this merge" "$tmp/values.json"
 printf '{"suite":"table1","runs":1,"seed":1,"x\\nerror: injected":1}' > "$tmp/newline.json"
