@@ -4,36 +4,77 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "commands.hpp"
 #include "gaplan/planning/params.hpp"
 
 namespace gaplan::cli {
 
-// Thrown for bad input anywhere in a command; main prints "error: <what>" and exits 2.
+// Thrown for bad input anywhere in a command; main prints "error: <message>" and exits 2.
+// `message` keeps the whole text: what() stops at a NUL, which a JSON key may hold.
 struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& m) : std::runtime_error(m), message(m) {}
+  std::string message;
 };
+
+// `text` with every control character made visible, so a message is one line whatever
+// the input held: newline -> \n, other bytes below 0x20, 0x7f and the UTF-8 C1
+// controls (U+0080..U+009F) -> \xNN. Everything else is kept as it is.
+std::string escapeControl(std::string_view text);
+
+// `run` with std::bad_alloc turned into InputError "FILE: out of memory ...", so the
+// message names the command's input.
+Action namingInput(const std::string& file, Action run);
 
 // Parses "key=value" (number, true/false, or text).
 Param parseParamArg(const std::string& arg);
 
-// Writes `text` to `path` through a temporary file renamed into place, so a
-// failure never leaves a partial file. Throws InputError when it cannot.
-void writeFileAtomically(const std::string& path, const std::string& text);
+// A path a command reads or writes, with the option that named it ("--svg"; the
+// input's name for inputs), for messages.
+struct NamedPath {
+  std::string option;
+  std::string path;
+};
 
-// An output file written line by line, committed (renamed into place) only on success.
+// Throws InputError when an output names the same file as an input or as another
+// output (compared by device and inode when the file exists, else by the absolute
+// path with its symlinks resolved). Two outputs may share a character device
+// (/dev/null), but not both be "-" (stdout). Call it before any work, so nothing is made when it throws.
+void refuseClashes(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
+// An output file, written piece by piece and committed only on success. The rules
+// (docs/cli.md, "Outputs"):
+// - a regular file or a new path: written to a temporary file beside it (a unique
+//   name made with O_EXCL) that commit() renames into place; destroyed uncommitted, or
+//   on SIGINT, SIGTERM, SIGHUP or SIGPIPE, the temporary file is removed and the
+//   target is untouched;
+// - a symlink is followed: the file it leads to is replaced (the link stays); a link
+//   to nothing is refused;
+// - a character device (/dev/null), a FIFO or a socket: written through, never
+//   replaced or removed; "-" is stdout;
+// - a directory, or a folder that does not exist: refused when opened.
+// Throws InputError naming the path when it cannot open, write or commit.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
-  void write(const std::string& text);
+  void write(std::string_view text);
   void commit();
 
  private:
-  std::string path_, tmp_;
+  [[noreturn]] void fail(int err) const;
+  std::string path_;    // as given, for messages
+  std::string target_;  // the file that commit() replaces (a symlink resolved)
+  std::string tmp_;     // empty: written through
   std::FILE* f_ = nullptr;
+  int slot_ = -1;  // in the table of temporary files the signal handler removes
 };
+
+// AtomicFile(path), written with `text` and committed.
+void writeFileAtomically(const std::string& path, std::string_view text);
 
 }  // namespace gaplan::cli

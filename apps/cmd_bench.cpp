@@ -150,6 +150,16 @@ void addBench(CLI::App& app, Action& action) {
       } else {
         suite = table1Suite(o->seed, o->rows);
       }
+      // Outputs are checked and opened before the runs, so a bad path costs no time.
+      std::vector<NamedPath> outputs;
+      if (!o->json.empty()) outputs.push_back({"--json", o->json});
+      if (!o->convergence_svg.empty()) outputs.push_back({"--convergence-svg", o->convergence_svg});
+      if (!o->svg_dir.empty())
+        outputs.push_back({"--svg", (std::filesystem::path(o->svg_dir) / (suite.name + ".svg")).string()});
+      refuseClashes({}, outputs);
+      std::unique_ptr<AtomicFile> json_out, conv_out;
+      if (!o->json.empty()) json_out = std::make_unique<AtomicFile>(o->json);
+      if (!o->convergence_svg.empty()) conv_out = std::make_unique<AtomicFile>(o->convergence_svg);
       if (!o->svg_dir.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(o->svg_dir, ec);
@@ -196,12 +206,13 @@ void addBench(CLI::App& app, Action& action) {
           throw InputError(o->convergence_row.empty()
                                ? std::string("--convergence-svg: no planner in the run has generations (a GA)")
                                : "--convergence-svg: no GA row \"" + o->convergence_row + "\"");
-        writeFileAtomically(o->convergence_svg,
-                            convergenceSvg(row->convergence(), fmt::format("{} row {}, planner {}: min and mean cost "
-                                                                           "per generation", result.suite,
-                                                                           row->label, planner->name)));
+        conv_out->write(convergenceSvg(row->convergence(),
+                                       fmt::format("{} row {}, planner {}: min and mean cost per generation",
+                                                   result.suite, row->label, planner->name)));
       }
-      if (!o->json.empty()) writeFileAtomically(o->json, benchToJson(result) + "\n");
+      if (json_out) json_out->write(benchToJson(result) + "\n");
+      for (auto* f : {json_out.get(), conv_out.get()})
+        if (f) f->commit();
       if (!o->svg_dir.empty()) {
         const std::filesystem::path dir(o->svg_dir);
         writeFileAtomically((dir / (result.suite + ".svg")).string(), benchSvg(result));

@@ -64,8 +64,9 @@ void addImportTracks(CLI::App& app, Action& action) {
   sub->add_option("-o,--out", o->out, "Write the scenario here instead of printing it");
   sub->callback([o, fs_opt, &action] {
     const bool fs_given = fs_opt->count() > 0;
-    action = [o, fs_given] {
+    action = namingInput(o->file, [o, fs_given] {
       const std::string path = pedestrianFile(o->file, o->data);
+      if (!o->out.empty()) refuseClashes({{"file", path}}, {{"--out", o->out}});
       RecordingClock clock;
       if (fs_given) {
         clock.frame_seconds = o->frame_seconds;
@@ -95,7 +96,7 @@ void addImportTracks(CLI::App& app, Action& action) {
       if (o->out.empty()) fmt::print("{}", text);
       else writeFileAtomically(o->out, text);
       return 0;
-    };
+    });
   });
 }
 

@@ -53,7 +53,14 @@ void addRun(CLI::App& app, Action& action) {
   sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
   sub->callback([o, planner_opt, seed_opt, &action] {
     const bool planner_given = planner_opt->count() > 0, seed_given = seed_opt->count() > 0;
-    action = [o, planner_given, seed_given] {
+    action = namingInput(o->file, [o, planner_given, seed_given] {
+      // Before anything is read or made: no output may be the input or another output.
+      std::vector<NamedPath> outputs;
+      for (const auto& [option, path] : {std::pair{"--trace", &o->trace}, std::pair{"--svg", &o->svg},
+                                         std::pair{"--convergence-svg", &o->convergence_svg},
+                                         std::pair{"--html", &o->html}})
+        if (!path->empty()) outputs.push_back({option, *path});
+      refuseClashes({{"scenario", o->file}}, outputs);
       LoadedScenario loaded = loadScenario(o->file);
       if (!loaded.scenario) throw InputError(loaded.error);
       Scenario s = std::move(*loaded.scenario);
@@ -125,7 +132,7 @@ void addRun(CLI::App& app, Action& action) {
                    r.collisions, r.collision_steps, r.min_clearance, t.median, t.p99);
       }
       return 0;
-    };
+    });
   });
 }
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,6 +11,16 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaplan/gaplan.hpp"
+
+namespace {
+
+// One bad input, one line: the message's control characters are escaped, since
+// it quotes keys, names and paths as given.
+void errorLine(std::string_view message) {
+  std::fprintf(stderr, "error: %s\n", gaplan::cli::escapeControl(message).c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{fmt::format("gaplan {}: plans a robot's path among moving obstacles with the genetic "
@@ -31,19 +43,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    errorLine(e.what());
     return 2;
   }
   try {
     return action ? action() : 2;
   } catch (const gaplan::cli::InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    errorLine(e.message);
     return 2;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "error: out of memory\n");
+    std::fputs("error: out of memory\n", stderr);  // a command without an input file
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: internal: %s\n", e.what());
+    errorLine(std::string("internal: ") + e.what());
     return 3;
   }
 }
