@@ -9,6 +9,9 @@ gtest_discover_tests(gaplan_tests DISCOVERY_TIMEOUT 60)
 # Command-line tests: bad input, determinism, the documented examples.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:gaplan_cli>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Outputs (devices, FIFOs, symlinks, clashes, signals) and one-line messages: issue 14.
+add_test(NAME cli_output_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_output_tests.sh $<TARGET_FILE:gaplan_cli>)
+set_tests_properties(cli_output_tests PROPERTIES TIMEOUT 300)
 
 # Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
 find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
