@@ -20,7 +20,7 @@ check "reference trace" '[ -s "$tmp/t.jsonl" ]'
 check "trace to /dev/null: exit 0, still a device" '[ $rc -eq 0 ] && [ -c /dev/null ] && [ ! -s "$tmp/err" ]'
 check "trace to /dev/null: no temporary in /dev" '[ -z "$(find /dev -maxdepth 1 -name ".null.tmp*" -print -quit)" ]'
 mkfifo "$tmp/fifo"
-cat "$tmp/fifo" > "$tmp/from_fifo" & reader=$!
+timeout 60 cat "$tmp/fifo" > "$tmp/from_fifo" & reader=$!  # ends if gaplan never opens it
 timeout 60 "$g" run "$tmp/s.json" --quiet --trace "$tmp/fifo" > /dev/null 2> "$tmp/err"; rc=$?
 wait $reader
 check "trace to a FIFO: written through" '[ $rc -eq 0 ] && [ -p "$tmp/fifo" ] && cmp -s "$tmp/t.jsonl" "$tmp/from_fifo"'
