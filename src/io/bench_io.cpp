@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaplan/io/scenario_io.hpp"
-#include "gaplan/sim/planner_factory.hpp"
+#include "gaplan/registry/registry.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
 #include "read_regular_file.hpp"

@@ -16,9 +16,13 @@ no_temps() { [ -z "$(find "$tmp" -name '*.tmp*' -print -quit)" ]; }
 check "reference trace" '[ -s "$tmp/t.jsonl" ]'
 
 # Write-through: a character device stays one, a FIFO gets the trace as it is made.
-"$g" run "$tmp/s.json" --quiet --trace /dev/null > /dev/null 2> "$tmp/err"; rc=$?
-check "trace to /dev/null: exit 0, still a device" '[ $rc -eq 0 ] && [ -c /dev/null ] && [ ! -s "$tmp/err" ]'
-check "trace to /dev/null: no temporary in /dev" '[ -z "$(find /dev -maxdepth 1 -name ".null.tmp*" -print -quit)" ]'
+# The devices are the test's own (a null device made with mknod as root, and a link
+# like /dev/stdout), so a binary with the old bug cannot replace the machine's.
+if [ "$(id -u)" -eq 0 ] && mknod -m 666 "$tmp/null" c 1 3 2> /dev/null; then null="$tmp/null"; else null=/dev/null; fi
+ln -s /proc/self/fd/1 "$tmp/stdout_link"
+"$g" run "$tmp/s.json" --quiet --trace "$null" > /dev/null 2> "$tmp/err"; rc=$?
+check "trace to a null device: exit 0, still a device" '[ $rc -eq 0 ] && [ -c "$null" ] && [ ! -s "$tmp/err" ]'
+check "trace to a null device: no temporary beside it" '[ -z "$(find "$(dirname "$null")" -maxdepth 1 -name ".null.tmp*" -print -quit)" ]'
 mkfifo "$tmp/fifo"
 timeout 60 cat "$tmp/fifo" > "$tmp/from_fifo" & reader=$!  # ends if gaplan never opens it
 timeout 60 "$g" run "$tmp/s.json" --quiet --trace "$tmp/fifo" > /dev/null 2> "$tmp/err"; rc=$?
@@ -27,13 +31,13 @@ check "trace to a FIFO: written through" '[ $rc -eq 0 ] && [ -p "$tmp/fifo" ] &&
 "$g" run "$tmp/s.json" --quiet --trace - > "$tmp/stdout" 2> "$tmp/err"; rc=$?
 check "trace to -: stdout holds the trace, then the report" \
   '[ $rc -eq 0 ] && head -n -1 "$tmp/stdout" | cmp -s - "$tmp/t.jsonl" && tail -n 1 "$tmp/stdout" | grep -q "planner"'
-"$g" run "$tmp/s.json" --quiet --trace /dev/stdout > "$tmp/stdout" 2> "$tmp/err"; rc=$?
-check "trace to /dev/stdout sent to a file: the file keeps the report too" \
+"$g" run "$tmp/s.json" --quiet --trace "$tmp/stdout_link" > "$tmp/stdout" 2> "$tmp/err"; rc=$?
+check "trace to /dev/stdout (a link to /proc/self/fd/1) sent to a file: the file keeps the report too" \
   '[ $rc -eq 0 ] && head -n -1 "$tmp/stdout" | cmp -s - "$tmp/t.jsonl" && tail -n 1 "$tmp/stdout" | grep -q "planner"'
 "$g" run "$tmp/s.json" --quiet --svg - --html - > "$tmp/stdout" 2> "$tmp/err"; rc=$?
 check "--svg - --html -: refused" '[ $rc -eq 2 ] && one_error && grep -q "the same file" "$tmp/err" && [ ! -s "$tmp/stdout" ]'
-"$g" run "$tmp/s.json" --quiet --svg /dev/null --html /dev/null > /dev/null 2> "$tmp/err"; rc=$?
-check "two outputs may share /dev/null" '[ $rc -eq 0 ] && [ -c /dev/null ]'
+"$g" run "$tmp/s.json" --quiet --svg "$null" --html "$null" > /dev/null 2> "$tmp/err"; rc=$?
+check "two outputs may share a null device" '[ $rc -eq 0 ] && [ -c "$null" ]'
 
 # A regular file is replaced whole, keeping its permissions.
 echo old > "$tmp/keep.svg"; chmod 640 "$tmp/keep.svg"
@@ -79,8 +83,8 @@ if "$g" bench --help > /dev/null 2>&1; then
     > "$tmp/out" 2> "$tmp/err"; rc=$?
   check "bench --json X --convergence-svg X: refused before the runs" \
     '[ $rc -eq 2 ] && one_error && [ ! -e "$tmp/b.json" ] && [ ! -s "$tmp/out" ]'
-  "$g" bench --runs 1 --rows 20 --planner straight --quiet --json /dev/null > /dev/null 2> "$tmp/err"; rc=$?
-  check "bench --json /dev/null" '[ $rc -eq 0 ] && [ -c /dev/null ]'
+  "$g" bench --runs 1 --rows 20 --planner straight --quiet --json "$null" > /dev/null 2> "$tmp/err"; rc=$?
+  check "bench --json to a null device" '[ $rc -eq 0 ] && [ -c "$null" ]'
 fi
 
 # A signal during a run removes the temporary files and leaves the targets alone.
