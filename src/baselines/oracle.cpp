@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gaplan/geometry/sweep.hpp"
+#include "gaplan/world/contact.hpp"
 
 namespace gaplan {
 namespace {
@@ -131,26 +132,11 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
 int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius) {
   const std::size_t n = know_.obstacles.size();
   const double t = k * dt_;
-  // The simulator's own test, piece by piece between breakpoints (bounces, track points).
+  // The simulator's own test (world/contact.hpp), piece by piece between breakpoints.
   auto piecewise = [&](const Obstacle& o) {
-    double a = t, b = t + dt_;
-    if (o.tracked()) {
-      a = std::max(a, o.track.front().t);
-      b = std::min(b, o.track.back().t);
-      if (a >= b) return false;
-    }
-    breaks_.clear();
-    breaks_.push_back(a);
-    appendBreakpoints(o, know_.world, a, b, breaks_);
-    breaks_.push_back(b);
-    const double reach = robot_radius + o.radius + params_.margin;
-    for (std::size_t s = 1; s < breaks_.size(); ++s) {
-      const double ta = breaks_[s - 1], tb = breaks_[s];
-      const Vec2 ra = p + (q - p) * ((ta - t) / dt_), rb = p + (q - p) * ((tb - t) / dt_);
-      const Vec2 d0 = stateAt(o, know_.world, ta)->p - ra, d1 = stateAt(o, know_.world, tb)->p - rb;
-      if (sweepContact(d0, d1, reach)) return true;
-    }
-    return false;
+    return stepContact(o, know_.world, p, q, t, dt_, robot_radius + o.radius + params_.margin, false, breaks_,
+                       false)
+        .any;
   };
   int contacts = 0;
   const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;

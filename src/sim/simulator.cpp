@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "gaplan/geometry/sweep.hpp"
+#include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 
 namespace gaplan {
@@ -19,6 +19,184 @@ double indexWindow(const Scenario& s, double vmax, double cell) {
   if (vmax <= 0.0) return whole;
   return std::clamp(0.5 * cell / vmax, dt, std::min(whole, 50.0 * dt));
 }
+
+// One run's state and its four verbs: observe (what the sensor returns), plan,
+// move, count contacts. Buffers are sized once; a step allocates nothing once they
+// have grown.
+class Run {
+ public:
+  Run(const Scenario& sc, Planner& planner, const RunOptions& options)
+      : sc_(sc), planner_(planner), options_(options), in_contact_(sc.obstacles.size(), 0),
+        touched_(sc.obstacles.size(), -1),
+        seen_t_(sc.obstacles.size(), std::numeric_limits<double>::quiet_NaN()), seen_p_(sc.obstacles.size()) {
+    double vmax = 0.0;
+    for (const auto& o : sc.obstacles) vmax = std::max(vmax, maxSpeed(o));
+    cell_ = std::max(sc.robot.sensor_range, 2.0 * sc.step() + sc.robot.radius);
+    window_ = indexWindow(sc, vmax, cell_);
+    reach_ = std::max(sc.robot.sensor_range, sc.step() + sc.robot.radius);
+    res_.plan_ms.reserve(static_cast<std::size_t>(sc.max_steps));
+    res_.min_clearance = std::numeric_limits<double>::infinity();
+    robot_ = sc.robot.start;
+  }
+
+  RunResult operator()() {
+    planner_.reset(sc_.planner.seed);
+    const double tol = sc_.goalTolerance();
+    for (int k = 0; k < sc_.max_steps; ++k) {
+      if (distance(robot_, sc_.robot.goal) <= tol) {
+        res_.reached = true;
+        break;
+      }
+      const double t = k * sc_.time_step;
+      observe(t);
+      plan(t);
+      const Vec2 next = move();
+      const bool contact = countContacts(k, t, next);
+      res_.path_length += distance(robot_, next);
+      if (options_.on_step) report(k, t, next, contact);
+      robot_ = next;
+      res_.steps = k + 1;
+    }
+    if (!res_.reached && distance(robot_, sc_.robot.goal) <= tol) res_.reached = true;
+    if (!res_.reached) res_.steps = sc_.max_steps;
+    const double cycles = static_cast<double>(res_.plan_ms.size());
+    for (auto& g : res_.convergence) {
+      g.min /= cycles;
+      g.mean /= cycles;
+    }
+    res_.final_position = robot_;
+    return res_;
+  }
+
+ private:
+  // What is within sensor range at t, with estimated velocities. The candidates (a
+  // superset from the index, in file order) are also what the contact count checks.
+  void observe(double t) {
+    const auto& obs = sc_.obstacles;
+    if (!index_.covers(t) || !index_.covers(t + sc_.time_step)) index_.build(obs, sc_.world, t, window_, cell_);
+    candidates_.clear();
+    index_.query(robot_, reach_, candidates_);
+    std::sort(candidates_.begin(), candidates_.end());  // file order: deterministic
+    visible_.clear();
+    for (const std::uint32_t i : candidates_) {
+      const auto s = stateAt(obs[i], sc_.world, t);
+      if (!s) continue;
+      if (distance(s->p, robot_) > sc_.robot.sensor_range + obs[i].radius) continue;
+      Vec2 v = s->v;
+      if (obs[i].tracked()) {
+        // Tracks: the velocity is a finite difference of what was seen before.
+        v = std::isnan(seen_t_[i]) || seen_t_[i] >= t ? Vec2{} : (s->p - seen_p_[i]) / (t - seen_t_[i]);
+      }
+      seen_t_[i] = t;
+      seen_p_[i] = s->p;
+      visible_.push_back({obs[i].id, s->p, v, obs[i].radius});
+      res_.any_obstacle_seen = true;
+    }
+  }
+
+  // What the planner is told at t: the robot, the visible obstacles, the goal as known.
+  PlanningProblem problem(double t) const {
+    PlanningProblem pr;
+    pr.time = t;
+    pr.robot = robot_;
+    pr.robot_radius = sc_.robot.radius;
+    pr.max_speed = sc_.robot.max_speed;
+    pr.time_step = sc_.time_step;
+    pr.sensor_range = sc_.robot.sensor_range;
+    pr.bounds = sc_.world.bounds;
+    pr.obstacles = visible_;
+    const double to_goal = distance(robot_, sc_.robot.goal);
+    pr.goal.knowledge = sc_.robot.goal_knowledge;
+    if (pr.goal.knowledge != GoalKnowledge::kPosition && to_goal <= sc_.robot.sensor_range)
+      pr.goal.knowledge = GoalKnowledge::kPosition;  // the goal is in sight
+    if (pr.goal.knowledge == GoalKnowledge::kPosition) pr.goal.position = sc_.robot.goal;
+    if (pr.goal.knowledge == GoalKnowledge::kBearing) pr.goal.bearing = (sc_.robot.goal - robot_) / to_goal;
+    return pr;
+  }
+
+  void plan(double t) {
+    const PlanningProblem pr = problem(t);
+    const Deadline deadline = options_.plan_budget_ms > 0
+                                  ? Deadline::after(std::chrono::nanoseconds(
+                                        static_cast<long long>(options_.plan_budget_ms * 1e6)))
+                                  : Deadline::none();
+    const auto t0 = std::chrono::steady_clock::now();
+    planner_.plan(pr, deadline, plan_);
+    const auto t1 = std::chrono::steady_clock::now();
+    res_.plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (plan_.history.empty()) return;
+    if (res_.convergence.size() < plan_.history.size()) res_.convergence.resize(plan_.history.size());
+    for (std::size_t g = 0; g < plan_.history.size(); ++g) {
+      res_.convergence[g].min += plan_.history[g].min;
+      res_.convergence[g].mean += plan_.history[g].mean;
+    }
+  }
+
+  // Towards path[1], never faster than max_speed, never out of the world.
+  Vec2 move() const {
+    Vec2 target = plan_.path.size() > 1 ? plan_.path[1] : robot_;
+    if (!isFinite(target)) target = robot_;
+    Vec2 d = target - robot_;
+    const double len = norm(d);
+    const double step = sc_.step();
+    if (len > step) d = d * (step / len);
+    return sc_.world.bounds.clamp(robot_ + d);
+  }
+
+  // Contacts over the whole step k (world/contact.hpp), as episodes per obstacle.
+  bool countContacts(int k, double t, Vec2 next) {
+    bool any = false;
+    next_contacts_.clear();
+    for (const std::uint32_t i : candidates_) {
+      const Obstacle& o = sc_.obstacles[i];
+      touched_[i] = k;
+      const StepContact c = stepContact(o, sc_.world, robot_, next, t, sc_.time_step, sc_.robot.radius + o.radius,
+                                        in_contact_[i] != 0, breaks_);
+      if (!c.exists) continue;
+      res_.min_clearance = std::min(res_.min_clearance, c.min_gap);
+      res_.collisions += c.episodes;
+      any = any || c.any;
+      in_contact_[i] = c.at_end ? 1 : 0;
+      if (c.at_end) next_contacts_.push_back(i);
+    }
+    // Obstacles in contact last step that were not looked at have drifted away.
+    for (const std::uint32_t i : contact_list_)
+      if (touched_[i] != k) in_contact_[i] = 0;
+    contact_list_.swap(next_contacts_);
+    if (any) ++res_.collision_steps;
+    return any;
+  }
+
+  void report(int k, double t, Vec2 next, bool contact) const {
+    StepRecord rec;
+    rec.step = k;
+    rec.time = t;
+    rec.robot = robot_;
+    rec.next = next;
+    rec.plan = &plan_;
+    rec.visible = visible_;
+    rec.contact = contact;
+    options_.on_step(rec);
+  }
+
+  const Scenario& sc_;
+  Planner& planner_;
+  const RunOptions& options_;
+  RunResult res_;
+  Vec2 robot_;
+  double cell_ = 1.0, window_ = 0.0, reach_ = 0.0;
+  ObstacleIndex index_;
+  // Per obstacle: in contact at the end of the last step; the step that last looked
+  // at it; when and where it was last seen.
+  std::vector<std::uint8_t> in_contact_;
+  std::vector<int> touched_;
+  std::vector<double> seen_t_;
+  std::vector<Vec2> seen_p_;
+  std::vector<std::uint32_t> candidates_, contact_list_, next_contacts_;
+  std::vector<ObservedObstacle> visible_;
+  std::vector<double> breaks_;
+  Plan plan_;
+};
 
 }  // namespace
 
@@ -34,169 +212,7 @@ Timing timingOf(std::vector<double> v) {
 }
 
 RunResult simulate(const Scenario& sc, Planner& planner, const RunOptions& options) {
-  RunResult res;
-  planner.reset(sc.planner.seed);
-  const World& world = sc.world;
-  const auto& obs = sc.obstacles;
-  const double dt = sc.time_step, step = sc.step();
-  const double R = sc.robot.radius;
-  const double tol = sc.goalTolerance();
-
-  double vmax = 0.0, rmax = 0.0;
-  for (const auto& o : obs) {
-    vmax = std::max(vmax, maxSpeed(o));
-    rmax = std::max(rmax, o.radius);
-  }
-  const double cell = std::max(sc.robot.sensor_range, 2.0 * step + R);
-  const double window = indexWindow(sc, vmax, cell);
-  ObstacleIndex index;
-
-  // Per obstacle: in contact at the end of the last step; when and where last seen.
-  std::vector<std::uint8_t> in_contact(obs.size(), 0);
-  std::vector<int> touched(obs.size(), -1);
-  std::vector<double> seen_t(obs.size(), std::numeric_limits<double>::quiet_NaN());
-  std::vector<Vec2> seen_p(obs.size());
-  std::vector<std::uint32_t> candidates, contact_list, next_contacts;
-  std::vector<ObservedObstacle> visible;
-  std::vector<double> breaks;
-  Plan plan;
-  res.plan_ms.reserve(static_cast<std::size_t>(sc.max_steps));
-
-  Vec2 robot = sc.robot.start;
-  res.min_clearance = std::numeric_limits<double>::infinity();
-  const double reach = std::max(sc.robot.sensor_range, step + R);
-
-  for (int k = 0; k < sc.max_steps; ++k) {
-    if (distance(robot, sc.robot.goal) <= tol) {
-      res.reached = true;
-      break;
-    }
-    const double t = k * dt;
-    if (!index.covers(t) || !index.covers(t + dt)) index.build(obs, world, t, window, cell);
-    candidates.clear();
-    index.query(robot, reach, candidates);
-    std::sort(candidates.begin(), candidates.end());  // file order: deterministic
-
-    // Observe: what is within sensor range now, with estimated velocities.
-    visible.clear();
-    for (const std::uint32_t i : candidates) {
-      const auto s = stateAt(obs[i], world, t);
-      if (!s) continue;
-      if (distance(s->p, robot) > sc.robot.sensor_range + obs[i].radius) continue;
-      Vec2 v = s->v;
-      if (obs[i].tracked()) {
-        // Tracks: the velocity is a finite difference of what was seen before.
-        v = std::isnan(seen_t[i]) || seen_t[i] >= t ? Vec2{} : (s->p - seen_p[i]) / (t - seen_t[i]);
-      }
-      seen_t[i] = t;
-      seen_p[i] = s->p;
-      visible.push_back({obs[i].id, s->p, v, obs[i].radius});
-      res.any_obstacle_seen = true;
-    }
-
-    PlanningProblem pr;
-    pr.time = t;
-    pr.robot = robot;
-    pr.robot_radius = R;
-    pr.max_speed = sc.robot.max_speed;
-    pr.time_step = dt;
-    pr.sensor_range = sc.robot.sensor_range;
-    pr.bounds = world.bounds;
-    pr.obstacles = visible;
-    const double to_goal = distance(robot, sc.robot.goal);
-    pr.goal.knowledge = sc.robot.goal_knowledge;
-    if (pr.goal.knowledge != GoalKnowledge::kPosition && to_goal <= sc.robot.sensor_range)
-      pr.goal.knowledge = GoalKnowledge::kPosition;  // the goal is in sight
-    if (pr.goal.knowledge == GoalKnowledge::kPosition) pr.goal.position = sc.robot.goal;
-    if (pr.goal.knowledge == GoalKnowledge::kBearing) pr.goal.bearing = (sc.robot.goal - robot) / to_goal;
-
-    const auto t0 = std::chrono::steady_clock::now();
-    planner.plan(pr, plan);
-    const auto t1 = std::chrono::steady_clock::now();
-    res.plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    if (!plan.history.empty()) {
-      if (res.convergence.size() < plan.history.size()) res.convergence.resize(plan.history.size());
-      for (std::size_t g = 0; g < plan.history.size(); ++g) {
-        res.convergence[g].min += plan.history[g].min;
-        res.convergence[g].mean += plan.history[g].mean;
-      }
-    }
-
-    // Move: towards path[1], never faster than max_speed, never out of the world.
-    Vec2 target = plan.path.size() > 1 ? plan.path[1] : robot;
-    if (!isFinite(target)) target = robot;
-    Vec2 d = target - robot;
-    const double len = norm(d);
-    if (len > step) d = d * (step / len);
-    const Vec2 next = world.bounds.clamp(robot + d);
-
-    // Contacts over the whole step: both bodies move linearly between breakpoints.
-    bool any_contact = false;
-    next_contacts.clear();
-    for (const std::uint32_t i : candidates) {
-      const Obstacle& o = obs[i];
-      touched[i] = k;
-      double a = t, b = t + dt;
-      if (o.tracked()) {
-        a = std::max(a, o.track.front().t);
-        b = std::min(b, o.track.back().t);
-        if (a >= b) continue;
-      }
-      breaks.clear();
-      breaks.push_back(a);
-      appendBreakpoints(o, world, a, b, breaks);
-      breaks.push_back(b);
-      bool cur = in_contact[i] && a == t;
-      const double contact_reach = R + o.radius;
-      for (std::size_t q = 1; q < breaks.size(); ++q) {
-        const double ta = breaks[q - 1], tb = breaks[q];
-        const Vec2 ra = robot + (next - robot) * ((ta - t) / dt);
-        const Vec2 rb = robot + (next - robot) * ((tb - t) / dt);
-        const Vec2 d0 = stateAt(o, world, ta)->p - ra, d1 = stateAt(o, world, tb)->p - rb;
-        res.min_clearance = std::min(res.min_clearance, sweepMinDistance(d0, d1).distance - contact_reach);
-        const auto iv = sweepContact(d0, d1, contact_reach);
-        if (iv) {
-          if (!cur || iv->lo > 0.0) ++res.collisions;
-          cur = iv->hi >= 1.0;
-          any_contact = true;
-        } else {
-          cur = false;
-        }
-      }
-      if (b < t + dt) cur = false;  // the track ends within the step
-      in_contact[i] = cur ? 1 : 0;
-      if (cur) next_contacts.push_back(i);
-    }
-    // Obstacles in contact last step that were not looked at have drifted away.
-    for (const std::uint32_t i : contact_list)
-      if (touched[i] != k) in_contact[i] = 0;
-    contact_list.swap(next_contacts);
-    if (any_contact) ++res.collision_steps;
-
-    res.path_length += distance(robot, next);
-    if (options.on_step) {
-      StepRecord rec;
-      rec.step = k;
-      rec.time = t;
-      rec.robot = robot;
-      rec.next = next;
-      rec.plan = &plan;
-      rec.visible = visible;
-      rec.contact = any_contact;
-      options.on_step(rec);
-    }
-    robot = next;
-    res.steps = k + 1;
-  }
-  if (!res.reached && distance(robot, sc.robot.goal) <= tol) res.reached = true;
-  if (!res.reached) res.steps = sc.max_steps;
-  const double cycles = static_cast<double>(res.plan_ms.size());
-  for (auto& g : res.convergence) {
-    g.min /= cycles;
-    g.mean /= cycles;
-  }
-  res.final_position = robot;
-  return res;
+  return Run(sc, planner, options)();
 }
 
 }  // namespace gaplan

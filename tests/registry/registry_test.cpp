@@ -81,3 +81,41 @@ TEST(Registry, DocTablesEqualTheDeclarations) {
 
 }  // namespace
 }  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+// Every planner honours a deadline that has passed: it still returns a plan from
+// the robot, at once. The GA stops before its first generation.
+TEST(Registry, EveryPlannerReturnsAPlanAtAPassedDeadline) {
+  Scenario s;
+  s.world.bounds = {{0, 0}, {100, 100}};
+  const ObservedObstacle o{1, {20, 50}, {-0.5, 0}, 1.5};
+  PlanningProblem pr;
+  pr.robot = {5.5, 50};
+  pr.goal.position = {94.5, 50};
+  pr.bounds = s.world.bounds;
+  pr.obstacles = {&o, 1};
+  const Deadline past = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));
+  EXPECT_TRUE(past.passed());
+  EXPECT_FALSE(Deadline::none().passed());
+  for (const auto& e : plannerEntries()) {
+    MadePlanner m = makePlanner(e.name, {}, s);
+    ASSERT_TRUE(m.planner) << m.error;
+    m.planner->reset(1);
+    Plan plan;
+    m.planner->plan(pr, past, plan);
+    ASSERT_FALSE(plan.path.empty()) << e.name;
+    EXPECT_EQ(plan.path.front(), pr.robot) << e.name;
+    if (e.name == "ga") {
+      EXPECT_EQ(plan.history.size(), 1u);  // the initial population only
+      Plan full;
+      m.planner->reset(1);
+      m.planner->plan(pr, full);
+      EXPECT_EQ(full.history.size(), 26u);  // and 25 generations without a deadline
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gaplan

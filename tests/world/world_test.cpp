@@ -2,6 +2,7 @@
 
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/world/obstacle.hpp"
+#include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 
 namespace gaplan {
@@ -148,6 +149,54 @@ TEST(Index, EmptyWorld) {
   std::vector<std::uint32_t> got;
   index.query({50, 50}, 20, got);
   EXPECT_TRUE(got.empty());
+}
+
+}  // namespace
+}  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+// stepContact against brute force: a disc bouncing off a wall while the robot
+// crosses its path; sampled densely, the overlap and the smallest gap agree.
+TEST(StepContact, MatchesDenseSamplingThroughABounce) {
+  World w{{{0, 0}, {10, 10}}, Walls::kBounce};
+  Obstacle o;
+  o.radius = 0.5;
+  o.position = {9.0, 5.0};
+  o.velocity = {2.0, 0.0};  // reflects off x = 10 at t = 0.5
+  std::vector<double> breaks;
+  for (double ry : {5.0, 5.9, 6.2}) {
+    const Vec2 from{7.0, ry}, to{9.5, ry};
+    const StepContact c = stepContact(o, w, from, to, 0.0, 1.0, 0.5 + 0.3, false, breaks);
+    double gap = 1e9;
+    bool any = false;
+    for (int i = 0; i <= 100000; ++i) {
+      const double s = i / 100000.0;
+      const double d = distance(stateAt(o, w, s)->p, from + (to - from) * s) - 0.8;
+      gap = std::min(gap, d);
+      any = any || d < 0;
+    }
+    EXPECT_TRUE(c.exists);
+    EXPECT_EQ(c.any, any) << ry;
+    EXPECT_NEAR(c.min_gap, gap, 1e-4) << ry;  // sampling at 1e-5 s, relative speed < 5
+    EXPECT_EQ(c.episodes, any ? 1 : 0);
+  }
+}
+
+// A contact at the step's first instant continues the last step's episode.
+TEST(StepContact, AnEpisodeCarriesOverTheStepBoundary) {
+  World w{{{0, 0}, {10, 10}}, Walls::kBounce};
+  Obstacle o;
+  o.radius = 1.0;
+  o.position = {5.0, 5.0};
+  std::vector<double> breaks;
+  const StepContact first = stepContact(o, w, {5.5, 5}, {5.6, 5}, 0.0, 1.0, 1.0, false, breaks);
+  EXPECT_EQ(first.episodes, 1);
+  EXPECT_TRUE(first.at_end);
+  const StepContact second = stepContact(o, w, {5.6, 5}, {5.7, 5}, 1.0, 1.0, 1.0, true, breaks);
+  EXPECT_EQ(second.episodes, 0);
+  EXPECT_TRUE(second.any);
 }
 
 }  // namespace

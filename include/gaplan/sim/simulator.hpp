@@ -1,6 +1,6 @@
 #pragma once
 // The receding-horizon loop: observe, plan, move one step, let obstacles move,
-// count contacts over the whole step.
+// count contacts over the whole step (world/contact.hpp).
 
 #include <functional>
 #include <span>
@@ -38,7 +38,12 @@ struct StepRecord {
 };
 
 struct RunOptions {
-  std::function<void(const StepRecord&)> on_step;  // optional
+  // Called after every step (traces, pictures: render/recorder.hpp). Optional.
+  std::function<void(const StepRecord&)> on_step;
+  // Each planning cycle's deadline, ms after it starts; 0: none. A deadline makes
+  // the run depend on the machine's speed, so the same seed no longer repeats it
+  // exactly; benchmarks and tests leave it at 0.
+  double plan_budget_ms = 0.0;
 };
 
 // Drives `scenario` with `planner` (reset with the scenario's seed first).
