@@ -10,6 +10,7 @@
 #include "gaplan/io/bench_io.hpp"
 #include "gaplan/render/charts.hpp"
 #include "gaplan/suite/harness.hpp"
+#include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/table1.hpp"
 #include "crowd_data.hpp"

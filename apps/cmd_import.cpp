@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "crowd_data.hpp"
 #include "gaplan/io/scenario_io.hpp"
+#include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/crowds.hpp"
 
 namespace gaplan::cli {

@@ -8,7 +8,10 @@
 #include <unordered_set>
 
 #include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
+
+#include "read_regular_file.hpp"
 
 namespace gaplan {
 namespace {
@@ -436,32 +439,10 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
 }
 
 LoadedScenario loadScenario(const std::string& path) {
-  namespace fs = std::filesystem;
   LoadedScenario out;
-  std::error_code ec;
-  const auto st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    out.error = fmt::format("{}: cannot read: no such file", path);
-    return out;
-  }
-  if (!fs::is_regular_file(st)) {
-    out.error = fmt::format("{}: cannot read: not a regular file", path);
-    return out;
-  }
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > ScenarioLimits::kMaxFileBytes) {
-    out.error = fmt::format("{}: cannot read: larger than the limit of {} bytes", path, ScenarioLimits::kMaxFileBytes);
-    return out;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    out.error = fmt::format("{}: cannot read: permission denied or unreadable", path);
-    return out;
-  }
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::size_t>(in.gcount()) != size) {
-    out.error = fmt::format("{}: cannot read: read failed", path);
+  std::string text;
+  if (auto e = io_detail::readRegularFile(path, ScenarioLimits::kMaxFileBytes, text); !e.empty()) {
+    out.error = std::move(e);
     return out;
   }
   return parseScenario(text, path);

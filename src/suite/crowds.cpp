@@ -1,12 +1,7 @@
 #include "gaplan/suite/crowds.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <limits>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -14,62 +9,6 @@
 
 namespace gaplan {
 namespace {
-
-constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
-constexpr double kMaxCoordinate = 1e9;
-// A pedestrian "walks" in a window when its net displacement there is at least this, m.
-constexpr double kMinWalk = 0.5;
-
-std::string baseName(std::string_view path) {
-  const auto slash = path.find_last_of('/');
-  return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
-}
-
-std::string stem(std::string_view path) {
-  std::string b = baseName(path);
-  const auto dot = b.find_last_of('.');
-  if (dot != std::string::npos && dot > 0) b.resize(dot);
-  return b;
-}
-
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// Position on a track at t, inside [front.t, back.t]; exact at the track's own points.
-Vec2 interpolate(const std::vector<TrackPoint>& tr, double t) {
-  auto it = std::lower_bound(tr.begin(), tr.end(), t, [](const TrackPoint& q, double v) { return q.t < v; });
-  if (it == tr.end()) return tr.back().p;
-  if (it->t == t || it == tr.begin()) return it->p;
-  const TrackPoint& a = *(it - 1);
-  const TrackPoint& b = *it;
-  const double f = (t - a.t) / (b.t - a.t);
-  return a.p + (b.p - a.p) * f;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// The parameter interval [s0, s1] where c + s u lies inside b; false when it misses.
-bool chord(const Bounds& b, Vec2 c, Vec2 u, double& s0, double& s1) {
-  s0 = -std::numeric_limits<double>::infinity();
-  s1 = std::numeric_limits<double>::infinity();
-  const double cs[2] = {c.x, c.y}, us[2] = {u.x, u.y};
-  const double lo[2] = {b.min.x, b.min.y}, hi[2] = {b.max.x, b.max.y};
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(us[k]) < 1e-12) {
-      if (cs[k] < lo[k] || cs[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - cs[k]) / us[k], z = (hi[k] - cs[k]) / us[k];
-    if (a > z) std::swap(a, z);
-    s0 = std::max(s0, a);
-    s1 = std::min(s1, z);
-  }
-  return s1 > s0;
-}
 
 std::uint64_t fnv1a(std::string_view s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -80,342 +19,7 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
-// The clipped tracks of a window (pedestrians absent from it left out).
-struct WindowTracks {
-  std::vector<std::int64_t> ids;
-  std::vector<std::vector<TrackPoint>> tracks;  // t = 0 at the window's start
-};
-
-WindowTracks windowTracks(const Recording& rec, double from, double to) {
-  WindowTracks w;
-  for (const auto& p : rec.tracks) {
-    auto c = clipTrack(p.points, from, to);
-    if (c.empty()) continue;
-    w.ids.push_back(p.id);
-    w.tracks.push_back(std::move(c));
-  }
-  return w;
-}
-
-// The longest stretch (s, counted in samples of dt) that one pedestrian stays within
-// `reach` of p, sampling t = i dt in [t0, t1]; 0 when nobody comes that close.
-double occupiedFor(const WindowTracks& w, Vec2 p, double reach, double t0, double t1, double dt) {
-  double longest = 0.0;
-  for (const auto& tr : w.tracks) {
-    const double a = std::max(t0, tr.front().t), b = std::min(t1, tr.back().t);
-    if (b < a) continue;
-    int run = 0;  // consecutive samples in reach
-    for (auto i = static_cast<long long>(std::ceil(a / dt)); static_cast<double>(i) * dt <= b; ++i) {
-      const bool in = distance(interpolate(tr, static_cast<double>(i) * dt), p) < reach;
-      run = in ? run + 1 : 0;
-      longest = std::max(longest, run * dt);
-    }
-  }
-  return longest;
-}
-
 }  // namespace
-
-std::string RecordingClock::validate() const {
-  if (!(frame_seconds > 0.0) || !std::isfinite(frame_seconds)) return "frame_seconds: must be > 0";
-  if (!(frame_step > 0.0) || !std::isfinite(frame_step)) return "frame_step: must be > 0";
-  return {};
-}
-
-std::optional<RecordingClock> knownClock(std::string_view file_name) {
-  const std::string s = stem(file_name);
-  if (s == "biwi_eth") return RecordingClock{10.0 / 15.0, 10.0};
-  if (s == "biwi_hotel" || s == "crowds_zara01" || s == "crowds_zara02" || s == "students003")
-    return RecordingClock{0.4, 10.0};
-  return std::nullopt;
-}
-
-LoadedRecording parseRecording(std::string_view text, std::string_view name, const RecordingClock& clock) {
-  LoadedRecording out;
-  if (auto e = clock.validate(); !e.empty()) {
-    out.error = fmt::format("{}: {}", name, e);
-    return out;
-  }
-  struct Row {
-    TrackPoint q;
-    double frame;
-    std::size_t line;
-  };
-  std::map<std::int64_t, std::vector<Row>> by_id;
-  static constexpr const char* kField[4] = {"frame", "pedestrian_id", "x", "y"};
-  std::size_t line_no = 0, pos = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() : nl + 1;
-    ++line_no;
-    std::string_view fields[5];
-    int n = 0;
-    for (std::size_t i = 0; i < line.size();) {
-      while (i < line.size() && isSpace(line[i])) ++i;
-      if (i >= line.size()) break;
-      std::size_t j = i;
-      while (j < line.size() && !isSpace(line[j])) ++j;
-      if (n < 5) fields[n] = line.substr(i, j - i);
-      ++n;
-      i = j;
-    }
-    if (n == 0) continue;
-    if (n != 4) {
-      out.error = fmt::format("{}:{}: expected 4 fields (frame, pedestrian_id, x, y), got {}", name, line_no, n);
-      return out;
-    }
-    double v[4];
-    for (int k = 0; k < 4; ++k) {
-      const auto f = fields[k];
-      const char* first = f.data();
-      if (!f.empty() && *first == '+') ++first;
-      const auto r = std::from_chars(first, f.data() + f.size(), v[k]);
-      if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v[k])) {
-        out.error = fmt::format("{}:{}: {}: not a number: \"{}\"", name, line_no, kField[k],
-                                std::string(f.substr(0, 40)));
-        return out;
-      }
-      if (std::abs(v[k]) > kMaxCoordinate) {
-        out.error = fmt::format("{}:{}: {}: {} is beyond the limit {:g}", name, line_no, kField[k],
-                                std::string(f.substr(0, 40)), kMaxCoordinate);
-        return out;
-      }
-    }
-    for (int k = 0; k < 2; ++k)
-      if (std::floor(v[k]) != v[k]) {
-        out.error = fmt::format("{}:{}: {}: must be an integer (got {})", name, line_no, kField[k],
-                                std::string(fields[k].substr(0, 40)));
-        return out;
-      }
-    const double t = v[0] / clock.frame_step * clock.frame_seconds;
-    by_id[static_cast<std::int64_t>(v[1])].push_back({{t, {v[2], v[3]}}, v[0], line_no});
-  }
-  if (by_id.empty()) {
-    out.error = fmt::format("{}: no pedestrian rows (expected lines \"frame pedestrian_id x y\")", name);
-    return out;
-  }
-  Recording rec;
-  rec.name = stem(name);
-  rec.clock = clock;
-  rec.extent = {{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
-                {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
-  rec.begin = std::numeric_limits<double>::infinity();
-  rec.end = -std::numeric_limits<double>::infinity();
-  rec.tracks.reserve(by_id.size());
-  for (auto& [id, rows] : by_id) {
-    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.frame < b.frame; });
-    PedestrianTrack tr;
-    tr.id = id;
-    tr.points.reserve(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (i > 0 && !(rows[i].q.t > rows[i - 1].q.t)) {
-        const auto& a = rows[i - 1].line < rows[i].line ? rows[i - 1] : rows[i];
-        const auto& b = rows[i - 1].line < rows[i].line ? rows[i] : rows[i - 1];
-        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {:g} (first on line {})", name,
-                                b.line, id, b.frame, a.line);
-        return out;
-      }
-      const TrackPoint& q = rows[i].q;
-      tr.points.push_back(q);
-      rec.extent.min = {std::min(rec.extent.min.x, q.p.x), std::min(rec.extent.min.y, q.p.y)};
-      rec.extent.max = {std::max(rec.extent.max.x, q.p.x), std::max(rec.extent.max.y, q.p.y)};
-    }
-    rec.begin = std::min(rec.begin, tr.points.front().t);
-    rec.end = std::max(rec.end, tr.points.back().t);
-    rec.tracks.push_back(std::move(tr));
-  }
-  out.recording = std::move(rec);
-  return out;
-}
-
-LoadedRecording loadRecording(const std::string& path, const RecordingClock& clock) {
-  namespace fs = std::filesystem;
-  LoadedRecording out;
-  std::error_code ec;
-  const auto st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    out.error = fmt::format("{}: cannot read: no such file", path);
-    return out;
-  }
-  if (!fs::is_regular_file(st)) {
-    out.error = fmt::format("{}: cannot read: not a regular file", path);
-    return out;
-  }
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxFileBytes) {
-    out.error = fmt::format("{}: cannot read: larger than the limit of {} bytes", path, kMaxFileBytes);
-    return out;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    out.error = fmt::format("{}: cannot read: permission denied or unreadable", path);
-    return out;
-  }
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::size_t>(in.gcount()) != size) {
-    out.error = fmt::format("{}: cannot read: read failed", path);
-    return out;
-  }
-  return parseRecording(text, path, clock);
-}
-
-std::vector<TrackPoint> clipTrack(const std::vector<TrackPoint>& tr, double from, double to) {
-  std::vector<TrackPoint> out;
-  if (tr.empty() || to < from || tr.back().t < from || tr.front().t > to) return out;
-  const double a = std::max(tr.front().t, from), b = std::min(tr.back().t, to);
-  out.push_back({a - from, interpolate(tr, a)});
-  for (const auto& q : tr)
-    if (q.t > a && q.t < b) out.push_back({q.t - from, q.p});
-  if (b > a) out.push_back({b - from, interpolate(tr, b)});
-  return out;
-}
-
-std::string validateWindow(const Recording& rec, const CrowdWindow& w) {
-  if (!std::isfinite(w.from) || !std::isfinite(w.to)) return "the window's ends must be finite";
-  if (!(w.to > w.from)) return fmt::format("the window must end after it starts (from {:g} to {:g})", w.from, w.to);
-  if (w.to < rec.begin || w.from > rec.end)
-    return fmt::format("the window [{:g}, {:g}] s is outside the recording, which runs from {:g} to {:g} s",
-                       w.from, w.to, rec.begin, rec.end);
-  if (w.start.has_value() != w.goal.has_value()) return "give both the robot's start and goal, or neither";
-  if (w.start) {
-    if (!isFinite(*w.start) || !isFinite(*w.goal)) return "the robot's start and goal must be finite";
-    if (std::abs(w.start->x) > kMaxCoordinate || std::abs(w.start->y) > kMaxCoordinate ||
-        std::abs(w.goal->x) > kMaxCoordinate || std::abs(w.goal->y) > kMaxCoordinate)
-      return "the robot's start and goal must be within 1e9 m";
-    if (*w.start == *w.goal) return "the robot's start and goal must differ";
-  }
-  return {};
-}
-
-FlowDirection flowDirection(const Recording& rec, double from, double to) {
-  FlowDirection f;
-  // One vote per walker: the second moment of the unit displacement directions.
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
-  std::vector<Vec2> dirs;
-  for (const auto& p : rec.tracks) {
-    const auto c = clipTrack(p.points, from, to);
-    if (c.size() < 2) continue;
-    const Vec2 d = c.back().p - c.front().p;
-    const double len = norm(d);
-    if (len < kMinWalk) continue;
-    const Vec2 u = d / len;
-    sxx += u.x * u.x;
-    sxy += u.x * u.y;
-    syy += u.y * u.y;
-    dirs.push_back(u);
-  }
-  f.walkers = static_cast<int>(dirs.size());
-  if (dirs.empty()) {
-    const Vec2 size = rec.extent.size();
-    f.axis = size.y > size.x ? Vec2{0.0, 1.0} : Vec2{1.0, 0.0};
-    return f;
-  }
-  // Principal eigenvector of [[sxx, sxy], [sxy, syy]].
-  const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  f.axis = {std::cos(theta), std::sin(theta)};
-  double sum = 0.0;
-  for (const Vec2 u : dirs) {
-    const double s = dot(u, f.axis);
-    f.with += s > 0.0;
-    f.against += s < 0.0;
-    sum += s;
-  }
-  if (f.against > f.with || (f.against == f.with && sum < 0.0)) {
-    f.axis = f.axis * -1.0;
-    std::swap(f.with, f.against);
-  }
-  return f;
-}
-
-Scenario crowdScenario(const Recording& rec, const CrowdWindow& w) {
-  using P = CrowdParams;
-  Scenario s;
-  s.name = fmt::format("crowds-{}-t{:g}-{:g}", rec.name, w.from, w.to);
-  s.time_step = P::kTimeStep;
-  s.robot.radius = P::kRobotRadius;
-  s.robot.max_speed = P::kMaxSpeed;
-  s.robot.sensor_range = P::kSensorRange;
-  s.world.walls = Walls::kOpen;
-  s.planner.name = "ga";
-  s.planner.seed = 1;
-
-  const WindowTracks wt = windowTracks(rec, w.from, w.to);
-  s.obstacles.reserve(wt.tracks.size());
-  for (std::size_t i = 0; i < wt.tracks.size(); ++i) {
-    Obstacle o;
-    o.id = wt.ids[i];
-    o.radius = P::kPedestrianRadius;
-    o.track = wt.tracks[i];
-    s.obstacles.push_back(std::move(o));
-  }
-
-  const double duration = w.to - w.from;
-  const double step = s.step();
-  if (w.start && w.goal) {
-    s.robot.start = *w.start;
-    s.robot.goal = *w.goal;
-  } else {
-    const FlowDirection flow = flowDirection(rec, w.from, w.to);
-    const Vec2 u = flow.axis * -1.0;  // against the majority
-    const Vec2 n{-u.y, u.x};
-    // The busy middle: medians of where pedestrians are, along and across the axis.
-    std::vector<double> along, across;
-    for (const auto& tr : wt.tracks)
-      for (const auto& q : tr) {
-        along.push_back(dot(q.p, u));
-        across.push_back(dot(q.p, n));
-      }
-    Vec2 c = u * median(along) + n * median(across);
-    if (wt.tracks.empty()) c = (rec.extent.min + rec.extent.max) * 0.5;
-    const double reach = P::kPedestrianRadius + P::kRobotRadius + step;
-    bool chosen = false;
-    Vec2 best_start, best_goal;
-    bool have_fallback = false;
-    // Lateral offsets 0, +1, -1, +2, ... steps: the first whose start is clear at t = 0
-    // and whose goal nobody occupies for long.
-    for (int k = 0; k <= 10 && !chosen; ++k) {
-      const double off = (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * step;
-      const Vec2 ck = c + n * off;
-      double s0 = 0.0, s1 = 0.0;
-      if (!chord(rec.extent, ck, u, s0, s1)) continue;
-      const double lo = s0 + P::kEndMargin, hi = s1 - P::kEndMargin;
-      if (hi - lo < 2.0 * step) continue;
-      const double len = std::min(hi - lo, P::kMaxSpeed * duration / P::kTimeSlack);
-      const double mid = std::clamp(0.0, lo + 0.5 * len, hi - 0.5 * len);
-      const Vec2 st = ck + u * (mid - 0.5 * len), gl = ck + u * (mid + 0.5 * len);
-      if (!have_fallback) {
-        best_start = st;
-        best_goal = gl;
-        have_fallback = true;
-      }
-      const bool start_clear = occupiedFor(wt, st, reach, 0.0, 2.0 * P::kTimeStep, P::kTimeStep) == 0.0;
-      const bool goal_free = occupiedFor(wt, gl, reach, 0.0, duration, P::kTimeStep) < 5.0;
-      if (start_clear && goal_free) {
-        best_start = st;
-        best_goal = gl;
-        chosen = true;
-      }
-    }
-    if (!have_fallback) {  // a degenerate scene: cross its extent's middle along u
-      const Vec2 mid = (rec.extent.min + rec.extent.max) * 0.5;
-      best_start = mid - u * step;
-      best_goal = mid + u * step;
-    }
-    s.robot.start = best_start;
-    s.robot.goal = best_goal;
-  }
-  Bounds b = rec.extent;
-  for (const Vec2 p : {s.robot.start, s.robot.goal}) {
-    b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y)};
-    b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
-  }
-  s.world.bounds = {b.min - Vec2{P::kWorldMargin, P::kWorldMargin}, b.max + Vec2{P::kWorldMargin, P::kWorldMargin}};
-  const double straight_steps = distance(s.robot.start, s.robot.goal) / step;
-  s.max_steps = std::max(10, static_cast<int>(std::ceil(P::kTimeSlack * straight_steps)));
-  return s;
-}
 
 const std::vector<CrowdScene>& crowdScenes() {
   static const std::vector<CrowdScene> kScenes = {
@@ -425,7 +29,7 @@ const std::vector<CrowdScene>& crowdScenes() {
   return kScenes;
 }
 
-CrowdWindow crowdsWindow(const Recording& rec, int run) {
+CrowdWindow crowdsWindow(const PedestrianRecording& rec, int run) {
   using P = CrowdsSuiteParams;
   CrowdWindow w;
   const double span = rec.end - rec.begin - P::kWindowSeconds;
@@ -453,7 +57,7 @@ CrowdWindow crowdsWindow(const Recording& rec, int run) {
   return w;
 }
 
-Scenario crowdsRunScenario(const Recording& rec, int run) {
+Scenario crowdsRunScenario(const PedestrianRecording& rec, int run) {
   const CrowdWindow w = crowdsWindow(rec, run);
   Scenario s = crowdScenario(rec, w);
   s.name = fmt::format("crowds-{}-run{}-t{:.2f}-{:.2f}", rec.name, run, w.from, w.to);
@@ -461,38 +65,9 @@ Scenario crowdsRunScenario(const Recording& rec, int run) {
   return s;
 }
 
-LoadedRecording loadCrowdScene(const std::string& data_dir, std::string_view scene) {
-  for (const auto& sc : crowdScenes())
-    if (sc.name == scene) return loadRecording((std::filesystem::path(data_dir) / (std::string(sc.name) + ".txt")).string(), sc.clock);
-  LoadedRecording out;
-  std::string names;
-  for (const auto& sc : crowdScenes()) names += (names.empty() ? "" : ", ") + std::string(sc.name);
-  out.error = fmt::format("{}: not a crowds scene (the scenes are {})", scene, names);
-  return out;
-}
-
-LoadedCrowds loadCrowds(const std::string& data_dir) {
-  LoadedCrowds out;
-  for (const auto& sc : crowdScenes()) {
-    LoadedRecording r = loadCrowdScene(data_dir, sc.name);
-    if (!r.recording) {
-      out.recordings.clear();
-      out.error = r.error;
-      return out;
-    }
-    out.recordings.push_back(std::move(*r.recording));
-  }
-  return out;
-}
-
-CrowdsSuite crowdsSuite(const std::string& data_dir, int runs_per_scene) {
+CrowdsSuite crowdsSuite(const std::vector<PedestrianRecording>& recordings, int runs_per_scene) {
   CrowdsSuite out;
-  LoadedCrowds loaded = loadCrowds(data_dir);
-  if (!loaded.error.empty()) {
-    out.error = loaded.error;
-    return out;
-  }
-  for (const auto& rec : loaded.recordings) {
+  for (const auto& rec : recordings) {
     CrowdsRow row;
     row.label = rec.name;
     for (int i = 0; i < runs_per_scene; ++i) row.runs.push_back(crowdsRunScenario(rec, i));

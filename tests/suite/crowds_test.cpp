@@ -13,6 +13,7 @@
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
+#include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/crowds.hpp"
 
 namespace gaplan {
@@ -27,7 +28,7 @@ namespace {
 constexpr double kEps = 1e-12;
 const std::string kSmall = std::string(GAPLAN_TEST_DATA) + "/pedestrians_small.txt";
 
-Recording small() {
+PedestrianRecording small() {
   LoadedRecording r = loadRecording(kSmall, RecordingClock{0.4, 10.0});
   EXPECT_EQ(r.error, "");
   return *r.recording;
@@ -40,7 +41,7 @@ void expectPoint(const TrackPoint& q, double t, double x, double y) {
 }
 
 TEST(CrowdsRead, HandWorkedTracks) {
-  const Recording r = small();
+  const PedestrianRecording r = small();
   EXPECT_EQ(r.name, "pedestrians_small");
   ASSERT_EQ(r.tracks.size(), 5u);
   EXPECT_EQ(r.tracks[0].id, 1);
@@ -92,7 +93,7 @@ TEST(CrowdsRead, ErrorsNameFileAndLine) {
 }
 
 TEST(CrowdsWindow, ClipsAndInterpolatesExactly) {
-  const Recording r = small();
+  const PedestrianRecording r = small();
   const Scenario s = crowdScenario(r, {0.6, 1.4, std::nullopt, std::nullopt});
   // Present in [0.6, 1.4]: 1, 2, 3 (4 only at t = 0, 5 from t = 2.0).
   ASSERT_EQ(s.obstacles.size(), 3u);
@@ -144,7 +145,7 @@ TEST(CrowdsWindow, EdgesOfTracks) {
 }
 
 TEST(CrowdsWindow, ValidatesTheWindow) {
-  const Recording r = small();
+  const PedestrianRecording r = small();
   EXPECT_EQ(validateWindow(r, {0.0, 1.0, std::nullopt, std::nullopt}), "");
   EXPECT_NE(validateWindow(r, {1.0, 1.0, std::nullopt, std::nullopt}), "");
   EXPECT_NE(validateWindow(r, {5.0, 9.0, std::nullopt, std::nullopt}), "");
@@ -166,8 +167,8 @@ TEST(CrowdsFlow, SmallFile) {
 
 // A synthetic flow: 7 walk along `dir` and 3 against it, side by side, 1.2 m/s, 20 s;
 // a wide field so the crossing is limited by time, not by the extent.
-Recording synthetic(double angle) {
-  Recording r;
+PedestrianRecording synthetic(double angle) {
+  PedestrianRecording r;
   r.name = "synthetic";
   const Vec2 dir{std::cos(angle), std::sin(angle)}, side{-dir.y, dir.x};
   for (int i = 0; i < 10; ++i) {
@@ -203,7 +204,7 @@ TEST(CrowdsFlow, SyntheticMainDirection) {
 
 TEST(CrowdsScenario, RobotCrossesAgainstTheFlow) {
   const double angle = std::numbers::pi / 6;
-  const Recording r = synthetic(angle);
+  const PedestrianRecording r = synthetic(angle);
   const Scenario s = crowdScenario(r, {0.0, 20.0, std::nullopt, std::nullopt});
   const Vec2 d = s.robot.goal - s.robot.start;
   const double len = norm(d);
@@ -229,7 +230,7 @@ TEST(CrowdsScenario, RobotCrossesAgainstTheFlow) {
 }
 
 TEST(CrowdsScenario, RobotOverride) {
-  const Recording r = small();
+  const PedestrianRecording r = small();
   const Scenario s = crowdScenario(r, {0.0, 2.4, Vec2{-5, 1}, Vec2{4, 1}});
   EXPECT_EQ(s.robot.start, (Vec2{-5, 1}));
   EXPECT_EQ(s.robot.goal, (Vec2{4, 1}));
@@ -252,7 +253,7 @@ TEST(CrowdsScenario, LibraryRoundTripRuns) {
 
 TEST(CrowdsSuite, WindowsAreDeterministicAndSpread) {
   // A long made-up recording: one walker per second, each for 10 s.
-  Recording r;
+  PedestrianRecording r;
   r.name = "long";
   r.clock = {0.4, 10.0};
   for (int i = 0; i < 300; ++i) {
@@ -272,7 +273,7 @@ TEST(CrowdsSuite, WindowsAreDeterministicAndSpread) {
   EXPECT_LE(w1.to, r.end);
   EXPECT_EQ(scenarioToJson(crowdsRunScenario(r, 3)), scenarioToJson(crowdsRunScenario(r, 3)));
   EXPECT_NE(crowdsRunScenario(r, 3).planner.seed, crowdsRunScenario(r, 4).planner.seed);
-  EXPECT_NE(crowdsSuite("/nonexistent", 1).error, "");
+  EXPECT_NE(loadCrowds("/nonexistent").error, "");
   EXPECT_NE(loadCrowdScene("/nonexistent", "nosuch").error.find("not a crowds scene"), std::string::npos);
 }
 

@@ -1,0 +1,171 @@
+#include "gaplan/io/pedestrian_io.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "gaplan/suite/crowds.hpp"
+#include "read_regular_file.hpp"
+
+namespace gaplan {
+namespace {
+
+constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
+constexpr double kMaxCoordinate = 1e9;
+// A pedestrian "walks" in a window when its net displacement there is at least this, m.
+constexpr double kMinWalk = 0.5;
+
+std::string baseName(std::string_view path) {
+  const auto slash = path.find_last_of('/');
+  return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
+}
+
+std::string stem(std::string_view path) {
+  std::string b = baseName(path);
+  const auto dot = b.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) b.resize(dot);
+  return b;
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+LoadedRecording parseRecording(std::string_view text, std::string_view name, const RecordingClock& clock) {
+  LoadedRecording out;
+  if (auto e = clock.validate(); !e.empty()) {
+    out.error = fmt::format("{}: {}", name, e);
+    return out;
+  }
+  struct Row {
+    TrackPoint q;
+    double frame;
+    std::size_t line;
+  };
+  std::map<std::int64_t, std::vector<Row>> by_id;
+  static constexpr const char* kField[4] = {"frame", "pedestrian_id", "x", "y"};
+  std::size_t line_no = 0, pos = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
+    ++line_no;
+    std::string_view fields[5];
+    int n = 0;
+    for (std::size_t i = 0; i < line.size();) {
+      while (i < line.size() && isSpace(line[i])) ++i;
+      if (i >= line.size()) break;
+      std::size_t j = i;
+      while (j < line.size() && !isSpace(line[j])) ++j;
+      if (n < 5) fields[n] = line.substr(i, j - i);
+      ++n;
+      i = j;
+    }
+    if (n == 0) continue;
+    if (n != 4) {
+      out.error = fmt::format("{}:{}: expected 4 fields (frame, pedestrian_id, x, y), got {}", name, line_no, n);
+      return out;
+    }
+    double v[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto f = fields[k];
+      const char* first = f.data();
+      if (!f.empty() && *first == '+') ++first;
+      const auto r = std::from_chars(first, f.data() + f.size(), v[k]);
+      if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v[k])) {
+        out.error = fmt::format("{}:{}: {}: not a number: \"{}\"", name, line_no, kField[k],
+                                std::string(f.substr(0, 40)));
+        return out;
+      }
+      if (std::abs(v[k]) > kMaxCoordinate) {
+        out.error = fmt::format("{}:{}: {}: {} is beyond the limit {:g}", name, line_no, kField[k],
+                                std::string(f.substr(0, 40)), kMaxCoordinate);
+        return out;
+      }
+    }
+    for (int k = 0; k < 2; ++k)
+      if (std::floor(v[k]) != v[k]) {
+        out.error = fmt::format("{}:{}: {}: must be an integer (got {})", name, line_no, kField[k],
+                                std::string(fields[k].substr(0, 40)));
+        return out;
+      }
+    const double t = v[0] / clock.frame_step * clock.frame_seconds;
+    by_id[static_cast<std::int64_t>(v[1])].push_back({{t, {v[2], v[3]}}, v[0], line_no});
+  }
+  if (by_id.empty()) {
+    out.error = fmt::format("{}: no pedestrian rows (expected lines \"frame pedestrian_id x y\")", name);
+    return out;
+  }
+  PedestrianRecording rec;
+  rec.name = stem(name);
+  rec.clock = clock;
+  rec.extent = {{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+                {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+  rec.begin = std::numeric_limits<double>::infinity();
+  rec.end = -std::numeric_limits<double>::infinity();
+  rec.tracks.reserve(by_id.size());
+  for (auto& [id, rows] : by_id) {
+    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.frame < b.frame; });
+    PedestrianTrack tr;
+    tr.id = id;
+    tr.points.reserve(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (i > 0 && !(rows[i].q.t > rows[i - 1].q.t)) {
+        const auto& a = rows[i - 1].line < rows[i].line ? rows[i - 1] : rows[i];
+        const auto& b = rows[i - 1].line < rows[i].line ? rows[i] : rows[i - 1];
+        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {:g} (first on line {})", name,
+                                b.line, id, b.frame, a.line);
+        return out;
+      }
+      const TrackPoint& q = rows[i].q;
+      tr.points.push_back(q);
+      rec.extent.min = {std::min(rec.extent.min.x, q.p.x), std::min(rec.extent.min.y, q.p.y)};
+      rec.extent.max = {std::max(rec.extent.max.x, q.p.x), std::max(rec.extent.max.y, q.p.y)};
+    }
+    rec.begin = std::min(rec.begin, tr.points.front().t);
+    rec.end = std::max(rec.end, tr.points.back().t);
+    rec.tracks.push_back(std::move(tr));
+  }
+  out.recording = std::move(rec);
+  return out;
+}
+
+LoadedRecording loadRecording(const std::string& path, const RecordingClock& clock) {
+  LoadedRecording out;
+  std::string text;
+  if (auto e = io_detail::readRegularFile(path, kMaxFileBytes, text); !e.empty()) {
+    out.error = std::move(e);
+    return out;
+  }
+  return parseRecording(text, path, clock);
+}
+
+LoadedRecording loadCrowdScene(const std::string& data_dir, std::string_view scene) {
+  for (const auto& sc : crowdScenes())
+    if (sc.name == scene) return loadRecording((std::filesystem::path(data_dir) / (std::string(sc.name) + ".txt")).string(), sc.clock);
+  LoadedRecording out;
+  std::string names;
+  for (const auto& sc : crowdScenes()) names += (names.empty() ? "" : ", ") + std::string(sc.name);
+  out.error = fmt::format("{}: not a crowds scene (the scenes are {})", scene, names);
+  return out;
+}
+
+LoadedCrowds loadCrowds(const std::string& data_dir) {
+  LoadedCrowds out;
+  for (const auto& sc : crowdScenes()) {
+    LoadedRecording r = loadCrowdScene(data_dir, sc.name);
+    if (!r.recording) {
+      out.recordings.clear();
+      out.error = r.error;
+      return out;
+    }
+    out.recordings.push_back(std::move(*r.recording));
+  }
+  return out;
+}
+
+}  // namespace gaplan
