@@ -49,3 +49,13 @@ if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
            --include ${PROJECT_SOURCE_DIR}/include --libs "${_doc_libs}" ${PROJECT_SOURCE_DIR}/docs)
   set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
 endif()
+
+# The architecture (STYLE.md): module order, who knows JSON and flags, the umbrella
+# header complete; and the umbrella header compiles alone (a build failure fails make test).
+if(GAPLAN_SYSTEM_PYTHON)
+  add_test(NAME architecture COMMAND ${GAPLAN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_architecture.py
+           ${PROJECT_SOURCE_DIR})
+endif()
+add_executable(gaplan_umbrella_alone arch/umbrella_alone.cpp)
+target_link_libraries(gaplan_umbrella_alone PRIVATE gaplan::gaplan)
+add_test(NAME umbrella_alone COMMAND gaplan_umbrella_alone)

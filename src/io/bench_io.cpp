@@ -14,6 +14,7 @@
 #include "gaplan/registry/registry.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "json_text.hpp"
 #include "read_regular_file.hpp"
 
 namespace gaplan {
@@ -438,11 +439,7 @@ void readBench(const json& root, BenchResult& b) {
 LoadedBench parseBench(std::string_view text, std::string_view name, std::size_t& budget) {
   LoadedBench out;
   const std::string file = printable(name, 4096);
-  const auto nlohmannText = [](const std::string& what) {
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
-    const auto pos = what.find("] ");
-    return printable(pos == std::string::npos ? what : what.substr(pos + 2));
-  };
+  const auto nlohmannText = [](const std::string& what) { return printable(io_detail::jsonReason(what)); };
   try {
     StrictReader rd(budget);
     if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json, true, false)) {

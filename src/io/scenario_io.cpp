@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_text.hpp"
 #include "read_regular_file.hpp"
 
 namespace gaplan {
@@ -408,11 +409,7 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
   try {
     Reader rd;
     if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json, true, false)) {
-      // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
-      std::string what = rd.syntax_error;
-      const auto pos = what.find("] ");
-      if (pos != std::string::npos) what = what.substr(pos + 2);
-      out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
+      out.error = fmt::format("{}: /: not valid JSON: {}", name, io_detail::jsonReason(rd.syntax_error));
       return out;
     }
     out.scenario = readScenario(rd.root, rd);
@@ -420,18 +417,9 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
     for (auto& p : out.scenario->planner.params) p.origin = fmt::format("{}: {}", name, p.origin);
   } catch (const Bad& b) {
     out.error = fmt::format("{}: {}: {}", name, b.pointer, b.message);
-  } catch (const json::parse_error& e) {
-    // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
   } catch (const json::exception& e) {
-    // Number overflow and the like: also a malformed file.
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    out.error = fmt::format("{}: /: not valid JSON: {}", name, what);
+    // A parse error, or a number overflow and the like: also a malformed file.
+    out.error = fmt::format("{}: /: not valid JSON: {}", name, io_detail::jsonReason(e.what()));
   } catch (const std::bad_alloc&) {
     out.error = fmt::format("{}: /: out of memory", name);
   }
