@@ -2,66 +2,20 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "gaplan/io/bench_io.hpp"
-#include "gaplan/render/charts.hpp"
-#include "gaplan/suite/harness.hpp"
-#include "gaplan/io/pedestrian_io.hpp"
-#include "gaplan/suite/crowds.hpp"
-#include "gaplan/suite/table1.hpp"
 #include "crowd_data.hpp"
+#include "gaplan/io/bench_io.hpp"
+#include "gaplan/io/pedestrian_io.hpp"
+#include "gaplan/render/charts.hpp"
+#include "gaplan/render/tables.hpp"
+#include "gaplan/suite/crowds.hpp"
+#include "gaplan/suite/harness.hpp"
 #include "progress.hpp"
 
-#include <cctype>
-#include <filesystem>
-
 namespace gaplan::cli {
-namespace {
-
-// The paper's Table 1, printed beside ours.
-struct PaperRow {
-  int obstacles;
-  Stat steps, collisions;
-};
-constexpr PaperRow kPaper[] = {{20, {89, 95, 91.2, 1.69}, {0, 0, 0.0, 0.00}},
-                               {80, {97, 187, 120.4, 25.67}, {0, 1, 0.2, 0.42}},
-                               {200, {143, 301, 211.3, 53.49}, {1, 18, 9.1, 5.63}}};
-
-std::string statText(const Stat& s, int prec) {
-  return fmt::format("{:>7.{}f} {:>7.{}f} {:>7.2f} {:>7.2f}", s.best, prec, s.worst, prec, s.avg, s.std);
-}
-
-void printTable(const BenchResult& b) {
-  fmt::print("suite {}  seed {}  runs {}  (collisions = contact episodes per run; steps of a run that "
-             "misses the goal count as max_steps)\n",
-             b.suite, b.seed, b.runs);
-  const std::string head = fmt::format(
-      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
-      "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
-  auto block = [&](const std::string& title) {
-    fmt::print("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
-  };
-  if (b.suite == "table1") {
-    block("paper (Koryakovskiy et al., Table 1)");
-    for (const auto& r : kPaper)
-      fmt::print("{:<14} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
-                 statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
-  }
-  for (const auto& p : b.planners) {
-    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
-    for (const auto& r : p.rows) {
-      const Timing t = r.planMs();
-      fmt::print("{:<14} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
-                 statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median, t.p99);
-    }
-  }
-}
-
-}  // namespace
 
 void addBench(CLI::App& app, Action& action) {
   struct Opts {
@@ -108,38 +62,16 @@ void addBench(CLI::App& app, Action& action) {
       BenchOptions opt;
       opt.runs = o->runs;
       opt.jobs = o->jobs;
-      if (!o->shard.empty()) {
-        int k = -1, m = -1;
-        char slash = 0;
-        std::istringstream in(o->shard);
-        if (!(in >> k >> slash >> m) || slash != '/' || !in.eof() || m < 1 || k < 0 || k >= m)
-          throw InputError(fmt::format("--shard {}: expected K/M with 0 <= K < M", o->shard));
-        opt.shard_index = k;
-        opt.shard_count = m;
-      }
+      if (!o->shard.empty())
+        if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty()) throw InputError(e);
       std::vector<PlannerVariant> planners;
-      std::stringstream list(o->planners);
-      for (std::string item; std::getline(list, item, ',');) {
-        PlannerVariant v;
-        if (auto e = parsePlannerVariant(item, v); !e.empty()) throw InputError("--planner: " + e);
-        planners.push_back(v);
-      }
-      if (planners.empty()) throw InputError("--planner: no planner given");
-      for (std::size_t a = 0; a < planners.size(); ++a)
-        for (std::size_t b = a + 1; b < planners.size(); ++b)
-          if (planners[a].label == planners[b].label)
-            throw InputError(fmt::format("--planner: \"{}\" is given twice", planners[a].label));
-      for (int n : o->rows)
-        if (n < 0 || n > 1000000) throw InputError(fmt::format("--rows: {} is out of range", n));
+      if (auto e = parsePlannerList(o->planners, planners); !e.empty()) throw InputError(e);
+      if (auto e = checkTable1Rows(o->rows); !e.empty()) throw InputError(e);
       SuiteDef suite;
       if (o->suite == "crowds") {
-        auto crowds = std::make_shared<LoadedCrowds>(loadCrowds(pedestrianDataDir(o->data)));
-        if (!crowds->error.empty()) throw InputError(crowds->error);
-        suite.name = "crowds";
-        suite.seed = o->seed;
-        for (const auto& r : crowds->recordings) suite.rows.push_back({r.name, 0, 0.0});
-        // Windows depend on the run index only; the seed does not change them.
-        suite.make = [crowds](std::size_t row, int run) { return crowdsRunScenario(crowds->recordings[row], run); };
+        LoadedCrowds crowds = loadCrowds(pedestrianDataDir(o->data));
+        if (!crowds.error.empty()) throw InputError(crowds.error);
+        suite = crowdsSuiteDef(std::move(crowds.recordings), o->seed);
       } else {
         suite = table1Suite(o->seed, o->rows);
       }
@@ -159,49 +91,24 @@ void addBench(CLI::App& app, Action& action) {
         if (ec || !std::filesystem::is_directory(o->svg_dir))
           throw InputError(fmt::format("--svg {}: cannot make the folder", o->svg_dir));
       }
-      int runs_here = 0;  // runs of one row in this shard
-      for (int r = opt.shard_index; r < opt.runs; r += opt.shard_count) ++runs_here;
-      Progress progress(static_cast<long long>(runs_here) * static_cast<long long>(suite.rows.size()) *
-                            static_cast<long long>(planners.size()),
+      Progress progress(static_cast<long long>(runsInShard(opt.runs, opt.shard_index, opt.shard_count)) *
+                            static_cast<long long>(suite.rows.size()) * static_cast<long long>(planners.size()),
                         !o->quiet);
       opt.on_run_done = [&progress] { progress.tick(); };
       BenchResult result;
       if (auto e = runBench(suite, planners, opt, result); !e.empty()) throw InputError(e);
       progress.finish();
-      printTable(result);
-      if (o->convergence) {
-        for (const auto& p : result.planners) {
-          for (const auto& r : p.rows) {
-            const auto c = r.convergence();
-            if (c.empty()) continue;
-            fmt::print("\nconvergence {} row {} (generation: min mean, averaged over cycles and runs)\n", p.name, r.label);
-            for (std::size_t g = 0; g < c.size(); ++g) fmt::print("{:>3} {:>12.3f} {:>12.3f}\n", g, c[g].min, c[g].mean);
-          }
-        }
-      }
-      if (!o->convergence_svg.empty()) {
-        const RowResult* row = nullptr;
-        const PlannerResult* planner = nullptr;
-        for (const auto& p : result.planners) {
-          for (const auto& r : p.rows) {
-            if (r.convergence().empty()) break;  // a planner without generations
-            if (o->convergence_row.empty() || r.label == o->convergence_row) {
-              row = &r;
-              break;
-            }
-          }
-          if (row) {
-            planner = &p;
-            break;
-          }
-        }
-        if (!row)
+      fmt::print("{}", benchTableText(result));
+      if (o->convergence) fmt::print("{}", convergenceText(result));
+      if (conv_out) {
+        const ConvergencePick pick = pickConvergence(result, o->convergence_row);
+        if (!pick.row)
           throw InputError(o->convergence_row.empty()
                                ? std::string("--convergence-svg: no planner in the run has generations (a GA)")
                                : "--convergence-svg: no GA row \"" + o->convergence_row + "\"");
-        conv_out->write(convergenceSvg(row->convergence(),
+        conv_out->write(convergenceSvg(pick.row->convergence(),
                                        fmt::format("{} row {}, planner {}: min and mean cost per generation",
-                                                   result.suite, row->label, planner->name)));
+                                                   result.suite, pick.row->label, pick.planner->name)));
       }
       if (json_out) json_out->write(benchToJson(result) + "\n");
       for (auto* f : {json_out.get(), conv_out.get()})
@@ -209,18 +116,12 @@ void addBench(CLI::App& app, Action& action) {
       if (!o->svg_dir.empty()) {
         const std::filesystem::path dir(o->svg_dir);
         writeFileAtomically((dir / (result.suite + ".svg")).string(), benchSvg(result));
-        for (const auto& p : result.planners) {
-          for (const auto& r : p.rows) {
-            const auto c = r.convergence();
-            if (c.empty()) continue;
-            std::string safe = p.name;  // variants hold ':' and '='
-            for (char& ch : safe)
-              if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
-            writeFileAtomically((dir / fmt::format("{}-convergence-{}-{}.svg", result.suite, safe, r.label)).string(),
-                                convergenceSvg(c, fmt::format("convergence: {} row {}, planner {}", result.suite,
-                                                              r.label, p.name)));
-          }
-        }
+        for (const auto& p : result.planners)
+          for (const auto& r : p.rows)
+            if (const auto c = r.convergence(); !c.empty())
+              writeFileAtomically((dir / convergencePictureName(result.suite, p.name, r.label)).string(),
+                                  convergenceSvg(c, fmt::format("convergence: {} row {}, planner {}", result.suite,
+                                                                r.label, p.name)));
       }
       return 0;
     };

@@ -1,5 +1,7 @@
 #include "gaplan/suite/bench.hpp"
 
+#include <cctype>
+#include <charconv>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -97,6 +99,68 @@ std::string parsePlannerVariant(const std::string& text, PlannerVariant& out) {
     pos = next;
   }
   return {};
+}
+
+std::string parsePlannerList(const std::string& list, std::vector<PlannerVariant>& out) {
+  out.clear();
+  std::size_t a = 0;
+  while (a <= list.size()) {
+    const std::size_t b = std::min(list.find(',', a), list.size());
+    if (b > a || b < list.size()) {  // an empty item is an error unless it is the trailing one
+      PlannerVariant v;
+      if (auto e = parsePlannerVariant(list.substr(a, b - a), v); !e.empty()) return "--planner: " + e;
+      for (const auto& w : out)
+        if (w.label == v.label) return fmt::format("--planner: \"{}\" is given twice", v.label);
+      out.push_back(std::move(v));
+    }
+    a = b + 1;
+  }
+  if (out.empty()) return "--planner: no planner given";
+  return {};
+}
+
+std::string parseShard(const std::string& text, int& index, int& count) {
+  const auto slash = text.find('/');
+  int k = -1, m = -1;
+  auto whole = [](const std::string& s, int& v) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), k) || !whole(text.substr(slash + 1), m) || m < 1 ||
+      k < 0 || k >= m)
+    return fmt::format("--shard {}: expected K/M with 0 <= K < M", text);
+  index = k;
+  count = m;
+  return {};
+}
+
+int runsInShard(int runs, int index, int count) {
+  int n = 0;
+  for (int r = index; r < runs; r += count) ++n;
+  return n;
+}
+
+std::string checkTable1Rows(const std::vector<int>& rows) {
+  for (int n : rows)
+    if (n < 0 || n > 1000000) return fmt::format("--rows: {} is out of range", n);
+  return {};
+}
+
+ConvergencePick pickConvergence(const BenchResult& result, const std::string& row) {
+  for (const auto& p : result.planners) {
+    for (const auto& r : p.rows) {
+      if (r.convergence().empty()) break;  // a planner without generations
+      if (row.empty() || r.label == row) return {&p, &r};
+    }
+  }
+  return {};
+}
+
+std::string convergencePictureName(const std::string& suite, const std::string& planner, const std::string& row) {
+  std::string safe = planner;  // variants hold ':' and '='
+  for (char& ch : safe)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  return fmt::format("{}-convergence-{}-{}.svg", suite, safe, row);
 }
 
 SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -74,6 +75,16 @@ CrowdsSuite crowdsSuite(const std::vector<PedestrianRecording>& recordings, int 
     out.rows.push_back(std::move(row));
   }
   return out;
+}
+
+SuiteDef crowdsSuiteDef(std::vector<PedestrianRecording> recordings, std::uint64_t seed) {
+  auto recs = std::make_shared<const std::vector<PedestrianRecording>>(std::move(recordings));
+  SuiteDef suite;
+  suite.name = "crowds";
+  suite.seed = seed;
+  for (const auto& r : *recs) suite.rows.push_back({r.name, 0, 0.0});
+  suite.make = [recs](std::size_t row, int run) { return crowdsRunScenario((*recs)[row], run); };
+  return suite;
 }
 
 }  // namespace gaplan

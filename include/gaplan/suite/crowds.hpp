@@ -9,6 +9,7 @@
 
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/crowd_scenario.hpp"
+#include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/pedestrians.hpp"
 
 namespace gaplan {
@@ -44,5 +45,8 @@ struct CrowdsSuite {
 // Every scene (recordings in crowdScenes() order, as loadCrowds reads them) with
 // runs 0 .. runs_per_scene - 1.
 CrowdsSuite crowdsSuite(const std::vector<PedestrianRecording>& recordings, int runs_per_scene);
+// The same suite for the bench harness: one row per recording. Windows depend on the
+// run index only; `seed` is recorded, and does not change them.
+SuiteDef crowdsSuiteDef(std::vector<PedestrianRecording> recordings, std::uint64_t seed);
 
 }  // namespace gaplan

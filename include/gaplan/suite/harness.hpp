@@ -36,6 +36,14 @@ struct PlannerVariant {
 
 // Parses "name[:key=value]..."; "" on success, else an error.
 std::string parsePlannerVariant(const std::string& text, PlannerVariant& out);
+// A comma-separated list of variants (--planner): "" or "--planner: what is wrong"
+// (an empty list, a bad variant, a label given twice).
+std::string parsePlannerList(const std::string& list, std::vector<PlannerVariant>& out);
+
+// "K/M" (--shard): "" or "--shard TEXT: expected K/M with 0 <= K < M".
+std::string parseShard(const std::string& text, int& index, int& count);
+// How many of runs 0 .. runs - 1 shard index/count holds.
+int runsInShard(int runs, int index, int count);
 
 struct BenchOptions {
   int runs = 30;
@@ -47,6 +55,19 @@ struct BenchOptions {
 
 // The table1 suite: rows of 20, 80 and 200 obstacles.
 SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows = {20, 80, 200});
+// "" when every row is an obstacle count in [0, 1000000], else "--rows: ...".
+std::string checkTable1Rows(const std::vector<int>& rows);
+
+// The row of the first planner with generations (a GA) to draw as the paper's Figure 2:
+// the row labelled `row`, or its first row when `row` is empty. Both nullptr when none.
+struct ConvergencePick {
+  const PlannerResult* planner = nullptr;
+  const RowResult* row = nullptr;
+};
+ConvergencePick pickConvergence(const BenchResult& result, const std::string& row);
+// The file name of a row's convergence picture in bench --svg DIR:
+// "<suite>-convergence-<planner>-<row>.svg", the planner label made file-safe.
+std::string convergencePictureName(const std::string& suite, const std::string& planner, const std::string& row);
 
 // Runs the suite. Planner construction errors are reported before anything runs: the
 // returned string is "" or the error.

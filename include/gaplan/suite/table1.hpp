@@ -5,11 +5,22 @@
 #include <cstdint>
 
 #include "gaplan/sim/scenario.hpp"
+#include "gaplan/suite/bench.hpp"
 
 namespace gaplan {
 
 // The density the paper used for N obstacles: 0.01, 0.04, 0.12 for 20, 80, 200; 0.04 otherwise.
 double table1Density(int obstacles);
+
+// The paper's Table 1 (Koryakovskiy et al.): steps and collisions per row, for tables
+// that print ours beside it.
+struct PaperRow {
+  int obstacles;
+  Stat steps, collisions;
+};
+inline constexpr PaperRow kPaperTable1[] = {{20, {89, 95, 91.2, 1.69}, {0, 0, 0.0, 0.00}},
+                                            {80, {97, 187, 120.4, 25.67}, {0, 1, 0.2, 0.42}},
+                                            {200, {143, 301, 211.3, 53.49}, {1, 18, 9.1, 5.63}}};
 
 // Run `run` of the row with `obstacles` discs, from `seed`. Deterministic in its arguments.
 Scenario table1Scenario(int obstacles, std::uint64_t seed, int run);

@@ -1,0 +1,59 @@
+#include "gaplan/render/tables.hpp"
+
+#include <fmt/format.h>
+
+#include "gaplan/suite/table1.hpp"
+
+namespace gaplan {
+namespace {
+
+std::string statText(const Stat& s, int prec) {
+  return fmt::format("{:>7.{}f} {:>7.{}f} {:>7.2f} {:>7.2f}", s.best, prec, s.worst, prec, s.avg, s.std);
+}
+
+}  // namespace
+
+std::string benchTableText(const BenchResult& b) {
+  std::string out = fmt::format(
+      "suite {}  seed {}  runs {}  (collisions = contact episodes per run; steps of a run that "
+      "misses the goal count as max_steps)\n",
+      b.suite, b.seed, b.runs);
+  const std::string head = fmt::format(
+      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
+      "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
+  auto block = [&](const std::string& title) {
+    out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
+  };
+  if (b.suite == "table1") {
+    block("paper (Koryakovskiy et al., Table 1)");
+    for (const auto& r : kPaperTable1)
+      out += fmt::format("{:<14} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
+                         statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
+  }
+  for (const auto& p : b.planners) {
+    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
+    for (const auto& r : p.rows) {
+      const Timing t = r.planMs();
+      out += fmt::format("{:<14} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
+                         statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median,
+                         t.p99);
+    }
+  }
+  return out;
+}
+
+std::string convergenceText(const BenchResult& b) {
+  std::string out;
+  for (const auto& p : b.planners) {
+    for (const auto& r : p.rows) {
+      const auto c = r.convergence();
+      if (c.empty()) continue;
+      out += fmt::format("\nconvergence {} row {} (generation: min mean, averaged over cycles and runs)\n", p.name,
+                         r.label);
+      for (std::size_t g = 0; g < c.size(); ++g) out += fmt::format("{:>3} {:>12.3f} {:>12.3f}\n", g, c[g].min, c[g].mean);
+    }
+  }
+  return out;
+}
+
+}  // namespace gaplan
