@@ -47,3 +47,4 @@
 #include "gaplan/render/recorder.hpp"
 #include "gaplan/render/replay_html.hpp"
 #include "gaplan/render/run_svg.hpp"
+#include "gaplan/render/tables.hpp"
