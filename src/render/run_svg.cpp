@@ -17,43 +17,27 @@ const MapSnapshot* findMap(const Recording& rec, int step) {
   return nullptr;
 }
 
-}  // namespace
+// What every layer of the picture draws with: the run, the frame and the text so far.
+struct Canvas {
+  const Scenario& s;
+  const Recording& rec;
+  const RunResult& r;
+  const RunSvgOptions& opt;
+  svg::Frame f;
+  double scale;
+  int n;         // steps recorded
+  double t_end;  // s
+  const MapSnapshot* map;  // the cost map drawn, or nullptr
+  double map_max;
+  std::string& o;
+};
 
-std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, const RunSvgOptions& opt) {
+void drawCostMap(const Canvas& canvas) {
   using svg::num;
-  const Bounds& b = s.world.bounds;
-  const Vec2 size = b.size();
-  const double scale = std::max(100, opt.width) / std::max(size.x, size.y);
-  svg::Frame f{kLeft, kTop, size.x * scale, size.y * scale, b.min.x, b.max.x, b.min.y, b.max.y};
-  const double W = kLeft + f.width + 24 + kLegend, H = kTop + f.height + kBottom;
-  const std::string title =
-      opt.title.empty() ? fmt::format("{}{}planner {}, seed {}", s.name, s.name.empty() ? "" : ": ",
-                                      s.planner.name, s.planner.seed)
-                        : opt.title;
-  const int n = static_cast<int>(rec.steps.size());
-  const double t_end = n * s.time_step;
-
-  std::string o = svg::header(W, H, title);
-  o += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(kLeft),
-                   svg::escape(title));
-  o += fmt::format("<text x=\"{}\" y=\"38\" fill=\"#444\">{} in {} steps, path {:.1f}, {} collisions, "
-                   "{} obstacles</text>\n",
-                   num(kLeft), r.reached ? "reached the goal" : "did not reach the goal", r.steps,
-                   r.path_length, r.collisions, s.obstacles.size());
-  o += fmt::format("<defs><clipPath id=\"world\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
-                   "</clipPath></defs>\n",
-                   num(f.left), num(f.top), num(f.width), num(f.height));
-  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#f7f7f4\"/>\n", num(f.left),
-                   num(f.top), num(f.width), num(f.height));
-  o += f.axes("x", "y");
-  o += "<g clip-path=\"url(#world)\">\n";
-
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   // The chosen step's cost map, under everything else. Log scale: the obstacle
   // cost dwarfs the Gaussian and path terms.
-  const MapSnapshot* map = opt.map_step >= 0 ? findMap(rec, opt.map_step) : nullptr;
-  double map_max = 0.0;
   if (map) {
-    for (const float c : map->cost) map_max = std::max(map_max, static_cast<double>(c));
     const double cell = map->resolution * scale;
     o += "<g class=\"costmap\" opacity=\"0.85\">\n";
     for (int y = 0; y < map->size; ++y) {
@@ -69,6 +53,11 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
     o += "</g>\n";
   }
 
+}
+
+void drawTrails(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   // Obstacle trails over the run, and their discs at the end.
   const int stride = std::max(1, (n + 1 + opt.max_trail_points - 1) / std::max(1, opt.max_trail_points));
   o += "<g class=\"obstacles\">\n";
@@ -96,6 +85,11 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
   }
   o += "</g>\n";
 
+}
+
+void drawRobotPath(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   // The robot's path, each step coloured by its time.
   o += "<g class=\"robot-path\" stroke-width=\"2.6\" stroke-linecap=\"round\">\n";
   for (int k = 0; k < n; ++k) {
@@ -105,6 +99,11 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
                      svg::viridis(n > 1 ? static_cast<double>(k) / (n - 1) : 0.0));
   }
   o += "</g>\n";
+}
+
+void drawMapStep(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   // At the cost map's step: the obstacles then, the robot then and its plan (over the path).
   if (map) {
     const double tm = map->step * s.time_step;
@@ -131,6 +130,12 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
     o += "</g>\n";
   }
 
+}
+
+// Contacts, start and goal.
+void drawMarks(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   o += "<g class=\"contacts\" stroke=\"#e00000\" stroke-width=\"1.8\" fill=\"none\">\n";
   for (const RecordedStep& st : rec.steps) {
     if (!st.contact) continue;
@@ -150,6 +155,11 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
                    num(gx), num(gy - 4));
   o += "</g>\n";
 
+}
+
+void drawLegend(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   // Legend.
   const double lx = f.left + f.width + 24;
   double ly = f.top + 6;
@@ -202,6 +212,45 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
                      "text-anchor=\"end\">{}</text>\n",
                      num(lx), num(ly + bar_h + 13), num(lx + bar_w), num(ly + bar_h + 13), svg::tickLabel(map_max));
   }
+}
+
+}  // namespace
+
+std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, const RunSvgOptions& opt) {
+  using svg::num;
+  const Bounds& b = s.world.bounds;
+  const Vec2 size = b.size();
+  const double scale = std::max(100, opt.width) / std::max(size.x, size.y);
+  svg::Frame f{kLeft, kTop, size.x * scale, size.y * scale, b.min.x, b.max.x, b.min.y, b.max.y};
+  const double W = kLeft + f.width + 24 + kLegend, H = kTop + f.height + kBottom;
+  const std::string title =
+      opt.title.empty() ? fmt::format("{}{}planner {}, seed {}", s.name, s.name.empty() ? "" : ": ",
+                                      s.planner.name, s.planner.seed)
+                        : opt.title;
+  const int n = static_cast<int>(rec.steps.size());
+  const double t_end = n * s.time_step;
+
+  std::string o = svg::header(W, H, title);
+  o += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(kLeft),
+                   svg::escape(title));
+  o += fmt::format("<text x=\"{}\" y=\"38\" fill=\"#444\">{} in {} steps, path {:.1f}, {} collisions, "
+                   "{} obstacles</text>\n",
+                   num(kLeft), r.reached ? "reached the goal" : "did not reach the goal", r.steps,
+                   r.path_length, r.collisions, s.obstacles.size());
+  o += fmt::format("<defs><clipPath id=\"world\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
+                   "</clipPath></defs>\n",
+                   num(f.left), num(f.top), num(f.width), num(f.height));
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#f7f7f4\"/>\n", num(f.left),
+                   num(f.top), num(f.width), num(f.height));
+  o += f.axes("x", "y");
+  o += "<g clip-path=\"url(#world)\">\n";
+
+  const MapSnapshot* map = opt.map_step >= 0 ? findMap(rec, opt.map_step) : nullptr;
+  double map_max = 0.0;
+  if (map)
+    for (const float v : map->cost) map_max = std::max(map_max, static_cast<double>(v));
+  Canvas c{s, rec, r, opt, f, scale, n, t_end, map, map_max, o};
+  for (auto layer : {drawCostMap, drawTrails, drawRobotPath, drawMapStep, drawMarks, drawLegend}) layer(c);
   o += svg::footer();
   return o;
 }
