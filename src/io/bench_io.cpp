@@ -80,24 +80,9 @@ std::string segment(std::string_view key) {
   return printable(s, 120);
 }
 
-struct Bad {
-  std::string pointer;
-  std::string message;
-};
-
-[[noreturn]] void fail(const std::string& ptr, const std::string& msg) { throw Bad{ptr.empty() ? "/" : ptr, msg}; }
-
-std::string typeName(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::number_float: return "a fraction";
-    default: return "a number";
-  }
-}
+using io_detail::Bad;
+using io_detail::fail;
+std::string typeName(const json& j) { return io_detail::typeName(j, true); }
 
 // ---------------------------------------------------------------- strict parsing
 

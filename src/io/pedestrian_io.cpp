@@ -19,18 +19,6 @@ constexpr double kMaxCoordinate = 1e9;
 // A pedestrian "walks" in a window when its net displacement there is at least this, m.
 constexpr double kMinWalk = 0.5;
 
-std::string baseName(std::string_view path) {
-  const auto slash = path.find_last_of('/');
-  return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
-}
-
-std::string stem(std::string_view path) {
-  std::string b = baseName(path);
-  const auto dot = b.find_last_of('.');
-  if (dot != std::string::npos && dot > 0) b.resize(dot);
-  return b;
-}
-
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 }  // namespace
@@ -101,7 +89,7 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
     return out;
   }
   PedestrianRecording rec;
-  rec.name = stem(name);
+  rec.name = sceneName(name);
   rec.clock = clock;
   rec.extent = {{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
                 {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};

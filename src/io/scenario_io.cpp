@@ -19,25 +19,9 @@ namespace {
 
 using json = nlohmann::json;
 
-struct Bad {
-  std::string pointer;
-  std::string message;
-};
-
-[[noreturn]] void fail(const std::string& ptr, const std::string& msg) { throw Bad{ptr.empty() ? "/" : ptr, msg}; }
-
-std::string typeName(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::binary: return "binary";
-    case json::value_t::discarded: return "nothing";
-    default: return "a number";
-  }
-}
+using io_detail::Bad;
+using io_detail::fail;
+using io_detail::typeName;
 
 // One JSON value with its pointer, for messages that name where it is.
 struct Node {

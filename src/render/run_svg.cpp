@@ -17,6 +17,27 @@ const MapSnapshot* findMap(const Recording& rec, int step) {
   return nullptr;
 }
 
+// A labelled colour bar from 0 to `top` at (x, y), coloured by colour(0 .. 1); returns
+// the y below it.
+template <class Colour>
+double colourBar(std::string& o, double x, double y, const std::string& label, std::string_view id, Colour colour,
+                 const std::string& top) {
+  using svg::num;
+  const double bar_w = 150, bar_h = 12;
+  o += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(x), num(y), label);
+  y += 8;
+  o += fmt::format("<defs><linearGradient id=\"{}\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">", id);
+  for (int i = 0; i <= 10; ++i)
+    o += fmt::format("<stop offset=\"{}\" stop-color=\"{}\"/>", num(i / 10.0), colour(i / 10.0));
+  o += "</linearGradient></defs>\n";
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"url(#{})\" stroke=\"#333\"/>\n",
+                   num(x), num(y), num(bar_w), num(bar_h), id);
+  o += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">0</text><text x=\"{}\" y=\"{}\" font-size=\"11\" "
+                   "text-anchor=\"end\">{}</text>\n",
+                   num(x), num(y + bar_h + 13), num(x + bar_w), num(y + bar_h + 13), top);
+  return y + bar_h + 34;
+}
+
 // What every layer of the picture draws with: the run, the frame and the text so far.
 struct Canvas {
   const Scenario& s;
@@ -184,34 +205,12 @@ void drawLegend(const Canvas& canvas) {
     entry("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"#1a1a1a\" stroke-dasharray=\"3 2\"/>",
           fmt::format("obstacles at step {}", map->step));
   }
-  // Colour bar: time.
+  // Colour bars: time, and the cost map's scale.
   ly += 6;
-  o += fmt::format("<text x=\"{}\" y=\"{}\">robot path, time (s)</text>\n", num(lx), num(ly));
-  ly += 8;
-  const double bar_w = 150, bar_h = 12;
-  o += fmt::format("<defs><linearGradient id=\"timebar\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">");
-  for (int i = 0; i <= 10; ++i)
-    o += fmt::format("<stop offset=\"{}\" stop-color=\"{}\"/>", num(i / 10.0), svg::viridis(i / 10.0));
-  o += "</linearGradient></defs>\n";
-  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"url(#timebar)\" stroke=\"#333\"/>\n",
-                   num(lx), num(ly), num(bar_w), num(bar_h));
-  o += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">0</text><text x=\"{}\" y=\"{}\" font-size=\"11\" "
-                   "text-anchor=\"end\">{}</text>\n",
-                   num(lx), num(ly + bar_h + 13), num(lx + bar_w), num(ly + bar_h + 13), svg::num(t_end, 1));
-  ly += bar_h + 34;
-  if (map) {
-    o += fmt::format("<text x=\"{}\" y=\"{}\">cost map, step {} (log)</text>\n", num(lx), num(ly), map->step);
-    ly += 8;
-    o += "<defs><linearGradient id=\"heatbar\" x1=\"0\" x2=\"1\" y1=\"0\" y2=\"0\">";
-    for (int i = 0; i <= 10; ++i)
-      o += fmt::format("<stop offset=\"{}\" stop-color=\"{}\"/>", num(i / 10.0), svg::heat(i / 10.0));
-    o += "</linearGradient></defs>\n";
-    o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"url(#heatbar)\" stroke=\"#333\"/>\n",
-                     num(lx), num(ly), num(bar_w), num(bar_h));
-    o += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">0</text><text x=\"{}\" y=\"{}\" font-size=\"11\" "
-                     "text-anchor=\"end\">{}</text>\n",
-                     num(lx), num(ly + bar_h + 13), num(lx + bar_w), num(ly + bar_h + 13), svg::tickLabel(map_max));
-  }
+  ly = colourBar(o, lx, ly, "robot path, time (s)", "timebar", svg::viridis, svg::num(t_end, 1));
+  if (map)
+    colourBar(o, lx, ly, fmt::format("cost map, step {} (log)", map->step), "heatbar", svg::heat,
+              svg::tickLabel(map_max));
 }
 
 }  // namespace

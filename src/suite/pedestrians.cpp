@@ -10,14 +10,14 @@ std::string baseName(std::string_view path) {
   return std::string(slash == std::string_view::npos ? path : path.substr(slash + 1));
 }
 
-std::string stem(std::string_view path) {
+}  // namespace
+
+std::string sceneName(std::string_view path) {
   std::string b = baseName(path);
   const auto dot = b.find_last_of('.');
   if (dot != std::string::npos && dot > 0) b.resize(dot);
   return b;
 }
-
-}  // namespace
 
 std::string RecordingClock::validate() const {
   if (!(frame_seconds > 0.0) || !std::isfinite(frame_seconds)) return "frame_seconds: must be > 0";
@@ -26,7 +26,7 @@ std::string RecordingClock::validate() const {
 }
 
 std::optional<RecordingClock> knownClock(std::string_view file_name) {
-  const std::string s = stem(file_name);
+  const std::string s = sceneName(file_name);
   if (s == "biwi_eth") return RecordingClock{10.0 / 15.0, 10.0};
   if (s == "biwi_hotel" || s == "crowds_zara01" || s == "crowds_zara02" || s == "students003")
     return RecordingClock{0.4, 10.0};

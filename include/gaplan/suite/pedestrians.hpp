@@ -25,6 +25,9 @@ struct RecordingClock {
   std::string validate() const;  // "" when valid, else the bad field and why
 };
 
+// A recording's scene name: the file's base name without its extension.
+std::string sceneName(std::string_view path);
+
 // The clock of a file of the ETH / UCY set, known by its base name ("biwi_eth.txt"),
 // or nothing for a file this project does not know.
 std::optional<RecordingClock> knownClock(std::string_view file_name);
