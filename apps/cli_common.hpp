@@ -1,7 +1,10 @@
 #pragma once
 // Shared pieces of the gaplan subcommands: error reporting and safe output files.
 
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -18,6 +21,22 @@ struct InputError : std::runtime_error {
   explicit InputError(const std::string& m) : std::runtime_error(m), message(m) {}
   std::string message;
 };
+
+// The check of every --seed flag (run, bench, gen): a seed as a scenario file holds
+// it, an integer in [0, 2^63 - 1]. Without it an unsigned option takes "-1" as 2^64 - 1.
+// Decimal digits only (CLI::Range let 2^63 through, read as an int64 that wrapped).
+inline CLI::Validator seedRange() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size() ||
+            v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+          return "must be an integer in [0, 9223372036854775807] (got " + s + ")";
+        return {};
+      },
+      "SEED");
+}
 
 // `text` with every control character made visible, so a message is one line whatever
 // the input held: newline -> \n, other bytes below 0x20, 0x7f and the UTF-8 C1

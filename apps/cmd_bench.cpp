@@ -85,7 +85,7 @@ void addBench(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"table1", "crowds"}));
   sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
-  sub->add_option("--seed", o->seed, "Suite seed");
+  sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option("--planner", o->planners,
                   "Comma-separated planners; a variant adds parameters: ga:warm_start=false:population=20");
   sub->add_option("--jobs", o->jobs, "Scenarios run in parallel (results do not depend on it)")

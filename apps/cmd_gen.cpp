@@ -28,14 +28,14 @@ void addGen(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"table1", "crowds", "scale"}));
   sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
       ->check(CLI::Range(0, 1000000));
-  sub->add_option("--seed", o->seed, "Suite seed");
+  sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
   sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
   sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
   sub->add_option("--max-steps", o->max_steps, "Steps before a run counts as failed (0: the suite's)")
-      ->check(CLI::Range(0, 100000000));
+      ->check(CLI::Range(0, ScenarioLimits::kMaxSteps));  // what a file may hold
   sub->callback([o, &action] {
     action = [o] {
       if (o->suite == "crowds") {

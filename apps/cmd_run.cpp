@@ -36,7 +36,7 @@ void addRun(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("run", "Drive a scenario file to the end and report the run");
   sub->add_option("scenario", o->file, "Scenario file (gaplan-scenario/1 JSON)")->required();
   auto* planner_opt = sub->add_option("--planner", o->planner, "Planner name (default: the scenario's)");
-  auto* seed_opt = sub->add_option("--seed", o->seed, "Planner seed (default: the scenario's)");
+  auto* seed_opt = sub->add_option("--seed", o->seed, "Planner seed (default: the scenario's)")->check(seedRange());
   sub->add_flag("--json", o->json, "Print the result as one JSON object");
   sub->add_option("--trace", o->trace, "Write one JSON line per step to this file");
   sub->add_option("--param", o->params, "Planner parameter key=value (repeatable; overrides the file's)");
