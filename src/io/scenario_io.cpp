@@ -1,11 +1,14 @@
 #include "gaplan/io/scenario_io.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
-#include <set>
-#include <unordered_set>
+#include <span>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +17,7 @@ namespace gaplan {
 namespace {
 
 using json = nlohmann::json;
+using Keys = std::span<const std::string_view>;
 
 struct Bad {
   std::string pointer;
@@ -21,6 +25,18 @@ struct Bad {
 };
 
 [[noreturn]] void fail(const std::string& ptr, const std::string& msg) { throw Bad{ptr.empty() ? "/" : ptr, msg}; }
+
+// The keys each object of the format may hold: the reader stores only these, and
+// readScenario refuses any other.
+constexpr std::array<std::string_view, 8> kRootKeys{"format", "name",  "world",     "time_step",
+                                                    "max_steps", "robot", "obstacles", "planner"};
+constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
+constexpr std::array<std::string_view, 7> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
+                                                     "sensor_range", "goal_tolerance", "goal_knowledge"};
+constexpr std::array<std::string_view, 3> kPlannerKeys{"name", "seed", "params"};
+constexpr std::array<std::string_view, 5> kObstacleKeys{"id", "radius", "position", "velocity", "track"};
+
+bool among(std::string_view k, Keys allowed) { return std::find(allowed.begin(), allowed.end(), k) != allowed.end(); }
 
 std::string typeName(const json& j) {
   switch (j.type()) {
@@ -44,16 +60,13 @@ struct Node {
   Node at(std::size_t i) const { return {j.at(i), ptr + "/" + std::to_string(i)}; }
   bool has(std::string_view key) const { return j.contains(std::string(key)); }
 
-  void object(std::initializer_list<std::string_view> allowed) const {
+  void object(Keys allowed) const {
     if (!j.is_object()) fail(ptr, "must be an object, not " + typeName(j));
     for (const auto& [k, v] : j.items()) {
-      bool ok = false;
-      for (auto a : allowed) ok = ok || k == a;
-      if (!ok) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(ptr + "/" + k, fmt::format("unknown key (allowed here: {})", list));
-      }
+      if (among(k, allowed)) continue;
+      std::string list;
+      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(ptr + "/" + k, fmt::format("unknown key (allowed here: {})", list));
     }
   }
   double number(double lo, double hi, bool lo_open = false) const {
@@ -64,15 +77,28 @@ struct Node {
       fail(ptr, fmt::format("must be {} {} and <= {} (got {})", lo_open ? ">" : ">=", lo, hi, v));
     return v;
   }
+  // An integer written as one (7) or as a whole double (7.0). The range is checked
+  // on the int64 value; a double is first checked against [-2^63, 2^63) in double
+  // (both bounds exact), so its conversion is always defined.
   std::int64_t integer(std::int64_t lo, std::int64_t hi) const {
-    if (!j.is_number_integer() && !(j.is_number_float() && std::floor(j.get<double>()) == j.get<double>()))
-      fail(ptr, "must be an integer, not " + (j.is_number() ? std::string("a fraction") : typeName(j)));
-    if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
-      fail(ptr, fmt::format("must be in [{}, {}]", lo, hi));
-    const double d = j.get<double>();
-    if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)))
-      fail(ptr, fmt::format("must be in [{}, {}]", lo, hi));
-    return j.is_number_float() ? static_cast<std::int64_t>(d) : j.get<std::int64_t>();
+    const auto outside = [&] { fail(ptr, fmt::format("must be in [{}, {}]", lo, hi)); };
+    std::int64_t v = 0;
+    if (j.is_number_unsigned()) {
+      const auto u = j.get<std::uint64_t>();
+      if (hi < 0 || u > static_cast<std::uint64_t>(hi)) outside();
+      v = static_cast<std::int64_t>(u);
+    } else if (j.is_number_integer()) {
+      v = j.get<std::int64_t>();
+    } else if (j.is_number_float()) {
+      const double d = j.get<double>();
+      if (std::floor(d) != d) fail(ptr, "must be an integer, not a fraction");
+      if (!(d >= -0x1p63 && d < 0x1p63)) outside();
+      v = static_cast<std::int64_t>(d);
+    } else {
+      fail(ptr, "must be an integer, not " + typeName(j));
+    }
+    if (v < lo || v > hi) outside();
+    return v;
   }
   std::string string() const {
     if (!j.is_string()) fail(ptr, "must be a string, not " + typeName(j));
@@ -82,27 +108,101 @@ struct Node {
     if (!j.is_array() || j.size() != 2) fail(ptr, "must be an array of two numbers [x, y]");
     return {at(0).number(-limit, limit), at(1).number(-limit, limit)};
   }
-  const json& array(std::size_t max, const char* what) const {
-    if (!j.is_array()) fail(ptr, "must be an array, not " + typeName(j));
-    if (j.size() > max) fail(ptr, fmt::format("has {} {}, more than the limit {}", j.size(), what, max));
-    return j;
-  }
 };
 
 constexpr double L = ScenarioLimits::kMaxCoordinate;
 
-Obstacle readObstacle(const Node& n, std::size_t rows_seen, std::size_t& track_points);
+// One obstacle's track as the reader streamed it: the rows kept (within the limits,
+// up to the first bad one), how many the file has, and the first bad row.
+struct TrackRead {
+  std::vector<TrackPoint> points;
+  std::size_t rows = 0;
+  std::optional<Bad> error;
+};
 
-// SAX reader. It builds a DOM of everything but the obstacles, which it turns into
-// Obstacle values one at a time as each one ends, so a file of 10^6 obstacles never
-// holds 10^6 JSON objects (nlohmann's callback parser also rescans the parent array
-// at every object end, which is quadratic). It limits nesting, refuses duplicate
-// keys, and keeps the pointer of where it is so those errors can name it. An error
-// in an obstacle is kept and raised by readScenario in the place the file order
-// gives it, so every message is the one a whole-document reading gives.
+Obstacle readObstacle(const Node& n, TrackRead& track, std::size_t& track_points);
+
+// Watches the text as the JSON lexer reads it and ends the input early when one
+// string (a key or a value) passes ScenarioLimits::kMaxStringBytes: nlohmann's
+// lexer gathers a whole string before the reader sees it, so a 1 GiB string
+// would take 1.5 GB more. Quotes are matched as JSON does (a backslash escapes the
+// next byte); where the text is not JSON the parser has already stopped.
+struct StringGuard {
+  bool in_string = false;
+  bool escape = false;
+  std::size_t run = 0;
+  bool tripped = false;
+  const char* begin = nullptr;
+  const char* at = nullptr;  // the next byte the lexer reads
+
+  void pass(char c) {
+    if (!in_string) {
+      if (c == '"') in_string = true, run = 0;
+      return;
+    }
+    if (escape) escape = false;
+    else if (c == '\\') escape = true;
+    else if (c == '"') {
+      in_string = false;
+      return;
+    }
+    if (++run > ScenarioLimits::kMaxStringBytes) tripped = true;
+  }
+};
+
+class GuardedText {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  GuardedText(const char* p, StringGuard* g) : p_(p), g_(g) {}
+  reference operator*() const { return *p_; }
+  GuardedText& operator++() {
+    g_->pass(*p_);
+    g_->at = ++p_;
+    return *this;
+  }
+  GuardedText operator++(int) {
+    GuardedText t = *this;
+    ++*this;
+    return t;
+  }
+  // A tripped guard makes the text end here: the lexer stops inside the string.
+  bool operator==(const GuardedText& o) const { return p_ == o.p_ || g_->tripped; }
+  bool operator!=(const GuardedText& o) const { return !(*this == o); }
+
+ private:
+  const char* p_;
+  StringGuard* g_;
+};
+
+// SAX reader. It keeps a small JSON tree of only what readScenario looks at, and
+// turns each obstacle into an Obstacle as it ends and each track row into a
+// TrackPoint as it ends, so what a file makes it allocate is bounded by the limits,
+// not by the file's size:
+// - every position has a shape (the format's schema); a value of the wrong kind is
+//   kept only as its type (an empty array or object: enough for the message), an
+//   unknown key's value is not kept at all (only the first unknown key in sorted
+//   order, which readScenario names), a point keeps at most 3 elements (enough to
+//   be refused), `planner/params` at most kMaxParams keys;
+// - obstacles past kMaxObstacles and rows past kMaxTrackPoints are counted, not kept.
+// It limits nesting, refuses duplicate keys where it keeps them, and keeps the
+// pointer of where it is so its errors can name it. An error in an obstacle is kept
+// and raised by readScenario in the place the file order gives it, as a
+// whole-document reading would.
 class Reader {
  public:
   using string_t = json::string_t;
+
+  explicit Reader(std::size_t text_bytes) {
+    // Room for as many obstacles as the text can hold ({"radius":1,"track":[[0,0,0]]}
+    // is 31 bytes), so the vector never doubles while the text is held too; pages
+    // never written are not taken.
+    obstacles.reserve(std::min(ScenarioLimits::kMaxObstacles, text_bytes / 31));
+  }
 
   json root;
   std::vector<Obstacle> obstacles;  // converted, in file order, up to the first bad one
@@ -120,33 +220,27 @@ class Reader {
   bool string(string_t& v) { return value(json(std::move(v))); }
   bool binary(json::binary_t& v) { return value(json(json::binary_t(std::move(v)))); }
 
-  bool start_object(std::size_t) {
-    checkDepth();
-    json* node = put(json::object());
-    frames_.push_back({node, false, Kind::kPlain, 0, {}, {}});
-    return true;
-  }
-  bool start_array(std::size_t) {
-    checkDepth();
-    Kind kind = Kind::kPlain;
-    const std::size_t d = frames_.size();
-    if (d == 1 && !frames_[0].array && frames_[0].key == "obstacles") kind = Kind::kObstacles;
-    if (d == 3 && frames_[1].kind == Kind::kObstacles && !frames_[2].array && frames_[2].key == "track" &&
-        frames_[2].node != nullptr) {
-      kind = Kind::kTrack;
-      track_rows_ = 0;
-    }
-    json* node = put(json::array());
-    frames_.push_back({node, true, kind, 0, {}, {}});
-    return true;
-  }
+  bool start_object(std::size_t) { return start(false); }
+  bool start_array(std::size_t) { return start(true); }
   bool key(string_t& k) {
     checkDepth();
     Frame& f = frames_.back();
     f.key = k;
-    const bool dup = f.node ? f.node->contains(k) : !f.keys.insert(k).second;
-    if (dup) fail(pointer(), "duplicate key");
-    if (f.node) slot_ = &(*f.node)[k];
+    expect_key_ = false;
+    slot_ = nullptr;
+    child_ = Shape::kSkip;
+    if (!f.node) return true;
+    if (f.shape == Shape::kParams) {
+      if (f.node->size() >= ScenarioLimits::kMaxParams)
+        fail(pointer(), fmt::format("more than {} parameters (the limit)", ScenarioLimits::kMaxParams));
+    } else if (f.shape != Shape::kOpaque && !among(k, keysOf(f.shape))) {
+      if (!f.unknown || k < *f.unknown) f.unknown = k;  // readScenario names it
+      return true;
+    }
+    if (f.shape == Shape::kOpaque) return true;
+    if (f.node->contains(k)) fail(pointer(), "duplicate key");
+    slot_ = &(*f.node)[k];
+    child_ = childOf(f.shape, k);
     return true;
   }
   bool end_object() { return end(); }
@@ -156,28 +250,121 @@ class Reader {
     return false;
   }
 
+  // The error for a string the guard cut off: it is the key or the value that
+  // comes next where the reader is.
+  Bad tooLong() const {
+    const std::string p = pointer();
+    return {p.empty() ? "/" : p, fmt::format("{} longer than {} bytes (the limit)",
+                                             expect_key_ ? "a key" : "a string", ScenarioLimits::kMaxStringBytes)};
+  }
+
  private:
-  enum class Kind { kPlain, kObstacles, kTrack };
+  // What a position of the format holds. kOpaque: a value of the wrong kind, kept
+  // empty; kSkip: not kept.
+  enum class Shape { kRoot, kWorld, kRobot, kPlanner, kParams, kObstacles, kObstacle, kTrack, kRow, kPoint,
+                     kScalar, kOpaque, kSkip };
   struct Frame {
-    json* node;  // nullptr: not stored (an obstacle past a limit or an error)
+    json* node;  // nullptr: not kept
     bool array;
-    Kind kind;
-    std::size_t index;
+    Shape shape;
+    std::size_t index = 0;
     std::string key;
-    std::set<std::string> keys;  // duplicate check where there is no node
+    std::optional<std::string> unknown;  // the smallest key not allowed here
   };
+
+  static Keys keysOf(Shape s) {
+    switch (s) {
+      case Shape::kRoot: return kRootKeys;
+      case Shape::kWorld: return kWorldKeys;
+      case Shape::kRobot: return kRobotKeys;
+      case Shape::kPlanner: return kPlannerKeys;
+      case Shape::kObstacle: return kObstacleKeys;
+      default: return {};
+    }
+  }
+  // The shape of the value under key `k` (allowed there) of an object of shape `s`.
+  static Shape childOf(Shape s, std::string_view k) {
+    switch (s) {
+      case Shape::kRoot:
+        if (k == "world") return Shape::kWorld;
+        if (k == "robot") return Shape::kRobot;
+        if (k == "obstacles") return Shape::kObstacles;
+        if (k == "planner") return Shape::kPlanner;
+        return Shape::kScalar;
+      case Shape::kWorld: return k == "walls" ? Shape::kScalar : Shape::kPoint;
+      case Shape::kRobot: return k == "start" || k == "goal" ? Shape::kPoint : Shape::kScalar;
+      case Shape::kPlanner: return k == "params" ? Shape::kParams : Shape::kScalar;
+      case Shape::kObstacle:
+        if (k == "track") return Shape::kTrack;
+        return k == "position" || k == "velocity" ? Shape::kPoint : Shape::kScalar;
+      default: return Shape::kScalar;
+    }
+  }
+  static bool isArrayShape(Shape s) {
+    return s == Shape::kObstacles || s == Shape::kTrack || s == Shape::kRow || s == Shape::kPoint;
+  }
 
   void checkDepth() const {
     if (frames_.size() > static_cast<std::size_t>(ScenarioLimits::kMaxDepth))
       fail(pointer(), fmt::format("nested deeper than {} levels", ScenarioLimits::kMaxDepth));
   }
+
+  // The shape the next value takes, from the frame it is in.
+  Shape nextShape() {
+    if (frames_.empty()) return Shape::kRoot;
+    const Frame& f = frames_.back();
+    if (!f.array) return child_;
+    switch (f.shape) {
+      case Shape::kObstacles: return element_stored_ ? Shape::kObstacle : Shape::kSkip;
+      case Shape::kTrack: return Shape::kRow;
+      case Shape::kPoint: return f.index < 3 ? Shape::kScalar : Shape::kSkip;
+      default: return Shape::kSkip;
+    }
+  }
+
+  bool start(bool array) {
+    checkDepth();
+    if (!frames_.empty() && frames_.back().shape == Shape::kObstacles) beginElement();
+    Shape shape = nextShape();
+    json* node = nullptr;
+    if (shape == Shape::kRow && !array) {
+      endRow();  // a row that is an object: "must be [t, x, y]"
+      shape = Shape::kSkip;
+    } else if (shape == Shape::kRow) {
+      row_n_ = 0;
+    } else if (frames_.size() >= 2 && frames_.back().shape == Shape::kRow) {
+      rowValue(array ? json::array() : json::object());
+      shape = Shape::kSkip;
+    } else if (shape != Shape::kSkip) {
+      // The right kind is kept whole; a wrong one only as its type.
+      const bool right = shape != Shape::kScalar && shape != Shape::kOpaque && isArrayShape(shape) == array;
+      if (!right) shape = Shape::kOpaque;
+      node = put(array ? json::array() : json::object());
+      if (shape == Shape::kTrack) startTrack();
+    }
+    frames_.push_back({node, array, shape, 0, {}, {}});
+    expect_key_ = !array;
+    return true;
+  }
+
   bool value(json&& v) {
     checkDepth();
-    put(std::move(v));
+    if (!frames_.empty()) {
+      Frame& f = frames_.back();
+      if (f.shape == Shape::kObstacles) beginElement();
+      if (f.shape == Shape::kRow) rowValue(std::move(v));
+      else if (f.shape == Shape::kTrack) endRow();  // a row that is not an array
+      else if (nextShape() != Shape::kSkip && f.node) put(std::move(v));
+    } else {
+      root = std::move(v);
+    }
     completed();
     return true;
   }
   bool end() {
+    Frame& f = frames_.back();
+    if (f.node && f.unknown) (*f.node)[*f.unknown] = nullptr;
+    if (f.shape == Shape::kRow) endRow();
     frames_.pop_back();
     completed();
     return true;
@@ -185,8 +372,10 @@ class Reader {
   // A value has ended at the top frame: an obstacle is whole, or an index moves on.
   void completed() {
     if (frames_.empty()) return;
-    if (frames_.back().kind == Kind::kObstacles) convertElement();
-    if (frames_.back().array) ++frames_.back().index;
+    Frame& f = frames_.back();
+    if (f.shape == Shape::kObstacles) convertElement();
+    if (f.array) ++f.index;
+    else expect_key_ = true;
   }
   json* put(json&& v) {
     if (frames_.empty()) {
@@ -194,41 +383,88 @@ class Reader {
       return &root;
     }
     Frame& f = frames_.back();
-    if (f.kind == Kind::kObstacles) {
-      ++obstacle_count;
-      track_rows_ = 0;
-      element_stored_ = obstacle_count <= ScenarioLimits::kMaxObstacles && !obstacle_error;
-      if (!element_stored_) return nullptr;
+    if (f.shape == Shape::kObstacles) {
       element_ = std::move(v);
       return &element_;
     }
     if (!f.node) return nullptr;
-    if (f.kind == Kind::kTrack) {
-      // Rows past the limit are counted, not kept: readObstacle refuses the track.
-      if (++track_rows_ + track_points_ > ScenarioLimits::kMaxTrackPoints) return nullptr;
-    }
     if (f.array) {
       auto& arr = f.node->get_ref<json::array_t&>();
       arr.push_back(std::move(v));
       return &arr.back();
     }
+    if (!slot_) return nullptr;
     *slot_ = std::move(v);
     return slot_;
+  }
+
+  // An element of /obstacles begins.
+  void beginElement() {
+    ++obstacle_count;
+    element_stored_ = obstacle_count <= ScenarioLimits::kMaxObstacles && !obstacle_error;
+    track_ = TrackRead{};
   }
   void convertElement() {
     if (!element_stored_) return;
     const std::size_t i = frames_.back().index;
     try {
       const Node n{element_, "/obstacles/" + std::to_string(i)};
-      obstacles.push_back(readObstacle(n, track_rows_, track_points_));
+      obstacles.push_back(readObstacle(n, track_, track_points_));
       id_given.push_back(n.has("id") ? 1 : 0);
     } catch (const Bad& b) {
       obstacle_error = b;
       obstacle_error_index = i;
     }
     element_ = json();
+    track_ = TrackRead{};
     element_stored_ = false;
   }
+
+  void startTrack() { track_ = TrackRead{}; }
+  void rowValue(json&& v) {
+    if (row_n_ < row_.size()) row_[row_n_] = std::move(v);
+    if (row_n_ <= row_.size()) ++row_n_;  // 4: too many, whatever follows
+  }
+  // A track row has ended (row_n_ values in row_): checked and kept, or counted.
+  void endRow() {
+    const std::size_t n = std::exchange(row_n_, 0);
+    ++track_.rows;
+    if (track_.error || track_.rows + track_points_ > ScenarioLimits::kMaxTrackPoints) return;
+    double v[3] = {0, 0, 0};
+    bool ok = n == 3;
+    for (std::size_t k = 0; ok && k < 3; ++k) {
+      ok = row_[k].is_number();
+      if (ok) v[k] = row_[k].get<double>();
+      ok = ok && v[k] >= -L && v[k] <= L;
+    }
+    const TrackPoint q{v[0], {v[1], v[2]}};
+    const auto& pts = track_.points;
+    if (ok && !pts.empty()) {
+      ok = q.t > pts.back().t && distance(q.p, pts.back().p) / (q.t - pts.back().t) <= ScenarioLimits::kMaxSpeed;
+    }
+    if (ok) {
+      track_.points.push_back(q);
+      return;
+    }
+    // The slow path, for the message only.
+    const std::string ptr = rowPointer();
+    try {
+      if (n != 3) fail(ptr, "must be [t, x, y]");
+      for (std::size_t k = 0; k < 3; ++k) Node{row_[k], ptr + "/" + std::to_string(k)}.number(-L, L);
+      if (!(q.t > pts.back().t))
+        fail(ptr + "/0", fmt::format("times must increase strictly ({} after {})", q.t, pts.back().t));
+      fail(ptr, fmt::format("moves faster than {} from the point before", ScenarioLimits::kMaxSpeed));
+    } catch (const Bad& b) {
+      track_.error = b;
+    }
+  }
+  // The pointer of the row that has just ended (in the track frame, or in its own).
+  std::string rowPointer() const {
+    std::string p = pointer();
+    if (frames_.back().shape == Shape::kTrack) return p;  // a row that is not an array
+    return p.substr(0, p.rfind('/'));                      // drop the row's own index
+  }
+
   std::string pointer() const {
     std::string p;
     for (const auto& f : frames_) p += "/" + (f.array ? std::to_string(f.index) : f.key);
@@ -236,21 +472,22 @@ class Reader {
   }
 
   std::vector<Frame> frames_;
-  json* slot_ = nullptr;  // where the value after a key goes
-  json element_;          // the obstacle being read
+  json* slot_ = nullptr;          // where the value after a key goes (nullptr: not kept)
+  Shape child_ = Shape::kSkip;    // the shape of the value after a key
+  bool expect_key_ = false;       // an object's key comes next
+  json element_;                  // the obstacle being read
   bool element_stored_ = false;
-  std::size_t track_rows_ = 0;    // rows of the current obstacle's track, stored or not
+  TrackRead track_;               // the current obstacle's track
+  std::array<json, 3> row_;       // the current row's values
+  std::size_t row_n_ = 0;         // how many it has (4: more than 3)
   std::size_t track_points_ = 0;  // rows of the obstacles converted so far
 };
 
-
-// `rows_seen`: how many rows the track array has (the reader keeps only those within
-// the limit). The wall check, which needs the world, is made by readScenario.
-Obstacle readObstacle(const Node& n, std::size_t rows_seen, std::size_t& track_points) {
-  n.object({"id", "radius", "position", "velocity", "track"});
+// The wall check, which needs the world, is made by readScenario.
+Obstacle readObstacle(const Node& n, TrackRead& track, std::size_t& track_points) {
+  n.object(kObstacleKeys);
   Obstacle o;
-  if (n.has("id")) o.id = n.at("id").integer(std::numeric_limits<std::int64_t>::min() / 2,
-                                              std::numeric_limits<std::int64_t>::max() / 2);
+  if (n.has("id")) o.id = n.at("id").integer(-ScenarioLimits::kMaxId - 1, ScenarioLimits::kMaxId);
   if (!n.has("radius")) fail(n.ptr, "missing \"radius\"");
   o.radius = n.at("radius").number(0.0, L, true);
   const bool linear = n.has("position") || n.has("velocity");
@@ -267,25 +504,15 @@ Obstacle readObstacle(const Node& n, std::size_t rows_seen, std::size_t& track_p
   }
   const Node tr = n.at("track");
   if (!tr.j.is_array()) fail(tr.ptr, "must be an array, not " + typeName(tr.j));
-  if (rows_seen > ScenarioLimits::kMaxTrackPoints)
-    fail(tr.ptr, fmt::format("has {} points, more than the limit {}", rows_seen, ScenarioLimits::kMaxTrackPoints));
-  const json& rows = tr.j;
-  if (rows_seen == 0) fail(tr.ptr, "must have at least one [t, x, y] point");
-  track_points += rows_seen;
+  if (track.rows > ScenarioLimits::kMaxTrackPoints)
+    fail(tr.ptr, fmt::format("has {} points, more than the limit {}", track.rows, ScenarioLimits::kMaxTrackPoints));
+  if (track.rows == 0) fail(tr.ptr, "must have at least one [t, x, y] point");
+  track_points += track.rows;
   if (track_points > ScenarioLimits::kMaxTrackPoints)
     fail(tr.ptr, fmt::format("the scenario has more than {} track points", ScenarioLimits::kMaxTrackPoints));
-  o.track.reserve(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Node row = tr.at(i);
-    if (!row.j.is_array() || row.j.size() != 3) fail(row.ptr, "must be [t, x, y]");
-    TrackPoint q{row.at(0).number(-L, L), {row.at(1).number(-L, L), row.at(2).number(-L, L)}};
-    if (!o.track.empty() && !(q.t > o.track.back().t))
-      fail(row.ptr + "/0", fmt::format("times must increase strictly ({} after {})", q.t, o.track.back().t));
-    if (!o.track.empty() &&
-        distance(q.p, o.track.back().p) / (q.t - o.track.back().t) > ScenarioLimits::kMaxSpeed)
-      fail(row.ptr, fmt::format("moves faster than {} from the point before", ScenarioLimits::kMaxSpeed));
-    o.track.push_back(q);
-  }
+  if (track.error) throw *track.error;
+  o.track = std::move(track.points);
+  if (o.track.capacity() > o.track.size() + o.track.size() / 4) o.track.shrink_to_fit();
   return o;
 }
 
@@ -302,7 +529,7 @@ ParamValue readParam(const Node& n) {
 
 Scenario readScenario(const json& root, Reader& rd) {
   const Node n{root, ""};
-  n.object({"format", "name", "world", "time_step", "max_steps", "robot", "obstacles", "planner"});
+  n.object(kRootKeys);
   if (!n.has("format")) fail("/format", "missing; must be \"gaplan-scenario/1\"");
   if (n.at("format").string() != "gaplan-scenario/1")
     fail("/format", "must be \"gaplan-scenario/1\"");
@@ -311,7 +538,7 @@ Scenario readScenario(const json& root, Reader& rd) {
   if (!n.has("world")) fail("/world", "missing");
   {
     const Node w = n.at("world");
-    w.object({"min", "max", "walls"});
+    w.object(kWorldKeys);
     if (!w.has("min")) fail("/world/min", "missing");
     if (!w.has("max")) fail("/world/max", "missing");
     s.world.bounds.min = w.at("min").point(L);
@@ -330,7 +557,7 @@ Scenario readScenario(const json& root, Reader& rd) {
   if (!n.has("robot")) fail("/robot", "missing");
   {
     const Node r = n.at("robot");
-    r.object({"start", "goal", "max_speed", "radius", "sensor_range", "goal_tolerance", "goal_knowledge"});
+    r.object(kRobotKeys);
     if (!r.has("start")) fail("/robot/start", "missing");
     if (!r.has("goal")) fail("/robot/goal", "missing");
     s.robot.start = r.at("start").point(L);
@@ -355,25 +582,38 @@ Scenario readScenario(const json& root, Reader& rd) {
     if (rd.obstacle_count > ScenarioLimits::kMaxObstacles)
       fail(os.ptr, fmt::format("has {} obstacles, more than the limit {}", rd.obstacle_count,
                                ScenarioLimits::kMaxObstacles));
-    std::unordered_set<std::int64_t> ids;
+    // The first obstacle whose id an earlier one has: ids sorted with their index.
+    std::vector<std::pair<std::int64_t, std::size_t>> given;
+    for (std::size_t i = 0; i < rd.obstacles.size(); ++i)
+      if (rd.id_given[i]) given.emplace_back(rd.obstacles[i].id, i);
+    std::sort(given.begin(), given.end());
+    std::size_t dup = rd.obstacle_count;
+    for (std::size_t k = 1; k < given.size(); ++k)
+      if (given[k].first == given[k - 1].first) dup = std::min(dup, given[k].second);
     for (std::size_t i = 0; i < rd.obstacle_count; ++i) {
       if (rd.obstacle_error && rd.obstacle_error_index == i) throw *rd.obstacle_error;
       const Obstacle& o = rd.obstacles[i];
       const std::string ptr = "/obstacles/" + std::to_string(i);
       if (!o.tracked() && s.world.walls == Walls::kBounce && !s.world.bounds.contains(o.position))
         fail(ptr + "/position", "must be inside the world when its walls bounce");
-      if (rd.id_given[i] && !ids.insert(o.id).second) fail(ptr + "/id", fmt::format("duplicate id {}", o.id));
+      if (i == dup) fail(ptr + "/id", fmt::format("duplicate id {}", o.id));
     }
     s.obstacles = std::move(rd.obstacles);
-    // Obstacles without an id are numbered after the largest given one.
-    std::int64_t next = 1;
-    for (auto id : ids) next = std::max(next, id + 1);
-    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-      if (!rd.id_given[i]) s.obstacles[i].id = next++;
+    // Obstacles without an id are numbered after the largest given one; the numbers
+    // must stay within the id limit, or the scenario could not be written back.
+    std::int64_t next = given.empty() ? 1 : std::max<std::int64_t>(1, given.back().first + 1);
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      if (rd.id_given[i]) continue;
+      if (next > ScenarioLimits::kMaxId)
+        fail(fmt::format("/obstacles/{}", i),
+             fmt::format("has no id, and the ids after the largest given one ({}) pass the limit {}; give it an id",
+                         given.back().first, ScenarioLimits::kMaxId));
+      s.obstacles[i].id = next++;
+    }
   }
   if (n.has("planner")) {
     const Node p = n.at("planner");
-    p.object({"name", "seed", "params"});
+    p.object(kPlannerKeys);
     if (p.has("name")) s.planner.name = p.at("name").string();
     if (p.has("seed")) s.planner.seed = static_cast<std::uint64_t>(p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
     if (p.has("params")) {
@@ -403,8 +643,11 @@ std::string validateScenario(const Scenario& s) {
 LoadedScenario parseScenario(std::string_view text, std::string_view name) {
   LoadedScenario out;
   try {
-    Reader rd;
-    if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json, true, false)) {
+    Reader rd(text.size());
+    StringGuard guard;
+    const GuardedText first(text.data(), &guard), last(text.data() + text.size(), &guard);
+    if (!json::sax_parse(first, last, &rd, nlohmann::detail::input_format_t::json, true, false)) {
+      if (guard.tripped) throw rd.tooLong();
       // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
       std::string what = rd.syntax_error;
       const auto pos = what.find("] ");
@@ -480,8 +723,10 @@ std::string scenarioToJson(const Scenario& s, int indent) {
             {"goal", {s.robot.goal.x, s.robot.goal.y}},
             {"max_speed", s.robot.max_speed},
             {"radius", s.robot.radius},
-            {"sensor_range", s.robot.sensor_range},
-            {"goal_tolerance", s.goalTolerance()}};
+            {"sensor_range", s.robot.sensor_range}};
+  // The default (half a step) is left out: written as a number it could pass the
+  // limit a file's goal_tolerance has, and the file would not read back.
+  if (s.robot.goal_tolerance >= 0) r["goal_tolerance"] = s.robot.goal_tolerance;
   if (s.robot.goal_knowledge != GoalKnowledge::kPosition)
     r["goal_knowledge"] = s.robot.goal_knowledge == GoalKnowledge::kBearing ? "bearing" : "none";
   j["robot"] = r;

@@ -3,6 +3,8 @@
 // Every bad input becomes one message "FILE: /json/pointer: what is wrong".
 
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,7 +17,13 @@ namespace gaplan {
 struct ScenarioLimits {
   static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
   static constexpr std::size_t kMaxObstacles = 5'000'000;
-  static constexpr std::size_t kMaxTrackPoints = 20'000'000;  // over all tracks
+  // Over all tracks: 24 bytes each once read (240 MB), at most 600 MB while one
+  // track's vector doubles; a 1 GiB file of them peaks at 1.7 GB (docs/bad-inputs.md).
+  static constexpr std::size_t kMaxTrackPoints = 10'000'000;
+  static constexpr std::size_t kMaxStringBytes = std::size_t{1} << 20;  // one key or string, 1 MiB
+  static constexpr std::size_t kMaxParams = 256;                        // keys of planner/params
+  // Obstacle ids: [-kMaxId - 1, kMaxId] (2^62), room to number the rest after the largest.
+  static constexpr std::int64_t kMaxId = std::numeric_limits<std::int64_t>::max() / 2;
   static constexpr int kMaxSteps = 10'000'000;
   static constexpr int kMaxDepth = 64;  // JSON nesting
   static constexpr double kMaxCoordinate = 1e9;
