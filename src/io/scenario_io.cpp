@@ -122,31 +122,39 @@ struct TrackRead {
 
 Obstacle readObstacle(const Node& n, TrackRead& track, std::size_t& track_points);
 
-// Watches the text as the JSON lexer reads it and ends the input early when one
-// string (a key or a value) passes ScenarioLimits::kMaxStringBytes: nlohmann's
-// lexer gathers a whole string before the reader sees it, so a 1 GiB string
-// would take 1.5 GB more. Quotes are matched as JSON does (a backslash escapes the
-// next byte); where the text is not JSON the parser has already stopped.
-struct StringGuard {
+// Watches the text as the JSON lexer reads it and ends the input early where the
+// lexer would gather more than ScenarioLimits::kMaxTokenBytes: nlohmann's lexer
+// keeps a whole string or number before the reader sees it, and also keeps every
+// byte from the start of the last key or value up to the next (brackets, commas,
+// white space), so one 1 GiB string, number or run of `[],` would take 1.5 to 3 GB
+// more. Quotes are matched as JSON does (a backslash escapes the next byte); where
+// the text is not JSON the parser has already stopped.
+struct TextGuard {
+  enum class Trip { kNone, kString, kNumber, kGap };
   bool in_string = false;
   bool escape = false;
-  std::size_t run = 0;
-  bool tripped = false;
-  const char* begin = nullptr;
-  const char* at = nullptr;  // the next byte the lexer reads
+  bool in_word = false;  // a number or a literal
+  std::size_t token = 0;  // bytes of the current string, number or literal
+  std::size_t gap = 0;    // bytes outside any since the last one began
+  Trip tripped = Trip::kNone;
 
   void pass(char c) {
-    if (!in_string) {
-      if (c == '"') in_string = true, run = 0;
-      return;
+    constexpr std::size_t kMax = ScenarioLimits::kMaxTokenBytes;
+    if (in_string) {
+      if (escape) escape = false;
+      else if (c == '\\') escape = true;
+      else if (c == '"') in_string = false;
+      if (++token > kMax) tripped = Trip::kString;
+    } else if (c == '"') {
+      in_string = true, in_word = false, token = 1, gap = 0;
+    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '[' || c == ']' || c == '{' || c == '}' ||
+               c == ':' || c == ',') {
+      in_word = false;
+      if (++gap > kMax) tripped = Trip::kGap;
+    } else {
+      if (!in_word) in_word = true, token = 0, gap = 0;
+      if (++token > kMax) tripped = Trip::kNumber;
     }
-    if (escape) escape = false;
-    else if (c == '\\') escape = true;
-    else if (c == '"') {
-      in_string = false;
-      return;
-    }
-    if (++run > ScenarioLimits::kMaxStringBytes) tripped = true;
   }
 };
 
@@ -158,11 +166,11 @@ class GuardedText {
   using pointer = const char*;
   using reference = const char&;
 
-  GuardedText(const char* p, StringGuard* g) : p_(p), g_(g) {}
+  GuardedText(const char* p, TextGuard* g) : p_(p), g_(g) {}
   reference operator*() const { return *p_; }
   GuardedText& operator++() {
     g_->pass(*p_);
-    g_->at = ++p_;
+    ++p_;
     return *this;
   }
   GuardedText operator++(int) {
@@ -170,13 +178,13 @@ class GuardedText {
     ++*this;
     return t;
   }
-  // A tripped guard makes the text end here: the lexer stops inside the string.
-  bool operator==(const GuardedText& o) const { return p_ == o.p_ || g_->tripped; }
+  // A tripped guard makes the text end here.
+  bool operator==(const GuardedText& o) const { return p_ == o.p_ || g_->tripped != TextGuard::Trip::kNone; }
   bool operator!=(const GuardedText& o) const { return !(*this == o); }
 
  private:
   const char* p_;
-  StringGuard* g_;
+  TextGuard* g_;
 };
 
 // SAX reader. It keeps a small JSON tree of only what readScenario looks at, and
@@ -188,7 +196,8 @@ class GuardedText {
 //   unknown key's value is not kept at all (only the first unknown key in sorted
 //   order, which readScenario names), a point keeps at most 3 elements (enough to
 //   be refused), `planner/params` at most kMaxParams keys;
-// - obstacles past kMaxObstacles and rows past kMaxTrackPoints are counted, not kept.
+// - obstacles past kMaxObstacles and rows past kMaxTrackPoints are counted, not kept;
+// - all values are counted, up to kMaxValues, which bounds the time a file takes.
 // It limits nesting, refuses duplicate keys where it keeps them, and keeps the
 // pointer of where it is so its errors can name it. An error in an obstacle is kept
 // and raised by readScenario in the place the file order gives it, as a
@@ -250,12 +259,19 @@ class Reader {
     return false;
   }
 
-  // The error for a string the guard cut off: it is the key or the value that
-  // comes next where the reader is.
-  Bad tooLong() const {
-    const std::string p = pointer();
-    return {p.empty() ? "/" : p, fmt::format("{} longer than {} bytes (the limit)",
-                                             expect_key_ ? "a key" : "a string", ScenarioLimits::kMaxStringBytes)};
+  // The error for a text the guard cut off (`what`: "a string", "a number", ...),
+  // which comes next where the reader is.
+  Bad tooLong(TextGuard::Trip trip) const {
+    std::string p = pointer();
+    if (expect_key_) p = p.substr(0, p.rfind('/'));  // not the key before: the object
+    const std::size_t max = ScenarioLimits::kMaxTokenBytes;
+    std::string m;
+    if (trip == TextGuard::Trip::kGap)
+      m = fmt::format("more than {} bytes of white space, brackets and commas in a row (the limit)", max);
+    else
+      m = fmt::format("{} longer than {} bytes (the limit)",
+                      trip == TextGuard::Trip::kNumber ? "a number" : expect_key_ ? "a key" : "a string", max);
+    return {p.empty() ? "/" : p, m};
   }
 
  private:
@@ -308,6 +324,11 @@ class Reader {
     if (frames_.size() > static_cast<std::size_t>(ScenarioLimits::kMaxDepth))
       fail(pointer(), fmt::format("nested deeper than {} levels", ScenarioLimits::kMaxDepth));
   }
+  // Every value, kept or not, is counted: what is not kept still takes the parser's time.
+  void countValue() {
+    if (++values_ > ScenarioLimits::kMaxValues)
+      fail(pointer(), fmt::format("more than {} JSON values (the limit)", ScenarioLimits::kMaxValues));
+  }
 
   // The shape the next value takes, from the frame it is in.
   Shape nextShape() {
@@ -324,6 +345,7 @@ class Reader {
 
   bool start(bool array) {
     checkDepth();
+    countValue();
     if (!frames_.empty() && frames_.back().shape == Shape::kObstacles) beginElement();
     Shape shape = nextShape();
     json* node = nullptr;
@@ -349,6 +371,7 @@ class Reader {
 
   bool value(json&& v) {
     checkDepth();
+    countValue();
     if (!frames_.empty()) {
       Frame& f = frames_.back();
       if (f.shape == Shape::kObstacles) beginElement();
@@ -481,6 +504,7 @@ class Reader {
   std::array<json, 3> row_;       // the current row's values
   std::size_t row_n_ = 0;         // how many it has (4: more than 3)
   std::size_t track_points_ = 0;  // rows of the obstacles converted so far
+  std::size_t values_ = 0;        // JSON values so far (arrays and objects too)
 };
 
 // The wall check, which needs the world, is made by readScenario.
@@ -644,10 +668,10 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
   LoadedScenario out;
   try {
     Reader rd(text.size());
-    StringGuard guard;
+    TextGuard guard;
     const GuardedText first(text.data(), &guard), last(text.data() + text.size(), &guard);
     if (!json::sax_parse(first, last, &rd, nlohmann::detail::input_format_t::json, true, false)) {
-      if (guard.tripped) throw rd.tooLong();
+      if (guard.tripped != TextGuard::Trip::kNone) throw rd.tooLong(guard.tripped);
       // nlohmann's text is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
       std::string what = rd.syntax_error;
       const auto pos = what.find("] ");

@@ -20,12 +20,17 @@ struct ScenarioLimits {
   // Over all tracks: 24 bytes each once read (240 MB), at most 600 MB while one
   // track's vector doubles; a 1 GiB file of them peaks at 1.7 GB (docs/bad-inputs.md).
   static constexpr std::size_t kMaxTrackPoints = 10'000'000;
-  static constexpr std::size_t kMaxStringBytes = std::size_t{1} << 20;  // one key or string, 1 MiB
+  // One key, string or number, and one run of white space, brackets and commas: 1 MiB.
+  static constexpr std::size_t kMaxTokenBytes = std::size_t{1} << 20;
   static constexpr std::size_t kMaxParams = 256;                        // keys of planner/params
   // Obstacle ids: [-kMaxId - 1, kMaxId] (2^62), room to number the rest after the largest.
   static constexpr std::int64_t kMaxId = std::numeric_limits<std::int64_t>::max() / 2;
   static constexpr int kMaxSteps = 10'000'000;
   static constexpr int kMaxDepth = 64;  // JSON nesting
+  // JSON values in a file (every number, string, array, object): the largest files
+  // the other limits admit have about 60 M (5 M obstacles with tracks and ids, 10 M
+  // track points); parsing 10^8 takes about 10 s.
+  static constexpr std::size_t kMaxValues = 100'000'000;
   static constexpr double kMaxCoordinate = 1e9;
   static constexpr double kMaxSpeed = 1e6;
   static constexpr double kMaxMapHalfCells = 500;  // sensor_range / step
