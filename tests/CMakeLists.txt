@@ -15,6 +15,10 @@ add_test(NAME merge_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_merge_
 # Outputs (devices, FIFOs, symlinks, clashes, signals) and one-line messages: issue 14.
 add_test(NAME cli_output_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_output_tests.sh $<TARGET_FILE:gaplan_cli>)
 set_tests_properties(cli_output_tests PROPERTIES TIMEOUT 300)
+# The loader's limits on inputs made in the test (strings, values, track points) and
+# the seed flags: issue 14.6, 14.8.
+add_test(NAME loader_limit_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_loader_limit_tests.sh $<TARGET_FILE:gaplan_cli>)
+set_tests_properties(loader_limit_tests PROPERTIES TIMEOUT 300)
 
 # Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
 find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

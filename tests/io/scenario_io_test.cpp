@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <limits>
+
+#include "gaplan/geometry/random.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/suite/table1.hpp"
 
@@ -48,6 +54,100 @@ TEST(ScenarioIo, ErrorsNameTheFileAndThePointer) {
       "robot": {"start": [1, 1], "goal": [9, 9]}, "obstacles": [{"radius": 1, "position": [2, 2],
       "velocity": [0, "fast"]}]})";
   EXPECT_EQ(parseScenario(base, "f.json").error, "f.json: /obstacles/0/velocity/1: must be a number, not a string");
+}
+
+
+// Scenario text with values drawn from the whole accepted range, their edges most
+// often (ids at the id limits or left to be numbered, goal_tolerance absent or at
+// 10^9 with a step of 10^12, seeds up to 2^63 - 1 also written as doubles).
+std::string randomScenarioText(std::uint64_t seed) {
+  using nlohmann::json;
+  Rng rng(Rng::mix(seed, 0x10ad));
+  const auto pick = [&](std::initializer_list<double> edges, double lo, double hi) {
+    const std::size_t k = rng.below(edges.size() + 1);
+    return k < edges.size() ? *(edges.begin() + k) : rng.uniform(lo, hi);
+  };
+  constexpr double L = ScenarioLimits::kMaxCoordinate;
+  const double lo = pick({-L, 0, -1e-300}, -L, L - 1);
+  const double hi = pick({L}, lo + 1e-6 * (std::abs(lo) + 1), L);
+  json j = {{"format", "gaplan-scenario/1"},
+            {"world", {{"min", {lo, lo}}, {"max", {hi, hi}}, {"walls", rng.uniform() < 0.5 ? "open" : "bounce"}}}};
+  if (rng.uniform() < 0.5) j["name"] = "n" + std::to_string(seed);
+  j["time_step"] = pick({1e6, 1e-9, 1}, 1e-3, 10);
+  j["max_steps"] = rng.uniform() < 0.5 ? json(ScenarioLimits::kMaxSteps) : json(1 + rng.belowInt(1000));
+  json r = {{"start", {lo, hi}}, {"goal", {hi, lo}}, {"max_speed", pick({1e6, 1e-9}, 0.1, 10)},
+            {"sensor_range", pick({1e-9, 1}, 1e-3, 5)}};
+  if (rng.uniform() < 0.5) r["goal_tolerance"] = pick({0, L}, 0, 10);
+  if (rng.uniform() < 0.5) r["radius"] = pick({0, L}, 0, 3);
+  j["robot"] = r;
+  constexpr std::int64_t kId = ScenarioLimits::kMaxId;
+  json os = json::array();
+  const std::int64_t ids[] = {-kId - 1, kId - 8, 0, -1, 7};
+  for (int i = 0, n = rng.belowInt(8); i < n; ++i) {
+    json o = {{"radius", pick({L, 1e-300}, 0.1, 3)}};
+    if (rng.uniform() < 0.6) o["id"] = ids[rng.belowInt(5)] + i;
+    if (rng.uniform() < 0.5) {
+      o["position"] = {pick({lo, hi}, lo, hi), pick({lo, hi}, lo, hi)};
+      o["velocity"] = {pick({1e6, -1e6, 0}, -1, 1), 0.0};
+    } else {
+      json tr = json::array();
+      double t = pick({-L, 0}, -5, 5);
+      for (int k = 0, m = 1 + rng.belowInt(4); k < m; ++k, t += rng.uniform(0.5, 2)) tr.push_back({t, lo, hi});
+      o["track"] = tr;
+    }
+    os.push_back(o);
+  }
+  j["obstacles"] = os;
+  const std::uint64_t seeds[] = {0, 1, std::numeric_limits<std::int64_t>::max(), 1ull << 53};
+  json pl = {{"name", "straight"}};
+  const std::uint64_t sd = seeds[rng.belowInt(4)];
+  pl["seed"] = rng.uniform() < 0.3 && sd <= (1ull << 53) ? json(static_cast<double>(sd)) : json(sd);
+  j["planner"] = pl;
+  return j.dump();
+}
+
+// Every scenario that loads writes back to text that loads to the same values.
+TEST(ScenarioIo, WhatLoadsRoundTrips) {
+  int loaded = 0;
+  for (std::uint64_t k = 0; k < 3000; ++k) {
+    const std::string text = randomScenarioText(k);
+    const LoadedScenario a = parseScenario(text, "a");
+    if (!a.scenario) continue;
+    ++loaded;
+    const std::string again = scenarioToJson(*a.scenario);
+    const LoadedScenario b = parseScenario(again, "b");
+    ASSERT_TRUE(b.scenario) << "seed " << k << ": " << b.error << "\n" << text;
+    EXPECT_EQ(scenarioToJson(*b.scenario), again) << "seed " << k;
+    const Scenario &x = *a.scenario, &y = *b.scenario;
+    EXPECT_EQ(x.planner.seed, y.planner.seed);
+    EXPECT_EQ(x.robot.goal_tolerance, y.robot.goal_tolerance);
+    EXPECT_EQ(x.goalTolerance(), y.goalTolerance());
+    ASSERT_EQ(x.obstacles.size(), y.obstacles.size());
+    for (std::size_t i = 0; i < x.obstacles.size(); ++i) {
+      EXPECT_EQ(x.obstacles[i].id, y.obstacles[i].id) << "seed " << k;
+      EXPECT_EQ(x.obstacles[i].track.size(), y.obstacles[i].track.size());
+    }
+  }
+  EXPECT_GT(loaded, 1000);  // the generator mostly makes valid files
+}
+
+// The cases of issue 14.8 by name.
+TEST(ScenarioIo, LoadAndWriteAgreeAtTheLimits) {
+  const std::string head = R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+      "robot": {"start": [1, 1], "goal": [9, 9], "max_speed": 1000000, "sensor_range": 1e9}, "time_step": 10000,)";
+  // The default goal tolerance, half a step (5e9 here, 5e11 at the largest step),
+  // is not written, so it cannot pass the file's 10^9.
+  for (const char* tail : {R"("obstacles": [{"id": 4611686018427387902, "radius": 1, "position": [2, 2],
+                                             "velocity": [0, 0]}, {"radius": 1, "position": [3, 3], "velocity": [0, 0]}]})",
+                           R"("planner": {"seed": 9223372036854775807}})", R"("planner": {"seed": 9.2233720368547748e18}})"}) {
+    const LoadedScenario a = parseScenario(head + tail, "a");
+    ASSERT_TRUE(a.scenario) << a.error;
+    const LoadedScenario b = parseScenario(scenarioToJson(*a.scenario), "b");
+    ASSERT_TRUE(b.scenario) << b.error;
+    EXPECT_EQ(scenarioToJson(*a.scenario), scenarioToJson(*b.scenario));
+  }
+  EXPECT_EQ(parseScenario(head + R"("planner": {"seed": 9223372036854775807.0}})", "f").error,
+            "f: /planner/seed: must be in [0, 9223372036854775807]");
 }
 
 }  // namespace
