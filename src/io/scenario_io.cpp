@@ -748,9 +748,10 @@ std::string scenarioToJson(const Scenario& s, int indent) {
             {"max_speed", s.robot.max_speed},
             {"radius", s.robot.radius},
             {"sensor_range", s.robot.sensor_range}};
-  // The default (half a step) is left out: written as a number it could pass the
-  // limit a file's goal_tolerance has, and the file would not read back.
-  if (s.robot.goal_tolerance >= 0) r["goal_tolerance"] = s.robot.goal_tolerance;
+  // Written as the value it has, unless that passes the limit a file's goal_tolerance
+  // has (only the default, half a step, can: up to 5e11); left out, it reads back as
+  // the same default.
+  if (s.goalTolerance() <= L) r["goal_tolerance"] = s.goalTolerance();
   if (s.robot.goal_knowledge != GoalKnowledge::kPosition)
     r["goal_knowledge"] = s.robot.goal_knowledge == GoalKnowledge::kBearing ? "bearing" : "none";
   j["robot"] = r;

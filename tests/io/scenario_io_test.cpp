@@ -120,7 +120,6 @@ TEST(ScenarioIo, WhatLoadsRoundTrips) {
     EXPECT_EQ(scenarioToJson(*b.scenario), again) << "seed " << k;
     const Scenario &x = *a.scenario, &y = *b.scenario;
     EXPECT_EQ(x.planner.seed, y.planner.seed);
-    EXPECT_EQ(x.robot.goal_tolerance, y.robot.goal_tolerance);
     EXPECT_EQ(x.goalTolerance(), y.goalTolerance());
     ASSERT_EQ(x.obstacles.size(), y.obstacles.size());
     for (std::size_t i = 0; i < x.obstacles.size(); ++i) {
@@ -136,7 +135,7 @@ TEST(ScenarioIo, LoadAndWriteAgreeAtTheLimits) {
   const std::string head = R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
       "robot": {"start": [1, 1], "goal": [9, 9], "max_speed": 1000000, "sensor_range": 1e9}, "time_step": 10000,)";
   // The default goal tolerance, half a step (5e9 here, 5e11 at the largest step),
-  // is not written, so it cannot pass the file's 10^9.
+  // is not written when it passes the file's 10^9.
   for (const char* tail : {R"("obstacles": [{"id": 4611686018427387902, "radius": 1, "position": [2, 2],
                                              "velocity": [0, 0]}, {"radius": 1, "position": [3, 3], "velocity": [0, 0]}]})",
                            R"("planner": {"seed": 9223372036854775807}})", R"("planner": {"seed": 9.2233720368547748e18}})"}) {
