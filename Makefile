@@ -37,7 +37,7 @@ check-sanitize: setup
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(BUILD)/tsan/apps/gaplan bench --runs 2 --rows 20 \
 	  --planner ga,straight --jobs 2 --quiet > /dev/null && echo "tsan: bench --jobs 2 clean"
 
-# libFuzzer (clang 14) on the loader and on a whole short run, FUZZ_SECONDS per target.
+# libFuzzer (clang 14): every fuzz/fuzz_*.cpp target (the loader, a whole short run), FUZZ_SECONDS each.
 FUZZ_SECONDS ?= 30
 fuzz-smoke: setup build
 	@scripts/fuzz.sh $(FUZZ_SECONDS)
