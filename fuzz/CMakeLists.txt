@@ -11,9 +11,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 set(_root ${CMAKE_CURRENT_SOURCE_DIR}/..)
-# The modules a run needs (geometry .. sim, and io for the loader); no std::views in them.
+# The modules a run needs (geometry .. registry .. sim, and io for the loader); no std::views in them.
 set(_src "")
-foreach(m geometry world costmap planning ga baselines sim io)
+foreach(m geometry world costmap planning ga baselines registry sim io)
   file(GLOB _m CONFIGURE_DEPENDS ${_root}/src/${m}/*.cpp)
   list(APPEND _src ${_m})
 endforeach()
