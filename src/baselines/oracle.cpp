@@ -1,6 +1,9 @@
 #include "gaplan/baselines/oracle.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,6 +33,40 @@ std::uint64_t hashKey(std::uint64_t k) {
   return k;
 }
 
+// The per-cycle grid of obstacles: cells of at least `reach` (a move only touches
+// obstacles in its own cell and the 8 around it), coarsened until a cycle has at most
+// max(16384, 2 x obstacles) cells and at most 4096 a side, so an empty or a sparse
+// huge world costs no more than its obstacles (coarser cells hold more candidates;
+// every candidate is checked exactly, so the answer is the same).
+struct GridShape {
+  double cell = 1.0;
+  int gx = 1, gy = 1;
+};
+GridShape gridShape(Vec2 size, double reach, std::size_t obstacles) {
+  const double cap = std::max(16384.0, 2.0 * static_cast<double>(obstacles));
+  GridShape g;
+  g.cell = std::max(1e-6, reach);
+  for (;;) {
+    const double nx = std::ceil(size.x / g.cell) + 1, ny = std::ceil(size.y / g.cell) + 1;
+    if (nx <= 4096 && ny <= 4096 && nx * ny <= cap) {
+      g.gx = static_cast<int>(nx);
+      g.gy = static_cast<int>(ny);
+      return g;
+    }
+    g.cell *= std::max({1.01, nx / 4096, ny / 4096, std::sqrt(nx * ny / cap)});
+  }
+}
+
+// How far an obstacle that can touch a move starts from the robot.
+double moveReach(double step, double robot_radius, double rmax, double margin, double vmax, double dt) {
+  return step + robot_radius + rmax + margin + vmax * dt;
+}
+
+// Closed-set slots at most: the table doubles when half full, from 2^16.
+double tableSlots(int max_nodes) {
+  return static_cast<double>(std::max<std::uint64_t>(1 << 16, std::bit_ceil(2 * (static_cast<std::uint64_t>(max_nodes) + 1))));
+}
+
 }  // namespace
 
 namespace {
@@ -43,7 +80,7 @@ const ParamTable<OracleParams> kTable{
   numberParam<O>("margin", [](O& p) -> double& { return p.margin; }, 0, 10, "world units",
                  "clearance kept beyond contact"),
   intParam<O>("max_nodes", [](O& p) -> int& { return p.max_nodes; }, 1000, 50000000, "",
-              "search budget: the most states kept, about 40 bytes each"),
+              "search budget: the most states kept over the run, at most 128 bytes each"),
   intParam<O>("horizon", [](O& p) -> int& { return p.horizon; }, 0, 100000, "cycles",
               "cycles searched ahead; 0: up to the scenario's max_steps"),
 };
@@ -55,6 +92,30 @@ const ParamTable<OracleParams>& oracleParamTable() { return kTable; }
 std::string OracleParams::validate() const { return validateParams(kTable, *this); }
 
 std::string applyOracleParams(const ParamSet& set, OracleParams& p) { return applyParams(kTable, set, p, "oracle"); }
+
+Need oracleNeed(const OracleParams& p, const ProblemShape& s) {
+  // Cycles searched at most: from cycle 0 to the horizon or the run's end.
+  const double layers = (p.horizon > 0 ? std::min(s.max_steps, p.horizon) : s.max_steps) + 1.0;
+  const double n = static_cast<double>(s.obstacles);
+  const GridShape g = gridShape(s.bounds.size(), moveReach(s.step(), s.robot_radius, s.max_obstacle_radius, p.margin,
+                                                           s.max_obstacle_speed, s.time_step),
+                                s.obstacles);
+  const double plane = static_cast<double>(g.gx) * g.gy;
+  // Per cycle and obstacle: a position, a flag and a grid entry; per cycle and cell two
+  // offsets (start and cursor); per node a node and an open item (both reserved), and
+  // closed-set slots of a key and a count (the old table and the new while it grows).
+  const double layer_bytes = layers * n * (sizeof(Vec2) + 1 + 4) + layers * plane * 8 + n * 4;
+  const double search_bytes = p.max_nodes * (32.0 + 24.0) + 1.5 * tableSlots(p.max_nodes) * 12;
+  Need need;
+  need.bytes = layer_bytes + search_bytes;
+  need.path_points = layers;
+  need.what = layer_bytes >= search_bytes
+                  ? fmt::format("{} cycles x {} obstacles and a grid of {} x {} cells per cycle "
+                                "({}; set its horizon to search fewer cycles)",
+                                layers, s.obstacles, g.gx, g.gy, bytesText(layer_bytes))
+                  : fmt::format("max_nodes {} ({})", p.max_nodes, bytesText(search_bytes));
+  return need;
+}
 
 OraclePlanner::OraclePlanner(WorldTruth knowledge, OracleParams params)
     : know_(knowledge), params_(params) {
@@ -72,6 +133,7 @@ void OraclePlanner::reset(std::uint64_t) {
   reaches_goal_ = false;
   plan_contacts_ = 0;
   searches_ = 0;
+  run_nodes_ = 0;
   layers_ = 0;
 }
 
@@ -106,10 +168,12 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
   // A move can only touch an obstacle that starts its cycle within this of the
   // robot, so a grid of this pitch needs the robot's cell and its 8 neighbours.
   const Bounds& b = know_.world.bounds;
-  grid_cell_ = std::max(1e-6, step + robot_radius + rmax_ + params_.margin + vmax_obstacles_ * dt_);
+  const GridShape g =
+      gridShape(b.size(), moveReach(step, robot_radius, rmax_, params_.margin, vmax_obstacles_, dt_), n);
+  grid_cell_ = g.cell;
   grid_origin_ = b.min;
-  gx_ = std::clamp(static_cast<int>(std::ceil(b.size().x / grid_cell_)) + 1, 1, 4096);
-  gy_ = std::clamp(static_cast<int>(std::ceil(b.size().y / grid_cell_)) + 1, 1, 4096);
+  gx_ = g.gx;
+  gy_ = g.gy;
   const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
   grid_start_.assign(plane * layers_ + 1, 0);
   grid_items_.resize(cells);
@@ -194,7 +258,8 @@ bool OraclePlanner::visit(std::uint64_t key, int contacts) {
   }
 }
 
-void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b, const Deadline& deadline) {
+void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b, const Deadline& deadline,
+                           std::size_t node_limit) {
   ++searches_;
   const int k_end = params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
   const int k1 = std::max(k0, k_end);
@@ -217,6 +282,11 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   table_used_ = 0;
   nodes_.clear();
   open_.clear();
+  static_assert(sizeof(Node) == 32 && sizeof(OpenItem) == 24, "oracleNeed counts these sizes");
+  // Reserved whole (pages are touched only as nodes come), so no doubling overshoots
+  // the estimate.
+  nodes_.reserve(node_limit);
+  open_.reserve(node_limit);
 
   auto push = [&](Vec2 p, int k, int parent, int contacts) {
     const int idx = static_cast<int>(nodes_.size());
@@ -248,7 +318,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
       best_left = item.left;
     }
     if (node.k >= k1) continue;
-    if (nodes_.size() + nd + 2 > static_cast<std::size_t>(params_.max_nodes)) break;  // budget spent
+    if (nodes_.size() + nd + 2 > node_limit) break;  // budget spent
     const int layer = node.k - layer_k0_;
     auto expand = [&](Vec2 q) {
       if (!inside(q)) return;
@@ -270,6 +340,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   for (int i = end; i >= 0; i = nodes_[i].parent) path_.push_back(nodes_[i].p);
   std::reverse(path_.begin(), path_.end());
   path_start_ = k0;
+  run_nodes_ += nodes_.size();
 }
 
 bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
@@ -283,7 +354,16 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
                        distance(pr.robot, path_[static_cast<std::size_t>(idx)]) <= 1e-6 * step + 1e-12;
   std::size_t from = static_cast<std::size_t>(idx);
   if (!on_plan) {
-    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline);
+    // max_nodes bounds the whole run: repeated searches (a robot that cannot follow
+    // any plan, such as one inside a huge disc) must not cost max_nodes each.
+    const std::size_t limit = static_cast<std::size_t>(params_.max_nodes) - std::min<std::size_t>(run_nodes_, params_.max_nodes);
+    if (limit < static_cast<std::size_t>(params_.directions) + 3) {
+      path_.assign(1, pr.robot);  // spent: stay
+      path_start_ = k;
+      reaches_goal_ = false;
+      return false;
+    }
+    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline, limit);
     from = 0;
   }
   for (std::size_t j = from + 1; j < path_.size(); ++j) out.path.push_back(path_[j]);

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/world/truth.hpp"
@@ -36,7 +37,9 @@ struct OracleParams {
   // Clearance kept beyond contact, world units: covers the rounding between
   // the planned points and where the simulator puts the robot.
   double margin = 1e-6;
-  // Search budget: the most states kept. Memory about 40 bytes each.
+  // Search budget: the most states kept, over the whole run (a search that runs
+  // out of them returns its best path so far; once they are spent the robot stays).
+  // Memory at most 128 bytes each (oracleNeed).
   int max_nodes = 4000000;
   // Cycles searched ahead; 0: up to the scenario's max_steps.
   int horizon = 0;
@@ -48,6 +51,10 @@ struct OracleParams {
 const ParamTable<OracleParams>& oracleParamTable();
 // Applies named values (scenario "params", --param); returns "" or "ORIGIN: what is wrong".
 std::string applyOracleParams(const ParamSet& set, OracleParams& p);
+
+// What the oracle will hold at most on a problem of this shape (its layers of
+// obstacle positions and their grid, its nodes, open list and closed set).
+Need oracleNeed(const OracleParams& p, const ProblemShape& shape);
 
 class OraclePlanner final : public Planner {
  public:
@@ -67,6 +74,8 @@ class OraclePlanner final : public Planner {
   int planContacts() const { return plan_contacts_; }
   std::size_t searches() const { return searches_; }
   std::size_t lastNodes() const { return nodes_.size(); }
+  // States kept over the run so far (at most max_nodes).
+  std::size_t runNodes() const { return run_nodes_; }
 
  private:
   struct Node {
@@ -81,7 +90,8 @@ class OraclePlanner final : public Planner {
     double left;   // distance left to the goal: the tie-break
     int node;
   };
-  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds, const Deadline& deadline);
+  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds, const Deadline& deadline,
+              std::size_t node_limit);
   void prepareLayers(int k0, int k1, double step, double robot_radius);
   int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
   int lowerBound(Vec2 p, double step) const;
@@ -116,6 +126,7 @@ class OraclePlanner final : public Planner {
   bool reaches_goal_ = false;
   int plan_contacts_ = 0;
   std::size_t searches_ = 0;
+  std::size_t run_nodes_ = 0;
 };
 
 }  // namespace gaplan
