@@ -283,4 +283,19 @@ void writeFileAtomically(const std::string& path, std::string_view text) {
   f.commit();
 }
 
+void addBudgetOptions(CLI::App& sub, ResourceBudget& budget) {
+  sub.add_option("--max-memory", budget.bytes,
+                 fmt::format("Memory one run may need, and the largest output it may write, in bytes (default {})",
+                             budget.bytes))
+      ->check(CLI::Range(std::uint64_t{1} << 20, std::uint64_t{1} << 50));
+  sub.add_option("--max-steps-budget", budget.steps,
+                 fmt::format("Steps one run may take (its max_steps; default {})", budget.steps))
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}));
+}
+
+std::string budgetHint(std::string_view message) {
+  return message.find("step budget") != std::string_view::npos ? " (--max-steps-budget raises it)"
+                                                                : " (--max-memory raises it)";
+}
+
 }  // namespace gaplan::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 
 namespace gaplan::cli {
@@ -27,6 +28,11 @@ std::string escapeControl(std::string_view text);
 // `run` with std::bad_alloc turned into InputError "FILE: out of memory ...", so the
 // message names the command's input.
 Action namingInput(const std::string& file, Action run);
+
+// --max-memory BYTES and --max-steps-budget N (docs/cli.md#the-resource-budget).
+void addBudgetOptions(CLI::App& sub, ResourceBudget& budget);
+// " (--max-steps-budget raises it)" for a message about steps, else " (--max-memory raises it)".
+std::string budgetHint(std::string_view message);
 
 // Parses "key=value" (number, true/false, or text).
 Param parseParamArg(const std::string& arg);

@@ -78,6 +78,7 @@ void addBench(CLI::App& app, Action& action) {
     std::string convergence_svg;
     std::string convergence_row;
     std::string svg_dir;
+    ResourceBudget budget;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
@@ -102,9 +103,11 @@ void addBench(CLI::App& app, Action& action) {
   sub->add_option("--svg", o->svg_dir,
                   "Write pictures to this folder: <suite>.svg (planners per row: steps, collisions, planning "
                   "time) and <suite>-convergence-<planner>-<row>.svg");
+  addBudgetOptions(*sub, o->budget);
   sub->callback([o, &action] {
     action = [o] {
       BenchOptions opt;
+      opt.budget = o->budget;
       opt.runs = o->runs;
       opt.jobs = o->jobs;
       if (!o->shard.empty()) {
@@ -165,7 +168,8 @@ void addBench(CLI::App& app, Action& action) {
                         !o->quiet);
       opt.on_run_done = [&progress] { progress.tick(); };
       BenchResult result;
-      if (auto e = runBench(suite, planners, opt, result); !e.empty()) throw InputError(e);
+      if (auto e = runBench(suite, planners, opt, result); !e.empty())
+        throw InputError(e.find(" budget of ") != std::string::npos ? e + budgetHint(e) : e);
       progress.finish();
       printTable(result);
       if (o->convergence) {

@@ -31,6 +31,7 @@ void addRun(CLI::App& app, Action& action) {
     std::string convergence_svg;
     std::string html;
     bool quiet = false;
+    ResourceBudget budget;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("run", "Drive a scenario file to the end and report the run");
@@ -51,6 +52,7 @@ void addRun(CLI::App& app, Action& action) {
   sub->add_option("--html", o->html,
                   "Write a self-contained replay page (HTML): play, pause, step, slider, toggles");
   sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
+  addBudgetOptions(*sub, o->budget);
   sub->callback([o, planner_opt, seed_opt, &action] {
     const bool planner_given = planner_opt->count() > 0, seed_given = seed_opt->count() > 0;
     action = namingInput(o->file, [o, planner_given, seed_given] {
@@ -76,6 +78,11 @@ void addRun(CLI::App& app, Action& action) {
         throw InputError(planner_given ? fmt::format("--planner {}: {}", o->planner, made.error)
                                        : fmt::format("{}: /planner/name: {}", o->file, made.error));
       }
+      RunRecording recording;
+      recording.trace = !o->trace.empty();
+      recording.plans = !o->html.empty() || !o->svg.empty();
+      if (auto e = checkRunBudget(s, o->budget, recording); !e.empty())
+        throw InputError(fmt::format("{}: {}{}", o->file, e, budgetHint(e)));
       if (o->map_step >= s.max_steps)
         throw InputError(fmt::format("--map-step {}: the scenario has at most {} steps (0 to {})", o->map_step,
                                      s.max_steps, s.max_steps - 1));
@@ -97,8 +104,16 @@ void addRun(CLI::App& app, Action& action) {
       const bool record = svg || html;
       Progress progress(s.max_steps, !o->quiet, "steps (at most)");
       RunOptions opts;
+      double trace_bytes = 0;  // its estimate leaves out the obstacles seen: counted here
       opts.on_step = [&](const StepRecord& r) {
-        if (trace) trace->write(traceLine(r) + "\n");
+        if (trace) {
+          const std::string line = traceLine(r) + "\n";
+          trace_bytes += static_cast<double>(line.size());
+          if (trace_bytes > static_cast<double>(o->budget.bytes))
+            throw InputError(fmt::format("--trace {}: the trace passed the output limit of {} bytes at step {}{}",
+                                         o->trace, o->budget.bytes, r.step, budgetHint("memory")));
+          trace->write(line);
+        }
         if (record) recorder(r);
         progress.tick();
       };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
 
 namespace gaplan {
 namespace {
@@ -26,6 +27,22 @@ CostMapParams AstarPlanner::defaultMap() {
   CostMapParams m;  // the GA's default map (GaParams::map is a default CostMapParams)
   m.fitness = Fitness::kPaper;
   return m;
+}
+
+Need astarNeed(const CostMapParams& map, const ProblemShape& s) {
+  CostMapParams p = map;
+  p.fitness = Fitness::kPaper;
+  const MapShape m = mapShape(p, s.step(), s.sensor_range);
+  const double n = static_cast<double>(m.size) * m.size + 1;
+  // Map: the layer, walls-and-Path and end costs (floats). Per node: g, parent, two
+  // stamps, nine heap items (reserved), a path cell and a polyline point.
+  const double bytes = n * 12.0 + n * (8 + 4 + 4 + 4 + 9 * 16 + 8 + 16);
+  Need need;
+  // The plan: at most every cell, a diagonal each, at one point a step.
+  need.path_points = std::min(static_cast<double>(kMaxAstarPlanPoints), n * kSqrt2 * m.resolution / s.step() + 2);
+  need.bytes = bytes + need.path_points * sizeof(Vec2);
+  need.what = fmt::format("a map of {} x {} cells and its search ({})", m.size, m.size, bytesText(bytes));
+  return need;
 }
 
 AstarPlanner::AstarPlanner(CostMapParams map) : params_(map) { params_.fitness = Fitness::kPaper; }
@@ -153,7 +170,7 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
     else polyline_.push_back(map_.goal());
   }
   out.path.clear();
-  resampleAtSteps(polyline_, pr.step(), out.path);
+  resampleAtSteps(polyline_, pr.step(), out.path, kMaxAstarPlanPoints);
   return true;
 }
 

@@ -42,6 +42,14 @@ std::string DwaParams::validate() const { return validateParams(kTable, *this); 
 
 std::string applyDwaParams(const ParamSet& set, DwaParams& p) { return applyParams(kTable, set, p, "dwa"); }
 
+Need dwaNeed(const DwaParams& p, const ProblemShape& s) {
+  Need need;
+  need.path_points = 1.0 + std::min<double>(kMaxDwaPathPoints, std::max(1.0, std::ceil(p.horizon / s.time_step - 1e-9)));
+  need.bytes = need.path_points * sizeof(Vec2);
+  need.what = "its rollout";
+  return need;
+}
+
 DwaPlanner::DwaPlanner(DwaParams params) : params_(params) {}
 
 void DwaPlanner::reset(std::uint64_t) { last_velocity_ = Vec2{}; }
@@ -114,9 +122,10 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
   const Vec2 v = ok.score > -std::numeric_limits<double>::infinity() ? ok.v : any.v;
   last_velocity_ = v;
 
-  // The rollout, one point per cycle, stopping at the goal.
+  // The rollout, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
   const double speed = norm(v);
-  const int steps = std::max(1, static_cast<int>(std::ceil(H / dt - 1e-9)));
+  const int steps = std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
+                               kMaxDwaPathPoints);
   for (int k = 1; k <= steps; ++k) {
     const Vec2 p = pr.robot + v * (k * dt);
     out.path.push_back(b.clamp(p));

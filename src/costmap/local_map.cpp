@@ -11,6 +11,15 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
+MapShape mapShape(const CostMapParams& params, double step, double sensor_range) {
+  MapShape m;
+  m.resolution = params.resolution > 0 ? params.resolution : step;
+  // In double first: a resolution far below the sensor range must not overflow int.
+  m.size = params.size > 0 ? params.size : 2 * clampToInt(std::ceil(sensor_range / m.resolution - 1e-9), 2, 500) + 1;
+  m.layers = params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : m.size / 2 + 2);
+  return m;
+}
+
 Cell LocalMap::toCell(Vec2 p) const {
   const Vec2 q = (p - origin_) / res_;
   return {cellRound(q.x), cellRound(q.y)};
@@ -24,18 +33,14 @@ int LocalMap::layerAt(double arc_cells) const {
 void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   p_ = params;
   const double step = pr.step();
-  res_ = params.resolution > 0 ? params.resolution : step;
+  const MapShape shape = mapShape(params, step, pr.sensor_range);
+  res_ = shape.resolution;
   steps_per_cell_ = res_ / step;
   dt_ = pr.time_step;
   robot_radius_ = pr.robot_radius;
-  if (params.size > 0) {
-    size_ = params.size;
-  } else {
-    // In double first: a resolution far below the sensor range must not overflow int.
-    size_ = 2 * clampToInt(std::ceil(pr.sensor_range / res_ - 1e-9), 2, 500) + 1;
-  }
+  size_ = shape.size;
   half_ = size_ / 2;
-  layers_ = params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : half_ + 2);
+  layers_ = shape.layers;
   origin_ = pr.robot - Vec2{half_ * res_, half_ * res_};
   const std::size_t plane = static_cast<std::size_t>(size_) * size_;
   base_.resize(plane);

@@ -4,10 +4,31 @@
 #include <climits>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "gaplan/geometry/bezier.hpp"
 #include "gaplan/planning/safety.hpp"
 
 namespace gaplan {
+
+Need gaNeed(const GaParams& p, const ProblemShape& s) {
+  const MapShape m = mapShape(p.map, s.step(), s.sensor_range);
+  const double plane = static_cast<double>(m.size) * m.size;
+  // Map: the layers, walls-and-Path and end costs (floats), the stamps (two ints).
+  const double map_bytes = plane * 4.0 * (m.layers + 2) + plane * 8.0;
+  // Paths of at most 6 S cells (8 bytes each): the population, two children and five
+  // scratch buffers, the runners-up; per cell a prefix cost and arc (16 bytes).
+  const double cells = 6.0 * m.size + 8;
+  const double path_bytes = cells * 8.0 * (p.population + 7 + p.warm_start_paths) + cells * 16.0;
+  // The plan: waits, then the smoothed path (at most 6 S cells, a diagonal each) at one
+  // point a step, cut at kMaxGaPlanPoints.
+  Need need;
+  need.path_points = p.max_wait + std::min(static_cast<double>(kMaxGaPlanPoints),
+                                           cells * 1.4142135623730951 * m.resolution / s.step() + 2);
+  need.bytes = map_bytes + path_bytes + need.path_points * 16.0 * (2 + p.warm_start_paths);
+  need.what = fmt::format("a map of {} x {} cells x {} layers ({})", m.size, m.size, m.layers, bytesText(map_bytes));
+  return need;
+}
 
 GaPlanner::GaPlanner(GaParams params, std::uint64_t seed) : params_(params), rng_(seed) {}
 
@@ -442,7 +463,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   const Individual& b = best();
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
-  resampleAtSteps(polyline_, problem.step(), out.path);
+  resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
   if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24}, out.path);
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 
@@ -209,6 +211,68 @@ Timing timingOf(std::vector<double> v) {
   t.p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1)];
   t.max = v.back();
   return t;
+}
+
+ProblemShape shapeOf(const Scenario& s) {
+  ProblemShape p;
+  p.bounds = s.world.bounds;
+  p.time_step = s.time_step;
+  p.max_speed = s.robot.max_speed;
+  p.robot_radius = s.robot.radius;
+  p.sensor_range = s.robot.sensor_range;
+  p.obstacles = s.obstacles.size();
+  for (const auto& o : s.obstacles) {
+    p.max_obstacle_radius = std::max(p.max_obstacle_radius, o.radius);
+    p.max_obstacle_speed = std::max(p.max_obstacle_speed, maxSpeed(o));
+  }
+  p.max_steps = s.max_steps;
+  return p;
+}
+
+RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
+  RunNeed r;
+  r.steps = s.max_steps;
+  r.planner = plannerNeed(s.planner.name, s.planner.params, shapeOf(s));
+  const double n = static_cast<double>(s.obstacles.size());
+  double track_points = 0;
+  for (const auto& o : s.obstacles) track_points += static_cast<double>(o.track.size());
+  const double steps = s.max_steps;
+  // The scenario; per obstacle the simulator's state (contact flag, stamp, last
+  // sighting), its candidates (three lists) and what it sees; the index (world/
+  // obstacle_index.cpp: at most 2048 x 2048 cells of two offsets, 16 cells and a range per
+  // obstacle); a time per step.
+  const double scenario = n * sizeof(Obstacle) + track_points * sizeof(TrackPoint);
+  const double simulator = n * (1 + 4 + 8 + sizeof(Vec2) + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8;
+  const double index = 2048.0 * 2048 * 8 + n * (16 * 4 + 16 + 8);
+  const double own = scenario + simulator + index;
+  const double record =
+      recording.plans ? steps * (kRecordBytesPerStep + kRecordBytesPerPoint * r.planner.path_points) : 0.0;
+  r.memory = own + r.planner.bytes + record;
+  if (recording.trace) r.trace_bytes = steps * (kTraceBytesPerStep + kTraceBytesPerPoint * r.planner.path_points);
+  // The message names the largest part.
+  if (record >= r.planner.bytes && record >= own)
+    r.what = fmt::format("the recording for pictures and the replay page: {} steps of up to {:.0f} plan points ({})",
+                         s.max_steps, r.planner.path_points, bytesText(record));
+  else if (own > r.planner.bytes)
+    r.what = fmt::format("the scenario and the simulator: {} obstacles ({})", s.obstacles.size(), bytesText(own));
+  else
+    r.what = r.planner.what;
+  return r;
+}
+
+std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget, const RunRecording& recording) {
+  if (s.max_steps > budget.steps)
+    return fmt::format("/max_steps: {} steps, more than the step budget of {}", s.max_steps, budget.steps);
+  const RunNeed r = runNeed(s, recording);
+  const auto limit = static_cast<double>(budget.bytes);
+  if (r.memory > limit)
+    return fmt::format("the run would need up to {:.0f} bytes ({}; {}), more than the memory budget of {} bytes",
+                       r.memory, bytesText(r.memory), r.what, budget.bytes);
+  if (r.trace_bytes > limit)
+    return fmt::format("the trace would take up to {:.0f} bytes ({} steps of {:.0f} plan points), more than the "
+                       "output limit of {} bytes",
+                       r.trace_bytes, s.max_steps, r.planner.path_points, budget.bytes);
+  return {};
 }
 
 RunResult simulate(const Scenario& sc, Planner& planner, const RunOptions& options) {

@@ -117,6 +117,10 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   out.shard_index = opt.shard_index;
   out.shard_count = opt.shard_count;
   out.version = std::string(version());
+  for (const auto& row : suite.rows)
+    if (row.obstacles > kMaxBenchRowObstacles)
+      return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have", row.label,
+                         row.obstacles, kMaxBenchRowObstacles);
   // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
     const Scenario probe = suite.make(0, 0);
@@ -124,6 +128,16 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
       MadePlanner m = makePlanner(p.name, p.params, probe);
       if (!m.planner)
         return m.error.rfind("--planner ", 0) == 0 ? m.error : fmt::format("--planner {}: {}", p.label, m.error);
+    }
+  }
+  // And every row against the budget, with its first run.
+  for (std::size_t r = 0; r < suite.rows.size() && opt.runs > 0; ++r) {
+    Scenario probe = suite.make(r, 0);
+    for (const auto& p : planners) {
+      probe.planner.name = p.name;
+      probe.planner.params = p.params;
+      if (auto e = checkRunBudget(probe, opt.budget); !e.empty())
+        return fmt::format("--planner {}: row {}: {}", p.label, suite.rows[r].label, e);
     }
   }
   struct Task {

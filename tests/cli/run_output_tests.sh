@@ -100,7 +100,7 @@ EOF
 for sig in INT TERM; do
   echo precious > "$tmp/sig.html"; cp "$tmp/sig.html" "$tmp/sig.orig"
   env --default-signal=INT "$g" run "$tmp/long.json" --quiet --trace "$tmp/sig.jsonl" --html "$tmp/sig.html" \
-    --svg "$tmp/sig.svg" > /dev/null 2>&1 & pid=$!
+    --svg "$tmp/sig.svg" --max-steps-budget 10000000 --max-memory 1125899906842624 > /dev/null 2>&1 & pid=$!
   sleep 1.5
   temps_during=$(find "$tmp" -name '*.tmp*' | wc -l)
   kill -s $sig $pid; wait $pid; rc=$?
@@ -134,11 +134,11 @@ if "$g" bench --help > /dev/null 2>&1; then
 fi
 
 # Out of memory names the input. Under a 1 GB address-space limit (skipped where the
-# binary cannot start under one, as with ASan) the oracle's grid of a 5000 x 5000
-# world cannot be had; a refusal by a budget names the file too.
-printf '{"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [5000, 5000]}, "robot": {"start": [1, 1], "goal": [4999, 4999]}, "max_steps": 100, "planner": {"name": "oracle"}}' > "$tmp/oom.json"
+# binary cannot start under one, as with ASan) the GA's map of 1001 x 1001 cells x 502
+# layers (2 GB, admitted by a raised --max-memory) cannot be had.
+printf '{"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [2000, 2000]}, "robot": {"start": [1000, 1000], "goal": [1900, 1000], "sensor_range": 500}, "max_steps": 5, "planner": {"name": "ga", "params": {"layers": 0}}}' > "$tmp/oom.json"
 if (ulimit -v 1000000 && "$g" --version) > /dev/null 2>&1; then
-  (ulimit -v 1000000 && timeout 120 "$g" run "$tmp/oom.json" --quiet) > /dev/null 2> "$tmp/err"; rc=$?
+  (ulimit -v 1000000 && timeout 120 "$g" run "$tmp/oom.json" --quiet --max-memory 100000000000) > /dev/null 2> "$tmp/err"; rc=$?
   check "out of memory names the file" '[ $rc -eq 2 ] && one_error && grep -q "^error: .*oom.json: " "$tmp/err"'
 fi
 

@@ -8,9 +8,16 @@
 #include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/planner.hpp"
 
 namespace gaplan {
+
+// A plan holds at most this many points (as the GA's, kMaxGaPlanPoints).
+inline constexpr std::size_t kMaxAstarPlanPoints = std::size_t{1} << 16;
+
+// What astar will hold at most: its map (one layer) and per cell its search state.
+Need astarNeed(const CostMapParams& map, const ProblemShape& shape);
 
 class AstarPlanner final : public Planner {
  public:

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
 
@@ -43,6 +44,14 @@ struct DwaParams {
 const ParamTable<DwaParams>& dwaParamTable();
 // Applies named values (scenario "params", --param); returns "" or "ORIGIN: what is wrong".
 std::string applyDwaParams(const ParamSet& set, DwaParams& p);
+
+// The rollout a plan returns holds at most this many points after the robot (one a
+// cycle): the simulator executes only the first, and a horizon of 100 s over a
+// time_step of 1e-5 s would be 10^7 points a cycle.
+inline constexpr int kMaxDwaPathPoints = 1000;
+
+// What dwa will hold at most: its plan's points.
+Need dwaNeed(const DwaParams& p, const ProblemShape& shape);
 
 class DwaPlanner final : public Planner {
  public:

@@ -11,6 +11,15 @@
 
 namespace gaplan {
 
+// The map's shape for these parameters, a robot step and a sensor range: what
+// LocalMap::build sizes its buffers by (and what the budget estimates from).
+struct MapShape {
+  double resolution = 1.0;  // world units per cell
+  int size = 0;             // S
+  int layers = 1;
+};
+MapShape mapShape(const CostMapParams& params, double step, double sensor_range);
+
 class LocalMap {
  public:
   // Fills the map for this cycle. Buffers grow only when S or the layer count does.

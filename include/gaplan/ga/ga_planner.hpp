@@ -9,9 +9,19 @@
 #include "gaplan/ga/exploration.hpp"
 #include "gaplan/ga/ga_params.hpp"
 #include "gaplan/geometry/random.hpp"
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/planner.hpp"
 
 namespace gaplan {
+
+// A plan holds at most this many points (the simulator executes the first; a path
+// over the largest default map has fewer than 9,000): a coarse map over a tiny step,
+// one cell 10^9 steps, would otherwise give kMaxResampledPoints (64 MiB) a cycle.
+inline constexpr std::size_t kMaxGaPlanPoints = std::size_t{1} << 16;
+
+// What the GA will hold at most on a problem of this shape: its map (S x S cells,
+// per time layer), the population's paths and the plan's points.
+Need gaNeed(const GaParams& p, const ProblemShape& shape);
 
 class GaPlanner final : public Planner {
  public:

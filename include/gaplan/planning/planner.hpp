@@ -89,6 +89,8 @@ inline constexpr std::size_t kMaxResampledPoints = std::size_t{1} << 22;
 // 2 step, ... and finally its end (so the last gap may be shorter). Appends at most
 // kMaxResampledPoints points (the first ones: every gap stays at most one step); a
 // step that is not a positive finite number appends just the first point (stay).
-void resampleAtSteps(const std::vector<Vec2>& points, double step, std::vector<Vec2>& out);
+// `max_points` lowers that cap (a planner that bounds its plans, planning/budget.hpp).
+void resampleAtSteps(const std::vector<Vec2>& points, double step, std::vector<Vec2>& out,
+                     std::size_t max_points = kMaxResampledPoints);
 
 }  // namespace gaplan

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/world/truth.hpp"
@@ -41,6 +42,9 @@ struct PlannerEntry {
   bool knows_future = false;     // needs PlannerContext::truth
   std::vector<ParamRow> (*params)();
   MadePlanner (*make)(const ParamSet& params, const PlannerContext& context);
+  // What the planner will hold at most on a problem of this shape, with these
+  // parameters (already accepted by make), before it allocates any of it.
+  Need (*estimate)(const ParamSet& params, const ProblemShape& shape);
 };
 
 // Every planner, in the order tables show them.
@@ -48,6 +52,10 @@ std::span<const PlannerEntry> plannerEntries();
 // nullptr when no planner has that name.
 const PlannerEntry* findPlanner(std::string_view name);
 std::vector<std::string> plannerNames();
+
+// The estimate of a planner by name (its `what` starts "planner NAME: "); a name not
+// in the registry needs nothing.
+Need plannerNeed(std::string_view name, const ParamSet& params, const ProblemShape& shape);
 
 // Makes a planner by name; unknown names and bad parameters come back as errors.
 MadePlanner makePlanner(std::string_view name, const ParamSet& params, const PlannerContext& context);

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/sim/scenario.hpp"
 
@@ -48,6 +49,36 @@ struct RunOptions {
 
 // Drives `scenario` with `planner` (reset with the scenario's seed first).
 RunResult simulate(const Scenario& scenario, Planner& planner, const RunOptions& options = {});
+
+// The shape the planners' estimates read (planning/budget.hpp).
+ProblemShape shapeOf(const Scenario& s);
+
+// What a run records for its outputs, beside what the simulator keeps.
+struct RunRecording {
+  bool trace = false;  // a trace file: one line per step, written as the run goes
+  bool plans = false;  // every step's plan kept in memory, then a page written (render/recorder.hpp)
+};
+
+// A run's needs, upper bounds computed before it starts.
+struct RunNeed {
+  int steps = 0;
+  double memory = 0.0;       // bytes: the scenario, the simulator, the planner and the recording
+  double trace_bytes = 0.0;  // the trace's size, not counting visible obstacles (checked as it is written)
+  Need planner;              // the planner's own part
+  std::string what;          // the largest part, for messages
+};
+// Bytes of one step's trace line (io/result_io.hpp traceLine) besides its plan points
+// and obstacles, and of each plan point (two shortest round-trip doubles).
+inline constexpr double kTraceBytesPerStep = 200, kTraceBytesPerPoint = 52;
+// A step's recording in memory and its share of the replay page's text (built whole,
+// then copied once), besides its plan points; and per plan point.
+inline constexpr double kRecordBytesPerStep = 512, kRecordBytesPerPoint = 112;
+
+RunNeed runNeed(const Scenario& s, const RunRecording& recording = {});
+// "" when the run fits the budget, else one message that names the limit and the
+// value: max_steps against budget.steps, the memory against budget.bytes (naming the
+// planner's largest part), the trace's size against budget.bytes.
+std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget, const RunRecording& recording = {});
 
 // Summary statistics of plan_ms.
 struct Timing {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/bench.hpp"
@@ -43,13 +44,21 @@ struct BenchOptions {
   int shard_count = 1;
   int jobs = 1;
   std::function<void()> on_run_done;  // called once per finished run, from any thread
+  // What each run may take (planning/budget.hpp); checked on run 0 of every row for
+  // every planner before anything runs.
+  ResourceBudget budget;
 };
+
+// The most obstacles a bench row may have: on table1's 100 x 100 world one GA run
+// takes 1.4 s at 10^4 obstacles and 51 s at 10^5 (and a bench has 30 runs a row).
+inline constexpr int kMaxBenchRowObstacles = 10000;
 
 // The table1 suite: rows of 20, 80 and 200 obstacles.
 SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows = {20, 80, 200});
 
-// Runs the suite. Planner construction errors are reported before anything runs: the
-// returned string is "" or the error.
+// Runs the suite. Planner construction errors, rows over kMaxBenchRowObstacles and
+// runs over the budget are reported before anything runs: the returned string is ""
+// or the error.
 std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
                      const BenchOptions& options, BenchResult& out);
 
