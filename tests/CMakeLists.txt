@@ -15,6 +15,9 @@ add_test(NAME merge_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_merge_
 # Outputs (devices, FIFOs, symlinks, clashes, signals) and one-line messages: issue 14.
 add_test(NAME cli_output_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_output_tests.sh $<TARGET_FILE:gaplan_cli>)
 set_tests_properties(cli_output_tests PROPERTIES TIMEOUT 300)
+# The resource budget: the oracle's memory and time, steps, outputs (issue 14.4, 14.6).
+add_test(NAME cli_budget_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_budget_tests.sh $<TARGET_FILE:gaplan_cli>)
+set_tests_properties(cli_budget_tests PROPERTIES TIMEOUT 400)
 
 # Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
 find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -23,8 +23,8 @@ Need gaNeed(const GaParams& p, const ProblemShape& s) {
   // The plan: waits, then the smoothed path (at most 6 S cells, a diagonal each) at one
   // point a step, cut at kMaxGaPlanPoints.
   Need need;
-  need.path_points = p.max_wait + std::min(static_cast<double>(kMaxGaPlanPoints),
-                                           cells * 1.4142135623730951 * m.resolution / s.step() + 2);
+  need.path_points = std::min(static_cast<double>(kMaxGaPlanPoints),
+                              p.max_wait + cells * 1.4142135623730951 * m.resolution / s.step() + 2);
   need.bytes = map_bytes + path_bytes + need.path_points * 16.0 * (2 + p.warm_start_paths);
   need.what = fmt::format("a map of {} x {} cells x {} layers ({})", m.size, m.size, m.layers, bytesText(map_bytes));
   return need;

@@ -239,11 +239,14 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
   const double steps = s.max_steps;
   // The scenario; per obstacle the simulator's state (contact flag, stamp, last
   // sighting), its candidates (three lists) and what it sees; the index (world/
-  // obstacle_index.cpp: at most 2048 x 2048 cells of two offsets, 16 cells and a range per
-  // obstacle); a time per step.
+  // obstacle_index.cpp: cells of the run's pitch, at most 2048 a side, of two offsets;
+  // per obstacle at most 16 cells, a range and a stamp); a time per step.
   const double scenario = n * sizeof(Obstacle) + track_points * sizeof(TrackPoint);
   const double simulator = n * (1 + 4 + 8 + sizeof(Vec2) + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8;
-  const double index = 2048.0 * 2048 * 8 + n * (16 * 4 + 16 + 8);
+  const double cell = std::max(s.robot.sensor_range, 2.0 * s.step() + s.robot.radius);  // as Run's
+  const Vec2 size = s.world.bounds.size();
+  const double index = std::min(2048.0, std::ceil(size.x / cell) + 1) * std::min(2048.0, std::ceil(size.y / cell) + 1) * 8 +
+                       n * (16 * 4 + 16 + 8);
   const double own = scenario + simulator + index;
   const double record =
       recording.plans ? steps * (kRecordBytesPerStep + kRecordBytesPerPoint * r.planner.path_points) : 0.0;
