@@ -19,6 +19,9 @@ set_tests_properties(cli_output_tests PROPERTIES TIMEOUT 300)
 # the seed flags: issue 14.6, 14.8.
 add_test(NAME loader_limit_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_loader_limit_tests.sh $<TARGET_FILE:gaplan_cli>)
 set_tests_properties(loader_limit_tests PROPERTIES TIMEOUT 300)
+# The resource budget: the oracle's memory and time, steps, outputs (issue 14.4, 14.6).
+add_test(NAME cli_budget_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_budget_tests.sh $<TARGET_FILE:gaplan_cli>)
+set_tests_properties(cli_budget_tests PROPERTIES TIMEOUT 400)
 
 # Ecosystem: pictures, the replay page in a browser, the installed package, Python, docs.
 find_program(GAPLAN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
