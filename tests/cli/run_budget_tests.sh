@@ -8,6 +8,9 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); else echo "ok: $1"; fi; }
 timed=""; [ -x /usr/bin/time ] && timed="/usr/bin/time -f %M -o $tmp/rss"
+# Under AddressSanitizer the peak RSS holds its shadow memory and quarantine, not the
+# program's own: the 2 GB check is for plain builds (the sanitizer presets set these).
+if [ -n "${ASAN_OPTIONS:-}${TSAN_OPTIONS:-}" ]; then timed=""; echo "sanitized build: peak RSS not checked"; fi
 # ran NAME ARGS...: exit 0 and a peak RSS below 2 GB.
 ran() {
   local name="$1"; shift

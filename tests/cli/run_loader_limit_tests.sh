@@ -10,6 +10,8 @@ check() { if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); else echo "o
 H='{"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [100, 100]}, "robot": {"start": [5.5, 50], "goal": [94.5, 50]}, "max_steps": 1'
 measure=()
 [ -x /usr/bin/time ] && measure=(/usr/bin/time -f %M -o "$tmp/rss")
+# Under a sanitizer the peak RSS is mostly its shadow memory: checked in plain builds only.
+[ -n "${ASAN_OPTIONS:-}${TSAN_OPTIONS:-}" ] && measure=()
 # refused NAME FILE WANT: exit 2, one line holding WANT, within 60 s and 2 GB, no trace.
 refused() {
   local start=$SECONDS
