@@ -8,16 +8,16 @@
 
 #include <fmt/format.h>
 
+#include "gaplan/io/scenario_io.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "read_regular_file.hpp"
 
 namespace gaplan {
 namespace {
 
-constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
-constexpr double kMaxCoordinate = 1e9;
-// A pedestrian "walks" in a window when its net displacement there is at least this, m.
-constexpr double kMinWalk = 0.5;
+// As scenario files.
+constexpr std::size_t kMaxFileBytes = ScenarioLimits::kMaxFileBytes;
+constexpr double kMaxCoordinate = ScenarioLimits::kMaxCoordinate;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 

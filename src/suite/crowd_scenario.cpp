@@ -6,12 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "gaplan/planning/problem_check.hpp"
+
 namespace gaplan {
 namespace {
 
 // A pedestrian "walks" in a window when its net displacement there is at least this, m.
 constexpr double kMinWalk = 0.5;
-constexpr double kMaxCoordinate = 1e9;  // as scenario files
+constexpr double kMaxCoordinate = ProblemLimits::kMaxCoordinate;  // as scenario files
 
 // Position on a track at t, inside [front.t, back.t]; exact at the track's own points.
 Vec2 interpolate(const std::vector<TrackPoint>& tr, double t) {

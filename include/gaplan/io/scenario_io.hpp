@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "gaplan/planning/problem_check.hpp"
 #include "gaplan/sim/scenario.hpp"
 
 namespace gaplan {
@@ -16,7 +17,7 @@ namespace gaplan {
 // Limits enforced before memory is taken (documented in docs/scenario-format.md).
 struct ScenarioLimits {
   static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
-  static constexpr std::size_t kMaxObstacles = 5'000'000;
+  static constexpr std::size_t kMaxObstacles = ProblemLimits::kMaxObstacles;  // the limits a planner checks too
   // Over all tracks: 24 bytes each once read (240 MB), at most 600 MB while one
   // track's vector doubles; a 1 GiB file of them peaks at 1.7 GB (docs/bad-inputs.md).
   static constexpr std::size_t kMaxTrackPoints = 10'000'000;
@@ -31,9 +32,9 @@ struct ScenarioLimits {
   // the other limits admit have about 60 M (5 M obstacles with tracks and ids, 10 M
   // track points); parsing 10^8 takes about 10 s.
   static constexpr std::size_t kMaxValues = 100'000'000;
-  static constexpr double kMaxCoordinate = 1e9;
-  static constexpr double kMaxSpeed = 1e6;
-  static constexpr double kMaxMapHalfCells = 500;  // sensor_range / step
+  static constexpr double kMaxCoordinate = ProblemLimits::kMaxCoordinate;
+  static constexpr double kMaxSpeed = ProblemLimits::kMaxSpeed;
+  static constexpr double kMaxMapHalfCells = ProblemLimits::kMaxMapHalfCells;  // sensor_range / step
 };
 
 struct LoadedScenario {
