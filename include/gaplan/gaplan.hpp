@@ -13,6 +13,7 @@
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/obstacle_index.hpp"
+#include "gaplan/world/static_map.hpp"
 #include "gaplan/world/truth.hpp"
 #include "gaplan/world/world.hpp"
 #include "gaplan/costmap/costmap_params.hpp"

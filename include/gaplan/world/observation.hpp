@@ -42,6 +42,8 @@ struct PlanningProblem {
   Bounds bounds;            // the robot may not leave them
   GoalInfo goal;
   std::span<const ObservedObstacle> obstacles;
+  // The static map, known beforehand (as a robot's map is); null when there is none.
+  const StaticMap* statics = nullptr;
 
   double step() const { return max_speed * time_step; }  // the longest move of one cycle
 };

@@ -1,7 +1,10 @@
 #pragma once
 // The world: a rectangle whose walls either reflect obstacles or let them go.
 
+#include <memory>
+
 #include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
 
@@ -19,6 +22,11 @@ struct Bounds {
 struct World {
   Bounds bounds;
   Walls walls = Walls::kBounce;
+  // Walls, shelves, clutter (scenario keys static_map, static_polygons); null when
+  // none. Shared: scenarios are copied (bench, shards), the map is not.
+  std::shared_ptr<const StaticMap> statics;
+
+  bool hasStatics() const { return statics && !statics->empty(); }
 };
 
 }  // namespace gaplan

@@ -1,0 +1,132 @@
+#include "gaplan/world/static_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gaplan/geometry/numeric.hpp"
+
+namespace gaplan {
+namespace {
+
+double pointSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = norm2(ab);
+  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + ab * s);
+}
+
+double pointBox(Vec2 p, Vec2 lo, Vec2 hi) {
+  const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+  const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+  return std::hypot(dx, dy);
+}
+
+// Whether the segment a-b meets the closed box (Liang-Barsky clipping).
+bool segmentMeetsBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, r);
+    else t1 = std::min(t1, r);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+double segmentBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
+  if (segmentMeetsBox(a, b, lo, hi)) return 0.0;
+  // Two disjoint convex sets are closest at a vertex of one of them.
+  double d = std::min(pointBox(a, lo, hi), pointBox(b, lo, hi));
+  const Vec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  for (const Vec2 c : corners) d = std::min(d, pointSegment(c, a, b));
+  return d;
+}
+
+bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  // Touching counts: an endpoint on the other segment.
+  return (d1 == 0 && pointSegment(c, a, b) == 0) || (d2 == 0 && pointSegment(d, a, b) == 0) ||
+         (d3 == 0 && pointSegment(a, c, d) == 0) || (d4 == 0 && pointSegment(b, c, d) == 0);
+}
+
+bool insidePolygon(Vec2 p, const std::vector<Vec2>& v) {
+  bool in = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if ((v[i].y > p.y) != (v[j].y > p.y) &&
+        p.x < (v[j].x - v[i].x) * (p.y - v[i].y) / (v[j].y - v[i].y) + v[i].x)
+      in = !in;
+  }
+  return in;
+}
+
+struct Box {
+  Vec2 lo, hi;
+};
+
+Box boxOf(const std::vector<Vec2>& v) {
+  Box b{v.front(), v.front()};
+  for (const Vec2 p : v) {
+    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y)};
+    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y)};
+  }
+  return b;
+}
+
+// The grid cells whose squares may lie within `limit` of the box [lo, hi].
+struct CellRange {
+  int x0, y0, x1, y1;
+};
+CellRange cellRange(const OccupancyGrid& g, Vec2 lo, Vec2 hi, double limit) {
+  const double r = g.resolution;
+  CellRange c;
+  c.x0 = std::max(0, cellIndex((lo.x - limit - g.origin.x) / r));
+  c.y0 = std::max(0, cellIndex((lo.y - limit - g.origin.y) / r));
+  c.x1 = std::min(g.width - 1, cellIndex((hi.x + limit - g.origin.x) / r));
+  c.y1 = std::min(g.height - 1, cellIndex((hi.y + limit - g.origin.y) / r));
+  return c;
+}
+
+}  // namespace
+
+double StaticMap::distance(Vec2 p, double limit) const { return segmentDistance(p, p, limit); }
+
+double StaticMap::segmentDistance(Vec2 a, Vec2 b, double limit) const {
+  double best = limit;
+  const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)};
+  const Vec2 hi{std::max(a.x, b.x), std::max(a.y, b.y)};
+  if (!grid.empty()) {
+    const CellRange c = cellRange(grid, lo, hi, limit);
+    const double r = grid.resolution;
+    for (int y = c.y0; y <= c.y1 && best > 0; ++y)
+      for (int x = c.x0; x <= c.x1; ++x) {
+        if (!grid.at(x, y)) continue;
+        const Vec2 cmin = grid.cellMin(x, y);
+        best = std::min(best, segmentBox(a, b, cmin, cmin + Vec2{r, r}));
+        if (best <= 0) break;
+      }
+  }
+  for (const Polygon& poly : polygons) {
+    if (best <= 0) break;
+    const auto& v = poly.vertices;
+    if (v.size() < 3) continue;
+    const Box bb = boxOf(v);
+    if (bb.lo.x > hi.x + best || bb.hi.x < lo.x - best || bb.lo.y > hi.y + best || bb.hi.y < lo.y - best) continue;
+    if (insidePolygon(a, v) || insidePolygon(b, v)) return 0.0;
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+      if (segmentsCross(a, b, v[j], v[i])) return 0.0;
+      best = std::min({best, pointSegment(a, v[j], v[i]), pointSegment(b, v[j], v[i]), pointSegment(v[i], a, b)});
+    }
+  }
+  return std::max(best, 0.0);
+}
+
+}  // namespace gaplan
