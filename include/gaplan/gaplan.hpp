@@ -18,6 +18,7 @@
 #include "gaplan/world/world.hpp"
 #include "gaplan/costmap/costmap_params.hpp"
 #include "gaplan/costmap/local_map.hpp"
+#include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"

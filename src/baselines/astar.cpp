@@ -48,6 +48,7 @@ Need astarNeed(const CostMapParams& map, const ProblemShape& s) {
 AstarPlanner::AstarPlanner(CostMapParams map) : params_(map) { params_.fitness = Fitness::kPaper; }
 
 void AstarPlanner::reset(std::uint64_t) {
+  field_.clear();
   cells_.clear();
   expanded_ = 0;
 }
@@ -84,7 +85,10 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   out.path.push_back(pr.robot);
   cells_.clear();
   expanded_ = 0;
-  map_.build(pr, params_);
+  const double res = mapShape(params_, pr.step(), pr.sensor_range).resolution;
+  const bool statics = updateStaticField(field_, pr, 0.5 * res,
+                                         pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res);
+  map_.build(pr, params_, statics ? &field_ : nullptr);
   ensureBuffers();
   if (pr.goal.knowledge == GoalKnowledge::kNone) return false;
   const bool use_h = pr.goal.knowledge == GoalKnowledge::kPosition;

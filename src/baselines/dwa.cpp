@@ -52,12 +52,16 @@ Need dwaNeed(const DwaParams& p, const ProblemShape& s) {
 
 DwaPlanner::DwaPlanner(DwaParams params) : params_(params) {}
 
-void DwaPlanner::reset(std::uint64_t) { last_velocity_ = Vec2{}; }
+void DwaPlanner::reset(std::uint64_t) {
+  last_velocity_ = Vec2{};
+  field_.clear();
+}
 
 bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
-  const auto heading = goalHeading(pr);
+  const bool statics = updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) {
     last_velocity_ = Vec2{};
     return false;
@@ -96,6 +100,13 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
       const Vec2 d0 = o.position - pr.robot, w = v - o.velocity;
       clearance = std::min(clearance, sweepMinDistance(d0, d0 - w * H).distance - reach);
       first = std::min(first, timeToContact(d0, w, reach));
+    }
+    if (statics) {
+      // Static geometry as the simulator sees it: the rollout's gap, and when it touches, when.
+      const double reach = r + params_.margin;
+      const double gap = pr.statics->segmentDistance(pr.robot, pr.robot + v * H, reach + params_.clearance_cap) - reach;
+      clearance = std::min(clearance, gap);
+      if (gap <= 0) first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, reach, H));
     }
     const double heading = speed > 0 ? 0.5 * (1.0 + dot(v / speed, dir)) : 0.0;
     const double s = params_.heading_weight * heading +

@@ -135,10 +135,17 @@ void OraclePlanner::reset(std::uint64_t) {
   searches_ = 0;
   run_nodes_ = 0;
   layers_ = 0;
+  field_.clear();
 }
 
 int OraclePlanner::lowerBound(Vec2 p, double step) const {
-  const double left = distance(p, know_.goal) - know_.goal_tolerance;
+  double left = distance(p, know_.goal) - know_.goal_tolerance;
+  // Among static geometry the way round is longer; the raster's distance errs by up
+  // to 2.7 % and a cell at either end, so it is shrunk by those to stay a lower bound.
+  if (field_.hasGoal()) {
+    const double way = field_.toGoal(p);
+    if (std::isfinite(way)) left = std::max(left, way / 1.03 - 2.0 * field_.resolution() - know_.goal_tolerance);
+  }
   return left <= 0 ? 0 : static_cast<int>(std::ceil(left / step - 1e-9));
 }
 
@@ -278,6 +285,13 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
     return p.x >= b.min.x + robot_radius && p.x <= b.max.x - robot_radius &&
            p.y >= b.min.y + robot_radius && p.y <= b.max.y - robot_radius;
   };
+  const StaticMap* statics = know_.world.hasStatics() ? know_.world.statics.get() : nullptr;
+  const double static_reach = robot_radius + params_.margin;
+  auto touches = [&](double gap) { return gap < static_reach || (static_reach == 0 && gap == 0); };
+  auto blocked = [&](Vec2 p, Vec2 q) {
+    return touches(statics->segmentDistance(p, q, static_reach + 1.0)) &&
+           !touches(statics->distance(p, static_reach + 1.0));
+  };
   std::fill(table_keys_.begin(), table_keys_.end(), 0);
   table_used_ = 0;
   nodes_.clear();
@@ -322,6 +336,9 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
     const int layer = node.k - layer_k0_;
     auto expand = [&](Vec2 q) {
       if (!inside(q)) return;
+      // Static geometry is never worth touching: such moves are not searched (unless
+      // the robot already touches it, so that it can get out).
+      if (statics && blocked(node.p, q)) return;
       const std::uint64_t key = keyOf(q, node.k + 1);
       const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
       if (visit(key, c)) push(q, node.k + 1, item.node, c);
@@ -362,6 +379,12 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
       path_start_ = k;
       reaches_goal_ = false;
       return false;
+    }
+    if (know_.world.hasStatics()) {
+      const double res = 0.5 * step, lim = pr.robot_radius + 2.0 * step;
+      if (!field_.matches(know_.world.statics.get(), know_.world.bounds, pr.robot_radius, res, lim))
+        field_.build(*know_.world.statics, know_.world.bounds, pr.robot_radius, res, lim);
+      field_.setGoal(know_.goal);
     }
     search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline, limit);
     from = 0;

@@ -21,6 +21,8 @@ const ParamTable<VoParams> kTable{
               "candidate headings around the preferred one; cost linear"),
   numberParam<V>("margin", [](V& p) -> double& { return p.margin; }, 0, 100, "world units",
                  "extra clearance added to every obstacle's radius (covers turns at walls)"),
+  intParam<V>("static_horizon", [](V& p) -> int& { return p.static_horizon; }, 1, 1000, "cycles",
+              "only a contact with static geometry within this many cycles makes a velocity inadmissible"),
   intParam<V>("path_steps", [](V& p) -> int& { return p.path_steps; }, 1, 1000, "steps",
               "steps of the chosen velocity written into the plan"),
 };
@@ -42,6 +44,12 @@ double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
                                    pr.robot_radius + o.radius + params_.margin);
     first = std::min(first, t);
   }
+  // Static geometry: walls and clutter are obstacles that never move. Beyond its own
+  // horizon a wall is no contact at all (the moving obstacles' horizon decides).
+  if (pr.statics && !pr.statics->empty()) {
+    const double h = params_.static_horizon * pr.time_step;
+    first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, pr.robot_radius + params_.margin, h));
+  }
   return first;
 }
 
@@ -49,7 +57,8 @@ bool VoPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& 
   out.clear();
   out.path.push_back(pr.robot);
   chosen_ = preferred_ = Vec2{};
-  const auto heading = goalHeading(pr);
+  const bool statics = updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) return false;  // nothing to head for
   const Vec2 dir = heading->dir;
   const double dist = heading->distance;

@@ -30,7 +30,7 @@ int LocalMap::layerAt(double arc_cells) const {
   return clampToInt(std::round(arc_cells * steps_per_cell_), 0, layers_ - 1);
 }
 
-void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
+void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, const StaticField* field) {
   p_ = params;
   const double step = pr.step();
   const MapShape shape = mapShape(params, step, pr.sensor_range);
@@ -102,6 +102,11 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
 
+  if (field && field->built()) applyStatic(*field, knows_goal && field->hasGoal());
+  else {
+    static_.clear();
+    nav_.clear();
+  }
   updateBestEnd();
 
   for (int l = 0; l < layers_; ++l) {
@@ -129,6 +134,66 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
                   params.prediction_growth * l);
     }
   }
+}
+
+void LocalMap::applyStatic(const StaticField& field, bool nav) {
+  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
+  static_.assign(plane, 0);
+  if (nav) nav_.resize(plane);
+  else nav_.clear();
+  const double r = robot_radius_;
+  const double lethal = r + p_.inflation * res_;
+  const double soft = p_.static_inflation * res_;
+  const float wall = static_cast<float>(p_.obstacle_cost);
+  for (int y = 0; y < size_; ++y)
+    for (int x = 0; x < size_; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * size_ + x;
+      const Vec2 w = toWorld({x, y});
+      const double clr = field.clearance(w);
+      if (!field.free(w) || clr < lethal) {
+        static_[i] = 1;
+        if (base_[i] < wall) base_[i] += wall;
+      } else if (soft > 0 && clr < lethal + soft) {
+        const double f = 1.0 - (clr - lethal) / soft;
+        base_[i] += static_cast<float>(p_.static_cost * f * f);
+      }
+      if (!nav) continue;
+      // The border penalty: the way round instead of the straight line. Cells the
+      // goal cannot be reached from keep a penalty above every reachable one.
+      const double g = field.toGoal(w);
+      nav_[i] = static_cast<float>(std::isfinite(g) ? g / res_ : 1e7);
+      end_[i] = static_cast<float>(p_.border_weight * nav_[i]);
+    }
+  if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
+}
+
+bool LocalMap::descentPath(std::vector<Cell>& out) const {
+  out.clear();
+  Cell c = centre();
+  out.push_back(c);
+  if (nav_.empty()) return false;
+  auto navAt = [&](Cell q) { return nav_[static_cast<std::size_t>(q.y) * size_ + q.x]; };
+  const std::size_t cap = static_cast<std::size_t>(4 * size_);
+  while (out.size() < cap && !isBorder(c) && !(goal_cell_ && c == *goal_cell_)) {
+    Cell best = c;
+    float best_v = navAt(c);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell q{c.x + dx, c.y + dy};
+        if ((dx == 0 && dy == 0) || !inside(q) || staticLethal(q)) continue;
+        // A diagonal between two lethal cells would cut a corner.
+        if (dx != 0 && dy != 0 && staticLethal({c.x + dx, c.y}) && staticLethal({c.x, c.y + dy})) continue;
+        const float v = navAt(q);
+        if (v < best_v) {
+          best_v = v;
+          best = q;
+        }
+      }
+    if (best == c) break;
+    c = best;
+    out.push_back(c);
+  }
+  return out.size() >= 2;
 }
 
 int LocalMap::borderCount() const {

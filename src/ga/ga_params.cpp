@@ -73,6 +73,10 @@ const ParamTable<GaParams> kTable{
   boolParam<G>("beyond_horizon", [](G& p) -> bool& { return p.map.beyond_horizon; },
                "space-time: whether cells past the last layer see the obstacles predicted there (false: only "
                "walls and Path)"),
+  numberParam<G>("static_cost", [](G& p) -> double& { return p.map.static_cost; }, 0, 1e12, "",
+                 "static map: inflation cost next to the lethal cells, falling to 0 over static_inflation"),
+  numberParam<G>("static_inflation", [](G& p) -> double& { return p.map.static_inflation; }, 0, 100, "cells",
+                 "static map: how far past the lethal cells the inflation cost reaches"),
 };
 // clang-format on
 

@@ -38,6 +38,7 @@ void GaPlanner::reset(std::uint64_t seed) {
   previous_delay_ = 0;
   runners_up_count_ = 0;
   explore_.reset();
+  field_.clear();
 }
 
 void GaPlanner::setExplorationEnds(const PlanningProblem& problem) {
@@ -239,7 +240,12 @@ bool GaPlanner::seedFrom(const std::vector<Vec2>& previous_, std::vector<Cell>& 
 }
 
 void GaPlanner::initialise(const PlanningProblem& problem) {
-  map_.build(problem, params_.map);
+  // The field at half the map's cells, its clearance known as far as the map's costs reach.
+  const double res = mapShape(params_.map, problem.step(), problem.sensor_range).resolution;
+  const bool statics = updateStaticField(
+      field_, problem, 0.5 * res,
+      problem.robot_radius + (params_.map.inflation + params_.map.static_inflation + 1.0) * res);
+  map_.build(problem, params_.map, statics ? &field_ : nullptr);
   if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();
   const int border = map_.borderCount();
@@ -264,6 +270,9 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
     cells.push_back(map_.centre());
     appendLine(map_.centre(), map_.bestEnd(), cells);
   }
+  // Among static geometry, the way down the navigation function: a path that threads
+  // the gaps the chord and the 3-point curves may all miss.
+  if (filled < params_.population && map_.descentPath(pop_[filled].cells)) ++filled;
   for (int i = filled; i < params_.population; ++i) {
     Cell end;
     if (rng_.uniform() < params_.goal_bias) {

@@ -19,6 +19,8 @@ std::string runResultToJson(const Scenario& s, std::string_view planner, const R
   j["steps"] = r.steps;
   j["path_length"] = r.path_length;
   j["collisions"] = r.collisions;
+  j["collisions_moving"] = r.collisions_moving;
+  j["collisions_static"] = r.collisions_static;
   j["collision_steps"] = r.collision_steps;
   // JSON has no infinity: no obstacle was ever in range.
   j["min_clearance"] = std::isfinite(r.min_clearance) ? json(r.min_clearance) : json(nullptr);

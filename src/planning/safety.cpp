@@ -1,5 +1,6 @@
 #include "gaplan/planning/safety.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -17,6 +18,19 @@ double stepClearance(const PlanningProblem& pr, Vec2 to) {
     const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
     best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius);
   }
+  const double r = pr.robot_radius;
+  if (r > 0) {
+    // The world's boundary: a disc that touches it is in contact (sim/simulator.cpp).
+    const Bounds& b = pr.bounds;
+    best = std::min(best, std::min({std::min(pr.robot.x, to.x) - b.min.x, b.max.x - std::max(pr.robot.x, to.x),
+                                    std::min(pr.robot.y, to.y) - b.min.y, b.max.y - std::max(pr.robot.y, to.y)}) -
+                              r);
+  }
+  if (pr.statics && !pr.statics->empty()) {
+    // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.
+    const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
+    best = std::min(best, pr.statics->segmentDistance(pr.robot, to, limit) - r);
+  }
   return best;
 }
 
@@ -27,7 +41,7 @@ bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin) {
 }
 
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {
-  if (path.size() < 2 || pr.obstacles.empty()) return false;
+  if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0)) return false;
   const Vec2 planned = path[1];
   if (stepIsSafe(pr, planned, params.margin)) return false;
   const double step = pr.step();

@@ -39,6 +39,15 @@ class Run {
     res_.plan_ms.reserve(static_cast<std::size_t>(sc.max_steps));
     res_.min_clearance = std::numeric_limits<double>::infinity();
     robot_ = sc.robot.start;
+    const Bounds& b = sc.world.bounds;
+    const double r = sc.robot.radius;
+    for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
+      const double lo = b.min.*axis + r, hi = b.max.*axis - r;
+      inner_.min.*axis = lo <= hi ? lo : 0.5 * (b.min.*axis + b.max.*axis);
+      inner_.max.*axis = lo <= hi ? hi : inner_.min.*axis;
+    }
+    const StaticMap* m = sc.world.statics.get();
+    static_contact_.assign(2 + (m ? m->polygons.size() : 0), 0);
   }
 
   RunResult operator()() {
@@ -107,6 +116,7 @@ class Run {
     pr.sensor_range = sc_.robot.sensor_range;
     pr.bounds = sc_.world.bounds;
     pr.obstacles = visible_;
+    if (sc_.world.hasStatics()) pr.statics = sc_.world.statics.get();
     const double to_goal = distance(robot_, sc_.robot.goal);
     pr.goal.knowledge = sc_.robot.goal_knowledge;
     if (pr.goal.knowledge != GoalKnowledge::kPosition && to_goal <= sc_.robot.sensor_range)
@@ -134,7 +144,9 @@ class Run {
     }
   }
 
-  // Towards path[1], never faster than max_speed, never out of the world.
+  // Towards path[1], never faster than max_speed; the robot's whole disc stays in
+  // the world (its centre is clamped to the bounds shrunk by the radius, or to their
+  // middle where the world is narrower than the disc).
   Vec2 move() const {
     Vec2 target = plan_.path.size() > 1 ? plan_.path[1] : robot_;
     if (!isFinite(target)) target = robot_;
@@ -142,7 +154,42 @@ class Run {
     const double len = norm(d);
     const double step = sc_.step();
     if (len > step) d = d * (step / len);
-    return sc_.world.bounds.clamp(robot_ + d);
+    return inner_.clamp(robot_ + d);
+  }
+
+  // Contacts with the static structures over the step: the world's boundary (touching
+  // it counts: the disc may reach it, never cross it), each polygon and the occupancy
+  // grid (as one structure: cells of one wall touch each other). Each structure counts
+  // an episode when a contact begins, as an obstacle does.
+  bool countStaticContacts(Vec2 next) {
+    const double r = sc_.robot.radius;
+    const Bounds& b = sc_.world.bounds;
+    // The swept disc is convex in the step, so its gap to a wall is smallest at an end.
+    const double wall_gap = std::min({std::min(robot_.x, next.x) - b.min.x, b.max.x - std::max(robot_.x, next.x),
+                                      std::min(robot_.y, next.y) - b.min.y, b.max.y - std::max(robot_.y, next.y)});
+    const double end_gap = std::min({next.x - b.min.x, b.max.x - next.x, next.y - b.min.y, b.max.y - next.y});
+    bool any = r > 0 && wall_gap <= r;
+    countEpisode(0, any, r > 0 && end_gap <= r);
+    const StaticMap* m = sc_.world.statics.get();
+    if (!m || m->empty()) return any;
+    // A disc of radius 0 touches what its centre reaches.
+    auto hits = [r](double gap) { return gap < r || (r == 0 && gap == 0); };
+    auto structure = [&](std::size_t k, auto&& gap) {
+      const bool hit = hits(gap(robot_, next));
+      countEpisode(k, hit, hit && hits(gap(next, next)));
+      any = any || hit;
+    };
+    const double limit = r + 1.0;
+    if (!m->grid.empty())
+      structure(1, [&](Vec2 a, Vec2 b) { return m->gridSegmentDistance(a, b, limit); });
+    for (std::size_t i = 0; i < m->polygons.size(); ++i)
+      structure(2 + i, [&](Vec2 a, Vec2 b) { return m->polygonSegmentDistance(i, a, b, limit); });
+    return any;
+  }
+
+  void countEpisode(std::size_t k, bool hit, bool at_end) {
+    if (hit && !static_contact_[k]) ++res_.collisions_static;
+    static_contact_[k] = at_end ? 1 : 0;
   }
 
   // Contacts over the whole step k (world/contact.hpp), as episodes per obstacle.
@@ -156,7 +203,7 @@ class Run {
                                         in_contact_[i] != 0, breaks_);
       if (!c.exists) continue;
       res_.min_clearance = std::min(res_.min_clearance, c.min_gap);
-      res_.collisions += c.episodes;
+      res_.collisions_moving += c.episodes;
       any = any || c.any;
       in_contact_[i] = c.at_end ? 1 : 0;
       if (c.at_end) next_contacts_.push_back(i);
@@ -165,6 +212,8 @@ class Run {
     for (const std::uint32_t i : contact_list_)
       if (touched_[i] != k) in_contact_[i] = 0;
     contact_list_.swap(next_contacts_);
+    if (countStaticContacts(next)) any = true;
+    res_.collisions = res_.collisions_moving + res_.collisions_static;
     if (any) ++res_.collision_steps;
     return any;
   }
@@ -198,6 +247,10 @@ class Run {
   std::vector<ObservedObstacle> visible_;
   std::vector<double> breaks_;
   Plan plan_;
+  Bounds inner_;  // where the robot's centre may be
+  // Per static structure (0: the boundary, 1: the grid, 2 + i: polygon i): in contact
+  // at the end of the last step.
+  std::vector<std::uint8_t> static_contact_;
 };
 
 }  // namespace

@@ -100,33 +100,42 @@ CellRange cellRange(const OccupancyGrid& g, Vec2 lo, Vec2 hi, double limit) {
 double StaticMap::distance(Vec2 p, double limit) const { return segmentDistance(p, p, limit); }
 
 double StaticMap::segmentDistance(Vec2 a, Vec2 b, double limit) const {
+  double best = gridSegmentDistance(a, b, limit);
+  for (std::size_t i = 0; i < polygons.size() && best > 0; ++i) best = polygonSegmentDistance(i, a, b, best);
+  return best;
+}
+
+double StaticMap::gridSegmentDistance(Vec2 a, Vec2 b, double limit) const {
   double best = limit;
+  if (grid.empty()) return std::max(best, 0.0);
   const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)};
   const Vec2 hi{std::max(a.x, b.x), std::max(a.y, b.y)};
-  if (!grid.empty()) {
-    const CellRange c = cellRange(grid, lo, hi, limit);
-    const double r = grid.resolution;
-    for (int y = c.y0; y <= c.y1 && best > 0; ++y)
-      for (int x = c.x0; x <= c.x1; ++x) {
-        if (!grid.at(x, y)) continue;
-        const Vec2 cmin = grid.cellMin(x, y);
-        best = std::min(best, segmentBox(a, b, cmin, cmin + Vec2{r, r}));
-        if (best <= 0) break;
-      }
-  }
-  for (const Polygon& poly : polygons) {
-    if (best <= 0) break;
-    const auto& v = poly.vertices;
-    if (v.size() < 3) continue;
-    const Box bb = boxOf(v);
-    if (bb.lo.x > hi.x + best || bb.hi.x < lo.x - best || bb.lo.y > hi.y + best || bb.hi.y < lo.y - best) continue;
-    if (insidePolygon(a, v) || insidePolygon(b, v)) return 0.0;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      if (segmentsCross(a, b, v[j], v[i])) return 0.0;
-      best = std::min({best, pointSegment(a, v[j], v[i]), pointSegment(b, v[j], v[i]), pointSegment(v[i], a, b)});
+  const CellRange c = cellRange(grid, lo, hi, limit);
+  const double r = grid.resolution;
+  for (int y = c.y0; y <= c.y1 && best > 0; ++y)
+    for (int x = c.x0; x <= c.x1; ++x) {
+      if (!grid.at(x, y)) continue;
+      const Vec2 cmin = grid.cellMin(x, y);
+      best = std::min(best, segmentBox(a, b, cmin, cmin + Vec2{r, r}));
+      if (best <= 0) break;
     }
-  }
   return std::max(best, 0.0);
+}
+
+double StaticMap::polygonSegmentDistance(std::size_t i, Vec2 a, Vec2 b, double limit) const {
+  double best = std::max(limit, 0.0);
+  const auto& v = polygons[i].vertices;
+  if (v.size() < 3) return best;
+  const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)};
+  const Vec2 hi{std::max(a.x, b.x), std::max(a.y, b.y)};
+  const Box bb = boxOf(v);
+  if (bb.lo.x > hi.x + best || bb.hi.x < lo.x - best || bb.lo.y > hi.y + best || bb.hi.y < lo.y - best) return best;
+  if (insidePolygon(a, v) || insidePolygon(b, v)) return 0.0;
+  for (std::size_t k = 0, j = v.size() - 1; k < v.size(); j = k++) {
+    if (segmentsCross(a, b, v[j], v[k])) return 0.0;
+    best = std::min({best, pointSegment(a, v[j], v[k]), pointSegment(b, v[j], v[k]), pointSegment(v[k], a, b)});
+  }
+  return best;
 }
 
 }  // namespace gaplan

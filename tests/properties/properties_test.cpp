@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -145,7 +147,8 @@ TEST(Properties, GaCellsAreConnectedAndStartAtTheCentre) {
 }
 
 // Contact episodes by sampling every step at kSub instants: a contact is a centre
-// distance below the sum of the radii; an episode starts each time one begins.
+// distance below the sum of the radii, or a disc that reaches the world's boundary
+// (its gap to a wall at most its radius); an episode starts each time one begins.
 struct Brute {
   int collisions = 0, collision_steps = 0;
 };
@@ -153,12 +156,19 @@ Brute bruteContacts(const Scenario& s, const std::vector<Step>& steps) {
   constexpr int kSub = 1000;
   Brute b;
   std::vector<char> was(s.obstacles.size(), 0);
+  char was_wall = 0;
+  const Bounds& w = s.world.bounds;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     bool any = false;
     for (int j = 0; j <= kSub; ++j) {
       const double f = static_cast<double>(j) / kSub;
       const double t = (static_cast<double>(k) + f) * s.time_step;
       const Vec2 r = steps[k].robot + (steps[k].next - steps[k].robot) * f;
+      const double gap = std::min({r.x - w.min.x, w.max.x - r.x, r.y - w.min.y, w.max.y - r.y});
+      const bool wall = s.robot.radius > 0 && gap <= s.robot.radius;
+      if (wall && !was_wall) ++b.collisions;
+      if (wall) any = true;
+      if (j < kSub || k + 1 == steps.size()) was_wall = wall;
       for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
         const auto st = stateAt(s.obstacles[i], s.world, t);
         const bool c = st && distance(st->p, r) < s.robot.radius + s.obstacles[i].radius;

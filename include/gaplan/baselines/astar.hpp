@@ -48,6 +48,7 @@ class AstarPlanner final : public Planner {
 
   CostMapParams params_;
   LocalMap map_;
+  StaticField field_;  // static geometry on the map, the way round as border penalty
   // Per node (S x S cells, then the sink that every end cell leads to): best cost so
   // far, parent, and the stamp of the cycle that last touched it.
   std::vector<double> g_;

@@ -10,6 +10,7 @@
 
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
+#include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/planner.hpp"
 
 namespace gaplan {
@@ -68,6 +69,7 @@ class DwaPlanner final : public Planner {
  private:
   DwaParams params_;
   Vec2 last_velocity_;
+  StaticField field_;  // the static map's way round, for the heading
 };
 
 }  // namespace gaplan

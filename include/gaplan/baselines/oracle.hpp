@@ -20,6 +20,7 @@
 
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
+#include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/world/truth.hpp"
 
@@ -100,6 +101,7 @@ class OraclePlanner final : public Planner {
   void growTable();
 
   WorldTruth know_;
+  StaticField field_;  // the way round: a tighter lower bound among static geometry
   OracleParams params_;
   double dt_ = 1.0, vmax_obstacles_ = 0.0, rmax_ = 0.0;
 

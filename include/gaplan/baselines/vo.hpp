@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gaplan/planning/params.hpp"
+#include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/planner.hpp"
 
 namespace gaplan {
@@ -27,6 +28,11 @@ struct VoParams {
   // Extra clearance added to every obstacle's radius, world units: covers
   // the obstacles turning at walls, which the constant-velocity prediction misses.
   double margin = 0.1;
+  // Static geometry's horizon, in cycles: walls do not move, so only a contact within
+  // this many cycles makes a velocity inadmissible (RVO2's timeHorizonObst). Over the
+  // moving obstacles' horizon every velocity into a pocket touches a wall, and the
+  // robot would stand still.
+  int static_horizon = 1;
   // Steps of the chosen velocity written into Plan::path.
   int path_steps = 10;
 
@@ -43,7 +49,7 @@ class VoPlanner final : public Planner {
   explicit VoPlanner(VoParams params = {});
 
   std::string_view name() const override { return "vo"; }
-  void reset(std::uint64_t) override {}
+  void reset(std::uint64_t) override { field_.clear(); }
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 
@@ -58,6 +64,7 @@ class VoPlanner final : public Planner {
  private:
   VoParams params_;
   Vec2 chosen_, preferred_;
+  StaticField field_;  // the static map's way round, for the preferred velocity
 };
 
 }  // namespace gaplan

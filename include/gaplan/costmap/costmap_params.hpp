@@ -54,6 +54,12 @@ struct CostMapParams {
   // there. false: only walls and Path(p), since a constant-velocity prediction that
   // far ahead misleads more than it helps (BENCHMARKS.md, ablation).
   bool beyond_horizon = false;
+  // Static geometry (a static map): cells whose centre is closer to it than the robot
+  // radius plus `inflation` cells cost obstacle_cost (lethal); beyond, an inflation
+  // cost falls from `static_cost` to 0 over `static_inflation` cells (a costmap's
+  // inflation layer), so paths keep off walls where there is room.
+  double static_cost = 1.0;
+  double static_inflation = 2.0;
 };
 
 }  // namespace gaplan

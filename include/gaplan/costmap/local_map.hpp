@@ -2,10 +2,12 @@
 // The local cost map: an S x S grid centred on the robot (the paper's equation 1),
 // with time layers when the fitness is space-time.
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/costmap/static_field.hpp"
 #include "gaplan/geometry/vec2.hpp"
 #include "gaplan/world/observation.hpp"
 
@@ -23,7 +25,20 @@ MapShape mapShape(const CostMapParams& params, double step, double sensor_range)
 class LocalMap {
  public:
   // Fills the map for this cycle. Buffers grow only when S or the layer count does.
-  void build(const PlanningProblem& problem, const CostMapParams& params);
+  // With a static field (built for problem.statics), static geometry is lethal and
+  // inflated, and the border penalty is the navigation function's way round to the
+  // goal instead of the straight line.
+  void build(const PlanningProblem& problem, const CostMapParams& params, const StaticField* field = nullptr);
+
+  // Whether the static geometry (or a wall) makes c lethal; false without a field.
+  bool staticLethal(Cell c) const {
+    return !static_.empty() && static_[static_cast<std::size_t>(c.y) * size_ + c.x] != 0;
+  }
+  // The way down the navigation function from the centre: 8-neighbour steps to the
+  // cell of smallest way round, through cells that are not lethal, until the border,
+  // the goal cell or no neighbour is lower. `out` gets the cells from the centre;
+  // false (and `out` just the centre) without a field that knows the goal.
+  bool descentPath(std::vector<Cell>& out) const;
 
   int size() const { return size_; }
   int layers() const { return layers_; }
@@ -79,6 +94,7 @@ class LocalMap {
 
  private:
   void addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth);
+  void applyStatic(const StaticField& field, bool nav);
 
   CostMapParams p_;
   int size_ = 0, half_ = 0, layers_ = 1;
@@ -91,6 +107,8 @@ class LocalMap {
   std::vector<float> cost_;  // layers x S x S
   std::vector<float> end_;   // S x S, meaningful on the border and the goal cell
   std::vector<int> window_;  // per layer: the half-width around the centre that is filled
+  std::vector<std::uint8_t> static_;  // S x S with a field: 1 where static geometry is lethal
+  std::vector<float> nav_;            // S x S with a field and a goal: the way round, cells
 };
 
 }  // namespace gaplan

@@ -77,6 +77,7 @@ class GaPlanner final : public Planner {
   GaParams params_;
   Rng rng_;
   LocalMap map_;
+  StaticField field_;  // the static map's clearance and way round, rebuilt only when it changes
   std::vector<Individual> pop_;
   std::vector<int> order_;
   std::vector<Cell> child_[2], mutant_, scratch_;

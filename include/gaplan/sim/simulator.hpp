@@ -16,7 +16,9 @@ struct RunResult {
   bool reached = false;
   int steps = 0;             // cycles taken (max_steps when the goal was not reached)
   double path_length = 0.0;  // world units driven
-  int collisions = 0;        // contact episodes, per obstacle
+  int collisions = 0;        // contact episodes, per obstacle and per static structure: the sum of
+  int collisions_moving = 0; //   those with moving (or static-disc) obstacles
+  int collisions_static = 0; //   and those with static geometry and the world's boundary
   int collision_steps = 0;   // steps with any contact
   // Smallest gap between the robot's and an obstacle's disc over the run, over the
   // obstacles in sensor range (< 0: overlap; infinite when none was ever in range).

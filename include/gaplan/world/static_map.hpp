@@ -48,6 +48,9 @@ struct StaticMap {
   double distance(Vec2 p, double limit) const;
   // The same for every point of the segment a-b (a moving disc's swept centre).
   double segmentDistance(Vec2 a, Vec2 b, double limit) const;
+  // The same for one structure: the grid, or polygon i.
+  double gridSegmentDistance(Vec2 a, Vec2 b, double limit) const;
+  double polygonSegmentDistance(std::size_t i, Vec2 a, Vec2 b, double limit) const;
 };
 
 }  // namespace gaplan

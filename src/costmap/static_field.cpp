@@ -1,0 +1,197 @@
+#include "gaplan/costmap/static_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gaplan/geometry/numeric.hpp"
+
+namespace gaplan {
+
+void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution,
+                        double limit) {
+  map_ = &map;
+  bounds_ = bounds;
+  radius_ = robot_radius;
+  asked_res_ = resolution;
+  limit_ = limit;
+  has_goal_ = false;
+  const Vec2 size = bounds.size();
+  res_ = resolution > 0 ? resolution : 1.0;
+  // Coarsen until the raster fits (in double: a tiny resolution must not overflow).
+  while (std::ceil(size.x / res_) * std::ceil(size.y / res_) > static_cast<double>(kMaxCells)) res_ *= 1.25;
+  w_ = std::max(1, clampToInt(std::ceil(size.x / res_), 1, 1 << 22));
+  h_ = std::max(1, clampToInt(std::ceil(size.y / res_), 1, 1 << 22));
+  const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
+  clear_.resize(n);
+  free_.resize(n);
+  dist_.assign(n, std::numeric_limits<float>::infinity());
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x) {
+      const Vec2 c = bounds.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
+      const double d = map.distance(c, limit);
+      const double wall = std::min({c.x - bounds.min.x, bounds.max.x - c.x, c.y - bounds.min.y, bounds.max.y - c.y});
+      clear_[at(x, y)] = static_cast<float>(d);
+      // As the simulator judges: a disc touching the boundary is in contact; one whose
+      // gap to geometry is smaller than its radius too.
+      free_[at(x, y)] = d >= robot_radius && (robot_radius == 0 ? wall >= 0 : wall > robot_radius) ? 1 : 0;
+    }
+}
+
+bool StaticField::cellOf(Vec2 p, int& x, int& y) const {
+  if (!map_) return false;
+  const double fx = (p.x - bounds_.min.x) / res_, fy = (p.y - bounds_.min.y) / res_;
+  if (!(fx >= 0 && fy >= 0 && fx <= w_ && fy <= h_)) return false;
+  x = std::min(w_ - 1, clampToInt(fx, 0, w_ - 1));
+  y = std::min(h_ - 1, clampToInt(fy, 0, h_ - 1));
+  return true;
+}
+
+double StaticField::clearance(Vec2 p) const {
+  if (!map_) return limit_;
+  // Bilinear between the four nearest cell centres: the clearance is 1-Lipschitz, so
+  // this errs far less than the nearest cell (half a cell's diagonal).
+  const double fx = (p.x - bounds_.min.x) / res_ - 0.5, fy = (p.y - bounds_.min.y) / res_ - 0.5;
+  if (!(fx >= -0.5 && fy >= -0.5 && fx <= w_ - 0.5 && fy <= h_ - 0.5)) return 0.0;
+  const int x0 = std::clamp(cellIndex(fx), 0, w_ - 1), y0 = std::clamp(cellIndex(fy), 0, h_ - 1);
+  const int x1 = std::min(x0 + 1, w_ - 1), y1 = std::min(y0 + 1, h_ - 1);
+  const double ax = std::clamp(fx - x0, 0.0, 1.0), ay = std::clamp(fy - y0, 0.0, 1.0);
+  const double lo = clear_[at(x0, y0)] * (1 - ax) + clear_[at(x1, y0)] * ax;
+  const double hi = clear_[at(x0, y1)] * (1 - ax) + clear_[at(x1, y1)] * ax;
+  return lo * (1 - ay) + hi * ay;
+}
+
+bool StaticField::free(Vec2 p) const {
+  if (!map_) return true;
+  const double wall = std::min({p.x - bounds_.min.x, bounds_.max.x - p.x, p.y - bounds_.min.y, bounds_.max.y - p.y});
+  return (radius_ == 0 ? wall >= 0 : wall > radius_) && clearance(p) >= radius_;
+}
+
+double StaticField::toGoal(Vec2 p) const {
+  int x = 0, y = 0;
+  if (!has_goal_ || !cellOf(p, x, y)) return kUnreachable;
+  return dist_[at(x, y)];
+}
+
+void StaticField::setGoal(Vec2 goal) {
+  if (!map_ || (has_goal_ && goal == goal_)) return;
+  has_goal_ = true;
+  goal_ = goal;
+  std::fill(dist_.begin(), dist_.end(), std::numeric_limits<float>::infinity());
+  int gx = 0, gy = 0;
+  if (!cellOf(goal, gx, gy)) return;  // the goal is outside the world: nothing reaches it
+  heap_.clear();
+  auto cmp = [](const Node& a, const Node& b) { return a.d > b.d; };
+  dist_[at(gx, gy)] = 0.0f;
+  heap_.push_back({0.0f, static_cast<std::uint32_t>(at(gx, gy))});
+  struct Move {
+    int dx, dy;
+    float len;
+  };
+  const float r = static_cast<float>(res_);
+  const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
+  static constexpr int kMoves = 16;
+  const Move moves[kMoves] = {{1, 0, d1},  {-1, 0, d1},  {0, 1, d1},   {0, -1, d1},  {1, 1, d2},   {1, -1, d2},
+                              {-1, 1, d2}, {-1, -1, d2}, {2, 1, d5},   {2, -1, d5},  {-2, 1, d5},  {-2, -1, d5},
+                              {1, 2, d5},  {-1, 2, d5},  {1, -2, d5},  {-1, -2, d5}};
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), cmp);
+    const Node n = heap_.back();
+    heap_.pop_back();
+    if (n.d > dist_[n.i]) continue;
+    const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)), y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
+    for (const Move& m : moves) {
+      const int nx = x + m.dx, ny = y + m.dy;
+      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !free_[at(nx, ny)]) continue;
+      // Diagonal and knight moves cut through the cells beside them: those must be free too.
+      if (m.dx != 0 && m.dy != 0) {
+        const int sx = m.dx > 0 ? 1 : -1, sy = m.dy > 0 ? 1 : -1;
+        if (std::abs(m.dx) == 1 && std::abs(m.dy) == 1) {
+          if (!free_[at(x + sx, y)] || !free_[at(x, y + sy)]) continue;
+        } else if (std::abs(m.dx) == 2) {
+          if (!free_[at(x + sx, y)] || !free_[at(x + sx, y + sy)]) continue;
+        } else {
+          if (!free_[at(x, y + sy)] || !free_[at(x + sx, y + sy)]) continue;
+        }
+      }
+      const float nd = n.d + m.len;
+      const std::size_t ni = at(nx, ny);
+      if (nd < dist_[ni]) {
+        dist_[ni] = nd;
+        heap_.push_back({nd, static_cast<std::uint32_t>(ni)});
+        std::push_heap(heap_.begin(), heap_.end(), cmp);
+      }
+    }
+  }
+}
+
+bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution, double limit) {
+  if (!pr.statics || pr.statics->empty()) {
+    field.clear();
+    return false;
+  }
+  if (!field.matches(pr.statics, pr.bounds, pr.robot_radius, resolution, limit))
+    field.build(*pr.statics, pr.bounds, pr.robot_radius, resolution, limit);
+  if (pr.goal.knowledge == GoalKnowledge::kPosition) field.setGoal(pr.goal.position);
+  return true;
+}
+
+Vec2 StaticField::waypoint(Vec2 p, double lookahead) const {
+  int x = 0, y = 0;
+  if (!has_goal_ || !cellOf(p, x, y) || !std::isfinite(dist_[at(x, y)])) return p;
+  Vec2 best = p;
+  double walked = 0.0;
+  while (walked < lookahead) {
+    int bx = x, by = y;
+    float bv = dist_[at(x, y)];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+        if (dist_[at(nx, ny)] < bv) {
+          bv = dist_[at(nx, ny)];
+          bx = nx;
+          by = ny;
+        }
+      }
+    if (bx == x && by == y) break;
+    walked += (bx != x && by != y) ? res_ * 1.4142135623730951 : res_;
+    x = bx;
+    y = by;
+    // Is it in sight (with a quarter cell to spare, so the straight line does not
+    // graze a corner)? The way bends, so the first point out of sight ends the search.
+    const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
+    const double reach = radius_ + 0.25 * res_;
+    if (map_->segmentDistance(p, c, reach) < reach) break;
+    best = c;
+    if (dist_[at(x, y)] == 0) break;
+  }
+  return best;
+}
+
+std::optional<GoalHeading> guidedHeading(const PlanningProblem& pr, const StaticField& field, double lookahead) {
+  if (!field.built() || !field.hasGoal() || pr.goal.knowledge != GoalKnowledge::kPosition) return goalHeading(pr);
+  const double way = field.toGoal(pr.robot);
+  const Vec2 to_goal = pr.goal.position - pr.robot;
+  // In sight of the goal (or off the raster): the goal itself.
+  if (!std::isfinite(way) || norm(to_goal) <= lookahead ||
+      pr.statics->segmentDistance(pr.robot, pr.goal.position, pr.robot_radius) >= pr.robot_radius)
+    return goalHeading(pr);
+  const Vec2 d = field.waypoint(pr.robot, lookahead) - pr.robot;
+  const double n = norm(d);
+  if (n == 0) return goalHeading(pr);
+  return GoalHeading{d / n, way};
+}
+
+double staticTimeToContact(const StaticMap& map, Vec2 p, Vec2 v, double reach, double horizon) {
+  if (map.distance(p, reach) < reach) return 0.0;
+  if (map.segmentDistance(p, p + v * horizon, reach) >= reach) return std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = horizon;  // free at lo, touching by hi
+  for (int i = 0; i < 10; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (map.segmentDistance(p, p + v * mid, reach) < reach) hi = mid;
+    else lo = mid;
+  }
+  return lo;
+}
+
+}  // namespace gaplan
