@@ -638,6 +638,8 @@ Scenario readScenario(const json& root, Reader& rd) {
     const auto colon = e.find(": ");
     fail(e.substr(0, colon), e.substr(colon + 2));
   }
+  // Among static geometry, constant-velocity obstacles bounce off it (over the run).
+  bounceOffStatics(s.obstacles, s.world, (s.max_steps + 1.0) * s.time_step);
   return s;
 }
 

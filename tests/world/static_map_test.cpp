@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "gaplan/geometry/random.hpp"
+#include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
@@ -61,6 +64,88 @@ TEST(StaticMap, SegmentDistanceEqualsDenseSampling) {
     EXPECT_LE(exact, sampled + 1e-12);
     EXPECT_NEAR(exact, sampled, 4e-3 * distance(a, b) + 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+// A disc bouncing between two static walls: the closed form of a ball between walls
+// at x = 2 + r and x = 8 - r (the world's own walls far away) is the reference.
+TEST(StaticBounce, ADiscBouncesBetweenTwoWallsAsBetweenTheWorldsWalls) {
+  World w;
+  w.bounds = {{0, 0}, {10, 10}};
+  auto m = std::make_shared<StaticMap>();
+  m->polygons.push_back({{{1, 0}, {2, 0}, {2, 10}, {1, 10}}});
+  m->polygons.push_back({{{8, 0}, {9, 0}, {9, 10}, {8, 10}}});
+  w.statics = m;
+  Obstacle o;
+  o.radius = 0.5;
+  o.position = {5, 5};
+  o.velocity = {1.3, 0};
+  std::vector<Obstacle> obs{o};
+  bounceOffStatics(obs, w, 40.0);
+  ASSERT_GE(obs[0].bounced.size(), 8u);
+  World between;
+  between.bounds = {{2.5, 0}, {7.5, 10}};
+  for (double t = 0; t <= 40.0; t += 0.37) {
+    const auto a = stateAt(obs[0], w, t), b = stateAt(o, between, t);
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(a->p.x, b->p.x, 1e-6) << t;
+    EXPECT_NEAR(a->p.y, 5.0, 1e-12);
+    EXPECT_NEAR(a->v.x, b->v.x, 1e-9) << t;
+  }
+  // The bounces are breakpoints of the motion, in order.
+  std::vector<double> br;
+  appendBreakpoints(obs[0], w, 0.0, 10.0, br);
+  ASSERT_FALSE(br.empty());
+  EXPECT_NEAR(br.front(), 2.5 / 1.3, 1e-6);  // 7.5 - 5 = 2.5 at 1.3 per s
+  EXPECT_TRUE(std::is_sorted(br.begin(), br.end()));
+}
+
+// A diagonal motion onto a horizontal wall reflects only the normal component.
+TEST(StaticBounce, AnObliqueHitReflectsTheNormalComponent) {
+  World w;
+  w.bounds = {{-100, -100}, {100, 100}};
+  auto m = std::make_shared<StaticMap>();
+  m->grid.origin = {-50, 3};  // a grid wall y in [3, 4]
+  m->grid.resolution = 1.0;
+  m->grid.width = 100;
+  m->grid.height = 1;
+  m->grid.occupied.assign(100, 1);
+  w.statics = m;
+  Obstacle o;
+  o.radius = 1.0;
+  o.position = {0, 0};
+  o.velocity = {1, 1};
+  std::vector<Obstacle> obs{o};
+  bounceOffStatics(obs, w, 6.0);
+  // It touches at y = 2 (t = 2), then goes (1, -1): at t = 5, (5, -1).
+  const auto s = stateAt(obs[0], w, 5.0);
+  ASSERT_TRUE(s);
+  EXPECT_NEAR(s->p.x, 5.0, 1e-6);
+  EXPECT_NEAR(s->p.y, -1.0, 1e-6);
+  EXPECT_NEAR(s->v.x, 1.0, 1e-6);
+  EXPECT_NEAR(s->v.y, -1.0, 1e-6);
+  // After the computed span it goes on straight.
+  const auto late = stateAt(obs[0], w, 9.0);
+  EXPECT_NEAR(late->p.y, -5.0, 1e-6);
+}
+
+TEST(StaticBounce, WithoutStaticsOrStartingInAWallTheClosedFormStays) {
+  World w;
+  std::vector<Obstacle> obs(1);
+  obs[0].radius = 1;
+  obs[0].velocity = {1, 0};
+  bounceOffStatics(obs, w, 10);
+  EXPECT_TRUE(obs[0].bounced.empty());
+  auto m = std::make_shared<StaticMap>();
+  m->polygons.push_back({{{-1, -1}, {1, -1}, {1, 1}}});
+  w.statics = m;
+  bounceOffStatics(obs, w, 10);  // at (0, 0): inside the triangle
+  EXPECT_TRUE(obs[0].bounced.empty());
 }
 
 }  // namespace

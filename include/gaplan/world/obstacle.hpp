@@ -24,6 +24,11 @@ struct Obstacle {
   Vec2 velocity;
   // Recorded motion: exists only between track.front().t and track.back().t.
   std::vector<TrackPoint> track;
+  // Constant-velocity motion among static geometry (bounceOffStatics): the corners of
+  // the bounced path from t = 0, linear between them and on at the last velocity after
+  // the last. Derived from position and velocity, never written to a file. Empty: the
+  // closed form (the world's walls only).
+  std::vector<TrackPoint> bounced;
 
   bool tracked() const { return !track.empty(); }
 };
@@ -43,6 +48,17 @@ double maxSpeed(const Obstacle& o);
 // reflections, track points), ascending. Between them the motion is linear.
 void appendBreakpoints(const Obstacle& o, const World& w, double t0, double t1,
                        std::vector<double>& out);
+
+// Precomputes, for every constant-velocity moving obstacle of a world with static
+// geometry, its path up to t_end bouncing off that geometry (a mirror reflection about
+// the normal at the first touch of its disc) and off the world's walls (as the closed
+// form does: its centre reflects at the bounds). An obstacle that starts touching
+// static geometry, or a world without any, is left to the closed form (bounced
+// cleared). The work is bounded whatever the input: at most kMaxBounceWork substeps (a
+// fifth of a disc or a grid cell each) and kMaxBounceWork / 100 corners over all
+// obstacles, shared equally; an obstacle past its share goes on straight.
+inline constexpr double kMaxBounceWork = 2e7;
+void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t_end);
 
 // Reflects x into [lo, hi] as a ball bouncing between the walls would be; `dir`
 // becomes -1 while it travels backwards. Exposed for tests.
