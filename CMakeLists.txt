@@ -39,6 +39,14 @@ endforeach()
 target_compile_definitions(gaplan_geometry PRIVATE GAPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gaplan_planning PUBLIC fmt::fmt)
 target_link_libraries(gaplan_io PRIVATE nlohmann_json::nlohmann_json)
+# ROS maps (io/map_io): YAML through yaml-cpp, PGM and PNG through stb (Debian's
+# libstb builds the implementations into libstb). Private: only io reads files, but
+# the static library still needs both at link time (gaplanConfig.cmake finds them).
+find_package(yaml-cpp REQUIRED)
+find_path(GAPLAN_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_library(GAPLAN_STB_LIBRARY stb REQUIRED)
+target_include_directories(gaplan_io PRIVATE ${GAPLAN_STB_INCLUDE_DIR})
+target_link_libraries(gaplan_io PRIVATE yaml-cpp ${GAPLAN_STB_LIBRARY})
 
 add_library(gaplan INTERFACE)
 add_library(gaplan::gaplan ALIAS gaplan)

@@ -4,7 +4,8 @@
 # for the replay-page test in tests/browser; --no-browser skips them)
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev
-      libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
+      libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest
+      libyaml-cpp-dev libstb-dev)
 # Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
 pkgs+=(clang-14 libclang-rt-14-dev time)
 browser=1

@@ -5,6 +5,9 @@ add_executable(gaplan_tests ${_test_src})
 target_link_libraries(gaplan_tests PRIVATE gaplan::gaplan GTest::gtest GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(gaplan_tests PRIVATE GAPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                            GAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The map tests write PNGs with stb_image_write (in Debian's libstb).
+target_include_directories(gaplan_tests PRIVATE ${GAPLAN_STB_INCLUDE_DIR})
+target_link_libraries(gaplan_tests PRIVATE ${GAPLAN_STB_LIBRARY})
 gtest_discover_tests(gaplan_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: bad input, determinism, the documented examples.

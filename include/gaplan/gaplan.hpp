@@ -42,6 +42,7 @@
 #include "gaplan/suite/pedestrians.hpp"
 #include "gaplan/suite/table1.hpp"
 #include "gaplan/io/bench_io.hpp"
+#include "gaplan/io/map_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/io/result_io.hpp"
 #include "gaplan/io/scenario_io.hpp"

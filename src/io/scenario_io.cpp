@@ -8,12 +8,14 @@
 #include <iterator>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
+#include "gaplan/io/map_io.hpp"
 #include "json_text.hpp"
 #include "read_regular_file.hpp"
 
@@ -29,8 +31,9 @@ using io_detail::typeName;
 
 // The keys each object of the format may hold: the reader stores only these, and
 // readScenario refuses any other.
-constexpr std::array<std::string_view, 8> kRootKeys{"format", "name",  "world",     "time_step",
-                                                    "max_steps", "robot", "obstacles", "planner"};
+constexpr std::array<std::string_view, 10> kRootKeys{"format",    "name",  "world",     "time_step",
+                                                     "max_steps", "robot", "obstacles", "planner",
+                                                     "static_map", "static_polygons"};
 constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
 constexpr std::array<std::string_view, 7> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
                                                      "sensor_range", "goal_tolerance", "goal_knowledge"};
@@ -266,7 +269,7 @@ class Reader {
   // What a position of the format holds. kOpaque: a value of the wrong kind, kept
   // empty; kSkip: not kept.
   enum class Shape { kRoot, kWorld, kRobot, kPlanner, kParams, kObstacles, kObstacle, kTrack, kRow, kPoint,
-                     kScalar, kOpaque, kSkip };
+                     kPolygons, kPolygon, kScalar, kOpaque, kSkip };
   struct Frame {
     json* node;  // nullptr: not kept
     bool array;
@@ -294,6 +297,7 @@ class Reader {
         if (k == "robot") return Shape::kRobot;
         if (k == "obstacles") return Shape::kObstacles;
         if (k == "planner") return Shape::kPlanner;
+        if (k == "static_polygons") return Shape::kPolygons;
         return Shape::kScalar;
       case Shape::kWorld: return k == "walls" ? Shape::kScalar : Shape::kPoint;
       case Shape::kRobot: return k == "start" || k == "goal" ? Shape::kPoint : Shape::kScalar;
@@ -305,7 +309,8 @@ class Reader {
     }
   }
   static bool isArrayShape(Shape s) {
-    return s == Shape::kObstacles || s == Shape::kTrack || s == Shape::kRow || s == Shape::kPoint;
+    return s == Shape::kObstacles || s == Shape::kTrack || s == Shape::kRow || s == Shape::kPoint ||
+           s == Shape::kPolygons || s == Shape::kPolygon;
   }
 
   void checkDepth() const {
@@ -327,6 +332,12 @@ class Reader {
       case Shape::kObstacles: return element_stored_ ? Shape::kObstacle : Shape::kSkip;
       case Shape::kTrack: return Shape::kRow;
       case Shape::kPoint: return f.index < 3 ? Shape::kScalar : Shape::kSkip;
+      // One more than a limit is kept, enough for readScenario to refuse it.
+      case Shape::kPolygons: return f.index <= ScenarioLimits::kMaxPolygons ? Shape::kPolygon : Shape::kSkip;
+      case Shape::kPolygon:
+        return f.index <= ScenarioLimits::kMaxPolygonVertices && vertices_ <= ScenarioLimits::kMaxStaticVertices
+                   ? Shape::kPoint
+                   : Shape::kSkip;
       default: return Shape::kSkip;
     }
   }
@@ -352,6 +363,7 @@ class Reader {
       node = put(array ? json::array() : json::object());
       if (shape == Shape::kTrack) startTrack();
     }
+    if (node && !frames_.empty() && frames_.back().shape == Shape::kPolygon) ++vertices_;
     frames_.push_back({node, array, shape, 0, {}, {}});
     expect_key_ = !array;
     return true;
@@ -365,7 +377,10 @@ class Reader {
       if (f.shape == Shape::kObstacles) beginElement();
       if (f.shape == Shape::kRow) rowValue(std::move(v));
       else if (f.shape == Shape::kTrack) endRow();  // a row that is not an array
-      else if (nextShape() != Shape::kSkip && f.node) put(std::move(v));
+      else if (nextShape() != Shape::kSkip && f.node) {
+        if (f.shape == Shape::kPolygon) ++vertices_;
+        put(std::move(v));
+      }
     } else {
       root = std::move(v);
     }
@@ -493,6 +508,7 @@ class Reader {
   std::size_t row_n_ = 0;         // how many it has (4: more than 3)
   std::size_t track_points_ = 0;  // rows of the obstacles converted so far
   std::size_t values_ = 0;        // JSON values so far (arrays and objects too)
+  std::size_t vertices_ = 0;      // elements of static_polygons' polygons kept
 };
 
 // The wall check, which needs the world, is made by readScenario.
@@ -539,7 +555,30 @@ ParamValue readParam(const Node& n) {
   fail(n.ptr, "must be a number, a boolean or a string, not " + typeName(n.j));
 }
 
-Scenario readScenario(const json& root, Reader& rd) {
+// static_polygons: the shapes and limits; simplicity is checked by validateScenario.
+std::vector<Polygon> readPolygons(const Node& ps) {
+  if (!ps.j.is_array()) fail(ps.ptr, "must be an array of polygons [[x, y], ...], not " + typeName(ps.j));
+  if (ps.j.size() > ScenarioLimits::kMaxPolygons)
+    fail(ps.ptr, fmt::format("has more than {} polygons (the limit)", ScenarioLimits::kMaxPolygons));
+  std::vector<Polygon> out;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < ps.j.size(); ++i) {
+    const Node p = ps.at(i);
+    if (!p.j.is_array()) fail(p.ptr, "must be an array of [x, y] vertices, not " + typeName(p.j));
+    if (p.j.size() < 3) fail(p.ptr, fmt::format("must have at least 3 vertices (has {})", p.j.size()));
+    if (p.j.size() > ScenarioLimits::kMaxPolygonVertices)
+      fail(p.ptr, fmt::format("has more than {} vertices (the limit)", ScenarioLimits::kMaxPolygonVertices));
+    total += p.j.size();
+    if (total > ScenarioLimits::kMaxStaticVertices)
+      fail(p.ptr, fmt::format("the polygons have more than {} vertices (the limit)", ScenarioLimits::kMaxStaticVertices));
+    Polygon poly;
+    for (std::size_t k = 0; k < p.j.size(); ++k) poly.vertices.push_back(p.at(k).point(L));
+    out.push_back(std::move(poly));
+  }
+  return out;
+}
+
+Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
   const Node n{root, ""};
   n.object(kRootKeys);
   if (!n.has("format")) fail("/format", "missing; must be \"gaplan-scenario/1\"");
@@ -623,6 +662,22 @@ Scenario readScenario(const json& root, Reader& rd) {
       s.obstacles[i].id = next++;
     }
   }
+  if (n.has("static_map") || n.has("static_polygons")) {
+    auto statics = std::make_shared<StaticMap>();
+    if (n.has("static_map")) {
+      const Node m = n.at("static_map");
+      s.static_map = m.string();
+      if (s.static_map.empty()) fail(m.ptr, "must name a map_server YAML file");
+      const std::filesystem::path mp(s.static_map);
+      const std::string path =
+          mp.is_absolute() ? mp.string() : (std::filesystem::path(std::string(name)).parent_path() / mp).string();
+      LoadedMap map = loadRosMap(path);
+      if (!map.grid) fail(m.ptr, map.error);
+      statics->grid = std::move(*map.grid);
+    }
+    if (n.has("static_polygons")) statics->polygons = readPolygons(n.at("static_polygons"));
+    s.world.statics = std::move(statics);
+  }
   if (n.has("planner")) {
     const Node p = n.at("planner");
     p.object(kPlannerKeys);
@@ -641,9 +696,82 @@ Scenario readScenario(const json& root, Reader& rd) {
   return s;
 }
 
+// "" when the polygon is simple (no two edges meet but neighbours at their shared
+// vertex, no edge of zero length, some area), else why not. n^2 / 2 edge pairs: the
+// vertex limits bound it.
+std::string polygonProblem(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n < 3) return fmt::format("must have at least 3 vertices (has {})", n);
+  double area2 = 0;  // twice the signed area; meaningful once the polygon is simple
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % n];
+    if (a == b) return fmt::format("vertices {} and {} are the same point", i, (i + 1) % n);
+    area2 += cross(a, b);
+  }
+  const auto orient = [](Vec2 a, Vec2 b, Vec2 c) {
+    const double o = cross(b - a, c - a);
+    return (o > 0) - (o < 0);
+  };
+  const auto onSegment = [](Vec2 a, Vec2 b, Vec2 p) {  // p collinear with a-b
+    return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+           p.y <= std::max(a.y, b.y);
+  };
+  const auto meet = [&](Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+    const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    if (o1 != o2 && o3 != o4) return true;
+    return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d)) || (o3 == 0 && onSegment(c, d, a)) ||
+           (o4 == 0 && onSegment(c, d, b));
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    // The next edge shares b: they overlap only when it turns straight back.
+    const Vec2 a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+    if (orient(a, b, c) == 0 && dot(b - a, c - b) < 0)
+      return fmt::format("edges {} and {} fold back on each other", i, (i + 1) % n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % n];
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through vertex 0
+      if (meet(a, b, v[j], v[(j + 1) % n])) return fmt::format("is not simple: edges {} and {} cross or touch", i, j);
+    }
+  }
+  if (area2 == 0) return "has no area";
+  return {};
+}
+
 }  // namespace
 
 std::string validateScenario(const Scenario& s) {
+  if (s.world.statics) {
+    const StaticMap& m = *s.world.statics;
+    for (std::size_t i = 0; i < m.polygons.size(); ++i)
+      if (auto e = polygonProblem(m.polygons[i].vertices); !e.empty())
+        return fmt::format("/static_polygons/{}: {}", i, e);
+    if (!m.grid.empty()) {
+      const OccupancyGrid& g = m.grid;
+      const Vec2 size{g.width * g.resolution, g.height * g.resolution};
+      const Vec2 hi = g.origin + size;
+      const Vec2 ws = s.world.bounds.size();
+      if (!(std::abs(g.origin.x) <= L && std::abs(g.origin.y) <= L && std::abs(hi.x) <= L && std::abs(hi.y) <= L))
+        return fmt::format("/static_map: the map's corners must be within {} of 0", L);
+      if (size.x > MapLimits::kMaxWorldRatio * ws.x || size.y > MapLimits::kMaxWorldRatio * ws.y)
+        return fmt::format("/static_map: the map ({} x {}) is more than {} times the world ({} x {}) on a side; "
+                           "crop it to the world", size.x, size.y, MapLimits::kMaxWorldRatio, ws.x, ws.y);
+      if (hi.x <= s.world.bounds.min.x || hi.y <= s.world.bounds.min.y || g.origin.x >= s.world.bounds.max.x ||
+          g.origin.y >= s.world.bounds.max.y)
+        return fmt::format("/static_map: the map ([{}, {}] to [{}, {}]) does not overlap the world", g.origin.x,
+                           g.origin.y, hi.x, hi.y);
+    }
+    // The robot's disc must start and end clear of the static geometry (touching is
+    // allowed; a point robot must not be on it).
+    const double r = s.robot.radius;
+    for (const auto& [ptr, p] : {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
+      const double d = m.distance(p, r + 1.0);
+      if (d < r || d == 0)
+        return fmt::format("{}: inside static geometry (the robot's disc of radius {} overlaps it; its centre is "
+                           "{:.6g} from it)", ptr, r, d);
+    }
+  }
   const double half_cells = s.robot.sensor_range / s.step();
   if (half_cells > ScenarioLimits::kMaxMapHalfCells)
     return fmt::format("/robot/sensor_range: sensor_range / (max_speed x time_step) is {:.0f}; at most {} "
@@ -663,7 +791,7 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
       out.error = fmt::format("{}: /: not valid JSON: {}", name, io_detail::jsonReason(rd.syntax_error));
       return out;
     }
-    out.scenario = readScenario(rd.root, rd);
+    out.scenario = readScenario(rd.root, rd, name);
     // Parameters are checked when the planner is made; their messages name the file.
     for (auto& p : out.scenario->planner.params) p.origin = fmt::format("{}: {}", name, p.origin);
   } catch (const Bad& b) {
@@ -722,6 +850,21 @@ std::string scenarioToJson(const Scenario& s, int indent) {
     os.push_back(jo);
   }
   j["obstacles"] = os;
+  if (s.world.statics) {
+    const StaticMap& m = *s.world.statics;
+    if (!m.grid.empty() && s.static_map.empty())
+      throw std::invalid_argument("scenarioToJson: a static grid without a file (write it and set static_map)");
+    if (!m.polygons.empty()) {
+      json ps = json::array();
+      for (const auto& p : m.polygons) {
+        json vs = json::array();
+        for (const Vec2 v : p.vertices) vs.push_back({v.x, v.y});
+        ps.push_back(vs);
+      }
+      j["static_polygons"] = ps;
+    }
+  }
+  if (!s.static_map.empty()) j["static_map"] = s.static_map;
   json params = json::object();
   for (const auto& p : s.planner.params)
     std::visit([&](const auto& v) { params[p.key] = v; }, p.value);

@@ -3,7 +3,7 @@
 (STYLE.md: geometry -> world -> costmap -> planning -> ga, baselines -> registry
 -> sim -> suite -> io -> render -> apps; ga and baselines are peers that never
 include each other), only io includes nlohmann, only apps includes CLI11, and the
-umbrella header includes every public header. Usage: check_architecture.py SOURCE_DIR"""
+umbrella header includes every public header; only io includes yaml-cpp and stb. Usage: check_architecture.py SOURCE_DIR"""
 import os
 import re
 import sys
@@ -41,6 +41,8 @@ def main():
                         errors.append(f"{rel}: includes {inc}: module {module} may use only modules before it")
                 if inc.startswith("nlohmann/") and module != "io":
                     errors.append(f"{rel}: includes {inc}: only io knows JSON")
+                if (inc.startswith("yaml-cpp/") or inc.startswith("stb")) and module != "io":
+                    errors.append(f"{rel}: includes {inc}: only io reads YAML and images")
                 if inc.startswith("CLI/"):
                     errors.append(f"{rel}: includes {inc}: only apps parse command lines")
     umbrella = open(os.path.join(root, "include", "gaplan", "gaplan.hpp"), encoding="utf-8").read()

@@ -42,7 +42,7 @@ for name in sorted(os.listdir(a.docs)):
                 src, exe = os.path.join(work, f"example{line}.cpp"), os.path.join(work, f"example{line}")
                 open(src, "w").write(code)
                 libs = [l for l in re.split(r"[;\s]+", a.libs) if l]
-                build = subprocess.run(["c++", "-std=c++20", "-O1", "-I", a.include, src, *libs, "-lfmt", "-o", exe],
+                build = subprocess.run(["c++", "-std=c++20", "-O1", "-I", a.include, src, *libs, "-lfmt", "-lyaml-cpp", "-lstb", "-o", exe],
                                        capture_output=True, text=True)
                 if build.returncode != 0:
                     print(f"FAIL: {name}:{line}: cpp example does not build\n{build.stderr}")

@@ -35,6 +35,12 @@ struct ScenarioLimits {
   static constexpr double kMaxCoordinate = ProblemLimits::kMaxCoordinate;
   static constexpr double kMaxSpeed = ProblemLimits::kMaxSpeed;
   static constexpr double kMaxMapHalfCells = ProblemLimits::kMaxMapHalfCells;  // sensor_range / step
+  // static_polygons: each is checked for self-intersection pair by pair (n^2 / 2
+  // edge pairs), so a polygon has at most 1,000 vertices (0.5 M pairs) and all of
+  // them at most 100,000 (at most 5 x 10^7 pairs, about 0.2 s); they take 10 MB.
+  static constexpr std::size_t kMaxPolygons = 10'000;
+  static constexpr std::size_t kMaxPolygonVertices = 1'000;
+  static constexpr std::size_t kMaxStaticVertices = 100'000;
 };
 
 struct LoadedScenario {
@@ -42,16 +48,21 @@ struct LoadedScenario {
   std::string error;  // "" when loaded; else "NAME: /pointer: message"
 };
 
-// Parses scenario JSON text; `name` is the file name used in messages.
+// Parses scenario JSON text; `name` is the file name used in messages, and its
+// folder is where a relative "static_map" is looked for (map_io.hpp reads it).
 LoadedScenario parseScenario(std::string_view text, std::string_view name);
 // Reads and parses a file (a regular file no larger than kMaxFileBytes).
 LoadedScenario loadScenario(const std::string& path);
 
-// The scenario as JSON text that parseScenario reads back to the same values, bit for bit.
+// The scenario as JSON text that parseScenario reads back to the same values, bit for bit
+// (read from the same folder: "static_map" is written as s.static_map names it). A
+// static grid needs its file: one without s.static_map (a generated one; write it
+// with occupancyPgm and rosMapYaml first) throws std::invalid_argument.
 std::string scenarioToJson(const Scenario& s, int indent = 2);
 
 // Checks a scenario built in code against the same rules as a file ("" when valid,
-// else "/pointer: message").
+// else "/pointer: message"): also the static geometry (simple polygons, a map not far
+// larger than the world, start and goal clear of it by the robot's radius).
 std::string validateScenario(const Scenario& s);
 
 }  // namespace gaplan

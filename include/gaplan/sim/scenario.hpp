@@ -32,6 +32,10 @@ struct PlannerSpec {
 struct Scenario {
   std::string name;
   World world;
+  // The scenario file's "static_map" as written (a map_server YAML, relative to the
+  // scenario file), for writing it back; "" when none. The grid it names is in
+  // world.statics (with the "static_polygons").
+  std::string static_map;
   double time_step = 1.0;  // s per cycle
   int max_steps = 1000;
   RobotSpec robot;

@@ -1,0 +1,2 @@
+image: small.pgm
+resolution: [1

@@ -1,0 +1,6 @@
+image: small.pgm
+resolution: 1
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: 0.3
+free_thresh: 0.7
