@@ -11,7 +11,10 @@
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/render/charts.hpp"
 #include "gaplan/render/tables.hpp"
+#include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
+#include "gaplan/suite/rooms.hpp"
+#include "map_data.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "progress.hpp"
 
@@ -21,6 +24,7 @@ void addBench(CLI::App& app, Action& action) {
   struct Opts {
     std::string suite = "table1";
     std::string data;
+    std::string maps;
     int runs = 30;
     std::uint64_t seed = 1;
     std::string planners = "ga";
@@ -37,8 +41,11 @@ void addBench(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
-  sub->add_option("--suite", o->suite, "Suite: table1 (the paper's) or crowds (ETH/UCY recordings)")
-      ->check(CLI::IsMember({"table1", "crowds"}));
+  sub->add_option("--suite", o->suite,
+                  "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, clutter-dynamic (BARN's "
+                  "cluttered corridors), rooms (a floor plan)")
+      ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms"}));
+  sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
   sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
@@ -75,6 +82,11 @@ void addBench(CLI::App& app, Action& action) {
         LoadedCrowds crowds = loadCrowds(pedestrianDataDir(o->data));
         if (!crowds.error.empty()) throw InputError(crowds.error);
         suite = crowdsSuiteDef(std::move(crowds.recordings), o->seed);
+      } else if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
+        suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
+      } else if (o->suite == "rooms") {
+        RoomsMap rooms = loadRoomsMap(o->maps);
+        suite = roomsSuite(std::move(rooms.map), rooms.path, o->seed);
       } else {
         suite = table1Suite(o->seed, o->rows);
       }

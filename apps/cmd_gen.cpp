@@ -1,16 +1,66 @@
 // gaplan gen: prints a scenario of a suite.
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "crowd_data.hpp"
 #include "gaplan/io/scenario_io.hpp"
+#include "gaplan/io/map_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
+#include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
+#include "gaplan/suite/rooms.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "map_data.hpp"
 
 namespace gaplan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The index of `label` among the suite's row labels (the first row when empty).
+std::size_t rowIndex(const SuiteDef& suite, const std::string& label) {
+  if (label.empty()) return 0;
+  std::string known;
+  for (std::size_t i = 0; i < suite.rows.size(); ++i) {
+    if (suite.rows[i].label == label) return i;
+    known += (i ? ", " : "") + suite.rows[i].label;
+  }
+  throw InputError(fmt::format("--row {}: no such row of suite {} (rows: {})", label, suite.name, known));
+}
+
+// Writes the scenario to `out` ("" : stdout); a generated static grid goes beside it
+// as OUT_STEM.map.yaml and .map.pgm, all committed together.
+void writeScenario(Scenario s, const std::string& out) {
+  const bool grid = s.world.hasStatics() && !s.world.statics->grid.empty() && s.static_map.empty();
+  if (!grid) {
+    const std::string text = scenarioToJson(s) + "\n";
+    if (out.empty()) fmt::print("{}", text);
+    else writeFileAtomically(out, text);
+    return;
+  }
+  if (out.empty())
+    throw InputError(fmt::format("gen: the scenario's static map is written beside it as a map_server map; "
+                                 "give --out FILE.json"));
+  const fs::path o(out);
+  const std::string stem = o.stem().string();
+  const std::string yaml = (o.parent_path() / (stem + ".map.yaml")).string();
+  const std::string pgm = (o.parent_path() / (stem + ".map.pgm")).string();
+  refuseClashes({}, {{"--out", out}, {"--out (map)", yaml}, {"--out (image)", pgm}});
+  AtomicFile fy(yaml), fp(pgm), fj(out);
+  fp.write(occupancyPgm(s.world.statics->grid));
+  fy.write(rosMapYaml(s.world.statics->grid, stem + ".map.pgm"));
+  s.static_map = stem + ".map.yaml";
+  fj.write(scenarioToJson(s) + "\n");
+  fp.commit();
+  fy.commit();
+  fj.commit();
+}
+
+}  // namespace
 
 void addGen(CLI::App& app, Action& action) {
   struct Opts {
@@ -22,11 +72,14 @@ void addGen(CLI::App& app, Action& action) {
     std::string data;   // crowds
     std::string goal_knowledge;  // empty: the suite's (position)
     int max_steps = 0;           // 0: the suite's
+    std::string row;             // clutter, clutter-dynamic, rooms
+    std::string maps;            // rooms
+    std::string out;
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
-  sub->add_option("--suite", o->suite, "Suite name (table1, crowds, scale)")
-      ->check(CLI::IsMember({"table1", "crowds", "scale"}));
+  sub->add_option("--suite", o->suite, "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms)")
+      ->check(CLI::IsMember({"table1", "crowds", "scale", "clutter", "clutter-dynamic", "rooms"}));
   sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
       ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
@@ -35,6 +88,13 @@ void addGen(CLI::App& app, Action& action) {
   sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
+  sub->add_option("--row", o->row,
+                  "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
+                  "default the first");
+  sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
+  sub->add_option("-o,--out", o->out,
+                  "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
+                  "STEM.map.yaml and STEM.map.pgm)");
   sub->add_option("--max-steps", o->max_steps, "Steps before a run counts as failed (0: the suite's)")
       ->check(CLI::Range(0, ScenarioLimits::kMaxSteps));  // what a file may hold
   sub->callback([o, &action] {
@@ -43,15 +103,33 @@ void addGen(CLI::App& app, Action& action) {
         if (o->scene.empty()) throw InputError("gen --suite crowds: give --scene");
         LoadedRecording rec = loadCrowdScene(pedestrianDataDir(o->data), o->scene);
         if (!rec.recording) throw InputError(rec.error);
-        fmt::print("{}\n", scenarioToJson(crowdsRunScenario(*rec.recording, o->run)));
+        writeScenario(crowdsRunScenario(*rec.recording, o->run), o->out);
         return 0;
       }
-      Scenario s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
-                                       : table1Scenario(o->obstacles, o->seed, o->run);
+      Scenario s;
+      if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
+        const SuiteDef suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
+        s = suite.make(rowIndex(suite, o->row), o->run);
+      } else if (o->suite == "rooms") {
+        const RoomsMap rooms = loadRoomsMap(o->maps);
+        // The map named from where the scenario is written (absolute on stdout).
+        std::error_code ec;
+        const fs::path abs = fs::absolute(rooms.path, ec);
+        std::string name = abs.string();
+        if (!o->out.empty()) {
+          const fs::path dir = fs::absolute(fs::path(o->out), ec).parent_path();
+          if (auto rel = fs::relative(abs, dir, ec); !ec && !rel.empty()) name = rel.string();
+        }
+        const SuiteDef suite = roomsSuite(rooms.map, name, o->seed);
+        s = suite.make(rowIndex(suite, o->row), o->run);
+      } else {
+        s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
+                                : table1Scenario(o->obstacles, o->seed, o->run);
+      }
       if (o->goal_knowledge == "bearing") s.robot.goal_knowledge = GoalKnowledge::kBearing;
       if (o->goal_knowledge == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
       if (o->max_steps > 0) s.max_steps = o->max_steps;
-      fmt::print("{}\n", scenarioToJson(s));
+      writeScenario(std::move(s), o->out);
       return 0;
     };
   });

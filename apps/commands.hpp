@@ -14,6 +14,7 @@ void addRun(CLI::App& app, Action& action);
 void addBench(CLI::App& app, Action& action);
 void addMerge(CLI::App& app, Action& action);
 void addImportTracks(CLI::App& app, Action& action);
+void addImportMap(CLI::App& app, Action& action);
 void addPlanners(CLI::App& app, Action& action);
 
 }  // namespace gaplan::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   gaplan::cli::addBench(app, action);
   gaplan::cli::addMerge(app, action);
   gaplan::cli::addImportTracks(app, action);
+  gaplan::cli::addImportMap(app, action);
   gaplan::cli::addPlanners(app, action);
   try {
     app.parse(argc, argv);

@@ -44,6 +44,7 @@ json rowSummaryJson(const RowResult& r) {
   json conv = json::array();
   for (const auto& g : r.convergence()) conv.push_back({g.min, g.mean});
   row["convergence"] = conv;
+  if (r.hasShortest()) row["shortest_steps"] = statJson(r.shortestSteps());
   return row;
 }
 
@@ -262,8 +263,14 @@ std::size_t runsInShard(int runs, int k, int m) {
 }
 
 RunRecord readRun(const Node& n, int runs, int expected_run) {
-  n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
-            "convergence", "plan_ms"});
+  // Runs of a static world also have the shortest path (both keys or neither).
+  const bool shortest = n.j.is_object() && (n.j.contains("shortest_steps") || n.j.contains("shortest_length"));
+  if (shortest)
+    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
+              "convergence", "plan_ms", "shortest_length", "shortest_steps"});
+  else
+    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
+              "convergence", "plan_ms"});
   RunRecord rr;
   rr.run = n.at("run").int32(0, runs - 1);
   if (rr.run != expected_run)
@@ -286,6 +293,10 @@ RunRecord readRun(const Node& n, int runs, int expected_run) {
     fail(ms.ptr, fmt::format("has {} planning cycles, more than the run's {} steps", ms.j.size(), rr.steps));
   rr.plan_ms.reserve(ms.j.size());
   for (std::size_t c = 0; c < ms.j.size(); ++c) rr.plan_ms.push_back(ms.at(c).number(0.0, kBig));
+  if (shortest) {
+    rr.shortest_length = n.at("shortest_length").number(0.0, kBig);
+    rr.shortest_steps = n.at("shortest_steps").int32(0, std::numeric_limits<int>::max());
+  }
   return rr;
 }
 
@@ -339,8 +350,12 @@ const json& atPointer(const json& root, const std::string& base, const std::stri
 }
 
 RowResult readRow(const Node& n, const BenchResult& b) {
-  n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions", "path_length", "plan_ms",
-            "convergence", "per_run"});
+  if (n.j.is_object() && n.j.contains("shortest_steps"))  // static suites
+    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions", "path_length", "plan_ms",
+              "convergence", "per_run", "shortest_steps"});
+  else
+    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions", "path_length", "plan_ms",
+              "convergence", "per_run"});
   RowResult r;
   r.label = n.at("label").string();
   r.obstacles = n.at("obstacles").int32(0, BenchLimits::kMaxObstacles);
@@ -377,8 +392,10 @@ void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
   n.object({"suite", "runs", "seed", "planners", "shard", "version"});
   b.suite = n.at("suite").string();
-  if (b.suite != "table1" && b.suite != "crowds")
-    fail("/suite", fmt::format("must be \"table1\" or \"crowds\", not \"{}\"", printable(b.suite, 60)));
+  if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" && b.suite != "clutter-dynamic" &&
+      b.suite != "rooms")
+    fail("/suite", fmt::format("must be \"table1\", \"crowds\", \"clutter\", \"clutter-dynamic\" or \"rooms\", "
+                               "not \"{}\"", printable(b.suite, 60)));
   b.runs = n.at("runs").int32(1, BenchLimits::kMaxRuns);
   b.seed = n.at("seed").uint64();
   const Node sh = n.at("shard");
@@ -470,15 +487,20 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
         for (const auto& rr : r.runs) {
           json c = json::array();
           for (const auto& g : rr.convergence) c.push_back({g.min, g.mean});
-          runs.push_back({{"run", rr.run},
-                          {"reached", rr.reached},
-                          {"steps", rr.steps},
-                          {"collisions", rr.collisions},
-                          {"collision_steps", rr.collision_steps},
-                          {"path_length", rr.path_length},
-                          {"min_clearance", finiteOrNull(rr.min_clearance)},
-                          {"convergence", c},
-                          {"plan_ms", rr.plan_ms}});
+          json run = {{"run", rr.run},
+                      {"reached", rr.reached},
+                      {"steps", rr.steps},
+                      {"collisions", rr.collisions},
+                      {"collision_steps", rr.collision_steps},
+                      {"path_length", rr.path_length},
+                      {"min_clearance", finiteOrNull(rr.min_clearance)},
+                      {"convergence", c},
+                      {"plan_ms", rr.plan_ms}};
+          if (rr.shortest_steps >= 0) {
+            run["shortest_length"] = rr.shortest_length;
+            run["shortest_steps"] = rr.shortest_steps;
+          }
+          runs.push_back(run);
         }
         row["per_run"] = runs;
       }

@@ -1,5 +1,7 @@
 #include "gaplan/render/tables.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "gaplan/suite/table1.hpp"
@@ -29,6 +31,16 @@ std::string benchTableText(const BenchResult& b) {
     for (const auto& r : kPaperTable1)
       out += fmt::format("{:<14} {:>7.2f} | {} | {} | {:>7} | {:>8} {:>8}\n", r.obstacles, table1Density(r.obstacles),
                          statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
+  }
+  // Static suites: the reference every planner's steps are measured by.
+  if (!b.planners.empty()) {
+    const auto& rows = b.planners.front().rows;
+    if (std::any_of(rows.begin(), rows.end(), [](const RowResult& r) { return r.hasShortest(); })) {
+      block("shortest collision-free path (the robot's disc on a fine grid, no moving obstacles)");
+      for (const auto& r : rows)
+        out += fmt::format("{:<14} {:>7.2f} | {} | {:^31} | {:>7} | {:>8} {:>8}\n", r.label, r.density,
+                           statText(r.shortestSteps(), 1), "-", "-", "-", "-");
+    }
   }
   for (const auto& p : b.planners) {
     block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));

@@ -12,6 +12,7 @@
 
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/harness.hpp"
+#include "gaplan/suite/shortest_path.hpp"
 #include "gaplan/suite/table1.hpp"
 #include "gaplan/version.hpp"
 
@@ -56,6 +57,17 @@ Stat RowResult::collisions() const {
 }
 Stat RowResult::pathLength() const {
   return statBy(runs, [](const RunRecord& r) { return r.path_length; });
+}
+bool RowResult::hasShortest() const {
+  for (const auto& r : runs)
+    if (r.shortest_steps >= 0) return true;
+  return false;
+}
+Stat RowResult::shortestSteps() const {
+  std::vector<double> v;
+  for (const auto& r : runs)
+    if (r.shortest_steps >= 0) v.push_back(r.shortest_steps);
+  return statOf(v);
 }
 Timing RowResult::planMs() const {
   std::vector<double> all;
@@ -252,6 +264,14 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
         rec.min_clearance = res.min_clearance;
         rec.plan_ms = res.plan_ms;
         rec.convergence = res.convergence;
+        if (s.world.hasStatics()) {
+          // The reference the static suites are measured by; the same for every planner.
+          const ShortestPath sp = shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
+          if (sp.found) {
+            rec.shortest_length = sp.length;
+            rec.shortest_steps = stepsAlong(sp.length, s.step(), s.goalTolerance());
+          }
+        }
         if (opt.on_run_done) opt.on_run_done();
       } catch (const std::exception& e) {
         // An exception must not escape a thread (that terminates the process).

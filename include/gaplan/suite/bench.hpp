@@ -23,6 +23,11 @@ struct RunRecord {
   double min_clearance = 0.0;  // infinity when no obstacle came in range
   std::vector<double> plan_ms;  // every planning cycle
   std::vector<GenerationStats> convergence;  // per generation, averaged over the run's cycles
+  // Worlds with static geometry: the shortest collision-free path of the robot's disc
+  // (suite/shortest_path.hpp), its length in world units and the steps it takes
+  // (stepsAlong); -1 when the world has none, or no path.
+  double shortest_length = -1.0;
+  int shortest_steps = -1;
 };
 
 struct Stat {
@@ -40,6 +45,9 @@ struct RowResult {
   Stat steps() const;
   Stat collisions() const;
   Stat pathLength() const;
+  // Over the runs that have a shortest path (hasShortest(): any).
+  bool hasShortest() const;
+  Stat shortestSteps() const;
   Timing planMs() const;
   // Per generation: the mean over the row's runs of each run's per-cycle average.
   std::vector<GenerationStats> convergence() const;
