@@ -43,6 +43,9 @@ void addMovingDiscs(Scenario& s, const MovingDiscSpec& spec, Rng& rng) {
     o.velocity = {speed * std::cos(heading), speed * std::sin(heading)};
     s.obstacles.push_back(o);
   }
+  // They bounce off the static geometry over the run, as a loaded scenario's do
+  // (io applies the same when it reads one back).
+  bounceOffStatics(s.obstacles, s.world, (s.max_steps + 1.0) * s.time_step);
 }
 
 }  // namespace gaplan

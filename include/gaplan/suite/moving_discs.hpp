@@ -22,7 +22,8 @@ struct MovingDiscSpec {
   int max_draws = 100000;
 };
 
-// Appends spec.count constant-velocity discs (ids after the largest there).
+// Appends spec.count constant-velocity discs (ids after the largest there), bouncing
+// off the static geometry (bounceOffStatics over the scenario's max_steps: set it first).
 void addMovingDiscs(Scenario& s, const MovingDiscSpec& spec, Rng& rng);
 
 }  // namespace gaplan
