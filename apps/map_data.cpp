@@ -25,8 +25,13 @@ RoomsMap loadRoomsMap(const std::string& given) {
     if (auto exe = fs::read_symlink("/proc/self/exe", ec); !ec) starts.push_back(exe.parent_path());
     for (auto p : starts) {
       p = fs::weakly_canonical(p, ec);
-      for (; !ec && path.empty(); p = p.parent_path()) {
-        if (fs::is_regular_file(p / "data" / "maps" / "rooms.yaml", ec)) path = (p / "data" / "maps" / "rooms.yaml").string();
+      if (ec) continue;
+      for (;; p = p.parent_path()) {
+        std::error_code missing;  // set for every folder without the file
+        if (fs::is_regular_file(p / "data" / "maps" / "rooms.yaml", missing)) {
+          path = (p / "data" / "maps" / "rooms.yaml").string();
+          break;
+        }
         if (p == p.parent_path()) break;
       }
       if (!path.empty()) break;

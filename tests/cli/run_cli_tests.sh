@@ -83,4 +83,26 @@ print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'
   "$g" merge "$tmp/missing.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
   check "merge of a missing file: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err"'
 fi
+# Static maps (issue 15): import-map, the static suites' files, shortest paths in bench.
+maps="$(cd "$data/../.." && pwd)/data/maps"
+"$g" import-map "$maps/rooms.yaml" --png "$tmp/rooms.png" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "import-map prints the size and the shares" '[ $rc -eq 0 ] && grep -qx "size: 400 x 240 cells, 20 x 12 m, resolution 0.05 m" "$tmp/out" && grep -q "^cells: free [0-9]* ([0-9.]* %), occupied" "$tmp/out"'
+check "import-map writes a PNG" '[ "$(head -c 4 "$tmp/rooms.png" | tail -c 3)" = "PNG" ]'
+"$g" import-map "$data/bad/maps/thresholds.yaml" --png "$tmp/bad.png" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "import-map of a bad map: exit 2, one line, no picture" '[ $rc -eq 2 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ] && grep -q "^error: .*thresholds.yaml: free_thresh: must be <= occupied_thresh" "$tmp/err" && [ ! -e "$tmp/bad.png" ] && [ ! -s "$tmp/out" ]'
+"$g" gen --suite clutter --row fill25 --run 2 --out "$tmp/c1.json"
+"$g" gen --suite clutter --row fill25 --run 2 --out "$tmp/c2.json"
+check "gen clutter writes the map beside the scenario" 'grep -q "\"static_map\": \"c1.map.yaml\"" "$tmp/c1.json" && [ -s "$tmp/c1.map.pgm" ] && grep -q "image: c1.map.pgm" "$tmp/c1.map.yaml"'
+check "gen clutter: same seed, same bytes" 'cmp -s "$tmp/c1.map.pgm" "$tmp/c2.map.pgm" && [ "$(sed s/c1/c2/ "$tmp/c1.json")" = "$(cat "$tmp/c2.json")" ]'
+"$g" run "$tmp/c1.json" --planner straight --json > "$tmp/out"; rc=$?
+check "a generated clutter world runs" '[ $rc -eq 0 ] && grep -q "\"reached\"" "$tmp/out"'
+"$g" gen --suite clutter > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "gen clutter without --out: exit 2" '[ $rc -eq 2 ] && grep -q "give --out FILE.json" "$tmp/err" && [ ! -s "$tmp/out" ]'
+"$g" gen --suite rooms --row 12 --run 1 --maps "$maps" --out "$tmp/r.json"
+"$g" run "$tmp/r.json" --planner straight --json > "$tmp/out"; rc=$?
+check "gen rooms names the map relative to the scenario, and it runs" '[ $rc -eq 0 ] && grep -q "\"static_map\": \"[^/]*/.*rooms.yaml\"" "$tmp/r.json"'
+"$g" bench --suite clutter --runs 1 --planner straight --quiet --json "$tmp/cb.json" > "$tmp/out"
+check "bench clutter has the shortest path" 'grep -q "^shortest collision-free path" "$tmp/out" && grep -q "\"shortest_steps\"" "$tmp/cb.json"'
+"$g" merge "$tmp/cb.json" > "$tmp/out"; rc=$?
+check "a clutter bench merges" '[ $rc -eq 0 ] && grep -q "\"shortest_length\"" "$tmp/out"'
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }
