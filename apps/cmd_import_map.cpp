@@ -49,7 +49,7 @@ void addImportMap(CLI::App& app, Action& action) {
         const int scale = std::clamp(800 / std::max(g.width, g.height), 1, 16);
         out->write(mapPicturePng(m, scale));
         out->commit();
-        text += fmt::format("picture: {} ({} pixels a cell)\n", o->png, scale);
+        text += fmt::format("picture: {} ({} pixel{} a cell side)\n", o->png, scale, scale == 1 ? "" : "s");
       }
       fmt::print("{}", text);
       return 0;
