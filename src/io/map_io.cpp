@@ -171,8 +171,9 @@ PgmHeader readPgmHeader(const std::string& file, const std::string& t) {
   return h;
 }
 
-// P2 (ASCII) is not read by stb; P5 of maxval 255 or 65535 is, and other maxvals
-// are scaled to 0..255 as SDL_image (map_server's loader) scales them.
+// PGM is read here: stb reads no P2 (ASCII) and leaves maxvals below 255 unscaled.
+// Values are scaled to 0..255 (rounded) as SDL_image, map_server's loader, scales
+// them; 16-bit samples are big-endian, as the format says.
 Pixels readPgm(const std::string& file, const std::string& t) {
   const PgmHeader h = readPgmHeader(file, t);
   Pixels px{static_cast<int>(h.width), static_cast<int>(h.height), 1, {}};

@@ -2,6 +2,7 @@
 // modes, the row flip, the origin, PNG channels, and every refusal by its message.
 
 #include <gtest/gtest.h>
+#include <stb_image.h>
 #include <stb_image_write.h>
 #include <unistd.h>
 
@@ -134,6 +135,35 @@ TEST(MapIo, BinaryPgmAndOtherMaxvals) {
   EXPECT_EQ(r.fr, 1);
   EXPECT_EQ(r.occ, 1);
   EXPECT_EQ(r.unk, 1);
+}
+
+TEST(MapIo, SixteenBitPgm) {
+  TempDir d;
+  // maxval 65535, big-endian: 65535 -> 255 (free), 0 -> 0 (occupied), 32768 -> 128 (p 0.498, unknown).
+  const std::string pgm = std::string("P5\n3 1\n65535\n") + "\xff\xff" + std::string(2, '\0') + "\x80" + '\0';
+  const Row r = loadRow(d, pgm, yaml(kDefaults));
+  EXPECT_EQ(r.occupied, (std::vector<std::uint8_t>{0, 1, 1}));
+  EXPECT_EQ(r.unk, 1);
+}
+
+TEST(MapIo, PictureShowsTheThreeStatesTopRowFirst) {
+  TempDir d;
+  // Image rows (top first): 0 254 / 205 254: occupied, free / unknown, free.
+  d.write("m.pgm", "P2\n2 2\n255\n0 254\n205 254\n");
+  const LoadedMap m = loadRosMap(d.write("m.yaml", yaml(kDefaults)), true);
+  ASSERT_TRUE(m.grid) << m.error;
+  const std::string png = mapPicturePng(m, 3);
+  int w = 0, h = 0, c = 0;
+  unsigned char* px = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()),
+                                            static_cast<int>(png.size()), &w, &h, &c, 1);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 6);
+  EXPECT_EQ(h, 6);
+  EXPECT_EQ(px[0], 0);            // top left: occupied
+  EXPECT_EQ(px[2 * 6 + 5], 255);  // top right, its last pixel row: free
+  EXPECT_EQ(px[3 * 6 + 0], 160);  // bottom left: unknown
+  EXPECT_EQ(px[5 * 6 + 5], 255);
+  stbi_image_free(px);
 }
 
 TEST(MapIo, PngChannelsAveragedAsMapServer) {
