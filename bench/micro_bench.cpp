@@ -1,5 +1,6 @@
-// Micro-benchmarks: the local map, one GA generation, one whole planning cycle,
-// at the paper's three densities.
+// Micro-benchmarks: the local map, the initial population, one GA generation from a
+// fresh population, a whole planning cycle along a drive (fresh map and population,
+// warm start), at the paper's three densities.
 
 #include <benchmark/benchmark.h>
 
@@ -37,24 +38,92 @@ void BM_LocalMap(benchmark::State& state) {
 }
 BENCHMARK(BM_LocalMap)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
 
+// The initial population alone (step 2), on a freshly built map.
+void BM_GaInitialise(benchmark::State& state) {
+  Fixture f(static_cast<int>(state.range(0)));
+  GaPlanner ga;
+  for (auto _ : state) {
+    ga.initialise(f.pr);
+    benchmark::DoNotOptimize(ga.population().data());
+  }
+}
+BENCHMARK(BM_GaInitialise)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// One generation from a fresh population (the first generation, where the search has
+// the most to do; re-running a converged population measured only its no-ops). The
+// initial population is built outside the timing.
 void BM_GaGeneration(benchmark::State& state) {
   Fixture f(static_cast<int>(state.range(0)));
   GaPlanner ga;
-  ga.initialise(f.pr);
-  for (auto _ : state) benchmark::DoNotOptimize(ga.generation());
+  for (auto _ : state) {
+    state.PauseTiming();
+    ga.initialise(f.pr);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(ga.generation());
+  }
 }
 BENCHMARK(BM_GaGeneration)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
 
-void BM_PlanningCycle(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)));
-  GaPlanner ga;
-  Plan plan;
-  for (auto _ : state) {
-    ga.plan(f.pr, plan);
-    benchmark::DoNotOptimize(plan.path.data());
+// A real planning cycle: the robot drives along y = 50 through a table1 world whose
+// obstacles move on (constant velocity, no bounces: a benchmark needs no physics), so
+// every cycle builds a fresh map and population and warm-starts from the cycle before,
+// as in a run. Cycles go round a list of 40 such problems.
+struct Drive {
+  Scenario s;
+  std::vector<std::vector<ObservedObstacle>> visible;
+  std::vector<PlanningProblem> problems;
+  explicit Drive(int n) : s(table1Scenario(n, 1, 0)) {
+    constexpr int kCycles = 40;
+    visible.resize(kCycles);
+    for (int k = 0; k < kCycles; ++k) {
+      const Vec2 robot{30.0 + k, 50.0};
+      for (const auto& o : s.obstacles) {
+        const Vec2 p = o.position + o.velocity * (k * s.time_step);
+        if (distance(p, robot) <= s.robot.sensor_range + o.radius) visible[k].push_back({o.id, p, o.velocity, o.radius});
+      }
+      PlanningProblem pr;
+      pr.robot = robot;
+      pr.robot_radius = s.robot.radius;
+      pr.max_speed = s.robot.max_speed;
+      pr.time_step = s.time_step;
+      pr.sensor_range = s.robot.sensor_range;
+      pr.time = k * s.time_step;
+      pr.bounds = s.world.bounds;
+      pr.goal.position = s.robot.goal;
+      pr.obstacles = visible[k];
+      problems.push_back(pr);
+    }
   }
+};
+
+void runCycles(benchmark::State& state, GaParams params) {
+  Drive d(static_cast<int>(state.range(0)));
+  GaPlanner ga(params, 1);
+  Plan plan;
+  std::size_t k = 0;
+  long generations = 0, cycles = 0;
+  for (auto _ : state) {
+    if (k == 0) ga.reset(1);  // each lap starts a run afresh
+    ga.plan(d.problems[k], plan);
+    benchmark::DoNotOptimize(plan.path.data());
+    generations += ga.generationsRun();
+    ++cycles;
+    k = (k + 1) % d.problems.size();
+  }
+  state.counters["generations"] = static_cast<double>(generations) / static_cast<double>(cycles);
 }
+
+void BM_PlanningCycle(benchmark::State& state) { runCycles(state, GaParams{}); }
 BENCHMARK(BM_PlanningCycle)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// The same cycle with evolution off (generations = 0): map, initial population,
+// smoothing and the safety filter; the difference to the above is the search.
+void BM_PlanningCycleNoEvolution(benchmark::State& state) {
+  GaParams p;
+  p.generations = 0;
+  runCycles(state, p);
+}
+BENCHMARK(BM_PlanningCycleNoEvolution)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 // A whole 89-step crossing in a world of N obstacles at density 0.04: the cost
 // must follow what the robot sees, not N (the spatial index).

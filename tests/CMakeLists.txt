@@ -6,6 +6,10 @@ target_link_libraries(gaplan_tests PRIVATE gaplan::gaplan GTest::gtest GTest::gt
 target_compile_definitions(gaplan_tests PRIVATE GAPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                            GAPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(gaplan_tests DISCOVERY_TIMEOUT 60)
+# The GA's no-allocation contract: a replaced operator new, so a binary of its own.
+add_executable(gaplan_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/ga_allocation.cpp)
+target_link_libraries(gaplan_alloc_tests PRIVATE gaplan::gaplan GTest::gtest GTest::gtest_main)
+gtest_discover_tests(gaplan_alloc_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: bad input, determinism, the documented examples.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:gaplan_cli>

@@ -27,7 +27,7 @@ Cell LocalMap::toCell(Vec2 p) const {
 
 int LocalMap::layerAt(double arc_cells) const {
   if (layers_ == 1) return 0;
-  return clampToInt(std::round(arc_cells * steps_per_cell_), 0, layers_ - 1);
+  return clampToInt(roundHalfAway(arc_cells * steps_per_cell_), 0, layers_ - 1);
 }
 
 void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
@@ -168,10 +168,39 @@ void LocalMap::updateBestEnd() {
 
 void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth) {
   const Vec2 q = (centre - origin_) / res_;
+  const double rc = (radius + robot_radius_) / res_ + p_.inflation + growth;
+  const int lo = half_ - window_[layer], hi = half_ + window_[layer];
+  float* plane = cost_.data() + static_cast<std::size_t>(layer) * size_ * size_;
+  if (p_.gauss_height <= 0.0) {
+    // No Gaussian (the default): only the disc's cells change, so loop over its rows'
+    // spans instead of the 3-sigma box (4x fewer cells at table1's sizes, and no exp).
+    // Each span is widened by a cell and every cell still passes the exact test below,
+    // so rounding in the span's sqrt cannot change which cells are inside.
+    const float inside = static_cast<float>(p_.obstacle_cost + p_.gauss_height);
+    const double r2_lo = rc * rc * (1.0 - 1e-12), r2_hi = rc * rc * (1.0 + 1e-12);
+    const int y0 = clampToInt(std::floor(q.y - rc), lo, hi + 1);
+    const int y1 = clampToInt(std::ceil(q.y + rc), lo - 1, hi);
+    for (int y = y0; y <= y1; ++y) {
+      const double dy = y - q.y;
+      const double h2 = rc * rc - dy * dy;
+      if (h2 < 0.0) continue;
+      const double h = std::sqrt(h2);
+      const int x0 = clampToInt(std::floor(q.x - h) - 1.0, lo, hi + 1);
+      const int x1 = clampToInt(std::ceil(q.x + h) + 1.0, lo - 1, hi);
+      float* row = plane + static_cast<std::size_t>(y) * size_;
+      for (int x = x0; x <= x1; ++x) {
+        // The test is the box loop's (hypot < rc); squared distances settle every cell
+        // but those within 1e-12 of the edge, which go through hypot as before.
+        const double dx = x - q.x, d2 = dx * dx + dy * dy;
+        const bool in = d2 < r2_lo || (d2 <= r2_hi && norm(Vec2{dx, dy}) < rc);
+        if (in) row[x] += inside;
+      }
+    }
+    return;
+  }
   const Vec2 vc = velocity * (dt_ / res_);  // cells per step
   const double speed = norm(vc);
   const Vec2 dir = speed > 1e-12 ? vc / speed : Vec2{1.0, 0.0};
-  const double rc = (radius + robot_radius_) / res_ + p_.inflation + growth;
   const double sig = p_.gauss_sigma;
   const double sig_ahead = p_.gauss_sigma + p_.gauss_lookahead * speed;
   // The Gaussian is cut at 3 sigma: a rectangle in the obstacle's frame, from 3 sigma
@@ -186,7 +215,6 @@ void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius,
       bh = {std::max(bh.x, c.x), std::max(bh.y, c.y)};
     }
   }
-  const int lo = half_ - window_[layer], hi = half_ + window_[layer];
   const int x0 = clampToInt(std::floor(bl.x), lo, hi + 1);
   const int x1 = clampToInt(std::ceil(bh.x), lo - 1, hi);
   const int y0 = clampToInt(std::floor(bl.y), lo, hi + 1);
@@ -194,7 +222,6 @@ void LocalMap::addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius,
   if (x0 > x1 || y0 > y1) return;
   const double inv_side = 1.0 / (2.0 * sig * sig);
   const double inv_ahead = 1.0 / (2.0 * sig_ahead * sig_ahead);
-  float* plane = cost_.data() + static_cast<std::size_t>(layer) * size_ * size_;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const Vec2 d{x - q.x, y - q.y};

@@ -15,6 +15,10 @@ const ParamTable<GaParams> kTable{
               "N, paths in the population; cost O(N) per generation"),
   intParam<G>("generations", [](G& p) -> int& { return p.generations; }, 0, 10000, "",
               "t, generations per planning cycle; cost linear"),
+  intParam<G>("stall_generations", [](G& p) -> int& { return p.stall_generations; }, 0, 10000, "",
+              "stop once the best path has not improved for this many generations; 0: never early"),
+  numberParam<G>("budget_ms", [](G& p) -> double& { return p.budget_ms; }, 0, 1e6, "ms",
+                 "time budget per planning cycle (0: none, only the caller's deadline); makes runs machine-dependent"),
   intParam<G>("elite", [](G& p) -> int& { return p.elite; }, 1, 1000, "",
               "n, how many of the best paths may be chosen as parent A; at most population"),
   intParam<G>("max_iter", [](G& p) -> int& { return p.max_iter; }, 1, 10000, "",
@@ -27,6 +31,10 @@ const ParamTable<GaParams> kTable{
                  "share of initial paths aimed at the best end cell"),
   numberParam<G>("control_spread", [](G& p) -> double& { return p.control_spread; }, 0, 1, "",
                  "initial control points lie within this share of the half map around the chord's midpoint"),
+  boolParam<G>("seed_chord", [](G& p) -> bool& { return p.seed_chord; },
+               "the initial population holds the straight chord to the best end cell"),
+  intParam<G>("side_seeds", [](G& p) -> int& { return p.side_seeds; }, 0, 1000, "",
+              "initial paths to the best end bent to alternating sides of the chord (diversity)"),
   intParam<G>("max_wait", [](G& p) -> int& { return p.max_wait; }, 0, 20, "steps",
               "a path may start with up to this many steps of waiting (space-time fitness only)"),
   numberParam<G>("wait_mutation", [](G& p) -> double& { return p.wait_mutation; }, 0, 1, "",
@@ -104,6 +112,9 @@ GaParams GaParams::paper() {
   p.warm_start = false;
   p.smooth_lookahead = 0;
   p.safety_filter = false;
+  // The paper runs all t generations from a random 3-point population.
+  p.stall_generations = 0;
+  p.side_seeds = 0;
   return p;
 }
 

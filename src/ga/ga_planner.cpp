@@ -1,6 +1,7 @@
 #include "gaplan/ga/ga_planner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cmath>
 
@@ -14,12 +15,14 @@ namespace gaplan {
 Need gaNeed(const GaParams& p, const ProblemShape& s) {
   const MapShape m = mapShape(p.map, s.step(), s.sensor_range);
   const double plane = static_cast<double>(m.size) * m.size;
-  // Map: the layers, walls-and-Path and end costs (floats), the stamps (two ints).
-  const double map_bytes = plane * 4.0 * (m.layers + 2) + plane * 8.0;
-  // Paths of at most 6 S cells (8 bytes each): the population, two children and five
-  // scratch buffers, the runners-up; per cell a prefix cost and arc (16 bytes).
+  // Map: the layers, walls-and-Path and end costs (floats); the stamps: two ints per
+  // cell, two ints and a byte per 2 x 2 block (diagonal crossings).
+  const double map_bytes = plane * 4.0 * (m.layers + 2) + plane * 17.0;
+  // Paths of at most 6 S cells (8 bytes each): the population, two children, five
+  // scratch buffers and the cut list (two per cell), the runners-up; per cell a prefix
+  // cost and arc (16 bytes).
   const double cells = 6.0 * m.size + 8;
-  const double path_bytes = cells * 8.0 * (p.population + 7 + p.warm_start_paths) + cells * 16.0;
+  const double path_bytes = cells * 8.0 * (p.population + 8 + p.warm_start_paths) + cells * 16.0;
   // The plan: waits, then the smoothed path (at most 6 S cells, a diagonal each) at one
   // point a step, cut at kMaxGaPlanPoints.
   Need need;
@@ -71,10 +74,17 @@ void GaPlanner::ensureBuffers() {
   scratch_.reserve(cap);
   polyline_.reserve(cap);
   previous_.reserve(cap);
-  cuts_.reserve(cap);
+  prefix_cost_.reserve(cap);
+  prefix_arc_.reserve(cap);
+  // Cuts: at most one per cell of b and one per move of b.
+  cuts_.reserve(2 * cap);
   order_.resize(params_.population);
-  stamp_.assign(static_cast<std::size_t>(s) * s, 0);
-  stamp_index_.assign(static_cast<std::size_t>(s) * s, 0);
+  const std::size_t plane = static_cast<std::size_t>(s) * s;
+  stamp_.assign(plane, 0);
+  stamp_index_.assign(plane, 0);
+  diag_stamp_.assign(plane, 0);
+  diag_index_.assign(plane, 0);
+  diag_kind_.assign(plane, 0);
   stamp_id_ = 0;
 }
 
@@ -84,11 +94,16 @@ Vec2 GaPlanner::clampToMap(Vec2 p) const {
 }
 
 void GaPlanner::randomPath(Cell end, std::vector<Cell>& out) {
-  out.clear();
   const Cell start = map_.centre();
   const double spread = params_.control_spread * (map_.size() / 2);
   const Vec2 mid{(start.x + end.x) * 0.5, (start.y + end.y) * 0.5};
-  const Vec2 ctrl = clampToMap(mid + Vec2{rng_.uniform(-spread, spread), rng_.uniform(-spread, spread)});
+  curvePath(end, mid + Vec2{rng_.uniform(-spread, spread), rng_.uniform(-spread, spread)}, out);
+}
+
+void GaPlanner::curvePath(Cell end, Vec2 control, std::vector<Cell>& out) {
+  out.clear();
+  const Cell start = map_.centre();
+  const Vec2 ctrl = clampToMap(control);
   if (!appendBezier(start, ctrl, end, out, maxLength())) {
     out.clear();
     out.push_back(start);
@@ -97,12 +112,18 @@ void GaPlanner::randomPath(Cell end, std::vector<Cell>& out) {
   removeLoops(out);
 }
 
-void GaPlanner::removeLoops(std::vector<Cell>& path) {
+int GaPlanner::nextStamp() {
+  // Stamps instead of clearing S x S flags per path: a new id marks a new path.
   if (stamp_id_ == INT_MAX) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(diag_stamp_.begin(), diag_stamp_.end(), 0);
     stamp_id_ = 0;
   }
-  const int id = ++stamp_id_;
+  return ++stamp_id_;
+}
+
+void GaPlanner::removeLoops(std::vector<Cell>& path) {
+  const int id = nextStamp();
   const int s = map_.size();
   std::size_t w = 0;
   for (std::size_t r = 0; r < path.size(); ++r) {
@@ -123,54 +144,137 @@ void GaPlanner::removeLoops(std::vector<Cell>& path) {
   path.resize(w);
 }
 
-void GaPlanner::markCells(const std::vector<Cell>& a) {
-  if (stamp_id_ == INT_MAX) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    stamp_id_ = 0;
+namespace {
+// FNV-1a over the cells and the wait: duplicates are found by hash, then compared.
+std::uint64_t pathHash(const std::vector<Cell>& cells, int delay) {
+  std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint32_t>(delay);
+  for (const Cell c : cells) {
+    h = (h ^ (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32 |
+              static_cast<std::uint32_t>(c.y))) *
+        1099511628211ull;
   }
-  const int id = ++stamp_id_;
+  return h;
+}
+}  // namespace
+
+bool GaPlanner::isDuplicate(const std::vector<Cell>& cells, int delay, std::uint64_t hash, int skip,
+                            int filled) const {
+  const int n = filled >= 0 ? filled : static_cast<int>(pop_.size());
+  for (int i = 0; i < n; ++i) {
+    if (i == skip) continue;
+    const Individual& o = pop_[i];
+    if (o.hash == hash && o.delay == delay && o.cells == cells) return true;
+  }
+  return false;
+}
+
+void GaPlanner::setPath(int i, const std::vector<Cell>& cells, int delay) {
+  Individual& ind = pop_[static_cast<std::size_t>(i)];
+  ind.cells.assign(cells.begin(), cells.end());
+  ind.delay = delay;
+  ind.cost = map_.pathCost(ind.cells, delay);
+  ind.hash = pathHash(ind.cells, delay);
+  ind.used = false;
+  ind.taboo_until = -1;
+}
+
+void GaPlanner::markPath(const std::vector<Cell>& a) {
+  // Stamps a's cells (with their index) and its diagonal moves (with their block's
+  // diagonal), so that each partner is checked in one pass over its own cells.
+  marked_ = nextStamp();
+  const int id = marked_;
   const int s = map_.size();
-  // The shared start cell never counts as an intersection.
-  for (std::size_t k = 1; k < a.size(); ++k) {
+  const std::size_t la = a.size();
+  for (std::size_t k = 1; k < la; ++k) {  // the shared start is never a cut
     const std::size_t idx = static_cast<std::size_t>(a[k].y) * s + a[k].x;
     if (stamp_[idx] != id) {
       stamp_[idx] = id;
       stamp_index_[idx] = static_cast<int>(k);
     }
   }
+  for (std::size_t k = 0; k + 1 < la; ++k) {
+    const Cell u = a[k], v = a[k + 1];
+    if (u.x == v.x || u.y == v.y) continue;
+    const std::size_t blk = static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x);
+    diag_stamp_[blk] = id;
+    diag_index_[blk] = static_cast<int>(k);
+    diag_kind_[blk] = static_cast<signed char>((v.x - u.x) == (v.y - u.y) ? 1 : -1);
+  }
 }
 
-bool GaPlanner::intersects(const std::vector<Cell>& a, const std::vector<Cell>& b) {
-  (void)a;  // marked by the caller
+bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, bool first_only) {
+  cuts_.clear();
+  const std::size_t la = a.size(), lb = b.size();
+  if (la < 2 || lb < 2) return false;
+  // The shared prefix (p cells) and suffix (q cells): cutting at index i == j < p gives
+  // back the parents (a[0..i] == b[0..j]); so does cutting where the remainders agree
+  // (la - i == lb - j and i >= la - q). Every other cut gives two new paths.
+  std::size_t p = 0;
+  while (p < la && p < lb && a[p] == b[p]) ++p;
+  if (p == la && p == lb) return false;  // the same path
+  std::size_t q = 0;
+  while (q < la && q < lb && a[la - 1 - q] == b[lb - 1 - q]) ++q;
+  const int id = marked_;
   const int s = map_.size();
-  for (std::size_t k = 1; k < b.size(); ++k) {
-    if (stamp_[static_cast<std::size_t>(b[k].y) * s + b[k].x] == stamp_id_) return true;
+  const std::size_t cap = maxLength();
+  auto consider = [&](std::size_t i, std::size_t j) {
+    if (i == j && i < p) return false;
+    if (la - i == lb - j && i + q >= la) return false;
+    // Children a[0..i] + b[j+1..] and b[0..j] + a[i+1..] must fit the cap.
+    if (i + 1 + (lb - j - 1) > cap || j + 1 + (la - i - 1) > cap) return false;
+    cuts_.push_back({static_cast<int>(i), static_cast<int>(j)});
+    return true;
+  };
+  for (std::size_t j = 0; j < lb; ++j) {
+    const Cell u = b[j];
+    if (j >= 1) {
+      const std::size_t idx = static_cast<std::size_t>(u.y) * s + u.x;
+      if (stamp_[idx] == id && consider(static_cast<std::size_t>(stamp_index_[idx]), j) && first_only) return true;
+    }
+    if (j + 1 < lb) {
+      const Cell v = b[j + 1];
+      if (u.x == v.x || u.y == v.y) continue;
+      const std::size_t blk = static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x);
+      const int kind = (v.x - u.x) == (v.y - u.y) ? 1 : -1;
+      // The same diagonal shares both cells (a cell cut); the other one crosses it.
+      if (diag_stamp_[blk] == id && diag_kind_[blk] == -kind &&
+          consider(static_cast<std::size_t>(diag_index_[blk]), j) && first_only)
+        return true;
+    }
   }
-  return false;
+  return !cuts_.empty();
+}
+
+const std::vector<GaPlanner::Cut>& GaPlanner::cutPoints(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+  markPath(a);
+  findCuts(a, b, false);
+  return cuts_;
 }
 
 bool GaPlanner::crossover(const std::vector<Cell>& a, const std::vector<Cell>& b,
                           std::vector<Cell>& c1, std::vector<Cell>& c2) {
-  markCells(a);
-  const int s = map_.size();
-  cuts_.clear();
-  for (std::size_t j = 1; j < b.size(); ++j) {
-    const std::size_t idx = static_cast<std::size_t>(b[j].y) * s + b[j].x;
-    if (stamp_[idx] == stamp_id_) cuts_.emplace_back(stamp_index_[idx], static_cast<int>(j));
+  cutPoints(a, b);
+  return crossAtCuts(a, b, c1, c2);
+}
+
+bool GaPlanner::crossAtCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
+                            std::vector<Cell>& c2) {
+  // Removing a loop can turn a child back into a parent (its tail revisits the other
+  // parent's shared prefix): such a cut is dropped and another one drawn.
+  while (!cuts_.empty()) {
+    const std::size_t pick = rng_.below(cuts_.size());
+    const auto [i, j] = cuts_[pick];
+    c1.assign(a.begin(), a.begin() + i + 1);
+    c1.insert(c1.end(), b.begin() + j + 1, b.end());
+    c2.assign(b.begin(), b.begin() + j + 1);
+    c2.insert(c2.end(), a.begin() + i + 1, a.end());
+    removeLoops(c1);
+    removeLoops(c2);
+    if (c1 != a && c1 != b && c2 != a && c2 != b) return true;
+    cuts_[pick] = cuts_.back();
+    cuts_.pop_back();
   }
-  if (cuts_.empty()) return false;
-  const auto [i, j] = cuts_[rng_.below(cuts_.size())];
-  const std::size_t la = a.size(), lb = b.size();
-  if (static_cast<std::size_t>(i) + 1 + (lb - j - 1) > maxLength() ||
-      static_cast<std::size_t>(j) + 1 + (la - i - 1) > maxLength())
-    return false;
-  c1.assign(a.begin(), a.begin() + i + 1);
-  c1.insert(c1.end(), b.begin() + j + 1, b.end());
-  c2.assign(b.begin(), b.begin() + j + 1);
-  c2.insert(c2.end(), a.begin() + i + 1, a.end());
-  removeLoops(c1);
-  removeLoops(c2);
-  return true;
+  return false;
 }
 
 bool GaPlanner::mutate(const std::vector<Cell>& in, std::vector<Cell>& out) {
@@ -243,36 +347,62 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();
   const int border = map_.borderCount();
+  const int n = params_.population;
   int filled = 0;
-  for (auto& ind : pop_) ind.delay = 0;
+  // Keeps path `filled` when it is new; a copy would only crowd out a different path.
+  auto admit = [&](int delay) {
+    Individual& ind = pop_[filled];
+    ind.delay = delay;
+    ind.hash = pathHash(ind.cells, delay);
+    if (isDuplicate(ind.cells, delay, ind.hash, -1, filled)) return false;
+    ++filled;
+    return true;
+  };
   if (params_.warm_start && seedFrom(previous_, pop_[0].cells)) {
-    pop_[0].delay = std::max(0, previous_delay_ - 1);
-    filled = 1;
-    for (int m = 0; m < 3 && filled < params_.population; ++m) {
-      if (mutate(pop_[0].cells, pop_[filled].cells)) pop_[filled++].delay = mutateDelay(pop_[0].delay);
+    admit(std::max(0, previous_delay_ - 1));
+    for (int m = 0; m < 3 && filled < n; ++m) {
+      if (mutate(pop_[0].cells, pop_[filled].cells)) admit(mutateDelay(pop_[0].delay));
     }
-    for (int r = 0; r < runners_up_count_ && filled < params_.population; ++r) {
-      if (seedFrom(runners_up_[r], pop_[filled].cells))
-        pop_[filled++].delay = std::max(0, runners_up_delay_[r] - 1);
+    for (int r = 0; r < runners_up_count_ && filled < n; ++r) {
+      if (seedFrom(runners_up_[r], pop_[filled].cells)) admit(std::max(0, runners_up_delay_[r] - 1));
     }
   }
-  if (filled < params_.population) {
+  const Cell centre = map_.centre(), goal_end = map_.bestEnd();
+  if (filled < n && params_.seed_chord) {
     // The straight chord to the best end cell: the degenerate 3-point curve, so the
     // obvious answer is always in the population.
-    auto& cells = pop_[filled++].cells;
+    auto& cells = pop_[filled].cells;
     cells.clear();
-    cells.push_back(map_.centre());
-    appendLine(map_.centre(), map_.bestEnd(), cells);
+    cells.push_back(centre);
+    appendLine(centre, goal_end, cells);
+    admit(0);
   }
-  for (int i = filled; i < params_.population; ++i) {
-    Cell end;
-    if (rng_.uniform() < params_.goal_bias) {
-      end = map_.bestEnd();
-    } else {
-      end = map_.borderCell(rng_.belowInt(border));
+  // Both ways around the chord: control points on alternating sides of it, evenly
+  // spaced out to the random paths' spread (the middle of a quadratic Bezier moves half
+  // as far as its control point).
+  const Vec2 mid{(centre.x + goal_end.x) * 0.5, (centre.y + goal_end.y) * 0.5};
+  const Vec2 chord{double(goal_end.x - centre.x), double(goal_end.y - centre.y)};
+  const double chord_len = norm(chord);
+  const Vec2 side = chord_len > 0 ? Vec2{-chord.y / chord_len, chord.x / chord_len} : Vec2{0.0, 1.0};
+  const double spread = params_.control_spread * (map_.size() / 2);
+  const int pairs = (params_.side_seeds + 1) / 2;
+  for (int k = 0; k < params_.side_seeds && filled < n; ++k) {
+    const double offset = spread * (k / 2 + 1) / pairs * (k % 2 == 0 ? 1.0 : -1.0);
+    curvePath(goal_end, mid + side * (2.0 * offset), pop_[filled].cells);
+    admit(0);
+  }
+  // The rest: random 3-point curves, to the best end or to any border cell. A copy of
+  // a path already drawn is drawn again, a few times at most.
+  int retries = 0;
+  while (filled < n) {
+    const Cell end = rng_.uniform() < params_.goal_bias ? goal_end : map_.borderCell(rng_.belowInt(border));
+    randomPath(end, pop_[filled].cells);
+    int delay = 0;
+    if (params_.max_wait > 0 && rng_.uniform() < 0.3) delay = rng_.belowInt(params_.max_wait + 1);
+    if (!admit(delay) && ++retries > 2 * n) {
+      pop_[filled].hash = pathHash(pop_[filled].cells, delay);
+      ++filled;  // a tiny map may not hold N different paths
     }
-    randomPath(end, pop_[i].cells);
-    if (params_.max_wait > 0 && rng_.uniform() < 0.3) pop_[i].delay = rng_.belowInt(params_.max_wait + 1);
   }
   for (auto& ind : pop_) {
     ind.cost = map_.pathCost(ind.cells, ind.delay);
@@ -300,104 +430,143 @@ GenerationStats statsOf(const std::vector<GaPlanner::Individual>& pop) {
 }
 }  // namespace
 
-GenerationStats GaPlanner::generation() {
-  const int n = params_.population;
+void GaPlanner::beginGeneration() {
+  // Step 4: every path unused and not taboo; the costs are kept up to date as paths
+  // change, so they need no recomputing here.
   for (auto& ind : pop_) {
     ind.used = false;
     ind.taboo_until = -1;
   }
-  auto available = [&](const Individual& ind, int it) { return !ind.used && ind.taboo_until <= it; };
+  const int n = params_.population;
+  for (int i = 0; i < n; ++i) order_[i] = i;
+}
+
+GaPlanner::Step GaPlanner::select(int it) {
+  const int n = params_.population;
+  Step step;
+  auto available = [&](const Individual& ind) { return !ind.used && ind.taboo_until <= it; };
   auto before = [&](int x, int y) {
     return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
   };
-  for (int i = 0; i < n; ++i) order_[i] = i;
-  std::sort(order_.begin(), order_.end(), before);
-  for (int it = 0; it < params_.max_iter; ++it) {
-    // Each iteration changes at most three paths, so the order is nearly sorted:
-    // insertion sort restores it in about linear time.
-    for (int i = 1; i < n; ++i) {
-      const int v = order_[i];
-      int j = i - 1;
-      for (; j >= 0 && before(v, order_[j]); --j) order_[j + 1] = order_[j];
-      order_[j + 1] = v;
+  // Each selection changes at most three paths, so the order is nearly sorted:
+  // insertion sort restores it in about linear time.
+  for (int i = 1; i < n; ++i) {
+    const int v = order_[i];
+    int j = i - 1;
+    for (; j >= 0 && before(v, order_[j]); --j) order_[j + 1] = order_[j];
+    order_[j + 1] = v;
+  }
+  // 5.1: the best unused path among the n best, and its best unused partner: the
+  // cheapest that crosses it somewhere a cut gives two new paths.
+  int a = -1;
+  for (int r = 0; r < params_.elite; ++r) {
+    if (available(pop_[order_[r]])) {
+      a = order_[r];
+      break;
     }
-    // 5.1: the best unused path among the n best, and its best unused partner.
-    int a = -1;
-    for (int r = 0; r < params_.elite; ++r) {
-      if (available(pop_[order_[r]], it)) {
-        a = order_[r];
-        break;
-      }
-    }
-    if (a < 0) break;
-    Individual& A = pop_[a];
-    markCells(A.cells);
-    int b = -1;
-    for (int r = 0; r < n; ++r) {
-      const int c = order_[r];
-      if (c != a && available(pop_[c], it) && intersects(A.cells, pop_[c].cells)) {
-        b = c;
-        break;
-      }
-    }
-    A.used = true;
-    if (b < 0) {
-      // 5.3: mutate A; the mutant replaces it only when better.
-      if (mutate(A.cells, mutant_)) {
-        const int delay = mutateDelay(A.delay);
-        const double c = map_.pathCost(mutant_, delay);
-        if (c < A.cost) {
+  }
+  if (a < 0) return step;
+  Individual& A = pop_[a];
+  int b = -1;
+  markPath(A.cells);
+  for (int r = 0; r < n && b < 0; ++r) {
+    const int c = order_[r];
+    if (c != a && available(pop_[c]) && findCuts(A.cells, pop_[c].cells, true)) b = c;
+  }
+  A.used = true;
+  step.a = a;
+  if (b < 0) {
+    // 5.3: mutate A; the mutant replaces it only when better (and new).
+    step.kind = Step::kMutation;
+    if (mutate(A.cells, mutant_)) {
+      const int delay = mutateDelay(A.delay);
+      const double c = map_.pathCost(mutant_, delay);
+      if (c < A.cost) {
+        const std::uint64_t h = pathHash(mutant_, delay);
+        if (!isDuplicate(mutant_, delay, h, a)) {
           A.cells.swap(mutant_);
           A.delay = delay;
           A.cost = c;
+          A.hash = h;
           A.used = false;
+          step.inserted = 1;
         }
       }
-      continue;
     }
-    // 5.4: crossover, then mutation of each child; keep the 3 best of the four.
-    Individual& B = pop_[b];
-    B.used = true;
-    if (!crossover(A.cells, B.cells, child_[0], child_[1])) continue;
-    double cc[2];
-    int cd[2] = {A.delay, B.delay};  // a child waits like the parent it starts with
-    for (int q = 0; q < 2; ++q) {
-      if (mutate(child_[q], mutant_)) child_[q].swap(mutant_);
-      cd[q] = mutateDelay(cd[q]);
-      cc[q] = map_.pathCost(child_[q], cd[q]);
-    }
-    int w = -1;
-    for (int i = 0; i < n; ++i) {
-      if (i == a || i == b) continue;
-      if (w < 0 || pop_[i].cost > pop_[w].cost) w = i;
-    }
-    // The one of the four left out: the worse child, unless a parent is worse still.
-    const int worse_child = cc[1] > cc[0] ? 1 : 0;
-    const double parent_worst = std::max(A.cost, B.cost);
-    auto take = [&](Individual& slot, int q) {
-      slot.cells.swap(child_[q]);
-      slot.cost = cc[q];
-      slot.delay = cd[q];
-      slot.used = false;
-      slot.taboo_until = -1;
-    };
-    auto keepParent = [&](Individual& p) {
-      p.used = false;
-      p.taboo_until = it + 1 + params_.taboo;
-    };
-    if (cc[worse_child] >= parent_worst) {
-      // Both parents survive with the better child, which overwrites the worst path.
-      keepParent(A);
-      keepParent(B);
+    return step;
+  }
+  // 5.4: crossover, then mutation of each child; keep the 3 best of the four.
+  Individual& B = pop_[b];
+  B.used = true;
+  step.b = b;
+  step.kind = Step::kCrossover;
+  auto keepParent = [&](Individual& p) {
+    p.used = false;
+    p.taboo_until = it + 1 + params_.taboo;
+  };
+  findCuts(A.cells, B.cells, false);  // A is still marked: every cut, to draw one
+  if (!crossAtCuts(A.cells, B.cells, child_[0], child_[1])) {
+    // Every cut gave back a parent after removing loops: both are free again.
+    step.kind = Step::kNoCut;
+    A.used = B.used = false;
+    return step;
+  }
+  double cc[2];
+  int cd[2] = {A.delay, B.delay};  // a child waits like the parent it starts with
+  std::uint64_t ch[2];
+  for (int q = 0; q < 2; ++q) {
+    if (mutate(child_[q], mutant_)) child_[q].swap(mutant_);
+    cd[q] = mutateDelay(cd[q]);
+    ch[q] = pathHash(child_[q], cd[q]);
+    // A child that is already in the population (a parent included) is no new path:
+    // it counts as worse than anything, so it is never kept.
+    const bool copy = isDuplicate(child_[q], cd[q], ch[q]) ||
+                      (q == 1 && ch[1] == ch[0] && cd[1] == cd[0] && child_[1] == child_[0]);
+    cc[q] = copy ? INFINITY : map_.pathCost(child_[q], cd[q]);
+  }
+  int w = -1;
+  for (int i = 0; i < n; ++i) {
+    if (i == a || i == b) continue;
+    if (w < 0 || before(w, i)) w = i;
+  }
+  auto take = [&](Individual& slot, int q) {
+    slot.cells.swap(child_[q]);
+    slot.cost = cc[q];
+    slot.delay = cd[q];
+    slot.hash = ch[q];
+    slot.used = false;
+    slot.taboo_until = -1;
+    ++step.inserted;
+  };
+  // The one of the four left out: the worse child, unless a parent is worse still.
+  const int worse_child = cc[1] > cc[0] ? 1 : 0;
+  const double parent_worst = std::max(A.cost, B.cost);
+  if (cc[worse_child] >= parent_worst) {
+    // Both parents survive with the better child, which overwrites the worst path.
+    keepParent(A);
+    keepParent(B);
+    if (std::isfinite(cc[1 - worse_child]) && w >= 0) {
       take(pop_[w], 1 - worse_child);
-    } else {
-      // The worse parent gives way to one child; the other child overwrites the worst.
-      Individual& loser = A.cost >= B.cost ? A : B;
-      Individual& keeper = A.cost >= B.cost ? B : A;
-      keepParent(keeper);
-      take(loser, 0);
-      take(pop_[w], 1);
+      step.replaced = w;
     }
+  } else {
+    // The worse parent gives way to one child; the other child overwrites the worst.
+    Individual& loser = A.cost >= B.cost ? A : B;
+    Individual& keeper = A.cost >= B.cost ? B : A;
+    keepParent(keeper);
+    take(loser, worse_child);
+    if (w >= 0) {
+      take(pop_[w], 1 - worse_child);
+      step.replaced = w;
+    }
+  }
+  return step;
+}
+
+GenerationStats GaPlanner::generation() {
+  beginGeneration();
+  for (int it = 0; it < params_.max_iter; ++it) {
+    if (select(it).kind == Step::kStop) break;
   }
   return statsOf(pop_);
 }
@@ -457,9 +626,40 @@ void GaPlanner::buildPolyline(const Individual& b, const PlanningProblem& proble
 
 bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) {
   out.clear();
+  // The GA's own budget, when it has one, ends the cycle too; whichever comes first.
+  Deadline until = deadline;
+  if (params_.budget_ms > 0) {
+    const auto own = Deadline::Clock::now() +
+                     std::chrono::nanoseconds(static_cast<long long>(params_.budget_ms * 1e6));
+    if (!deadline.limited() || own < deadline.time()) until = Deadline::at(own);
+  }
   initialise(problem);
+  // The caller's plan is sized once for the longest plan of this map (a path of at most
+  // maxLength() cells, a diagonal each, after the waits), so later cycles reuse it.
+  out.history.reserve(static_cast<std::size_t>(params_.generations) + 1);
+  const double longest = params_.max_wait + maxLength() * 1.5 * map_.resolution() / problem.step() + 4;
+  out.path.reserve(static_cast<std::size_t>(std::min(static_cast<double>(kMaxGaPlanPoints), longest)));
   out.history.push_back(statsOf(pop_));
-  for (int g = 0; g < params_.generations && !deadline.passed(); ++g) out.history.push_back(generation());
+  generations_run_ = 0;
+  int stalled = 0;
+  bool converged = false;
+  for (int g = 0; g < params_.generations && !until.passed(); ++g) {
+    const double before = out.history.back().min;
+    out.history.push_back(generation());
+    ++generations_run_;
+    // The minimum never rises (the best path is never overwritten), so "not lower"
+    // means "no better path found".
+    stalled = out.history.back().min < before ? 0 : stalled + 1;
+    if (params_.stall_generations > 0 && stalled >= params_.stall_generations) {
+      converged = true;
+      break;
+    }
+  }
+  // After a stall the population is taken as final: the generations skipped repeat its
+  // last statistics, so the convergence figure averages every cycle at every generation
+  // (a deadline's cut stays visible: the history then ends where the GA stopped).
+  if (converged)
+    while (static_cast<int>(out.history.size()) < params_.generations + 1) out.history.push_back(out.history.back());
   const Individual& b = best();
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits

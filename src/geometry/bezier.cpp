@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaplan/geometry/numeric.hpp"
+
 namespace gaplan {
 namespace {
 
-Cell roundCell(Vec2 p) {
-  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
-}
+// Halves away from zero, as std::lround (roundHalfAway is exact and inline).
+int roundInt(double v) { return static_cast<int>(roundHalfAway(v)); }
+
+Cell roundCell(Vec2 p) { return {roundInt(p.x), roundInt(p.y)}; }
 
 Vec2 toVec(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
 
@@ -33,8 +36,7 @@ void appendLine(Cell from, Cell to, std::vector<Cell>& out) {
     // Rounding the exact line at each of n evenly spaced steps moves at most one
     // cell per axis per step, so the run is 8-connected.
     const double s = static_cast<double>(i) / n;
-    out.push_back({from.x + static_cast<int>(std::lround(dx * s)),
-                   from.y + static_cast<int>(std::lround(dy * s))});
+    out.push_back({from.x + roundInt(dx * s), from.y + roundInt(dy * s)});
   }
 }
 
@@ -57,8 +59,7 @@ bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size
       const int n = std::max(std::abs(dx), std::abs(dy));
       for (int k = 1; k < n; ++k) {
         const double s = static_cast<double>(k) / n;
-        const Cell mid{last.x + static_cast<int>(std::lround(dx * s)),
-                       last.y + static_cast<int>(std::lround(dy * s))};
+        const Cell mid{last.x + roundInt(dx * s), last.y + roundInt(dy * s)};
         if (!pushCell(mid, out, floor_index, max_size)) return false;
       }
     }

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "gaplan/geometry/bezier.hpp"
+#include "gaplan/geometry/numeric.hpp"
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/geometry/sweep.hpp"
 
@@ -111,6 +115,32 @@ TEST(Rng, SameSeedSameStreamAndUniformInRange) {
     EXPECT_LT(a.below(7), 7u);
     b.below(7);
   }
+}
+
+}  // namespace
+}  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+TEST(Numeric, RoundHalfAwayIsStdRound) {
+  // Every half and its two neighbouring doubles, out to 2^53 and beyond, and
+  // the special values: the inline version must agree with libm bit for bit.
+  std::vector<double> v{0.0, -0.0, 0.49999999999999994, -0.49999999999999994, 4503599627370495.5,
+                        4503599627370497.0, 1e300, -1e300, INFINITY, -INFINITY};
+  for (double h = 0.5; h < 1e7; h = h * 1.37 + 1.0) {
+    const double half = std::floor(h) + 0.5;
+    for (const double x : {half, std::nextafter(half, 0.0), std::nextafter(half, 1e9)}) {
+      v.push_back(x);
+      v.push_back(-x);
+    }
+  }
+  for (const double x : v) {
+    const double got = roundHalfAway(x), want = std::round(x);
+    EXPECT_EQ(got, want) << x;
+    EXPECT_EQ(std::signbit(got), std::signbit(want)) << x;
+  }
+  EXPECT_TRUE(std::isnan(roundHalfAway(NAN)));
 }
 
 }  // namespace

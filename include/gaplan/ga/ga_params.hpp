@@ -14,8 +14,15 @@ struct GaParams {
   CostMapParams map;
   // N, paths in the population. Cost O(N) per generation.
   int population = 40;
-  // t, generations per planning cycle. Cost linear.
+  // t, generations per planning cycle, at most. Cost linear. 0 turns evolution off
+  // (the initial population's best is returned).
   int generations = 25;
+  // Anytime: stop once the best path has not improved for this many generations in a
+  // row (0: never stop early). Deterministic, unlike a time budget.
+  int stall_generations = 3;
+  // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
+  // Deadline still applies). A budget makes runs depend on the machine's speed.
+  double budget_ms = 0.0;
   // n, how many of the best paths may be chosen as A.
   int elite = 10;
   // MAX_ITER, selections (step 5.1) per generation. Cost linear.
@@ -30,6 +37,13 @@ struct GaParams {
   // Initial control points lie within this share of the half map around the chord's
   // midpoint.
   double control_spread = 0.6;
+  // Whether the initial population holds the straight chord to the best end cell (the
+  // degenerate 3-point curve). The paper does not say; ga-paper measures both.
+  bool seed_chord = true;
+  // Diversity: this many initial paths to the best end cell bend to alternating sides
+  // of the chord, by evenly spaced offsets up to control_spread of the half map, so
+  // the population holds both ways around what lies on the chord.
+  int side_seeds = 8;
   // Waiting: a path may start after up to this many steps of waiting in place.
   // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
   int max_wait = 3;

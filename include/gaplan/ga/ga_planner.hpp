@@ -3,6 +3,7 @@
 // population of 3-point Bezier paths from the robot to the map's border, evolved
 // by crossover where two paths intersect, Bezier mutation and taboo.
 
+#include <cstdint>
 #include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
@@ -44,18 +45,44 @@ class GaPlanner final : public Planner {
     double cost = 0.0;
     bool used = false;
     int taboo_until = -1;  // taboo while the iteration counter is below this
+    std::uint64_t hash = 0;  // of cells and delay: duplicates are found by it first
+  };
+  // A place where two paths may be cut and their tails swapped: after a[i] and after
+  // b[j], where a[i] == b[j] (a shared cell) or where the moves a[i] -> a[i+1] and
+  // b[j] -> b[j+1] are the two diagonals of one 2 x 2 block (they cross between cells).
+  struct Cut {
+    int i = 0, j = 0;
+  };
+  // What one selection (step 5.1 and its 5.3 or 5.4) did.
+  struct Step {
+    enum Kind { kStop, kMutation, kCrossover, kNoCut } kind = kStop;  // kStop: no A left
+    int a = -1, b = -1;    // the parents' population indices
+    int replaced = -1;     // crossover: the worst path that a child overwrote (-1: none)
+    int inserted = 0;      // new paths that entered the population
   };
   // Builds the map and the initial population (steps 1 and 2).
   void initialise(const PlanningProblem& problem);
   // One generation (steps 4 and 5); returns its min and mean cost.
   GenerationStats generation();
+  // Step 4, then step 5 one selection at a time (`iteration` counts from 0 within the
+  // generation; generation() is beginGeneration() and MAX_ITER of these).
+  void beginGeneration();
+  Step select(int iteration);
   const std::vector<Individual>& population() const { return pop_; }
   const Individual& best() const;
-  // Crossover at a random common cell other than the start; false when none.
+  // Replaces path i of the population (tests build populations by hand); scores it.
+  void setPath(int i, const std::vector<Cell>& cells, int delay = 0);
+  // The cut points of a and b that give two new paths: not inside their shared prefix
+  // or suffix (a cut there returns copies of the parents) and within the length cap.
+  const std::vector<Cut>& cutPoints(const std::vector<Cell>& a, const std::vector<Cell>& b);
+  // Crossover at a random cut point; false when there is none, or when every cut's
+  // children (after removing loops) equal a parent.
   bool crossover(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
                  std::vector<Cell>& c2);
   // Bezier mutation of a middle gene; false when the path is too short.
   bool mutate(const std::vector<Cell>& in, std::vector<Cell>& out);
+  // Generations run by the last plan() (it stops early at the deadline or a stall).
+  int generationsRun() const { return generations_run_; }
 
  private:
   void ensureBuffers();
@@ -64,13 +91,23 @@ class GaPlanner final : public Planner {
   double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
   int mutateDelay(int delay);
   void randomPath(Cell end, std::vector<Cell>& out);
+  void curvePath(Cell end, Vec2 ctrl, std::vector<Cell>& out);
   // The cells of a path of the previous cycle (world points), continued from the
   // robot's new position to the border.
   bool seedFrom(const std::vector<Vec2>& previous, std::vector<Cell>& out);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
-  bool intersects(const std::vector<Cell>& a, const std::vector<Cell>& b);
-  void markCells(const std::vector<Cell>& a);
+  int nextStamp();
+  // Cut points against the last path marked: markPath(a), then findCuts(a, b) for each
+  // partner b (first_only: stop at the first, to know that one exists).
+  void markPath(const std::vector<Cell>& a);
+  bool findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, bool first_only);
+  bool crossAtCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
+                   std::vector<Cell>& c2);
+  // True when (cells, delay) with this hash is already path of the population other
+  // than `skip` (and, below `filled`, only the first `filled` paths count).
+  bool isDuplicate(const std::vector<Cell>& cells, int delay, std::uint64_t hash, int skip = -1,
+                   int filled = -1) const;
   std::size_t maxLength() const { return static_cast<std::size_t>(6 * map_.size()); }
   Vec2 clampToMap(Vec2 p) const;
 
@@ -82,10 +119,15 @@ class GaPlanner final : public Planner {
   std::vector<Cell> child_[2], mutant_, scratch_;
   std::vector<Vec2> polyline_;
   std::vector<double> prefix_cost_, prefix_arc_;  // along the best path, for smoothing
-  std::vector<std::pair<int, int>> cuts_;
-  std::vector<int> stamp_, stamp_index_;
+  std::vector<Cut> cuts_;
+  // Per cell: the stamp of the last marked path through it and its index there; per
+  // 2 x 2 block (by its low corner), the same for a diagonal move across it, and which
+  // diagonal (+1: low-left to high-right, -1: the other).
+  std::vector<int> stamp_, stamp_index_, diag_stamp_, diag_index_;
+  std::vector<signed char> diag_kind_;
   int stamp_id_ = 0;
-  int iteration_ = 0;
+  int marked_ = 0;  // the stamp of the path markPath marked last
+  int generations_run_ = 0;
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
   int previous_delay_ = 0;

@@ -22,10 +22,21 @@ inline int cellIndex(double v) {
   return clampToInt(std::floor(v), -kFar, kFar);
 }
 
+// std::round(v) (halves away from zero) without the libm call the hot loops paid for
+// (the GA rasterises a few thousand points a cycle): truncation is an exact cast below
+// 2^52, and v minus it is exact, so the result equals std::round for every double.
+inline double roundHalfAway(double v) {
+  if (!(std::fabs(v) < 4.5e15)) return std::round(v);  // already whole, or NaN
+  const double t = static_cast<double>(static_cast<long long>(v));
+  const double f = v - t;
+  // copysign: -0.3 rounds to -0.0, as in libm (the cast gave +0.0).
+  return std::copysign(f >= 0.5 ? t + 1.0 : (f <= -0.5 ? t - 1.0 : t), v);
+}
+
 // The nearest cell (halves away from zero, as std::lround), held as cellIndex is.
 inline int cellRound(double v) {
   constexpr int kFar = 1 << 28;
-  return clampToInt(std::round(v), -kFar, kFar);
+  return clampToInt(roundHalfAway(v), -kFar, kFar);
 }
 
 }  // namespace gaplan

@@ -1,0 +1,89 @@
+// The GA's planning loop allocates nothing once its buffers are sized: a replaced
+// global operator new counts every allocation while steady-state cycles run. Its own
+// executable, so the counting operator new touches no other test.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "gaplan/ga/ga_planner.hpp"
+#include "gaplan/suite/table1.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace gaplan {
+namespace {
+
+// A drive along y = 50 through table1 at 200 obstacles, the obstacles moving on:
+// each cycle a new map, population and warm start, as in a run.
+std::vector<PlanningProblem> drive(const Scenario& s, std::vector<std::vector<ObservedObstacle>>& seen, int cycles) {
+  seen.assign(static_cast<std::size_t>(cycles), {});
+  std::vector<PlanningProblem> out;
+  for (int k = 0; k < cycles; ++k) {
+    PlanningProblem pr;
+    pr.robot = {20.0 + k, 50.0};
+    pr.time = k;
+    pr.bounds = s.world.bounds;
+    pr.goal.position = s.robot.goal;
+    for (const auto& o : s.obstacles) {
+      const Vec2 p = o.position + o.velocity * double(k);
+      if (distance(p, pr.robot) <= pr.sensor_range + o.radius) seen[k].push_back({o.id, p, o.velocity, o.radius});
+    }
+    pr.obstacles = seen[k];
+    out.push_back(pr);
+  }
+  return out;
+}
+
+long allocationsOver(GaPlanner& ga, const std::vector<PlanningProblem>& problems, int warm) {
+  Plan plan;
+  // Warm-up: the first cycles size every buffer (map, population, plan, runners-up).
+  for (int k = 0; k < warm; ++k) ga.plan(problems[k], plan);
+  g_allocations = 0;
+  g_counting = true;
+  for (std::size_t k = warm; k < problems.size(); ++k) ga.plan(problems[k], plan);
+  g_counting = false;
+  return g_allocations.load();
+}
+
+TEST(GaAllocation, NoneInSteadyStateCycles) {
+  const Scenario s = table1Scenario(200, 2026, 3);
+  std::vector<std::vector<ObservedObstacle>> seen;
+  const auto problems = drive(s, seen, 50);
+  GaPlanner ga(GaParams{}, 1);
+  EXPECT_EQ(allocationsOver(ga, problems, 10), 0);
+  // The counter does count: one vector of a new size is one allocation.
+  g_allocations = 0;
+  g_counting = true;
+  std::vector<int> v(100);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 1);
+  (void)v;
+}
+
+TEST(GaAllocation, NoneWithThePapersSettings) {
+  const Scenario s = table1Scenario(80, 7, 1);
+  std::vector<std::vector<ObservedObstacle>> seen;
+  const auto problems = drive(s, seen, 40);
+  GaPlanner ga(GaParams::paper(), 1);
+  EXPECT_EQ(allocationsOver(ga, problems, 10), 0);
+}
+
+}  // namespace
+}  // namespace gaplan
