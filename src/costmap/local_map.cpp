@@ -25,11 +25,6 @@ Cell LocalMap::toCell(Vec2 p) const {
   return {cellRound(q.x), cellRound(q.y)};
 }
 
-int LocalMap::layerAt(double arc_cells) const {
-  if (layers_ == 1) return 0;
-  return clampToInt(roundHalfAway(arc_cells * steps_per_cell_), 0, layers_ - 1);
-}
-
 void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params) {
   p_ = params;
   const double step = pr.step();
@@ -250,12 +245,31 @@ double LocalMap::pathCost(const std::vector<Cell>& path, int delay) const {
   for (int w = 1; w <= delay; ++w) total += p_.step_cost + cost(layerAt(w / steps_per_cell_), start);
   double arc = delay / steps_per_cell_;
   const std::size_t n = path.size();
-  for (std::size_t k = 1; k < n; ++k) {
+  const int last = layers_ - 1;
+  const bool has_goal = goal_cell_.has_value();
+  const Cell goal = goal_cell_.value_or(Cell{-1, -1});
+  std::size_t k = 1;
+  // While the path is inside the layered horizon, each cell's layer follows its arc;
+  // once the arc reaches the last layer it stays there (the arc only grows), so the
+  // rest reads one plane with no layer arithmetic. Same sums in the same order.
+  for (; k < n; ++k) {
     const Cell a = path[k - 1], c = path[k];
     const double d = (a.x != c.x && a.y != c.y) ? kSqrt2 : 1.0;
     arc += d;
-    total += p_.step_cost * d + cost(layerAt(arc), c);
-    if (goal_cell_ && c == *goal_cell_) return total;
+    const int layer = layerAt(arc);
+    total += p_.step_cost * d + cost(layer, c);
+    if (has_goal && c == goal) return total;
+    if (layer == last) {
+      ++k;
+      break;
+    }
+  }
+  const float* plane = cost_.data() + static_cast<std::size_t>(last) * size_ * size_;
+  for (; k < n; ++k) {
+    const Cell a = path[k - 1], c = path[k];
+    const double d = (a.x != c.x && a.y != c.y) ? kSqrt2 : 1.0;
+    total += p_.step_cost * d + plane[static_cast<std::size_t>(c.y) * size_ + c.x];
+    if (has_goal && c == goal) return total;
   }
   return total + endCost(path[n - 1]);
 }

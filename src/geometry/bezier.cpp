@@ -47,8 +47,14 @@ bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size
   }
   const std::size_t floor_index = out.size() - 1;  // cells before this are fixed
   const Vec2 a = toVec(p0), c = toVec(p2);
-  const double len = distance(a, ctrl) + distance(ctrl, c);
-  const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * len)));
+  // B'(s) = 2 (1 - s) (ctrl - p0) + 2 s (p2 - ctrl), so along each axis the curve moves
+  // at most 2 max(|ctrl - p0|, |p2 - ctrl|) over s in [0, 1]: with that many samples
+  // consecutive samples are at most one cell apart on each axis, so their rounded cells
+  // are 8-neighbours or equal (twice the control polygon's length sampled the GA's
+  // curves two to three times as densely, for the same cells after corner dropping).
+  const double reach = std::max({std::fabs(ctrl.x - a.x), std::fabs(ctrl.y - a.y), std::fabs(c.x - ctrl.x),
+                                 std::fabs(c.y - ctrl.y)});
+  const int samples = std::max(1, static_cast<int>(std::ceil(std::min(2.0 * reach, 1e9))));
   Cell last = p0;
   for (int i = 1; i <= samples; ++i) {
     const Cell cell = (i == samples) ? p2 : roundCell(bezierPoint(a, ctrl, c, double(i) / samples));

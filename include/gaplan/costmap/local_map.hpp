@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/geometry/numeric.hpp"
 #include "gaplan/geometry/vec2.hpp"
 #include "gaplan/world/observation.hpp"
 
@@ -66,7 +67,11 @@ class LocalMap {
   int layerWindow(int layer) const { return window_[static_cast<std::size_t>(layer)]; }
 
   // The layer a path cell falls in, from the path length up to it (in cells).
-  int layerAt(double arc_cells) const;
+  // Inline: pathCost and the GA's smoothing call it for every path cell.
+  int layerAt(double arc_cells) const {
+    if (layers_ == 1) return 0;
+    return clampToInt(roundHalfAway(arc_cells * steps_per_cell_), 0, layers_ - 1);
+  }
 
   // The fitness of a path (cells from the centre) that starts after waiting `delay`
   // steps in the centre: the sum of the map over its cells after the start, each at
