@@ -25,6 +25,19 @@ abl=ga,ga:fitness=paper,ga:warm_start=false,ga:warm_start_paths=0,ga:max_wait=0,
 abl=$abl,ga:warm_start=false:max_wait=0:smooth_lookahead=0:safety_filter=false,ga-paper
 $g bench --suite table1 --runs 30 --seed 2026 --planner $abl --jobs 2 --quiet > "$out/ablation-table1.txt"
 $g bench --suite crowds --runs 30 --planner $abl --jobs 2 --quiet > "$out/ablation-crowds.txt"
+# Search matters: the GA against its own initial population (generations=0 turns
+# evolution off), on the report seeds and the crowds; and the convergence figure.
+for s in 2026 31337; do
+  $g bench --suite table1 --runs 30 --seed $s --planner ga,ga:generations=0 --jobs 2 --quiet \
+    --json "$out/search-table1-seed$s.json" > "$out/search-table1-seed$s.txt"
+done
+$g bench --suite crowds --runs 30 --planner ga,ga:generations=0 --jobs 2 --quiet --json "$out/search-crowds.json" \
+  > "$out/search-crowds.txt"
+$g bench --suite table1 --runs 30 --seed 2026 --rows 200 --planner ga --jobs 2 --quiet \
+  --convergence --convergence-svg "$out/figure2-ga-200.svg" > "$out/convergence-ga-200.txt"
+# ga-paper: every reading the paper leaves open (picked on seed 1, checked on 2026).
+scripts/ga_paper_readings.sh "$g" 1 > "$out/ga-paper-readings-seed1.txt"
+scripts/ga_paper_readings.sh "$g" 2026 > "$out/ga-paper-readings-seed2026.txt"
 # Speed: the whole suite, GA alone, and the micro-benchmarks (medians of 5).
 /usr/bin/time -f "%e s wall" $g bench --suite table1 --runs 30 --seed 2026 --planner ga --jobs 2 --quiet \
   > /dev/null 2> "$out/suite-time.txt"

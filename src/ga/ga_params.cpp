@@ -112,7 +112,9 @@ GaParams GaParams::paper() {
   p.warm_start = false;
   p.smooth_lookahead = 0;
   p.safety_filter = false;
-  // The paper runs all t generations from a random 3-point population.
+  // The paper runs all t generations from a random 3-point population (N = 40, this
+  // project's first reading: the paper gives no N).
+  p.population = 40;
   p.stall_generations = 0;
   p.side_seeds = 0;
   return p;

@@ -118,11 +118,12 @@ void expectValidPath(const std::vector<Cell>& p, const LocalMap& m) {
 
 TEST(GaCut, ChildrenOfAFreshPopulationAreNewValidPaths) {
   Busy b;
-  GaPlanner ga(GaParams{}, 4);
-  ga.initialise(b.pr);
-  const auto& pop = ga.population();
   std::vector<Cell> c1, c2;
   int crossed = 0, pairs = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  GaPlanner ga(GaParams{}, seed);
+  ga.initialise(b.pr);
+  const auto& pop = ga.population();
   for (std::size_t i = 0; i < pop.size(); ++i) {
     for (std::size_t j = i + 1; j < pop.size(); ++j) {
       ++pairs;
@@ -140,7 +141,11 @@ TEST(GaCut, ChildrenOfAFreshPopulationAreNewValidPaths) {
       EXPECT_EQ(c2.back(), pop[i].cells.back());
     }
   }
-  EXPECT_GT(crossed, pairs / 10);  // 780 pairs; measured: 301 with a cut
+  }
+  // 10 x 190 pairs. Paths bent to opposite sides of the chord meet only at their ends,
+  // so most pairs of a fresh population have no cut (measured: 289 crossed).
+  RecordProperty("crossed", crossed);
+  EXPECT_GE(crossed, 150);
 }
 
 TEST(GaMutation, KeepsBothEndsAndTheStart) {
@@ -161,7 +166,7 @@ TEST(GaMutation, KeepsBothEndsAndTheStart) {
       EXPECT_EQ(m.back(), ind.cells.back());
     }
   }
-  EXPECT_EQ(mutated, 200);  // every path of the population has at least three genes
+  EXPECT_EQ(mutated, 100);  // every one of the 20 paths has at least three genes, 5 rounds
 }
 
 bool samePath(const GaPlanner::Individual& x, const GaPlanner::Individual& y) {
@@ -223,7 +228,7 @@ TEST(GaSelection, CrossoverKeepsTheThreeBestOfFourAndReplacesTheWorst) {
   GaParams p;
   p.max_wait = 0;  // the wait never mutates, so a twin planner replays the draws exactly
   int crossovers = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     GaPlanner ga(p, seed);
     ga.initialise(b.pr);
     GaPlanner twin(p, seed);

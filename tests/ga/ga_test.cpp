@@ -32,7 +32,7 @@ TEST(Ga, InitialPopulationIsValidBezierPaths) {
   Busy b;
   GaPlanner ga(GaParams{}, 3);
   ga.initialise(b.pr);
-  ASSERT_EQ(ga.population().size(), 40u);
+  ASSERT_EQ(ga.population().size(), 20u);
   for (const auto& ind : ga.population()) {
     expectValidPath(ind.cells, *ga.localMap());
     const Cell e = ind.cells.back();
@@ -80,7 +80,8 @@ TEST(Ga, EvolutionImprovesOnTheInitialPopulation) {
       EXPECT_LE(distance(plan.path[k - 1], plan.path[k]), b.pr.step() + 1e-9);
   }
   // The search finds a cheaper path than any initial one in most of these cycles
-  // (measured: IMPROVED of 10).
+  // (measured: 7 of 10).
+  RecordProperty("improved", improved);
   EXPECT_GE(improved, 5);
 }
 
@@ -99,11 +100,11 @@ TEST(Ga, ParamsAreValidatedByName) {
   EXPECT_EQ(applyGaParams({{"population", 3.0}}, p), "population: must be in [4, 1000] (got 3)");
   EXPECT_EQ(applyGaParams({{"fitness", std::string("nope")}}, p), "fitness: must be \"paper\" or \"spacetime\"");
   EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p).substr(0, 51), "populaton: unknown parameter of planner ga (known: ");
-  EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be <= population (40) (got 50)");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be <= population (20) (got 50)");
   // The message names where the value came from.
   EXPECT_EQ(applyGaParams({{"population", 2.0, "s.json: /planner/params/population"}}, p),
             "s.json: /planner/params/population: must be in [4, 1000] (got 2)");
-  EXPECT_EQ(applyGaParams({{"elite", 50.0, "--param elite=50"}}, p), "--param elite=50: must be <= population (40) (got 50)");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0, "--param elite=50"}}, p), "--param elite=50: must be <= population (20) (got 50)");
   p = GaParams{};
   EXPECT_TRUE(applyGaParams({{"population", 20.0}, {"warm_start", false}}, p).empty());
   EXPECT_EQ(p.population, 20);

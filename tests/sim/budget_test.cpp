@@ -60,11 +60,11 @@ TEST(Budget, GaCountsItsMapLayers) {
   ProblemShape s = table1Like();
   const Need n = gaNeed(GaParams{}, s);
   // S = 2 x 15 + 1 = 31, 961 cells, 10 layers: 961 x 4 x 12 + 961 x 17 = 62,465.
-  // Paths of 6 x 31 + 8 = 194 cells: 194 x 8 x (40 + 8 + 2) + 194 x 16 = 80,704.
+  // Paths of 6 x 31 + 8 = 194 cells: 194 x 8 x (20 + 8 + 2) + 194 x 16 = 49,664.
   // Plan: 3 + 194 sqrt 2 + 2 = 279.357 points, x 16 x (2 + 2).
   const double points = 3 + 194 * 1.4142135623730951 + 2;
   EXPECT_DOUBLE_EQ(n.path_points, points);
-  EXPECT_DOUBLE_EQ(n.bytes, 62465.0 + 80704.0 + points * 64);
+  EXPECT_DOUBLE_EQ(n.bytes, 62465.0 + 49664.0 + points * 64);
 
   GaParams all_layers;
   all_layers.map.layers = 0;

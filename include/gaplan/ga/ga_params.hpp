@@ -12,8 +12,11 @@ namespace gaplan {
 struct GaParams {
   // The local map (S, resolution, the three terms, the border penalty).
   CostMapParams map;
-  // N, paths in the population. Cost O(N) per generation.
-  int population = 40;
+  // N, paths in the population. Cost O(N) per generation. 20: on table1's tuning seeds
+  // (1, 7; 200 obstacles) 20 paths planned as well as 40 (92.0 / 91.9 against 92.9 /
+  // 92.3 avg steps) in 0.8x the time, now that crossover makes new paths and the side
+  // seeds give the population both ways around the chord (BENCHMARKS.md).
+  int population = 20;
   // t, generations per planning cycle, at most. Cost linear. 0 turns evolution off
   // (the initial population's best is returned).
   int generations = 25;
