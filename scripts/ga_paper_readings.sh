@@ -8,12 +8,12 @@ set -euo pipefail
 g=${1:-build/release/apps/gaplan}
 seed=${2:-1}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-# name|variant (ga-paper plus parameters). Path(p): on each cell (path_weight) or on
-# the end cell only (border_weight, the chosen reading).
+# name|variant (ga-paper plus parameters). Path(p): on each cell (path_weight, the
+# chosen reading) or on the end cell only (border_weight).
 variants=(
   "chosen: GaParams::paper()|ga-paper"
-  "Path(p) per cell, not on the end cell|ga-paper:path_weight=1:border_weight=0"
-  "Path(p) per cell and on the end cell|ga-paper:path_weight=1"
+  "Path(p) on the end cell only (the first reading)|ga-paper:path_weight=0:border_weight=1"
+  "Path(p) per cell and again on the end cell|ga-paper:border_weight=1"
   "no chord in the initial population|ga-paper:seed_chord=false"
   "Gaussian height 0|ga-paper:gauss_height=0"
   "Gaussian height 1|ga-paper:gauss_height=1"

@@ -116,6 +116,12 @@ GaParams GaParams::paper() {
   // project's first reading: the paper gives no N).
   p.population = 40;
   p.stall_generations = 0;
+  // Equation 1 read literally: Path(p), the distance to the goal, on every cell the path
+  // passes; the end cell's own Path term is then its border penalty. Measured against
+  // the end-cell-only reading on seed 1: 102.6 against 114.4 avg steps, 1 contact
+  // against 3 (scripts/ga_paper_readings.sh, BENCHMARKS.md).
+  p.map.path_weight = 1.0;
+  p.map.border_weight = 0.0;
   p.side_seeds = 0;
   return p;
 }

@@ -90,7 +90,10 @@ TEST(GoalKnowledge, NoneOnAnEmptyWorldFindsTheGoal) {
   GaPlanner ga;
   const RunResult r = simulate(emptyWorld(GoalKnowledge::kNone), ga);
   EXPECT_TRUE(r.reached);
-  EXPECT_LE(r.steps, 2500);  // measured: 267
+  RecordProperty("steps", r.steps);
+  // A frontier search of a 100 x 100 world seen 15 around: well below max_steps (2500).
+  // Measured: 154 steps (267 before crossover made new paths); the bound is about 3x that.
+  EXPECT_LE(r.steps, 500);
 }
 
 }  // namespace
