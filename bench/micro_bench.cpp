@@ -3,6 +3,10 @@
 // warm start), at the paper's three densities.
 
 #include <benchmark/benchmark.h>
+#include <time.h>
+
+#include <algorithm>
+#include <vector>
 
 #include "gaplan/gaplan.hpp"
 
@@ -114,6 +118,34 @@ void runCycles(benchmark::State& state, GaParams params) {
 }
 
 void BM_PlanningCycle(benchmark::State& state) { runCycles(state, GaParams{}); }
+
+// The distribution of one cycle's CPU time over the drive (the thread's CPU clock: on a
+// shared machine wall time per cycle also counts the time slices other processes got,
+// 12 ms at a time, which made the suite's p99 meaningless there). Counters: median and
+// 99th percentile in us, over every cycle of every lap.
+void BM_PlanningCycleQuantiles(benchmark::State& state) {
+  Drive d(static_cast<int>(state.range(0)));
+  GaPlanner ga(GaParams{}, 1);
+  Plan plan;
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < d.problems.size(); ++k) {
+      if (k == 0) ga.reset(1);
+      timespec t0{}, t1{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+      ga.plan(d.problems[k], plan);
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+      if (us.size() < us.capacity()) us.push_back((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3);
+      benchmark::DoNotOptimize(plan.path.data());
+    }
+  }
+  std::sort(us.begin(), us.end());
+  auto at = [&](double q) { return us.empty() ? 0.0 : us[static_cast<std::size_t>(q * (us.size() - 1))]; };
+  state.counters["cpu_us_median"] = at(0.5);
+  state.counters["cpu_us_p99"] = at(0.99);
+}
+BENCHMARK(BM_PlanningCycleQuantiles)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanningCycle)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 // The same cycle with evolution off (generations = 0): map, initial population,
