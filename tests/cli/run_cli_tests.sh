@@ -12,8 +12,12 @@ check "run exits 0" '[ $? -eq 0 ]'
 "$g" run "$tmp/s.json" --trace "$tmp/t2.jsonl" --json > "$tmp/r2.json"
 check "same seed same trace" 'cmp -s "$tmp/t1.jsonl" "$tmp/t2.jsonl"'
 check "json has the fields" 'grep -q "\"reached\"" "$tmp/r1.json" && grep -q "\"plan_ms\"" "$tmp/r1.json" && grep -q "\"min_clearance\"" "$tmp/r1.json"'
-"$g" run "$tmp/s.json" --seed 99 --trace "$tmp/t3.jsonl" > /dev/null
-check "another seed another trace" '! cmp -s "$tmp/t1.jsonl" "$tmp/t3.jsonl"'
+# The seed reaches the planner: on 200 obstacles the GA's draws change its paths (on
+# 20, every seed finds the same straight crossing, so the traces agree).
+"$g" gen --suite table1 --obstacles 200 --seed 3 --run 1 > "$tmp/s200.json"
+"$g" run "$tmp/s200.json" --trace "$tmp/t200a.jsonl" > /dev/null
+"$g" run "$tmp/s200.json" --seed 99 --trace "$tmp/t3.jsonl" > /dev/null
+check "another seed another trace" '! cmp -s "$tmp/t200a.jsonl" "$tmp/t3.jsonl"'
 # Every bad input: exit 2, one error line, no output file.
 for f in "$data"/bad/*.json; do
   want=$(head -c 200 "${f%.json}.expect")
