@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaplan/geometry/numeric.hpp"
+
 namespace gaplan {
 namespace {
 
-Cell roundCell(Vec2 p) {
-  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
-}
+// Halves away from zero, as std::lround (roundHalfAway is exact and inline).
+int roundInt(double v) { return static_cast<int>(roundHalfAway(v)); }
+
+Cell roundCell(Vec2 p) { return {roundInt(p.x), roundInt(p.y)}; }
 
 Vec2 toVec(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
 
@@ -33,8 +36,7 @@ void appendLine(Cell from, Cell to, std::vector<Cell>& out) {
     // Rounding the exact line at each of n evenly spaced steps moves at most one
     // cell per axis per step, so the run is 8-connected.
     const double s = static_cast<double>(i) / n;
-    out.push_back({from.x + static_cast<int>(std::lround(dx * s)),
-                   from.y + static_cast<int>(std::lround(dy * s))});
+    out.push_back({from.x + roundInt(dx * s), from.y + roundInt(dy * s)});
   }
 }
 
@@ -45,8 +47,14 @@ bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size
   }
   const std::size_t floor_index = out.size() - 1;  // cells before this are fixed
   const Vec2 a = toVec(p0), c = toVec(p2);
-  const double len = distance(a, ctrl) + distance(ctrl, c);
-  const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * len)));
+  // B'(s) = 2 (1 - s) (ctrl - p0) + 2 s (p2 - ctrl), so along each axis the curve moves
+  // at most 2 max(|ctrl - p0|, |p2 - ctrl|) over s in [0, 1]: with that many samples
+  // consecutive samples are at most one cell apart on each axis, so their rounded cells
+  // are 8-neighbours or equal (twice the control polygon's length sampled the GA's
+  // curves two to three times as densely, for the same cells after corner dropping).
+  const double reach = std::max({std::fabs(ctrl.x - a.x), std::fabs(ctrl.y - a.y), std::fabs(c.x - ctrl.x),
+                                 std::fabs(c.y - ctrl.y)});
+  const int samples = std::max(1, static_cast<int>(std::ceil(std::min(2.0 * reach, 1e9))));
   Cell last = p0;
   for (int i = 1; i <= samples; ++i) {
     const Cell cell = (i == samples) ? p2 : roundCell(bezierPoint(a, ctrl, c, double(i) / samples));
@@ -57,8 +65,7 @@ bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size
       const int n = std::max(std::abs(dx), std::abs(dy));
       for (int k = 1; k < n; ++k) {
         const double s = static_cast<double>(k) / n;
-        const Cell mid{last.x + static_cast<int>(std::lround(dx * s)),
-                       last.y + static_cast<int>(std::lround(dy * s))};
+        const Cell mid{last.x + roundInt(dx * s), last.y + roundInt(dy * s)};
         if (!pushCell(mid, out, floor_index, max_size)) return false;
       }
     }
