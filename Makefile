@@ -3,7 +3,8 @@
 BUILD := build
 JOBS ?= $(shell nproc)
 
-.PHONY: run test build setup clean check-sanitize fuzz-smoke soak-smoke
+.PHONY: run test build setup clean check-sanitize fuzz-smoke soak-smoke install
+PREFIX ?= /usr/local
 
 setup:
 	@scripts/setup.sh
@@ -12,15 +13,18 @@ build: setup
 	@cmake --preset release >/dev/null
 	@cmake --build --preset release -j $(JOBS)
 
-# Builds Release and runs the main job: the GA across the paper's medium-density
-# scenario (run 0 of the table1 row with 80 obstacles), writing a picture, a replay
-# page and a trace under out/.
-run: build
-	@mkdir -p out
-	@$(BUILD)/release/apps/gaplan gen --suite table1 --obstacles 80 --seed 1 --run 0 > out/demo-scenario.json
-	@$(BUILD)/release/apps/gaplan run out/demo-scenario.json --svg out/demo.svg --html out/demo.html \
-	  --trace out/demo-trace.jsonl --convergence-svg out/demo-convergence.svg
-	@echo "wrote out/demo.svg (picture), out/demo.html (replay page), out/demo-convergence.svg, out/demo-trace.jsonl"
+# The demo: builds only the command line (gaplan_cli), then the GA and driving straight
+# through one dense scene, both pictures on one page, out/demo.html (scripts/demo.sh).
+# Only the build's packages are installed (no browser, no npm step).
+run:
+	@scripts/setup.sh --no-browser
+	@scripts/demo.sh $(JOBS)
+
+# Builds Release (the command line, the library, the Python package) and installs it
+# under PREFIX (default /usr/local): PREFIX/bin/gaplan, headers, CMake and pkg-config
+# files, and the Python package in the interpreter's site directory under PREFIX.
+install: build
+	@cmake --install $(BUILD)/release --prefix $(PREFIX)
 
 # Builds and runs every test with ctest.
 test: build
