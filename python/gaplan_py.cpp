@@ -90,10 +90,42 @@ py::dict run(const py::object& src, const py::object& planner, const py::object&
   return jsonLoads(runResultToJson(s, s.planner.name, r));
 }
 
-// Reads an (n, 2) array (or an empty sequence) of numbers.
+// True when numpy can be imported. Lists and tuples are read, and results made, without
+// it: pybind11's array type throws ImportError on first use when numpy is missing.
+bool haveNumpy() {
+  try {
+    py::module_::import("numpy");
+    return true;
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ImportError)) throw;
+    return false;
+  }
+}
+
+bool isSequence(const py::object& o) { return py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o); }
+
+double numberAt(const py::handle& v, const std::string& what) {
+  if (!py::isinstance<py::int_>(v) && !py::isinstance<py::float_>(v) && !PyNumber_Check(v.ptr()))
+    throw py::type_error(what + ": must be a number");
+  return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+}
+
+// Reads an (n, 2) array, a list of [x, y] rows, or an empty sequence of numbers.
 std::vector<Vec2> points(const py::object& o, const char* what) {
   std::vector<Vec2> out;
   if (o.is_none()) return out;
+  if (isSequence(o)) {
+    for (const auto& row : o) {
+      const auto at = std::string(what) + "[" + std::to_string(out.size()) + "]";
+      // A flat list or a row of another length: the same message as for an array.
+      if (!py::isinstance<py::sequence>(row) || py::isinstance<py::str>(row) ||
+          py::reinterpret_borrow<py::sequence>(row).size() != 2)
+        throw py::value_error(std::string(what) + ": must have shape (n, 2)");
+      const auto r = py::reinterpret_borrow<py::sequence>(row);
+      out.push_back({numberAt(r[0], at), numberAt(r[1], at)});
+    }
+    return out;
+  }
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
   if (!a) throw py::type_error(std::string(what) + ": must be an array of [x, y] rows");
   if (a.size() == 0) return out;
@@ -159,7 +191,14 @@ class PyPlanner {
     // Everything is read into locals with the GIL held; nothing shared is touched.
     const std::vector<Vec2> pos = points(positions, "positions"), vel = points(velocities, "velocities");
     std::vector<double> rad;
-    if (!radii.is_none()) {
+    if (!radii.is_none() && (isSequence(radii) || !haveNumpy())) {
+      if (isSequence(radii)) {
+        for (const auto& v : radii) rad.push_back(numberAt(v, "radii[" + std::to_string(rad.size()) + "]"));
+      } else {
+        rad.push_back(numberAt(radii, "radii"));
+      }
+      if (rad.size() == 1 && pos.size() != 1) rad.assign(pos.size(), rad[0]);  // one radius for all
+    } else if (!radii.is_none()) {
       auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(radii);
       if (!a) throw py::type_error("radii: must be an array of numbers");
       if (a.size() == 1 && pos.size() != 1) {
@@ -207,11 +246,19 @@ class PyPlanner {
       stats = plan_.history;
       cost = plan_.cost;
     }
-    py::array_t<double> path({static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
-    auto w = path.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < path_points.size(); ++i) {
-      w(static_cast<py::ssize_t>(i), 0) = path_points[i].x;
-      w(static_cast<py::ssize_t>(i), 1) = path_points[i].y;
+    py::object path;
+    if (haveNumpy()) {
+      py::array_t<double> a({static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
+      auto w = a.mutable_unchecked<2>();
+      for (std::size_t i = 0; i < path_points.size(); ++i) {
+        w(static_cast<py::ssize_t>(i), 0) = path_points[i].x;
+        w(static_cast<py::ssize_t>(i), 1) = path_points[i].y;
+      }
+      path = std::move(a);
+    } else {
+      py::list l;
+      for (const auto& q : path_points) l.append(py::make_tuple(q.x, q.y));
+      path = std::move(l);
     }
     py::list history;
     for (const auto& g : stats) history.append(py::make_tuple(g.min, g.mean));
@@ -235,10 +282,20 @@ class PyPlanner {
       if (m && m->size() > 0) s = snapshotOf(*m, 0);
     }
     if (s.size == 0) return py::none();
-    py::array_t<float> a({static_cast<py::ssize_t>(s.size), static_cast<py::ssize_t>(s.size)});
-    std::copy(s.cost.begin(), s.cost.end(), a.mutable_data());
     py::dict out;
-    out["cost"] = a;
+    if (haveNumpy()) {
+      py::array_t<float> a({static_cast<py::ssize_t>(s.size), static_cast<py::ssize_t>(s.size)});
+      std::copy(s.cost.begin(), s.cost.end(), a.mutable_data());
+      out["cost"] = a;
+    } else {
+      py::list rows;  // [y][x], as the array is indexed
+      for (int y = 0; y < s.size; ++y) {
+        py::list row;
+        for (int x = 0; x < s.size; ++x) row.append(s.cost[static_cast<std::size_t>(y * s.size + x)]);
+        rows.append(row);
+      }
+      out["cost"] = rows;
+    }
     out["origin"] = py::make_tuple(s.origin.x, s.origin.y);
     out["resolution"] = s.resolution;
     return out;
@@ -254,7 +311,9 @@ class PyPlanner {
 }  // namespace
 }  // namespace gaplan
 
-PYBIND11_MODULE(gaplan, m) {
+// The extension is gaplan._gaplan; python/gaplan/__init__.py re-exports it (a package, so
+// its type stubs and py.typed install with it, PEP 561).
+PYBIND11_MODULE(_gaplan, m) {
   using namespace gaplan;
   using namespace pybind11::literals;
   m.doc() = "gaplan: a genetic-algorithm local planner among moving disc obstacles";
@@ -268,7 +327,7 @@ PYBIND11_MODULE(gaplan, m) {
     (void)py::dtype::of<float>();
   } catch (py::error_already_set& e) {
     if (!e.matches(PyExc_ImportError)) throw;
-    // Without numpy the module still runs whole scenarios; Planner.plan raises ImportError.
+    // Without numpy the module still works: plan() and local_map() take and give lists.
   }
   m.attr("__version__") = std::string(version());
   m.def("run", &run, "scenario"_a, "planner"_a = py::none(), "seed"_a = py::none(), "params"_a = py::none(),

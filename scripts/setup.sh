@@ -5,6 +5,8 @@
 set -euo pipefail
 pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev
       libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
+# pip install --no-build-isolation . and its test (python/tests/test_install_paths.py).
+pkgs+=(python3-pip python3-setuptools python3-wheel python3-venv)
 # Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
 pkgs+=(clang-14 libclang-rt-14-dev time)
 browser=1

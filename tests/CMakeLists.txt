@@ -44,7 +44,9 @@ if(TARGET gaplan_python AND GAPLAN_SYSTEM_PYTHON)
   add_test(NAME python_tests COMMAND ${GAPLAN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
-                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>")
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>;GAPLAN_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  # test_install_paths.py installs with pip and cmake --install from this build tree.
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 300)
 endif()
 if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
   set(_doc_libs)

@@ -11,8 +11,10 @@ for f in bin/gaplan include/gaplan/gaplan.hpp lib/cmake/gaplan/gaplanConfig.cmak
 done
 "$tmp/prefix/bin/gaplan" --version
 # The Python module, when it was built, imports from the prefix.
-if ls "$build"/python/gaplan*.so > /dev/null 2>&1; then
-  PYTHONPATH="$tmp/prefix/lib/python3/dist-packages" /usr/bin/python3 -c 'import gaplan; print("ok: python", gaplan.__version__)'
+# (Where it goes, and pip, are python/tests/test_install_paths.py's.)
+if ls "$build"/python/gaplan/_gaplan*.so > /dev/null 2>&1; then
+  site=$(dirname "$(ls -d "$tmp"/prefix/lib/python3*/*-packages/gaplan)")
+  PYTHONPATH="$site" /usr/bin/python3 -c 'import gaplan; print("ok: python", gaplan.__version__)'
 fi
 gen=(); command -v ninja > /dev/null && gen=(-G Ninja)
 cmake -S "$src/examples/consumer" -B "$tmp/consumer" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release \
