@@ -146,4 +146,25 @@ void addMerge(CLI::App& app, Action& action) {
   });
 }
 
+void addReport(CLI::App& app, Action& action) {
+  auto o = std::make_shared<std::pair<std::string, bool>>();
+  auto* sub = app.add_subcommand("report", "Print the table of a bench or merge JSON file (as gaplan bench prints it)");
+  sub->add_option("file", o->first, "Bench JSON file (gaplan bench --json, gaplan merge)")->required();
+  sub->add_flag("--convergence", o->second, "Also print the GA's min and mean cost per generation");
+  sub->callback([o, &action] {
+    action = [o] {
+      // Read and checked as merge reads a shard: a hand-edited file is refused, not printed.
+      LoadedBench loaded = loadBench(o->first);
+      if (!loaded.error.empty()) throw InputError(loaded.error);
+      if (loaded.bench.shard_count > 1)
+        throw InputError(fmt::format("{}: /shard: shard {}/{} holds part of the sweep; merge the shards first "
+                                     "(gaplan merge)",
+                                     o->first, loaded.bench.shard_index, loaded.bench.shard_count));
+      fmt::print("{}", benchTableText(loaded.bench));
+      if (o->second) fmt::print("{}", convergenceText(loaded.bench));
+      return 0;
+    };
+  });
+}
+
 }  // namespace gaplan::cli

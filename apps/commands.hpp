@@ -13,6 +13,7 @@ void addGen(CLI::App& app, Action& action);
 void addRun(CLI::App& app, Action& action);
 void addBench(CLI::App& app, Action& action);
 void addMerge(CLI::App& app, Action& action);
+void addReport(CLI::App& app, Action& action);
 void addImportTracks(CLI::App& app, Action& action);
 void addPlanners(CLI::App& app, Action& action);
 

@@ -28,11 +28,14 @@ int main(int argc, char** argv) {
                            gaplan::version())};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(gaplan::version()));
+  // Every subcommand's help shows each option's default (the value before parsing).
+  app.option_defaults()->always_capture_default();
   gaplan::cli::Action action;
   gaplan::cli::addGen(app, action);
   gaplan::cli::addRun(app, action);
   gaplan::cli::addBench(app, action);
   gaplan::cli::addMerge(app, action);
+  gaplan::cli::addReport(app, action);
   gaplan::cli::addImportTracks(app, action);
   gaplan::cli::addPlanners(app, action);
   try {

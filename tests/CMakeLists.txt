@@ -57,6 +57,9 @@ if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
            --gaplan $<TARGET_FILE:gaplan_cli> --python-path ${PROJECT_BINARY_DIR}/python
            --include ${PROJECT_SOURCE_DIR}/include --libs "${_doc_libs}" ${PROJECT_SOURCE_DIR}/docs)
   set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+  # docs/cli.md names every subcommand and every option that --help lists, and no other.
+  add_test(NAME cli_doc_matches_help COMMAND ${GAPLAN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_cli_doc.py
+           $<TARGET_FILE:gaplan_cli> ${PROJECT_SOURCE_DIR}/docs/cli.md)
 endif()
 
 # The architecture (STYLE.md): module order, who knows JSON and flags, the umbrella

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <ostream>
+#include <streambuf>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -28,6 +30,48 @@ namespace {
 json statJson(const Stat& s) { return {{"best", s.best}, {"worst", s.worst}, {"avg", s.avg}, {"std", s.std}}; }
 
 json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// ---------------------------------------------------------------- the checksum
+
+// FNV-1a (64 bits) of the bytes written to it: the JSON text is streamed through, so a
+// 256 MiB file is never held twice. Not a signature: it catches a number edited by
+// hand (or a summary and its per_run edited to agree), not a forger.
+class Fnv1aBuf : public std::streambuf {
+ public:
+  std::uint64_t hash = 14695981039346656037ULL;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) add(static_cast<char>(c));
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    for (std::streamsize i = 0; i < n; ++i) add(s[i]);
+    return n;
+  }
+
+ private:
+  void add(char c) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+};
+
+constexpr std::string_view kChecksumKey = "checksum";
+
+// "fnv1a64:<16 hex digits>" of every key and value of the file but the checksum, in the
+// file's order, each value as nlohmann writes it: what the writer wrote and what a reader
+// re-reads agree whatever the spacing or the spelling of a number (1e2 and 100.0).
+std::string checksumOf(const json& root) {
+  Fnv1aBuf buf;
+  std::ostream os(&buf);
+  for (const auto& [k, v] : root.items()) {
+    if (k == kChecksumKey) continue;
+    os << k << '\0' << v << '\0';
+  }
+  os.flush();
+  return fmt::format("fnv1a64:{:016x}", buf.hash);
+}
 
 // A row without its per_run records: what the reader recomputes to check a file.
 json rowSummaryJson(const RowResult& r) {
@@ -263,7 +307,7 @@ std::size_t runsInShard(int runs, int k, int m) {
 
 RunRecord readRun(const Node& n, int runs, int expected_run) {
   n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
-            "convergence", "plan_ms"});
+            "convergence", "plan_ms", "searches"});
   RunRecord rr;
   rr.run = n.at("run").int32(0, runs - 1);
   if (rr.run != expected_run)
@@ -286,6 +330,8 @@ RunRecord readRun(const Node& n, int runs, int expected_run) {
     fail(ms.ptr, fmt::format("has {} planning cycles, more than the run's {} steps", ms.j.size(), rr.steps));
   rr.plan_ms.reserve(ms.j.size());
   for (std::size_t c = 0; c < ms.j.size(); ++c) rr.plan_ms.push_back(ms.at(c).number(0.0, kBig));
+  const Node se = n.at("searches");  // null: a planner that plans every cycle
+  rr.searches = se.j.is_null() ? -1 : se.int32(0, static_cast<int>(rr.plan_ms.size()));
   return rr;
 }
 
@@ -375,7 +421,7 @@ RowResult readRow(const Node& n, const BenchResult& b) {
 
 void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
-  n.object({"suite", "runs", "seed", "planners", "shard", "version"});
+  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"});
   b.suite = n.at("suite").string();
   if (b.suite != "table1" && b.suite != "crowds")
     fail("/suite", fmt::format("must be \"table1\" or \"crowds\", not \"{}\"", printable(b.suite, 60)));
@@ -419,6 +465,12 @@ void readBench(const json& root, BenchResult& b) {
     }
     b.planners.push_back(std::move(pr));
   }
+  // Last, so that a summary that disagrees with per_run is named as such first.
+  const std::string sum = n.at(kChecksumKey).string();
+  if (sum != checksumOf(root))
+    fail("/checksum", fmt::format("{} does not match the file's contents ({}): a number was changed after "
+                                  "gaplan wrote it; run the shard again",
+                                  printable(sum, 40), checksumOf(root)));
 }
 
 LoadedBench parseBench(std::string_view text, std::string_view name, std::size_t& budget) {
@@ -478,7 +530,8 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
                           {"path_length", rr.path_length},
                           {"min_clearance", finiteOrNull(rr.min_clearance)},
                           {"convergence", c},
-                          {"plan_ms", rr.plan_ms}});
+                          {"plan_ms", rr.plan_ms},
+                          {"searches", rr.searches >= 0 ? json(rr.searches) : json(nullptr)}});
         }
         row["per_run"] = runs;
       }
@@ -490,6 +543,7 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
   // After the older keys, so that those read as before.
   j["shard"] = {{"index", b.shard_index}, {"count", b.shard_count}};
   j["version"] = b.version;
+  j[std::string(kChecksumKey)] = checksumOf(j);
   return j.dump();
 }
 

@@ -24,6 +24,9 @@ for f in "$data"/bad/*.json; do
   check "bad $(basename "$f"): message '"'$want'"'" 'grep -qF -- "$want" "$tmp/err"'
   check "bad $(basename "$f"): no output" '[ ! -e "$tmp/bad.jsonl" ] && [ ! -s "$tmp/out" ]'
 done
+"$g" run > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "run without a file: exit 2, one line with a usage hint" '[ $rc -eq 2 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ] && grep -q "^error: run: no scenario file; usage: gaplan run SCENARIO.json" "$tmp/err" && [ ! -s "$tmp/out" ]'
+check "subcommand help shows defaults" '"$g" bench --help | grep -q -- "--runs INT:INT in \[1 - 1000000\]=30" && "$g" gen --help | grep -q -- "--obstacles INT:INT in \[0 - 1000000\]=80"'
 "$g" run "$tmp/missing.json" 2> "$tmp/err"; rc=$?
 check "missing file: exit 2" '[ $rc -eq 2 ] && grep -q "^error: .*missing.json: cannot read" "$tmp/err"'
 "$g" run "$tmp" 2> "$tmp/err"; rc=$?
@@ -67,7 +70,7 @@ if "$g" bench --help > /dev/null 2>&1; then
   "$g" bench --runs 2 --rows 20 --planner ga,straight --jobs 2 --json "$tmp/b2.json" --quiet > /dev/null
   strip='import json,sys
 def s(o):
-    if isinstance(o, dict): return {k: s(v) for k, v in o.items() if not k.endswith("_ms") and k not in ("jobs", "wall_s", "elapsed_s", "host", "date")}
+    if isinstance(o, dict): return {k: s(v) for k, v in o.items() if not k.endswith("_ms") and k not in ("jobs", "wall_s", "elapsed_s", "host", "date", "checksum")}  # the checksum covers the timings
     if isinstance(o, list): return [s(v) for v in o]
     return o
 print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'

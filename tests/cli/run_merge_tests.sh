@@ -52,8 +52,29 @@ edit "$tmp/s1.json" "$tmp/e300.json" "$row[\"per_run\"][0][\"steps\"] = 1e300"
 refused "steps 1e300" "e300.json: /planners/straight/rows/0/per_run/0/steps: must be an integer in [0, 10000000], not 1e+300" "$tmp/s0.json" "$tmp/e300.json"
 edit "$tmp/s1.json" "$tmp/r40.json" 'd["runs"] = 2**40'
 refused "runs 2^40" "r40.json: /runs: must be an integer in [1, 1000000] (got 1099511627776)" "$tmp/s0.json" "$tmp/r40.json"
-edit "$tmp/s1.json" "$tmp/seed.json" 'd["seed"] = 6'
+"$g" bench ${sweep/--seed 5/--seed 6} --shard 1/2 --json "$tmp/seed.json" > /dev/null  # (an edited seed breaks the checksum)
 refused "another seed" "seed.json: /seed: 6 is another sweep" "$tmp/s0.json" "$tmp/seed.json"
+# Other sweeps, whole files as gaplan wrote them.
+"$g" bench ${sweep/straight,dwa/straight} --shard 1/2 --json "$tmp/planners.json" > /dev/null
+refused "another planner list" "planners.json: /planners: planners straight are another sweep" "$tmp/s0.json" "$tmp/planners.json"
+"$g" bench ${sweep/--runs 3/--runs 4} --shard 1/2 --json "$tmp/runs4.json" > /dev/null
+refused "another run count" "runs4.json: /runs: 4 is another sweep ($tmp/s0.json has 3)" "$tmp/s0.json" "$tmp/runs4.json"
+# The checksum: a number no summary holds (a run's min_clearance), edited by hand.
+edit "$tmp/s1.json" "$tmp/clear.json" "$row[\"per_run\"][0][\"min_clearance\"] = 1.5"
+refused "an edit only the checksum sees" "clear.json: /checksum: fnv1a64:" "$tmp/s0.json" "$tmp/clear.json"
+edit "$tmp/s1.json" "$tmp/nosum.json" 'del d["checksum"]'
+refused "no checksum" "nosum.json: /checksum: missing" "$tmp/s0.json" "$tmp/nosum.json"
+# The same file re-spaced keeps its checksum (it is of the values, not the bytes).
+python3 -c 'import json,sys; json.dump(json.load(open(sys.argv[1])), open(sys.argv[2], "w"), indent=2)' "$tmp/s1.json" "$tmp/spaced.json"
+"$g" merge "$tmp/s0.json" "$tmp/spaced.json" > /dev/null
+check "a re-indented shard still merges" '[ $? -eq 0 ]'
+# gaplan report: the table of a merged sweep; a lone shard is refused.
+"$g" report "$tmp/merged.json" > "$tmp/report.txt"
+check "report prints the merged table" '[ $? -eq 0 ] && grep -q "^planner straight" "$tmp/report.txt" && grep -q "^planner dwa" "$tmp/report.txt" && grep -q "runs 3" "$tmp/report.txt"'
+"$g" bench $sweep > "$tmp/bench.txt"
+check "report's steps and episodes equal bench's" 'diff <(cut -c1-95 "$tmp/bench.txt") <(cut -c1-95 "$tmp/report.txt") > /dev/null'
+timeout 60 "$g" report "$tmp/s0.json" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "report of one shard: exit 2" '[ $rc -eq 2 ] && grep -q "^error: .*s0.json: /shard: shard 0/2 holds part of the sweep; merge the shards first" "$tmp/err" && [ ! -s "$tmp/out" ]'
 # Files that are not regular or too large: refused before a byte is read.
 mkfifo "$tmp/fifo.json"
 refused "a FIFO" "fifo.json: cannot read: not a regular file" "$tmp/s0.json" "$tmp/fifo.json"

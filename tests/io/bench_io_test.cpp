@@ -62,6 +62,16 @@ class MergeTest : public ::testing::Test {
   }
   static std::string merge(const json& a, const json& b) { return merge({a.dump(), b.dump()}); }
 
+  // The file another gaplan (another seed, suite, version, planners) would have written:
+  // read, changed, written again, so that its checksum fits.
+  template <class Edit>
+  static json rewritten(const std::string* text, Edit edit) {
+    LoadedBench l = benchFromJson(*text, "x.json");
+    EXPECT_EQ(l.error, "");
+    edit(l.bench);
+    return json::parse(benchToJson(l.bench));
+  }
+
   static std::string* whole_;
   static std::string* s0_;
   static std::string* s1_;
@@ -76,7 +86,7 @@ json withoutTimings(json v) {
   if (v.is_object()) {
     json o = json::object();
     for (auto& [k, x] : v.items())
-      if (k != "plan_ms") o[k] = withoutTimings(x);
+      if (k != "plan_ms" && k != "checksum") o[k] = withoutTimings(x);  // the checksum covers the timings
     return o;
   }
   if (v.is_array())
@@ -96,7 +106,7 @@ TEST_F(MergeTest, NewKeysComeAfterTheOldOnes) {
   std::vector<std::string> keys;
   const json top = j(s1_);
   for (const auto& [k, v] : top.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version", "checksum"}));
   EXPECT_EQ(j(s1_)["shard"], json({{"index", 1}, {"count", 2}}));
 }
 
@@ -160,12 +170,13 @@ TEST_F(MergeTest, RunIndicesOutOfTheShardAreRefused) {
 
 TEST_F(MergeTest, ChangedRowMetadataIsRefused) {
   // Consistent within the file (every planner, table1's label and density), but another sweep.
-  json b = j(s1_);
-  for (const char* p : {"straight", "dwa"}) {
-    b["planners"][p]["rows"][1]["label"] = "81";
-    b["planners"][p]["rows"][1]["obstacles"] = 81;
-    b["planners"][p]["rows"][1]["density"] = table1Density(81);
-  }
+  json b = rewritten(s1_, [](BenchResult& r) {
+    for (auto& p : r.planners) {
+      p.rows[1].label = "81";
+      p.rows[1].obstacles = 81;
+      p.rows[1].density = table1Density(81);
+    }
+  });
   EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/straight/rows/1/label: \"81\" is another sweep (a.json has \"80\")");
   // One planner's row only.
   b = j(s1_);
@@ -182,27 +193,39 @@ TEST_F(MergeTest, ChangedRowMetadataIsRefused) {
 }
 
 TEST_F(MergeTest, AnotherSweepIsRefused) {
-  json b = j(s1_);
-  b["seed"] = 6;
+  json b = rewritten(s1_, [](BenchResult& r) { r.seed = 6; });
   EXPECT_EQ(merge(j(s0_), b), "b.json: /seed: 6 is another sweep (a.json has 5)");
   b = j(s1_);
   b["runs"] = 4;  // per_run no longer fits
   EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/straight/rows/0/per_run: has 1 runs; shard 1/2 of 4 runs holds 2");
-  b = j(s1_);
-  b["version"] = "0.0.1";
+  b = rewritten(s1_, [](BenchResult& r) { r.version = "0.0.1"; });
   EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /version: \"0.0.1\" is another gaplan", 0), 0u);
-  b = j(s1_);
-  json renamed = json::object();
-  renamed["straight:goal_weight=2"] = b["planners"]["straight"];
-  renamed["dwa"] = b["planners"]["dwa"];
-  b["planners"] = renamed;
+  b = rewritten(s1_, [](BenchResult& r) { r.planners[0].name = "straight:goal_weight=2"; });
   EXPECT_EQ(merge(j(s0_), b),
             "b.json: /planners: planners straight:goal_weight=2, dwa are another sweep (a.json has straight, dwa)");
   b["planners"] = {{"nosuch", j(s1_)["planners"]["straight"]}};
   EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/nosuch: unknown planner \"nosuch\"");
-  b = j(s1_);
-  b["suite"] = "crowds";
+  b = rewritten(s1_, [](BenchResult& r) { r.suite = "crowds"; });
   EXPECT_EQ(merge(j(s0_), b), "b.json: /suite: \"crowds\" is another sweep (a.json has \"table1\")");
+  b = j(s1_);
+  b["seed"] = 6;  // edited by hand: the checksum no longer fits
+  EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /checksum: fnv1a64:", 0), 0u);
+}
+
+// A number no summary repeats (a run's min_clearance), or a summary edited together with
+// its per_run, is found only by the checksum; the same values re-spaced keep it.
+TEST_F(MergeTest, TheChecksumFindsAnEditTheSummariesCannot) {
+  json b = j(s1_);
+  const std::string sum = b["checksum"].get<std::string>();
+  ASSERT_EQ(sum.rfind("fnv1a64:", 0), 0u);
+  ASSERT_EQ(sum.size(), 8u + 16u);
+  b["planners"]["straight"]["rows"][0]["per_run"][0]["min_clearance"] = 1.5;
+  const std::string e = merge(j(s0_), b);
+  EXPECT_EQ(e.rfind("b.json: /checksum: " + sum + " does not match the file's contents (fnv1a64:", 0), 0u) << e;
+  EXPECT_EQ(merge({*s0_, j(s1_).dump(2)}), "");  // indented: the same values, the same checksum
+  b = j(s1_);
+  b.erase("checksum");
+  EXPECT_EQ(merge(j(s0_), b), "b.json: /checksum: missing");
 }
 
 TEST_F(MergeTest, DuplicateKeysAreRefused) {
