@@ -32,7 +32,7 @@ cat > "$out/demo.html" <<'HTML'
 <!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>gaplan demo: ga beside straight</title>
 <style>body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;margin:16px;color:#222}
-.pair{display:flex;flex-wrap:wrap;gap:12px}.pair figure{margin:0}.pair img{width:min(100%,640px);border:1px solid #ccc}</style>
+.pair{display:flex;gap:12px}.pair figure{margin:0;flex:1 1 0;min-width:0}.pair img{width:100%;border:1px solid #ccc}</style>
 </head><body>
 <h1 style="font-size:18px">The same 200 moving obstacles: the GA (left) detours; driving straight (right) does not</h1>
 <p>Scenario <code>gaplan gen --suite table1 --obstacles 200 --seed 6 --run 0</code>. Each obstacle is drawn

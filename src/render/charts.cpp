@@ -87,17 +87,28 @@ std::string convergenceSvg(const std::vector<GenerationStats>& history, std::str
   f.x1 = std::max<double>(2, static_cast<double>(history.size()));
   o += f.axes("generation", "cost");
   const std::string colours[2] = {svg::series(0), svg::series(1)};
-  for (int which = 0; which < 2; ++which) {
-    std::string pts;
+  // The mean first, wide and pale, then the min on top, narrow with a dot per
+  // generation: where they meet (a converged population) the min stays visible.
+  for (const int which : {1, 0}) {
+    std::string pts, dots;
     for (std::size_t g = 0; g < history.size(); ++g) {
       const double v = which == 0 ? history[g].min : history[g].mean;
       if (!std::isfinite(v)) continue;
-      pts += fmt::format("{},{} ", num(f.px(static_cast<double>(g + 1))), num(f.py(v)));
+      const double x = f.px(static_cast<double>(g + 1)), y = f.py(v);
+      pts += fmt::format("{},{} ", num(x), num(y));
+      if (which == 0 && history.size() <= 200) dots += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"2\"/>", num(x), num(y));
     }
-    o += fmt::format("<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.2\"/>\n",
-                     which == 0 ? "min" : "mean", pts, colours[which]);
+    if (which == 1)
+      o += fmt::format("<polyline class=\"mean\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" "
+                       "stroke-opacity=\"0.55\" stroke-linejoin=\"round\"/>\n",
+                       pts, colours[1]);
+    else
+      o += fmt::format("<polyline class=\"min\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>\n"
+                       "<g class=\"min-points\" fill=\"{}\">{}</g>\n",
+                       pts, colours[0], colours[0], dots);
   }
-  o += legendBox(f.left + f.width - 150, f.top + 10, {{"min cost", colours[0]}, {"mean cost", colours[1]}}, true);
+  o += legendBox(f.left + f.width - 170, f.top + 10, {{"min cost (on top)", colours[0]}, {"mean cost", colours[1]}},
+                 true);
   return o + svg::footer();
 }
 
@@ -124,15 +135,21 @@ std::string benchSvg(const BenchResult& result) {
       }
       bars[0][p][ri] = {meanOf(steps), meanOf(steps) + sampleStd(steps), true};
       bars[1][p][ri] = {meanOf(coll), meanOf(coll) + sampleStd(coll), true};
-      const Timing t = timingOf(ms);
-      bars[2][p][ri] = {t.median, std::numeric_limits<double>::quiet_NaN(), true};  // p99 would dwarf it
+      // A planner that replays (the oracle) by its time per search, not a median of replays.
+      const double plan = row.replays() ? row.msPerSearch() : timingOf(ms).median;
+      bars[2][p][ri] = {plan, std::numeric_limits<double>::quiet_NaN(), true};  // p99 would dwarf it
     }
   }
 
-  const char* titles[3] = {"average steps", "average collisions", "planning time, median (ms)"};
+  const char* titles[3] = {"average steps", "average contact episodes", "planning time, median (ms)"};
   
+  // Long row names (the crowds' scenes) are set at a slant so that they do not overlap.
+  std::size_t longest = 0;
+  for (const auto& r : rows) longest = std::max(longest, r.size());
+  const bool slanted = longest * 7.0 > 300.0 / std::max<std::size_t>(1, rows.size()) - 4;
+  const double label_room = slanted ? 7.0 * static_cast<double>(std::min<std::size_t>(longest, 24)) * 0.6 + 10 : 0;
   const double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
-  const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70;
+  const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70 + label_room;
   const std::string title = fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
   std::string o = svg::header(W, H, title);
   o += fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(left),
@@ -150,34 +167,69 @@ std::string benchSvg(const BenchResult& result) {
     o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left), num(top + 40));
     return o + svg::footer();
   }
+  bool replayed = false;
+  for (const auto& p : result.planners)
+    for (const auto& r : p.rows) replayed = replayed || r.replays();
   for (int m = 0; m < 3; ++m) {
-    double hi = 0;
+    double hi = 0, lo = std::numeric_limits<double>::infinity();
     for (int p = 0; p < np; ++p)
       for (int r = 0; r < nr; ++r) {
         const Bar& b = bars[m][p][r];
         if (!b.present) continue;
         hi = std::max(hi, b.value);
+        lo = std::min(lo, b.value);
         if (std::isfinite(b.whisker)) hi = std::max(hi, b.whisker);
       }
     if (hi <= 0) hi = 1;
-    const auto yt = svg::ticks(0, hi * 1.05);
-    svg::Frame f{left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), 0,
-                 std::max(hi * 1.05, yt.back())};
+    // (1.15: room above the tallest bar for its value and the panel's note.)
+    // Steps never fall below the straight line's count, so from 0 every bar looks the
+    // same (89 against 93): that axis starts at a round number under the shortest bar.
+    double base = 0;
+    if (m == 0 && std::isfinite(lo) && lo > 0) {
+      const auto t = svg::ticks(0, hi - lo > 0 ? hi - lo : hi, 5);
+      const double step = t.size() > 1 ? t[1] - t[0] : 1.0;
+      base = std::max(0.0, std::floor((lo - step) / step) * step);
+    }
+    const double y_top = hi + 0.15 * (hi - base);
+    const auto yt = svg::ticks(base, y_top);
+    svg::Frame f{left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), base,
+                 std::max(y_top, yt.back())};
     o += fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
                      num(f.left + f.width / 2), num(top - 10), titles[m]);
-    o += f.axes("row (obstacles or scene)", titles[m], false);
+    o += f.axes("", titles[m], false);
+    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(f.left + f.width / 2),
+                     num(f.top + f.height + 40 + label_room), result.suite == "crowds" ? "scene" : "row (obstacles)");
+    // Notes at the panel's top left, above the bars' usual reach.
+    std::string note;
+    if (base > 0) note = fmt::format("axis from {}", svg::tickLabel(base));
+    if (m == 2 && replayed) note = "a planner that replays (the oracle): per search";
+    if (!note.empty())
+      o += fmt::format("<text class=\"axis-note\" x=\"{}\" y=\"{}\" fill=\"#555\" font-size=\"11\">{}</text>\n",
+                       num(f.left + 4), num(f.top + 13), note);
     const double group = f.width / nr, bw = group * 0.8 / np;
     for (int r = 0; r < nr; ++r) {
-      o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(f.left + group * (r + 0.5)),
-                       num(f.top + f.height + 18), svg::escape(rows[r]));
+      const double lx = f.left + group * (r + 0.5), ly = f.top + f.height + 16;
+      if (slanted)
+        o += fmt::format("<text class=\"row-label\" x=\"{0}\" y=\"{1}\" text-anchor=\"end\" "
+                         "transform=\"rotate(-35 {0} {1})\">{2}</text>\n",
+                         num(lx), num(ly), svg::escape(rows[r]));
+      else
+        o += fmt::format("<text class=\"row-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+                         num(lx), num(ly), svg::escape(rows[r]));
       for (int p = 0; p < np; ++p) {
         const Bar& b = bars[m][p][r];
         if (!b.present) continue;
         const double x = f.left + group * r + group * 0.1 + bw * p;
+        const double v = std::max(base, b.value);
         o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: {}</title></rect>\n",
-                         num(x), num(f.py(b.value)), num(std::max(1.0, bw - 2)), num(f.py(0) - f.py(b.value)),
+                         num(x), num(f.py(v)), num(std::max(1.0, bw - 2)), num(f.py(base) - f.py(v)),
                          svg::series(p), svg::escape(result.planners[p].name), svg::escape(rows[r]),
                          svg::tickLabel(b.value));
+        // Every bar's value written over it: a 0 reads as 0, not as a planner that was not run.
+        if (bw >= 9)
+          o += fmt::format("<text class=\"bar-value\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
+                           num(x + (bw - 2) / 2), num(f.py(std::isfinite(b.whisker) ? std::max(v, b.whisker) : v) - 3), bw >= 22 ? 10 : 8,
+                           svg::num(b.value, b.value >= 100 ? 0 : b.value >= 10 ? 1 : 2));
         if (std::isfinite(b.whisker) && b.whisker > b.value) {
           const double cx = x + (bw - 2) / 2;
           o += fmt::format("<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n", num(cx),

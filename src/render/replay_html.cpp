@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "palette.hpp"
 #include "svg.hpp"
 
 namespace gaplan {
@@ -48,6 +49,44 @@ std::string base64(const std::vector<unsigned char>& in) {
 
 std::string point(Vec2 p) { return fmt::format("[{},{}]", num(p.x, 3), num(p.y, 3)); }
 
+// A CSS gradient's stops from a colour map, eleven of them.
+template <class Colour>
+std::string gradientStops(Colour colour) {
+  std::string o;
+  for (int i = 0; i <= 10; ++i) o += fmt::format("{}{} {}%", i ? ", " : "", colour(i / 10.0), i * 10);
+  return o;
+}
+
+// The world's static geometry for the page, or null: the grid as runs of occupied
+// cells per row ([row, first, past-last]), polygons as flat [x0, y0, x1, y1, ...].
+std::string staticsJson(const World& w) {
+  if (!w.hasStatics()) return "null";
+  const StaticMap& m = *w.statics;
+  const OccupancyGrid& g = m.grid;
+  std::string o = fmt::format("{{\"origin\":{},\"res\":{},\"rows\":[", point(g.origin), num(g.resolution, 6));
+  bool first = true;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width;) {
+      if (!g.at(x, y)) {
+        ++x;
+        continue;
+      }
+      int x1 = x;
+      while (x1 < g.width && g.at(x1, y)) ++x1;
+      o += fmt::format("{}[{},{},{}]", first ? "" : ",", y, x, x1);
+      first = false;
+      x = x1;
+    }
+  o += "],\"polygons\":[";
+  for (std::size_t i = 0; i < m.polygons.size(); ++i) {
+    o += i ? ",[" : "[";
+    const auto& v = m.polygons[i].vertices;
+    for (std::size_t k = 0; k < v.size(); ++k) o += fmt::format("{}{},{}", k ? "," : "", num(v[k].x, 3), num(v[k].y, 3));
+    o += "]";
+  }
+  return o + "]}";
+}
+
 constexpr const char* kPage = R"HTML(<!DOCTYPE html>
 <html lang="en">
 <head>
@@ -61,7 +100,12 @@ h1 { font-size: 18px; margin: 0 0 4px 0; }
 #controls { display: flex; flex-wrap: wrap; gap: 8px; align-items: center; margin-bottom: 8px; }
 #controls button { min-width: 56px; }
 #time { width: 320px; }
-canvas { border: 1px solid #999; background: #f7f7f4; max-width: 100%; }
+#plot { position: relative; display: inline-block; padding: 8px 16px 44px 56px; }
+canvas { display: block; border: 1px solid #333; background: @C_world@; }
+#axes { position: absolute; left: 0; top: 0; overflow: visible; pointer-events: none; font-size: 12px; }
+#map-key { margin: 6px 0; font-size: 12px; }
+#map-key .bar { display: inline-block; width: 160px; height: 12px; vertical-align: middle; border: 1px solid #333;
+  margin: 0 6px; background: linear-gradient(to right, @HEAT_STOPS@); }
 #status { font-variant-numeric: tabular-nums; min-width: 16em; }
 #legend span { margin-right: 14px; }
 .sw { display: inline-block; width: 12px; height: 12px; vertical-align: middle; margin-right: 4px; }
@@ -82,15 +126,17 @@ canvas { border: 1px solid #999; background: #f7f7f4; max-width: 100%; }
   <label><input id="show-map" type="checkbox"> cost map</label>
   <span id="status"></span>
 </div>
-<canvas id="view" width="720" height="720"></canvas>
+<div id="plot"><canvas id="view" width="720" height="720"></canvas><svg id="axes" xmlns="http://www.w3.org/2000/svg"></svg></div>
+<div id="map-key" hidden>cost map of the step's plan (log scale): 0<span class="bar"></span><span id="map-max"></span></div>
 <div id="legend">
-  <span><i class="sw" style="background:#2ca02c"></i>start</span>
-  <span><i class="sw" style="background:#c000c0"></i>goal</span>
-  <span><i class="sw" style="background:#1f5fbf"></i>robot and its path</span>
-  <span><i class="sw" style="background:#ff7f0e"></i>planned path</span>
-  <span><i class="sw" style="background:#d62728"></i>obstacle in sensor range</span>
-  <span><i class="sw" style="background:#9a9a9a"></i>other obstacle</span>
-  <span><i class="sw" style="border:2px solid #e00000;box-sizing:border-box"></i>contact</span>
+  <span><i class="sw" style="background:@C_start@"></i>start</span>
+  <span><i class="sw" style="background:@C_goal@"></i>goal</span>
+  <span><i class="sw" style="background:linear-gradient(to right, @VIRIDIS_STOPS@)"></i>robot and its path (colour: time)</span>
+  <span><i class="sw" style="background:@C_plan@"></i>planned path</span>
+  <span><i class="sw" style="background:@C_obstacleSeen@"></i>obstacle in sensor range</span>
+  <span><i class="sw" style="background:@C_obstacle@"></i>other obstacle</span>
+  <span><i class="sw" style="border:2px solid @C_contact@;box-sizing:border-box"></i>contact</span>
+  @STATIC_LEGEND@
 </div>
 <script>
 "use strict";
@@ -110,11 +156,73 @@ const DATA = @DATA@;
   slider.max = String(n);
   if (D.maps.length === 0) { showMap.disabled = true; showMap.parentElement.title = "no cost maps in this file"; }
 
+  const C = D.colours;
   const W = D.world.max[0] - D.world.min[0], H = D.world.max[1] - D.world.min[1];
   const scale = Math.min(canvas.width / W, canvas.height / H);
   canvas.height = Math.ceil(H * scale);
   const X = (x) => (x - D.world.min[0]) * scale;
   const Y = (y) => canvas.height - (y - D.world.min[1]) * scale;
+  // The robot's colour at frame k: the SVG picture's time colours (svg::viridis).
+  const timeColour = (k) => D.viridis[Math.round((n > 0 ? k / n : 0) * (D.viridis.length - 1))];
+
+  // Axes around the canvas, in world units (m), and a scale bar: an SVG beside the canvas,
+  // so that its ticks are elements a test can read.
+  function niceStep(span, count) {
+    const raw = span / count, mag = Math.pow(10, Math.floor(Math.log10(raw)));
+    for (const m of [1, 2, 2.5, 5, 10]) if (m * mag >= raw) return m * mag;
+    return 10 * mag;
+  }
+  (function drawAxes() {
+    const ns = "http://www.w3.org/2000/svg", svg = document.getElementById("axes");
+    const ox = 56 + 1, oy = 8 + 1;  // #plot's padding and the canvas's border
+    svg.setAttribute("width", String(canvas.width + ox + 16));
+    svg.setAttribute("height", String(canvas.height + oy + 44));
+    const add = (tag, attrs, text) => {
+      const e = document.createElementNS(ns, tag);
+      for (const k in attrs) e.setAttribute(k, String(attrs[k]));
+      if (text !== undefined) e.textContent = text;
+      svg.appendChild(e);
+      return e;
+    };
+    const label = (v) => String(Math.round(v * 1000) / 1000);
+    const sx = niceStep(W, 6), sy = niceStep(H, 6);
+    for (let v = Math.ceil(D.world.min[0] / sx - 1e-9) * sx; v <= D.world.max[0] + 1e-9 * sx; v += sx) {
+      const x = ox + X(v);
+      add("line", { x1: x, x2: x, y1: oy + canvas.height, y2: oy + canvas.height + 5, stroke: "#333" });
+      add("text", { x: x, y: oy + canvas.height + 18, "text-anchor": "middle", class: "tick-x" }, label(v));
+    }
+    for (let v = Math.ceil(D.world.min[1] / sy - 1e-9) * sy; v <= D.world.max[1] + 1e-9 * sy; v += sy) {
+      const y = oy + Y(v);
+      add("line", { x1: ox - 5, x2: ox, y1: y, y2: y, stroke: "#333" });
+      add("text", { x: ox - 8, y: y + 4, "text-anchor": "end", class: "tick-y" }, label(v));
+    }
+    add("text", { x: ox + canvas.width / 2, y: oy + canvas.height + 36, "text-anchor": "middle", id: "x-title" }, "x (m)");
+    add("text", { transform: "translate(14 " + (oy + canvas.height / 2) + ") rotate(-90)", "text-anchor": "middle",
+                  id: "y-title" }, "y (m)");
+    const len = niceStep(W / 5, 1), bx = ox + 12, by = oy + canvas.height - 10;
+    add("rect", { x: bx - 4, y: by - 14, width: len * scale + 8, height: 20, fill: "#fff", "fill-opacity": 0.8 });
+    add("path", { d: "M" + bx + " " + by + " v4 h" + len * scale + " v-4", fill: "none", stroke: "#000",
+                  "stroke-width": 1.5 });
+    add("text", { x: bx + len * scale / 2, y: by - 2, "text-anchor": "middle", id: "scale-bar" }, label(len) + " m");
+  })();
+
+  // Static geometry (walls, occupied cells, polygons), drawn first each frame.
+  function drawStatics() {
+    const S = D.statics;
+    if (!S) return;
+    ctx.fillStyle = C.static;
+    for (const [y, x0, x1] of S.rows) {
+      const wx = S.origin[0] + x0 * S.res, wy = S.origin[1] + (y + 1) * S.res;
+      ctx.fillRect(X(wx), Y(wy), (x1 - x0) * S.res * scale + 0.5, S.res * scale + 0.5);
+    }
+    for (const p of S.polygons) {
+      ctx.beginPath();
+      ctx.moveTo(X(p[0]), Y(p[1]));
+      for (let i = 2; i < p.length; i += 2) ctx.lineTo(X(p[i]), Y(p[i + 1]));
+      ctx.closePath(); ctx.fill();
+    }
+  }
+  const mapKey = document.getElementById("map-key");
 
   // Cost maps: decoded once into small canvases, drawn scaled.
   const heatStops = [[255,255,255],[255,237,140],[252,140,61],[204,26,26],[64,0,13]];
@@ -143,9 +251,12 @@ const DATA = @DATA@;
   function circle(x, y, r) { ctx.beginPath(); ctx.arc(X(x), Y(y), r, 0, 2 * Math.PI); }
   function draw() {
     ctx.clearRect(0, 0, canvas.width, canvas.height);
+    drawStatics();
     const step = Math.min(cur, n - 1);
+    mapKey.hidden = !(showMap.checked && !showMap.disabled);
     if (showMap.checked && !showMap.disabled) {
       const i = mapFor(cur);
+      document.getElementById("map-max").textContent = i >= 0 ? String(D.maps[i].max) + " (step " + D.maps[i].step + ")" : "no map yet";
       if (i >= 0) {
         const m = D.maps[i], half = m.res / 2;
         ctx.imageSmoothingEnabled = false;
@@ -160,32 +271,33 @@ const DATA = @DATA@;
       if (x === null) continue;
       circle(x, y, Math.max(1.5, D.obstacles.r[i] * scale));
       const s = seen.has(D.obstacles.id[i]);
-      ctx.fillStyle = s ? "rgba(214,39,40,0.55)" : "rgba(120,120,120,0.45)";
-      ctx.fill();
-      ctx.strokeStyle = s ? "#a01010" : "#555"; ctx.lineWidth = 0.8; ctx.stroke();
+      ctx.globalAlpha = 0.55; ctx.fillStyle = s ? C.obstacleSeen : C.obstacle; ctx.fill();
+      ctx.globalAlpha = 1; ctx.strokeStyle = s ? C.obstacleSeen : C.obstacle; ctx.lineWidth = 0.8; ctx.stroke();
     }
-    // Robot path so far.
-    ctx.strokeStyle = "#1f5fbf"; ctx.lineWidth = 2; ctx.beginPath();
-    ctx.moveTo(X(D.robot[0][0]), Y(D.robot[0][1]));
-    for (let k = 1; k <= cur; k++) ctx.lineTo(X(D.robot[k][0]), Y(D.robot[k][1]));
-    ctx.stroke();
-    ctx.strokeStyle = "#e00000"; ctx.lineWidth = 1.6;
+    // Robot path so far, each step in its time's colour.
+    ctx.lineWidth = 2.6; ctx.lineCap = "round";
+    for (let k = 1; k <= cur; k++) {
+      ctx.strokeStyle = timeColour(k - 1); ctx.beginPath();
+      ctx.moveTo(X(D.robot[k - 1][0]), Y(D.robot[k - 1][1])); ctx.lineTo(X(D.robot[k][0]), Y(D.robot[k][1]));
+      ctx.stroke();
+    }
+    ctx.strokeStyle = C.contact; ctx.lineWidth = 1.6;
     for (let k = 0; k < cur && k < n; k++) if (D.contact[k]) { circle(D.robot[k + 1][0], D.robot[k + 1][1], 6); ctx.stroke(); }
     const r = D.robot[cur];
     if (showPlan.checked && cur < n && D.plan[cur].length > 0) {
       const p = D.plan[cur];
-      ctx.strokeStyle = "#ff7f0e"; ctx.lineWidth = 2; ctx.setLineDash([6, 4]); ctx.beginPath();
+      ctx.strokeStyle = C.plan; ctx.lineWidth = 2; ctx.setLineDash([6, 4]); ctx.beginPath();
       ctx.moveTo(X(p[0]), Y(p[1]));
       for (let i = 2; i < p.length; i += 2) ctx.lineTo(X(p[i]), Y(p[i + 1]));
       ctx.stroke(); ctx.setLineDash([]);
     }
     if (showSensor.checked) {
       circle(r[0], r[1], D.sensor * scale);
-      ctx.strokeStyle = "rgba(31,95,191,0.7)"; ctx.lineWidth = 1; ctx.setLineDash([3, 3]); ctx.stroke(); ctx.setLineDash([]);
+      ctx.strokeStyle = C.sensor; ctx.lineWidth = 1; ctx.setLineDash([3, 3]); ctx.stroke(); ctx.setLineDash([]);
     }
-    circle(D.start[0], D.start[1], 6); ctx.fillStyle = "#2ca02c"; ctx.fill();
-    circle(D.goal[0], D.goal[1], Math.max(6, D.tol * scale)); ctx.fillStyle = "#c000c0"; ctx.fill();
-    circle(r[0], r[1], Math.max(4, D.robotRadius * scale)); ctx.fillStyle = "#1f5fbf"; ctx.fill();
+    circle(D.start[0], D.start[1], 6); ctx.fillStyle = C.start; ctx.fill();
+    circle(D.goal[0], D.goal[1], Math.max(6, D.tol * scale)); ctx.fillStyle = C.goal; ctx.fill();
+    circle(r[0], r[1], Math.max(4, D.robotRadius * scale)); ctx.fillStyle = timeColour(cur); ctx.fill();
     ctx.strokeStyle = "#000"; ctx.lineWidth = 1; ctx.stroke();
     status.textContent = "step " + cur + " / " + n + ", t = " + (cur * D.dt).toFixed(2) + " s, robot (" +
       r[0].toFixed(2) + ", " + r[1].toFixed(2) + ")" + (cur > 0 && D.contact[cur - 1] ? ", contact" : "");
@@ -212,7 +324,8 @@ const DATA = @DATA@;
     else if (e.key === "ArrowRight") { pause(); show(cur + 1); }
     else if (e.key === "ArrowLeft") { pause(); show(cur - 1); }
   });
-  window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show };
+  window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show,
+                          colours: C, hasStatics: D.statics !== null };
   draw();
 })();
 </script>
@@ -227,7 +340,8 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   std::string d = "{";
   d += fmt::format("\"title\":{},", jsString(title));
   d += fmt::format("\"summary\":{},",
-                   jsString(fmt::format("planner {}, seed {}: {} in {} steps, path {:.2f}, {} collisions, {} obstacles",
+                   jsString(fmt::format("planner {}, seed {}: {} in {} steps, path {:.2f} m, {} contact episodes, "
+                                        "{} obstacles",
                                         s.planner.name, s.planner.seed,
                                         r.reached ? "reached the goal" : "did not reach the goal", r.steps,
                                         r.path_length, r.collisions, s.obstacles.size())));
@@ -291,13 +405,30 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
                      first ? "" : ",", m.step, m.size, num(m.resolution, 6), point(m.origin), num(hi, 3), base64(bytes));
     first = false;
   }
-  d += "]}";
+  d += "],\n\"colours\":{";
+  for (std::size_t i = 0; i < palette::kNamed.size(); ++i)
+    d += fmt::format("{}\"{}\":\"{}\"", i ? "," : "", palette::kNamed[i].first, palette::kNamed[i].second);
+  d += "},\"viridis\":[";
+  constexpr int kTimeColours = 64;
+  for (int i = 0; i < kTimeColours; ++i) d += fmt::format("{}\"{}\"", i ? "," : "", svg::viridis(i / (kTimeColours - 1.0)));
+  d += "],\n\"statics\":" + staticsJson(s.world) + "}";
 
   std::string page = kPage;
-  const auto t = page.find("@TITLE@");
-  page.replace(t, 7, svg::escape(title));
-  const auto p = page.find("@DATA@");
+  const auto put = [&page](std::string_view key, std::string_view value) {
+    for (auto at = page.find(key); at != std::string::npos; at = page.find(key, at + value.size()))
+      page.replace(at, key.size(), value);
+  };
+  for (const auto& [name, colour] : palette::kNamed) put(fmt::format("@C_{}@", name), colour);
+  put("@HEAT_STOPS@", gradientStops(svg::heat));
+  put("@VIRIDIS_STOPS@", gradientStops(svg::viridis));
+  put("@STATIC_LEGEND@", s.world.hasStatics() ? fmt::format("<span><i class=\"sw\" style=\"background:{}\"></i>wall / "
+                                                            "static map</span>",
+                                                            palette::kStatic)
+                                              : std::string());
+  // The title and the data last, the later in the page first: either may hold any key above.
+  const auto t = page.find("@TITLE@"), p = page.find("@DATA@");
   page.replace(p, 6, d);
+  page.replace(t, 7, svg::escape(title));
   return page;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "palette.hpp"
 #include "svg.hpp"
 
 namespace gaplan {
@@ -76,12 +77,85 @@ void drawCostMap(const Canvas& canvas) {
 
 }
 
+// Walls, occupied cells and solid polygons, under everything else: a row's run of
+// occupied cells is one rectangle, so a 1000 x 1000 map is not a million elements.
+void drawStatics(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
+  if (!s.world.hasStatics()) return;
+  const StaticMap& m = *s.world.statics;
+  o += fmt::format("<g class=\"statics\" fill=\"{}\">\n", palette::kStatic);
+  const OccupancyGrid& g = m.grid;
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width;) {
+      if (!g.at(x, y)) {
+        ++x;
+        continue;
+      }
+      int x1 = x;
+      while (x1 < g.width && g.at(x1, y)) ++x1;
+      const Vec2 lo = g.cellMin(x, y), hi = g.cellMin(x1, y + 1);
+      o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>", num(f.px(lo.x)), num(f.py(hi.y)),
+                       num((hi.x - lo.x) * scale + 0.05), num((hi.y - lo.y) * scale + 0.05));
+      x = x1;
+    }
+    o += '\n';
+  }
+  for (const Polygon& poly : m.polygons) {
+    std::string pts;
+    for (const Vec2 v : poly.vertices) pts += fmt::format("{},{} ", num(f.px(v.x)), num(f.py(v.y)));
+    o += fmt::format("<polygon points=\"{}\"/>\n", pts);
+  }
+  o += "</g>\n";
+}
+
+// Where each obstacle came closest to the robot: the step k of the run (sampled every
+// `stride` steps, the trails' sampling) with the least gap between the two discs.
+struct Approach {
+  int step = -1;
+  double gap = 0.0;
+  ObstacleState at;
+};
+
+Vec2 robotAt(const Canvas& c, int k) {
+  const auto& steps = c.rec.steps;
+  if (steps.empty()) return c.s.robot.start;
+  return k < c.n ? steps[static_cast<std::size_t>(k)].robot : steps.back().next;
+}
+
+Approach closestApproach(const Canvas& c, const Obstacle& ob, int stride) {
+  Approach best;
+  for (int k = 0; k <= c.n; k = (k < c.n && k + stride > c.n) ? c.n : k + stride) {
+    const auto st = stateAt(ob, c.s.world, k * c.s.time_step);
+    if (st) {
+      const double gap = distance(st->p, robotAt(c, k)) - ob.radius - c.s.robot.radius;
+      if (best.step < 0 || gap < best.gap) best = {k, gap, *st};
+    }
+    if (k == c.n) break;
+  }
+  return best;
+}
+
+// Seconds of travel a velocity arrow shows: long enough to read at walking speeds.
+constexpr double kArrowSeconds = 3.0;
+
 void drawTrails(const Canvas& canvas) {
   using svg::num;
   const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
-  // Obstacle trails over the run, and their discs at the end.
+  // Each obstacle: its trail over the run with an arrowhead at its end (the direction
+  // of travel), a faint disc where it is at the end, and a solid disc where it came
+  // closest to the robot, coloured by that moment's time (the robot path's colour
+  // then), with a velocity arrow. Obstacles that never came into sensor range are
+  // drawn at that moment in outline only, without an arrow.
   const int stride = std::max(1, (n + 1 + opt.max_trail_points - 1) / std::max(1, opt.max_trail_points));
-  o += "<g class=\"obstacles\">\n";
+  o += fmt::format("<defs><marker id=\"trail-head\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"6\" "
+                   "markerHeight=\"6\" orient=\"auto-start-reverse\"><path d=\"M0 1 L9 5 L0 9 z\" fill=\"{}\"/>"
+                   "</marker><marker id=\"velocity-head\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" "
+                   "markerWidth=\"5\" markerHeight=\"5\" orient=\"auto\"><path d=\"M0 0 L10 5 L0 10 z\" "
+                   "fill=\"#111\"/></marker></defs>\n",
+                   palette::kTrail);
+  std::string trails = "<g class=\"trails\">\n", ends = "<g class=\"obstacles-at-end\">\n",
+              closest = "<g class=\"obstacles-closest\">\n", arrows = "<g class=\"velocity\">\n";
   for (const Obstacle& ob : s.obstacles) {
     std::string pts;
     std::optional<ObstacleState> last;
@@ -95,17 +169,36 @@ void drawTrails(const Canvas& canvas) {
       pts += fmt::format("{},{} ", num(f.px(st->p.x)), num(f.py(st->p.y)));
       last = st;
     }
+    const double rad = std::max(1.0, ob.radius * scale);
     if (!pts.empty())
-      o += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#8a8a8a\" stroke-opacity=\"0.55\" "
-                       "stroke-width=\"1\"/>\n",
-                       pts);
+      trails += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.6\" "
+                            "stroke-width=\"1\" marker-end=\"url(#trail-head)\"/>\n",
+                            pts, palette::kTrail);
     if (last)
-      o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#6b6b6b\" fill-opacity=\"0.45\" "
-                       "stroke=\"#444\" stroke-width=\"0.6\"/>\n",
-                       num(f.px(last->p.x)), num(f.py(last->p.y)), num(std::max(1.0, ob.radius * scale)));
+      ends += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" fill-opacity=\"0.12\" stroke=\"{}\" "
+                          "stroke-opacity=\"0.35\" stroke-width=\"0.6\"/>\n",
+                          num(f.px(last->p.x)), num(f.py(last->p.y)), num(rad), palette::kObstacle,
+                          palette::kObstacle);
+    const Approach a = closestApproach(canvas, ob, stride);
+    if (a.step < 0) continue;
+    const double cx = f.px(a.at.p.x), cy = f.py(a.at.p.y);
+    if (a.gap > s.robot.sensor_range) {
+      closest += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"0.8\" "
+                             "stroke-opacity=\"0.7\"/>\n",
+                             num(cx), num(cy), num(rad), palette::kObstacle);
+      continue;
+    }
+    closest += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" fill-opacity=\"0.8\" stroke=\"#222\" "
+                           "stroke-width=\"0.8\"><title>obstacle {}: closest at t = {} s, gap {}</title></circle>\n",
+                           num(cx), num(cy), num(rad), svg::viridis(n > 0 ? static_cast<double>(a.step) / n : 0.0),
+                           ob.id, num(a.step * s.time_step, 2), num(a.gap, 2));
+    const Vec2 tip = a.at.p + a.at.v * kArrowSeconds;
+    if (distance(tip, a.at.p) * scale >= 2.0)
+      arrows += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#111\" stroke-width=\"1.1\" "
+                            "marker-end=\"url(#velocity-head)\"/>\n",
+                            num(cx), num(cy), num(f.px(tip.x)), num(f.py(tip.y)));
   }
-  o += "</g>\n";
-
+  o += trails + "</g>\n" + ends + "</g>\n" + closest + "</g>\n" + arrows + "</g>\n";
 }
 
 void drawRobotPath(const Canvas& canvas) {
@@ -141,23 +234,33 @@ void drawMapStep(const Canvas& canvas) {
       std::string pts;
       for (const Vec2 p : st.plan) pts += fmt::format("{},{} ", num(f.px(p.x)), num(f.py(p.y)));
       if (!pts.empty())
-        o += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"#0050d0\" stroke-width=\"1.8\" "
+        o += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\" "
                          "stroke-dasharray=\"5 3\"/>\n",
-                         pts);
-      o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"#0050d0\" "
+                         pts, palette::kPlan);
+      o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"{}\" "
                        "stroke-width=\"1\" stroke-dasharray=\"2 3\"/>\n",
-                       num(f.px(st.robot.x)), num(f.py(st.robot.y)), num(s.robot.sensor_range * scale));
+                       num(f.px(st.robot.x)), num(f.py(st.robot.y)), num(s.robot.sensor_range * scale),
+                       palette::kSensor);
     }
     o += "</g>\n";
   }
 
 }
 
-// Contacts, start and goal.
+// The goal: a star with a white halo, so it stays visible on the path's last (yellow) colour.
+std::string goalStar(double x, double y) {
+  return fmt::format("<path d=\"M{0} {1} l4 8 l-8 -5.5 h9 l-8 5.5 z\" fill=\"none\" stroke=\"#fff\" "
+                     "stroke-width=\"3.5\" stroke-linejoin=\"round\" transform=\"translate(0 -4)\"/>"
+                     "<path d=\"M{0} {1} l4 8 l-8 -5.5 h9 l-8 5.5 z\" fill=\"{2}\" stroke=\"#000\" "
+                     "stroke-width=\"0.6\" transform=\"translate(0 -4)\"/>\n",
+                     svg::num(x), svg::num(y), palette::kGoal);
+}
+
+// Contacts, start and goal, and a scale bar.
 void drawMarks(const Canvas& canvas) {
   using svg::num;
   const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
-  o += "<g class=\"contacts\" stroke=\"#e00000\" stroke-width=\"1.8\" fill=\"none\">\n";
+  o += fmt::format("<g class=\"contacts\" stroke=\"{}\" stroke-width=\"1.8\" fill=\"none\">\n", palette::kContact);
   for (const RecordedStep& st : rec.steps) {
     if (!st.contact) continue;
     const double x = f.px(st.next.x), y = f.py(st.next.y);
@@ -165,17 +268,24 @@ void drawMarks(const Canvas& canvas) {
                      num(x), num(y), num(x - 4), num(y - 4), num(x + 4), num(y + 4));
   }
   o += "</g>\n";
-  // Start and goal.
-  o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"#2ca02c\" stroke=\"#000\"/>\n",
-                   num(f.px(s.robot.start.x)), num(f.py(s.robot.start.y)));
+  o += fmt::format("<circle class=\"start\" cx=\"{}\" cy=\"{}\" r=\"6\" fill=\"{}\" stroke=\"#000\"/>\n",
+                   num(f.px(s.robot.start.x)), num(f.py(s.robot.start.y)), palette::kStart);
   const double gx = f.px(s.robot.goal.x), gy = f.py(s.robot.goal.y);
-  o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"#c000c0\" stroke-dasharray=\"2 2\"/>\n",
-                   num(gx), num(gy), num(std::max(3.0, s.goalTolerance() * scale)));
-  o += fmt::format("<path d=\"M{} {} l4 8 l-8 -5.5 h9 l-8 5.5 z\" fill=\"#c000c0\" stroke=\"#000\" "
-                   "stroke-width=\"0.6\" transform=\"translate(0 -4)\"/>\n",
-                   num(gx), num(gy - 4));
-  o += "</g>\n";
-
+  o += fmt::format("<g class=\"goal\"><circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"none\" stroke=\"{}\" "
+                   "stroke-dasharray=\"2 2\"/>\n{}</g>\n",
+                   num(gx), num(gy), num(std::max(3.0, s.goalTolerance() * scale)), palette::kGoal, goalStar(gx, gy - 4));
+  o += "</g>\n";  // the world's clip ends here: the scale bar may sit on the frame
+  // Scale bar, bottom left inside the frame: the round length the x axis ticks by (about a
+  // fifth of the width).
+  const std::vector<double> t = svg::ticks(0.0, f.x1 - f.x0, 5);
+  const double len = t.size() > 1 ? t[1] - t[0] : (f.x1 - f.x0) / 5.0;
+  const double bx = f.left + 12, by = f.top + f.height - 14, bw = len * scale;
+  o += fmt::format("<g class=\"scale-bar\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"20\" fill=\"#fff\" "
+                   "fill-opacity=\"0.8\"/><path d=\"M{} {} v4 h{} v-4\" fill=\"none\" stroke=\"#000\" "
+                   "stroke-width=\"1.5\"/><text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"11\">{} m</text>"
+                   "</g>\n",
+                   num(bx - 4), num(by - 14), num(bw + 8), num(bx), num(by), num(bw), num(bx + bw / 2),
+                   num(by - 2), svg::tickLabel(len));
 }
 
 void drawLegend(const Canvas& canvas) {
@@ -189,18 +299,34 @@ void drawLegend(const Canvas& canvas) {
                      num(ly), mark, svg::escape(text));
     ly += 22;
   };
-  entry("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"#2ca02c\" stroke=\"#000\"/>", "start");
-  entry("<path d=\"M8 -6 l4 8 l-8 -5.5 h9 l-8 5.5 z\" fill=\"#c000c0\" stroke=\"#000\" stroke-width=\"0.6\"/>",
-        "goal");
-  entry("<line x1=\"0\" x2=\"16\" y1=\"0\" y2=\"0\" stroke=\"#8a8a8a\"/>"
-        "<circle cx=\"16\" cy=\"0\" r=\"4\" fill=\"#6b6b6b\" fill-opacity=\"0.45\" stroke=\"#444\"/>",
-        "obstacle trail, disc at end");
-  entry("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"#e00000\" stroke-width=\"1.8\"/>"
-        "<path d=\"M4 -4 L12 4 M4 4 L12 -4\" stroke=\"#e00000\" stroke-width=\"1.8\"/>",
-        fmt::format("contact ({})", r.collision_steps));
+  entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"{}\" stroke=\"#000\"/>", palette::kStart), "start");
+  entry(goalStar(8, -2), "goal");
+  if (s.world.hasStatics())
+    entry(fmt::format("<rect x=\"2\" y=\"-6\" width=\"12\" height=\"12\" fill=\"{}\"/>", palette::kStatic),
+          "wall / static map");
+  entry(fmt::format("<line x1=\"0\" x2=\"16\" y1=\"0\" y2=\"0\" stroke=\"{}\" marker-end=\"url(#trail-head)\"/>",
+                    palette::kTrail),
+        "obstacle trail, to its end");
+  entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"{}\" fill-opacity=\"0.8\" stroke=\"#222\"/>",
+                    svg::viridis(0.5)),
+        "closest to robot (fill: time)");
+  entry("<line x1=\"0\" y1=\"0\" x2=\"17\" y2=\"0\" stroke=\"#111\" marker-end=\"url(#velocity-head)\"/>",
+        fmt::format("its velocity x {} s", num(kArrowSeconds, 1)));
+  entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"{}\"/>", palette::kObstacle),
+        "closest, never in range");
+  entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"{0}\" fill-opacity=\"0.12\" stroke=\"{0}\" "
+                    "stroke-opacity=\"0.35\"/>",
+                    palette::kObstacle),
+        "obstacle at the end");
+  entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"{0}\" stroke-width=\"1.8\"/>"
+                    "<path d=\"M4 -4 L12 4 M4 4 L12 -4\" stroke=\"{0}\" stroke-width=\"1.8\"/>",
+                    palette::kContact),
+        fmt::format("contact: {} episode{}", r.collisions, r.collisions == 1 ? "" : "s"));
+  if (r.collision_steps > 0) entry("", fmt::format("  ({} steps in contact)", r.collision_steps));
   if (map) {
-    entry("<line x1=\"0\" x2=\"16\" y1=\"0\" y2=\"0\" stroke=\"#0050d0\" stroke-width=\"1.8\" "
-          "stroke-dasharray=\"5 3\"/>",
+    entry(fmt::format("<line x1=\"0\" x2=\"16\" y1=\"0\" y2=\"0\" stroke=\"{}\" stroke-width=\"1.8\" "
+                      "stroke-dasharray=\"5 3\"/>",
+                      palette::kPlan),
           fmt::format("plan at step {}", map->step));
     entry("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"#1a1a1a\" stroke-dasharray=\"3 2\"/>",
           fmt::format("obstacles at step {}", map->step));
@@ -232,16 +358,16 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
   std::string o = svg::header(W, H, title);
   o += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(kLeft),
                    svg::escape(title));
-  o += fmt::format("<text x=\"{}\" y=\"38\" fill=\"#444\">{} in {} steps, path {:.1f}, {} collisions, "
+  o += fmt::format("<text x=\"{}\" y=\"38\" fill=\"#444\">{} in {} steps, path {:.1f} m, {} contact episodes, "
                    "{} obstacles</text>\n",
                    num(kLeft), r.reached ? "reached the goal" : "did not reach the goal", r.steps,
                    r.path_length, r.collisions, s.obstacles.size());
   o += fmt::format("<defs><clipPath id=\"world\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
                    "</clipPath></defs>\n",
                    num(f.left), num(f.top), num(f.width), num(f.height));
-  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#f7f7f4\"/>\n", num(f.left),
-                   num(f.top), num(f.width), num(f.height));
-  o += f.axes("x", "y");
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", num(f.left),
+                   num(f.top), num(f.width), num(f.height), palette::kWorld);
+  o += f.axes("x (m)", "y (m)");
   o += "<g clip-path=\"url(#world)\">\n";
 
   const MapSnapshot* map = opt.map_step >= 0 ? findMap(rec, opt.map_step) : nullptr;
@@ -249,7 +375,8 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
   if (map)
     for (const float v : map->cost) map_max = std::max(map_max, static_cast<double>(v));
   Canvas c{s, rec, r, opt, f, scale, n, t_end, map, map_max, o};
-  for (auto layer : {drawCostMap, drawTrails, drawRobotPath, drawMapStep, drawMarks, drawLegend}) layer(c);
+  for (auto layer : {drawStatics, drawCostMap, drawTrails, drawRobotPath, drawMapStep, drawMarks, drawLegend})
+    layer(c);
   o += svg::footer();
   return o;
 }

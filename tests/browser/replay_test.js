@@ -29,6 +29,29 @@ async function main() {
     if (frames < 3) throw new Error("the run has only " + frames + " frames");
     const before = await page.evaluate(() => window.gaplanReplay.robot());
 
+    // Axes in metres around the canvas, and a scale bar: SVG elements beside it.
+    const axes = await page.evaluate(() => ({
+      x: [...document.querySelectorAll("#axes .tick-x")].map((e) => e.textContent),
+      y: [...document.querySelectorAll("#axes .tick-y")].map((e) => e.textContent),
+      xTitle: document.getElementById("x-title").textContent,
+      yTitle: document.getElementById("y-title").textContent,
+      bar: document.getElementById("scale-bar").textContent,
+    }));
+    if (axes.x.length < 3 || axes.y.length < 3) throw new Error("too few axis ticks: " + JSON.stringify(axes));
+    if (axes.x[0] !== "0" || axes.x[axes.x.length - 1] !== "100") throw new Error("x ticks do not span the 100 m world: " + axes.x);
+    if (axes.xTitle !== "x (m)" || axes.yTitle !== "y (m)") throw new Error("axis titles: " + JSON.stringify(axes));
+    if (axes.bar !== "20 m") throw new Error("scale bar: " + axes.bar);
+    // The legend's swatches are the colours the canvas draws with (one palette with the SVG).
+    const swatches = await page.evaluate(() => {
+      const c = window.gaplanReplay.colours, sw = [...document.querySelectorAll("#legend .sw")];
+      const css = (hex) => { const d = document.createElement("i"); d.style.background = hex; document.body.appendChild(d);
+                             const v = getComputedStyle(d).backgroundColor; d.remove(); return v; };
+      return { start: [getComputedStyle(sw[0]).backgroundColor, css(c.start)], goal: [getComputedStyle(sw[1]).backgroundColor, css(c.goal)] };
+    });
+    for (const k of ["start", "goal"]) if (swatches[k][0] !== swatches[k][1]) throw new Error(k + " swatch " + swatches[k][0] + " is not the canvas's " + swatches[k][1]);
+    // The cost-map key shows only with the cost map.
+    if (!(await page.isHidden("#map-key"))) throw new Error("the cost-map key shows without the cost map");
+
     await page.selectOption("#speed", "120");
     await page.click("#play");
     await page.waitForFunction(() => window.gaplanReplay.frame() >= 3, null, { timeout: 10000 });
@@ -52,6 +75,9 @@ async function main() {
     if (!(await page.isEnabled("#show-map"))) throw new Error("the page has no cost maps");
     if (!(await page.isChecked("#show-map"))) throw new Error("the cost-map toggle did not toggle");
     await page.click("#step");
+    if (!(await page.isVisible("#map-key"))) throw new Error("the cost-map key is hidden with the cost map on");
+    const key = await page.textContent("#map-key");
+    if (!/log scale/.test(key) || !/\(step \d+\)/.test(key)) throw new Error("cost-map key: " + key);
     await page.waitForTimeout(100);
     if (problems.length) throw new Error(problems.join("\n"));
     console.log("ok: replay page played " + paused + " of " + frames + " frames; robot moved from " +

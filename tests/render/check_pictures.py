@@ -42,8 +42,11 @@ with tempfile.TemporaryDirectory() as tmp:
                         "--html", out["replay.html"], "--quiet"], capture_output=True, text=True)
     check("run with every picture exits 0", r.returncode == 0 and r.stderr == "")
     root = svg(out["run.svg"])
-    check("run.svg has the cost map, trails, path, map step", {"costmap", "obstacles", "robot-path", "contacts", "map-step"} <= groups(root))
-    check("run.svg has a legend", "robot path, time (s)" in open(out["run.svg"]).read())
+    check("run.svg has the cost map, trails, closest approaches, velocities, path, map step, scale bar",
+          {"costmap", "trails", "obstacles-closest", "obstacles-at-end", "velocity", "robot-path", "contacts",
+           "map-step", "goal", "scale-bar"} <= groups(root))
+    text = open(out["run.svg"]).read()
+    check("run.svg has a legend and axes in metres", all(w in text for w in ["robot path, time (s)", ">x (m)<", ">y (m)<", "contact: "]))
     root = svg(out["conv.svg"])
     check("conv.svg has min and mean lines", {"min", "mean"} <= groups(root))
     html = open(out["replay.html"], encoding="utf-8").read()
@@ -83,6 +86,6 @@ with tempfile.TemporaryDirectory() as tmp:
     if "table1.svg" in names:
         text = open(os.path.join(d, "table1.svg")).read()
         check("table1.svg names both planners and the three panels",
-              all(w in text for w in [">ga<", ">straight<", "average steps", "average collisions", "planning time"]))
+              all(w in text for w in [">ga<", ">straight<", "average steps", "average contact episodes", "planning time"]))
 
 sys.exit(1 if fails else 0)

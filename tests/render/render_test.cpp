@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 #include <regex>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "gaplan/render/replay_html.hpp"
 #include "gaplan/render/run_svg.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
 namespace {
@@ -131,6 +134,168 @@ TEST(Render, RecorderBudgetSpacesTheMaps) {
   EXPECT_EQ(rec.recording().maps[0].size, 31);
   EXPECT_EQ(rec.recording().maps[1].step, 10);
   EXPECT_TRUE(rec.recording().steps[0].plan.empty());
+}
+
+// A 20 x 20 world drawn 760 px wide: scale 38 px per m, x -> 58 + 38 x, y -> 812 - 38 y.
+// The robot drives +1 m per step along y = 5 for 10 steps; obstacle 7 (radius 1) comes
+// the other way along y = 8 from x = 10 at 1 m/s, so they pass at step 5, x = 5:
+// centres 3 m apart, gap 3 - 1 - 0 = 2 m.
+struct PassingRun {
+  Scenario s;
+  Recording rec;
+  RunResult r;
+  PassingRun() {
+    s.world.bounds = {{0, 0}, {20, 20}};
+    s.robot.start = {0, 5};
+    s.robot.goal = {10, 5};
+    Obstacle o;
+    o.id = 7;
+    o.radius = 1.0;
+    o.position = {10, 8};
+    o.velocity = {-1, 0};
+    s.obstacles.push_back(o);
+    for (int k = 0; k < 10; ++k) {
+      RecordedStep st;
+      st.step = k;
+      st.time = k;
+      st.robot = {static_cast<double>(k), 5};
+      st.next = {k + 1.0, 5};
+      rec.steps.push_back(st);
+    }
+    r.steps = 10;
+  }
+};
+
+std::string group(const std::string& svg, const std::string& cls) {
+  const auto a = svg.find("<g class=\"" + cls + "\"");
+  if (a == std::string::npos) return {};
+  return svg.substr(a, svg.find("</g>", a) - a);
+}
+
+TEST(Render, ObstaclesAreDrawnWhereTheyCameClosest) {
+  const PassingRun run;
+  const std::string svg = runSvg(run.s, run.rec, run.r);
+  EXPECT_TRUE(wellFormed(svg));
+  // At step 5: (5, 8) -> (248, 508), radius 38 px, filled with the time colour of 5 / 10.
+  const std::string closest = group(svg, "obstacles-closest");
+  // viridis(0.5) = halfway between its 3rd and 4th stops: (0.1495, 0.565, 0.538) x 255 = #269089.
+  EXPECT_NE(closest.find("<circle cx=\"248\" cy=\"508\" r=\"38\" fill=\"#269089\""),
+            std::string::npos)
+      << closest;
+  EXPECT_NE(closest.find("obstacle 7: closest at t = 5 s, gap 2"), std::string::npos);
+  // Its velocity arrow: 3 s of (-1, 0) m/s, from (5, 8) to (2, 8) -> x 134.
+  EXPECT_NE(group(svg, "velocity").find("<line x1=\"248\" y1=\"508\" x2=\"134\" y2=\"508\""),
+            std::string::npos);
+  // Faint at the end (t = 10 s: x = 0 -> px 58), and the trail ends in an arrowhead.
+  EXPECT_NE(group(svg, "obstacles-at-end").find("<circle cx=\"58\" cy=\"508\""), std::string::npos);
+  EXPECT_NE(group(svg, "trails").find("marker-end=\"url(#trail-head)\""), std::string::npos);
+  // Axes in metres and a scale bar of a round length near a fifth of the world: 5 m.
+  EXPECT_NE(svg.find(">x (m)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">5 m</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("class=\"statics\""), std::string::npos);  // no static geometry, no layer
+}
+
+TEST(Render, StaticGeometryIsDrawnUnderEverything) {
+  PassingRun run;
+  auto map = std::make_shared<StaticMap>();
+  // A 4 x 3 grid of 1 m cells from (1, 1): row 0 holds cells 0-1, row 2 cells 1-3.
+  map->grid.origin = {1, 1};
+  map->grid.resolution = 1.0;
+  map->grid.width = 4;
+  map->grid.height = 3;
+  map->grid.occupied = {1, 1, 0, 0,  //
+                        0, 0, 0, 0,  //
+                        0, 1, 1, 1};
+  map->polygons.push_back({{{6, 6}, {9, 6}, {7.5, 9}}});
+  run.s.world.statics = map;
+  const std::string svg = runSvg(run.s, run.rec, run.r);
+  EXPECT_TRUE(wellFormed(svg));
+  const std::string g = group(svg, "statics");
+  ASSERT_FALSE(g.empty());
+  EXPECT_LT(svg.find("class=\"statics\""), svg.find("class=\"trails\""));  // first: under the rest
+  // Row 0: [1, 3] x [1, 2] -> x 96, y 736 (its top, y = 2), 76 x 38 px; row 2: [2, 5] x [3, 4].
+  EXPECT_NE(g.find("<rect x=\"96\" y=\"736\" width=\"76.05\" height=\"38.05\"/>"), std::string::npos) << g;
+  EXPECT_NE(g.find("<rect x=\"134\" y=\"660\" width=\"114.05\" height=\"38.05\"/>"), std::string::npos) << g;
+  std::size_t rects = 0;
+  for (auto p = g.find("<rect"); p != std::string::npos; p = g.find("<rect", p + 1)) ++rects;
+  EXPECT_EQ(rects, 2u);  // one per run of occupied cells, not one per cell
+  EXPECT_NE(g.find("<polygon points=\"286,584 400,584 343,470 \"/>"), std::string::npos) << g;
+  EXPECT_NE(svg.find("wall / static map"), std::string::npos);
+
+  const std::string html = replayHtml(run.s, run.rec, run.r, "statics");
+  EXPECT_NE(html.find("\"statics\":{\"origin\":[1,1],\"res\":1,\"rows\":[[0,0,2],[2,1,4]],\"polygons\":[[6,6,9,6,7.5,9]]}"),
+            std::string::npos);
+  EXPECT_NE(replayHtml(PassingRun().s, run.rec, run.r, "none").find("\"statics\":null"), std::string::npos);
+}
+
+TEST(Render, ThePageAndThePictureShareTheirColours) {
+  const PassingRun run;
+  const std::string html = replayHtml(run.s, run.rec, run.r, "colours");
+  const std::string svg = runSvg(run.s, run.rec, run.r);
+  for (const char* colour : {"#2ca02c", "#c000c0", "#e00000"}) {  // start, goal, contact (palette.hpp)
+    EXPECT_NE(html.find(colour), std::string::npos) << colour;
+    EXPECT_NE(svg.find(colour), std::string::npos) << colour;
+  }
+  // The path's time colours are svg::viridis in both: the page carries them.
+  EXPECT_NE(html.find("\"viridis\":[\"#440154\""), std::string::npos);  // viridis(0): (0.267, 0.005, 0.329) x 255
+  EXPECT_EQ(html.find('@'), std::string::npos);  // every template key was filled
+}
+
+TEST(Render, BenchBarsOfZeroSayZeroAndTheStepsAxisIsZoomed) {
+  BenchResult b;
+  b.suite = "table1";
+  b.runs = 1;
+  for (const auto& [name, steps, coll] : {std::tuple{"ga", 93, 0}, std::tuple{"straight", 89, 5}}) {
+    PlannerResult p;
+    p.name = name;
+    RowResult row;
+    row.label = "200";
+    RunRecord r;
+    r.steps = steps;
+    r.collisions = coll;
+    r.plan_ms = {1};
+    row.runs = {r};
+    p.rows.push_back(row);
+    b.planners.push_back(p);
+  }
+  const std::string s = benchSvg(b);
+  EXPECT_TRUE(wellFormed(s));
+  EXPECT_NE(s.find("<title>ga 200: 0</title>"), std::string::npos);
+  // Every bar is labelled, the zero one too: 93, 89 steps; 0, 5 episodes; 1, 1 ms.
+  std::vector<std::string> values;
+  const std::regex label(R"(class="bar-value"[^>]*>([^<]*)<)");
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), label); it != std::sregex_iterator(); ++it)
+    values.push_back((*it)[1]);
+  EXPECT_EQ(values, (std::vector<std::string>{"93", "89", "0", "5", "1", "1"}));
+  // Steps from 89 to 93: ticks of 1, so the axis starts at 88 (one step below 89), not 0.
+  EXPECT_NE(s.find("axis from 88"), std::string::npos);
+}
+
+TEST(Render, LongSceneNamesAreSlanted) {
+  BenchResult b;
+  b.suite = "crowds";
+  b.runs = 1;
+  PlannerResult p;
+  p.name = "ga";
+  for (const char* scene : {"biwi_eth", "biwi_hotel", "crowds_zara01", "crowds_zara02", "students003"}) {
+    RowResult row;
+    row.label = scene;
+    RunRecord r;
+    r.steps = 30;
+    row.runs = {r};
+    p.rows.push_back(row);
+  }
+  b.planners.push_back(p);
+  const std::string s = benchSvg(b);
+  EXPECT_TRUE(wellFormed(s));
+  EXPECT_NE(s.find("rotate(-35"), std::string::npos);
+  EXPECT_NE(s.find(">scene</text>"), std::string::npos);
+}
+
+TEST(Render, TheMinIsDrawnOverTheMean) {
+  const std::string s = convergenceSvg({{5, 5}, {4, 4}}, "converged");  // min == mean: the lines coincide
+  EXPECT_LT(s.find("class=\"mean\""), s.find("class=\"min\""));
+  EXPECT_NE(s.find("class=\"min-points\""), std::string::npos);
 }
 
 }  // namespace
