@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <limits>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "gaplan/baselines/oracle.hpp"
 #include "gaplan/io/result_io.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/render/charts.hpp"
@@ -14,6 +16,7 @@
 #include "gaplan/render/run_svg.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
+#include "gaplan/suite/bench.hpp"
 #include "progress.hpp"
 
 namespace gaplan::cli {
@@ -35,7 +38,8 @@ void addRun(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("run", "Drive a scenario file to the end and report the run");
-  sub->add_option("scenario", o->file, "Scenario file (gaplan-scenario/1 JSON)")->required();
+  // Not ->required(): without it the callback says how to get a scenario, not only that one is missing.
+  sub->add_option("scenario", o->file, "Scenario file (gaplan-scenario/1 JSON)");
   auto* planner_opt = sub->add_option("--planner", o->planner, "Planner name (default: the scenario's)");
   auto* seed_opt = sub->add_option("--seed", o->seed, "Planner seed (default: the scenario's)")->check(seedRange());
   sub->add_flag("--json", o->json, "Print the result as one JSON object");
@@ -54,6 +58,10 @@ void addRun(CLI::App& app, Action& action) {
   sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
   addBudgetOptions(*sub, o->budget);
   sub->callback([o, planner_opt, seed_opt, &action] {
+    if (o->file.empty())
+      throw CLI::ValidationError(
+          "run: no scenario file; usage: gaplan run SCENARIO.json [--svg run.svg] (make one with `gaplan gen > "
+          "s.json`; gaplan run --help lists the options)");
     const bool planner_given = planner_opt->count() > 0, seed_given = seed_opt->count() > 0;
     action = namingInput(o->file, [o, planner_given, seed_given] {
       // Before anything is read or made: no output may be the input or another output.
@@ -144,11 +152,23 @@ void addRun(CLI::App& app, Action& action) {
         fmt::print("{}\n", runResultToJson(s, s.planner.name, r));
       } else {
         const Timing t = timingOf(r.plan_ms);
-        fmt::print("{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} collisions ({} steps in contact), "
-                   "min clearance {:.3f}, plan {:.3f} ms median / {:.3f} p99\n",
+        const double clearance = reportedClearance(r);
+        // The oracle searches once (or a few times) and replays: its time is per search.
+        std::string plan = fmt::format("plan {:.3f} ms median / {:.3f} p99", t.median, t.p99);
+        if (const auto* oracle = dynamic_cast<const OraclePlanner*>(made.planner.get())) {
+          double total = 0;
+          for (const double ms : r.plan_ms) total += ms;
+          const auto n = oracle->searches();
+          plan = fmt::format("plan {:.3f} ms per search ({} search{}, replayed between)",
+                             n > 0 ? total / static_cast<double>(n) : 0.0, n, n == 1 ? "" : "es");
+        }
+        fmt::print("{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} contact episodes ({} steps in "
+                   "contact), min clearance {}, {}\n",
                    s.name.empty() ? o->file : s.name, s.planner.name, s.planner.seed,
                    r.reached ? "reached the goal" : "did not reach the goal", r.steps, r.path_length,
-                   r.collisions, r.collision_steps, r.min_clearance, t.median, t.p99);
+                   r.collisions, r.collision_steps,
+                   std::isfinite(clearance) ? fmt::format("{:.3f}", clearance) : "none (no obstacle in range)",
+                   plan);
       }
       return 0;
     });

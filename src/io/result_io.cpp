@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "gaplan/suite/bench.hpp"
+
 namespace gaplan {
 
 using json = nlohmann::json;
@@ -20,8 +22,9 @@ std::string runResultToJson(const Scenario& s, std::string_view planner, const R
   j["path_length"] = r.path_length;
   j["collisions"] = r.collisions;
   j["collision_steps"] = r.collision_steps;
-  // JSON has no infinity: no obstacle was ever in range.
-  j["min_clearance"] = std::isfinite(r.min_clearance) ? json(r.min_clearance) : json(nullptr);
+  // JSON has no infinity: null when no obstacle was ever in range.
+  const double clearance = reportedClearance(r);
+  j["min_clearance"] = std::isfinite(clearance) ? json(clearance) : json(nullptr);
   j["final_position"] = {r.final_position.x, r.final_position.y};
   j["plan_ms"] = {{"median", t.median}, {"p99", t.p99}, {"max", t.max}};
   return j.dump();

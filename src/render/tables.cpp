@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "gaplan/suite/table1.hpp"
 
 namespace gaplan {
@@ -15,14 +17,17 @@ std::string statText(const Stat& s, int prec) {
 
 std::string benchTableText(const BenchResult& b) {
   std::string out = fmt::format(
-      "suite {}  seed {}  runs {}  (collisions = contact episodes per run; steps of a run that "
-      "misses the goal count as max_steps)\n",
+      "suite {}  seed {}  runs {}  (contact episodes per run: a contact with one obstacle, however many steps "
+      "it lasts, is one; steps of a run that misses the goal count as max_steps)\n",
       b.suite, b.seed, b.runs);
+  // table1's rows are densities; a crowd row is a recorded scene, with its pedestrians.
+  const bool scenes = b.suite == "crowds";
   const std::string head = fmt::format(
-      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
+      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}",
+      scenes ? "scene" : "row", scenes ? "people" : "density",
       "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
   auto block = [&](const std::string& title) {
-    out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
+    out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "contact episodes", head);
   };
   if (b.suite == "table1") {
     block("paper (Koryakovskiy et al., Table 1)");
@@ -31,10 +36,22 @@ std::string benchTableText(const BenchResult& b) {
                          statText(r.steps, 0), statText(r.collisions, 0), "-", "-", "-");
   }
   for (const auto& p : b.planners) {
-    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
+    const bool replays = std::any_of(p.rows.begin(), p.rows.end(), [](const RowResult& r) { return r.replays(); });
+    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : "") +
+          (replays ? "\n  ms: per search it made (it searches once, then replays the plan; median and p99 "
+                     "of every cycle would count the replays)"
+                   : ""));
     for (const auto& r : p.rows) {
+      if (r.replays()) {
+        const std::string second = scenes ? fmt::format("{:>7}", r.obstacles) : fmt::format("{:>7.2f}", r.density);
+        out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8}\n", r.label, second,
+                           statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(),
+                           r.msPerSearch(), "replayed");
+        continue;
+      }
       const Timing t = r.planMs();
-      out += fmt::format("{:<14} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
+      const std::string second = scenes ? fmt::format("{:>7}", r.obstacles) : fmt::format("{:>7.2f}", r.density);
+      out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, second,
                          statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median,
                          t.p99);
     }

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <thread>
 
+#include "gaplan/baselines/oracle.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/table1.hpp"
@@ -57,11 +59,29 @@ Stat RowResult::collisions() const {
 Stat RowResult::pathLength() const {
   return statBy(runs, [](const RunRecord& r) { return r.path_length; });
 }
+double reportedClearance(const RunResult& r) {
+  return r.any_obstacle_seen ? r.min_clearance : std::numeric_limits<double>::infinity();
+}
+
 Timing RowResult::planMs() const {
   std::vector<double> all;
   for (const auto& r : runs) all.insert(all.end(), r.plan_ms.begin(), r.plan_ms.end());
   return timingOf(std::move(all));
 }
+bool RowResult::replays() const {
+  return std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.searches >= 0; });
+}
+
+double RowResult::msPerSearch() const {
+  double ms = 0;
+  long long searches = 0;
+  for (const auto& r : runs) {
+    for (const double t : r.plan_ms) ms += t;
+    searches += r.searches >= 0 ? r.searches : static_cast<long long>(r.plan_ms.size());
+  }
+  return searches > 0 ? ms / static_cast<double>(searches) : 0.0;
+}
+
 std::vector<GenerationStats> RowResult::convergence() const {
   std::vector<GenerationStats> out;
   int n = 0;
@@ -249,9 +269,11 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
         rec.collisions = res.collisions;
         rec.collision_steps = res.collision_steps;
         rec.path_length = res.path_length;
-        rec.min_clearance = res.min_clearance;
+        rec.min_clearance = reportedClearance(res);
         rec.plan_ms = res.plan_ms;
         rec.convergence = res.convergence;
+        if (const auto* o = dynamic_cast<const OraclePlanner*>(m.planner.get()))
+          rec.searches = static_cast<int>(o->searches());
         if (opt.on_run_done) opt.on_run_done();
       } catch (const std::exception& e) {
         // An exception must not escape a thread (that terminates the process).

@@ -42,6 +42,7 @@ TEST(BenchCli, TableTextAndConvergencePick) {
   PlannerResult ga{"ga", {}};
   RowResult row;
   row.label = "zara";
+  row.obstacles = 148;
   RunRecord r0, r1;
   r0.run = 0, r0.reached = true, r0.steps = 89, r0.collisions = 1;
   r1.run = 1, r1.reached = false, r1.steps = 93;
@@ -53,10 +54,25 @@ TEST(BenchCli, TableTextAndConvergencePick) {
   for (auto& r : straight.rows[0].runs) r.convergence.clear();
   b.planners = {straight, ga};
   const std::string text = benchTableText(b);
-  EXPECT_NE(text.find("zara              0.00 |      89      93   91.00    2.83 |       0       1    0.50    0.71 |   1/2"),
+  // A crowd row names its scene and its pedestrians (148), not a density of 0.00.
+  EXPECT_NE(text.find("zara               148 |      89      93   91.00    2.83 |       0       1    0.50    0.71 |   1/2"),
             std::string::npos)
       << text;
+  EXPECT_NE(text.find("\nscene           people |"), std::string::npos) << text;
   EXPECT_EQ(text.find("paper"), std::string::npos);  // the paper's table only beside table1
+
+  // A planner that searches once and replays (the oracle): ms per search, marked replayed.
+  // 3 + 1 ms over 2 searches = 2 ms per search.
+  PlannerResult oracle{"oracle", {row}};
+  oracle.rows[0].runs[0].plan_ms = {3.0, 0.0, 0.0};
+  oracle.rows[0].runs[0].searches = 1;
+  oracle.rows[0].runs[1].plan_ms = {1.0, 0.0};
+  oracle.rows[0].runs[1].searches = 1;
+  BenchResult o = b;
+  o.planners = {oracle};
+  const std::string otext = benchTableText(o);
+  EXPECT_NE(otext.find("|   1/2   |    2.000 replayed\n"), std::string::npos) << otext;
+  EXPECT_NE(otext.find("ms: per search it made"), std::string::npos) << otext;
   const auto pick = pickConvergence(b, "");
   ASSERT_TRUE(pick.row);
   EXPECT_EQ(pick.planner->name, "ga");

@@ -20,10 +20,20 @@ struct RunRecord {
   int collisions = 0;
   int collision_steps = 0;
   double path_length = 0.0;
-  double min_clearance = 0.0;  // infinity when no obstacle came in range
+  double min_clearance = 0.0;  // reportedClearance: infinity when no obstacle came in range
   std::vector<double> plan_ms;  // every planning cycle
   std::vector<GenerationStats> convergence;  // per generation, averaged over the run's cycles
+  // Cycles in which the planner searched, for one that searches once and then replays
+  // its plan (the oracle: OraclePlanner::searches); -1: it plans every cycle.
+  int searches = -1;
 };
+
+// The min_clearance a report gives (run --json, bench per_run): the smallest gap between
+// the robot's and any obstacle's disc over the run, or infinity (null in JSON) when no
+// obstacle ever came into sensor range. The simulator measures the obstacles near enough
+// to be checked for contact, a superset of those in range; once one was in range the
+// closest of all is among them, so the number is exact, and without one it is dropped.
+double reportedClearance(const RunResult& r);
 
 struct Stat {
   double best = 0, worst = 0, avg = 0, std = 0;  // std: sample (n - 1)
@@ -41,6 +51,11 @@ struct RowResult {
   Stat collisions() const;
   Stat pathLength() const;
   Timing planMs() const;
+  // True when the row's planner replays a plan between searches (the oracle); then
+  // msPerSearch() is its planning time per search it made: every cycle's time summed
+  // (the replayed cycles cost next to nothing) over the searches.
+  bool replays() const;
+  double msPerSearch() const;
   // Per generation: the mean over the row's runs of each run's per-cycle average.
   std::vector<GenerationStats> convergence() const;
 };
