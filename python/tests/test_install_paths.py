@@ -61,7 +61,8 @@ def test_pip_into_a_venv(tmp_path, source_copy):
     pip_install(python, source_copy, env)
     got = smoke(python, tmp_path, clean_env())
     assert Path(got["file"]).is_relative_to(venv)
-    assert got["steps"] == 89 and got["ok"] is True  # straight across gen's 40 x ... world: 89 steps (README)
+    # Driving straight crosses every table1 world from (5.5, 50) to (94.5, 50) in 89 steps.
+    assert got["steps"] == 89 and got["ok"] is True
     site = Path(got["file"]).parent
     assert (site / "__init__.pyi").is_file() and (site / "py.typed").is_file()
 
