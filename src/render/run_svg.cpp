@@ -84,7 +84,7 @@ void drawStatics(const Canvas& canvas) {
   const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   if (!s.world.hasStatics()) return;
   const StaticMap& m = *s.world.statics;
-  o += fmt::format("<g class=\"statics\" fill=\"{}\">\n", palette::kStatic);
+  o += fmt::format("<g class=\"statics\" fill=\"{}\" shape-rendering=\"crispEdges\">\n", palette::kStatic);  // no seams between rows
   const OccupancyGrid& g = m.grid;
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width;) {
