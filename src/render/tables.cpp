@@ -20,11 +20,12 @@ std::string benchTableText(const BenchResult& b) {
       "suite {}  seed {}  runs {}  (contact episodes per run: a contact with one obstacle, however many steps "
       "it lasts, is one; steps of a run that misses the goal count as max_steps)\n",
       b.suite, b.seed, b.runs);
-  // table1's rows are densities; a crowd row is a recorded scene, with its pedestrians.
+  // table1's rows are densities; a crowd row is a recorded scene (its windows hold
+  // different numbers of pedestrians, so it has no one count or density to show).
   const bool scenes = b.suite == "crowds";
   const std::string head = fmt::format(
       "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}",
-      scenes ? "scene" : "row", scenes ? "people" : "density",
+      scenes ? "scene" : "row", scenes ? "" : "density",
       "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
   auto block = [&](const std::string& title) {
     out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "contact episodes", head);
@@ -43,14 +44,14 @@ std::string benchTableText(const BenchResult& b) {
                    : ""));
     for (const auto& r : p.rows) {
       if (r.replays()) {
-        const std::string second = scenes ? fmt::format("{:>7}", r.obstacles) : fmt::format("{:>7.2f}", r.density);
+        const std::string second = scenes ? std::string(7, ' ') : fmt::format("{:>7.2f}", r.density);
         out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8}\n", r.label, second,
                            statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(),
                            r.msPerSearch(), "replayed");
         continue;
       }
       const Timing t = r.planMs();
-      const std::string second = scenes ? fmt::format("{:>7}", r.obstacles) : fmt::format("{:>7.2f}", r.density);
+      const std::string second = scenes ? std::string(7, ' ') : fmt::format("{:>7.2f}", r.density);
       out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, second,
                          statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median,
                          t.p99);

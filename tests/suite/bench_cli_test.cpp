@@ -42,7 +42,6 @@ TEST(BenchCli, TableTextAndConvergencePick) {
   PlannerResult ga{"ga", {}};
   RowResult row;
   row.label = "zara";
-  row.obstacles = 148;
   RunRecord r0, r1;
   r0.run = 0, r0.reached = true, r0.steps = 89, r0.collisions = 1;
   r1.run = 1, r1.reached = false, r1.steps = 93;
@@ -54,11 +53,12 @@ TEST(BenchCli, TableTextAndConvergencePick) {
   for (auto& r : straight.rows[0].runs) r.convergence.clear();
   b.planners = {straight, ga};
   const std::string text = benchTableText(b);
-  // A crowd row names its scene and its pedestrians (148), not a density of 0.00.
-  EXPECT_NE(text.find("zara               148 |      89      93   91.00    2.83 |       0       1    0.50    0.71 |   1/2"),
+  // A crowd row names its scene, with no density (0.00 for every scene before).
+  EXPECT_NE(text.find("zara                   |      89      93   91.00    2.83 |       0       1    0.50    0.71 |   1/2"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("\nscene           people |"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nscene                  |"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.00 |      89"), std::string::npos) << text;
   EXPECT_EQ(text.find("paper"), std::string::npos);  // the paper's table only beside table1
 
   // A planner that searches once and replays (the oracle): ms per search, marked replayed.
