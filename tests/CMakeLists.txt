@@ -51,7 +51,9 @@ if(TARGET gaplan_python AND GAPLAN_SYSTEM_PYTHON)
   add_test(NAME python_tests COMMAND ${GAPLAN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
            ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
-                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>")
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAPLAN_CLI=$<TARGET_FILE:gaplan_cli>;GAPLAN_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  # test_install_paths.py installs with pip and cmake --install from this build tree.
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 300)
 endif()
 if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
   set(_doc_libs)
@@ -62,6 +64,9 @@ if(GAPLAN_SYSTEM_PYTHON AND NOT GAPLAN_SANITIZED)
            --gaplan $<TARGET_FILE:gaplan_cli> --python-path ${PROJECT_BINARY_DIR}/python
            --include ${PROJECT_SOURCE_DIR}/include --libs "${_doc_libs}" ${PROJECT_SOURCE_DIR}/docs)
   set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+  # docs/cli.md names every subcommand and every option that --help lists, and no other.
+  add_test(NAME cli_doc_matches_help COMMAND ${GAPLAN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_cli_doc.py
+           $<TARGET_FILE:gaplan_cli> ${PROJECT_SOURCE_DIR}/docs/cli.md)
 endif()
 
 # The architecture (STYLE.md): module order, who knows JSON and flags, the umbrella

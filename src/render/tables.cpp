@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "gaplan/suite/table1.hpp"
 
 namespace gaplan {
@@ -17,14 +19,18 @@ std::string statText(const Stat& s, int prec) {
 
 std::string benchTableText(const BenchResult& b) {
   std::string out = fmt::format(
-      "suite {}  seed {}  runs {}  (collisions = contact episodes per run; steps of a run that "
-      "misses the goal count as max_steps)\n",
+      "suite {}  seed {}  runs {}  (contact episodes per run: a contact with one obstacle, however many steps "
+      "it lasts, is one; steps of a run that misses the goal count as max_steps)\n",
       b.suite, b.seed, b.runs);
+  // table1's rows are densities; a crowd row is a recorded scene (its windows hold
+  // different numbers of pedestrians, so it has no one count or density to show).
+  const bool scenes = b.suite == "crowds";
   const std::string head = fmt::format(
-      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}", "row", "density",
+      "{:<14} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} {:>7} | {:>7} | {:>8} {:>8}",
+      scenes ? "scene" : "row", scenes ? "" : "density",
       "best", "worst", "avg", "std", "best", "worst", "avg", "std", "reached", "ms med", "ms p99");
   auto block = [&](const std::string& title) {
-    out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "collisions", head);
+    out += fmt::format("\n{}\n{:<22} | {:^31} | {:^31} |\n{}\n", title, "", "steps", "contact episodes", head);
   };
   if (b.suite == "table1") {
     block("paper (Koryakovskiy et al., Table 1)");
@@ -43,10 +49,22 @@ std::string benchTableText(const BenchResult& b) {
     }
   }
   for (const auto& p : b.planners) {
-    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : ""));
+    const bool replays = std::any_of(p.rows.begin(), p.rows.end(), [](const RowResult& r) { return r.replays(); });
+    block("planner " + p.name + (p.name == "oracle" ? " (knows the future; slow by design)" : "") +
+          (replays ? "\n  ms: per search it made (it searches once, then replays the plan; median and p99 "
+                     "of every cycle would count the replays)"
+                   : ""));
     for (const auto& r : p.rows) {
+      if (r.replays()) {
+        const std::string second = scenes ? std::string(7, ' ') : fmt::format("{:>7.2f}", r.density);
+        out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8}\n", r.label, second,
+                           statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(),
+                           r.msPerSearch(), "replayed");
+        continue;
+      }
       const Timing t = r.planMs();
-      out += fmt::format("{:<14} {:>7.2f} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, r.density,
+      const std::string second = scenes ? std::string(7, ' ') : fmt::format("{:>7.2f}", r.density);
+      out += fmt::format("{:<14} {} | {} | {} | {:>3}/{:<3} | {:>8.3f} {:>8.3f}\n", r.label, second,
                          statText(r.steps(), 0), statText(r.collisions(), 0), r.reached(), r.runs.size(), t.median,
                          t.p99);
     }
