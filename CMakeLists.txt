@@ -44,6 +44,9 @@ add_library(gaplan INTERFACE)
 add_library(gaplan::gaplan ALIAS gaplan)
 target_link_libraries(gaplan INTERFACE ${_prev})
 
+# ROS 1 beside the library, never in it (docs/ros.md): the bridge always, the node
+# and bag output when Debian's ROS packages are found. Before apps: `gaplan run --bag`.
+add_subdirectory(ros)
 add_subdirectory(apps)
 include(cmake/install.cmake)
 
@@ -65,6 +68,7 @@ endif()
 if(GAPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(ros/tests)
 endif()
 if(GAPLAN_BUILD_BENCH)
   find_package(benchmark QUIET)

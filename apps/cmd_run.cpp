@@ -14,6 +14,7 @@
 #include "gaplan/render/run_svg.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
+#include "gaplan_ros/run_bag.hpp"
 #include "progress.hpp"
 
 namespace gaplan::cli {
@@ -30,6 +31,7 @@ void addRun(CLI::App& app, Action& action) {
     int map_step = -1;
     std::string convergence_svg;
     std::string html;
+    std::string bag;
     bool quiet = false;
     ResourceBudget budget;
   };
@@ -51,6 +53,7 @@ void addRun(CLI::App& app, Action& action) {
                   "Write the GA's min and mean cost per generation, averaged over the cycles (SVG)");
   sub->add_option("--html", o->html,
                   "Write a self-contained replay page (HTML): play, pause, step, slider, toggles");
+  sub->add_option("--bag", o->bag, "Write the run as a ROS 1 bag: robot, plan, obstacles, cost map (docs/ros.md)");
   sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
   addBudgetOptions(*sub, o->budget);
   sub->callback([o, planner_opt, seed_opt, &action] {
@@ -60,7 +63,7 @@ void addRun(CLI::App& app, Action& action) {
       std::vector<NamedPath> outputs;
       for (const auto& [option, path] : {std::pair{"--trace", &o->trace}, std::pair{"--svg", &o->svg},
                                          std::pair{"--convergence-svg", &o->convergence_svg},
-                                         std::pair{"--html", &o->html}})
+                                         std::pair{"--html", &o->html}, std::pair{"--bag", &o->bag}})
         if (!path->empty()) outputs.push_back({option, *path});
       refuseClashes({{"scenario", o->file}}, outputs);
       LoadedScenario loaded = loadScenario(o->file);
@@ -94,6 +97,12 @@ void addRun(CLI::App& app, Action& action) {
       if (!o->svg.empty()) svg = std::make_unique<AtomicFile>(o->svg);
       if (!o->convergence_svg.empty()) conv = std::make_unique<AtomicFile>(o->convergence_svg);
       if (!o->html.empty()) html = std::make_unique<AtomicFile>(o->html);
+      std::unique_ptr<ros_bridge::RunBag> bag;
+      try {
+        if (!o->bag.empty()) bag = std::make_unique<ros_bridge::RunBag>(o->bag, s);
+      } catch (const std::runtime_error& e) {
+        throw InputError(fmt::format("--bag {}: {}", o->bag, e.what()));
+      }
 
       RecorderOptions ro;
       ro.plans = static_cast<bool>(html) || o->map_step >= 0;
@@ -115,6 +124,7 @@ void addRun(CLI::App& app, Action& action) {
           trace->write(line);
         }
         if (record) recorder(r);
+        if (bag) (*bag)(r, made.planner->localMap());
         progress.tick();
       };
       const RunResult r = simulate(s, *made.planner, opts);
@@ -139,6 +149,7 @@ void addRun(CLI::App& app, Action& action) {
       if (html) html->write(replayHtml(s, recorder.recording(), r, title));
       for (auto* f : {trace.get(), svg.get(), conv.get(), html.get()})
         if (f) f->commit();
+      if (bag) bag->commit();
 
       if (o->json) {
         fmt::print("{}\n", runResultToJson(s, s.planner.name, r));

@@ -1,0 +1,73 @@
+# gaplan beside ROS 1 (docs/ros.md). The bridge (messages <-> PlanningProblem, the
+# node's logic, the bag adapter) is plain C++20 and always built and tested; what
+# includes ROS headers is C++17 (the ROS 1 message headers are not C++20) and built
+# only when Debian's ROS packages are found: gaplan_node (roscpp) and the bag
+# writer (rosbag_storage). Without them BagWriter refuses, and `gaplan run --bag` says so.
+
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(GAPLAN_ROSCPP QUIET IMPORTED_TARGET roscpp)
+endif()
+find_path(GAPLAN_ROS_MSGS_DIR NAMES nav_msgs/OccupancyGrid.h sensor_msgs/PointCloud2.h
+          visualization_msgs/MarkerArray.h geometry_msgs/Twist.h)
+# rosbag_storage.pc names a pluginlib.pc that Debian does not ship: found by hand.
+find_path(GAPLAN_ROSBAG_DIR NAMES rosbag/bag.h)
+find_path(GAPLAN_PLUGINLIB_DIR NAMES pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
+find_path(GAPLAN_CLASS_LOADER_DIR NAMES class_loader/class_loader.hpp PATH_SUFFIXES class_loader)
+find_path(GAPLAN_RCUTILS_DIR NAMES rcutils/logging_macros.h PATH_SUFFIXES rcutils)
+find_path(GAPLAN_RCPPUTILS_DIR NAMES rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils)
+find_path(GAPLAN_AMENT_INDEX_DIR NAMES ament_index_cpp/get_package_prefix.hpp PATH_SUFFIXES ament_index_cpp)
+find_library(GAPLAN_ROSBAG_STORAGE_LIB rosbag_storage)
+find_library(GAPLAN_ROSLZ4_LIB roslz4)
+find_library(GAPLAN_CONSOLE_BRIDGE_LIB console_bridge)
+find_library(GAPLAN_ROSTIME_LIB rostime)
+find_library(GAPLAN_ROS_SERIALIZATION_LIB roscpp_serialization)
+find_library(GAPLAN_CPP_COMMON_LIB cpp_common)
+
+option(GAPLAN_BUILD_ROS "Build gaplan_node and bag output when Debian's ROS 1 packages are found" ON)
+set(GAPLAN_HAVE_ROS OFF)
+set(GAPLAN_HAVE_ROSBAG OFF)
+if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR)
+  set(GAPLAN_HAVE_ROS ON)
+endif()
+if(GAPLAN_BUILD_ROS AND GAPLAN_ROSBAG_DIR AND GAPLAN_PLUGINLIB_DIR AND GAPLAN_CLASS_LOADER_DIR AND GAPLAN_RCUTILS_DIR
+   AND GAPLAN_RCPPUTILS_DIR AND GAPLAN_AMENT_INDEX_DIR AND GAPLAN_ROSBAG_STORAGE_LIB AND GAPLAN_ROSLZ4_LIB
+   AND GAPLAN_CONSOLE_BRIDGE_LIB AND GAPLAN_ROSTIME_LIB AND GAPLAN_ROS_SERIALIZATION_LIB AND GAPLAN_CPP_COMMON_LIB
+   AND GAPLAN_ROS_MSGS_DIR)
+  set(GAPLAN_HAVE_ROSBAG ON)
+endif()
+set(GAPLAN_HAVE_ROS ${GAPLAN_HAVE_ROS} PARENT_SCOPE)
+set(GAPLAN_HAVE_ROSBAG ${GAPLAN_HAVE_ROSBAG} PARENT_SCOPE)
+message(STATUS "gaplan: ROS node ${GAPLAN_HAVE_ROS}, bag output ${GAPLAN_HAVE_ROSBAG}")
+
+# The bag writer: the rosbag one, or the one that refuses.
+if(GAPLAN_HAVE_ROSBAG)
+  add_library(gaplan_bag STATIC bag/bag_writer_rosbag.cpp)
+  set_target_properties(gaplan_bag PROPERTIES CXX_STANDARD 17)
+  target_include_directories(gaplan_bag SYSTEM PRIVATE ${GAPLAN_ROSBAG_DIR} ${GAPLAN_ROS_MSGS_DIR}
+    ${GAPLAN_PLUGINLIB_DIR} ${GAPLAN_CLASS_LOADER_DIR} ${GAPLAN_RCUTILS_DIR} ${GAPLAN_RCPPUTILS_DIR}
+    ${GAPLAN_AMENT_INDEX_DIR})
+  target_link_libraries(gaplan_bag PRIVATE ${GAPLAN_ROSBAG_STORAGE_LIB} ${GAPLAN_ROSLZ4_LIB}
+    ${GAPLAN_CONSOLE_BRIDGE_LIB} ${GAPLAN_ROS_SERIALIZATION_LIB} ${GAPLAN_ROSTIME_LIB} ${GAPLAN_CPP_COMMON_LIB})
+else()
+  add_library(gaplan_bag STATIC bag/bag_writer_none.cpp)
+endif()
+target_include_directories(gaplan_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
+
+add_library(gaplan_ros_bridge STATIC bridge/src/settings.cpp bridge/src/messages.cpp bridge/src/node_core.cpp
+            bridge/src/run_bag.cpp)
+target_include_directories(gaplan_ros_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
+target_link_libraries(gaplan_ros_bridge PUBLIC gaplan::gaplan gaplan_bag fmt::fmt)
+
+if(GAPLAN_HAVE_ROS)
+  # Compiled apart, as C++17: linking the bridge would raise it to C++20 (gaplan's
+  # compile features), which the ROS headers do not compile in.
+  add_library(gaplan_node_ros OBJECT node/gaplan_node.cpp)
+  set_target_properties(gaplan_node_ros PROPERTIES CXX_STANDARD 17)
+  target_include_directories(gaplan_node_ros PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
+  target_include_directories(gaplan_node_ros SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
+  target_link_libraries(gaplan_node_ros PRIVATE PkgConfig::GAPLAN_ROSCPP)
+  add_executable(gaplan_node $<TARGET_OBJECTS:gaplan_node_ros>)
+  target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
+endif()
+

@@ -1,0 +1,151 @@
+// BagWriter with rosbag (C++17: the ROS 1 headers are not C++20).
+
+#include <fcntl.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <rosbag/bag.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "gaplan_ros/bag_writer.hpp"
+
+namespace gaplan::ros_bridge {
+namespace {
+
+const char* const kFrame = "map";
+
+nav_msgs::OccupancyGrid toMessage(const GridMessage& g, const ros::Time& t) {
+  nav_msgs::OccupancyGrid m;
+  m.header.stamp = t;
+  m.header.frame_id = g.frame_id.empty() ? kFrame : g.frame_id;
+  m.info.map_load_time = t;
+  m.info.resolution = static_cast<float>(g.resolution);
+  m.info.width = g.width;
+  m.info.height = g.height;
+  m.info.origin.position.x = g.origin.x;
+  m.info.origin.position.y = g.origin.y;
+  m.info.origin.orientation.x = g.orientation.x;
+  m.info.origin.orientation.y = g.orientation.y;
+  m.info.origin.orientation.z = g.orientation.z;
+  m.info.origin.orientation.w = g.orientation.w;
+  m.data = g.data;
+  return m;
+}
+
+geometry_msgs::PoseStamped poseAt(Point2 p, const ros::Time& t) {
+  geometry_msgs::PoseStamped m;
+  m.header.stamp = t;
+  m.header.frame_id = kFrame;
+  m.pose.position.x = p.x;
+  m.pose.position.y = p.y;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+
+}  // namespace
+
+struct BagWriter::Impl {
+  std::string path, tmp;
+  rosbag::Bag bag;
+  bool open = false;
+};
+
+bool BagWriter::available() { return true; }
+
+BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw std::runtime_error("must be a regular file or a new path (a bag is written with seeks)");
+  const auto slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  // A unique name beside the target, made with O_EXCL (mkstemp), renamed over it on commit.
+  std::string tmpl = dir + "." + base + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) throw std::runtime_error(std::string("cannot create a file beside it: ") + std::strerror(errno));
+  ::close(fd);
+  impl_->path = path;
+  impl_->tmp = tmpl;
+  try {
+    impl_->bag.open(impl_->tmp, rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    ::unlink(impl_->tmp.c_str());
+    throw std::runtime_error(e.what());
+  }
+  impl_->open = true;
+}
+
+BagWriter::~BagWriter() {
+  if (!impl_->open) return;
+  try {
+    impl_->bag.close();
+  } catch (...) {  // a destructor reports nothing: the file goes anyway
+  }
+  ::unlink(impl_->tmp.c_str());
+}
+
+void BagWriter::writeStaticMap(double stamp, const GridMessage& map) {
+  const ros::Time t(stamp);
+  // Latched, as map_server publishes it: `rosbag play` latches it again.
+  const auto header = boost::make_shared<ros::M_string>();
+  (*header)["latching"] = "1";
+  impl_->bag.write("/map", t, toMessage(map, t), header);
+}
+
+void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan,
+                          const std::vector<DiscMarker>& obstacles, double marker_lifetime, const GridMessage* costmap) {
+  const ros::Time t(stamp);
+  rosbag::Bag& bag = impl_->bag;
+  bag.write("/gaplan/robot", t, poseAt(robot, t));
+  nav_msgs::Path path;
+  path.header.stamp = t;
+  path.header.frame_id = kFrame;
+  for (const Point2& p : plan) path.poses.push_back(poseAt(p, t));
+  bag.write("/gaplan/plan", t, path);
+  visualization_msgs::MarkerArray markers;
+  // DELETEALL first: a viewer drops the last step's discs, also of obstacles gone from view.
+  visualization_msgs::Marker clear;
+  clear.header = path.header;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+  for (const DiscMarker& o : obstacles) {
+    visualization_msgs::Marker m;
+    m.header = path.header;
+    m.ns = "obstacles";
+    m.id = static_cast<std::int32_t>(o.id);  // a marker id is 32-bit; ids beyond wrap (display only)
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = o.position.x;
+    m.pose.position.y = o.position.y;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 2.0 * o.radius;
+    m.scale.z = 0.1;
+    m.color.r = 0.85f;
+    m.color.g = 0.3f;
+    m.color.b = 0.2f;
+    m.color.a = 0.8f;
+    m.lifetime = ros::Duration(marker_lifetime);
+    markers.markers.push_back(m);
+  }
+  bag.write("/gaplan/obstacles", t, markers);
+  if (costmap) bag.write("/gaplan/costmap", t, toMessage(*costmap, t));
+}
+
+void BagWriter::commit() {
+  impl_->bag.close();
+  impl_->open = false;
+  if (std::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(impl_->tmp.c_str());
+    throw std::runtime_error(std::string("cannot rename the bag into place: ") + std::strerror(err));
+  }
+}
+
+}  // namespace gaplan::ros_bridge

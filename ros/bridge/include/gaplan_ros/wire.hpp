@@ -1,0 +1,68 @@
+#pragma once
+// Plain mirrors of the ROS messages gaplan_node and the bag writer read and write,
+// in C++17 and without any gaplan or ROS header: the ROS 1 message headers do not
+// compile as C++20 (they use std::allocator<void>::rebind, gone in C++20) while
+// gaplan is C++20, so the code that touches ROS types is C++17 and meets gaplan
+// only through these structs. ROS 2 defines the same messages with the same fields,
+// so its node copies into these too (docs/ros.md, "A ROS 2 port").
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace gaplan::ros_bridge {
+
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct Quaternion {
+  double x = 0, y = 0, z = 0, w = 1;
+};
+
+// nav_msgs/OccupancyGrid: row-major from cell (0, 0) at `origin`, rows going up.
+struct GridMessage {
+  std::string frame_id;
+  double resolution = 0.0;
+  std::uint32_t width = 0, height = 0;
+  Point2 origin;  // the lower-left corner of cell (0, 0)
+  Quaternion orientation;
+  std::vector<std::int8_t> data;  // -1 unknown, 0 free .. 100 occupied
+};
+
+// sensor_msgs/PointField and PointCloud2.
+struct PointField {
+  std::string name;
+  std::uint32_t offset = 0;
+  std::uint8_t datatype = 0;  // 1 INT8 .. 8 FLOAT64, as in the message definition
+  std::uint32_t count = 1;
+};
+struct CloudMessage {
+  std::string frame_id;
+  double stamp = 0.0;  // s
+  std::uint32_t height = 1, width = 0;
+  std::vector<PointField> fields;
+  bool is_bigendian = false;
+  std::uint32_t point_step = 0, row_step = 0;
+  std::vector<std::uint8_t> data;
+};
+
+// One obstacle as a marker (the bag's visualization_msgs/MarkerArray): a disc.
+struct DiscMarker {
+  std::int64_t id = 0;
+  Point2 position;
+  double radius = 0.0;
+};
+
+// One value of the parameter server under the node's private namespace. The variant
+// is gaplan's ParamValue (planning/params.hpp); integers arrive as doubles.
+struct NamedValue {
+  std::string key;          // relative to the private namespace: "robot/max_speed"
+  std::variant<double, bool, std::string> value;
+  std::string origin;       // what messages start with: "/gaplan_node/robot/max_speed"
+  bool is_integer = false;  // the server held an int (planner/seed must be one)
+};
+
+}  // namespace gaplan::ros_bridge

@@ -1,0 +1,16 @@
+# The bridge's unit tests (always), and the tests against real ROS processes and a
+# real scheduler (each skips with exit 77 and says why when its packages are missing).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(gaplan_ros_tests bridge_test.cpp)
+target_link_libraries(gaplan_ros_tests PRIVATE gaplan_ros_bridge GTest::gtest GTest::gtest_main)
+gtest_discover_tests(gaplan_ros_tests DISCOVERY_TIMEOUT 60)
+# gaplan_node against a real rosmaster, driven by a simulator script (issue 13.2).
+find_program(GAPLAN_ROS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(TARGET gaplan_node AND GAPLAN_ROS_PYTHON)
+  add_test(NAME ros_node COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_ros_test.py $<TARGET_FILE:gaplan_node>)
+  set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+else()
+  add_test(NAME ros_node COMMAND sh -c "echo 'SKIP: gaplan_node not built: Debian ROS 1 packages missing (scripts/setup.sh installs them)'; exit 77")
+  set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77)
+endif()

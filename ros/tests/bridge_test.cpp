@@ -1,0 +1,210 @@
+// The ROS-free conversions of gaplan_node and the bag writer: exact answers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "gaplan_ros/messages.hpp"
+#include "gaplan_ros/settings.hpp"
+
+namespace gaplan::ros_bridge {
+namespace {
+
+NamedValue named(std::string key, ParamValue v, bool is_integer = false) {
+  return {key, std::move(v), "/gaplan_node/" + key, is_integer};
+}
+
+TEST(Settings, DefaultsAreAScenarioFilesDefaults) {
+  const ReadSettings r = readSettings({}, "/gaplan_node/");
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.settings.time_step, 1.0);
+  EXPECT_EQ(r.settings.max_speed, 1.0);
+  EXPECT_EQ(r.settings.sensor_range, 15.0);
+  EXPECT_EQ(r.settings.goalTolerance(), 0.5);  // half a step, as a file's default
+  EXPECT_EQ(r.settings.planner, "ga");
+}
+
+TEST(Settings, ReadsScenarioNames) {
+  const ReadSettings r = readSettings({named("time_step", 0.1), named("robot/max_speed", 2.0),
+                                       named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
+                                       named("planner/name", std::string("vo")), named("planner/seed", 7.0, true)},
+                                      "/gaplan_node/");
+  ASSERT_EQ(r.error, "");
+  EXPECT_DOUBLE_EQ(r.settings.step(), 0.2);
+  EXPECT_EQ(r.settings.radius, 0.3);
+  EXPECT_EQ(r.settings.planner, "vo");
+  EXPECT_EQ(r.settings.seed, 7u);
+}
+
+TEST(Settings, BadValuesNameTheParameter) {
+  EXPECT_EQ(readSettings({named("robot/max_speed", -1.0)}, "/n/").error,
+            "/gaplan_node/robot/max_speed: must be in (0, 1000000] (got -1)");
+  EXPECT_EQ(readSettings({named("robot/max_speed", std::string("fast"))}, "/n/").error,
+            "/gaplan_node/robot/max_speed: must be a number");
+  // A typo is an error, never a default.
+  EXPECT_EQ(readSettings({named("robot/max_sped", 1.0)}, "/n/").error.rfind("/gaplan_node/robot/max_sped: unknown", 0),
+            0u);
+  // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
+  EXPECT_EQ(readSettings({named("time_step", 0.01)}, "/n/").error.rfind("/n/robot/sensor_range: ", 0), 0u);
+  EXPECT_EQ(readSettings({named("planner/seed", -1.0, true)}, "/n/").error,
+            "/gaplan_node/planner/seed: must be an integer in [0, 9223372036854775807]");
+  EXPECT_EQ(readSettings({named("planner/seed", 1.5)}, "/n/").error,
+            "/gaplan_node/planner/seed: must be an integer in [0, 9223372036854775807]");
+  EXPECT_EQ(readSettings({named("planner/seed", std::string("9223372036854775807"))}, "/n/").settings.seed,
+            9223372036854775807u);
+  EXPECT_EQ(readSettings({named("planner/name", std::string("nope"))}, "/n/").error.rfind(
+                "/n/planner/name: unknown planner \"nope\"", 0),
+            0u);
+  // The planner's own parameters: the registry's table and message, with the server's name.
+  EXPECT_EQ(readSettings({named("planner/params/population", 2.0, true)}, "/n/").error,
+            "/gaplan_node/planner/params/population: must be in [4, 1000] (got 2)");
+  // A planner that knows the future cannot run on a robot.
+  EXPECT_NE(readSettings({named("planner/name", std::string("oracle"))}, "/n/").error, "");
+}
+
+GridMessage grid3x2() {
+  GridMessage g;
+  g.resolution = 0.5;
+  g.width = 3;
+  g.height = 2;
+  g.origin = {10, 20};  // Point2
+  g.data = {0, 100, -1, 64, 65, 0};  // row 0 (bottom): free, occupied, unknown
+  return g;
+}
+
+TEST(StaticMapFromGrid, CopiesCellForCellUnknownIsOccupied) {
+  const auto m = staticMapFromGrid(grid3x2(), 65);
+  ASSERT_TRUE(m.value) << m.error;
+  const OccupancyGrid& g = m.value->grid;
+  EXPECT_EQ(g.origin, (Vec2{10, 20}));
+  EXPECT_FALSE(g.at(0, 0));
+  EXPECT_TRUE(g.at(1, 0));
+  EXPECT_TRUE(g.at(2, 0));   // -1
+  EXPECT_FALSE(g.at(0, 1));  // 64 < 65
+  EXPECT_TRUE(g.at(1, 1));   // 65
+  // Cell (1, 0) is [10.5, 11] x [20, 20.5]: its centre is inside, 0.25 to its left edge is not.
+  EXPECT_EQ(m.value->distance({10.75, 20.25}, 5), 0.0);
+  EXPECT_DOUBLE_EQ(m.value->distance({10.25, 20.25}, 5), 0.25);
+  // Back again: occupied 100, free 0.
+  const GridMessage back = gridFromStaticMap(g, "map");
+  EXPECT_EQ(back.data, (std::vector<std::int8_t>{0, 100, 100, 0, 100, 0}));
+}
+
+TEST(StaticMapFromGrid, RefusesBrokenMaps) {
+  GridMessage g = grid3x2();
+  g.data.pop_back();
+  EXPECT_EQ(staticMapFromGrid(g, 65).error, "map: data holds 5 cells; info says 3 x 2");
+  g = grid3x2();
+  g.orientation = quaternionOfYaw(0.5);
+  EXPECT_NE(staticMapFromGrid(g, 65).error.find("rotated"), std::string::npos);
+  g = grid3x2();
+  g.resolution = 0;
+  EXPECT_EQ(staticMapFromGrid(g, 65).error, "map: info.resolution must be a positive number (got 0)");
+  g = grid3x2();
+  g.width = 100000;
+  g.height = 100000;
+  EXPECT_NE(staticMapFromGrid(g, 65).error.find("must be between 1 and"), std::string::npos);
+}
+
+TEST(Cloud, RoundTripAndFloat32Fields) {
+  const std::vector<ObservedObstacle> obs{{4, {1, 2}, {0.5, -0.5}, 0.3}, {9, {-3, 7}, {0, 0}, 1.0}};
+  const auto back = obstaclesFromCloud(cloudFromObstacles(obs, "odom", 1.0));
+  ASSERT_TRUE(back.value) << back.error;
+  ASSERT_EQ(back.value->size(), 2u);
+  EXPECT_EQ((*back.value)[1].id, 9);
+  EXPECT_EQ((*back.value)[1].position, (Vec2{-3, 7}));
+  EXPECT_EQ((*back.value)[0].velocity, (Vec2{0.5, -0.5}));
+  // float32 x, y, vx, vy, radius packed in 20 bytes with 4 of padding, no id: numbered.
+  CloudMessage c;
+  c.width = 1;
+  c.point_step = 24;
+  c.row_step = 24;
+  const char* names[] = {"x", "y", "vx", "vy", "radius"};
+  for (std::uint32_t k = 0; k < 5; ++k) c.fields.push_back({names[k], 4 * k, 7, 1});
+  const float v[] = {1.5f, -2.0f, 0.25f, 0.0f, 0.5f};
+  c.data.resize(24);
+  std::memcpy(c.data.data(), v, sizeof v);
+  const auto f = obstaclesFromCloud(c);
+  ASSERT_TRUE(f.value) << f.error;
+  EXPECT_EQ((*f.value)[0].position, (Vec2{1.5, -2.0}));
+  EXPECT_EQ((*f.value)[0].radius, 0.5);
+  EXPECT_EQ((*f.value)[0].id, 0);
+}
+
+TEST(Cloud, RefusesWhatDoesNotHoldThePoints) {
+  CloudMessage c = cloudFromObstacles({{1, {1, 2}, {0, 0}, 0.3}}, "odom", 0);
+  CloudMessage no_radius = c;
+  no_radius.fields.erase(no_radius.fields.begin() + 4);
+  EXPECT_EQ(obstaclesFromCloud(no_radius).error,
+            "obstacles: the cloud has no field \"radius\" (needs x, y, vx, vy, radius)");
+  CloudMessage short_data = c;
+  short_data.data.resize(47);
+  EXPECT_EQ(obstaclesFromCloud(short_data).error, "obstacles: data holds 47 bytes; row_step 48 x height 1 needs more");
+  CloudMessage int_x = c;
+  int_x.fields[0].datatype = 5;
+  EXPECT_EQ(obstaclesFromCloud(int_x).error,
+            "obstacles: field \"x\" has datatype 5; must be FLOAT32 (7) or FLOAT64 (8)");
+  CloudMessage past_point = c;
+  past_point.fields[5].offset = 44;  // 44 + 8 > 48
+  EXPECT_NE(obstaclesFromCloud(past_point).error.find("does not fit a point of 48 bytes"), std::string::npos);
+  // Values by validateProblem's rules, named by the point.
+  const auto bad = obstaclesFromCloud(cloudFromObstacles({{1, {1, 2}, {0, 0}, 0.3}, {2, {1, 2}, {0, 0}, -1}}, "", 0));
+  EXPECT_EQ(bad.error, "obstacles: obstacles[1].radius: must be > 0 and <= 1000000000 (got -1)");
+  CloudMessage big = c;
+  big.is_bigendian = true;
+  EXPECT_EQ(obstaclesFromCloud(big).error, "obstacles: a big-endian cloud is not supported");
+}
+
+TEST(Bounds, MapExtentOrABoxAroundRobotAndGoal) {
+  const auto m = staticMapFromGrid(grid3x2(), 65);
+  const auto b = planningBounds(&*m.value, {10.1, 20.1}, {11.4, 20.9}, 5);
+  ASSERT_TRUE(b.value);
+  EXPECT_EQ(b.value->min, (Vec2{10, 20}));
+  EXPECT_EQ(b.value->max, (Vec2{11.5, 21}));
+  EXPECT_EQ(planningBounds(&*m.value, {10.1, 20.1}, {12, 20.5}, 5).error,
+            "goal at [12, 20.5] is outside the map ([10, 20] to [11.5, 21])");
+  const auto box = planningBounds(nullptr, {1, 5}, {-2, 3}, 2);
+  EXPECT_EQ(box.value->min, (Vec2{-4, 1}));
+  EXPECT_EQ(box.value->max, (Vec2{3, 7}));
+}
+
+TEST(CycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
+  NodeSettings s;
+  s.sensor_range = 5;
+  Inputs in;
+  CycleProblem cp;
+  EXPECT_EQ(cp.build(s, in, 0), "no odometry yet");
+  in.robot = Vec2{0, 0};
+  EXPECT_EQ(cp.build(s, in, 0), "no goal yet");
+  in.goal = Vec2{10, 0};
+  in.obstacles = {{1, {3, 0}, {1, 0}, 0.5}, {2, {20, 0}, {0, 0}, 0.5}};
+  in.obstacles_stamp = 1.0;
+  ASSERT_EQ(cp.build(s, in, 3.0), "");  // seen 2 s ago: now at x = 5
+  const PlanningProblem& pr = cp.problem();
+  ASSERT_EQ(pr.obstacles.size(), 1u);
+  EXPECT_EQ(pr.obstacles[0].position, (Vec2{5, 0}));
+  EXPECT_EQ(pr.bounds.min, (Vec2{-5, -5}));  // margin: sensor range + radius 0
+  EXPECT_EQ(pr.bounds.max, (Vec2{15, 5}));
+  EXPECT_EQ(pr.statics, nullptr);
+  in.goal = Vec2{std::nan(""), 0};  // a broken goal message: refused, never planned on
+  EXPECT_EQ(cp.build(s, in, 3.0), "goal.position: must be finite (got [nan, 0])");
+}
+
+TEST(Command, VelocityToTheNextPointInTheBaseFrame) {
+  Plan p;
+  p.path = {{1, 1}, {1.3, 1.4}};
+  const Vec2 v = commandVelocity(p, {1, 1}, 0.5);
+  EXPECT_NEAR(v.x, 0.6, 1e-12);
+  EXPECT_NEAR(v.y, 0.8, 1e-12);
+  // Facing +y (yaw pi/2), world +x is the robot's right (-y in its frame).
+  const Vec2 b = toBodyFrame({1, 0}, std::acos(0.0));
+  EXPECT_NEAR(b.x, 0.0, 1e-12);
+  EXPECT_NEAR(b.y, -1.0, 1e-12);
+  p.path.resize(1);
+  EXPECT_EQ(commandVelocity(p, {1, 1}, 0.5), (Vec2{}));
+  EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace gaplan::ros_bridge
