@@ -70,6 +70,10 @@ BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) 
   std::string tmpl = dir + "." + base + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) throw std::runtime_error(std::string("cannot create a file beside it: ") + std::strerror(errno));
+  // mkstemp makes it 0600; the bag gets the mode a new file would (0666 less the umask).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   impl_->path = path;
   impl_->tmp = tmpl;
@@ -94,7 +98,12 @@ BagWriter::~BagWriter() {
 void BagWriter::writeStaticMap(double stamp, const GridMessage& map) {
   const ros::Time t(stamp);
   // Latched, as map_server publishes it: `rosbag play` latches it again.
+  // A given connection header is the whole header: the type's fields go in too.
+  using Grid = nav_msgs::OccupancyGrid;
   const auto header = boost::make_shared<ros::M_string>();
+  (*header)["type"] = ros::message_traits::datatype<Grid>();
+  (*header)["md5sum"] = ros::message_traits::md5sum<Grid>();
+  (*header)["message_definition"] = ros::message_traits::definition<Grid>();
   (*header)["latching"] = "1";
   impl_->bag.write("/map", t, toMessage(map, t), header);
 }

@@ -14,3 +14,9 @@ else()
   add_test(NAME ros_node COMMAND sh -c "echo 'SKIP: gaplan_node not built: Debian ROS 1 packages missing (scripts/setup.sh installs them)'; exit 77")
   set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# gaplan run --bag, read back with the rosbag API and played with rosbag play (issue 13.3).
+if(GAPLAN_ROS_PYTHON)
+  add_test(NAME ros_bag COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_bag_test.py $<TARGET_FILE:gaplan_cli>
+           $<TARGET_FILE:gaplan_ros_tests>)
+  set_tests_properties(ros_bag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

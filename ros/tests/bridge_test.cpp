@@ -5,7 +5,11 @@
 #include <cmath>
 #include <cstring>
 
+#include <cstdlib>
+
+#include "gaplan_ros/bag_writer.hpp"
 #include "gaplan_ros/messages.hpp"
+#include "gaplan_ros/run_bag.hpp"
 #include "gaplan_ros/settings.hpp"
 
 namespace gaplan::ros_bridge {
@@ -204,6 +208,33 @@ TEST(Command, VelocityToTheNextPointInTheBaseFrame) {
   p.path.resize(1);
   EXPECT_EQ(commandVelocity(p, {1, 1}, 0.5), (Vec2{}));
   EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
+}
+
+// Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
+// rosbag API: a scenario with a static map (scenario files cannot hold one yet) and
+// three hand-made steps. Skipped when run alone (no directory) or built without rosbag.
+TEST(RunBag, StaticMapOnceStepsEach) {
+  const char* dir = std::getenv("GAPLAN_BAG_DIR");
+  if (!dir || !BagWriter::available()) GTEST_SKIP() << "GAPLAN_BAG_DIR unset or no rosbag: run by ros_bag";
+  Scenario s;
+  s.time_step = 0.5;
+  auto map = staticMapFromGrid(grid3x2(), 65);
+  ASSERT_TRUE(map.value);
+  s.world.statics = std::make_shared<const StaticMap>(std::move(*map.value));
+  RunBag bag(std::string(dir) + "/static.bag", s);
+  Plan plan;
+  const std::vector<ObservedObstacle> seen{{7, {3, 4}, {0, 0}, 0.5}};
+  for (int k = 0; k < 3; ++k) {
+    StepRecord r;
+    r.step = k;
+    r.time = 0.5 * k;
+    r.robot = {1.0 + k, 2.0};
+    plan.path = {r.robot, r.robot + Vec2{0.5, 0}};
+    r.plan = &plan;
+    r.visible = seen;
+    bag(r, nullptr);
+  }
+  bag.commit();
 }
 
 }  // namespace

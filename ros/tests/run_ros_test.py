@@ -8,16 +8,14 @@ contact, that every message the node publishes is well-formed, and that nothing 
 started is left running, also on failure (process groups, and PR_SET_PDEATHSIG so
 the children die with this script even when it is killed).
 Usage: run_ros_test.py GAPLAN_NODE. Exit 77 (skip) when ROS is not installed."""
-import ctypes
 import math
 import os
-import signal
-import socket
 import struct
 import subprocess
 import sys
-import tempfile
 import time
+
+from rosproc import die_with_parent, finish, start, start_master
 
 SKIP = 77
 try:
@@ -41,56 +39,6 @@ DISCS = [(4.0, 5.2, 0.0, -0.4, 0.3), (7.0, 1.6, 0.0, 0.4, 0.3), (11.0, 4.0, -0.3
 # Static map 12 x 8 m at 0.1 m: the bottom strip (y < 0.6) is a wall.
 RES, W, H = 0.1, 120, 80
 WALL_ROWS = 6
-procs = []
-
-
-def die_with_parent():
-    os.setsid()
-    ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
-
-
-def start(args, env, **kw):
-    p = subprocess.Popen(args, env=env, preexec_fn=die_with_parent, **kw)
-    procs.append(p)
-    return p
-
-
-def stop_all():
-    for p in reversed(procs):
-        if p.poll() is None:
-            try:
-                os.killpg(p.pid, signal.SIGINT)
-                p.wait(timeout=10)
-            except (subprocess.TimeoutExpired, ProcessLookupError):
-                try:
-                    os.killpg(p.pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-                p.wait()
-
-
-def left_behind(uri):
-    """Processes other than this one whose environment names our master: what we started."""
-    key = f"ROS_MASTER_URI={uri}".encode()
-    out = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        if int(pid) == os.getpid():
-            continue
-        try:
-            with open(f"/proc/{pid}/environ", "rb") as f:
-                if key in f.read().split(b"\0"):
-                    out.append(int(pid))
-        except OSError:
-            pass
-    return out
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 def fail(msg):
     raise AssertionError(msg)
 
@@ -101,21 +49,7 @@ def wall_distance(p):
 
 
 def main():
-    tmp = tempfile.mkdtemp(prefix="ros-test-")
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_HOSTNAME="127.0.0.1",
-               ROS_HOME=tmp, ROS_LOG_DIR=tmp)
-    os.environ.update(env)
-    start(["rosmaster", "--core", "-p", str(port)], env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    master = rosgraph.Master("/gaplan_test", master_uri=env["ROS_MASTER_URI"])
-    for _ in range(100):
-        try:
-            master.getPid()
-            break
-        except Exception:
-            time.sleep(0.1)
-    else:
-        fail("rosmaster did not come up")
+    env, master, tmp = start_master()
 
     # A bad value: one line, naming the parameter as the scenario format does, exit 2.
     master.setParam("/gaplan_node/robot/max_speed", -1.0)
@@ -264,15 +198,4 @@ if __name__ == "__main__":
     except AssertionError as e:
         print("FAIL:", e)
         status = 1
-    finally:
-        try:
-            rospy.signal_shutdown("done")
-        except Exception:
-            pass
-        stop_all()
-        time.sleep(0.2)
-    left = [p.pid for p in procs if p.poll() is None] + left_behind(os.environ.get("ROS_MASTER_URI", "-"))
-    if left:
-        print("FAIL: processes left running:", left)
-        status = 1
-    sys.exit(status)
+    sys.exit(finish(status))
