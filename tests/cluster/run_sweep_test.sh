@@ -25,7 +25,7 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 # Each daemon in its own process group (setsid), under `timeout` as a last resort should
 # this script be killed before its trap runs.
-daemon() { setsid timeout --signal=KILL 600 "$@" & pids+=($!); }
+daemon() { local log=$1; shift; setsid timeout --signal=KILL 600 "$@" > "$log" 2>&1 & pids+=($!); }
 free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 fails=0
 passes=0
@@ -51,7 +51,7 @@ mkdir -p "$HOME/.parallel" && touch "$HOME/.parallel/will-cite"  # GNU parallel'
 mkdir -p "$tmp/munge" "$tmp/state" "$tmp/spool" "$tmp/job/logs" "$tmp/job/shards"
 chmod 700 "$tmp/munge"
 head -c 1024 /dev/urandom > "$tmp/munge/munge.key" && chmod 400 "$tmp/munge/munge.key"
-daemon munged --foreground --force --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.sock" \
+daemon "$tmp/munged.out" munged --foreground --force --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.sock" \
   --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munge.seed"
 cpus=$(nproc)
 cat > "$tmp/slurm.conf" <<CONF
@@ -82,8 +82,8 @@ PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$tmp/slurm.conf"
 for _ in $(seq 50); do [ -S "$tmp/munge/munge.sock" ] && break; sleep 0.1; done
-daemon slurmctld -D -f "$SLURM_CONF"
-daemon slurmd -D -f "$SLURM_CONF" -N localhost
+daemon "$tmp/slurmctld.out" slurmctld -D -f "$SLURM_CONF"
+daemon "$tmp/slurmd.out" slurmd -D -f "$SLURM_CONF" -N localhost
 up=0
 for _ in $(seq 100); do
   if sinfo -h -o %T 2> /dev/null | grep -qx idle; then up=1; break; fi
@@ -91,7 +91,7 @@ for _ in $(seq 100); do
 done
 if [ $up -eq 0 ]; then
   echo "FAIL: the one-node Slurm did not come up"; sinfo 2>&1 | tail -3
-  tail -5 "$tmp/slurmctld.log" "$tmp/slurmd.log" "$tmp/munge/munged.log" 2> /dev/null
+  tail -5 "$tmp"/*.out "$tmp/slurmctld.log" "$tmp/slurmd.log" 2> /dev/null
   exit 1
 fi
 block "## Slurm job array" > "$tmp/job/table1.sbatch"
