@@ -27,6 +27,12 @@ find_library(GAPLAN_CPP_COMMON_LIB cpp_common)
 option(GAPLAN_BUILD_ROS "Build gaplan_node and bag output when Debian's ROS 1 packages are found" ON)
 set(GAPLAN_HAVE_ROS OFF)
 set(GAPLAN_HAVE_ROSBAG OFF)
+# Not in sanitized builds (presets asan, tsan): the ROS libraries are not built with
+# the sanitizers, and their leaks at exit would be reported as ours. The bridge, all
+# of gaplan's own code here, is still built and tested there.
+if(GAPLAN_SANITIZED)
+  set(GAPLAN_BUILD_ROS OFF)
+endif()
 if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR)
   set(GAPLAN_HAVE_ROS ON)
 endif()

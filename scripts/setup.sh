@@ -7,6 +7,12 @@ pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libg
       libgmock-dev libbenchmark-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 # Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
 pkgs+=(clang-14 libclang-rt-14-dev time)
+# ROS 1 (Debian's Noetic-era packages): gaplan_node, `gaplan run --bag` and their tests
+# (docs/ros.md); a one-node Slurm and GNU parallel for the sweep test (docs/cluster.md).
+pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
+       libstd-msgs-dev librosbag-dev python3-rosbag python3-rosmaster python3-rospy python3-rosgraph
+       python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs python3-std-msgs
+       munge slurmctld slurmd slurm-client parallel)
 browser=1
 for a in "$@"; do if [ "$a" = "--no-browser" ]; then browser=0; fi; done
 if [ "$browser" -eq 1 ]; then

@@ -69,6 +69,9 @@ add_test(NAME umbrella_alone COMMAND gaplan_umbrella_alone)
 
 # docs/cluster.md's Slurm array job and GNU parallel command, run as written on a
 # one-node Slurm and on this machine; skips (77) without munge, slurm-wlm, parallel (issue 13.4).
-add_test(NAME sweep_schedulers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/run_sweep_test.sh $<TARGET_FILE:gaplan_cli>
-         ${PROJECT_SOURCE_DIR}/docs/cluster.md)
-set_tests_properties(sweep_schedulers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+# It tests the schedulers and the doc, not memory: plain builds only.
+if(NOT GAPLAN_SANITIZED)
+  add_test(NAME sweep_schedulers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/run_sweep_test.sh $<TARGET_FILE:gaplan_cli>
+           ${PROJECT_SOURCE_DIR}/docs/cluster.md)
+  set_tests_properties(sweep_schedulers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

@@ -11,7 +11,7 @@ if(TARGET gaplan_node AND GAPLAN_ROS_PYTHON)
   add_test(NAME ros_node COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_ros_test.py $<TARGET_FILE:gaplan_node>)
   set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
-  add_test(NAME ros_node COMMAND sh -c "echo 'SKIP: gaplan_node not built: Debian ROS 1 packages missing (scripts/setup.sh installs them)'; exit 77")
+  add_test(NAME ros_node COMMAND sh -c "echo 'SKIP: gaplan_node not built: no Debian ROS 1 packages (scripts/setup.sh installs them), or a sanitized build'; exit 77")
   set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # gaplan run --bag, read back with the rosbag API and played with rosbag play (issue 13.3).
