@@ -3,7 +3,7 @@
 BUILD := build
 JOBS ?= $(shell nproc)
 
-.PHONY: run test build setup clean check-sanitize fuzz-smoke soak-smoke
+.PHONY: run test test-ros build setup clean check-sanitize fuzz-smoke soak-smoke
 
 setup:
 	@scripts/setup.sh
@@ -25,6 +25,11 @@ run: build
 # Builds and runs every test with ctest.
 test: build
 	@ctest --preset release -j $(JOBS)
+
+# Only the tests against real ROS processes and schedulers (also part of `make test`):
+# gaplan_node and a rosmaster, bags, a one-node Slurm and GNU parallel (docs/ros.md, docs/cluster.md).
+test-ros: build
+	@ctest --preset release -R '^(ros_|Ros|sweep_schedulers)'
 
 # The whole suite under AddressSanitizer + UBSan (build/asan), then ThreadSanitizer
 # (build/tsan) on what uses threads: `gaplan bench --jobs 2` on a tiny suite.

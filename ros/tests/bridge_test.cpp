@@ -19,7 +19,7 @@ NamedValue named(std::string key, ParamValue v, bool is_integer = false) {
   return {key, std::move(v), "/gaplan_node/" + key, is_integer};
 }
 
-TEST(Settings, DefaultsAreAScenarioFilesDefaults) {
+TEST(RosSettings, DefaultsAreAScenarioFilesDefaults) {
   const ReadSettings r = readSettings({}, "/gaplan_node/");
   ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.settings.time_step, 1.0);
@@ -29,7 +29,7 @@ TEST(Settings, DefaultsAreAScenarioFilesDefaults) {
   EXPECT_EQ(r.settings.planner, "ga");
 }
 
-TEST(Settings, ReadsScenarioNames) {
+TEST(RosSettings, ReadsScenarioNames) {
   const ReadSettings r = readSettings({named("time_step", 0.1), named("robot/max_speed", 2.0),
                                        named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
                                        named("planner/name", std::string("vo")), named("planner/seed", 7.0, true)},
@@ -41,14 +41,16 @@ TEST(Settings, ReadsScenarioNames) {
   EXPECT_EQ(r.settings.seed, 7u);
 }
 
-TEST(Settings, BadValuesNameTheParameter) {
+TEST(RosSettings, BadValuesNameTheParameter) {
   EXPECT_EQ(readSettings({named("robot/max_speed", -1.0)}, "/n/").error,
             "/gaplan_node/robot/max_speed: must be in (0, 1000000] (got -1)");
   EXPECT_EQ(readSettings({named("robot/max_speed", std::string("fast"))}, "/n/").error,
             "/gaplan_node/robot/max_speed: must be a number");
   // A typo is an error, never a default.
-  EXPECT_EQ(readSettings({named("robot/max_sped", 1.0)}, "/n/").error.rfind("/gaplan_node/robot/max_sped: unknown", 0),
-            0u);
+  EXPECT_EQ(readSettings({named("robot/max_sped", 1.0)}, "/n/").error,
+            "/gaplan_node/robot/max_sped: unknown parameter (known: time_step, robot/max_speed, robot/radius, "
+            "robot/sensor_range, robot/goal_tolerance, cycle_budget, map/occupied_threshold, planner/name, "
+            "planner/seed, planner/params/KEY)");
   // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
   EXPECT_EQ(readSettings({named("time_step", 0.01)}, "/n/").error.rfind("/n/robot/sensor_range: ", 0), 0u);
   EXPECT_EQ(readSettings({named("planner/seed", -1.0, true)}, "/n/").error,
@@ -77,7 +79,7 @@ GridMessage grid3x2() {
   return g;
 }
 
-TEST(StaticMapFromGrid, CopiesCellForCellUnknownIsOccupied) {
+TEST(RosStaticMapFromGrid, CopiesCellForCellUnknownIsOccupied) {
   const auto m = staticMapFromGrid(grid3x2(), 65);
   ASSERT_TRUE(m.value) << m.error;
   const OccupancyGrid& g = m.value->grid;
@@ -95,7 +97,7 @@ TEST(StaticMapFromGrid, CopiesCellForCellUnknownIsOccupied) {
   EXPECT_EQ(back.data, (std::vector<std::int8_t>{0, 100, 100, 0, 100, 0}));
 }
 
-TEST(StaticMapFromGrid, RefusesBrokenMaps) {
+TEST(RosStaticMapFromGrid, RefusesBrokenMaps) {
   GridMessage g = grid3x2();
   g.data.pop_back();
   EXPECT_EQ(staticMapFromGrid(g, 65).error, "map: data holds 5 cells; info says 3 x 2");
@@ -111,7 +113,7 @@ TEST(StaticMapFromGrid, RefusesBrokenMaps) {
   EXPECT_NE(staticMapFromGrid(g, 65).error.find("must be between 1 and"), std::string::npos);
 }
 
-TEST(Cloud, RoundTripAndFloat32Fields) {
+TEST(RosCloud, RoundTripAndFloat32Fields) {
   const std::vector<ObservedObstacle> obs{{4, {1, 2}, {0.5, -0.5}, 0.3}, {9, {-3, 7}, {0, 0}, 1.0}};
   const auto back = obstaclesFromCloud(cloudFromObstacles(obs, "odom", 1.0));
   ASSERT_TRUE(back.value) << back.error;
@@ -136,7 +138,7 @@ TEST(Cloud, RoundTripAndFloat32Fields) {
   EXPECT_EQ((*f.value)[0].id, 0);
 }
 
-TEST(Cloud, RefusesWhatDoesNotHoldThePoints) {
+TEST(RosCloud, RefusesWhatDoesNotHoldThePoints) {
   CloudMessage c = cloudFromObstacles({{1, {1, 2}, {0, 0}, 0.3}}, "odom", 0);
   CloudMessage no_radius = c;
   no_radius.fields.erase(no_radius.fields.begin() + 4);
@@ -160,7 +162,7 @@ TEST(Cloud, RefusesWhatDoesNotHoldThePoints) {
   EXPECT_EQ(obstaclesFromCloud(big).error, "obstacles: a big-endian cloud is not supported");
 }
 
-TEST(Bounds, MapExtentOrABoxAroundRobotAndGoal) {
+TEST(RosBounds, MapExtentOrABoxAroundRobotAndGoal) {
   const auto m = staticMapFromGrid(grid3x2(), 65);
   const auto b = planningBounds(&*m.value, {10.1, 20.1}, {11.4, 20.9}, 5);
   ASSERT_TRUE(b.value);
@@ -173,7 +175,7 @@ TEST(Bounds, MapExtentOrABoxAroundRobotAndGoal) {
   EXPECT_EQ(box.value->max, (Vec2{3, 7}));
 }
 
-TEST(CycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
+TEST(RosCycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
   NodeSettings s;
   s.sensor_range = 5;
   Inputs in;
@@ -195,7 +197,7 @@ TEST(CycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
   EXPECT_EQ(cp.build(s, in, 3.0), "goal.position: must be finite (got [nan, 0])");
 }
 
-TEST(Command, VelocityToTheNextPointInTheBaseFrame) {
+TEST(RosCommand, VelocityToTheNextPointInTheBaseFrame) {
   Plan p;
   p.path = {{1, 1}, {1.3, 1.4}};
   const Vec2 v = commandVelocity(p, {1, 1}, 0.5);
@@ -213,7 +215,7 @@ TEST(Command, VelocityToTheNextPointInTheBaseFrame) {
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
 // rosbag API: a scenario with a static map (scenario files cannot hold one yet) and
 // three hand-made steps. Skipped when run alone (no directory) or built without rosbag.
-TEST(RunBag, StaticMapOnceStepsEach) {
+TEST(RosRunBag, StaticMapOnceStepsEach) {
   const char* dir = std::getenv("GAPLAN_BAG_DIR");
   if (!dir || !BagWriter::available()) GTEST_SKIP() << "GAPLAN_BAG_DIR unset or no rosbag: run by ros_bag";
   Scenario s;

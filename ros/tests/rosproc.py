@@ -3,6 +3,7 @@ this process (PR_SET_PDEATHSIG) even when the test itself is killed, a master on
 free port, and a check by environment that nothing started is left running."""
 import ctypes
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -10,6 +11,13 @@ import tempfile
 import time
 
 procs = []
+dirs = []  # removed by finish()
+
+
+def temp_dir(prefix):
+    d = tempfile.mkdtemp(prefix=prefix)
+    dirs.append(d)
+    return d
 
 
 def die_with_parent():
@@ -62,7 +70,7 @@ def left_behind():
 def start_master():
     """rosmaster on a free port; this process's environment points at it. Returns the env."""
     import rosgraph
-    tmp = tempfile.mkdtemp(prefix="ros-test-")
+    tmp = temp_dir("ros-test-")
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_HOSTNAME="127.0.0.1", ROS_HOME=tmp,
                ROS_LOG_DIR=tmp)
@@ -88,6 +96,8 @@ def finish(status):
     stop_all()
     time.sleep(0.2)
     left = left_behind()
+    for d in dirs:
+        shutil.rmtree(d, ignore_errors=True)
     if left:
         print("FAIL: processes left running:", left)
         return 1

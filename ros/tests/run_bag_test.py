@@ -10,12 +10,13 @@ import math
 import os
 import subprocess
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from rosproc import finish, start, start_master, temp_dir  # noqa: E402
+
 GAPLAN, ROS_TESTS = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-tmp = tempfile.mkdtemp(prefix="ros-bag-")
+tmp = temp_dir("ros-bag-")
 
 
 def run(*args, **kw):
@@ -37,13 +38,12 @@ try:
 except ImportError as e:
     r = run("run", s, "--bag", "run.bag")
     print(f"SKIP: ROS 1 Python packages missing ({e}); gaplan run --bag said: {r.stderr.strip()}")
-    sys.exit(77)
+    sys.exit(finish(77))
 probe = run("run", s, "--bag", "probe.bag")
 if probe.returncode == 2 and "built without ROS bag support" in probe.stderr:
     print("SKIP: this gaplan was built without rosbag:", probe.stderr.strip())
-    sys.exit(77)
+    sys.exit(finish(77))
 
-from rosproc import finish, start, start_master  # noqa: E402
 
 
 def main():
@@ -97,9 +97,9 @@ def main():
     check("no temporary file left", not [f for f in os.listdir(tmp) if ".tmp." in f])
 
     # The static map, once and latched, and the steps of gaplan_ros_tests's scenario.
-    r = subprocess.run([ROS_TESTS, "--gtest_filter=RunBag.*"], env=dict(os.environ, GAPLAN_BAG_DIR=tmp),
+    r = subprocess.run([ROS_TESTS, "--gtest_filter=RosRunBag.*"], env=dict(os.environ, GAPLAN_BAG_DIR=tmp),
                        capture_output=True, text=True)
-    check("gaplan_ros_tests RunBag wrote static.bag", r.returncode == 0 and os.path.exists(os.path.join(tmp, "static.bag")))
+    check("gaplan_ros_tests RosRunBag wrote static.bag", r.returncode == 0 and os.path.exists(os.path.join(tmp, "static.bag")))
     sb = rosbag.Bag(os.path.join(tmp, "static.bag"))
     counts = {t: i.message_count for t, i in sb.get_type_and_topic_info().topics.items()}
     check(f"static.bag: /map once, the step topics 3 times ({counts})",

@@ -74,6 +74,17 @@ ReadSettings readSettings(const std::vector<NamedValue>& values, std::string_vie
     } else if (v.key.rfind(kParamsPrefix, 0) == 0) {
       s.planner_params.push_back({v.key.substr(kParamsPrefix.size()), v.value, v.origin});
     } else {
+      bool known = false;
+      std::string names;
+      for (const auto& d : kTable) {
+        known = known || d.info.key == v.key;
+        names += fmt::format("{}, ", d.info.key);
+      }
+      if (!known) {
+        out.error = fmt::format("{}: unknown parameter (known: {}planner/name, planner/seed, planner/params/KEY)",
+                                v.origin, names);
+        return out;
+      }
       table_values.push_back({v.key, v.value, v.origin});
     }
   }
