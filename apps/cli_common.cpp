@@ -176,6 +176,13 @@ void refuseClashes(const std::vector<NamedPath>& inputs, const std::vector<Named
   }
 }
 
+RemovedOnSignal::RemovedOnSignal(std::string path) : path_(std::move(path)) {
+  installHandlers();
+  slot_ = registerTemp(path_.c_str());
+}
+
+RemovedOnSignal::~RemovedOnSignal() { unregisterTemp(slot_); }
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {
     f_ = stdout;

@@ -99,6 +99,21 @@ class AtomicFile {
   int slot_ = -1;  // in the table of temporary files the signal handler removes
 };
 
+// A temporary file made by another library (the bag writer's), removed like an
+// AtomicFile's if a cleanup signal ends the process while the guard lives; its owner
+// renames or removes it otherwise.
+class RemovedOnSignal {
+ public:
+  explicit RemovedOnSignal(std::string path);
+  ~RemovedOnSignal();
+  RemovedOnSignal(const RemovedOnSignal&) = delete;
+  RemovedOnSignal& operator=(const RemovedOnSignal&) = delete;
+
+ private:
+  std::string path_;
+  int slot_ = -1;
+};
+
 // AtomicFile(path), written with `text` and committed.
 void writeFileAtomically(const std::string& path, std::string_view text);
 

@@ -98,11 +98,13 @@ void addRun(CLI::App& app, Action& action) {
       if (!o->convergence_svg.empty()) conv = std::make_unique<AtomicFile>(o->convergence_svg);
       if (!o->html.empty()) html = std::make_unique<AtomicFile>(o->html);
       std::unique_ptr<ros_bridge::RunBag> bag;
+      std::unique_ptr<RemovedOnSignal> bag_guard;
       try {
         if (!o->bag.empty()) bag = std::make_unique<ros_bridge::RunBag>(o->bag, s);
       } catch (const std::runtime_error& e) {
         throw InputError(fmt::format("--bag {}: {}", o->bag, e.what()));
       }
+      if (bag) bag_guard = std::make_unique<RemovedOnSignal>(bag->tempPath());
 
       RecorderOptions ro;
       ro.plans = static_cast<bool>(html) || o->map_step >= 0;

@@ -22,5 +22,8 @@ void BagWriter::writeStaticMap(double, const GridMessage&) {}
 void BagWriter::writeStep(double, Point2, const std::vector<Point2>&, const std::vector<DiscMarker>&, double,
                           const GridMessage*) {}
 void BagWriter::commit() {}
+const std::string& BagWriter::tempPath() const {
+  throw std::logic_error("BagWriter: never constructed without rosbag");
+}
 
 }  // namespace gaplan::ros_bridge

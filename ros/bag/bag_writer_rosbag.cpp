@@ -147,6 +147,8 @@ void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>&
   if (costmap) bag.write("/gaplan/costmap", t, toMessage(*costmap, t));
 }
 
+const std::string& BagWriter::tempPath() const { return impl_->tmp; }
+
 void BagWriter::commit() {
   impl_->bag.close();
   impl_->open = false;

@@ -95,6 +95,18 @@ def main():
         check(f"--bag {path}: exit 2, one error line", r.returncode == 2 and r.stderr.count("\n") == 1
               and r.stderr.startswith(f"error: --bag {path}: "))
     check("no temporary file left", not [f for f in os.listdir(tmp) if ".tmp." in f])
+    # Killed mid-run (a slow GA: 10000 generations a cycle): neither the bag nor its temporary file stays.
+    p = subprocess.Popen([GAPLAN, "run", s, "--bag", "killed.bag", "--param", "generations=10000"], cwd=tmp,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    for _ in range(100):
+        if [f for f in os.listdir(tmp) if f.startswith(".killed.bag.tmp.")]:
+            break
+        time.sleep(0.05)
+    started = bool([f for f in os.listdir(tmp) if f.startswith(".killed.bag.tmp.")])
+    p.terminate()
+    p.wait(timeout=30)
+    check("SIGTERM mid-run: the temporary bag was there, then neither it nor killed.bag",
+          started and p.returncode == -15 and not [f for f in os.listdir(tmp) if "killed" in f])
 
     # The static map, once and latched, and the steps of gaplan_ros_tests's scenario.
     r = subprocess.run([ROS_TESTS, "--gtest_filter=RosRunBag.*"], env=dict(os.environ, GAPLAN_BAG_DIR=tmp),

@@ -33,6 +33,8 @@ class BagWriter {
                  double marker_lifetime, const GridMessage* costmap);
   // Closes the bag and renames it into place.
   void commit();
+  // The temporary file being written (for a caller's signal cleanup).
+  const std::string& tempPath() const;
 
  private:
   struct Impl;

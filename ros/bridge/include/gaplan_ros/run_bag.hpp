@@ -21,6 +21,7 @@ class RunBag {
   // `map` (the planner's localMap() after that plan; null when it builds none).
   void operator()(const StepRecord& r, const LocalMap* map);
   void commit() { writer_.commit(); }
+  const std::string& tempPath() const { return writer_.tempPath(); }
 
  private:
   BagWriter writer_;
