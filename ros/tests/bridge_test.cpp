@@ -9,6 +9,7 @@
 
 #include "gaplan_ros/bag_writer.hpp"
 #include "gaplan_ros/messages.hpp"
+#include "gaplan_ros/node_core.hpp"
 #include "gaplan_ros/run_bag.hpp"
 #include "gaplan_ros/settings.hpp"
 
@@ -210,6 +211,35 @@ TEST(RosCommand, VelocityToTheNextPointInTheBaseFrame) {
   p.path.resize(1);
   EXPECT_EQ(commandVelocity(p, {1, 1}, 0.5), (Vec2{}));
   EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
+}
+
+TEST(RosNodeCore, OneCycleFromMessages) {
+  std::string error;
+  EXPECT_EQ(NodeCore::create({named("robot/radius", -1.0)}, "/n/", error), nullptr);
+  EXPECT_EQ(error, "/gaplan_node/robot/radius: must be in [0, 1000000000] (got -1)");
+  auto core = NodeCore::create({named("time_step", 0.5), named("robot/goal_tolerance", 0.2)}, "/n/", error);
+  ASSERT_NE(core, nullptr) << error;
+  EXPECT_EQ(core->cycleBudget(), 0.25);  // half the cycle by default
+  const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  EXPECT_EQ(core->cycle(0, far).why, "no odometry yet");
+  core->setOdometry({0, 0}, 0.0);
+  EXPECT_EQ(core->cycle(0, far).why, "no goal yet");
+  core->setGoal({10, 0});
+  // A disc on the straight line, still: the plan goes round, one step (0.5) a cycle at most.
+  EXPECT_EQ(core->setObstacles(cloudFromObstacles({{1, {3, 0}, {0, 0}, 0.5}}, "odom", 0)), "");
+  EXPECT_NE(core->setObstacles(CloudMessage{}), "");  // no fields: refused, the disc stays
+  const NodeCore::Cycle c = core->cycle(0, far);
+  ASSERT_TRUE(c.planned) << c.why;
+  ASSERT_GE(c.path.size(), 2u);
+  EXPECT_EQ(c.path[0].x, 0.0);
+  EXPECT_LE(std::hypot(c.command.x, c.command.y), 1.0 + 1e-12);
+  for (const Point2& p : c.path) EXPECT_GT(std::hypot(p.x - 3, p.y), 0.5);
+  ASSERT_TRUE(c.has_costmap);
+  EXPECT_EQ(c.costmap.data.size(), std::size_t{c.costmap.width} * c.costmap.height);
+  core->setOdometry({9.9, 0}, 0.0);  // within the tolerance: stop
+  const NodeCore::Cycle done = core->cycle(0, far);
+  EXPECT_TRUE(done.reached);
+  EXPECT_EQ(done.command.x, 0.0);
 }
 
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
