@@ -75,8 +75,9 @@ def main():
     rospy.init_node("gaplan_sim", disable_signals=True)
     got = {"cmd": [], "plan": [], "costmap": []}
     state = {"p": list(START), "v": (0.0, 0.0), "t0": None}
+    sent = set()  # every position sent as odometry: a plan must start at one of them
     rospy.Subscriber("/cmd_vel", Twist, lambda m: (got["cmd"].append(m), state.__setitem__("v", (m.linear.x, m.linear.y))))
-    rospy.Subscriber("/plan", Path, lambda m: got["plan"].append((m, tuple(state["p"]))))
+    rospy.Subscriber("/plan", Path, lambda m: got["plan"].append(m))
     rospy.Subscriber("/local_costmap", OccupancyGrid, lambda m: got["costmap"].append(m))
     odom_pub = rospy.Publisher("/odom", Odometry, queue_size=10)
     obs_pub = rospy.Publisher("/obstacles", PointCloud2, queue_size=10)
@@ -104,6 +105,7 @@ def main():
         m.header.stamp = rospy.Time.now()
         m.header.frame_id, m.child_frame_id = FRAME, "base_link"
         m.pose.pose.position.x, m.pose.pose.position.y = state["p"]
+        sent.add(tuple(state["p"]))
         m.pose.pose.orientation.z, m.pose.pose.orientation.w = math.sin(YAW / 2), math.cos(YAW / 2)
         return m
 
@@ -171,14 +173,15 @@ def main():
         if not all(math.isfinite(x) for x in v) or math.hypot(v[0], v[1]) > MAX_SPEED * (1 + 1e-9) or any(v[2:]):
             fail(f"bad cmd_vel {v}")
     prev = None
-    for m, robot in got["plan"]:
+    for m in got["plan"]:
         pts = [(q.pose.position.x, q.pose.position.y) for q in m.poses]
         if m.header.frame_id != FRAME or not pts or not all(math.isfinite(x) for q in pts for x in q):
             fail(f"bad plan header or points: {m.header.frame_id!r}, {pts[:3]}")
         if any(math.dist(a, b) > step * (1 + 1e-6) for a, b in zip(pts, pts[1:])):
             fail("plan points more than one step apart")
-        if math.dist(pts[0], robot) > 0.5:
-            fail(f"plan starts at {pts[0]}, the robot was at {robot}")
+        # Exactly where an odometry message put the robot (no timing in this check).
+        if pts[0] not in sent:
+            fail(f"plan starts at {pts[0]}, where no odometry put the robot")
         if prev is not None and m.header.stamp < prev:
             fail("plan stamps go back")
         prev = m.header.stamp
