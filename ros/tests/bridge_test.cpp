@@ -213,6 +213,28 @@ TEST(RosCommand, VelocityToTheNextPointInTheBaseFrame) {
   EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
 }
 
+TEST(RosLocalMap, GridOfTheCostMap) {
+  PlanningProblem pr;
+  pr.robot = {50, 50};
+  pr.sensor_range = 5;
+  pr.goal.position = {60, 50};
+  const std::vector<ObservedObstacle> obs{{1, {53, 50}, {0, 0}, 1.0}};
+  pr.obstacles = obs;
+  LocalMap map;
+  map.build(pr, CostMapParams{});
+  const GridMessage g = gridFromLocalMap(map, "odom");
+  const int n = map.size();
+  ASSERT_GT(n, 0);
+  EXPECT_EQ(g.width, static_cast<std::uint32_t>(n));
+  EXPECT_EQ(g.data.size(), static_cast<std::size_t>(n) * n);
+  // Cell (0, 0)'s centre is toWorld({0, 0}); the message wants its corner, half a cell down-left.
+  EXPECT_DOUBLE_EQ(g.origin.x, map.toWorld({0, 0}).x - 0.5 * map.resolution());
+  // The obstacle's cell carries the largest cost: 100; every value within 0..100.
+  const Cell c = map.toCell({53, 50});
+  EXPECT_EQ(g.data[static_cast<std::size_t>(c.y) * n + c.x], 100);
+  for (const std::int8_t v : g.data) EXPECT_TRUE(v >= 0 && v <= 100);
+}
+
 TEST(RosNodeCore, OneCycleFromMessages) {
   std::string error;
   EXPECT_EQ(NodeCore::create({named("robot/radius", -1.0)}, "/n/", error), nullptr);

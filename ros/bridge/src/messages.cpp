@@ -201,15 +201,17 @@ GridMessage gridFromLocalMap(const LocalMap& map, const std::string& frame_id) {
   // toWorld gives a cell's centre; the message wants the corner of cell (0, 0).
   g.origin = point(map.toWorld(Cell{0, 0}) - Vec2{0.5 * g.resolution, 0.5 * g.resolution});
   g.data.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
+  // Scaled by the largest finite cost; an infinite (lethal) cell is 100.
   float top = 0.0f;
   for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) top = std::max(top, map.cost(0, {x, y}));
-  if (!(top > 0.0f)) return g;
+    for (int x = 0; x < n; ++x)
+      if (const float c = map.cost(0, {x, y}); std::isfinite(c)) top = std::max(top, c);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
-      const float c = std::max(0.0f, map.cost(0, {x, y}));
+      const float c = map.cost(0, {x, y});
+      const double v = !std::isfinite(c) ? (c > 0 ? 100.0 : 0.0) : top > 0.0f ? 100.0 * std::max(0.0f, c) / top : 0.0;
       g.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(n) + static_cast<std::size_t>(x)] =
-          static_cast<std::int8_t>(std::lround(100.0 * c / top));
+          static_cast<std::int8_t>(std::lround(v));
     }
   return g;
 }

@@ -52,7 +52,8 @@ CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles, 
                                 double stamp);
 
 // The local cost map (layer 0: now) as an OccupancyGrid for RViz: each cell's cost
-// scaled to 0..100 by the map's largest cost (0 everywhere when the map is flat).
+// scaled to 0..100 by the map's largest finite cost (0 everywhere when the map is flat; an
+// infinite cost is 100).
 GridMessage gridFromLocalMap(const LocalMap& map, const std::string& frame_id);
 
 // The rectangle the robot plans in (validateProblem wants robot and goal inside):
