@@ -265,7 +265,7 @@ TEST(RosNodeCore, OneCycleFromMessages) {
 }
 
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
-// rosbag API: a scenario with a static map (scenario files cannot hold one yet) and
+// rosbag API: a scenario with a static map, built in code so the cells are known, and
 // three hand-made steps. Skipped when run alone (no directory) or built without rosbag.
 TEST(RosRunBag, StaticMapOnceStepsEach) {
   const char* dir = std::getenv("GAPLAN_BAG_DIR");

@@ -3,7 +3,7 @@
 `rosbag play` against a real rosmaster: one message per topic per step, the robot's
 poses exactly the trace's, well-formed plans, markers and cost maps, the same bytes
 for the same seed, bad paths refused with one error line, and the static map (from
-gaplan_ros_tests, as scenario files cannot hold one yet) once and latched.
+gaplan_ros_tests, a scenario built in code) once and latched.
 Usage: run_bag_test.py GAPLAN GAPLAN_ROS_TESTS. Exit 77 (skip) without rosbag."""
 import json
 import math
