@@ -96,7 +96,7 @@ def main():
               and r.stderr.startswith(f"error: --bag {path}: "))
     check("no temporary file left", not [f for f in os.listdir(tmp) if ".tmp." in f])
     # Killed mid-run (a slow GA: 10000 generations a cycle): neither the bag nor its temporary file stays.
-    p = subprocess.Popen([GAPLAN, "run", s, "--bag", "killed.bag", "--param", "generations=10000"], cwd=tmp,
+    p = subprocess.Popen([GAPLAN, "run", s, "--bag", "killed.bag", "--param", "generations=10000", "--param", "stall_generations=0"], cwd=tmp,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     for _ in range(100):
         if [f for f in os.listdir(tmp) if f.startswith(".killed.bag.tmp.")]:

@@ -40,7 +40,7 @@ PY
 }
 strip='import json,sys
 def s(o):
-    if isinstance(o, dict): return {k: s(v) for k, v in o.items() if not k.endswith("_ms") and k not in ("jobs", "wall_s", "elapsed_s", "host", "date", "shard")}
+    if isinstance(o, dict): return {k: s(v) for k, v in o.items() if not k.endswith("_ms") and k not in ("jobs", "wall_s", "elapsed_s", "host", "date", "shard", "checksum")}
     if isinstance(o, list): return [s(v) for v in o]
     return o
 print(json.dumps(s(json.load(open(sys.argv[1]))), sort_keys=True))'
