@@ -140,14 +140,22 @@ void LocalMap::applyStatic(const StaticField& field, bool nav) {
   const double lethal = r + p_.inflation * res_;
   const double soft = p_.static_inflation * res_;
   const float wall = static_cast<float>(p_.obstacle_cost);
+  // The clearance is 1-Lipschitz, so no point of a cell is clearer than its centre by
+  // more than half the cell's diagonal: a cell whose centre is closer than that to
+  // touching is blocked for sure (lethal). One nearer to free than that is tight: a gap
+  // narrower than a cell may pass through it (the field is finer than the map), so it
+  // costs tight_cost, and the safety filter keeps the executed step exact.
+  const double blocked = r - 0.7072 * res_;
   for (int y = 0; y < size_; ++y)
     for (int x = 0; x < size_; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * size_ + x;
       const Vec2 w = toWorld({x, y});
       const double clr = field.clearance(w);
-      if (!field.free(w) || clr < lethal) {
+      if (clr < blocked || !field.free(w, blocked)) {
         static_[i] = 1;
         if (base_[i] < wall) base_[i] += wall;
+      } else if (clr < lethal) {
+        base_[i] += static_cast<float>(p_.tight_cost);
       } else if (soft > 0 && clr < lethal + soft) {
         const double f = 1.0 - (clr - lethal) / soft;
         base_[i] += static_cast<float>(p_.static_cost * f * f);

@@ -60,10 +60,10 @@ double StaticField::clearance(Vec2 p) const {
   return lo * (1 - ay) + hi * ay;
 }
 
-bool StaticField::free(Vec2 p) const {
+bool StaticField::free(Vec2 p, double least) const {
   if (!map_) return true;
   const double wall = std::min({p.x - bounds_.min.x, bounds_.max.x - p.x, p.y - bounds_.min.y, bounds_.max.y - p.y});
-  return (radius_ == 0 ? wall >= 0 : wall > radius_) && clearance(p) >= radius_;
+  return (radius_ == 0 ? wall >= 0 : wall > radius_) && clearance(p) >= least;
 }
 
 double StaticField::toGoal(Vec2 p) const {

@@ -83,6 +83,8 @@ const ParamTable<GaParams> kTable{
                "walls and Path)"),
   numberParam<G>("static_cost", [](G& p) -> double& { return p.map.static_cost; }, 0, 1e12, "",
                  "static map: inflation cost next to the lethal cells, falling to 0 over static_inflation"),
+  numberParam<G>("tight_cost", [](G& p) -> double& { return p.map.tight_cost; }, 0, 1e12, "",
+                 "static map: cost of a cell too close to static geometry at its centre but not everywhere"),
   numberParam<G>("static_inflation", [](G& p) -> double& { return p.map.static_inflation; }, 0, 100, "cells",
                  "static map: how far past the lethal cells the inflation cost reaches"),
 };

@@ -60,6 +60,9 @@ struct CostMapParams {
   // inflation layer), so paths keep off walls where there is room.
   double static_cost = 1.0;
   double static_inflation = 2.0;
+  // A tight cell: its centre is too close to static geometry, but a point of it may not
+  // be (a gap narrower than a cell). Its cost per cell.
+  double tight_cost = 30.0;
 };
 
 }  // namespace gaplan

@@ -54,9 +54,11 @@ class StaticField {
   // Geodesic distance from p (nearest raster cell) to the goal, world units; infinite
   // where the robot's centre cannot be or the goal cannot be reached.
   double toGoal(Vec2 p) const;
-  // Whether the robot's centre may be at p's raster cell (clearance >= radius, inside
-  // the world shrunk by the radius).
-  bool free(Vec2 p) const;
+  // Whether the robot's centre may be at p (clearance >= radius, inside the world
+  // shrunk by the radius).
+  bool free(Vec2 p) const { return free(p, radius_); }
+  // The same with another least clearance (the world's boundary still needs the radius).
+  bool free(Vec2 p, double least) const;
 
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
