@@ -44,4 +44,16 @@ scripts/ga_paper_readings.sh "$g" 2026 > "$out/ga-paper-readings-seed2026.txt"
 $b/bench/gaplan_microbench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   > "$out/micro.txt" 2>&1
 scripts/goal_knowledge.sh "$g" 20 > "$out/goal-knowledge.txt"
+
+# Static maps (issue 15): BARN's cluttered corridors, the same with crossing discs, a floor
+# plan with a dead end; 13 runs a row (52 and 26 worlds), every planner; the contact-free
+# summary per planner (scripts/contact_free.py) is what BENCHMARKS.md's tables show.
+for s in clutter clutter-dynamic rooms; do
+  $g bench --suite $s --runs 13 --seed 2026 --planner ga,astar,dwa,vo,straight,oracle --jobs 2 --quiet \
+    --json "$out/$s.json" > "$out/$s.txt"
+  scripts/contact_free.py "$out/$s.json" > "$out/$s-contact-free.txt"
+done
+$g bench --suite clutter --runs 13 --seed 31337 --planner ga,astar,vo --jobs 2 --quiet --json "$out/clutter-31337.json" \
+  > "$out/clutter-31337.txt"
+scripts/contact_free.py "$out/clutter-31337.json" > "$out/clutter-31337-contact-free.txt"
 echo "wrote $out/"
