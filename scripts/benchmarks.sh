@@ -48,9 +48,11 @@ scripts/goal_knowledge.sh "$g" 20 > "$out/goal-knowledge.txt"
 # Static maps (issue 15): BARN's cluttered corridors, the same with crossing discs, a floor
 # plan with a dead end; 13 runs a row (52 and 26 worlds), every planner; the contact-free
 # summary per planner (scripts/contact_free.py) is what BENCHMARKS.md's tables show.
+# (dwa is left out of rooms: 8-11 ms a cycle over up to 1,500 steps a run.)
 for s in clutter clutter-dynamic rooms; do
-  $g bench --suite $s --runs 13 --seed 2026 --planner ga,astar,dwa,vo,straight,oracle --jobs 2 --quiet \
-    --json "$out/$s.json" > "$out/$s.txt"
+  p=ga,astar,dwa,vo,straight,oracle
+  [ "$s" = rooms ] && p=ga,astar,vo,straight,oracle
+  $g bench --suite $s --runs 13 --seed 2026 --planner $p --jobs 2 --quiet --json "$out/$s.json" > "$out/$s.txt"
   scripts/contact_free.py "$out/$s.json" > "$out/$s-contact-free.txt"
 done
 $g bench --suite clutter --runs 13 --seed 31337 --planner ga,astar,vo --jobs 2 --quiet --json "$out/clutter-31337.json" \
