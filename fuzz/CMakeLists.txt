@@ -24,6 +24,12 @@ target_include_directories(gaplan_fuzzlib PUBLIC ${_root}/include)
 target_compile_definitions(gaplan_fuzzlib PRIVATE GAPLAN_VERSION="fuzz")
 target_compile_options(gaplan_fuzzlib PUBLIC ${_flags})
 target_link_libraries(gaplan_fuzzlib PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+# io reads ROS maps (io/map_io): yaml-cpp and stb, as the main build finds them.
+find_package(yaml-cpp REQUIRED)
+find_path(GAPLAN_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_library(GAPLAN_STB_LIBRARY stb REQUIRED)
+target_include_directories(gaplan_fuzzlib PRIVATE ${GAPLAN_STB_INCLUDE_DIR})
+target_link_libraries(gaplan_fuzzlib PUBLIC yaml-cpp ${GAPLAN_STB_LIBRARY})
 # One target per fuzz_*.cpp (scripts/fuzz.sh runs each of them).
 file(GLOB _targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(_t_src ${_targets})
