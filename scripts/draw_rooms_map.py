@@ -20,8 +20,8 @@ T = 0.15  # wall thickness
 grid = [[0] * W for _ in range(H)]  # 1: occupied; row 0 at the bottom (y up)
 
 
-def block(x0, y0, x1, y1):
-    """Fills the cells whose centres are in [x0, x1] x [y0, y1] (metres)."""
+def paint(x0, y0, x1, y1, value):
+    """Sets the cells whose centres are in [x0, x1] x [y0, y1] (metres) to value."""
     for y in range(H):
         cy = (y + 0.5) * RES
         if not (y0 <= cy <= y1):
@@ -29,18 +29,15 @@ def block(x0, y0, x1, y1):
         for x in range(W):
             cx = (x + 0.5) * RES
             if x0 <= cx <= x1:
-                grid[y][x] = 1
+                grid[y][x] = value
+
+
+def block(x0, y0, x1, y1):
+    paint(x0, y0, x1, y1, 1)
 
 
 def clear(x0, y0, x1, y1):
-    for y in range(H):
-        cy = (y + 0.5) * RES
-        if not (y0 <= cy <= y1):
-            continue
-        for x in range(W):
-            cx = (x + 0.5) * RES
-            if x0 <= cx <= x1:
-                grid[y][x] = 0
+    paint(x0, y0, x1, y1, 0)
 
 
 # Outer walls.

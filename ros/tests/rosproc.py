@@ -103,3 +103,15 @@ def finish(status):
         return 1
     print("ok: nothing left running")
     return status
+
+
+def run(main):
+    """Runs a test's main: an AssertionError is a FAIL line; always finish() (exit status)."""
+    import sys
+    status = 0
+    try:
+        main()
+    except AssertionError as e:
+        print("FAIL:", e)
+        status = 1
+    sys.exit(finish(status))

@@ -15,7 +15,7 @@ import subprocess
 import sys
 import time
 
-from rosproc import die_with_parent, finish, start, start_master
+from rosproc import die_with_parent, finish, run, start, start_master
 
 SKIP = 77
 try:
@@ -195,10 +195,4 @@ def main():
 
 
 if __name__ == "__main__":
-    status = 0
-    try:
-        main()
-    except AssertionError as e:
-        print("FAIL:", e)
-        status = 1
-    sys.exit(finish(status))
+    run(main)

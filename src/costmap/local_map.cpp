@@ -151,7 +151,7 @@ void LocalMap::applyStatic(const StaticField& field, bool nav) {
       const std::size_t i = static_cast<std::size_t>(y) * size_ + x;
       const Vec2 w = toWorld({x, y});
       const double clr = field.clearance(w);
-      if (clr < blocked || !field.free(w, blocked)) {
+      if (clr < blocked || !field.inWorld(w)) {
         static_[i] = 1;
         if (base_[i] < wall) base_[i] += wall;
       } else if (clr < lethal) {

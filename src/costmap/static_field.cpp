@@ -29,11 +29,10 @@ void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot
     for (int x = 0; x < w_; ++x) {
       const Vec2 c = bounds.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
       const double d = map.distance(c, limit);
-      const double wall = std::min({c.x - bounds.min.x, bounds.max.x - c.x, c.y - bounds.min.y, bounds.max.y - c.y});
       clear_[at(x, y)] = static_cast<float>(d);
       // As the simulator judges: a disc touching the boundary is in contact; one whose
       // gap to geometry is smaller than its radius too.
-      free_[at(x, y)] = d >= robot_radius && (robot_radius == 0 ? wall >= 0 : wall > robot_radius) ? 1 : 0;
+      free_[at(x, y)] = d >= robot_radius && inWorld(c) ? 1 : 0;
     }
 }
 
@@ -60,10 +59,14 @@ double StaticField::clearance(Vec2 p) const {
   return lo * (1 - ay) + hi * ay;
 }
 
-bool StaticField::free(Vec2 p, double least) const {
+bool StaticField::inWorld(Vec2 p) const {
+  const double wall = bounds_.inset(p);
+  return radius_ == 0 ? wall >= 0 : wall > radius_;
+}
+
+bool StaticField::free(Vec2 p) const {
   if (!map_) return true;
-  const double wall = std::min({p.x - bounds_.min.x, bounds_.max.x - p.x, p.y - bounds_.min.y, bounds_.max.y - p.y});
-  return (radius_ == 0 ? wall >= 0 : wall > radius_) && clearance(p) >= least;
+  return inWorld(p) && clearance(p) >= radius_;
 }
 
 double StaticField::toGoal(Vec2 p) const {

@@ -21,10 +21,7 @@ double stepClearance(const PlanningProblem& pr, Vec2 to) {
   const double r = pr.robot_radius;
   if (r > 0) {
     // The world's boundary: a disc that touches it is in contact (sim/simulator.cpp).
-    const Bounds& b = pr.bounds;
-    best = std::min(best, std::min({std::min(pr.robot.x, to.x) - b.min.x, b.max.x - std::max(pr.robot.x, to.x),
-                                    std::min(pr.robot.y, to.y) - b.min.y, b.max.y - std::max(pr.robot.y, to.y)}) -
-                              r);
+    best = std::min(best, std::min(pr.bounds.inset(pr.robot), pr.bounds.inset(to)) - r);
   }
   if (pr.statics && !pr.statics->empty()) {
     // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.

@@ -65,18 +65,10 @@ std::string staticsJson(const World& w) {
   const OccupancyGrid& g = m.grid;
   std::string o = fmt::format("{{\"origin\":{},\"res\":{},\"rows\":[", point(g.origin), num(g.resolution, 6));
   bool first = true;
-  for (int y = 0; y < g.height; ++y)
-    for (int x = 0; x < g.width;) {
-      if (!g.at(x, y)) {
-        ++x;
-        continue;
-      }
-      int x1 = x;
-      while (x1 < g.width && g.at(x1, y)) ++x1;
-      o += fmt::format("{}[{},{},{}]", first ? "" : ",", y, x, x1);
-      first = false;
-      x = x1;
-    }
+  g.forEachRun([&](int y, int x, int x1) {
+    o += fmt::format("{}[{},{},{}]", first ? "" : ",", y, x, x1);
+    first = false;
+  });
   o += "],\"polygons\":[";
   for (std::size_t i = 0; i < m.polygons.size(); ++i) {
     o += i ? ",[" : "[";

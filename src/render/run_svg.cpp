@@ -86,21 +86,14 @@ void drawStatics(const Canvas& canvas) {
   const StaticMap& m = *s.world.statics;
   o += fmt::format("<g class=\"statics\" fill=\"{}\" shape-rendering=\"crispEdges\">\n", palette::kStatic);  // no seams between rows
   const OccupancyGrid& g = m.grid;
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width;) {
-      if (!g.at(x, y)) {
-        ++x;
-        continue;
-      }
-      int x1 = x;
-      while (x1 < g.width && g.at(x1, y)) ++x1;
-      const Vec2 lo = g.cellMin(x, y), hi = g.cellMin(x1, y + 1);
-      o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>", num(f.px(lo.x)), num(f.py(hi.y)),
-                       num((hi.x - lo.x) * scale + 0.05), num((hi.y - lo.y) * scale + 0.05));
-      x = x1;
-    }
-    o += '\n';
-  }
+  int row = 0;  // a line per row of the grid
+  g.forEachRun([&](int y, int x, int x1) {
+    for (; row < y; ++row) o += '\n';
+    const Vec2 lo = g.cellMin(x, y), hi = g.cellMin(x1, y + 1);
+    o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>", num(f.px(lo.x)), num(f.py(hi.y)),
+                     num((hi.x - lo.x) * scale + 0.05), num((hi.y - lo.y) * scale + 0.05));
+  });
+  for (; row < g.height; ++row) o += '\n';
   for (const Polygon& poly : m.polygons) {
     std::string pts;
     for (const Vec2 v : poly.vertices) pts += fmt::format("{},{} ", num(f.px(v.x)), num(f.py(v.y)));

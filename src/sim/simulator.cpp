@@ -165,9 +165,8 @@ class Run {
     const double r = sc_.robot.radius;
     const Bounds& b = sc_.world.bounds;
     // The swept disc is convex in the step, so its gap to a wall is smallest at an end.
-    const double wall_gap = std::min({std::min(robot_.x, next.x) - b.min.x, b.max.x - std::max(robot_.x, next.x),
-                                      std::min(robot_.y, next.y) - b.min.y, b.max.y - std::max(robot_.y, next.y)});
-    const double end_gap = std::min({next.x - b.min.x, b.max.x - next.x, next.y - b.min.y, b.max.y - next.y});
+    const double end_gap = b.inset(next);
+    const double wall_gap = std::min(b.inset(robot_), end_gap);
     bool any = r > 0 && wall_gap <= r;
     countEpisode(0, any, r > 0 && end_gap <= r);
     const StaticMap* m = sc_.world.statics.get();

@@ -56,9 +56,9 @@ class StaticField {
   double toGoal(Vec2 p) const;
   // Whether the robot's centre may be at p (clearance >= radius, inside the world
   // shrunk by the radius).
-  bool free(Vec2 p) const { return free(p, radius_); }
-  // The same with another least clearance (the world's boundary still needs the radius).
-  bool free(Vec2 p, double least) const;
+  bool free(Vec2 p) const;
+  // Whether the robot's disc at p stays off the world's boundary (as the simulator judges).
+  bool inWorld(Vec2 p) const;
 
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 

@@ -28,6 +28,22 @@ struct OccupancyGrid {
            occupied[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] != 0;
   }
   Vec2 cellMin(int x, int y) const { return origin + Vec2{x * resolution, y * resolution}; }
+  // Calls f(y, x0, x1) for every run of occupied cells x0 .. x1 - 1 of row y, rows
+  // upwards, runs left to right (pictures draw a run as one rectangle).
+  template <class F>
+  void forEachRun(F&& f) const {
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width;) {
+        if (!at(x, y)) {
+          ++x;
+          continue;
+        }
+        int x1 = x;
+        while (x1 < width && at(x1, y)) ++x1;
+        f(y, x, x1);
+        x = x1;
+      }
+  }
 };
 
 // A solid simple polygon (>= 3 vertices, either orientation, not closed explicitly).

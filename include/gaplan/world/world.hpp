@@ -1,6 +1,7 @@
 #pragma once
 // The world: a rectangle whose walls either reflect obstacles or let them go.
 
+#include <algorithm>
 #include <memory>
 
 #include "gaplan/geometry/vec2.hpp"
@@ -17,6 +18,8 @@ struct Bounds {
   bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
   Vec2 clamp(Vec2 p) const;
   Vec2 size() const { return max - min; }
+  // How far p lies inside: its distance to the nearest wall (negative outside).
+  double inset(Vec2 p) const { return std::min({p.x - min.x, max.x - p.x, p.y - min.y, max.y - p.y}); }
 };
 
 struct World {
