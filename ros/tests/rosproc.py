@@ -105,7 +105,7 @@ def finish(status):
     return status
 
 
-def run(main):
+def run_test(main):
     """Runs a test's main: an AssertionError is a FAIL line; always finish() (exit status)."""
     import sys
     status = 0

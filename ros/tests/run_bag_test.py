@@ -13,7 +13,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from rosproc import finish, run, start, start_master, temp_dir  # noqa: E402
+from rosproc import finish, run_test, start, start_master, temp_dir  # noqa: E402
 
 GAPLAN, ROS_TESTS = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 tmp = temp_dir("ros-bag-")
@@ -146,4 +146,4 @@ def main():
 
 
 if __name__ == "__main__":
-    run(main)
+    run_test(main)

@@ -15,7 +15,7 @@ import subprocess
 import sys
 import time
 
-from rosproc import die_with_parent, finish, run, start, start_master
+from rosproc import die_with_parent, finish, run_test, start, start_master
 
 SKIP = 77
 try:
@@ -195,4 +195,4 @@ def main():
 
 
 if __name__ == "__main__":
-    run(main)
+    run_test(main)
