@@ -15,7 +15,8 @@ pkgs+=(clang-14 libclang-rt-14-dev time)
 pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
        libstd-msgs-dev librosbag-dev python3-rosbag python3-rosmaster python3-rospy python3-rosgraph
        python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs python3-std-msgs
-       munge slurmctld slurmd slurm-client parallel)
+       pluginlib-dev libclass-loader-dev librcutils-dev librcpputils-dev libament-index-cpp-dev
+       pkg-config munge slurmctld slurmd slurm-client parallel)
 browser=1
 for a in "$@"; do if [ "$a" = "--no-browser" ]; then browser=0; fi; done
 if [ "$browser" -eq 1 ]; then
