@@ -58,4 +58,9 @@ done
 $g bench --suite clutter --runs 13 --seed 31337 --planner ga,astar,vo --jobs 2 --quiet --json "$out/clutter-31337.json" \
   > "$out/clutter-31337.txt"
 scripts/contact_free.py "$out/clutter-31337.json" > "$out/clutter-31337-contact-free.txt"
+for s in clutter-dynamic rooms; do
+  $g bench --suite $s --runs 13 --seed 31337 --planner ga,astar,vo,oracle --jobs 2 --quiet --json "$out/$s-31337.json" \
+    > "$out/$s-31337.txt"
+  scripts/contact_free.py "$out/$s-31337.json" > "$out/$s-31337-contact-free.txt"
+done
 echo "wrote $out/"
