@@ -87,7 +87,8 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   expanded_ = 0;
   const double res = mapShape(params_, pr.step(), pr.sensor_range).resolution;
   const bool statics = updateStaticField(field_, pr, 0.5 * res,
-                                         pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res);
+                                         pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res,
+                                         params_.reroute_patience);
   map_.build(pr, params_, statics ? &field_ : nullptr);
   ensureBuffers();
   if (pr.goal.knowledge == GoalKnowledge::kNone) return false;

@@ -75,13 +75,26 @@ double StaticField::toGoal(Vec2 p) const {
   return dist_[at(x, y)];
 }
 
+double StaticField::toGoalStatic(Vec2 p) const {
+  int x = 0, y = 0;
+  if (!has_goal_ || !cellOf(p, x, y)) return kUnreachable;
+  return static_dist_[at(x, y)];
+}
+
 void StaticField::setGoal(Vec2 goal) {
   if (!map_ || (has_goal_ && goal == goal_)) return;
   has_goal_ = true;
   goal_ = goal;
+  rerouted_ = false;
+  navigate(free_);
+  static_dist_ = dist_;
+  startWatch(kUnreachable);
+}
+
+void StaticField::navigate(const std::vector<std::uint8_t>& open) {
   std::fill(dist_.begin(), dist_.end(), std::numeric_limits<float>::infinity());
   int gx = 0, gy = 0;
-  if (!cellOf(goal, gx, gy)) return;  // the goal is outside the world: nothing reaches it
+  if (!cellOf(goal_, gx, gy)) return;  // the goal is outside the world: nothing reaches it
   heap_.clear();
   auto cmp = [](const Node& a, const Node& b) { return a.d > b.d; };
   dist_[at(gx, gy)] = 0.0f;
@@ -104,16 +117,16 @@ void StaticField::setGoal(Vec2 goal) {
     const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)), y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
     for (const Move& m : moves) {
       const int nx = x + m.dx, ny = y + m.dy;
-      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !free_[at(nx, ny)]) continue;
+      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !open[at(nx, ny)]) continue;
       // Diagonal and knight moves cut through the cells beside them: those must be free too.
       if (m.dx != 0 && m.dy != 0) {
         const int sx = m.dx > 0 ? 1 : -1, sy = m.dy > 0 ? 1 : -1;
         if (std::abs(m.dx) == 1 && std::abs(m.dy) == 1) {
-          if (!free_[at(x + sx, y)] || !free_[at(x, y + sy)]) continue;
+          if (!open[at(x + sx, y)] || !open[at(x, y + sy)]) continue;
         } else if (std::abs(m.dx) == 2) {
-          if (!free_[at(x + sx, y)] || !free_[at(x + sx, y + sy)]) continue;
+          if (!open[at(x + sx, y)] || !open[at(x + sx, y + sy)]) continue;
         } else {
-          if (!free_[at(x, y + sy)] || !free_[at(x + sx, y + sy)]) continue;
+          if (!open[at(x, y + sy)] || !open[at(x + sx, y + sy)]) continue;
         }
       }
       const float nd = n.d + m.len;
@@ -127,14 +140,71 @@ void StaticField::setGoal(Vec2 goal) {
   }
 }
 
-bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution, double limit) {
+void StaticField::startWatch(double distance) {
+  best_ = distance;
+  stalled_ = 0;
+}
+
+void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int patience, double progress) {
+  if (!has_goal_ || patience <= 0) return;
+  if (rerouted_ && toGoalStatic(robot) < past_) {
+    // Past where the discs were: the static way again (it no longer leads through them).
+    dist_ = static_dist_;
+    rerouted_ = false;
+    startWatch(toGoal(robot));
+    return;
+  }
+  const double d = toGoal(robot);
+  if (d <= best_ - progress || !std::isfinite(d)) {
+    startWatch(d);
+    return;
+  }
+  if (++stalled_ < patience) return;
+  // Stalled: shut the cells where the robot's centre would touch a seen disc as it is
+  // now, bar the robot's own neighbourhood (it stands there), and find the way round.
+  open_ = free_;
+  double past = kUnreachable;
+  for (const ObservedObstacle& o : seen) {
+    const double reach = radius_ + o.radius;
+    const Vec2 lo = (o.position - Vec2{reach, reach} - bounds_.min) / res_;
+    const Vec2 hi = (o.position + Vec2{reach, reach} - bounds_.min) / res_;
+    if (!(hi.x >= 0 && hi.y >= 0 && lo.x < w_ && lo.y < h_)) continue;  // off the raster (or NaN)
+    const int x0 = clampToInt(std::floor(lo.x), 0, w_ - 1), x1 = clampToInt(std::floor(hi.x), 0, w_ - 1);
+    const int y0 = clampToInt(std::floor(lo.y), 0, h_ - 1), y1 = clampToInt(std::floor(hi.y), 0, h_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
+        if (distance(c, o.position) >= reach || distance(c, robot) <= radius_ + res_ || !free_[at(x, y)]) continue;
+        open_[at(x, y)] = 0;
+        past = std::min(past, static_cast<double>(static_dist_[at(x, y)]));
+      }
+  }
+  if (std::isfinite(past)) {
+    navigate(open_);
+    if (std::isfinite(toGoal(robot))) {
+      rerouted_ = true;
+      past_ = past;
+      startWatch(toGoal(robot));
+      return;
+    }
+  }
+  // Nothing in the way, or no way round it: the static way, and wait.
+  dist_ = static_dist_;
+  rerouted_ = false;
+  startWatch(toGoal(robot));
+}
+
+bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution, double limit, int patience) {
   if (!pr.statics || pr.statics->empty()) {
     field.clear();
     return false;
   }
   if (!field.matches(pr.statics, pr.bounds, pr.robot_radius, resolution, limit))
     field.build(*pr.statics, pr.bounds, pr.robot_radius, resolution, limit);
-  if (pr.goal.knowledge == GoalKnowledge::kPosition) field.setGoal(pr.goal.position);
+  if (pr.goal.knowledge == GoalKnowledge::kPosition) {
+    field.setGoal(pr.goal.position);
+    field.follow(pr.robot, pr.obstacles, patience, pr.step());
+  }
   return true;
 }
 

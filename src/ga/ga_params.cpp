@@ -87,6 +87,8 @@ const ParamTable<GaParams> kTable{
                  "static map: cost of a cell too close to static geometry at its centre but not everywhere"),
   numberParam<G>("static_inflation", [](G& p) -> double& { return p.map.static_inflation; }, 0, 100, "cells",
                  "static map: how far past the lethal cells the inflation cost reaches"),
+  intParam<G>("reroute_patience", [](G& p) -> int& { return p.map.reroute_patience; }, 0, 1000000, "cycles",
+              "static map: cycles without progress down the field before it reroutes around the discs in sight (0: never)"),
 };
 // clang-format on
 

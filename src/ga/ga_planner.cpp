@@ -348,7 +348,8 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   const double res = mapShape(params_.map, problem.step(), problem.sensor_range).resolution;
   const bool statics = updateStaticField(
       field_, problem, 0.5 * res,
-      problem.robot_radius + (params_.map.inflation + params_.map.static_inflation + 1.0) * res);
+      problem.robot_radius + (params_.map.inflation + params_.map.static_inflation + 1.0) * res,
+      params_.map.reroute_patience);
   map_.build(problem, params_.map, statics ? &field_ : nullptr);
   if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();

@@ -18,15 +18,22 @@ double stepClearance(const PlanningProblem& pr, Vec2 to) {
     const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
     best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius);
   }
+  // Static geometry and the boundary do not move: a robot that already touches them
+  // (a disc pushed it there) is judged by where the move ends, or every move, out of
+  // contact too, would be as bad as staying and it would never leave.
   const double r = pr.robot_radius;
   if (r > 0) {
     // The world's boundary: a disc that touches it is in contact (sim/simulator.cpp).
-    best = std::min(best, std::min(pr.bounds.inset(pr.robot), pr.bounds.inset(to)) - r);
+    const double start = pr.bounds.inset(pr.robot), end = pr.bounds.inset(to);
+    best = std::min(best, (start <= r ? end : std::min(start, end)) - r);
   }
   if (pr.statics && !pr.statics->empty()) {
     // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-    best = std::min(best, pr.statics->segmentDistance(pr.robot, to, limit) - r);
+    const double here = pr.statics->distance(pr.robot, r + 1.0);
+    const bool touching = here < r || (r == 0 && here == 0);
+    const double gap = touching ? pr.statics->distance(to, limit) : pr.statics->segmentDistance(pr.robot, to, limit);
+    best = std::min(best, gap - r);
   }
   return best;
 }

@@ -8,6 +8,10 @@
 
 namespace gaplan {
 
+// The default reroute patience, cycles (every planner that follows the static field):
+// on clutter-dynamic (seeds 2026, 31337) 10 beats 20 and never rerouting (BENCHMARKS.md).
+inline constexpr int kReroutePatience = 10;
+
 enum class Fitness {
   kPaper,      // one snapshot map: every path cell scored against obstacles as they are now
   kSpaceTime,  // the k-th cell of a path is scored against where obstacles will be k steps ahead
@@ -63,6 +67,9 @@ struct CostMapParams {
   // A tight cell: its centre is too close to static geometry, but a point of it may not
   // be (a gap narrower than a cell). Its cost per cell.
   double tight_cost = 30.0;
+  // Cycles without progress down the static field before it reroutes around the discs
+  // the robot sees (StaticField::follow: a disc shutting a corridor); 0: never.
+  int reroute_patience = kReroutePatience;
 };
 
 }  // namespace gaplan

@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
+#include "gaplan/costmap/costmap_params.hpp"
 #include "gaplan/geometry/vec2.hpp"
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/static_map.hpp"
@@ -42,18 +44,36 @@ class StaticField {
   void setGoal(Vec2 goal);
   bool hasGoal() const { return has_goal_; }
 
+  // A way the static field gives can be shut by something that moves: a disc in a
+  // corridor one robot wide, bouncing between its walls. Planners that follow the field
+  // then wait in front of it for as long as it stays (their predictions reach a few
+  // cycles ahead, and past them the corridor looks open). So the field watches the
+  // robot's progress down it: after `patience` cycles without getting `progress`
+  // closer to the goal, it reroutes around the discs the robot sees then, as if they
+  // were static (a costmap's obstacle layer; move_base's replanning when stuck), and
+  // keeps that way until the robot is past where they were or stalls again (then it
+  // reroutes from what it sees then, which may be the first way again). Only with a
+  // goal; a stall with no way round keeps the field as it is. patience <= 0: never.
+  void follow(Vec2 robot, std::span<const ObservedObstacle> seen, int patience, double progress);
+  // Whether the field is rerouted around seen discs now.
+  bool rerouted() const { return rerouted_; }
+
   bool built() const { return map_ != nullptr; }
   // Forgets the map (a planner's reset: the next run's map may reuse the address).
   void clear() {
     map_ = nullptr;
     has_goal_ = false;
+    rerouted_ = false;
   }
   double resolution() const { return res_; }
   // Clearance at p (nearest raster cell), at most the limit; 0 outside the world.
   double clearance(Vec2 p) const;
   // Geodesic distance from p (nearest raster cell) to the goal, world units; infinite
-  // where the robot's centre cannot be or the goal cannot be reached.
+  // where the robot's centre cannot be or the goal cannot be reached. Around the seen
+  // discs while rerouted (follow).
   double toGoal(Vec2 p) const;
+  // The same through the static geometry alone.
+  double toGoalStatic(Vec2 p) const;
   // Whether the robot's centre may be at p (clearance >= radius, inside the world
   // shrunk by the radius).
   bool free(Vec2 p) const;
@@ -70,6 +90,9 @@ class StaticField {
 
  private:
   bool cellOf(Vec2 p, int& x, int& y) const;
+  // The navigation function into dist_ through the cells `open` marks.
+  void navigate(const std::vector<std::uint8_t>& open);
+  void startWatch(double distance);
   std::size_t at(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + x; }
 
   const StaticMap* map_ = nullptr;
@@ -78,9 +101,18 @@ class StaticField {
   int w_ = 0, h_ = 0;
   std::vector<float> clear_;    // per cell
   std::vector<std::uint8_t> free_;
-  std::vector<float> dist_;     // per cell, to the goal
+  std::vector<float> dist_;     // per cell, to the goal (rerouted or not)
+  std::vector<float> static_dist_;  // per cell, to the goal through static geometry alone
   bool has_goal_ = false;
   Vec2 goal_;
+  // follow(): the free cells less the seen discs; the best distance to the goal of the
+  // way followed now and for how many cycles it has not improved; while rerouted, the
+  // static distance the robot must get below (the least at the discs' cells).
+  std::vector<std::uint8_t> open_;
+  double best_ = 0.0;
+  int stalled_ = 0;
+  bool rerouted_ = false;
+  double past_ = 0.0;
   // Dijkstra's heap, kept between goals.
   struct Node {
     float d;
@@ -90,9 +122,11 @@ class StaticField {
 };
 
 // Brings `field` up to date with the problem's static map (built when the map, bounds,
-// radius, resolution or limit changed; the goal set when its position is known).
-// Returns whether there is a field to use (false without static geometry).
-bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution, double limit);
+// radius, resolution or limit changed; the goal set when its position is known; then
+// follow() with `patience` and a step of progress). Returns whether there is a field to
+// use (false without static geometry).
+bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution, double limit,
+                       int patience = kReroutePatience);
 
 // Where a planner that steers by a heading (dwa, vo) should head: with a field that
 // knows the goal, towards its waypoint `lookahead` ahead, at the way round's
