@@ -63,4 +63,8 @@ for s in clutter-dynamic rooms; do
     > "$out/$s-31337.txt"
   scripts/contact_free.py "$out/$s-31337.json" > "$out/$s-31337-contact-free.txt"
 done
+# The reroute's fresh seed, with it off beside it.
+$g bench --suite clutter-dynamic --runs 13 --seed 777 --planner ga,ga:reroute_patience=0,astar,dwa,vo,straight,oracle \
+  --jobs 2 --quiet --json "$out/clutter-dynamic-777.json" > "$out/clutter-dynamic-777.txt"
+scripts/contact_free.py "$out/clutter-dynamic-777.json" > "$out/clutter-dynamic-777-contact-free.txt"
 echo "wrote $out/"
