@@ -1,6 +1,7 @@
 // gaplan gen: prints a scenario of a suite.
 
 #include <filesystem>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -80,25 +81,35 @@ void addGen(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
   sub->add_option("--suite", o->suite, "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms)")
       ->check(CLI::IsMember({"table1", "crowds", "scale", "clutter", "clutter-dynamic", "rooms"}));
-  sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
-      ->check(CLI::Range(0, 1000000));
+  auto* obstacles = sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
+                        ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
-  sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
-  sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
+  auto* scene = sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
+  auto* data = sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
-  sub->add_option("--row", o->row,
-                  "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
-                  "default the first");
-  sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
+  auto* row = sub->add_option("--row", o->row,
+                               "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
+                               "default the first");
+  auto* maps = sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
   sub->add_option("-o,--out", o->out,
                   "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
                   "STEM.map.yaml and STEM.map.pgm)");
   sub->add_option("--max-steps", o->max_steps, "Steps before a run counts as failed (0: the suite's)")
       ->check(CLI::Range(0, ScenarioLimits::kMaxSteps));  // what a file may hold
-  sub->callback([o, &action] {
-    action = [o] {
+  sub->callback([o, &action, obstacles, scene, data, row, maps] {
+    action = [o, obstacles, scene, data, row, maps] {
+      // An option another suite takes is refused, not ignored: `--suite table1 --row 200`
+      // would print a scenario of 80 obstacles.
+      const std::string& su = o->suite;
+      const bool grid = su == "clutter" || su == "clutter-dynamic" || su == "rooms";
+      for (const auto& [opt, fits, which] :
+           {std::tuple{obstacles, su == "table1" || su == "scale", "table1, scale"},
+            std::tuple{scene, su == "crowds", "crowds"}, std::tuple{data, su == "crowds", "crowds"},
+            std::tuple{row, grid, "clutter, clutter-dynamic, rooms"}, std::tuple{maps, su == "rooms", "rooms"}})
+        if (opt->count() > 0 && !fits)
+          throw InputError(fmt::format("gen --suite {}: {} is for {} only", su, opt->get_name(), which));
       if (o->suite == "crowds") {
         if (o->scene.empty()) throw InputError("gen --suite crowds: give --scene");
         LoadedRecording rec = loadCrowdScene(pedestrianDataDir(o->data), o->scene);

@@ -105,6 +105,11 @@ check "gen clutter: same seed, same bytes" 'cmp -s "$tmp/c1.map.pgm" "$tmp/c2.ma
 check "a generated clutter world runs" '[ $rc -eq 0 ] && grep -q "\"reached\"" "$tmp/out"'
 "$g" gen --suite clutter > "$tmp/out" 2> "$tmp/err"; rc=$?
 check "gen clutter without --out: exit 2" '[ $rc -eq 2 ] && grep -q "give --out FILE.json" "$tmp/err" && [ ! -s "$tmp/out" ]'
+for args in "--suite table1 --row fill30" "--suite clutter --obstacles 20 --out $tmp/x.json" "--suite rooms --scene biwi_eth" \
+            "--suite crowds --scene biwi_eth --maps $maps" "--suite scale --data $tmp"; do
+  "$g" gen $args > "$tmp/out" 2> "$tmp/err"; rc=$?
+  check "gen $args: refused, not ignored" '[ $rc -eq 2 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ] && grep -q "^error: gen --suite .* is for .* only$" "$tmp/err" && [ ! -s "$tmp/out" ] && [ ! -e "$tmp/x.json" ]'
+done
 "$g" gen --suite rooms --row 12 --run 1 --maps "$maps" --out "$tmp/r.json"
 "$g" run "$tmp/r.json" --planner straight --json > "$tmp/out"; rc=$?
 check "gen rooms names the map relative to the scenario, and it runs" '[ $rc -eq 0 ] && grep -q "\"static_map\": \"[^/]*/.*rooms.yaml\"" "$tmp/r.json"'
