@@ -37,6 +37,7 @@ void addBench(CLI::App& app, Action& action) {
     std::string convergence_svg;
     std::string convergence_row;
     std::string svg_dir;
+    std::string sensing = "exact";
     ResourceBudget budget;
   };
   auto o = std::make_shared<Opts>();
@@ -55,6 +56,10 @@ void addBench(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 256));
   sub->add_option("--json", o->json, "Write the result (with every run) to this file");
   sub->add_option("--shard", o->shard, "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
+  sub->add_option("--sensing", o->sensing,
+                  "Sensor of every scenario: exact (as the suite makes it) or noisy (position noise 0.05 m, or 0.05 "
+                  "of a step in table1; dropout 0.1; latency 1 cycle; estimated velocities)")
+      ->check(CLI::IsMember({"exact", "noisy"}));
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
   sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
@@ -72,6 +77,7 @@ void addBench(CLI::App& app, Action& action) {
       opt.budget = o->budget;
       opt.runs = o->runs;
       opt.jobs = o->jobs;
+      opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
       if (!o->shard.empty())
         if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty()) throw InputError(e);
       std::vector<PlannerVariant> planners;

@@ -17,5 +17,6 @@ void addReport(CLI::App& app, Action& action);
 void addImportTracks(CLI::App& app, Action& action);
 void addImportMap(CLI::App& app, Action& action);
 void addPlanners(CLI::App& app, Action& action);
+void addTrackerError(CLI::App& app, Action& action);
 
 }  // namespace gaplan::cli

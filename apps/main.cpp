@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   gaplan::cli::addImportTracks(app, action);
   gaplan::cli::addImportMap(app, action);
   gaplan::cli::addPlanners(app, action);
+  gaplan::cli::addTrackerError(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -124,9 +124,12 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
     // Past the horizon (the last layer) obstacles are predicted too poorly to plan
     // around: only walls and Path(p) count there, unless asked otherwise.
     if (l == layers_ - 1 && layers_ > 1 && !params.beyond_horizon) continue;
+    const double fixed = params.prediction_growth * l;
     for (const auto& o : pr.obstacles) {
-      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
-                  params.prediction_growth * l);
+      // The fixed rate is the floor; an uncertain estimate grows by its sigmas.
+      const double sigma =
+          std::min(params.uncertainty_cap, params.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
+      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius, std::max(fixed, sigma));
     }
   }
 }

@@ -76,6 +76,11 @@ const ParamTable<GaParams> kTable{
                  "weight of the end cell's distance to the goal, in cells"),
   numberParam<G>("prediction_growth", [](G& p) -> double& { return p.map.prediction_growth; }, 0, 1e6,
                  "cells per step", "space-time: predicted discs grow by this per step of lookahead"),
+  numberParam<G>("uncertainty_sigmas", [](G& p) -> double& { return p.map.uncertainty_sigmas; }, 0, 1e6,
+                 "sigmas", "predicted discs grow by this many sigmas of the estimate's predicted position "
+                 "(sensing, tracks) where that passes prediction_growth"),
+  numberParam<G>("uncertainty_cap", [](G& p) -> double& { return p.map.uncertainty_cap; }, 0, 1e6, "cells",
+                 "the most a predicted disc grows by uncertainty_sigmas"),
   intParam<G>("layers", [](G& p) -> int& { return p.map.layers; }, 0, 256, "",
               "space-time: time layers (cells further along use the last); 0: S / 2 + 2"),
   boolParam<G>("beyond_horizon", [](G& p) -> bool& { return p.map.beyond_horizon; },

@@ -436,7 +436,10 @@ RowResult readRow(const Node& n, const BenchResult& b) {
 
 void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
-  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"});
+  // "sensing" is optional: files from before bench --sensing have none (exact).
+  const bool has_sensing = root.is_object() && root.contains("sensing");
+  if (has_sensing) n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum", "sensing"});
+  else n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"});
   b.suite = n.at("suite").string();
   if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" && b.suite != "clutter-dynamic" &&
       b.suite != "rooms")
@@ -449,6 +452,12 @@ void readBench(const json& root, BenchResult& b) {
   b.shard_count = sh.at("count").int32(1, BenchLimits::kMaxRuns);
   b.shard_index = sh.at("index").int32(0, b.shard_count - 1);
   b.version = n.at("version").string();
+  b.sensing = "exact";  // files from before --sensing
+  if (has_sensing) {
+    b.sensing = n.at("sensing").string();
+    if (b.sensing != "exact" && b.sensing != "noisy")
+      fail("/sensing", fmt::format("must be \"exact\" or \"noisy\", not \"{}\"", printable(b.sensing, 60)));
+  }
   const Node ps = n.at("planners");
   if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
   if (ps.j.empty()) fail(ps.ptr, "has no planner");
@@ -565,6 +574,8 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
   // After the older keys, so that those read as before.
   j["shard"] = {{"index", b.shard_index}, {"count", b.shard_count}};
   j["version"] = b.version;
+  // Only when not exact, so that an exact sweep's file is as before --sensing.
+  if (b.sensing != "exact") j["sensing"] = b.sensing;
   j[std::string(kChecksumKey)] = checksumOf(j);
   return j.dump();
 }
@@ -598,6 +609,9 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
       return fmt::format("{}/suite: \"{}\" is another sweep{}\"{}\")", at, printable(b.suite, 60), of,
                          printable(ref.suite, 60));
     if (b.seed != ref.seed) return fmt::format("{}/seed: {} is another sweep{}{})", at, b.seed, of, ref.seed);
+    if (b.sensing != ref.sensing)
+      return fmt::format("{}/sensing: \"{}\" is another sweep{}\"{}\")", at, printable(b.sensing, 60), of,
+                         printable(ref.sensing, 60));
     if (b.runs != ref.runs) return fmt::format("{}/runs: {} is another sweep{}{})", at, b.runs, of, ref.runs);
     if (b.version != ref.version)
       return fmt::format("{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,

@@ -31,9 +31,10 @@ using io_detail::typeName;
 
 // The keys each object of the format may hold: the reader stores only these, and
 // readScenario refuses any other.
-constexpr std::array<std::string_view, 10> kRootKeys{"format",    "name",  "world",     "time_step",
+constexpr std::array<std::string_view, 11> kRootKeys{"format",    "name",  "world",     "time_step",
                                                      "max_steps", "robot", "obstacles", "planner",
-                                                     "static_map", "static_polygons"};
+                                                     "static_map", "static_polygons", "sensing"};
+constexpr std::array<std::string_view, 5> kSensingKeys{"position_noise", "dropout", "latency", "velocity", "seed"};
 constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
 constexpr std::array<std::string_view, 7> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
                                                      "sensor_range", "goal_tolerance", "goal_knowledge"};
@@ -268,7 +269,7 @@ class Reader {
  private:
   // What a position of the format holds. kOpaque: a value of the wrong kind, kept
   // empty; kSkip: not kept.
-  enum class Shape { kRoot, kWorld, kRobot, kPlanner, kParams, kObstacles, kObstacle, kTrack, kRow, kPoint,
+  enum class Shape { kRoot, kWorld, kRobot, kPlanner, kSensing, kParams, kObstacles, kObstacle, kTrack, kRow, kPoint,
                      kPolygons, kPolygon, kScalar, kOpaque, kSkip };
   struct Frame {
     json* node;  // nullptr: not kept
@@ -285,6 +286,7 @@ class Reader {
       case Shape::kWorld: return kWorldKeys;
       case Shape::kRobot: return kRobotKeys;
       case Shape::kPlanner: return kPlannerKeys;
+      case Shape::kSensing: return kSensingKeys;
       case Shape::kObstacle: return kObstacleKeys;
       default: return {};
     }
@@ -297,6 +299,7 @@ class Reader {
         if (k == "robot") return Shape::kRobot;
         if (k == "obstacles") return Shape::kObstacles;
         if (k == "planner") return Shape::kPlanner;
+        if (k == "sensing") return Shape::kSensing;
         if (k == "static_polygons") return Shape::kPolygons;
         return Shape::kScalar;
       case Shape::kWorld: return k == "walls" ? Shape::kScalar : Shape::kPoint;
@@ -689,6 +692,27 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
       for (const auto& [k, v] : ps.j.items()) s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
     }
   }
+  if (n.has("sensing")) {
+    const Node sn = n.at("sensing");
+    sn.object(kSensingKeys);
+    SensingSpec sp;
+    if (sn.has("position_noise")) sp.position_noise = sn.at("position_noise").number(0.0, L);
+    if (sn.has("dropout")) {
+      const Node d = sn.at("dropout");
+      sp.dropout = d.number(0.0, 1.0);
+      if (sp.dropout == 1.0) fail(d.ptr, "must be below 1 (an obstacle missed in every cycle is never seen)");
+    }
+    if (sn.has("latency")) sp.latency = static_cast<int>(sn.at("latency").integer(0, kMaxSensingLatency));
+    if (sn.has("velocity")) {
+      const std::string v = sn.at("velocity").string();
+      if (v == "given") sp.velocity = VelocitySource::kGiven;
+      else if (v == "estimated") sp.velocity = VelocitySource::kEstimated;
+      else fail("/sensing/velocity", "must be \"given\" or \"estimated\"");
+    }
+    if (sn.has("seed"))
+      sp.seed = static_cast<std::uint64_t>(sn.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+    s.sensing = sp;
+  }
   if (auto e = validateScenario(s); !e.empty()) {
     const auto colon = e.find(": ");
     fail(e.substr(0, colon), e.substr(colon + 2));
@@ -871,6 +895,14 @@ std::string scenarioToJson(const Scenario& s, int indent) {
   for (const auto& p : s.planner.params)
     std::visit([&](const auto& v) { params[p.key] = v; }, p.value);
   j["planner"] = {{"name", s.planner.name}, {"seed", s.planner.seed}, {"params", params}};
+  if (s.sensing) {
+    const SensingSpec& sp = *s.sensing;
+    j["sensing"] = {{"position_noise", sp.position_noise},
+                    {"dropout", sp.dropout},
+                    {"latency", sp.latency},
+                    {"velocity", sp.velocity == VelocitySource::kEstimated ? "estimated" : "given"},
+                    {"seed", sp.seed}};
+  }
   return j.dump(indent);
 }
 

@@ -85,7 +85,9 @@ std::string validateProblem(const PlanningProblem& pr) {
     const bool ok = isFinite(o.position) && std::abs(o.position.x) <= L::kMaxCoordinate &&
                     std::abs(o.position.y) <= L::kMaxCoordinate && isFinite(o.velocity) &&
                     norm(o.velocity) <= L::kMaxSpeed && o.radius > 0 &&
-                    o.radius <= L::kMaxCoordinate;
+                    o.radius <= L::kMaxCoordinate && o.covariance.pp >= 0 && o.covariance.vv >= 0 &&
+                    std::isfinite(o.covariance.pp) && std::isfinite(o.covariance.pv) &&
+                    std::isfinite(o.covariance.vv);
     if (ok) continue;
     const std::string at = fmt::format("obstacles[{}]", i);
     if (!(e = checkPoint(at + ".position", o.position)).empty()) return e;
@@ -94,6 +96,9 @@ std::string validateProblem(const PlanningProblem& pr) {
                          L::kMaxSpeed, o.velocity.x, o.velocity.y);
     if (!(e = checkNumber(at + ".radius", o.radius, 0.0, L::kMaxCoordinate, true)).empty())
       return e;
+    const AxisCovariance& c = o.covariance;
+    return fmt::format("{}.covariance: must be finite with variances >= 0 (got pp {}, pv {}, vv {})", at, c.pp,
+                       c.pv, c.vv);
   }
   return {};
 }

@@ -10,13 +10,21 @@
 namespace gaplan {
 namespace {
 
+// An uncertain estimate (sensing, tracks: ObservedObstacle::covariance) counts this many
+// standard deviations of its position at the step's end larger, at most one step: the
+// filter keeps the executed step clear of where the obstacle may well be, not only of
+// where it is expected. Exact sensing has no covariance, so nothing changes there.
+constexpr double kUncertaintySigmas = 2.0;
+
 // Smallest gap to any visible obstacle over the move (negative: overlap).
 double stepClearance(const PlanningProblem& pr, Vec2 to) {
   double best = std::numeric_limits<double>::infinity();
+  const double most = pr.step();
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position - pr.robot;
     const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
-    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius);
+    const double grow = std::min(most, kUncertaintySigmas * predictedSigma(o.covariance, pr.time_step));
+    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius - grow);
   }
   const double r = pr.robot_radius;
   if (r > 0) {

@@ -9,6 +9,7 @@
 
 #include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
+#include "gaplan/world/tracker.hpp"
 
 namespace gaplan {
 namespace {
@@ -29,10 +30,22 @@ class Run {
  public:
   Run(const Scenario& sc, Planner& planner, const RunOptions& options)
       : sc_(sc), planner_(planner), options_(options), in_contact_(sc.obstacles.size(), 0),
-        touched_(sc.obstacles.size(), -1),
-        seen_t_(sc.obstacles.size(), std::numeric_limits<double>::quiet_NaN()), seen_p_(sc.obstacles.size()) {
+        touched_(sc.obstacles.size(), -1), sensing_(sc.sensing.value_or(SensingSpec{})) {
     double vmax = 0.0;
-    for (const auto& o : sc.obstacles) vmax = std::max(vmax, maxSpeed(o));
+    for (const auto& o : sc.obstacles) {
+      vmax = std::max(vmax, maxSpeed(o));
+      any_tracked_ = any_tracked_ || o.tracked();
+    }
+    noisy_ = sc.sensing.has_value();
+    estimate_all_ = noisy_ && sensing_.velocity == VelocitySource::kEstimated;
+    latency_s_ = sensing_.latency * sc.time_step;
+    if (noisy_ || any_tracked_) {
+      tracker_.reset(sc.obstacles.size(), trackerParamsOf(sc));
+      noise_.reset(sensing_.seed);
+      exact_.reserve(sc.obstacles.size());
+      sensed_.reserve(sc.obstacles.size());
+      robot_at_.reserve(static_cast<std::size_t>(sc.max_steps) + 1);
+    }
     cell_ = std::max(sc.robot.sensor_range, 2.0 * sc.step() + sc.robot.radius);
     window_ = indexWindow(sc, vmax, cell_);
     reach_ = std::max(sc.robot.sensor_range, sc.step() + sc.robot.radius);
@@ -59,7 +72,7 @@ class Run {
         break;
       }
       const double t = k * sc_.time_step;
-      observe(t);
+      observe(k, t);
       plan(t);
       const Vec2 next = move();
       const bool contact = countContacts(k, t, next);
@@ -80,28 +93,82 @@ class Run {
   }
 
  private:
-  // What is within sensor range at t, with estimated velocities. The candidates (a
-  // superset from the index, in file order) are also what the contact count checks.
-  void observe(double t) {
+  // What the planner is told of the obstacles at t. The candidates (a superset from
+  // the index, in file order) are also what the contact count checks.
+  void observe(int k, double t) {
     const auto& obs = sc_.obstacles;
-    if (!index_.covers(t) || !index_.covers(t + sc_.time_step)) index_.build(obs, sc_.world, t, window_, cell_);
+    // With latency the index also covers the detections' time, latency cycles back.
+    const double t_meas = t - latency_s_;
+    if (!index_.covers(t_meas) || !index_.covers(t + sc_.time_step))
+      index_.build(obs, sc_.world, t_meas, window_ + latency_s_, cell_);
     candidates_.clear();
     index_.query(robot_, reach_, candidates_);
     std::sort(candidates_.begin(), candidates_.end());  // file order: deterministic
     visible_.clear();
-    for (const std::uint32_t i : candidates_) {
-      const auto s = stateAt(obs[i], sc_.world, t);
-      if (!s) continue;
-      if (distance(s->p, robot_) > sc_.robot.sensor_range + obs[i].radius) continue;
-      Vec2 v = s->v;
-      if (obs[i].tracked()) {
-        // Tracks: the velocity is a finite difference of what was seen before.
-        v = std::isnan(seen_t_[i]) || seen_t_[i] >= t ? Vec2{} : (s->p - seen_p_[i]) / (t - seen_t_[i]);
+    if (!noisy_ && !any_tracked_) {
+      // Exact sensing: what is in range now, as it is.
+      for (const std::uint32_t i : candidates_) {
+        const auto s = stateAt(obs[i], sc_.world, t);
+        if (!s) continue;
+        if (distance(s->p, robot_) > sc_.robot.sensor_range + obs[i].radius) continue;
+        visible_.push_back({obs[i].id, s->p, s->v, obs[i].radius, {}});
+        res_.any_obstacle_seen = true;
       }
-      seen_t_[i] = t;
-      seen_p_[i] = s->p;
-      visible_.push_back({obs[i].id, s->p, v, obs[i].radius});
-      res_.any_obstacle_seen = true;
+      return;
+    }
+    if (noisy_) {
+      robot_at_.push_back(robot_);
+      for (const std::uint32_t i : candidates_) {  // the clearance's "in range" is the truth's
+        const auto s = stateAt(obs[i], sc_.world, t);
+        if (s && distance(s->p, robot_) <= sc_.robot.sensor_range + obs[i].radius) res_.any_obstacle_seen = true;
+      }
+    }
+    detect(k, t, t_meas);
+    tracker_.endCycle();
+    // The exact (or "given") obstacles and the tracks, merged in file order.
+    const auto& live = tracker_.live();
+    std::size_t a = 0, b = 0;
+    while (a < exact_.size() || b < live.size()) {
+      if (b == live.size() || (a < exact_.size() && exact_[a].first < live[b])) {
+        visible_.push_back(exact_[a++].second);
+        continue;
+      }
+      const std::uint32_t i = live[b++];
+      const TrackEstimate e = tracker_.estimate(i, t);
+      visible_.push_back({e.id, e.position, e.velocity, obs[i].radius, e.covariance});
+    }
+  }
+
+  // The detections that reach the planner at t, taken at t_meas from where the robot
+  // was then: given ones into exact_ (slot order), estimated ones into the tracker.
+  void detect(int k, double t, double t_meas) {
+    const auto& obs = sc_.obstacles;
+    exact_.clear();
+    const int lag = noisy_ ? sensing_.latency : 0;
+    if (k < lag) return;  // nothing has arrived yet
+    const Vec2 from = noisy_ ? robot_at_[static_cast<std::size_t>(k - lag)] : robot_;
+    const std::vector<std::uint32_t>* near = &candidates_;
+    if (lag > 0) {
+      sensed_.clear();
+      index_.query(from, reach_, sensed_);
+      std::sort(sensed_.begin(), sensed_.end());
+      near = &sensed_;
+    }
+    const double sigma = sensing_.position_noise;
+    for (const std::uint32_t i : *near) {
+      const auto s = stateAt(obs[i], sc_.world, t_meas);
+      if (!s) continue;
+      if (distance(s->p, from) > sc_.robot.sensor_range + obs[i].radius) continue;
+      if (!noisy_) res_.any_obstacle_seen = true;
+      if (noisy_ && noise_.dropped(sensing_.dropout)) continue;
+      const Vec2 z = noisy_ ? s->p + noise_.jitter(sigma) : s->p;
+      if (estimate_all_ || obs[i].tracked()) {
+        tracker_.measure(i, obs[i].id, t_meas, z);
+      } else {
+        // Given velocities: the late detection carried on at its true velocity.
+        const AxisCovariance c{sigma * sigma, 0.0, 0.0};
+        exact_.push_back({i, ObservedObstacle{obs[i].id, z + s->v * (t - t_meas), s->v, obs[i].radius, c}});
+      }
     }
   }
 
@@ -237,12 +304,21 @@ class Run {
   double cell_ = 1.0, window_ = 0.0, reach_ = 0.0;
   ObstacleIndex index_;
   // Per obstacle: in contact at the end of the last step; the step that last looked
-  // at it; when and where it was last seen.
+  // at it.
   std::vector<std::uint8_t> in_contact_;
   std::vector<int> touched_;
-  std::vector<double> seen_t_;
-  std::vector<Vec2> seen_p_;
   std::vector<std::uint32_t> candidates_, contact_list_, next_contacts_;
+  // Sensing: the scenario's (or exact), the tracker of estimated obstacles, the
+  // sensor's draws, the given detections of a cycle, the robot at every cycle (for
+  // late detections) and the obstacles near where it was.
+  SensingSpec sensing_;
+  bool noisy_ = false, any_tracked_ = false, estimate_all_ = false;
+  double latency_s_ = 0.0;
+  Tracker tracker_;
+  SensingNoise noise_;
+  std::vector<std::pair<std::uint32_t, ObservedObstacle>> exact_;
+  std::vector<Vec2> robot_at_;
+  std::vector<std::uint32_t> sensed_;
   std::vector<ObservedObstacle> visible_;
   std::vector<double> breaks_;
   Plan plan_;
@@ -263,6 +339,22 @@ Timing timingOf(std::vector<double> v) {
   t.p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1)];
   t.max = v.back();
   return t;
+}
+
+namespace {
+// trackerParamsOf's constants (simulator.hpp says how they were chosen).
+constexpr double kTrackerNoiseFloor = 0.02, kTrackerAccel = 0.05;
+constexpr int kTrackerCoast = 3;
+}  // namespace
+
+TrackerParams trackerParamsOf(const Scenario& s) {
+  TrackerParams p;
+  const double step = s.step();
+  p.measurement_sigma = std::max(s.sensing ? s.sensing->position_noise : 0.0, kTrackerNoiseFloor * step);
+  p.accel_sigma = kTrackerAccel * step / (s.time_step * s.time_step);
+  p.birth_speed_sigma = s.robot.max_speed;
+  p.max_coast = kTrackerCoast;
+  return p;
 }
 
 ProblemShape shapeOf(const Scenario& s) {
@@ -289,12 +381,17 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
   double track_points = 0;
   for (const auto& o : s.obstacles) track_points += static_cast<double>(o.track.size());
   const double steps = s.max_steps;
-  // The scenario; per obstacle the simulator's state (contact flag, stamp, last
-  // sighting), its candidates (three lists) and what it sees; the index (world/
+  // The scenario; per obstacle the simulator's state (contact flag, stamp), its candidates (three lists) and what it sees; the index (world/
   // obstacle_index.cpp: cells of the run's pitch, at most 2048 a side, of two offsets;
   // per obstacle at most 16 cells, a range and a stamp); a time per step.
   const double scenario = n * sizeof(Obstacle) + track_points * sizeof(TrackPoint);
-  const double simulator = n * (1 + 4 + 8 + sizeof(Vec2) + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8;
+  // With sensing or tracks, the tracker's slot per obstacle (a filter, an id, a count,
+  // two flags, a live entry), a given detection, a sensed index, and the robot per step.
+  const double tracking = s.sensing || track_points > 0
+                              ? n * (sizeof(KalmanTrack) + 8 + 4 + 2 + 4 + 4 + sizeof(ObservedObstacle) + 8) +
+                                    steps * sizeof(Vec2)
+                              : 0.0;
+  const double simulator = n * (1 + 4 + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8 + tracking;
   const double cell = std::max(s.robot.sensor_range, 2.0 * s.step() + s.robot.radius);  // as Run's
   const Vec2 size = s.world.bounds.size();
   const double index = std::min(2048.0, std::ceil(size.x / cell) + 1) * std::min(2048.0, std::ceil(size.y / cell) + 1) * 8 +

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "gaplan/baselines/oracle.hpp"
+#include "gaplan/geometry/random.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/shortest_path.hpp"
@@ -205,6 +206,19 @@ SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {
   return s;
 }
 
+const char* sensingPresetName(SensingPreset p) { return p == SensingPreset::kNoisy ? "noisy" : "exact"; }
+
+SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_seed) {
+  SensingSpec sp;
+  sp.position_noise = noise >= 0 ? noise : 0.05 * s.step();
+  sp.dropout = 0.1;
+  sp.latency = 1;
+  sp.velocity = VelocitySource::kEstimated;
+  // Within a file's seed range (int64), like the suites' planner seeds.
+  sp.seed = Rng::mix(suite_seed, s.planner.seed, 0x5e45196) >> 16;
+  return sp;
+}
+
 std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
                      const BenchOptions& opt, BenchResult& out) {
   out = {};
@@ -214,13 +228,20 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   out.shard_index = opt.shard_index;
   out.shard_count = opt.shard_count;
   out.version = std::string(version());
+  out.sensing = sensingPresetName(opt.sensing);
+  // Each scenario as the suite makes it, with the sweep's sensor.
+  auto make = [&suite, &opt](std::size_t row, int run) {
+    Scenario s = suite.make(row, run);
+    if (opt.sensing == SensingPreset::kNoisy) s.sensing = noisySensing(s, suite.noisy_position_noise, suite.seed);
+    return s;
+  };
   for (const auto& row : suite.rows)
     if (row.obstacles > kMaxBenchRowObstacles)
       return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have", row.label,
                          row.obstacles, kMaxBenchRowObstacles);
   // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
-    const Scenario probe = suite.make(0, 0);
+    const Scenario probe = make(0, 0);
     for (const auto& p : planners) {
       MadePlanner m = makePlanner(p.name, p.params, probe);
       if (!m.planner)
@@ -229,7 +250,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   }
   // And every row against the budget, with its first run.
   for (std::size_t r = 0; r < suite.rows.size() && opt.runs > 0; ++r) {
-    Scenario probe = suite.make(r, 0);
+    Scenario probe = make(r, 0);
     for (const auto& p : planners) {
       probe.planner.name = p.name;
       probe.planner.params = p.params;
@@ -267,7 +288,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
       if (i >= tasks.size()) return;
       const Task& t = tasks[i];
       try {
-        const Scenario s = suite.make(t.row, t.run);
+        const Scenario s = make(t.row, t.run);
         MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
         if (!m.planner) {
           std::lock_guard<std::mutex> lock(error_mutex);

@@ -94,6 +94,7 @@ SuiteDef clutterSuite(std::uint64_t seed, bool dynamic) {
   s.seed = seed;
   const int moving = dynamic ? kClutterDynamicDiscs : 0;
   for (const double fill : kClutterFills) s.rows.push_back({fmt::format("fill{:.0f}", fill * 100), moving, fill});
+  s.noisy_position_noise = 0.05;  // m, as a lidar tracker among people
   s.make = [seed, moving](std::size_t row, int run) {
     return clutterScenario(static_cast<int>(row), seed, run, moving);
   };

@@ -84,6 +84,7 @@ SuiteDef crowdsSuiteDef(std::vector<PedestrianRecording> recordings, std::uint64
   suite.seed = seed;
   for (const auto& r : *recs) suite.rows.push_back({r.name, 0, 0.0});
   suite.make = [recs](std::size_t row, int run) { return crowdsRunScenario((*recs)[row], run); };
+  suite.noisy_position_noise = 0.05;  // m
   return suite;
 }
 

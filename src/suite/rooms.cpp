@@ -49,6 +49,7 @@ SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map
   s.name = "rooms";
   s.seed = seed;
   for (const int n : kRoomsDiscs) s.rows.push_back({std::to_string(n), n, 0.0});
+  s.noisy_position_noise = 0.05;  // m, as a lidar tracker among people
   s.make = [map = std::move(map), map_file, seed](std::size_t row, int run) {
     return roomsScenario(map, map_file, kRoomsDiscs[row], seed, run);
   };

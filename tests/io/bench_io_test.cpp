@@ -192,6 +192,35 @@ TEST_F(MergeTest, ChangedRowMetadataIsRefused) {
   EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /planners/straight/rows/0/density: must be ", 0), 0u);
 }
 
+TEST(BenchSensing, TheNoisySweepNamesItsSensor) {
+  std::vector<PlannerVariant> planners(1);
+  ASSERT_EQ(parsePlannerVariant("straight", planners[0]), "");
+  BenchOptions opt;
+  opt.runs = 2;
+  opt.sensing = SensingPreset::kNoisy;
+  BenchResult out;
+  ASSERT_EQ(runBench(table1Suite(5, {20}), planners, opt, out), "");
+  EXPECT_EQ(out.sensing, "noisy");
+  const std::string text = benchToJson(out);
+  EXPECT_EQ(json::parse(text)["sensing"], "noisy");
+  const LoadedBench back = benchFromJson(text, "n.json");
+  ASSERT_EQ(back.error, "");
+  EXPECT_EQ(back.bench.sensing, "noisy");
+  BenchResult foggy = out;
+  foggy.sensing = "foggy";  // written whole, so its checksum fits
+  EXPECT_EQ(benchFromJson(benchToJson(foggy), "f.json").error,
+            "f.json: /sensing: must be \"exact\" or \"noisy\", not \"foggy\"");
+  // The preset: 0.05 of a step in table1, dropout 0.1, one cycle late, estimated.
+  const Scenario s = table1Scenario(20, 5, 0);
+  const SensingSpec sp = noisySensing(s, -1.0, 5);
+  EXPECT_EQ(sp.position_noise, 0.05);
+  EXPECT_EQ(sp.dropout, 0.1);
+  EXPECT_EQ(sp.latency, 1);
+  EXPECT_EQ(sp.velocity, VelocitySource::kEstimated);
+  EXPECT_NE(sp.seed, noisySensing(s, -1.0, 6).seed);
+  EXPECT_EQ(noisySensing(s, 0.07, 5).position_noise, 0.07);
+}
+
 TEST_F(MergeTest, AnotherSweepIsRefused) {
   json b = rewritten(s1_, [](BenchResult& r) { r.seed = 6; });
   EXPECT_EQ(merge(j(s0_), b), "b.json: /seed: 6 is another sweep (a.json has 5)");
@@ -205,6 +234,8 @@ TEST_F(MergeTest, AnotherSweepIsRefused) {
             "b.json: /planners: planners straight:goal_weight=2, dwa are another sweep (a.json has straight, dwa)");
   b["planners"] = {{"nosuch", j(s1_)["planners"]["straight"]}};
   EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/nosuch: unknown planner \"nosuch\"");
+  b = rewritten(s1_, [](BenchResult& r) { r.sensing = "noisy"; });
+  EXPECT_EQ(merge(j(s0_), b), "b.json: /sensing: \"noisy\" is another sweep (a.json has \"exact\")");
   b = rewritten(s1_, [](BenchResult& r) { r.suite = "crowds"; });
   EXPECT_EQ(merge(j(s0_), b), "b.json: /suite: \"crowds\" is another sweep (a.json has \"table1\")");
   b = j(s1_);

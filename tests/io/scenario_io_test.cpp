@@ -151,3 +151,38 @@ TEST(ScenarioIo, LoadAndWriteAgreeAtTheLimits) {
 
 }  // namespace
 }  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+TEST(ScenarioIo, SensingRoundTripsAndIsOptional) {
+  Scenario s = table1Scenario(20, 11, 4);
+  EXPECT_EQ(scenarioToJson(s).find("sensing"), std::string::npos);  // none: none written
+  const LoadedScenario none = parseScenario(scenarioToJson(s), "none");
+  ASSERT_TRUE(none.scenario) << none.error;
+  EXPECT_FALSE(none.scenario->sensing.has_value());
+  s.sensing = SensingSpec{0.05, 0.1, 1, VelocitySource::kEstimated, 9007199254740993ULL};
+  const std::string text = scenarioToJson(s);
+  const LoadedScenario l = parseScenario(text, "sensing");
+  ASSERT_TRUE(l.scenario) << l.error;
+  ASSERT_TRUE(l.scenario->sensing.has_value());
+  const SensingSpec& r = *l.scenario->sensing;
+  EXPECT_EQ(r.position_noise, 0.05);
+  EXPECT_EQ(r.dropout, 0.1);
+  EXPECT_EQ(r.latency, 1);
+  EXPECT_EQ(r.velocity, VelocitySource::kEstimated);
+  EXPECT_EQ(r.seed, 9007199254740993ULL);  // past 2^53: read as an integer, not a double
+  EXPECT_EQ(scenarioToJson(*l.scenario), text);
+  // Every key is optional: an empty object is a noiseless, given, on-time sensor.
+  const LoadedScenario e = parseScenario(
+      R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+          "robot": {"start": [1, 1], "goal": [9, 9]}, "sensing": {}})",
+      "empty");
+  ASSERT_TRUE(e.scenario) << e.error;
+  ASSERT_TRUE(e.scenario->sensing.has_value());
+  EXPECT_EQ(e.scenario->sensing->velocity, VelocitySource::kGiven);
+  EXPECT_EQ(e.scenario->sensing->latency, 0);
+}
+
+}  // namespace
+}  // namespace gaplan

@@ -46,6 +46,14 @@ struct CostMapParams {
   // Space-time fitness: predicted discs grow by this many cells per step of lookahead
   // (the prediction's uncertainty),
   double prediction_growth = 0.02;
+  // or, where the obstacle's estimate is uncertain (sensing, pedestrian tracks), by this
+  // many standard deviations of its predicted position (ObservedObstacle::covariance,
+  // predictedSigma) when that is more. 0: the fixed rate alone. Exact sensing has no
+  // covariance, so there only the fixed rate counts.
+  double uncertainty_sigmas = 2.0;
+  // and by at most this many cells so (a newborn track's velocity is uncertain by the
+  // robot's speed, and a disc grown by all of it seconds ahead would close the map).
+  double uncertainty_cap = 1.0;
   // and the map holds this many time layers (cells beyond use the last). 0: S / 2 + 2.
   // 10 by default: predictions further ahead are too unsure to plan around, and fewer
   // layers are faster (BENCHMARKS.md).

@@ -2,6 +2,7 @@
 // A whole task: the world, the robot, the obstacles and the planner to use.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "gaplan/registry/registry.hpp"
 #include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/observation.hpp"
+#include "gaplan/world/sensing.hpp"
 #include "gaplan/world/truth.hpp"
 
 namespace gaplan {
@@ -41,6 +43,9 @@ struct Scenario {
   RobotSpec robot;
   std::vector<Obstacle> obstacles;
   PlannerSpec planner;
+  // The file's "sensing" (world/sensing.hpp); none: exact positions and velocities
+  // (pedestrian tracks' velocities are estimated all the same).
+  std::optional<SensingSpec> sensing;
 
   double step() const { return robot.max_speed * time_step; }
   double goalTolerance() const { return robot.goal_tolerance >= 0 ? robot.goal_tolerance : 0.5 * step(); }

@@ -9,6 +9,7 @@
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/sim/scenario.hpp"
+#include "gaplan/world/tracker.hpp"
 
 namespace gaplan {
 
@@ -51,6 +52,14 @@ struct RunOptions {
 
 // Drives `scenario` with `planner` (reset with the scenario's seed first).
 RunResult simulate(const Scenario& scenario, Planner& planner, const RunOptions& options = {});
+
+// The tracker the simulator runs for a scenario's estimated obstacles (world/tracker.hpp):
+// the detection noise (its sensing's position_noise, at least 0.02 of a step: exact
+// detections too are trusted only so far), an acceleration sigma of 0.05 steps per time
+// step squared (0.19 m/s^2 in the crowds), a birth velocity sigma of the robot's speed,
+// coasting 3 cycles. Chosen on the ETH/UCY tracks with gaplan tracker-error
+// (BENCHMARKS.md, "Sensing (issue 11)").
+TrackerParams trackerParamsOf(const Scenario& s);
 
 // The shape the planners' estimates read (planning/budget.hpp).
 ProblemShape shapeOf(const Scenario& s);

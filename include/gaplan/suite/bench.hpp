@@ -82,6 +82,8 @@ struct BenchResult {
   int shard_index = 0;
   int shard_count = 1;
   std::string version;  // of the gaplan that ran it: planner defaults depend on it
+  // The sensing preset every scenario had (bench --sensing): "exact" or "noisy".
+  std::string sensing = "exact";
   std::vector<PlannerResult> planners;
 };
 

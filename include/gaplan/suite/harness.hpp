@@ -26,7 +26,22 @@ struct SuiteDef {
   std::vector<SuiteRow> rows;
   // Scenario of run `run` in row `row`; must be safe to call from several threads.
   std::function<Scenario(std::size_t row, int run)> make;
+  // The noisy sensing preset's position noise in this suite, world units; < 0: 0.05
+  // of the robot's step (table1's abstract units).
+  double noisy_position_noise = -1.0;
 };
+
+// bench --sensing: the sensor every scenario of a sweep gets.
+enum class SensingPreset {
+  kExact,  // as each scenario says (the suites' scenarios: exact)
+  kNoisy,  // noisySensing
+};
+// "exact" or "noisy" (the bench JSON's "sensing").
+const char* sensingPresetName(SensingPreset p);
+// The noisy preset for a scenario of a suite: Gaussian position noise of `noise` world
+// units a axis (< 0: 0.05 of a step), dropout 0.1, latency 1 cycle, estimated
+// velocities, and a sensing seed from the suite's seed and the run's planner seed.
+SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_seed);
 
 // A planner as the bench names it: "ga", or a variant "ga:warm_start=false:population=20".
 struct PlannerVariant {
@@ -55,6 +70,8 @@ struct BenchOptions {
   // What each run may take (planning/budget.hpp); checked on run 0 of every row for
   // every planner before anything runs.
   ResourceBudget budget;
+  // The sensor every scenario gets (applied after the suite makes it).
+  SensingPreset sensing = SensingPreset::kExact;
 };
 
 // The most obstacles a bench row may have: on table1's 100 x 100 world one GA run

@@ -2,6 +2,7 @@
 // What a planner is given at each cycle: the robot, what it knows of the goal,
 // and the obstacles its sensor sees now (present position and velocity only).
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -12,11 +13,30 @@
 
 namespace gaplan {
 
+// The covariance of an estimate's [position, velocity] on one axis; the other axis has
+// the same and the two do not correlate (world/tracker.hpp says why).
+struct AxisCovariance {
+  double pp = 0.0;  // position variance, units^2
+  double pv = 0.0;  // position-velocity covariance, units^2 / s
+  double vv = 0.0;  // velocity variance, units^2 / s^2
+};
+
+// The standard deviation, on one axis, of a position predicted `ahead` seconds on
+// from an estimate with covariance c (no process noise added): sqrt(pp + 2 pv a + vv a^2).
+inline double predictedSigma(const AxisCovariance& c, double ahead) {
+  const double var = c.pp + 2.0 * c.pv * ahead + c.vv * ahead * ahead;
+  return var > 0.0 ? std::sqrt(var) : 0.0;
+}
+
 struct ObservedObstacle {
   std::int64_t id = 0;
-  Vec2 position;
-  Vec2 velocity;  // estimated: true velocity, or a finite difference of past sightings
+  Vec2 position;  // at the planning time (a late detection predicted to it)
+  Vec2 velocity;  // the true velocity (exact or "given" sensing) or the tracker's estimate
   double radius = 0.0;
+  // The uncertainty of position and velocity: zero with exact sensing, the position
+  // noise with "given" velocities, the tracker's covariance when estimated
+  // (sensing, world/sensing.hpp; pedestrian tracks always).
+  AxisCovariance covariance;
 };
 
 enum class GoalKnowledge {
