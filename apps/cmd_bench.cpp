@@ -37,6 +37,7 @@ void addBench(CLI::App& app, Action& action) {
     std::string convergence_svg;
     std::string convergence_row;
     std::string svg_dir;
+    std::string robot = "holonomic";
     ResourceBudget budget;
   };
   auto o = std::make_shared<Opts>();
@@ -56,6 +57,10 @@ void addBench(CLI::App& app, Action& action) {
   sub->add_option("--json", o->json, "Write the result (with every run) to this file");
   sub->add_option("--shard", o->shard, "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
+  sub->add_option("--robot", o->robot,
+                  "Robot model of every scenario: holonomic (the suite's), or unicycle with the suite's "
+                  "TurtleBot- or Jackal-like limits (BENCHMARKS.md)")
+      ->check(CLI::IsMember({"holonomic", "unicycle"}));
   sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
   sub->add_option("--convergence-svg", o->convergence_svg,
@@ -72,6 +77,7 @@ void addBench(CLI::App& app, Action& action) {
       opt.budget = o->budget;
       opt.runs = o->runs;
       opt.jobs = o->jobs;
+      opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
       if (!o->shard.empty())
         if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty()) throw InputError(e);
       std::vector<PlannerVariant> planners;

@@ -63,4 +63,18 @@ for s in clutter-dynamic rooms; do
     > "$out/$s-31337.txt"
   scripts/contact_free.py "$out/$s-31337.json" > "$out/$s-31337-contact-free.txt"
 done
+# Robot models (issue 11): the unicycle at each suite's TurtleBot- or Jackal-like limits
+# (bench --robot unicycle) beside today's holonomic robot, on two seeds no default was
+# tuned on; the crowds' 150 windows. Rows per planner: reached, steps, contact episodes.
+rp=ga,astar,dwa,vo,straight
+for s in 2026 4242; do
+  for r in holonomic unicycle; do
+    $g bench --suite table1 --runs 30 --seed $s --robot $r --planner $rp --jobs 2 --quiet \
+      --json "$out/robot-table1-$r-seed$s.json" > "$out/robot-table1-$r-seed$s.txt"
+  done
+done
+for r in holonomic unicycle; do
+  $g bench --suite crowds --runs 30 --robot $r --planner $rp --jobs 2 --quiet --json "$out/robot-crowds-$r.json" \
+    > "$out/robot-crowds-$r.txt"
+done
 echo "wrote $out/"

@@ -1,5 +1,7 @@
 #include "gaplan/baselines/astar.hpp"
 
+#include "gaplan/planning/tracker.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -175,6 +177,7 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   }
   out.path.clear();
   resampleAtSteps(polyline_, pr.step(), out.path, kMaxAstarPlanPoints);
+  out.command = trackPath(pr, out.path);
   return true;
 }
 

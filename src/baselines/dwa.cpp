@@ -7,6 +7,7 @@
 
 #include "gaplan/baselines/time_to_contact.hpp"
 #include "gaplan/geometry/sweep.hpp"
+#include "gaplan/planning/tracker.hpp"
 
 namespace gaplan {
 
@@ -45,7 +46,7 @@ std::string applyDwaParams(const ParamSet& set, DwaParams& p) { return applyPara
 Need dwaNeed(const DwaParams& p, const ProblemShape& s) {
   Need need;
   need.path_points = 1.0 + std::min<double>(kMaxDwaPathPoints, std::max(1.0, std::ceil(p.horizon / s.time_step - 1e-9)));
-  need.bytes = need.path_points * sizeof(Vec2);
+  need.bytes = (need.path_points + 65) * sizeof(Vec2);  // and a unicycle's rollout
   need.what = "its rollout";
   return need;
 }
@@ -70,8 +71,10 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
   const double dist = heading->distance;
   if (dist == 0.0) {
     last_velocity_ = Vec2{};
+    out.command = VelocityCommand{};  // stop (as fast as the limits allow)
     return true;
   }
+  if (pr.model == RobotModel::kUnicycle) return planUnicycle(pr, dir, dist, deadline, out);
   const double dt = pr.time_step, H = params_.horizon, vmax = pr.max_speed;
   const double goal_angle = std::atan2(dir.y, dir.x);
   // The window: velocities reachable from the last one within one cycle.
@@ -143,6 +146,92 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
     if (speed == 0.0 || k * dt * speed >= dist) break;
   }
   out.cost = -(ok.score > -std::numeric_limits<double>::infinity() ? ok.score : any.score);
+  return true;
+}
+
+bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, const Deadline& deadline,
+                              Plan& out) {
+  const double dt = pr.time_step, H = std::max(params_.horizon, dt), vmax = pr.max_speed;
+  const RobotLimits& l = pr.limits;
+  const VelocityCommand& was = pr.velocity;
+  // The window: what one cycle reaches from the last command (a turn rate without
+  // limit is sampled within half a turn a cycle). Forward only.
+  const double wmax = std::min(l.max_angular_speed, std::numbers::pi / dt);
+  const double v_lo = std::max(0.0, std::min(vmax, was.v - l.max_accel * dt));
+  const double v_hi = std::min(vmax, std::max(0.0, was.v + l.max_accel * dt));
+  const double w_lo = std::max(-wmax, std::min(wmax, was.w - l.max_angular_accel * dt));
+  const double w_hi = std::min(wmax, std::max(-wmax, was.w + l.max_angular_accel * dt));
+  const double goal_angle = std::atan2(dir.y, dir.x);
+  const double arrive = dist / dt;
+  const bool statics = pr.statics && !pr.statics->empty();
+  const double r = pr.robot_radius;
+  // Chords: at least two a cycle, at most 64 over the horizon.
+  const int chords = std::clamp(2 * static_cast<int>(std::ceil(H / dt - 1e-9)), 4, 64);
+  const double ds = H / chords;
+  rollout_.resize(static_cast<std::size_t>(chords) + 1);
+  const RobotPose start{pr.robot, pr.heading};
+  Bounds inner = pr.bounds;
+  inner.min = inner.min + Vec2{r, r};
+  inner.max = inner.max - Vec2{r, r};
+
+  struct Best {
+    VelocityCommand c;
+    double score = -std::numeric_limits<double>::infinity();
+  } ok, any;
+  double any_t = -1.0;
+  auto score = [&](double v, double w) {
+    VelocityCommand c;
+    c.v = v;
+    c.w = w;
+    for (int k = 0; k <= chords; ++k)
+      rollout_[static_cast<std::size_t>(k)] = poseAfter(RobotModel::kUnicycle, start, c, k * ds).position;
+    if (v > 0 && !inner.contains(poseAfter(RobotModel::kUnicycle, start, c, dt).position)) return;
+    const double inflate = chordError(c, ds);
+    double clearance = std::numeric_limits<double>::infinity();
+    double first = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < chords && first > k * ds; ++k) {
+      const Vec2 a = rollout_[static_cast<std::size_t>(k)], b = rollout_[static_cast<std::size_t>(k) + 1];
+      const double ta = k * ds, tb = ta + ds;
+      for (const auto& o : pr.obstacles) {
+        const double reach = r + o.radius + params_.margin + inflate;
+        const Vec2 d0 = o.position + o.velocity * ta - a, d1 = o.position + o.velocity * tb - b;
+        clearance = std::min(clearance, sweepMinDistance(d0, d1).distance - reach);
+        if (const auto iv = sweepContact(d0, d1, reach)) first = std::min(first, ta + iv->lo * ds);
+      }
+      if (statics) {
+        const double reach = r + params_.margin + inflate;
+        const double gap = pr.statics->segmentDistance(a, b, reach + params_.clearance_cap) - reach;
+        clearance = std::min(clearance, gap);
+        if (gap <= 0) first = std::min(first, ta);
+      }
+    }
+    const double heading = 0.5 * (1.0 + std::cos(wrapAngle(pr.heading + w * dt - goal_angle)));
+    const double s = params_.heading_weight * heading +
+                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) / params_.clearance_cap +
+                     params_.speed_weight * std::min(v, arrive) / vmax;
+    if (first > H) {
+      if (s > ok.score) ok = {c, s};
+    } else if (first > any_t || (first == any_t && s > any.score)) {
+      any = {c, s};
+      any_t = first;
+    }
+  };
+  const int nv = params_.speeds, nw = params_.headings;
+  for (int i = nv; i >= 0 && !deadline.passed(); --i) {  // the fastest ring first
+    const double v = std::min(v_lo + (v_hi - v_lo) * i / nv, std::max(v_lo, arrive));
+    for (int j = 0; j < nw; ++j) score(v, nw > 1 ? w_lo + (w_hi - w_lo) * j / (nw - 1) : 0.5 * (w_lo + w_hi));
+  }
+  const bool found = ok.score > -std::numeric_limits<double>::infinity();
+  const VelocityCommand c = found ? ok.c : any.c;
+  out.command = c;
+  // The arc, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
+  const int steps = std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
+                               kMaxDwaPathPoints);
+  for (int k = 1; k <= steps; ++k) {
+    out.path.push_back(pr.bounds.clamp(poseAfter(RobotModel::kUnicycle, start, c, k * dt).position));
+    if (c.v == 0.0 || k * dt * c.v >= dist) break;
+  }
+  out.cost = -(found ? ok.score : any.score);
   return true;
 }
 

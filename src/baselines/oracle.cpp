@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "gaplan/geometry/sweep.hpp"
+#include "gaplan/planning/tracker.hpp"
 #include "gaplan/world/contact.hpp"
 
 namespace gaplan {
@@ -391,6 +392,7 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
   }
   for (std::size_t j = from + 1; j < path_.size(); ++j) out.path.push_back(path_[j]);
   out.cost = static_cast<double>(path_.size() - 1 - from);
+  out.command = trackPath(pr, out.path);
   return out.path.size() > 1;
 }
 

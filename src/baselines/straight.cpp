@@ -1,5 +1,7 @@
 #include "gaplan/baselines/straight.hpp"
 
+#include "gaplan/planning/tracker.hpp"
+
 namespace gaplan {
 
 bool StraightPlanner::plan(const PlanningProblem& pr, const Deadline& /*one unit of work*/, Plan& out) {
@@ -11,6 +13,7 @@ bool StraightPlanner::plan(const PlanningProblem& pr, const Deadline& /*one unit
   const double dist = std::min(heading->distance, pr.sensor_range);  // a bearing: one sensor range on
   const double step = pr.step();
   for (double s = step; s < dist + step; s += step) out.path.push_back(pr.robot + dir * std::min(s, dist));
+  out.command = trackPath(pr, out.path);
   return true;
 }
 

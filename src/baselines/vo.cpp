@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "gaplan/baselines/time_to_contact.hpp"
+#include "gaplan/planning/tracker.hpp"
 
 namespace gaplan {
 
@@ -122,6 +123,7 @@ bool VoPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& 
     out.path.push_back(pr.robot);  // a wait
   }
   out.cost = have_admissible ? std::sqrt(best_ok_d2) : -best_any_t;
+  out.command = trackPath(pr, out.path);
   return true;
 }
 

@@ -9,6 +9,7 @@
 
 #include "gaplan/geometry/bezier.hpp"
 #include "gaplan/planning/safety.hpp"
+#include "gaplan/planning/tracker.hpp"
 
 namespace gaplan {
 
@@ -678,6 +679,11 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   previous_.assign(polyline_.begin(), polyline_.end());
   previous_delay_ = b.delay;
   if (params_.warm_start) rememberRunnersUp(static_cast<std::size_t>(&b - pop_.data()));
+  out.command = trackPath(problem, out.path);
+  // A robot that cannot stop or turn at once: the command itself (its cycle and the stop
+  // after it) is checked, as the first step is above.
+  if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
+    out.command = shieldCommand(problem, {params_.safety_margin, 24}, *out.command);
   return true;
 }
 

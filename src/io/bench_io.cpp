@@ -436,7 +436,7 @@ RowResult readRow(const Node& n, const BenchResult& b) {
 
 void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
-  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"});
+  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum", "robot"});
   b.suite = n.at("suite").string();
   if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" && b.suite != "clutter-dynamic" &&
       b.suite != "rooms")
@@ -449,6 +449,12 @@ void readBench(const json& root, BenchResult& b) {
   b.shard_count = sh.at("count").int32(1, BenchLimits::kMaxRuns);
   b.shard_index = sh.at("index").int32(0, b.shard_count - 1);
   b.version = n.at("version").string();
+  if (n.j.contains("robot")) {  // absent in files before robot models: holonomic, as they ran
+    const std::string robot = n.at("robot").string();
+    if (robot == "holonomic") b.robot = RobotModel::kHolonomic;
+    else if (robot == "unicycle") b.robot = RobotModel::kUnicycle;
+    else fail("/robot", fmt::format("must be \"holonomic\" or \"unicycle\", not \"{}\"", printable(robot, 60)));
+  }
   const Node ps = n.at("planners");
   if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
   if (ps.j.empty()) fail(ps.ptr, "has no planner");
@@ -565,6 +571,7 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
   // After the older keys, so that those read as before.
   j["shard"] = {{"index", b.shard_index}, {"count", b.shard_count}};
   j["version"] = b.version;
+  j["robot"] = b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic";
   j[std::string(kChecksumKey)] = checksumOf(j);
   return j.dump();
 }
@@ -602,6 +609,10 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
     if (b.version != ref.version)
       return fmt::format("{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
                          printable(b.version, 60), of, printable(ref.version, 60));
+    if (b.robot != ref.robot)
+      return fmt::format("{}/robot: \"{}\" is another sweep{}\"{}\")", at,
+                         b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic", of,
+                         ref.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic");
     if (b.shard_count != ref.shard_count)
       return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count, name(0),
                          ref.shard_index, ref.shard_count);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -29,14 +30,20 @@ using io_detail::Bad;
 using io_detail::fail;
 using io_detail::typeName;
 
+// The robot's heading (rad) and rates (rad/s, units/s^2, rad/s^2) a file may give.
+constexpr double kMaxHeading = 1e3;
+constexpr double kMaxRate = 1e9;
+
 // The keys each object of the format may hold: the reader stores only these, and
 // readScenario refuses any other.
 constexpr std::array<std::string_view, 10> kRootKeys{"format",    "name",  "world",     "time_step",
                                                      "max_steps", "robot", "obstacles", "planner",
                                                      "static_map", "static_polygons"};
 constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
-constexpr std::array<std::string_view, 7> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
-                                                     "sensor_range", "goal_tolerance", "goal_knowledge"};
+constexpr std::array<std::string_view, 12> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
+                                                      "sensor_range", "goal_tolerance", "goal_knowledge", "model",
+                                                      "heading",      "max_angular_speed", "max_accel",
+                                                      "max_angular_accel"};
 constexpr std::array<std::string_view, 3> kPlannerKeys{"name", "seed", "params"};
 constexpr std::array<std::string_view, 5> kObstacleKeys{"id", "radius", "position", "velocity", "track"};
 
@@ -626,6 +633,24 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
       else if (k == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
       else fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
     }
+    if (r.has("model")) {
+      const std::string m = r.at("model").string();
+      if (m == "holonomic") s.robot.model = RobotModel::kHolonomic;
+      else if (m == "unicycle") s.robot.model = RobotModel::kUnicycle;
+      else fail("/robot/model", "must be \"holonomic\" or \"unicycle\"");
+    }
+    // Absent limits are no limits; a unicycle's turn limits mean nothing to a holonomic robot.
+    const bool unicycle = s.robot.model == RobotModel::kUnicycle;
+    if (r.has("heading")) s.robot.heading = r.at("heading").number(-kMaxHeading, kMaxHeading);
+    RobotLimits& lim = s.robot.limits;
+    for (const auto& [key, field, turn] :
+         {std::tuple{"max_angular_speed", &RobotLimits::max_angular_speed, true},
+          std::tuple{"max_accel", &RobotLimits::max_accel, false},
+          std::tuple{"max_angular_accel", &RobotLimits::max_angular_accel, true}}) {
+      if (!r.has(key)) continue;
+      if (turn && !unicycle) fail(std::string("/robot/") + key, "applies to \"model\": \"unicycle\" only");
+      lim.*field = r.at(key).number(0.0, kMaxRate, true);
+    }
   }
   if (n.has("obstacles")) {
     const Node os = n.at("obstacles");
@@ -837,6 +862,13 @@ std::string scenarioToJson(const Scenario& s, int indent) {
   if (s.goalTolerance() <= L) r["goal_tolerance"] = s.goalTolerance();
   if (s.robot.goal_knowledge != GoalKnowledge::kPosition)
     r["goal_knowledge"] = s.robot.goal_knowledge == GoalKnowledge::kBearing ? "bearing" : "none";
+  // The robot model's keys only when they are not the defaults, so today's files write as before.
+  if (s.robot.model == RobotModel::kUnicycle) r["model"] = "unicycle";
+  if (!std::isnan(s.robot.heading)) r["heading"] = s.robot.heading;
+  const RobotLimits& lim = s.robot.limits;
+  if (std::isfinite(lim.max_angular_speed)) r["max_angular_speed"] = lim.max_angular_speed;
+  if (std::isfinite(lim.max_accel)) r["max_accel"] = lim.max_accel;
+  if (std::isfinite(lim.max_angular_accel)) r["max_angular_accel"] = lim.max_angular_accel;
   j["robot"] = r;
   json os = json::array();
   for (const auto& o : s.obstacles) {

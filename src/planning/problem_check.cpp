@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace gaplan {
 namespace {
@@ -76,6 +77,17 @@ std::string validateProblem(const PlanningProblem& pr) {
     default:
       return "goal.knowledge: must be position, bearing or none";
   }
+  // The robot model (world/robot.hpp): a finite heading and velocity, limits > 0
+  // (infinity: none).
+  if (pr.model != RobotModel::kHolonomic && pr.model != RobotModel::kUnicycle)
+    return "model: must be holonomic or unicycle";
+  if (!(e = checkNumber("heading", pr.heading, -1e3, 1e3, false)).empty()) return e;
+  if (!isFinite(pr.velocity.velocity) || !std::isfinite(pr.velocity.v) || !std::isfinite(pr.velocity.w))
+    return "velocity: must be finite";
+  for (const auto& [name, value] : {std::pair{"limits.max_angular_speed", pr.limits.max_angular_speed},
+                                    std::pair{"limits.max_accel", pr.limits.max_accel},
+                                    std::pair{"limits.max_angular_accel", pr.limits.max_angular_accel}})
+    if (!(value > 0)) return fmt::format("{}: must be > 0 (got {})", name, value);
   if (pr.obstacles.size() > L::kMaxObstacles)
     return fmt::format("obstacles: {} of them, more than the limit {}", pr.obstacles.size(),
                        L::kMaxObstacles);

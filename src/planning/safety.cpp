@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gaplan/geometry/sweep.hpp"
+#include "gaplan/world/robot.hpp"
 
 namespace gaplan {
 namespace {
@@ -70,6 +71,107 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
   path.resize(2);
   path[1] = std::isfinite(best_dist) ? best : fallback;
   return true;
+}
+
+namespace {
+
+// Smallest gap to any visible obstacle (at its observed velocity) and to the static
+// geometry over the command's cycle and the stop after it.
+double commandClearance(const PlanningProblem& pr, const VelocityCommand& c) {
+  constexpr int kPieces = 4;  // chords over the cycle and over the stop
+  const double dt = pr.time_step, r = pr.robot_radius;
+  const RobotPose start{pr.robot, pr.heading};
+  const bool uni = pr.model == RobotModel::kUnicycle;
+  const double speed = uni ? std::abs(c.v) : norm(c.velocity);
+  const double a = pr.limits.max_accel;
+  const double stop = std::isfinite(a) && speed > 0 ? speed / a : 0.0;  // s to rest after the cycle
+  const RobotPose end = poseAfter(pr.model, start, c, dt);
+  // Where the robot is at time tau in [0, dt + stop].
+  auto at = [&](double tau) {
+    if (tau <= dt) return poseAfter(pr.model, start, c, tau).position;
+    const double u = tau - dt, s = speed * u - 0.5 * a * u * u;  // distance braked so far
+    VelocityCommand unit = c;  // the same curvature at unit speed
+    if (uni) {
+      unit.v = c.v >= 0 ? 1.0 : -1.0;
+      unit.w = c.v != 0 ? c.w / std::abs(c.v) : 0.0;
+    } else {
+      unit.velocity = c.velocity / speed;
+    }
+    return poseAfter(pr.model, end, unit, s).position;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  const int pieces = stop > 0 ? 2 * kPieces : kPieces;
+  Vec2 prev = pr.robot;
+  double t_prev = 0.0;
+  for (int k = 1; k <= pieces; ++k) {
+    const double t = k <= kPieces ? dt * k / kPieces : dt + stop * (k - kPieces) / kPieces;
+    const Vec2 p = at(t);
+    for (const auto& o : pr.obstacles) {
+      const Vec2 d0 = o.position + o.velocity * t_prev - prev, d1 = o.position + o.velocity * t - p;
+      best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r);
+    }
+    if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
+    if (pr.statics && !pr.statics->empty()) {
+      const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
+      best = std::min(best, pr.statics->segmentDistance(prev, p, limit) - r);
+    }
+    prev = p;
+    t_prev = t;
+  }
+  return best;
+}
+
+}  // namespace
+
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted) {
+  const double dt = pr.time_step, need = params.margin * pr.step();
+  const RobotLimits& l = pr.limits;
+  const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
+  if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
+  if (commandClearance(pr, c0) > need) return c0;
+  VelocityCommand best_ok = c0, fallback = c0;
+  double best_d = std::numeric_limits<double>::infinity(), fallback_clear = -std::numeric_limits<double>::infinity();
+  auto consider = [&](const VelocityCommand& want) {
+    const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
+    const double clear = commandClearance(pr, c);
+    if (clear > need) {
+      // Nearest in the robot's own units: speed over max_speed, turn over the window.
+      const double d = pr.model == RobotModel::kUnicycle
+                           ? std::hypot((c.v - c0.v) / pr.max_speed, (c.w - c0.w) * dt)
+                           : norm(c.velocity - c0.velocity) / pr.max_speed;
+      if (d < best_d) {
+        best_d = d;
+        best_ok = c;
+      }
+    } else if (clear > fallback_clear) {
+      fallback_clear = clear;
+      fallback = c;
+    }
+  };
+  if (pr.model == RobotModel::kUnicycle) {
+    const double wmax = std::min(l.max_angular_speed, std::numbers::pi / dt);
+    const double v_lo = std::max(-pr.max_speed, pr.velocity.v - l.max_accel * dt);
+    const double v_hi = std::min(pr.max_speed, pr.velocity.v + l.max_accel * dt);
+    const double w_lo = std::max(-wmax, pr.velocity.w - l.max_angular_accel * dt);
+    const double w_hi = std::min(wmax, pr.velocity.w + l.max_angular_accel * dt);
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 9; ++j) {
+        VelocityCommand c;
+        c.v = std::max(0.0, v_lo) + (std::max(0.0, v_hi) - std::max(0.0, v_lo)) * i / 4.0;
+        c.w = w_lo + (w_hi - w_lo) * j / 8.0;
+        consider(c);
+      }
+  } else {
+    consider(VelocityCommand{});
+    for (int i = 1; i <= 4; ++i)
+      for (int h = 0; h < 16; ++h) {
+        const double ang = 2.0 * std::numbers::pi * h / 16;
+        VelocityCommand c;
+        c.velocity = Vec2{std::cos(ang), std::sin(ang)} * (pr.max_speed * i / 4.0);
+        consider(c);
+      }
+  }
+  return std::isfinite(best_d) ? best_ok : fallback;
 }
 
 }  // namespace gaplan

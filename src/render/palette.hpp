@@ -18,10 +18,12 @@ inline constexpr std::string_view kTrail = "#8a8a8a";         // obstacle trail
 inline constexpr std::string_view kStatic = "#3f4a57";        // walls, occupied cells, solid polygons
 inline constexpr std::string_view kSensor = "#1f5fbf";        // the sensor range ring
 inline constexpr std::string_view kWorld = "#f7f7f4";         // the world's background
+inline constexpr std::string_view kHeading = "#111111";       // the robot's heading (a wedge)
+inline constexpr std::string_view kCommand = "#0b7a75";       // the commanded velocity (an arrow)
 // The robot's path is coloured by time with svg::viridis in both pictures.
 
 // For the replay page: name -> colour, each turned into a JavaScript constant.
-inline constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kNamed{{
+inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kNamed{{
     {"start", kStart},
     {"goal", kGoal},
     {"plan", kPlan},
@@ -32,6 +34,8 @@ inline constexpr std::array<std::pair<std::string_view, std::string_view>, 10> k
     {"static", kStatic},
     {"sensor", kSensor},
     {"world", kWorld},
+    {"heading", kHeading},
+    {"command", kCommand},
 }};
 
 }  // namespace gaplan::palette

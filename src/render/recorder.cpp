@@ -23,6 +23,9 @@ void Recorder::operator()(const StepRecord& r) {
   s.time = r.time;
   s.robot = r.robot;
   s.next = r.next;
+  s.heading = r.heading;
+  s.next_heading = r.next_heading;
+  s.command = r.command;
   s.contact = r.contact;
   if (r.plan) {
     s.cost = std::isfinite(r.plan->cost) ? r.plan->cost : 0.0;

@@ -125,6 +125,8 @@ canvas { display: block; border: 1px solid #333; background: @C_world@; }
   <span><i class="sw" style="background:@C_goal@"></i>goal</span>
   <span><i class="sw" style="background:linear-gradient(to right, @VIRIDIS_STOPS@)"></i>robot and its path (colour: time)</span>
   <span><i class="sw" style="background:@C_plan@"></i>planned path</span>
+  <span><i class="sw" style="background:@C_heading@"></i>heading</span>
+  <span><i class="sw" style="background:@C_command@"></i>commanded velocity (x 3 s)</span>
   <span><i class="sw" style="background:@C_obstacleSeen@"></i>obstacle in sensor range</span>
   <span><i class="sw" style="background:@C_obstacle@"></i>other obstacle</span>
   <span><i class="sw" style="border:2px solid @C_contact@;box-sizing:border-box"></i>contact</span>
@@ -291,8 +293,26 @@ const DATA = @DATA@;
     circle(D.goal[0], D.goal[1], Math.max(6, D.tol * scale)); ctx.fillStyle = C.goal; ctx.fill();
     circle(r[0], r[1], Math.max(4, D.robotRadius * scale)); ctx.fillStyle = timeColour(cur); ctx.fill();
     ctx.strokeStyle = "#000"; ctx.lineWidth = 1; ctx.stroke();
+    // The heading (a wedge) and this step's commanded velocity (an arrow over 3 s).
+    const h = D.heading[cur], size = Math.max(9, 1.8 * D.robotRadius * scale);
+    const ux = Math.cos(h), uy = -Math.sin(h);
+    ctx.beginPath(); ctx.moveTo(X(r[0]) + ux * size, Y(r[1]) + uy * size);
+    ctx.lineTo(X(r[0]) - ux * 0.35 * size - uy * 0.45 * size, Y(r[1]) - uy * 0.35 * size + ux * 0.45 * size);
+    ctx.lineTo(X(r[0]) - ux * 0.35 * size + uy * 0.45 * size, Y(r[1]) - uy * 0.35 * size - ux * 0.45 * size);
+    ctx.closePath(); ctx.fillStyle = C.heading; ctx.fill();
+    let command = "";
+    if (cur < n) {
+      const c = D.command[cur];
+      let vx = c[0], vy = c[1];
+      if (D.model === "unicycle") { const a = h + 0.5 * c[1] * D.dt; vx = c[0] * Math.cos(a); vy = c[0] * Math.sin(a); }
+      ctx.strokeStyle = C.command; ctx.lineWidth = 2; ctx.beginPath();
+      ctx.moveTo(X(r[0]), Y(r[1])); ctx.lineTo(X(r[0] + 3 * vx), Y(r[1] + 3 * vy)); ctx.stroke();
+      command = D.model === "unicycle" ? ", command v " + c[0].toFixed(2) + " w " + c[1].toFixed(2)
+                                       : ", command (" + c[0].toFixed(2) + ", " + c[1].toFixed(2) + ")";
+    }
     status.textContent = "step " + cur + " / " + n + ", t = " + (cur * D.dt).toFixed(2) + " s, robot (" +
-      r[0].toFixed(2) + ", " + r[1].toFixed(2) + ")" + (cur > 0 && D.contact[cur - 1] ? ", contact" : "");
+      r[0].toFixed(2) + ", " + r[1].toFixed(2) + "), heading " + h.toFixed(2) + command +
+      (cur > 0 && D.contact[cur - 1] ? ", contact" : "");
     slider.value = String(cur);
     document.body.dataset.frame = String(cur);
   }
@@ -317,6 +337,8 @@ const DATA = @DATA@;
     else if (e.key === "ArrowLeft") { pause(); show(cur - 1); }
   });
   window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show,
+                          heading: () => D.heading[cur], command: () => (cur < n ? D.command[cur].slice() : null),
+                          model: D.model,
                           colours: C, hasStatics: D.statics !== null };
   draw();
 })();
@@ -344,7 +366,18 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   // Robot: frame k is the start of step k; the last frame is where it ended.
   d += "\"robot\":[";
   for (int k = 0; k < n; ++k) d += point(rec.steps[k].robot) + ",";
-  d += point(n > 0 ? rec.steps.back().next : s.robot.start) + "],\n\"contact\":[";
+  d += point(n > 0 ? rec.steps.back().next : s.robot.start) + "],\n";
+  // The heading per frame and the command per step: (vx, vy) or (v, w).
+  const bool unicycle = s.robot.model == RobotModel::kUnicycle;
+  d += fmt::format("\"model\":\"{}\",\"heading\":[", unicycle ? "unicycle" : "holonomic");
+  for (int k = 0; k < n; ++k) d += num(rec.steps[k].heading, 4) + ",";
+  d += num(n > 0 ? rec.steps.back().next_heading : s.robot.startHeading(), 4) + "],\n\"command\":[";
+  for (int k = 0; k < n; ++k) {
+    const VelocityCommand& c = rec.steps[k].command;
+    d += fmt::format("{}[{},{}]", k ? "," : "", num(unicycle ? c.v : c.velocity.x, 4),
+                     num(unicycle ? c.w : c.velocity.y, 4));
+  }
+  d += "],\n\"contact\":[";
   for (int k = 0; k < n; ++k) d += fmt::format("{}{}", k ? "," : "", rec.steps[k].contact ? 1 : 0);
   d += "],\n\"plan\":[";
   for (int k = 0; k < n; ++k) {

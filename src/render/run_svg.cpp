@@ -143,10 +143,12 @@ void drawTrails(const Canvas& canvas) {
   const int stride = std::max(1, (n + 1 + opt.max_trail_points - 1) / std::max(1, opt.max_trail_points));
   o += fmt::format("<defs><marker id=\"trail-head\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"6\" "
                    "markerHeight=\"6\" orient=\"auto-start-reverse\"><path d=\"M0 1 L9 5 L0 9 z\" fill=\"{}\"/>"
+                   "</marker><marker id=\"command-head\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" "
+                   "markerWidth=\"5\" markerHeight=\"5\" orient=\"auto\"><path d=\"M0 0 L10 5 L0 10 z\" fill=\"{}\"/>"
                    "</marker><marker id=\"velocity-head\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" "
                    "markerWidth=\"5\" markerHeight=\"5\" orient=\"auto\"><path d=\"M0 0 L10 5 L0 10 z\" "
                    "fill=\"#111\"/></marker></defs>\n",
-                   palette::kTrail);
+                   palette::kTrail, palette::kCommand);
   std::string trails = "<g class=\"trails\">\n", ends = "<g class=\"obstacles-at-end\">\n",
               closest = "<g class=\"obstacles-closest\">\n", arrows = "<g class=\"velocity\">\n";
   for (const Obstacle& ob : s.obstacles) {
@@ -204,6 +206,48 @@ void drawRobotPath(const Canvas& canvas) {
     o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\"/>\n", num(f.px(st.robot.x)),
                      num(f.py(st.robot.y)), num(f.px(st.next.x)), num(f.py(st.next.y)),
                      svg::viridis(n > 1 ? static_cast<double>(k) / (n - 1) : 0.0));
+  }
+  o += "</g>\n";
+}
+
+// The commanded velocity's direction and speed (world/robot.hpp): a holonomic robot's
+// velocity; a unicycle's forward speed along its chord over the step (the heading
+// turned by half the step's turn).
+Vec2 commandVelocity(const Scenario& s, const RecordedStep& st) {
+  if (s.robot.model == RobotModel::kHolonomic) return st.command.velocity;
+  const double a = st.heading + 0.5 * st.command.w * s.time_step;
+  return Vec2{std::cos(a), std::sin(a)} * st.command.v;
+}
+
+// A wedge pointing along `heading` at p (pixels), `size` pixels long.
+std::string headingWedge(Vec2 p, double heading, double size) {
+  // The picture's y axis points down: the angle is mirrored.
+  const Vec2 u{std::cos(heading), -std::sin(heading)}, n{-u.y, u.x};
+  const Vec2 tip = p + u * size, l = p - u * (0.35 * size) + n * (0.45 * size), r = p - u * (0.35 * size) - n * (0.45 * size);
+  return fmt::format("<path d=\"M{} {} L{} {} L{} {} Z\"/>", svg::num(tip.x), svg::num(tip.y), svg::num(l.x),
+                     svg::num(l.y), svg::num(r.x), svg::num(r.y));
+}
+
+// The heading (a wedge) and the commanded velocity (an arrow, x kArrowSeconds) at about
+// 24 steps along the path.
+void drawHeadings(const Canvas& canvas) {
+  using svg::num;
+  const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
+  if (n == 0) return;
+  const int every = std::max(1, n / 24);
+  o += fmt::format("<g class=\"command\" stroke=\"{}\" stroke-width=\"1.4\">\n", palette::kCommand);
+  for (int k = 0; k < n; k += every) {
+    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
+    const Vec2 tip = st.robot + commandVelocity(s, st) * kArrowSeconds;
+    if (tip == st.robot) continue;
+    o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" marker-end=\"url(#command-head)\"/>\n",
+                     num(f.px(st.robot.x)), num(f.py(st.robot.y)), num(f.px(tip.x)), num(f.py(tip.y)));
+  }
+  o += "</g>\n";
+  o += fmt::format("<g class=\"heading\" fill=\"{}\" fill-opacity=\"0.85\">\n", palette::kHeading);
+  for (int k = 0; k < n; k += every) {
+    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
+    o += headingWedge({f.px(st.robot.x), f.py(st.robot.y)}, st.heading, std::max(7.0, 1.6 * s.robot.radius * scale)) + "\n";
   }
   o += "</g>\n";
 }
@@ -307,6 +351,11 @@ void drawLegend(const Canvas& canvas) {
         fmt::format("its velocity x {} s", num(kArrowSeconds, 1)));
   entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"none\" stroke=\"{}\"/>", palette::kObstacle),
         "closest, never in range");
+  entry(fmt::format("<g fill=\"{}\">{}</g>", palette::kHeading, headingWedge({4, 0}, 0.0, 10)),
+        fmt::format("robot heading ({})", s.robot.model == RobotModel::kUnicycle ? "unicycle" : "holonomic"));
+  entry(fmt::format("<line x1=\"0\" y1=\"0\" x2=\"17\" y2=\"0\" stroke=\"{}\" marker-end=\"url(#command-head)\"/>",
+                    palette::kCommand),
+        fmt::format("commanded velocity x {} s", num(kArrowSeconds, 1)));
   entry(fmt::format("<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"{0}\" fill-opacity=\"0.12\" stroke=\"{0}\" "
                     "stroke-opacity=\"0.35\"/>",
                     palette::kObstacle),
@@ -368,7 +417,7 @@ std::string runSvg(const Scenario& s, const Recording& rec, const RunResult& r, 
   if (map)
     for (const float v : map->cost) map_max = std::max(map_max, static_cast<double>(v));
   Canvas c{s, rec, r, opt, f, scale, n, t_end, map, map_max, o};
-  for (auto layer : {drawStatics, drawCostMap, drawTrails, drawRobotPath, drawMapStep, drawMarks, drawLegend})
+  for (auto layer : {drawStatics, drawCostMap, drawTrails, drawRobotPath, drawHeadings, drawMapStep, drawMarks, drawLegend})
     layer(c);
   o += svg::footer();
   return o;

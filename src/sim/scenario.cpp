@@ -1,6 +1,14 @@
 #include "gaplan/sim/scenario.hpp"
 
+#include <cmath>
+
 namespace gaplan {
+
+double RobotSpec::startHeading() const {
+  if (!std::isnan(heading)) return heading;
+  const Vec2 d = goal - start;
+  return d == Vec2{} ? 0.0 : std::atan2(d.y, d.x);
+}
 
 WorldTruth truthOf(const Scenario& s) {
   return {s.obstacles, s.world, s.robot.goal, s.goalTolerance(), s.max_steps};

@@ -7,11 +7,17 @@
 
 #include <fmt/format.h>
 
+#include "gaplan/planning/tracker.hpp"
 #include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 
 namespace gaplan {
 namespace {
+
+// How closely the chords follow a unicycle's arc, in steps (max_speed x time_step):
+// contacts within it of touching count (world/contact.hpp); 12 chords a step at table1's
+// limits (1 rad/s at 1 unit/s), a sweep test each per obstacle in range.
+constexpr double kArcTolerance = 1e-3;
 
 // Picks how long one index build serves: obstacles should not move more than half
 // a grid cell in that time, so queries stay tight; at most 50 cycles.
@@ -39,6 +45,8 @@ class Run {
     res_.plan_ms.reserve(static_cast<std::size_t>(sc.max_steps));
     res_.min_clearance = std::numeric_limits<double>::infinity();
     robot_ = sc.robot.start;
+    heading_ = sc.robot.startHeading();
+    arc_tolerance_ = kArcTolerance * sc.step();
     const Bounds& b = sc.world.bounds;
     const double r = sc.robot.radius;
     for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
@@ -63,9 +71,12 @@ class Run {
       plan(t);
       const Vec2 next = move();
       const bool contact = countContacts(k, t, next);
-      res_.path_length += distance(robot_, next);
+      for (std::size_t i = 1; i < sweep_.points.size(); ++i)
+        res_.path_length += distance(sweep_.points[i - 1], sweep_.points[i]);
       if (options_.on_step) report(k, t, next, contact);
       robot_ = next;
+      heading_ = next_heading_;
+      velocity_ = command_;
       res_.steps = k + 1;
     }
     if (!res_.reached && distance(robot_, sc_.robot.goal) <= tol) res_.reached = true;
@@ -117,6 +128,10 @@ class Run {
     pr.bounds = sc_.world.bounds;
     pr.obstacles = visible_;
     if (sc_.world.hasStatics()) pr.statics = sc_.world.statics.get();
+    pr.model = sc_.robot.model;
+    pr.limits = sc_.robot.limits;
+    pr.heading = heading_;
+    pr.velocity = velocity_;
     const double to_goal = distance(robot_, sc_.robot.goal);
     pr.goal.knowledge = sc_.robot.goal_knowledge;
     if (pr.goal.knowledge != GoalKnowledge::kPosition && to_goal <= sc_.robot.sensor_range)
@@ -135,6 +150,7 @@ class Run {
     const auto t0 = std::chrono::steady_clock::now();
     planner_.plan(pr, deadline, plan_);
     const auto t1 = std::chrono::steady_clock::now();
+    if (!plan_.command) plan_.command = trackPath(pr, plan_.path);
     res_.plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     if (plan_.history.empty()) return;
     if (res_.convergence.size() < plan_.history.size()) res_.convergence.resize(plan_.history.size());
@@ -144,17 +160,26 @@ class Run {
     }
   }
 
-  // Towards path[1], never faster than max_speed; the robot's whole disc stays in
-  // the world (its centre is clamped to the bounds shrunk by the radius, or to their
-  // middle where the world is narrower than the disc).
-  Vec2 move() const {
-    Vec2 target = plan_.path.size() > 1 ? plan_.path[1] : robot_;
-    if (!isFinite(target)) target = robot_;
-    Vec2 d = target - robot_;
-    const double len = norm(d);
-    const double step = sc_.step();
-    if (len > step) d = d * (step / len);
-    return inner_.clamp(robot_ + d);
+  // The plan's command within the robot's limits, driven over the step (world/robot.hpp:
+  // a line or an arc, cut into chords within arc_tolerance_). The robot's whole disc
+  // stays in the world: each chord end is clamped to the bounds shrunk by the radius
+  // (or to their middle where the world is narrower than the disc), so a robot that
+  // drives into the boundary slides along it.
+  Vec2 move() {
+    const RobotSpec& rs = sc_.robot;
+    command_ = clampCommand(rs.model, rs.max_speed, rs.limits, velocity_, *plan_.command, sc_.time_step);
+    const RobotPose start{robot_, heading_};
+    sweepOf(rs.model, start, command_, sc_.time_step, arc_tolerance_, sweep_);
+    if (rs.model == RobotModel::kHolonomic) {
+      // The tracker's command for the planned step (tracker.hpp) drives exactly that step:
+      // v dt and the step differ by rounding only (not every step is v dt of a double v),
+      // and so today's runs repeat bit for bit.
+      const Vec2 d = stepTowards(robot_, plan_.path, sc_.step());
+      if (velocityFor(d, sc_.time_step) == command_.velocity) sweep_.points[1] = robot_ + d;
+    }
+    for (std::size_t i = 1; i < sweep_.points.size(); ++i) sweep_.points[i] = inner_.clamp(sweep_.points[i]);
+    next_heading_ = poseAfter(rs.model, start, command_, sc_.time_step).heading;
+    return sweep_.points.back();
   }
 
   // Contacts with the static structures over the step: the world's boundary (touching
@@ -164,17 +189,26 @@ class Run {
   bool countStaticContacts(Vec2 next) {
     const double r = sc_.robot.radius;
     const Bounds& b = sc_.world.bounds;
-    // The swept disc is convex in the step, so its gap to a wall is smallest at an end.
+    // The swept disc is convex along each chord, so its gap to a wall is smallest at a
+    // chord's end (less the arc's distance from its chords).
+    const std::vector<Vec2>& pts = sweep_.points;
     const double end_gap = b.inset(next);
-    const double wall_gap = std::min(b.inset(robot_), end_gap);
+    double wall_gap = end_gap;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) wall_gap = std::min(wall_gap, b.inset(pts[i]));
+    wall_gap -= sweep_.inflate;
     bool any = r > 0 && wall_gap <= r;
     countEpisode(0, any, r > 0 && end_gap <= r);
     const StaticMap* m = sc_.world.statics.get();
     if (!m || m->empty()) return any;
     // A disc of radius 0 touches what its centre reaches.
     auto hits = [r](double gap) { return gap < r || (r == 0 && gap == 0); };
+    auto swept = [&](auto&& gap) {
+      double g = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) g = std::min(g, gap(pts[i], pts[i + 1]));
+      return g - sweep_.inflate;
+    };
     auto structure = [&](std::size_t k, auto&& gap) {
-      const bool hit = hits(gap(robot_, next));
+      const bool hit = hits(swept(gap));
       countEpisode(k, hit, hit && hits(gap(next, next)));
       any = any || hit;
     };
@@ -198,8 +232,8 @@ class Run {
     for (const std::uint32_t i : candidates_) {
       const Obstacle& o = sc_.obstacles[i];
       touched_[i] = k;
-      const StepContact c = stepContact(o, sc_.world, robot_, next, t, sc_.time_step, sc_.robot.radius + o.radius,
-                                        in_contact_[i] != 0, breaks_);
+      const StepContact c = stepContact(o, sc_.world, sweep_.points, sweep_.inflate, t, sc_.time_step,
+                                        sc_.robot.radius + o.radius, in_contact_[i] != 0, breaks_);
       if (!c.exists) continue;
       res_.min_clearance = std::min(res_.min_clearance, c.min_gap);
       res_.collisions_moving += c.episodes;
@@ -223,6 +257,10 @@ class Run {
     rec.time = t;
     rec.robot = robot_;
     rec.next = next;
+    rec.model = sc_.robot.model;
+    rec.heading = heading_;
+    rec.next_heading = next_heading_;
+    rec.command = command_;
     rec.plan = &plan_;
     rec.visible = visible_;
     rec.contact = contact;
@@ -234,6 +272,10 @@ class Run {
   const RunOptions& options_;
   RunResult res_;
   Vec2 robot_;
+  double heading_ = 0.0, next_heading_ = 0.0;
+  VelocityCommand velocity_, command_;  // driven over the last step; this step's
+  RobotSweep sweep_;                    // this step's motion
+  double arc_tolerance_ = 0.0;
   double cell_ = 1.0, window_ = 0.0, reach_ = 0.0;
   ObstacleIndex index_;
   // Per obstacle: in contact at the end of the last step; the step that last looked

@@ -196,10 +196,22 @@ std::string convergencePictureName(const std::string& suite, const std::string& 
   return fmt::format("{}-convergence-{}-{}.svg", suite, safe, row);
 }
 
+Scenario benchScenario(const SuiteDef& suite, RobotModel robot, std::size_t row, int run) {
+  Scenario s = suite.make(row, run);
+  if (robot == RobotModel::kUnicycle) {
+    s.robot.model = RobotModel::kUnicycle;
+    s.robot.limits = suite.unicycle;
+  }
+  return s;
+}
+
 SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {
   SuiteDef s;
   s.name = "table1";
   s.seed = seed;
+  // A TurtleBot in table1's units (a step is 1 s): 1 rad a step, 0.5 a step^2; the turn
+  // rate reaches its limit within one step.
+  s.unicycle = {1.0, 0.5, 1.0};
   for (int n : rows) s.rows.push_back({std::to_string(n), n, table1Density(n)});
   s.make = [seed, rows](std::size_t row, int run) { return table1Scenario(rows[row], seed, run); };
   return s;
@@ -214,13 +226,14 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   out.shard_index = opt.shard_index;
   out.shard_count = opt.shard_count;
   out.version = std::string(version());
+  out.robot = opt.robot;
   for (const auto& row : suite.rows)
     if (row.obstacles > kMaxBenchRowObstacles)
       return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have", row.label,
                          row.obstacles, kMaxBenchRowObstacles);
   // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
-    const Scenario probe = suite.make(0, 0);
+    const Scenario probe = benchScenario(suite, opt.robot, 0, 0);
     for (const auto& p : planners) {
       MadePlanner m = makePlanner(p.name, p.params, probe);
       if (!m.planner)
@@ -229,7 +242,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   }
   // And every row against the budget, with its first run.
   for (std::size_t r = 0; r < suite.rows.size() && opt.runs > 0; ++r) {
-    Scenario probe = suite.make(r, 0);
+    Scenario probe = benchScenario(suite, opt.robot, r, 0);
     for (const auto& p : planners) {
       probe.planner.name = p.name;
       probe.planner.params = p.params;
@@ -267,7 +280,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
       if (i >= tasks.size()) return;
       const Task& t = tasks[i];
       try {
-        const Scenario s = suite.make(t.row, t.run);
+        const Scenario s = benchScenario(suite, opt.robot, t.row, t.run);
         MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
         if (!m.planner) {
           std::lock_guard<std::mutex> lock(error_mutex);

@@ -97,6 +97,7 @@ SuiteDef clutterSuite(std::uint64_t seed, bool dynamic) {
   s.make = [seed, moving](std::size_t row, int run) {
     return clutterScenario(static_cast<int>(row), seed, run, moving);
   };
+  s.unicycle = kJackalLimits;
   return s;
 }
 

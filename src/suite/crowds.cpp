@@ -84,6 +84,9 @@ SuiteDef crowdsSuiteDef(std::vector<PedestrianRecording> recordings, std::uint64
   suite.seed = seed;
   for (const auto& r : *recs) suite.rows.push_back({r.name, 0, 0.0});
   suite.make = [recs](std::size_t row, int run) { return crowdsRunScenario((*recs)[row], run); };
+  // A TurtleBot-like base at the crowd robot's 1.5 m/s: 2 rad/s, 1 m/s^2; the turn rate
+  // reaches its limit within one 0.4 s step.
+  suite.unicycle = {2.0, 1.0, 5.0};
   return suite;
 }
 

@@ -52,6 +52,7 @@ SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map
   s.make = [map = std::move(map), map_file, seed](std::size_t row, int run) {
     return roomsScenario(map, map_file, kRoomsDiscs[row], seed, run);
   };
+  s.unicycle = kJackalLimits;
   return s;
 }
 

@@ -61,6 +61,13 @@ async function main() {
     if ((await page.evaluate(() => window.gaplanReplay.frame())) !== paused) throw new Error("pause did not stop the replay");
     const after = await page.evaluate(() => window.gaplanReplay.robot());
     if (after[0] === before[0] && after[1] === before[1]) throw new Error("the robot did not move: " + JSON.stringify(after));
+    // The heading and the step's command are drawn and named in the status line.
+    const hc = await page.evaluate(() => [window.gaplanReplay.heading(), window.gaplanReplay.command(), window.gaplanReplay.model]);
+    if (typeof hc[0] !== "number" || !Number.isFinite(hc[0])) throw new Error("no heading: " + JSON.stringify(hc));
+    if (!Array.isArray(hc[1]) || hc[1].length !== 2) throw new Error("no command: " + JSON.stringify(hc));
+    if (hc[2] !== "holonomic" && hc[2] !== "unicycle") throw new Error("no robot model: " + JSON.stringify(hc));
+    if (!/heading -?\d/.test(await page.textContent("#status")) || !/command/.test(await page.textContent("#status")))
+      throw new Error("the status names no heading or command: " + (await page.textContent("#status")));
 
     await page.click("#step");
     if ((await page.evaluate(() => window.gaplanReplay.frame())) !== paused + 1) throw new Error("step did not advance one frame");

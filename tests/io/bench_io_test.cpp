@@ -106,8 +106,20 @@ TEST_F(MergeTest, NewKeysComeAfterTheOldOnes) {
   std::vector<std::string> keys;
   const json top = j(s1_);
   for (const auto& [k, v] : top.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version", "checksum"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version", "robot",
+                                            "checksum"}));
+  EXPECT_EQ(top["robot"], "holonomic");
   EXPECT_EQ(j(s1_)["shard"], json({{"index", 1}, {"count", 2}}));
+}
+
+TEST_F(MergeTest, AnotherRobotIsAnotherSweep) {
+  const json uni = rewritten(s1_, [](BenchResult& b) { b.robot = RobotModel::kUnicycle; });
+  EXPECT_EQ(uni["robot"], "unicycle");
+  EXPECT_EQ(merge(j(s0_), uni), "b.json: /robot: \"unicycle\" is another sweep (a.json has \"holonomic\")");
+  json bad = j(s1_);
+  bad["robot"] = "tank";
+  EXPECT_EQ(merge({bad.dump()}).rfind("a.json: /robot: must be \"holonomic\" or \"unicycle\", not \"tank\"", 0), 0u)
+      << merge({bad.dump()});
 }
 
 TEST_F(MergeTest, OneShardAloneIsRefused) {

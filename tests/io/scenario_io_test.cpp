@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <numbers>
 
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/io/scenario_io.hpp"
@@ -25,6 +26,37 @@ TEST(ScenarioIo, GeneratedScenariosRoundTripBitForBit) {
       EXPECT_EQ(l.scenario->obstacles[i].velocity, s.obstacles[i].velocity);
     }
   }
+}
+
+TEST(ScenarioIo, RobotModelKeysRoundTripAndDefaultsWriteNone) {
+  Scenario s = table1Scenario(20, 11, 4);
+  const std::string plain = scenarioToJson(s);
+  EXPECT_EQ(plain.find("model"), std::string::npos);  // today's files write as before
+  EXPECT_EQ(plain.find("heading"), std::string::npos);
+  EXPECT_EQ(plain.find("max_accel"), std::string::npos);
+  s.robot.model = RobotModel::kUnicycle;
+  s.robot.heading = -0.25;
+  s.robot.limits = {1.0, 0.5, 1.5};
+  const std::string text = scenarioToJson(s);
+  const LoadedScenario l = parseScenario(text, "uni.json");
+  ASSERT_TRUE(l.scenario) << l.error;
+  EXPECT_EQ(scenarioToJson(*l.scenario), text);
+  EXPECT_EQ(l.scenario->robot.model, RobotModel::kUnicycle);
+  EXPECT_EQ(l.scenario->robot.heading, -0.25);
+  EXPECT_EQ(l.scenario->robot.limits.max_angular_speed, 1.0);
+  EXPECT_EQ(l.scenario->robot.limits.max_accel, 0.5);
+  EXPECT_EQ(l.scenario->robot.limits.max_angular_accel, 1.5);
+  // Absent: holonomic, towards the goal, no limit; a holonomic robot takes max_accel.
+  const LoadedScenario d = parseScenario(
+      R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+          "robot": {"start": [1, 1], "goal": [1, 5], "max_accel": 2}})",
+      "h.json");
+  ASSERT_TRUE(d.scenario) << d.error;
+  EXPECT_EQ(d.scenario->robot.model, RobotModel::kHolonomic);
+  EXPECT_TRUE(std::isnan(d.scenario->robot.heading));
+  EXPECT_DOUBLE_EQ(d.scenario->robot.startHeading(), std::numbers::pi / 2);  // (1, 1) towards (1, 5)
+  EXPECT_EQ(d.scenario->robot.limits.max_accel, 2.0);
+  EXPECT_FALSE(std::isfinite(d.scenario->robot.limits.max_angular_speed));
 }
 
 TEST(ScenarioIo, DefaultsAsDocumented) {

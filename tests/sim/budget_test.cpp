@@ -139,8 +139,8 @@ TEST(Budget, RunCountsSimulatorIndexAndOutputs) {
   EXPECT_DOUBLE_EQ(runNeed(s).memory, 272.0 + 3200.0 + 512.0);
   RunRecording rec;
   rec.trace = true;
-  // 400 x (200 + 52 x 17) = 433,600.
-  EXPECT_DOUBLE_EQ(runNeed(s, rec).trace_bytes, 433600.0);
+  // 400 x (320 + 52 x 17) = 481,600.
+  EXPECT_DOUBLE_EQ(runNeed(s, rec).trace_bytes, 481600.0);
   rec.plans = true;
   // + 400 x (512 + 112 x 17) = 966,400.
   EXPECT_DOUBLE_EQ(runNeed(s, rec).memory, 3984.0 + 966400.0);
@@ -160,9 +160,9 @@ TEST(Budget, CheckNamesTheLimitAndTheValue) {
             "(160.5 kB)), more than the memory budget of 100000 bytes");
   s.max_steps = 100;
   RunRecording rec;
-  rec.trace = true;  // 100 x 1084 = 108,400 bytes
+  rec.trace = true;  // 100 x (320 + 17 x 52) = 120,400 bytes
   EXPECT_EQ(checkRunBudget(s, b, rec),
-            "the trace would take up to 108400 bytes (100 steps of 17 plan points), more than the output limit of "
+            "the trace would take up to 120400 bytes (100 steps of 17 plan points), more than the output limit of "
             "100000 bytes");
 }
 

@@ -1,12 +1,14 @@
 #pragma once
-// The dynamic window approach (Fox, Burgard and Thrun) for a point robot: sample
-// velocities (speed x heading) inside the window the robot can reach this cycle,
+// The dynamic window approach (Fox, Burgard and Thrun): sample velocities inside the
+// window the robot can reach this cycle (a point robot: speed x heading; a unicycle:
+// forward speed x turn rate, its arcs rolled out in chords, as Fox et al. do),
 // roll each out over a horizon against constant-velocity predictions of the
 // visible obstacles, drop those that collide, and keep the best weighted sum of
 // heading to the goal, clearance and speed.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/params.hpp"
@@ -20,9 +22,11 @@ struct DwaParams {
   // velocities: on table1 (seeds 1 and 4) 2 s took 99 / 98 steps in the 200 row,
   // 4 s 105 / 107, all without contact. Cost unchanged (closed-form rollouts).
   double horizon = 2.0;
-  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still.
+  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still (a
+  // unicycle: speeds + 1 forward speeds across its window).
   int speeds = 6;
-  // Candidate headings, evenly spaced around the goal direction.
+  // Candidate headings, evenly spaced around the goal direction (a unicycle: turn
+  // rates across its window).
   int headings = 48;
   // Largest change of velocity per cycle, world units per s per s; 0: unlimited
   // (the point robot of the suite). > 0 restricts the window around the last velocity.
@@ -67,8 +71,12 @@ class DwaPlanner final : public Planner {
   Vec2 chosen() const { return last_velocity_; }
 
  private:
+  // The unicycle's window: (v, w) pairs, each arc rolled out against the obstacles.
+  bool planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, const Deadline& deadline, Plan& out);
+
   DwaParams params_;
   Vec2 last_velocity_;
+  std::vector<Vec2> rollout_;  // a candidate arc's chord ends (sized once)
   StaticField field_;  // the static map's way round, for the heading
 };
 

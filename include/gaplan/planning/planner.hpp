@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,14 +27,21 @@ struct GenerationStats {
 struct Plan {
   // path[0] is the robot; path[k] is where the robot plans to be after k cycles.
   // Consecutive points are at most one step (max_speed x time_step) apart; a
-  // repeated point is a wait. The simulator executes path[1].
+  // repeated point is a wait.
   std::vector<Vec2> path;
+  // What the robot is to do over the next cycle (world/robot.hpp): the simulator
+  // executes it, clamped to the robot's limits. Planners that plan paths set it with
+  // the shared tracker (planning/tracker.hpp); a plan without one is tracked by the
+  // simulator (for a holonomic robot without acceleration limit: towards path[1], at
+  // most one step, as before commands).
+  std::optional<VelocityCommand> command;
   double cost = 0.0;                     // the planner's own score of the path (lower is better)
   std::vector<GenerationStats> history;  // per generation, for planners that have them
 
   void clear() {
     path.clear();
     history.clear();
+    command.reset();
     cost = 0.0;
   }
 };

@@ -28,4 +28,13 @@ bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin);
 // the plan. Allocates nothing when the path already has capacity for two points.
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path);
 
+// The same for a velocity command (a unicycle's, or a holonomic robot's with an
+// acceleration limit): the command is safe when its cycle and the stop after it (at
+// the acceleration limit, along the same curvature) keep every visible obstacle
+// farther than radii + margin steps. An unsafe command is replaced by the safe one
+// of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
+// headings) nearest to it; when none is safe, the one with the largest clearance.
+// Allocates nothing.
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted);
+
 }  // namespace gaplan

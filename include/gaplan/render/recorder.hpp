@@ -30,6 +30,9 @@ struct RecordedStep {
   double time = 0.0;
   Vec2 robot;  // at the start of the step
   Vec2 next;   // at its end
+  double heading = 0.0;     // rad, at the start of the step
+  double next_heading = 0.0;  // at its end
+  VelocityCommand command;  // what the robot drove over the step
   bool contact = false;
   double cost = 0.0;                     // the plan's own score
   std::vector<Vec2> plan;                // the planned path (empty unless RecorderOptions::plans)

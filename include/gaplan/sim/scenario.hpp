@@ -2,6 +2,7 @@
 // A whole task: the world, the robot, the obstacles and the planner to use.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "gaplan/registry/registry.hpp"
 #include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/observation.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan/world/truth.hpp"
 
 namespace gaplan {
@@ -21,6 +23,14 @@ struct RobotSpec {
   double sensor_range = 15.0; // world units
   double goal_tolerance = -1; // world units; < 0: half a step
   GoalKnowledge goal_knowledge = GoalKnowledge::kPosition;
+  // The kinematic model (world/robot.hpp): holonomic, today's robot, by default.
+  RobotModel model = RobotModel::kHolonomic;
+  // rad at the start; NaN: towards the goal.
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  RobotLimits limits;  // infinite by default: no limit besides max_speed
+
+  // The heading at the start: `heading`, or towards the goal (0 when on it).
+  double startHeading() const;
 };
 
 struct PlannerSpec {

@@ -35,6 +35,10 @@ struct StepRecord {
   double time = 0.0;  // when the plan was made
   Vec2 robot;         // where the robot was then
   Vec2 next;          // where it was at the end of the step
+  RobotModel model = RobotModel::kHolonomic;
+  double heading = 0.0;     // rad, at the step's start
+  double next_heading = 0.0;  // at its end
+  VelocityCommand command;  // what the robot drove over the step (the plan's, clamped to its limits)
   const Plan* plan = nullptr;
   std::span<const ObservedObstacle> visible;
   bool contact = false;
@@ -71,7 +75,7 @@ struct RunNeed {
 };
 // Bytes of one step's trace line (io/result_io.hpp traceLine) besides its plan points
 // and obstacles, and of each plan point (two shortest round-trip doubles).
-inline constexpr double kTraceBytesPerStep = 200, kTraceBytesPerPoint = 52;
+inline constexpr double kTraceBytesPerStep = 320, kTraceBytesPerPoint = 52;
 // A step's recording in memory and its share of the replay page's text (built whole,
 // then copied once), besides its plan points; and per plan point.
 inline constexpr double kRecordBytesPerStep = 512, kRecordBytesPerPoint = 112;

@@ -82,6 +82,7 @@ struct BenchResult {
   int shard_index = 0;
   int shard_count = 1;
   std::string version;  // of the gaplan that ran it: planner defaults depend on it
+  RobotModel robot = RobotModel::kHolonomic;  // the robot of every run (bench --robot)
   std::vector<PlannerResult> planners;
 };
 

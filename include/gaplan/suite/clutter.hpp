@@ -56,4 +56,9 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving = 0)
 
 SuiteDef clutterSuite(std::uint64_t seed, bool dynamic);
 
+// `--robot unicycle` in the static suites (clutter, clutter-dynamic, rooms): a
+// Jackal-like base at their 2 m/s, 0.05 s steps: 3 rad/s, 4 m/s^2 (full speed from rest
+// in 10 steps), 30 rad/s^2 (the turn rate's limit within two steps).
+inline constexpr RobotLimits kJackalLimits{3.0, 4.0, 30.0};
+
 }  // namespace gaplan

@@ -26,7 +26,14 @@ struct SuiteDef {
   std::vector<SuiteRow> rows;
   // Scenario of run `run` in row `row`; must be safe to call from several threads.
   std::function<Scenario(std::size_t row, int run)> make;
+  // The limits `--robot unicycle` gives the suite's robot (a TurtleBot's in table1's
+  // units and in the crowds; a Jackal's in the static suites; BENCHMARKS.md).
+  RobotLimits unicycle;
 };
+
+// The scenario the bench runs: the suite's, with the robot model `robot` (unicycle:
+// the suite's unicycle limits, starting towards the goal).
+Scenario benchScenario(const SuiteDef& suite, RobotModel robot, std::size_t row, int run);
 
 // A planner as the bench names it: "ga", or a variant "ga:warm_start=false:population=20".
 struct PlannerVariant {
@@ -55,6 +62,8 @@ struct BenchOptions {
   // What each run may take (planning/budget.hpp); checked on run 0 of every row for
   // every planner before anything runs.
   ResourceBudget budget;
+  // The robot of every scenario (benchScenario).
+  RobotModel robot = RobotModel::kHolonomic;
 };
 
 // The most obstacles a bench row may have: on table1's 100 x 100 world one GA run

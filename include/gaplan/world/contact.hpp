@@ -5,6 +5,7 @@
 // contacts with it and the oracle plans with it, so both judge a move the same way.
 
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "gaplan/geometry/vec2.hpp"
@@ -28,5 +29,14 @@ struct StepContact {
 // the smallest gap is not computed (the oracle needs only contacts).
 StepContact stepContact(const Obstacle& o, const World& w, Vec2 from, Vec2 to, double t, double dt,
                         double reach, bool in_contact_before, std::vector<double>& breaks, bool gaps = true);
+
+// The same for a robot that follows a polyline: `points` at equal times from t to
+// t + dt (two points: the move above, bit for bit), each piece at constant speed, the
+// robot within `inflate` of it (a unicycle's arc cut into chords, world/robot.hpp).
+// Contacts are judged with reach + inflate, so none is missed (one within `inflate`
+// of touching counts), and min_gap is a lower bound within `inflate` of the exact one.
+StepContact stepContact(const Obstacle& o, const World& w, std::span<const Vec2> points, double inflate, double t,
+                        double dt, double reach, bool in_contact_before, std::vector<double>& breaks,
+                        bool gaps = true);
 
 }  // namespace gaplan

@@ -8,6 +8,7 @@
 #include <span>
 
 #include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan/world/world.hpp"
 
 namespace gaplan {
@@ -44,6 +45,13 @@ struct PlanningProblem {
   std::span<const ObservedObstacle> obstacles;
   // The static map, known beforehand (as a robot's map is); null when there is none.
   const StaticMap* statics = nullptr;
+  // The robot's model and limits (world/robot.hpp), its heading (rad) and the velocity
+  // it drove over the last cycle (at rest at the start): a plan's command is clamped
+  // to what is reachable from it.
+  RobotModel model = RobotModel::kHolonomic;
+  RobotLimits limits;
+  double heading = 0.0;
+  VelocityCommand velocity;
 
   double step() const { return max_speed * time_step; }  // the longest move of one cycle
 };

@@ -1,0 +1,49 @@
+#pragma once
+// The shared path tracker: turns a plan's path (where the robot means to be after
+// each cycle) into the velocity command of the next cycle, within the robot's limits
+// (world/robot.hpp). ga, vo, astar, straight and the oracle plan paths and drive them
+// with it; dwa chooses its command itself.
+//
+// Holonomic: the velocity that reaches path[1] in one cycle (at most one step), so a
+// robot without acceleration limit moves exactly as it always has. Unicycle:
+// regulated pure pursuit. The speed is the plan's own (the distance to path[1] over
+// a cycle: a wait plans 0), the curvature the arc's through a lookahead point on the
+// path; a heading error past `rotate_angle` turns on the spot first, and a wait turns
+// towards where the path goes next. The (v, w) pair is then shortened along its arc
+// (same curvature) to the speed, turn-rate and acceleration limits; when no point of
+// that arc is reachable within one cycle, each part is clamped on its own.
+
+#include <span>
+
+#include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/observation.hpp"
+#include "gaplan/world/robot.hpp"
+
+namespace gaplan {
+
+struct TrackerParams {
+  // Distance of the lookahead point, in steps (max_speed x time_step), > 0: longer
+  // cuts corners and smooths the turns, shorter follows the path closer. The GA's
+  // contacts on table1 as a unicycle (seeds 4242 and 2026, 30 runs a row, all rows):
+  // 1 and 4 at 2 steps, 2 and 5 at 1 step (BENCHMARKS.md, robot models).
+  double lookahead = 2.0;
+  // Heading error (rad, in (0, pi]) beyond which a unicycle turns on the spot.
+  double rotate_angle = 0.7853981633974483;
+};
+
+// The command for the next cycle (allocates nothing; reads path[0..] only as far as
+// the lookahead point).
+VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const TrackerParams& params = {});
+
+// The holonomic move of one cycle towards path[1], at most `step` long (none when the
+// path has no finite path[1]): the move before velocity commands.
+Vec2 stepTowards(Vec2 robot, std::span<const Vec2> path, double step);
+
+// The velocity v with v * dt == d exactly in each coordinate when one is within a few
+// units in the last place of d / dt (the holonomic command for a displacement d).
+Vec2 velocityFor(Vec2 d, double dt);
+
+// An angle in (-pi, pi].
+double wrapAngle(double a);
+
+}  // namespace gaplan
