@@ -38,6 +38,7 @@ void addBench(CLI::App& app, Action& action) {
     std::string convergence_row;
     std::string svg_dir;
     std::string sensing = "exact";
+    std::string robot = "holonomic";
     ResourceBudget budget;
   };
   auto o = std::make_shared<Opts>();
@@ -61,6 +62,10 @@ void addBench(CLI::App& app, Action& action) {
                   "of a step in table1; dropout 0.1; latency 1 cycle; estimated velocities)")
       ->check(CLI::IsMember({"exact", "noisy"}));
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
+  sub->add_option("--robot", o->robot,
+                  "Robot model of every scenario: holonomic (the suite's), or unicycle with the suite's "
+                  "TurtleBot- or Jackal-like limits (BENCHMARKS.md)")
+      ->check(CLI::IsMember({"holonomic", "unicycle"}));
   sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
   sub->add_option("--convergence-svg", o->convergence_svg,
@@ -78,6 +83,7 @@ void addBench(CLI::App& app, Action& action) {
       opt.runs = o->runs;
       opt.jobs = o->jobs;
       opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
+      opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
       if (!o->shard.empty())
         if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty()) throw InputError(e);
       std::vector<PlannerVariant> planners;

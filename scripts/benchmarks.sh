@@ -67,4 +67,18 @@ done
 $g bench --suite clutter-dynamic --runs 13 --seed 777 --planner ga,ga:reroute_patience=0,astar,dwa,vo,straight,oracle \
   --jobs 2 --quiet --json "$out/clutter-dynamic-777.json" > "$out/clutter-dynamic-777.txt"
 scripts/contact_free.py "$out/clutter-dynamic-777.json" > "$out/clutter-dynamic-777-contact-free.txt"
+# Robot models (issue 11): the unicycle at each suite's TurtleBot- or Jackal-like limits
+# (bench --robot unicycle) beside today's holonomic robot, on two seeds no default was
+# tuned on; the crowds' 150 windows. Rows per planner: reached, steps, contact episodes.
+rp=ga,astar,dwa,vo,straight
+for s in 2026 4242; do
+  for r in holonomic unicycle; do
+    $g bench --suite table1 --runs 30 --seed $s --robot $r --planner $rp --jobs 2 --quiet \
+      --json "$out/robot-table1-$r-seed$s.json" > "$out/robot-table1-$r-seed$s.txt"
+  done
+done
+for r in holonomic unicycle; do
+  $g bench --suite crowds --runs 30 --robot $r --planner $rp --jobs 2 --quiet --json "$out/robot-crowds-$r.json" \
+    > "$out/robot-crowds-$r.txt"
+done
 echo "wrote $out/"

@@ -238,13 +238,15 @@ struct Node {
   }
   Node at(std::size_t i) const { return {j.at(i), ptr + "/" + std::to_string(i)}; }
 
-  // An object with exactly these keys.
-  void object(std::initializer_list<std::string_view> keys) const {
+  // An object with exactly these keys, and any of the `optional` ones.
+  void object(std::initializer_list<std::string_view> keys, std::initializer_list<std::string_view> optional = {}) const {
     if (!j.is_object()) fail(ptr, "must be an object, not " + typeName(j));
     for (const auto& [k, v] : j.items()) {
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      if (std::find(keys.begin(), keys.end(), k) == keys.end() &&
+          std::find(optional.begin(), optional.end(), k) == optional.end()) {
         std::string list;
         for (auto a : keys) list += (list.empty() ? "" : ", ") + std::string(a);
+        for (auto a : optional) list += (list.empty() ? "" : ", ") + std::string(a);
         fail(ptr + "/" + segment(k), fmt::format("unknown key (allowed here: {})", list));
       }
     }
@@ -436,10 +438,9 @@ RowResult readRow(const Node& n, const BenchResult& b) {
 
 void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
-  // "sensing" is optional: files from before bench --sensing have none (exact).
-  const bool has_sensing = root.is_object() && root.contains("sensing");
-  if (has_sensing) n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum", "sensing"});
-  else n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"});
+  // "sensing" and "robot" are optional: files from before bench --sensing and --robot
+  // have none (exact, holonomic: as they ran).
+  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"}, {"sensing", "robot"});
   b.suite = n.at("suite").string();
   if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" && b.suite != "clutter-dynamic" &&
       b.suite != "rooms")
@@ -452,11 +453,17 @@ void readBench(const json& root, BenchResult& b) {
   b.shard_count = sh.at("count").int32(1, BenchLimits::kMaxRuns);
   b.shard_index = sh.at("index").int32(0, b.shard_count - 1);
   b.version = n.at("version").string();
-  b.sensing = "exact";  // files from before --sensing
-  if (has_sensing) {
+  b.sensing = "exact";
+  if (n.j.contains("sensing")) {
     b.sensing = n.at("sensing").string();
     if (b.sensing != "exact" && b.sensing != "noisy")
       fail("/sensing", fmt::format("must be \"exact\" or \"noisy\", not \"{}\"", printable(b.sensing, 60)));
+  }
+  if (n.j.contains("robot")) {
+    const std::string robot = n.at("robot").string();
+    if (robot == "holonomic") b.robot = RobotModel::kHolonomic;
+    else if (robot == "unicycle") b.robot = RobotModel::kUnicycle;
+    else fail("/robot", fmt::format("must be \"holonomic\" or \"unicycle\", not \"{}\"", printable(robot, 60)));
   }
   const Node ps = n.at("planners");
   if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
@@ -574,8 +581,9 @@ std::string benchToJson(const BenchResult& b, bool with_runs) {
   // After the older keys, so that those read as before.
   j["shard"] = {{"index", b.shard_index}, {"count", b.shard_count}};
   j["version"] = b.version;
-  // Only when not exact, so that an exact sweep's file is as before --sensing.
+  // Only when not the default, so that an exact holonomic sweep's file is as before.
   if (b.sensing != "exact") j["sensing"] = b.sensing;
+  if (b.robot == RobotModel::kUnicycle) j["robot"] = "unicycle";
   j[std::string(kChecksumKey)] = checksumOf(j);
   return j.dump();
 }
@@ -616,6 +624,10 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
     if (b.version != ref.version)
       return fmt::format("{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
                          printable(b.version, 60), of, printable(ref.version, 60));
+    if (b.robot != ref.robot)
+      return fmt::format("{}/robot: \"{}\" is another sweep{}\"{}\")", at,
+                         b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic", of,
+                         ref.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic");
     if (b.shard_count != ref.shard_count)
       return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count, name(0),
                          ref.shard_index, ref.shard_count);

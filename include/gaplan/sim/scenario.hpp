@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/sensing.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan/world/truth.hpp"
 
 namespace gaplan {
@@ -23,6 +25,14 @@ struct RobotSpec {
   double sensor_range = 15.0; // world units
   double goal_tolerance = -1; // world units; < 0: half a step
   GoalKnowledge goal_knowledge = GoalKnowledge::kPosition;
+  // The kinematic model (world/robot.hpp): holonomic, today's robot, by default.
+  RobotModel model = RobotModel::kHolonomic;
+  // rad at the start; NaN: towards the goal.
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  RobotLimits limits;  // infinite by default: no limit besides max_speed
+
+  // The heading at the start: `heading`, or towards the goal (0 when on it).
+  double startHeading() const;
 };
 
 struct PlannerSpec {

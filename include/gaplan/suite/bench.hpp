@@ -84,6 +84,7 @@ struct BenchResult {
   std::string version;  // of the gaplan that ran it: planner defaults depend on it
   // The sensing preset every scenario had (bench --sensing): "exact" or "noisy".
   std::string sensing = "exact";
+  RobotModel robot = RobotModel::kHolonomic;  // the robot of every run (bench --robot)
   std::vector<PlannerResult> planners;
 };
 

@@ -29,6 +29,9 @@ struct SuiteDef {
   // The noisy sensing preset's position noise in this suite, world units; < 0: 0.05
   // of the robot's step (table1's abstract units).
   double noisy_position_noise = -1.0;
+  // The limits `--robot unicycle` gives the suite's robot (a TurtleBot's in table1's
+  // units and in the crowds; a Jackal's in the static suites; BENCHMARKS.md).
+  RobotLimits unicycle;
 };
 
 // bench --sensing: the sensor every scenario of a sweep gets.
@@ -72,6 +75,13 @@ struct BenchOptions {
   ResourceBudget budget;
   // The sensor every scenario gets (applied after the suite makes it).
   SensingPreset sensing = SensingPreset::kExact;
+  // The robot of every scenario (benchScenario).
+  RobotModel robot = RobotModel::kHolonomic;
+};
+
+// The scenario the bench runs: the suite's, with the sweep's robot model (unicycle:
+// the suite's unicycle limits, starting towards the goal) and sensor.
+Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size_t row, int run);
 };
 
 // The most obstacles a bench row may have: on table1's 100 x 100 world one GA run
