@@ -26,7 +26,7 @@ double largestScale(double x, double lo, double hi) {
   return a <= b ? b : -1.0;
 }
 
-VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> path, const TrackerParams& params) {
+VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params) {
   const Vec2 p = pr.robot;
   const double dt = pr.time_step, step = pr.step();
   VelocityCommand want;
@@ -82,7 +82,7 @@ Vec2 stepTowards(Vec2 robot, std::span<const Vec2> path, double step) {
 
 Vec2 velocityFor(Vec2 d, double dt) { return {exactRate(d.x, dt), exactRate(d.y, dt)}; }
 
-VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const TrackerParams& params) {
+VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params) {
   if (pr.model == RobotModel::kUnicycle) return trackUnicycle(pr, path, params);
   VelocityCommand want;
   want.velocity = velocityFor(stepTowards(pr.robot, path, pr.step()), pr.time_step);

@@ -21,7 +21,7 @@
 
 namespace gaplan {
 
-struct TrackerParams {
+struct PursuitParams {
   // Distance of the lookahead point, in steps (max_speed x time_step), > 0: longer
   // cuts corners and smooths the turns, shorter follows the path closer. The GA's
   // contacts on table1 as a unicycle (seeds 4242 and 2026, 30 runs a row, all rows):
@@ -33,7 +33,7 @@ struct TrackerParams {
 
 // The command for the next cycle (allocates nothing; reads path[0..] only as far as
 // the lookahead point).
-VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const TrackerParams& params = {});
+VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params = {});
 
 // The holonomic move of one cycle towards path[1], at most `step` long (none when the
 // path has no finite path[1]): the move before velocity commands.

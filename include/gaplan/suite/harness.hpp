@@ -82,7 +82,6 @@ struct BenchOptions {
 // The scenario the bench runs: the suite's, with the sweep's robot model (unicycle:
 // the suite's unicycle limits, starting towards the goal) and sensor.
 Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size_t row, int run);
-};
 
 // The most obstacles a bench row may have: on table1's 100 x 100 world one GA run
 // takes 1.4 s at 10^4 obstacles and 51 s at 10^5 (and a bench has 30 runs a row).
