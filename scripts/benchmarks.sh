@@ -77,4 +77,11 @@ for r in holonomic unicycle; do
   $g bench --suite crowds --runs 30 --robot $r --planner $rp --jobs 2 --quiet --json "$out/robot-crowds-$r.json" \
     > "$out/robot-crowds-$r.txt"
 done
+for s in clutter clutter-dynamic rooms; do
+  for r in holonomic unicycle; do
+    $g bench --suite $s --runs 3 --seed 2026 --robot $r --planner ga,astar,vo,straight --jobs 2 --quiet \
+      --json "$out/robot-$s-$r.json" > "$out/robot-$s-$r.txt"
+  done
+done
+for f in "$out"/robot-*-holonomic*.json; do scripts/robot_table.py "$f" "${f/holonomic/unicycle}" > "${f%.json}-vs-unicycle.md"; done
 echo "wrote $out/"
