@@ -80,13 +80,12 @@ void GaPlanner::ensureBuffers() {
   // Cuts: at most one per cell of b and one per move of b.
   cuts_.reserve(2 * cap);
   order_.resize(params_.population);
+  sort_cost_.resize(params_.population);
   const std::size_t plane = static_cast<std::size_t>(s) * s;
-  stamp_.assign(plane, 0);
-  stamp_index_.assign(plane, 0);
-  diag_stamp_.assign(plane, 0);
-  diag_index_.assign(plane, 0);
-  diag_kind_.assign(plane, 0);
+  stamp_.assign(plane, CellStamp{});
+  diag_.assign(plane, DiagStamp{});
   stamp_id_ = 0;
+  scan_ = {};
 }
 
 Vec2 GaPlanner::clampToMap(Vec2 p) const {
@@ -116,9 +115,10 @@ void GaPlanner::curvePath(Cell end, Vec2 control, std::vector<Cell>& out) {
 int GaPlanner::nextStamp() {
   // Stamps instead of clearing S x S flags per path: a new id marks a new path.
   if (stamp_id_ == INT_MAX) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    std::fill(diag_stamp_.begin(), diag_stamp_.end(), 0);
+    std::fill(stamp_.begin(), stamp_.end(), CellStamp{});
+    std::fill(diag_.begin(), diag_.end(), DiagStamp{});
     stamp_id_ = 0;
+    scan_ = {};
   }
   return ++stamp_id_;
 }
@@ -129,16 +129,15 @@ void GaPlanner::removeLoops(std::vector<Cell>& path) {
   std::size_t w = 0;
   for (std::size_t r = 0; r < path.size(); ++r) {
     const Cell c = path[r];
-    const std::size_t idx = static_cast<std::size_t>(c.y) * s + c.x;
-    if (stamp_[idx] == id) {
+    CellStamp& st = stamp_[static_cast<std::size_t>(c.y) * s + c.x];
+    if (st.id == id) {
       // Back at a cell already on the path: cut the loop out.
-      const std::size_t keep = static_cast<std::size_t>(stamp_index_[idx]);
+      const std::size_t keep = static_cast<std::size_t>(st.index);
       for (std::size_t q = keep + 1; q < w; ++q)
-        stamp_[static_cast<std::size_t>(path[q].y) * s + path[q].x] = 0;
+        stamp_[static_cast<std::size_t>(path[q].y) * s + path[q].x].id = 0;
       w = keep + 1;
     } else {
-      stamp_[idx] = id;
-      stamp_index_[idx] = static_cast<int>(w);
+      st = {id, static_cast<int>(w)};
       path[w++] = c;
     }
   }
@@ -183,39 +182,49 @@ void GaPlanner::markPath(const std::vector<Cell>& a) {
   // Stamps a's cells (with their index) and its diagonal moves (with their block's
   // diagonal), so that each partner is checked in one pass over its own cells.
   marked_ = nextStamp();
+  scan_.b = nullptr;
   const int id = marked_;
   const int s = map_.size();
   const std::size_t la = a.size();
   for (std::size_t k = 1; k < la; ++k) {  // the shared start is never a cut
-    const std::size_t idx = static_cast<std::size_t>(a[k].y) * s + a[k].x;
-    if (stamp_[idx] != id) {
-      stamp_[idx] = id;
-      stamp_index_[idx] = static_cast<int>(k);
-    }
+    CellStamp& st = stamp_[static_cast<std::size_t>(a[k].y) * s + a[k].x];
+    if (st.id != id) st = {id, static_cast<int>(k)};
   }
   for (std::size_t k = 0; k + 1 < la; ++k) {
     const Cell u = a[k], v = a[k + 1];
     if (u.x == v.x || u.y == v.y) continue;
     const std::size_t blk = static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x);
-    diag_stamp_[blk] = id;
-    diag_index_[blk] = static_cast<int>(k);
-    diag_kind_[blk] = static_cast<signed char>((v.x - u.x) == (v.y - u.y) ? 1 : -1);
+    diag_[blk] = {id, static_cast<int>(k), (v.x - u.x) == (v.y - u.y) ? 1 : -1};
   }
 }
 
 bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, bool first_only) {
-  cuts_.clear();
   const std::size_t la = a.size(), lb = b.size();
-  if (la < 2 || lb < 2) return false;
-  // The shared prefix (p cells) and suffix (q cells): cutting at index i == j < p gives
-  // back the parents (a[0..i] == b[0..j]); so does cutting where the remainders agree
-  // (la - i == lb - j and i >= la - q). Every other cut gives two new paths.
-  std::size_t p = 0;
-  while (p < la && p < lb && a[p] == b[p]) ++p;
-  if (p == la && p == lb) return false;  // the same path
-  std::size_t q = 0;
-  while (q < la && q < lb && a[la - 1 - q] == b[lb - 1 - q]) ++q;
   const int id = marked_;
+  std::size_t j0 = 0, p = 0, q = 0;
+  bool skip_cell = false;  // the cell check at j0 is done
+  if (!first_only && scan_.b == &b && scan_.a == &a && scan_.id == id) {
+    // The partner select() just found with first_only: every cut before the one found
+    // was refused and that one is in cuts_, so the full scan goes on after it.
+    j0 = scan_.j;
+    p = scan_.p;
+    q = scan_.q;
+    skip_cell = true;
+    if (scan_.diagonal_done) {
+      ++j0;
+      skip_cell = false;
+    }
+  } else {
+    cuts_.clear();
+    if (la < 2 || lb < 2) return false;
+    // The shared prefix (p cells) and suffix (q cells): cutting at index i == j < p gives
+    // back the parents (a[0..i] == b[0..j]); so does cutting where the remainders agree
+    // (la - i == lb - j and i >= la - q). Every other cut gives two new paths.
+    while (p < la && p < lb && a[p] == b[p]) ++p;
+    if (p == la && p == lb) return false;  // the same path
+    while (q < la && q < lb && a[la - 1 - q] == b[lb - 1 - q]) ++q;
+  }
+  scan_.b = nullptr;
   const int s = map_.size();
   const std::size_t cap = maxLength();
   auto consider = [&](std::size_t i, std::size_t j) {
@@ -226,21 +235,25 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
     cuts_.push_back({static_cast<int>(i), static_cast<int>(j)});
     return true;
   };
-  for (std::size_t j = 0; j < lb; ++j) {
+  auto found = [&](std::size_t j, bool diagonal) {
+    scan_ = {&a, &b, id, j, p, q, diagonal};
+    return true;
+  };
+  for (std::size_t j = j0; j < lb; ++j) {
     const Cell u = b[j];
-    if (j >= 1) {
-      const std::size_t idx = static_cast<std::size_t>(u.y) * s + u.x;
-      if (stamp_[idx] == id && consider(static_cast<std::size_t>(stamp_index_[idx]), j) && first_only) return true;
+    if (j >= 1 && !skip_cell) {
+      const CellStamp st = stamp_[static_cast<std::size_t>(u.y) * s + u.x];
+      if (st.id == id && consider(static_cast<std::size_t>(st.index), j) && first_only) return found(j, false);
     }
+    skip_cell = false;
     if (j + 1 < lb) {
       const Cell v = b[j + 1];
       if (u.x == v.x || u.y == v.y) continue;
-      const std::size_t blk = static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x);
+      const DiagStamp& d = diag_[static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x)];
       const int kind = (v.x - u.x) == (v.y - u.y) ? 1 : -1;
       // The same diagonal shares both cells (a cell cut); the other one crosses it.
-      if (diag_stamp_[blk] == id && diag_kind_[blk] == -kind &&
-          consider(static_cast<std::size_t>(diag_index_[blk]), j) && first_only)
-        return true;
+      if (d.id == id && d.kind == -kind && consider(static_cast<std::size_t>(d.index), j) && first_only)
+        return found(j, true);
     }
   }
   return !cuts_.empty();
@@ -454,9 +467,10 @@ GaPlanner::Step GaPlanner::select(int it) {
   const int n = params_.population;
   Step step;
   auto available = [&](const Individual& ind) { return !ind.used && ind.taboo_until <= it; };
-  auto before = [&](int x, int y) {
-    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
-  };
+  // The costs side by side: the sort and the search for the worst read them often.
+  for (int i = 0; i < n; ++i) sort_cost_[i] = pop_[i].cost;
+  const double* cost = sort_cost_.data();
+  auto before = [&](int x, int y) { return cost[x] < cost[y] || (cost[x] == cost[y] && x < y); };
   // Each selection changes at most three paths, so the order is nearly sorted:
   // insertion sort restores it in about linear time.
   for (int i = 1; i < n; ++i) {

@@ -123,11 +123,28 @@ class GaPlanner final : public Planner {
   std::vector<Cut> cuts_;
   // Per cell: the stamp of the last marked path through it and its index there; per
   // 2 x 2 block (by its low corner), the same for a diagonal move across it, and which
-  // diagonal (+1: low-left to high-right, -1: the other).
-  std::vector<int> stamp_, stamp_index_, diag_stamp_, diag_index_;
-  std::vector<signed char> diag_kind_;
+  // diagonal (+1: low-left to high-right, -1: the other). Stamp and index side by side:
+  // every check reads both, so one load of a pair instead of two arrays.
+  struct CellStamp {
+    int id = 0, index = 0;
+  };
+  struct DiagStamp {
+    int id = 0, index = 0, kind = 0;
+  };
+  std::vector<CellStamp> stamp_;
+  std::vector<DiagStamp> diag_;
   int stamp_id_ = 0;
   int marked_ = 0;  // the stamp of the path markPath marked last
+  // Where findCuts(first_only) stopped on the partner it found, so the
+  // full scan of that partner goes on from there instead of starting again.
+  struct CutScan {
+    const std::vector<Cell>* a = nullptr;
+    const std::vector<Cell>* b = nullptr;  // nullptr: no scan to go on with
+    int id = 0;                            // the stamp a was marked with
+    std::size_t j = 0, p = 0, q = 0;       // where it stopped; the shared prefix and suffix
+    bool diagonal_done = false;            // the cut found was the move's, not the cell's
+  } scan_;
+  std::vector<double> sort_cost_;  // pop_[i].cost, dense, for the insertion sort
   int generations_run_ = 0;
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
