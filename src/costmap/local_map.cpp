@@ -80,7 +80,9 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
       base_[static_cast<std::size_t>(y) * size_ + x] = c;
       float e = 0.0f;
       if (knows_goal) {
-        e = static_cast<float>(params.border_weight * distance(w, goal_) / res_);
+        // The interior's are computed when read (endCost).
+        if (x == 0 || y == 0 || x == size_ - 1 || y == size_ - 1)
+          e = static_cast<float>(params.border_weight * distance(w, goal_) / res_);
       } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
         // Only the direction is known: reward progress along it, measured as the distance
         // to a stand-in goal twice the map's reach ahead (not the real distance, which is
@@ -96,6 +98,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
     }
   }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
+  end_full_ = !knows_goal;
 
   if (field && field->built()) applyStatic(*field, knows_goal && field->hasGoal());
   else {
@@ -134,8 +137,12 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
 void LocalMap::applyStatic(const StaticField& field, bool nav) {
   const std::size_t plane = static_cast<std::size_t>(size_) * size_;
   static_.assign(plane, 0);
-  if (nav) nav_.resize(plane);
-  else nav_.clear();
+  if (nav) {
+    nav_.resize(plane);
+    end_full_ = true;  // the way round, written for every cell below
+  } else {
+    nav_.clear();
+  }
   const double r = robot_radius_;
   const double lethal = r + p_.inflation * res_;
   const double soft = p_.static_inflation * res_;
@@ -197,6 +204,19 @@ bool LocalMap::descentPath(std::vector<Cell>& out) const {
     out.push_back(c);
   }
   return out.size() >= 2;
+}
+
+float LocalMap::straightEndCost(Cell c) const {
+  return static_cast<float>(p_.border_weight * distance(toWorld(c), goal_) / res_);
+}
+
+void LocalMap::fillEndCosts() {
+  for (int y = 1; y + 1 < size_; ++y)
+    for (int x = 1; x + 1 < size_; ++x) {
+      const Cell c{x, y};
+      if (!(goal_cell_ && c == *goal_cell_)) end_[static_cast<std::size_t>(y) * size_ + x] = straightEndCost(c);
+    }
+  end_full_ = true;
 }
 
 int LocalMap::borderCount() const {

@@ -421,5 +421,32 @@ TEST(LocalMapDiscs, EqualABruteForceStampOfEveryDisc) {
   EXPECT_GT(inside, 300);  // the discs do cover cells (measured: 395)
 }
 
+TEST(LocalMapEnds, EveryCellsEndCostIsTheStraightLineToTheGoal) {
+  // The map stores the border's and the goal cell's and computes the interior's when read:
+  // every cell must still read border_weight x its distance to the goal in cells (bit for
+  // bit, as a float), the goal cell 0, before and after a cell is overridden.
+  const PlanningProblem pr = open({60, 53});  // on the map: cell (25, 18)
+  CostMapParams cp;
+  LocalMap m;
+  m.build(pr, cp);
+  ASSERT_TRUE(m.goalCell());
+  const Vec2 origin = pr.robot - Vec2{15.0, 15.0};
+  auto straight = [&](Cell c) {
+    return static_cast<float>(cp.border_weight * distance(origin + Vec2{double(c.x), double(c.y)}, pr.goal.position));
+  };
+  auto checkAll = [&](Cell skip) {
+    for (int y = 0; y < m.size(); ++y)
+      for (int x = 0; x < m.size(); ++x) {
+        const Cell c{x, y};
+        if (c == skip) continue;
+        ASSERT_EQ(m.endCost(c), c == *m.goalCell() ? 0.0f : straight(c)) << x << "," << y;
+      }
+  };
+  checkAll({-1, -1});
+  m.setEndCost({7, 9}, 5.0f);
+  EXPECT_EQ(m.endCost({7, 9}), 5.0f);
+  checkAll({7, 9});
+}
+
 }  // namespace
 }  // namespace gaplan

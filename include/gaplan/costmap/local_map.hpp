@@ -67,7 +67,11 @@ class LocalMap {
     return cost_[(static_cast<std::size_t>(layer) * size_ + c.y) * size_ + c.x];
   }
   // The border penalty of a path that ends in c.
-  float endCost(Cell c) const { return end_[static_cast<std::size_t>(c.y) * size_ + c.x]; }
+  float endCost(Cell c) const {
+    if (end_full_ || c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1 || (goal_cell_ && c == *goal_cell_))
+      return end_[static_cast<std::size_t>(c.y) * size_ + c.x];
+    return straightEndCost(c);
+  }
   // The goal's cell when it lies on the map: a path that reaches it ends there.
   std::optional<Cell> goalCell() const { return goal_cell_; }
   Vec2 goal() const { return goal_; }
@@ -75,7 +79,10 @@ class LocalMap {
   Cell bestEnd() const { return best_end_; }
   // Overrides the border penalty of c (planner-side goal models, e.g. exploring without
   // a known goal). Call updateBestEnd() after the last change so bestEnd() agrees.
-  void setEndCost(Cell c, float e) { end_[static_cast<std::size_t>(c.y) * size_ + c.x] = e; }
+  void setEndCost(Cell c, float e) {
+    if (!end_full_) fillEndCosts();
+    end_[static_cast<std::size_t>(c.y) * size_ + c.x] = e;
+  }
   void updateBestEnd();
 
   // Layer l is filled within this Chebyshev distance of the centre.
@@ -99,6 +106,9 @@ class LocalMap {
 
  private:
   void addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth);
+  // The straight-line border penalty of c, as build() writes it on the border.
+  float straightEndCost(Cell c) const;
+  void fillEndCosts();
   void applyStatic(const StaticField& field, bool nav);
 
   CostMapParams p_;
@@ -111,6 +121,10 @@ class LocalMap {
   std::vector<float> base_;  // layer-independent: walls and Path(p)
   std::vector<float> cost_;  // layers x S x S
   std::vector<float> end_;   // S x S, meaningful on the border and the goal cell
+  // Whether end_ holds every cell. With the goal's position and no way round it holds
+  // the map's border and the goal cell: the straight line's hypot for each of the other
+  // S^2 - 4 S cells was 7.6 % of a GA cycle's instructions, and paths end on the border.
+  bool end_full_ = true;
   std::vector<int> window_;  // per layer: the half-width around the centre that is filled
   std::vector<std::uint8_t> static_;  // S x S with a field: 1 where static geometry is lethal
   std::vector<float> nav_;            // S x S with a field and a goal: the way round, cells
