@@ -63,4 +63,21 @@ for s in clutter-dynamic rooms; do
     > "$out/$s-31337.txt"
   scripts/contact_free.py "$out/$s-31337.json" > "$out/$s-31337-contact-free.txt"
 done
+# Sensing (issue 11): the noisy preset on the crowds and on table1 (tuned on seed 1, checked
+# on 4242), exact-sensing crowds (the tracker replaces the last-sighting difference), and
+# the tracker's velocity error on the ETH/UCY tracks.
+sp=ga,astar,dwa,vo,straight
+$g bench --suite crowds --runs 30 --planner $sp --jobs 2 --quiet --json "$out/sensing-crowds-exact.json" \
+  > "$out/sensing-crowds-exact.txt"
+for s in 1 4242; do
+  $g bench --suite crowds --runs 30 --seed $s --planner $sp --jobs 2 --quiet --sensing noisy \
+    --json "$out/sensing-crowds-noisy-seed$s.json" > "$out/sensing-crowds-noisy-seed$s.txt"
+  $g bench --suite table1 --runs 30 --seed $s --rows 200 --planner $sp --jobs 2 --quiet --sensing noisy \
+    --json "$out/sensing-table1-noisy-seed$s.json" > "$out/sensing-table1-noisy-seed$s.txt"
+done
+for f in sensing-crowds-exact sensing-crowds-noisy-seed1 sensing-crowds-noisy-seed4242 sensing-table1-noisy-seed1 \
+  sensing-table1-noisy-seed4242; do
+  scripts/contact_totals.py "$out/$f.json" > "$out/$f-totals.txt"
+done
+$g tracker-error > "$out/tracker-error.txt"
 echo "wrote $out/"

@@ -77,11 +77,13 @@ Scenario oneMover() {
   Scenario s = table1Scenario(0, 1, 0);
   s.world.walls = Walls::kOpen;
   s.planner.name = "straight";
-  s.max_steps = 30;
+  s.max_steps = 40;
   Obstacle o;
   o.id = 7;
   o.radius = 1.0;
-  o.position = {30.0, 45.0};
+  // Ahead of the robot (x = 5.5 + k at step k): within sensor range plus radius (16)
+  // from step 15 to step 38.
+  o.position = {40.0, 48.0};
   o.velocity = {-0.3, 0.2};
   s.obstacles.push_back(o);
   return s;
@@ -92,18 +94,21 @@ TEST(Sensing, LateGivenDetectionsArePredictedToNow) {
   s.sensing = SensingSpec{};
   s.sensing->latency = 3;
   const auto steps = seen(s);
-  ASSERT_GE(steps.size(), 10u);
+  ASSERT_GE(steps.size(), 36u);
+  int visible = 0;
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    if (k < 3) {
-      EXPECT_TRUE(steps[k].empty()) << k;  // nothing has arrived yet
-      continue;
-    }
+    if (steps[k].empty()) continue;
     ASSERT_EQ(steps[k].size(), 1u) << k;
+    ++visible;
+    // Detected 3 steps back (when it was in range of where the robot was then).
+    const Vec2 then = s.obstacles[0].position + s.obstacles[0].velocity * double(k - 3);
+    EXPECT_LE(distance(then, Vec2{5.5 + double(k) - 3.0, 50.0}), 16.0) << k;
     const Vec2 truth = s.obstacles[0].position + s.obstacles[0].velocity * double(k);
     EXPECT_NEAR(steps[k][0].position.x, truth.x, 1e-12);
     EXPECT_NEAR(steps[k][0].position.y, truth.y, 1e-12);
     EXPECT_EQ(steps[k][0].velocity, s.obstacles[0].velocity);
   }
+  EXPECT_GE(visible, 15);
 }
 
 TEST(Sensing, EstimatedVelocitiesConvergeAndLateOnesArePredicted) {
@@ -112,10 +117,10 @@ TEST(Sensing, EstimatedVelocitiesConvergeAndLateOnesArePredicted) {
   s.sensing->latency = 2;
   s.sensing->velocity = VelocitySource::kEstimated;
   const auto steps = seen(s);
-  ASSERT_GE(steps.size(), 25u);
-  const auto& o = steps[24];
+  ASSERT_GE(steps.size(), 36u);
+  const auto& o = steps[35];  // detected since about step 17
   ASSERT_EQ(o.size(), 1u);
-  const Vec2 truth = s.obstacles[0].position + s.obstacles[0].velocity * 24.0;
+  const Vec2 truth = s.obstacles[0].position + s.obstacles[0].velocity * 35.0;
   EXPECT_NEAR(o[0].velocity.x, -0.3, 1e-3);
   EXPECT_NEAR(o[0].velocity.y, 0.2, 1e-3);
   EXPECT_NEAR(o[0].position.x, truth.x, 1e-3);
@@ -152,13 +157,17 @@ TEST(Sensing, NoisyRunsRepeatPerSeedAndContactsAreTheTruths) {
 
 TEST(Sensing, PedestrianTracksAreEstimatedWithoutSensing) {
   Scenario s = oneMover();
-  s.obstacles[0].track = {{0.0, {30.0, 45.0}}, {100.0, {0.0, 65.0}}};  // -0.3, 0.2 per s
+  s.obstacles[0].track = {{0.0, {40.0, 48.0}}, {100.0, {10.0, 68.0}}};  // -0.3, 0.2 per s
   const auto steps = seen(s);
-  ASSERT_GE(steps.size(), 25u);
-  EXPECT_EQ(steps[0][0].velocity, (Vec2{}));  // born at rest, as the last-sighting difference was
-  EXPECT_NEAR(steps[24][0].velocity.x, -0.3, 1e-6);
-  EXPECT_NEAR(steps[24][0].velocity.y, 0.2, 1e-6);
-  EXPECT_GT(steps[24][0].covariance.vv, 0.0);
+  ASSERT_GE(steps.size(), 36u);
+  std::size_t first = 0;
+  while (first < steps.size() && steps[first].empty()) ++first;
+  ASSERT_LT(first, 20u);
+  EXPECT_EQ(steps[first][0].velocity, (Vec2{}));  // born at rest, as the last-sighting difference was
+  ASSERT_EQ(steps[35].size(), 1u);
+  EXPECT_NEAR(steps[35][0].velocity.x, -0.3, 1e-6);
+  EXPECT_NEAR(steps[35][0].velocity.y, 0.2, 1e-6);
+  EXPECT_GT(steps[35][0].covariance.vv, 0.0);
 }
 
 }  // namespace
