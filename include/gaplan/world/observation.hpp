@@ -36,7 +36,7 @@ struct ObservedObstacle {
   // The uncertainty of position and velocity: zero with exact sensing, the position
   // noise with "given" velocities, the tracker's covariance when estimated
   // (sensing, world/sensing.hpp; pedestrian tracks always).
-  AxisCovariance covariance;
+  AxisCovariance covariance{};
 };
 
 enum class GoalKnowledge {
