@@ -27,7 +27,7 @@
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/planning/problem_check.hpp"
 #include "gaplan/planning/safety.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 #include "gaplan/ga/exploration.hpp"
 #include "gaplan/ga/ga_params.hpp"
 #include "gaplan/ga/ga_planner.hpp"

@@ -1,6 +1,6 @@
 #include "gaplan/baselines/astar.hpp"
 
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 #include <algorithm>
 #include <cmath>

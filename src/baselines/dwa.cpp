@@ -7,7 +7,7 @@
 
 #include "gaplan/baselines/time_to_contact.hpp"
 #include "gaplan/geometry/sweep.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 namespace gaplan {
 

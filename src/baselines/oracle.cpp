@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "gaplan/geometry/sweep.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 #include "gaplan/world/contact.hpp"
 
 namespace gaplan {

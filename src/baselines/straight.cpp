@@ -1,6 +1,6 @@
 #include "gaplan/baselines/straight.hpp"
 
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 namespace gaplan {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "gaplan/baselines/time_to_contact.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 namespace gaplan {
 

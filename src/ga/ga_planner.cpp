@@ -9,7 +9,7 @@
 
 #include "gaplan/geometry/bezier.hpp"
 #include "gaplan/planning/safety.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 namespace gaplan {
 

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 #include "gaplan/world/contact.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 #include "gaplan/world/tracker.hpp"

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "gaplan/io/scenario_io.hpp"
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 #include "gaplan/registry/registry.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
@@ -136,13 +136,15 @@ TEST(RobotModel, HolonomicDefaultMovesAsBeforeCommands) {
   EXPECT_EQ(r.steps, 93);
   EXPECT_EQ(r.path_length, 89.71747962780786);
   EXPECT_EQ(r.min_clearance, 0.2785321745453504);
+  // Its obstacle is a track, whose velocity the Kalman tracker estimates since the
+  // sensing commit: recorded there (a2e224e, before velocity commands, gaplan run --json).
   const Scenario c = crowdLike(0, RobotModel::kHolonomic);
   MadePlanner mc = makePlanner("ga", {}, c);
   const RunResult rc = simulate(c, *mc.planner);
   EXPECT_EQ(rc.steps, 28);
-  EXPECT_EQ(rc.path_length, 16.5);
-  EXPECT_EQ(rc.min_clearance, 0.04477034030403659);
-  EXPECT_EQ(rc.final_position, (Vec2{17.977080466674913, 9.998684088571064}));
+  EXPECT_EQ(rc.path_length, 16.800000000000004);
+  EXPECT_EQ(rc.min_clearance, 0.3029481356268947);
+  EXPECT_EQ(rc.final_position, (Vec2{17.99765489895445, 9.99988229177642}));
 }
 
 }  // namespace

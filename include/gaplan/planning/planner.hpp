@@ -31,7 +31,7 @@ struct Plan {
   std::vector<Vec2> path;
   // What the robot is to do over the next cycle (world/robot.hpp): the simulator
   // executes it, clamped to the robot's limits. Planners that plan paths set it with
-  // the shared tracker (planning/tracker.hpp); a plan without one is tracked by the
+  // the shared tracker (planning/pursuit.hpp); a plan without one is tracked by the
   // simulator (for a holonomic robot without acceleration limit: towards path[1], at
   // most one step, as before commands).
   std::optional<VelocityCommand> command;

@@ -1,5 +1,5 @@
 #pragma once
-// The shared path tracker: turns a plan's path (where the robot means to be after
+// The shared path tracker (pure pursuit): turns a plan's path (where the robot means to be after
 // each cycle) into the velocity command of the next cycle, within the robot's limits
 // (world/robot.hpp). ga, vo, astar, straight and the oracle plan paths and drive them
 // with it; dwa chooses its command itself.

@@ -1,4 +1,4 @@
-#include "gaplan/planning/tracker.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 #include <algorithm>
 #include <cmath>
