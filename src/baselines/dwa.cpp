@@ -166,7 +166,7 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
   const bool statics = pr.statics && !pr.statics->empty();
   const double r = pr.robot_radius;
   // Chords: at least two a cycle, at most 64 over the horizon.
-  const int chords = std::clamp(2 * static_cast<int>(std::ceil(H / dt - 1e-9)), 4, 64);
+  const int chords = static_cast<int>(std::clamp(2.0 * std::ceil(H / dt - 1e-9), 4.0, 64.0));
   const double ds = H / chords;
   rollout_.resize(static_cast<std::size_t>(chords) + 1);
   const RobotPose start{pr.robot, pr.heading};
@@ -217,7 +217,7 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
     }
   };
   const int nv = params_.speeds, nw = params_.headings;
-  for (int i = nv; i >= 0 && !deadline.passed(); --i) {  // the fastest ring first
+  for (int i = nv; i >= 0 && (i == nv || !deadline.passed()); --i) {  // the fastest ring first; it always runs
     const double v = std::min(v_lo + (v_hi - v_lo) * i / nv, std::max(v_lo, arrive));
     for (int j = 0; j < nw; ++j) score(v, nw > 1 ? w_lo + (w_hi - w_lo) * j / (nw - 1) : 0.5 * (w_lo + w_hi));
   }

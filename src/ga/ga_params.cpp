@@ -48,6 +48,10 @@ const ParamTable<GaParams> kTable{
   boolParam<G>("safety_filter", [](G& p) -> bool& { return p.safety_filter; },
                "check the executed first step exactly (swept against the visible obstacles' prediction) and "
                "replace it by the nearest admissible step when it would touch one"),
+  numberParam<G>("safety_sigmas", [](G& p) -> double& { return p.safety_sigmas; }, 0, 100, "sigmas",
+                 "sigmas of an uncertain obstacle's predicted position (sensing, tracks) the safety filter adds, at most a step"),
+  numberParam<G>("command_sigmas", [](G& p) -> double& { return p.command_sigmas; }, 0, 100, "sigmas",
+                 "the same in the check of the velocity command (unicycle, acceleration limits)"),
   numberParam<G>("safety_margin", [](G& p) -> double& { return p.safety_margin; }, 0, 10, "steps",
                  "clearance the safety filter demands"),
   // The local map (CostMapParams, GaParams::map).

@@ -689,7 +689,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24}, out.path);
+  if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, out.path);
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());
   previous_delay_ = b.delay;
@@ -698,7 +698,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // A robot that cannot stop or turn at once: the command itself (its cycle and the stop
   // after it) is checked, as the first step is above.
   if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
-    out.command = shieldCommand(problem, {params_.safety_margin, 24}, *out.command);
+    out.command = shieldCommand(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, *out.command);
   return true;
 }
 

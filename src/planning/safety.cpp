@@ -11,60 +11,65 @@
 namespace gaplan {
 namespace {
 
-// An uncertain estimate (sensing, tracks: ObservedObstacle::covariance) counts this many
-// standard deviations of its position at the step's end larger, at most one step: the
-// filter keeps the executed step clear of where the obstacle may well be, not only of
-// where it is expected. Exact sensing has no covariance, so nothing changes there.
-constexpr double kUncertaintySigmas = 2.0;
+// The gap between the robot's disc and the static geometry over the straight move
+// from -> to, looked at up to `limit`. Static geometry does not move: a robot that
+// already touches it or is within `need` of it (a disc pushed it there) is judged by the
+// move's second half, or every move, out of it too, would be as bad as staying and it
+// would never leave (the first half is where it is now; the second still keeps it from
+// passing through a wall thinner than a step).
+double staticGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double limit, double need) {
+  const double r = pr.robot_radius;
+  const double here = pr.statics->distance(from, r + need + 1.0);
+  if (here < r + need || (r == 0 && here == 0)) return pr.statics->segmentDistance(0.5 * (from + to), to, limit);
+  return pr.statics->segmentDistance(from, to, limit);
+}
 
-// Smallest gap to any visible obstacle over the move (negative: overlap).
-double stepClearance(const PlanningProblem& pr, Vec2 to) {
+// Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
+// step) over the move (negative: overlap).
+double stepClearance(const PlanningProblem& pr, Vec2 to, double sigmas, double need) {
   double best = std::numeric_limits<double>::infinity();
   const double most = pr.step();
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position - pr.robot;
     const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
-    const double grow = std::min(most, kUncertaintySigmas * predictedSigma(o.covariance, pr.time_step));
+    const double grow = std::min(most, sigmas * predictedSigma(o.covariance, pr.time_step));
     best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius - grow);
   }
-  // Static geometry and the boundary do not move: a robot that already touches them
-  // (a disc pushed it there) is judged by where the move ends, or every move, out of
-  // contact too, would be as bad as staying and it would never leave.
   const double r = pr.robot_radius;
   if (r > 0) {
-    // The world's boundary: a disc that touches it is in contact (sim/simulator.cpp).
+    // The world's boundary (a disc that touches it is in contact: sim/simulator.cpp), a
+    // straight wall: the gap is smallest at an end; one already within `need` is judged
+    // by the end, as static geometry is (staticGap).
     const double start = pr.bounds.inset(pr.robot), end = pr.bounds.inset(to);
-    best = std::min(best, (start <= r ? end : std::min(start, end)) - r);
+    best = std::min(best, (start < r + need ? end : std::min(start, end)) - r);
   }
   if (pr.statics && !pr.statics->empty()) {
     // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-    const double here = pr.statics->distance(pr.robot, r + 1.0);
-    const bool touching = here < r || (r == 0 && here == 0);
-    const double gap = touching ? pr.statics->distance(to, limit) : pr.statics->segmentDistance(pr.robot, to, limit);
-    best = std::min(best, gap - r);
+    best = std::min(best, staticGap(pr, pr.robot, to, limit, need) - r);
   }
   return best;
 }
 
 }  // namespace
 
-bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin) {
-  return stepClearance(pr, to) > margin * pr.step();
+bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas) {
+  return stepClearance(pr, to, sigmas, margin * pr.step()) > margin * pr.step();
 }
 
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {
   if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0)) return false;
   const Vec2 planned = path[1];
-  if (stepIsSafe(pr, planned, params.margin)) return false;
+  if (stepIsSafe(pr, planned, params.margin, params.uncertainty_sigmas)) return false;
   const double step = pr.step();
   Vec2 best = pr.robot;
   double best_dist = std::numeric_limits<double>::infinity();
   Vec2 fallback = pr.robot;
-  double fallback_clear = stepClearance(pr, pr.robot);
+  const double need = params.margin * pr.step();
+  double fallback_clear = stepClearance(pr, pr.robot, params.uncertainty_sigmas, need);
   auto consider = [&](Vec2 to) {
     if (!pr.bounds.contains(to)) return;
-    const double clear = stepClearance(pr, to);
+    const double clear = stepClearance(pr, to, params.uncertainty_sigmas, need);
     if (clear > params.margin * step) {
       const double d = distance(to, planned);
       if (d < best_dist) {
@@ -92,7 +97,7 @@ namespace {
 
 // Smallest gap to any visible obstacle (at its observed velocity) and to the static
 // geometry over the command's cycle and the stop after it.
-double commandClearance(const PlanningProblem& pr, const VelocityCommand& c) {
+double commandClearance(const PlanningProblem& pr, const VelocityCommand& c, double sigmas, double need) {
   constexpr int kPieces = 4;  // chords over the cycle and over the stop
   const double dt = pr.time_step, r = pr.robot_radius;
   const RobotPose start{pr.robot, pr.heading};
@@ -123,12 +128,16 @@ double commandClearance(const PlanningProblem& pr, const VelocityCommand& c) {
     const Vec2 p = at(t);
     for (const auto& o : pr.obstacles) {
       const Vec2 d0 = o.position + o.velocity * t_prev - prev, d1 = o.position + o.velocity * t - p;
-      best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r);
+      // Grown by the uncertainty at the piece's end, as stepClearance grows it.
+      const double grow = std::min(pr.step(), sigmas * predictedSigma(o.covariance, t));
+      best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r - grow);
     }
     if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
     if (pr.statics && !pr.statics->empty()) {
       const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-      best = std::min(best, pr.statics->segmentDistance(prev, p, limit) - r);
+      // The first piece starts where the robot is: staticGap's escape rule.
+      const double gap = k == 1 ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
+      best = std::min(best, gap - r);
     }
     prev = p;
     t_prev = t;
@@ -143,12 +152,12 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
   if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
-  if (commandClearance(pr, c0) > need) return c0;
+  if (commandClearance(pr, c0, params.command_sigmas, need) > need) return c0;
   VelocityCommand best_ok = c0, fallback = c0;
   double best_d = std::numeric_limits<double>::infinity(), fallback_clear = -std::numeric_limits<double>::infinity();
   auto consider = [&](const VelocityCommand& want) {
     const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
-    const double clear = commandClearance(pr, c);
+    const double clear = commandClearance(pr, c, params.command_sigmas, need);
     if (clear > need) {
       // Nearest in the robot's own units: speed over max_speed, turn over the window.
       const double d = pr.model == RobotModel::kUnicycle

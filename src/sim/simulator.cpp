@@ -393,7 +393,8 @@ TrackerParams trackerParamsOf(const Scenario& s) {
   TrackerParams p;
   const double step = s.step();
   p.measurement_sigma = std::max(s.sensing ? s.sensing->position_noise : 0.0, kTrackerNoiseFloor * step);
-  p.accel_sigma = kTrackerAccel * step / (s.time_step * s.time_step);
+  // Capped so that its square (the process noise) stays a finite double whatever the step.
+  p.accel_sigma = std::min(kTrackerAccel * step / (s.time_step * s.time_step), 1e150);
   p.birth_speed_sigma = s.robot.max_speed;
   p.max_coast = kTrackerCoast;
   return p;

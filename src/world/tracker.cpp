@@ -1,6 +1,7 @@
 #include "gaplan/world/tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gaplan {
 
@@ -36,6 +37,10 @@ void KalmanTrack::update(Vec2 z, const TrackerParams& p) {
   c_.pp = (1.0 - kp) * c.pp;
   c_.pv = (1.0 - kp) * c.pv;
   c_.vv = c.vv - kv * c.pv;
+  // A state that overflowed (a process noise near the double's range over a long
+  // coast) says nothing: the track starts again from the detection.
+  if (!isFinite(p_) || !isFinite(v_) || !std::isfinite(c_.pp) || !std::isfinite(c_.pv) || !std::isfinite(c_.vv))
+    start(t_, z, p);
 }
 
 void Tracker::reset(std::size_t slots, const TrackerParams& params) {

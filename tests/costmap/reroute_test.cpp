@@ -7,6 +7,7 @@
 
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/safety.hpp"
+#include "gaplan/world/robot.hpp"
 
 namespace gaplan {
 namespace {
@@ -115,6 +116,65 @@ TEST(SafetyFilter, ARobotTouchingAWallMayLeaveIt) {
   EXPECT_EQ(away[1], (Vec2{4.3, 5.0}));
   // A step deeper into the wall is refused.
   EXPECT_FALSE(stepIsSafe(pr, {4.8, 5.0}, 0.05));
+}
+
+TEST(SafetyFilter, ARobotWithinTheMarginOfTheBoundaryMayLeaveIt) {
+  // No contact yet: 0.02 from the world's edge, under the margin (0.05 of a step). Every
+  // move's swept gap starts at 0.02, so before the rule each was as bad as staying.
+  PlanningProblem pr;
+  pr.robot = {5.0, 0.52};
+  pr.robot_radius = 0.5;
+  pr.bounds = {{0, 0}, {10, 10}};
+  std::vector<Vec2> path{pr.robot, {6.0, 0.52}};  // along the edge
+  ASSERT_TRUE(shieldFirstStep(pr, SafetyParams{}, path));
+  EXPECT_GT(path[1].y, 0.52 + 0.05);  // away from it by more than the margin
+  EXPECT_LE(distance(pr.robot, path[1]), pr.step() + 1e-12);
+}
+
+TEST(SafetyFilter, AUnicycleWithinTheMarginOfAWallTurnsAwayFromIt) {
+  // A wall y >= 5.52 beside a unicycle of radius 0.5 at (5, 5) facing +x, at rest:
+  // 0.02 from it. The command that keeps the gap (straight on) is refused; the one
+  // chosen ends farther from the wall than the robot starts (before the rule every
+  // command tied and the first candidate, the slowest with the hardest turn, was taken).
+  StaticMap m;
+  m.polygons.push_back({{{0, 5.52}, {10, 5.52}, {10, 10}, {0, 10}}});
+  PlanningProblem pr;
+  pr.robot = {5.0, 5.0};
+  pr.robot_radius = 0.5;
+  pr.bounds = {{0, 0}, {10, 10}};
+  pr.statics = &m;
+  pr.model = RobotModel::kUnicycle;
+  pr.limits = {1.0, 0.5, 1.0};
+  VelocityCommand straight;
+  straight.v = 1.0;
+  const VelocityCommand c = shieldCommand(pr, SafetyParams{}, straight);
+  const RobotPose end = poseAfter(pr.model, {pr.robot, pr.heading}, c, pr.time_step);
+  EXPECT_GT(m.distance(end.position, 2.0), 0.52);
+  EXPECT_GT(std::abs(c.v), 0.0);  // it moves
+}
+
+TEST(SafetyFilter, TheCommandCheckCountsTheObstaclesUncertaintyWhenAsked) {
+  // A disc ahead whose predicted position is uncertain: at 2 sigmas it reaches the
+  // holonomic robot's one-step move, at 0 it does not (hand-worked: the disc at
+  // x = 2.2, radius 0.5, sigma 0.3; the move ends at x = 1 with radius 0.5: gap 0.2).
+  PlanningProblem pr;
+  pr.robot = {0.0, 5.0};
+  pr.robot_radius = 0.5;
+  pr.bounds = {{-10, 0}, {10, 10}};
+  std::vector<ObservedObstacle> seen(1);
+  seen[0].position = {2.2, 5.0};
+  seen[0].radius = 0.5;
+  seen[0].covariance.pp = 0.09;
+  pr.obstacles = seen;
+  VelocityCommand go;
+  go.velocity = {1.0, 0.0};
+  SafetyParams bare;  // the default: the command check takes the bare radius
+  EXPECT_EQ(shieldCommand(pr, bare, go).velocity, (Vec2{1.0, 0.0}));  // 0.2 > 0.05: kept
+  SafetyParams wide;
+  wide.command_sigmas = 2.0;
+  const VelocityCommand c = shieldCommand(pr, wide, go);  // 0.2 - 0.6 < 0.05
+  EXPECT_NE(c.velocity, (Vec2{1.0, 0.0}));
+  EXPECT_LE(c.velocity.x, 1.0 - 1e-9);
 }
 
 }  // namespace

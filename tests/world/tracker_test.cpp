@@ -180,5 +180,19 @@ TEST(Observation, PredictedSigmaClosedForm) {
   EXPECT_EQ(predictedSigma(AxisCovariance{}, 5.0), 0.0);
 }
 
+TEST(KalmanTrack, AnOverflowedStateStartsAgainFromTheDetection) {
+  // A process noise near the double's range (a tiny time step makes accel_sigma huge):
+  // the prediction's covariance overflows, the gain is inf / inf; the track restarts.
+  TrackerParams p;
+  p.accel_sigma = 1e200;
+  KalmanTrack k;
+  k.start(0.0, {1.0, 2.0}, p);
+  k.predict(1.0, p);
+  k.update({3.0, 4.0}, p);
+  EXPECT_EQ(k.position(), (Vec2{3.0, 4.0}));
+  EXPECT_EQ(k.velocity(), (Vec2{0.0, 0.0}));
+  EXPECT_TRUE(std::isfinite(k.covariance().pp) && std::isfinite(k.covariance().vv));
+}
+
 }  // namespace
 }  // namespace gaplan

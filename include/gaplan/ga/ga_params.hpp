@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/planning/safety.hpp"
 
 namespace gaplan {
 
@@ -62,6 +63,10 @@ struct GaParams {
   bool safety_filter = true;
   // Clearance the filter demands, in robot steps.
   double safety_margin = 0.05;
+  // Sigmas of an uncertain obstacle's position the safety filter adds (planning/safety.hpp).
+  double safety_sigmas = kUncertaintySigmas;
+  // The same in the velocity command's check (SafetyParams::command_sigmas).
+  double command_sigmas = SafetyParams{}.command_sigmas;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

@@ -11,16 +11,29 @@
 
 namespace gaplan {
 
+// An uncertain estimate (sensing, tracks: ObservedObstacle::covariance) counts this many
+// standard deviations of its position at the step's end larger, at most one step: the
+// filter keeps the executed step clear of where the obstacle may well be, not only of
+// where it is expected. Exact sensing has no covariance, so nothing changes there.
+inline constexpr double kUncertaintySigmas = 2.0;
+
 struct SafetyParams {
   // Extra clearance demanded of the first step, in robot steps (>= 0).
   double margin = 0.05;
   // Candidate headings tried when the planned step is unsafe (>= 4).
   int headings = 24;
+  // Sigmas of an uncertain obstacle's predicted position added to its radius (>= 0),
+  double uncertainty_sigmas = kUncertaintySigmas;
+  // and in the velocity command's check (shieldCommand). 0 by measurement: with 2 the
+  // GA as a unicycle on the crowds had 114 contact episodes against 105 (exact sensing)
+  // and 172 against 161 (noisy, seed 4242) (BENCHMARKS.md, sensing).
+  double command_sigmas = 0.0;
 };
 
 // True when the straight move robot -> to over one time step keeps every visible
-// obstacle (moving at its observed velocity) farther than radii + margin.
-bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin);
+// obstacle (moving at its observed velocity, grown by `sigmas` of its uncertainty)
+// farther than radii + margin.
+bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas = kUncertaintySigmas);
 
 // Checks path[1]; when unsafe, replaces the plan by {robot, best admissible step}
 // (waiting, shorter or turned steps, nearest to the planned point; when nothing is
@@ -31,7 +44,9 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // The same for a velocity command (a unicycle's, or a holonomic robot's with an
 // acceleration limit): the command is safe when its cycle and the stop after it (at
 // the acceleration limit, along the same curvature) keep every visible obstacle
-// farther than radii + margin steps. An unsafe command is replaced by the safe one
+// farther than radii (grown by command_sigmas of their uncertainty) + margin steps, and
+// a robot already within the margin of static geometry is judged by where it goes (as
+// shieldFirstStep judges it). An unsafe command is replaced by the safe one
 // of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
 // headings) nearest to it; when none is safe, the one with the largest clearance.
 // Allocates nothing.
