@@ -16,13 +16,14 @@ namespace {
 struct World {
   Scenario s = clutterScenario(3, 31337, 8, 6);
   double res = 0.05, limit = 0.2 + 3.1 * 0.1;
+  void build(StaticField& f) const { f.build(*s.world.statics, s.world.bounds, s.robot.radius, res, limit); }
 };
 
 void BM_StaticFieldBuild(benchmark::State& state) {
   World w;
   StaticField f;
   for (auto _ : state) {
-    f.build(*w.s.world.statics, w.s.world.bounds, w.s.robot.radius, w.res, w.limit);
+    w.build(f);
     benchmark::DoNotOptimize(f.clearance(w.s.robot.start));
   }
 }
@@ -31,7 +32,7 @@ BENCHMARK(BM_StaticFieldBuild)->Unit(benchmark::kMillisecond);
 void BM_StaticFieldGoal(benchmark::State& state) {
   World w;
   StaticField f;
-  f.build(*w.s.world.statics, w.s.world.bounds, w.s.robot.radius, w.res, w.limit);
+  w.build(f);
   int k = 0;
   for (auto _ : state) {
     // A goal that differs each time, so the navigation function runs.
@@ -44,7 +45,7 @@ BENCHMARK(BM_StaticFieldGoal)->Unit(benchmark::kMillisecond);
 void BM_StaticFieldReroute(benchmark::State& state) {
   World w;
   StaticField f;
-  f.build(*w.s.world.statics, w.s.world.bounds, w.s.robot.radius, w.res, w.limit);
+  w.build(f);
   f.setGoal(w.s.robot.goal);
   // Where the GA waited in that world, and the disc in the corridor ahead of it.
   const Vec2 robot{3.59, 4.85};
