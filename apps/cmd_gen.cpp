@@ -13,6 +13,7 @@
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
+#include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/rooms.hpp"
 #include "gaplan/suite/table1.hpp"
 #include "map_data.hpp"
@@ -75,6 +76,8 @@ void addGen(CLI::App& app, Action& action) {
     int max_steps = 0;           // 0: the suite's
     std::string row;             // clutter, clutter-dynamic, rooms
     std::string maps;            // rooms
+    std::string robot = "holonomic";
+    std::string sensing = "exact";
     std::string out;
   };
   auto o = std::make_shared<Opts>();
@@ -93,6 +96,11 @@ void addGen(CLI::App& app, Action& action) {
                                "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
                                "default the first");
   auto* maps = sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
+  sub->add_option("--robot", o->robot,
+                  "Robot model: holonomic (the suite's) or unicycle with the suite's limits, as bench --robot")
+      ->check(CLI::IsMember({"holonomic", "unicycle"}));
+  sub->add_option("--sensing", o->sensing, "Sensor: exact (the suite's) or noisy, as bench --sensing")
+      ->check(CLI::IsMember({"exact", "noisy"}));
   sub->add_option("-o,--out", o->out,
                   "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
                   "STEM.map.yaml and STEM.map.pgm)");
@@ -110,17 +118,21 @@ void addGen(CLI::App& app, Action& action) {
             std::tuple{row, grid, "clutter, clutter-dynamic, rooms"}, std::tuple{maps, su == "rooms", "rooms"}})
         if (opt->count() > 0 && !fits)
           throw InputError(fmt::format("gen --suite {}: {} is for {} only", su, opt->get_name(), which));
+      // The scenario bench runs (benchScenario), so that `--robot unicycle` and
+      // `--sensing noisy` give the file of one run of `bench` with those flags.
+      BenchOptions opt;
+      opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
+      opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
+      SuiteDef suite;
+      std::size_t row_index = 0;
       if (o->suite == "crowds") {
         if (o->scene.empty()) throw InputError("gen --suite crowds: give --scene");
         LoadedRecording rec = loadCrowdScene(pedestrianDataDir(o->data), o->scene);
         if (!rec.recording) throw InputError(rec.error);
-        writeScenario(crowdsRunScenario(*rec.recording, o->run), o->out);
-        return 0;
-      }
-      Scenario s;
-      if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
-        const SuiteDef suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
-        s = suite.make(rowIndex(suite, o->row), o->run);
+        suite = crowdsSuiteDef({std::move(*rec.recording)}, o->seed);
+      } else if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
+        suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
+        row_index = rowIndex(suite, o->row);
       } else if (o->suite == "rooms") {
         const RoomsMap rooms = loadRoomsMap(o->maps);
         // The map named from where the scenario is written (absolute on stdout).
@@ -131,12 +143,16 @@ void addGen(CLI::App& app, Action& action) {
           const fs::path dir = fs::absolute(fs::path(o->out), ec).parent_path();
           if (auto rel = fs::relative(abs, dir, ec); !ec && !rel.empty()) name = rel.string();
         }
-        const SuiteDef suite = roomsSuite(rooms.map, name, o->seed);
-        s = suite.make(rowIndex(suite, o->row), o->run);
+        suite = roomsSuite(rooms.map, name, o->seed);
+        row_index = rowIndex(suite, o->row);
       } else {
-        s = o->suite == "scale" ? scaleScenario(o->obstacles, o->seed, o->run)
-                                : table1Scenario(o->obstacles, o->seed, o->run);
+        suite = table1Suite(o->seed, {o->obstacles});
+        if (o->suite == "scale")
+          suite.make = [n = o->obstacles, seed = o->seed](std::size_t, int run) {
+            return scaleScenario(n, seed, run);
+          };
       }
+      Scenario s = benchScenario(suite, opt, row_index, o->run);
       if (o->goal_knowledge == "bearing") s.robot.goal_knowledge = GoalKnowledge::kBearing;
       if (o->goal_knowledge == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
       if (o->max_steps > 0) s.max_steps = o->max_steps;

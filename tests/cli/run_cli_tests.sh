@@ -117,4 +117,12 @@ check "gen rooms names the map relative to the scenario, and it runs" '[ $rc -eq
 check "bench clutter has the shortest path" 'grep -q "^shortest collision-free path" "$tmp/out" && grep -q "\"shortest_steps\"" "$tmp/cb.json"'
 "$g" merge "$tmp/cb.json" > "$tmp/out"; rc=$?
 check "a clutter bench merges" '[ $rc -eq 0 ] && grep -q "\"shortest_length\"" "$tmp/out"'
+# gen --robot/--sensing write the scenario bench runs with those flags: the run of the
+# file has bench's steps and contacts for that run.
+"$g" gen --suite table1 --obstacles 80 --seed 7 --run 1 --robot unicycle --sensing noisy > "$tmp/un.json"
+"$g" run "$tmp/un.json" --json > "$tmp/un_run.json"
+"$g" bench --suite table1 --rows 80 --runs 2 --seed 7 --robot unicycle --sensing noisy --quiet --json "$tmp/un_bench.json" > /dev/null
+check "gen --robot unicycle --sensing noisy is bench's run" 'grep -q "\"model\": \"unicycle\"" "$tmp/un.json" && grep -q "\"velocity\": \"estimated\"" "$tmp/un.json" && [ "$(/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(r[\"steps\"], r[\"collisions\"])" "$tmp/un_run.json")" = "$(/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))[\"planners\"][\"ga\"][\"rows\"][0][\"per_run\"][1]; print(r[\"steps\"], r[\"collisions\"])" "$tmp/un_bench.json")" ]'
+"$g" gen --suite table1 --robot tank > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "gen --robot tank: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err" && [ ! -s "$tmp/out" ]'
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }
