@@ -37,6 +37,9 @@ const ParamTable<GaParams> kTable{
               "initial paths to the best end bent to alternating sides of the chord (diversity)"),
   intParam<G>("max_wait", [](G& p) -> int& { return p.max_wait; }, 0, 20, "steps",
               "a path may start with up to this many steps of waiting (space-time fitness only)"),
+  numberParam<G>("turn_cost", [](G& p) -> double& { return p.turn_cost; }, 0, 100, "",
+                 "unicycle: the turn to a path's first move counts as this many times the whole steps it takes, "
+                 "as waits (0: off)"),
   numberParam<G>("wait_mutation", [](G& p) -> double& { return p.wait_mutation; }, 0, 1, "",
                  "chance a mutation also changes the wait by one step"),
   intParam<G>("smooth_lookahead", [](G& p) -> int& { return p.smooth_lookahead; }, 0, 1000, "cells",
@@ -52,6 +55,9 @@ const ParamTable<GaParams> kTable{
                  "sigmas of an uncertain obstacle's predicted position (sensing, tracks) the safety filter adds, at most a step"),
   numberParam<G>("command_sigmas", [](G& p) -> double& { return p.command_sigmas; }, 0, 100, "sigmas",
                  "the same in the check of the velocity command (unicycle, acceleration limits)"),
+  intParam<G>("escape_cycles", [](G& p) -> int& { return p.escape_cycles; }, 0, 100, "cycles",
+              "the velocity command's check looks this far past its cycle for a way on (brake and stand, "
+              "or speed up straight, left or right) that keeps clear; 0: the cycle and the stop only"),
   numberParam<G>("safety_margin", [](G& p) -> double& { return p.safety_margin; }, 0, 10, "steps",
                  "clearance the safety filter demands"),
   // The local map (CostMapParams, GaParams::map).

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -169,11 +170,26 @@ bool GaPlanner::isDuplicate(const std::vector<Cell>& cells, int delay, std::uint
   return false;
 }
 
+int GaPlanner::turnDelay(const std::vector<Cell>& cells) const {
+  if (turn_per_step_ <= 0.0 || cells.size() < 2) return 0;
+  // The first move's direction: two cells ahead when there are, so that a path bending
+  // off its first diagonal is not read as a 45 degree turn.
+  const Cell a = cells.front(), b = cells[std::min<std::size_t>(2, cells.size() - 1)];
+  const double want = std::atan2(b.y - a.y, b.x - a.x);
+  const double turn = std::abs(std::remainder(want - heading_, 2.0 * std::numbers::pi));
+  // Whole steps of turning only: a part of a step's turn is made while moving on.
+  return static_cast<int>(turn / turn_per_step_ * params_.turn_cost);
+}
+
+double GaPlanner::score(const std::vector<Cell>& cells, int delay) const {
+  return map_.pathCost(cells, delay + turnDelay(cells));
+}
+
 void GaPlanner::setPath(int i, const std::vector<Cell>& cells, int delay) {
   Individual& ind = pop_[static_cast<std::size_t>(i)];
   ind.cells.assign(cells.begin(), cells.end());
   ind.delay = delay;
-  ind.cost = map_.pathCost(ind.cells, delay);
+  ind.cost = score(ind.cells, delay);
   ind.hash = pathHash(ind.cells, delay);
   ind.used = false;
   ind.taboo_until = -1;
@@ -365,6 +381,11 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
       problem.robot_radius + (params_.map.inflation + params_.map.static_inflation + 1.0) * res,
       params_.map.reroute_patience);
   map_.build(problem, params_.map, statics ? &field_ : nullptr);
+  heading_ = problem.heading;
+  turn_per_step_ = problem.model == RobotModel::kUnicycle && params_.turn_cost > 0 &&
+                           std::isfinite(problem.limits.max_angular_speed)
+                       ? problem.limits.max_angular_speed * problem.time_step
+                       : 0.0;
   if (problem.goal.knowledge == GoalKnowledge::kNone) setExplorationEnds(problem);
   ensureBuffers();
   const int border = map_.borderCount();
@@ -429,7 +450,7 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
     }
   }
   for (auto& ind : pop_) {
-    ind.cost = map_.pathCost(ind.cells, ind.delay);
+    ind.cost = score(ind.cells, ind.delay);
     ind.used = false;
     ind.taboo_until = -1;
   }
@@ -505,7 +526,7 @@ GaPlanner::Step GaPlanner::select(int it) {
     step.kind = Step::kMutation;
     if (mutate(A.cells, mutant_)) {
       const int delay = mutateDelay(A.delay);
-      const double c = map_.pathCost(mutant_, delay);
+      const double c = score(mutant_, delay);
       if (c < A.cost) {
         const std::uint64_t h = pathHash(mutant_, delay);
         if (!isDuplicate(mutant_, delay, h, a)) {
@@ -547,7 +568,7 @@ GaPlanner::Step GaPlanner::select(int it) {
     // it counts as worse than anything, so it is never kept.
     const bool copy = isDuplicate(child_[q], cd[q], ch[q]) ||
                       (q == 1 && ch[1] == ch[0] && cd[1] == cd[0] && child_[1] == child_[0]);
-    cc[q] = copy ? INFINITY : map_.pathCost(child_[q], cd[q]);
+    cc[q] = copy ? INFINITY : score(child_[q], cd[q]);
   }
   int w = -1;
   for (int i = 0; i < n; ++i) {
@@ -689,7 +710,9 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, out.path);
+  const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
+                            params_.escape_cycles};
+  if (params_.safety_filter) shieldFirstStep(problem, safety, out.path);
   out.cost = b.cost;
   previous_.assign(polyline_.begin(), polyline_.end());
   previous_delay_ = b.delay;
@@ -698,7 +721,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // A robot that cannot stop or turn at once: the command itself (its cycle and the stop
   // after it) is checked, as the first step is above.
   if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
-    out.command = shieldCommand(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, *out.command);
+    out.command = shieldCommand(problem, safety, *out.command);
   return true;
 }
 

@@ -95,52 +95,129 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 
 namespace {
 
-// Smallest gap to any visible obstacle (at its observed velocity) and to the static
-// geometry over the command's cycle and the stop after it.
-double commandClearance(const PlanningProblem& pr, const VelocityCommand& c, double sigmas, double need) {
-  constexpr int kPieces = 4;  // chords over the cycle and over the stop
-  const double dt = pr.time_step, r = pr.robot_radius;
-  const RobotPose start{pr.robot, pr.heading};
+constexpr int kPieces = 4;  // chords a cycle (and over the stop) in the command's check
+
+// How a rollout of the command check goes on after the command's cycle: a robot that
+// cannot stop or turn at once is only safe in a command from which some way of going on
+// stays clear (a robot that stops where a disc is coming is not safe, a robot that could
+// still turn away is).
+enum class Escape {
+  kStop,      // brake at the limit along the command's curvature, then stay at rest
+  kStraight,  // speed up to max_speed (unicycle: turning to w = 0; holonomic: straight on)
+  kLeft,      // unicycle: full speed, full turn rate to the left; holonomic: 90 deg left
+  kRight,     // the same to the right
+};
+constexpr Escape kEscapes[] = {Escape::kStop, Escape::kStraight, Escape::kLeft, Escape::kRight};
+
+// What a rollout saw: the time of its first piece within `need` (infinity when none)
+// and its smallest gap.
+struct Rollout {
+  double touch = std::numeric_limits<double>::infinity();
+  double clearance = std::numeric_limits<double>::infinity();
+};
+
+// Gap of the robot's piece prev -> p over times [t0, t1] to the visible obstacles (at
+// their observed velocities, grown by `sigmas` of their uncertainty at t1, at most a
+// step), the boundary and the static geometry (the rollout's first piece by staticGap's
+// escape rule).
+double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double t1, double sigmas, double need,
+                bool first) {
+  const double r = pr.robot_radius;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : pr.obstacles) {
+    const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
+    const double grow = std::min(pr.step(), sigmas * predictedSigma(o.covariance, t1));
+    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r - grow);
+  }
+  if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
+  if (pr.statics && !pr.statics->empty()) {
+    const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
+    const double gap = first ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
+    best = std::min(best, gap - r);
+  }
+  return best;
+}
+
+// The command's cycle and then `escape` for `cycles` more cycles (kStop: at least until
+// the robot is at rest), each cycle's command clamped to the limits from the last one
+// as the simulator clamps it. Stops at the first piece within `need` when `early`.
+Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape escape, int cycles, double sigmas,
+                double need, bool early) {
+  const double dt = pr.time_step;
   const bool uni = pr.model == RobotModel::kUnicycle;
   const double speed = uni ? std::abs(c.v) : norm(c.velocity);
   const double a = pr.limits.max_accel;
-  const double stop = std::isfinite(a) && speed > 0 ? speed / a : 0.0;  // s to rest after the cycle
-  const RobotPose end = poseAfter(pr.model, start, c, dt);
-  // Where the robot is at time tau in [0, dt + stop].
-  auto at = [&](double tau) {
-    if (tau <= dt) return poseAfter(pr.model, start, c, tau).position;
-    const double u = tau - dt, s = speed * u - 0.5 * a * u * u;  // distance braked so far
-    VelocityCommand unit = c;  // the same curvature at unit speed
-    if (uni) {
-      unit.v = c.v >= 0 ? 1.0 : -1.0;
-      unit.w = c.v != 0 ? c.w / std::abs(c.v) : 0.0;
-    } else {
-      unit.velocity = c.velocity / speed;
-    }
-    return poseAfter(pr.model, end, unit, s).position;
-  };
-  double best = std::numeric_limits<double>::infinity();
-  const int pieces = stop > 0 ? 2 * kPieces : kPieces;
+  Rollout out;
   Vec2 prev = pr.robot;
   double t_prev = 0.0;
-  for (int k = 1; k <= pieces; ++k) {
-    const double t = k <= kPieces ? dt * k / kPieces : dt + stop * (k - kPieces) / kPieces;
-    const Vec2 p = at(t);
-    for (const auto& o : pr.obstacles) {
-      const Vec2 d0 = o.position + o.velocity * t_prev - prev, d1 = o.position + o.velocity * t - p;
-      // Grown by the uncertainty at the piece's end, as stepClearance grows it.
-      const double grow = std::min(pr.step(), sigmas * predictedSigma(o.covariance, t));
-      best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r - grow);
-    }
-    if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
-    if (pr.statics && !pr.statics->empty()) {
-      const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-      // The first piece starts where the robot is: staticGap's escape rule.
-      const double gap = k == 1 ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
-      best = std::min(best, gap - r);
-    }
+  bool first = true;
+  auto piece = [&](Vec2 p, double t) {
+    const double gap = pieceGap(pr, prev, p, t_prev, t, sigmas, need, first);
+    first = false;
+    out.clearance = std::min(out.clearance, gap);
+    if (gap <= need && !std::isfinite(out.touch)) out.touch = t;
     prev = p;
     t_prev = t;
+    return !(early && std::isfinite(out.touch));
+  };
+  const RobotPose start{pr.robot, pr.heading};
+  for (int k = 1; k <= kPieces; ++k)
+    if (!piece(poseAfter(pr.model, start, c, dt * k / kPieces).position, dt * k / kPieces)) return out;
+  const RobotPose end = poseAfter(pr.model, start, c, dt);
+  const double horizon = dt * (1 + cycles);
+  if (escape == Escape::kStop) {
+    const double stop = std::isfinite(a) && speed > 0 ? speed / a : 0.0;  // s to rest after the cycle
+    if (stop > 0) {
+      VelocityCommand unit = c;  // the same curvature at unit speed
+      if (uni) {
+        unit.v = c.v >= 0 ? 1.0 : -1.0;
+        unit.w = c.v != 0 ? c.w / std::abs(c.v) : 0.0;
+      } else {
+        unit.velocity = c.velocity / speed;
+      }
+      for (int k = 1; k <= kPieces; ++k) {
+        const double u = stop * k / kPieces, s = speed * u - 0.5 * a * u * u;  // distance braked so far
+        if (!piece(poseAfter(pr.model, end, unit, s).position, dt + u)) return out;
+      }
+    }
+    // At rest where it stopped, while the discs come on.
+    const Vec2 rest = prev;
+    for (int k = 1; t_prev < horizon; ++k)
+      if (!piece(rest, std::min(horizon, t_prev + dt))) return out;
+    return out;
+  }
+  VelocityCommand target, now = c;
+  if (uni) {
+    target.v = pr.max_speed;
+    const double wmax = std::min(pr.limits.max_angular_speed, std::numbers::pi / dt);
+    target.w = escape == Escape::kLeft ? wmax : escape == Escape::kRight ? -wmax : 0.0;
+  } else {
+    const Vec2 dir = speed > 0 ? c.velocity / speed : Vec2{std::cos(pr.heading), std::sin(pr.heading)};
+    const Vec2 side = escape == Escape::kLeft ? Vec2{-dir.y, dir.x} : escape == Escape::kRight ? Vec2{dir.y, -dir.x} : dir;
+    target.velocity = side * pr.max_speed;
+  }
+  RobotPose pose = end;
+  for (int cyc = 1; cyc <= cycles; ++cyc) {
+    now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
+    for (int k = 1; k <= kPieces; ++k)
+      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, dt * cyc + dt * k / kPieces)) return out;
+    pose = poseAfter(pr.model, pose, now, dt);
+  }
+  return out;
+}
+
+// The command judged by its best way of going on: admissible when one of them keeps
+// more than `need` over the whole horizon; otherwise the latest first touch, then the
+// largest gap, ranks it.
+Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, const SafetyParams& params, double need) {
+  Rollout best;
+  best.touch = -1.0;
+  best.clearance = -std::numeric_limits<double>::infinity();
+  for (const Escape e : kEscapes) {
+    if (e != Escape::kStop && params.escape_cycles == 0) break;
+    const Rollout r = rollout(pr, c, e, params.escape_cycles, params.command_sigmas, need, true);
+    if (!std::isfinite(r.touch)) return r;  // admissible: no need to look further
+    if (r.touch > best.touch || (r.touch == best.touch && r.clearance > best.clearance)) best = r;
   }
   return best;
 }
@@ -152,13 +229,16 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
   if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
-  if (commandClearance(pr, c0, params.command_sigmas, need) > need) return c0;
+  if (!std::isfinite(commandRollout(pr, c0, params, need).touch)) return c0;
   VelocityCommand best_ok = c0, fallback = c0;
-  double best_d = std::numeric_limits<double>::infinity(), fallback_clear = -std::numeric_limits<double>::infinity();
+  double best_d = std::numeric_limits<double>::infinity();
+  Rollout fallback_seen;
+  fallback_seen.touch = -1.0;
+  fallback_seen.clearance = -std::numeric_limits<double>::infinity();
   auto consider = [&](const VelocityCommand& want) {
     const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
-    const double clear = commandClearance(pr, c, params.command_sigmas, need);
-    if (clear > need) {
+    const Rollout seen = commandRollout(pr, c, params, need);
+    if (!std::isfinite(seen.touch)) {
       // Nearest in the robot's own units: speed over max_speed, turn over the window.
       const double d = pr.model == RobotModel::kUnicycle
                            ? std::hypot((c.v - c0.v) / pr.max_speed, (c.w - c0.w) * dt)
@@ -167,8 +247,9 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
         best_d = d;
         best_ok = c;
       }
-    } else if (clear > fallback_clear) {
-      fallback_clear = clear;
+    } else if (seen.touch > fallback_seen.touch ||
+               (seen.touch == fallback_seen.touch && seen.clearance > fallback_seen.clearance)) {
+      fallback_seen = seen;
       fallback = c;
     }
   };

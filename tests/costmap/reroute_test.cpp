@@ -168,7 +168,8 @@ TEST(SafetyFilter, TheCommandCheckCountsTheObstaclesUncertaintyWhenAsked) {
   pr.obstacles = seen;
   VelocityCommand go;
   go.velocity = {1.0, 0.0};
-  SafetyParams bare;  // the default: the command check takes the bare radius
+  SafetyParams bare;
+  bare.command_sigmas = 0.0;  // the command check takes the bare radius
   EXPECT_EQ(shieldCommand(pr, bare, go).velocity, (Vec2{1.0, 0.0}));  // 0.2 > 0.05: kept
   SafetyParams wide;
   wide.command_sigmas = 2.0;

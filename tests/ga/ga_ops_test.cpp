@@ -448,5 +448,39 @@ TEST(LocalMapEnds, EveryCellsEndCostIsTheStraightLineToTheGoal) {
   checkAll({7, 9});
 }
 
+TEST(GaTurn, AUnicycleScoresTheWholeStepsOfItsTurnAsWaits) {
+  // The same paths from the centre cell (15, 15) on the open world, scored for a
+  // holonomic robot and for a unicycle heading east that turns 1 rad a step: the
+  // difference is the turn to the first move in whole steps (floor), each one step of
+  // waiting (step_cost 1; the empty world's start cell costs nothing):
+  // east 0, north floor(pi / 2) = 1, west floor(pi) = 3, north-west floor(3 pi / 4) = 2.
+  const auto line = [](Cell to) {
+    std::vector<Cell> p{{15, 15}};
+    appendLine({15, 15}, to, p);
+    return p;
+  };
+  const std::vector<std::vector<Cell>> paths{line({25, 15}), line({15, 25}), line({5, 15}), line({8, 22})};
+  const int want[] = {0, 1, 3, 2};
+  GaPlanner holo;
+  holo.initialise(open());
+  PlanningProblem uni_pr = open();
+  uni_pr.model = RobotModel::kUnicycle;
+  uni_pr.limits = {1.0, 0.5, 1.0};
+  uni_pr.heading = 0.0;
+  GaPlanner uni;
+  uni.initialise(uni_pr);
+  GaParams off;
+  off.turn_cost = 0.0;
+  GaPlanner uni_off(off);
+  uni_off.initialise(uni_pr);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    holo.setPath(0, paths[i]);
+    uni.setPath(0, paths[i]);
+    uni_off.setPath(0, paths[i]);
+    EXPECT_DOUBLE_EQ(uni.population()[0].cost - holo.population()[0].cost, want[i]) << i;
+    EXPECT_EQ(uni_off.population()[0].cost, holo.population()[0].cost) << i;  // turn_cost 0: off
+  }
+}
+
 }  // namespace
 }  // namespace gaplan

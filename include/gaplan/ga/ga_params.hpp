@@ -51,6 +51,10 @@ struct GaParams {
   // Waiting: a path may start after up to this many steps of waiting in place.
   // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
   int max_wait = 3;
+  // A unicycle's turn to a path's first move counts as this many times the whole steps
+  // it takes at max_angular_speed, as waits in the space-time fitness (0: paths are
+  // scored as if the robot could go any way at once).
+  double turn_cost = 1.0;
   // Chance that a mutation also changes the wait by one step.
   double wait_mutation = 0.3;
   // Smoothing of the returned path: shortcut the best path's cells along straight
@@ -67,6 +71,8 @@ struct GaParams {
   double safety_sigmas = kUncertaintySigmas;
   // The same in the velocity command's check (SafetyParams::command_sigmas).
   double command_sigmas = SafetyParams{}.command_sigmas;
+  // Cycles the command check looks ahead for a way out (SafetyParams::escape_cycles).
+  int escape_cycles = kEscapeCycles;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

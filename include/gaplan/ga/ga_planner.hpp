@@ -90,6 +90,11 @@ class GaPlanner final : public Planner {
   void buildPolyline(const Individual& best, const PlanningProblem& problem);
   double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
   int mutateDelay(int delay);
+  // A path's cost: the map's space-time cost with its waits, plus, for a robot that
+  // turns at a limited rate, the whole steps it needs to turn to the path's first move
+  // (turnDelay), as waits: the cells come that much later.
+  double score(const std::vector<Cell>& cells, int delay) const;
+  int turnDelay(const std::vector<Cell>& cells) const;
   void randomPath(Cell end, std::vector<Cell>& out);
   void curvePath(Cell end, Vec2 ctrl, std::vector<Cell>& out);
   // The cells of a path of the previous cycle (world points), continued from the
@@ -149,6 +154,9 @@ class GaPlanner final : public Planner {
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
   int previous_delay_ = 0;
+  // This cycle's heading and the turn a step can make (rad; 0: turning costs nothing).
+  double heading_ = 0.0;
+  double turn_per_step_ = 0.0;
   // The next best paths of the previous cycle (world points of their cells) and waits.
   std::vector<std::vector<Vec2>> runners_up_;
   std::vector<int> runners_up_delay_;

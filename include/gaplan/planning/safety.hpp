@@ -17,6 +17,9 @@ namespace gaplan {
 // where it is expected. Exact sensing has no covariance, so nothing changes there.
 inline constexpr double kUncertaintySigmas = 2.0;
 
+// The velocity command check's look-ahead (SafetyParams::escape_cycles).
+inline constexpr int kEscapeCycles = 3;
+
 struct SafetyParams {
   // Extra clearance demanded of the first step, in robot steps (>= 0).
   double margin = 0.05;
@@ -24,10 +27,15 @@ struct SafetyParams {
   int headings = 24;
   // Sigmas of an uncertain obstacle's predicted position added to its radius (>= 0),
   double uncertainty_sigmas = kUncertaintySigmas;
-  // and in the velocity command's check (shieldCommand). 0 by measurement: with 2 the
-  // GA as a unicycle on the crowds had 114 contact episodes against 105 (exact sensing)
-  // and 172 against 161 (noisy, seed 4242) (BENCHMARKS.md, sensing).
-  double command_sigmas = 0.0;
+  // and in the velocity command's check (shieldCommand). 2 by measurement, once the
+  // check looks ahead (escape_cycles): the GA as a unicycle on the crowds has 55 contact
+  // episodes against 92 with 0 (exact sensing) and 113 against 142 (noisy, seed 1);
+  // before the look-ahead 2 was worse than 0 (BENCHMARKS.md, robot models).
+  double command_sigmas = 2.0;
+  // Cycles after the command's own that its check looks ahead (>= 0): the command is
+  // safe when braking and then standing, or speeding up straight on, to the left or to
+  // the right, keeps every gap over that horizon (0: the cycle and the stop only).
+  int escape_cycles = kEscapeCycles;
 };
 
 // True when the straight move robot -> to over one time step keeps every visible
@@ -42,13 +50,16 @@ bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path);
 
 // The same for a velocity command (a unicycle's, or a holonomic robot's with an
-// acceleration limit): the command is safe when its cycle and the stop after it (at
-// the acceleration limit, along the same curvature) keep every visible obstacle
-// farther than radii (grown by command_sigmas of their uncertainty) + margin steps, and
+// acceleration limit): the command is safe when after its cycle one way of going on
+// for escape_cycles more (brake at the limit along the same curvature and stand;
+// speed up straight on, turning fully left or fully right) keeps every visible
+// obstacle farther than radii (grown by command_sigmas of their uncertainty) + margin
+// steps: a robot that cannot sidestep must not wait where a disc will cross. And
 // a robot already within the margin of static geometry is judged by where it goes (as
 // shieldFirstStep judges it). An unsafe command is replaced by the safe one
 // of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
-// headings) nearest to it; when none is safe, the one with the largest clearance.
+// headings) nearest to it; when none is safe, the one whose best way on touches last
+// (then: with the largest clearance).
 // Allocates nothing.
 VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted);
 

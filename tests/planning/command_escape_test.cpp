@@ -1,0 +1,105 @@
+// The velocity command check looks past the command's cycle for a way on: a unicycle
+// that waits where a disc faster than it will cross its place cannot get out of the
+// way afterwards, so the check must move it now.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "gaplan/planning/safety.hpp"
+#include "gaplan/world/robot.hpp"
+
+namespace gaplan {
+namespace {
+
+// A point unicycle at the origin facing +x, at rest (1 step a cycle, 1 rad, 0.5 and 1
+// per cycle^2); a disc of radius 0.5 at (0, -2.5) coming up the y axis at 1.5 a cycle,
+// faster than the robot can go.
+struct Crossing {
+  PlanningProblem pr;
+  std::vector<ObservedObstacle> seen;
+  Crossing() {
+    pr.robot = {0.0, 0.0};
+    pr.heading = 0.0;
+    pr.max_speed = 1.0;
+    pr.time_step = 1.0;
+    pr.bounds = {{-20, -20}, {20, 20}};
+    pr.model = RobotModel::kUnicycle;
+    pr.limits = {1.0, 0.5, 1.0};
+    seen.resize(1);
+    seen[0].position = {0.0, -2.5};
+    seen[0].velocity = {0.0, 1.5};
+    seen[0].radius = 0.5;
+    pr.obstacles = seen;
+  }
+};
+
+// Brute force, independent of the check's pieces: the robot executes `first` for a
+// cycle, then heads for `target` at the limits for three more, sampled 400 times a
+// cycle; the smallest gap to the disc.
+double gapThen(const PlanningProblem& pr, const VelocityCommand& first, const VelocityCommand& target) {
+  RobotPose pose{pr.robot, pr.heading};
+  VelocityCommand c = first, last;
+  double best = std::numeric_limits<double>::infinity();
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    if (cycle > 0) c = clampCommand(pr.model, pr.max_speed, pr.limits, last, target, pr.time_step);
+    for (int i = 1; i <= 400; ++i) {
+      const double s = i / 400.0, t = cycle + s;
+      const Vec2 p = poseAfter(pr.model, pose, c, s).position;
+      const ObservedObstacle& o = pr.obstacles[0];
+      best = std::min(best, distance(o.position + o.velocity * t, p) - o.radius);
+    }
+    pose = poseAfter(pr.model, pose, c, pr.time_step);
+    last = c;
+  }
+  return best;
+}
+
+// The best of a grid of targets (speeds 0 .. 1 by 0.25, turn rates -1 .. 1 by 0.25).
+double bestWayOn(const PlanningProblem& pr, const VelocityCommand& first) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
+      VelocityCommand t;
+      t.v = i / 4.0;
+      t.w = j / 4.0;
+      best = std::max(best, gapThen(pr, first, t));
+    }
+  return best;
+}
+
+TEST(CommandEscape, WaitingWhereAFasterDiscWillCrossIsRefused) {
+  const Crossing x;
+  const VelocityCommand wait;  // v = 0, w = 0
+  // Hand-worked: over the waiting cycle the disc only comes to y = -1.0 (gap 0.5), and a
+  // cycle later it is at y = 0.5, past the robot's place, before the robot at 0.5 a
+  // cycle^2 gets away; no way on after waiting stays clear (brute force).
+  ASSERT_LT(bestWayOn(x.pr, wait), 0.0);
+
+  SafetyParams one_cycle;
+  one_cycle.escape_cycles = 0;  // the cycle and the stop only: waiting looks safe
+  const VelocityCommand kept = shieldCommand(x.pr, one_cycle, wait);
+  EXPECT_EQ(kept.v, 0.0);
+  EXPECT_EQ(kept.w, 0.0);
+
+  const VelocityCommand c = shieldCommand(x.pr, SafetyParams{}, wait);
+  EXPECT_GT(c.v, 0.0);  // it moves now
+  // ... and from where that takes it a way on stays clear by more than the margin.
+  EXPECT_GT(bestWayOn(x.pr, c), SafetyParams{}.margin);
+}
+
+TEST(CommandEscape, ASafeWaitIsKept) {
+  // The same disc crossing 3 to the side (x = 3): waiting, and anything after it, is clear.
+  Crossing x;
+  x.seen[0].position = {3.0, -2.5};
+  x.pr.obstacles = x.seen;
+  const VelocityCommand wait;
+  const VelocityCommand c = shieldCommand(x.pr, SafetyParams{}, wait);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_EQ(c.w, 0.0);
+}
+
+}  // namespace
+}  // namespace gaplan
