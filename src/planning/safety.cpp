@@ -24,16 +24,35 @@ double staticGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double limit, do
   return pr.statics->segmentDistance(from, to, limit);
 }
 
+// How much an uncertain obstacle's radius grows `ahead` seconds from now: `sigmas` of
+// its predicted position's sigma, at most a step.
+double growth(const PlanningProblem& pr, const ObservedObstacle& o, double sigmas, double ahead) {
+  return std::min(pr.step(), sigmas * predictedSigma(o.covariance, ahead));
+}
+
+// The least distance between the robot and an obstacle over a piece of time [t0, t1]
+// (relative position d0 -> d1), less the obstacle's growth, which is small now and
+// larger later: a track just born (its velocity unknown) grows fast, and a robot next
+// to one must still be able to step away from it, so each instant gets its own growth
+// (in two halves, within which it is taken as linear between its ends: the capped
+// growth is not linear) rather than the piece's end's at every instant.
+double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
+                double sigmas) {
+  const double g0 = growth(pr, o, sigmas, t0), g1 = growth(pr, o, sigmas, t1);
+  if (g0 == 0.0 && g1 == 0.0) return sweepMinDistance(d0, d1).distance;  // exact sensing
+  const double tm = 0.5 * (t0 + t1), gm = growth(pr, o, sigmas, tm);
+  const Vec2 dm = 0.5 * (d0 + d1);
+  return std::min(sweepMinGap(d0, dm, g0, gm), sweepMinGap(dm, d1, gm, g1));
+}
+
 // Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
 // step) over the move (negative: overlap).
 double stepClearance(const PlanningProblem& pr, Vec2 to, double sigmas, double need) {
   double best = std::numeric_limits<double>::infinity();
-  const double most = pr.step();
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position - pr.robot;
     const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
-    const double grow = std::min(most, sigmas * predictedSigma(o.covariance, pr.time_step));
-    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius - grow);
+    best = std::min(best, grownGap(pr, o, d0, d1, 0.0, pr.time_step, sigmas) - o.radius - pr.robot_radius);
   }
   const double r = pr.robot_radius;
   if (r > 0) {
@@ -117,8 +136,8 @@ struct Rollout {
 };
 
 // Gap of the robot's piece prev -> p over times [t0, t1] to the visible obstacles (at
-// their observed velocities, grown by `sigmas` of their uncertainty at t1, at most a
-// step), the boundary and the static geometry (the rollout's first piece by staticGap's
+// their observed velocities, grown by `sigmas` of their uncertainty, at most a step:
+// grownGap), the boundary and the static geometry (the rollout's first piece by staticGap's
 // escape rule).
 double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double t1, double sigmas, double need,
                 bool first) {
@@ -126,8 +145,7 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
   double best = std::numeric_limits<double>::infinity();
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
-    const double grow = std::min(pr.step(), sigmas * predictedSigma(o.covariance, t1));
-    best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - r - grow);
+    best = std::min(best, grownGap(pr, o, d0, d1, t0, t1, sigmas) - o.radius - r);
   }
   if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
   if (pr.statics && !pr.statics->empty()) {

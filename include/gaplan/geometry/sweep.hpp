@@ -15,6 +15,12 @@ struct SweepMin {
 
 SweepMin sweepMinDistance(Vec2 d0, Vec2 d1);
 
+// The smallest of |d(s)| - (g0 + (g1 - g0) s) over s in [0, 1]: the gap left when a
+// margin grows linearly over the interval (an uncertain obstacle's radius grown by
+// the sigmas of its predicted position, small now and larger at the end). Exact: the
+// function is convex and its stationary point has a closed form.
+double sweepMinGap(Vec2 d0, Vec2 d1, double g0, double g1);
+
 struct Interval {
   double lo;
   double hi;
