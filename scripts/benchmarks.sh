@@ -105,4 +105,30 @@ for f in sensing-crowds-exact sensing-crowds-noisy-seed1 sensing-crowds-noisy-se
   scripts/contact_totals.py "$out/$f.json" > "$out/$f-totals.txt"
 done
 $g tracker-error > "$out/tracker-error.txt"
+# The look-ahead command check, the grown gap and the turn cost (issue 11): the GA as a
+# unicycle on table1 on two seeds no default was tuned on (31337, 777), exact and noisy;
+# the crowds (only the sensor noise changes with --seed: 1 and 4242 were looked at, 777
+# not) with each addition switched off beside it; what the GA knew of whom it touched.
+for s in 31337 777; do
+  $g bench --suite table1 --runs 30 --seed $s --robot unicycle --planner ga --jobs 2 --quiet \
+    --json "$out/escape-table1-unicycle-seed$s.json" > "$out/escape-table1-unicycle-seed$s.txt"
+  for r in holonomic unicycle; do
+    $g bench --suite table1 --runs 30 --seed $s --rows 200 --robot $r --sensing noisy --planner ga --jobs 2 --quiet \
+      --json "$out/escape-table1-noisy-$r-seed$s.json" > "$out/escape-table1-noisy-$r-seed$s.txt"
+  done
+done
+ev=ga,ga:escape_cycles=0,ga:command_sigmas=0,ga:turn_cost=1
+for r in holonomic unicycle; do
+  $g bench --suite crowds --runs 30 --robot $r --planner $ev --jobs 2 --quiet --json "$out/escape-crowds-$r.json" \
+    > "$out/escape-crowds-$r.txt"
+  scripts/contact_totals.py "$out/escape-crowds-$r.json" > "$out/escape-crowds-$r-totals.txt"
+  scripts/contact_causes.py $g "$out/escape-crowds-$r.json" --planner ga > "$out/escape-crowds-$r-causes.txt"
+  for s in 1 4242 777; do
+    $g bench --suite crowds --runs 30 --seed $s --robot $r --sensing noisy --planner $ev,dwa --jobs 2 --quiet \
+      --json "$out/escape-crowds-noisy-$r-seed$s.json" > "$out/escape-crowds-noisy-$r-seed$s.txt"
+    scripts/contact_totals.py "$out/escape-crowds-noisy-$r-seed$s.json" > "$out/escape-crowds-noisy-$r-seed$s-totals.txt"
+    scripts/contact_causes.py $g "$out/escape-crowds-noisy-$r-seed$s.json" --planner ga \
+      > "$out/escape-crowds-noisy-$r-seed$s-causes.txt"
+  done
+done
 echo "wrote $out/"

@@ -39,7 +39,7 @@ const ParamTable<GaParams> kTable{
               "a path may start with up to this many steps of waiting (space-time fitness only)"),
   numberParam<G>("turn_cost", [](G& p) -> double& { return p.turn_cost; }, 0, 100, "",
                  "unicycle: the turn to a path's first move counts as this many times the whole steps it takes, "
-                 "as waits (0: off)"),
+                 "as waits (0: off, the default by measurement)"),
   numberParam<G>("wait_mutation", [](G& p) -> double& { return p.wait_mutation; }, 0, 1, "",
                  "chance a mutation also changes the wait by one step"),
   intParam<G>("smooth_lookahead", [](G& p) -> int& { return p.smooth_lookahead; }, 0, 1000, "cells",

@@ -467,10 +467,12 @@ TEST(GaTurn, AUnicycleScoresTheWholeStepsOfItsTurnAsWaits) {
   uni_pr.model = RobotModel::kUnicycle;
   uni_pr.limits = {1.0, 0.5, 1.0};
   uni_pr.heading = 0.0;
-  GaPlanner uni;
+  GaParams on;
+  on.turn_cost = 1.0;
+  GaPlanner uni(on);
   uni.initialise(uni_pr);
   GaParams off;
-  off.turn_cost = 0.0;
+  off.turn_cost = 0.0;  // the default
   GaPlanner uni_off(off);
   uni_off.initialise(uni_pr);
   for (std::size_t i = 0; i < paths.size(); ++i) {

@@ -53,8 +53,11 @@ struct GaParams {
   int max_wait = 3;
   // A unicycle's turn to a path's first move counts as this many times the whole steps
   // it takes at max_angular_speed, as waits in the space-time fitness (0: paths are
-  // scored as if the robot could go any way at once).
-  double turn_cost = 1.0;
+  // scored as if the robot could go any way at once). Off by measurement: at 1 the GA as
+  // a unicycle arrives sooner on the crowds (31.75 against 33.32 steps, 150 against 147
+  // of 150 windows) but touches more pedestrians with noisy sensing (107 and 116 contact
+  // episodes against 102 and 77 on seeds 1 and 4242; BENCHMARKS.md, robot models).
+  double turn_cost = 0.0;
   // Chance that a mutation also changes the wait by one step.
   double wait_mutation = 0.3;
   // Smoothing of the returned path: shortcut the best path's cells along straight
