@@ -60,6 +60,8 @@ std::string validateProblem(const PlanningProblem& pr) {
                        pr.bounds.min.x, pr.bounds.min.y, pr.bounds.max.x, pr.bounds.max.y);
   if (!pr.bounds.contains(pr.robot))
     return fmt::format("robot: must be inside the bounds (got [{}, {}])", pr.robot.x, pr.robot.y);
+  if (!(pr.goal.tolerance >= 0.0) || !std::isfinite(pr.goal.tolerance))
+    return fmt::format("goal.tolerance: must be finite and >= 0 (got {})", pr.goal.tolerance);
   switch (pr.goal.knowledge) {
     case GoalKnowledge::kPosition:
       if (!(e = checkPoint("goal.position", pr.goal.position)).empty()) return e;

@@ -25,14 +25,16 @@ double staticGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double limit, do
 }
 
 // Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
-// step) over the move (negative: overlap).
-double stepClearance(const PlanningProblem& pr, Vec2 to, double sigmas, double need) {
+// step) over the straight move from -> to during the cycle that starts `t0` seconds
+// after the planning time (negative: overlap).
+double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need) {
   double best = std::numeric_limits<double>::infinity();
   const double most = pr.step();
+  const double t1 = t0 + pr.time_step;
   for (const auto& o : pr.obstacles) {
-    const Vec2 d0 = o.position - pr.robot;
-    const Vec2 d1 = o.position + o.velocity * pr.time_step - to;
-    const double grow = std::min(most, sigmas * predictedSigma(o.covariance, pr.time_step));
+    const Vec2 d0 = o.position + o.velocity * t0 - from;
+    const Vec2 d1 = o.position + o.velocity * t1 - to;
+    const double grow = std::min(most, sigmas * predictedSigma(o.covariance, t1));
     best = std::min(best, sweepMinDistance(d0, d1).distance - o.radius - pr.robot_radius - grow);
   }
   const double r = pr.robot_radius;
@@ -40,21 +42,29 @@ double stepClearance(const PlanningProblem& pr, Vec2 to, double sigmas, double n
     // The world's boundary (a disc that touches it is in contact: sim/simulator.cpp), a
     // straight wall: the gap is smallest at an end; one already within `need` is judged
     // by the end, as static geometry is (staticGap).
-    const double start = pr.bounds.inset(pr.robot), end = pr.bounds.inset(to);
+    const double start = pr.bounds.inset(from), end = pr.bounds.inset(to);
     best = std::min(best, (start < r + need ? end : std::min(start, end)) - r);
   }
   if (pr.statics && !pr.statics->empty()) {
     // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-    best = std::min(best, staticGap(pr, pr.robot, to, limit, need) - r);
+    best = std::min(best, staticGap(pr, from, to, limit, need) - r);
   }
   return best;
+}
+
+double stepClearance(const PlanningProblem& pr, Vec2 to, double sigmas, double need) {
+  return moveClearance(pr, pr.robot, to, 0.0, sigmas, need);
 }
 
 }  // namespace
 
 bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas) {
   return stepClearance(pr, to, sigmas, margin * pr.step()) > margin * pr.step();
+}
+
+bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double margin, double sigmas) {
+  return moveClearance(pr, from, to, t0, sigmas, margin * pr.step()) > margin * pr.step();
 }
 
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {

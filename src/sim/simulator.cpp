@@ -204,6 +204,7 @@ class Run {
     if (pr.goal.knowledge != GoalKnowledge::kPosition && to_goal <= sc_.robot.sensor_range)
       pr.goal.knowledge = GoalKnowledge::kPosition;  // the goal is in sight
     if (pr.goal.knowledge == GoalKnowledge::kPosition) pr.goal.position = sc_.robot.goal;
+    pr.goal.tolerance = sc_.goalTolerance();
     if (pr.goal.knowledge == GoalKnowledge::kBearing) pr.goal.bearing = (sc_.robot.goal - robot_) / to_goal;
     return pr;
   }

@@ -44,12 +44,20 @@ struct Fixture {
 TEST(ValidateProblem, AcceptsAValidProblem) {
   Fixture f;
   EXPECT_EQ(validateProblem(f.pr), "");
+  f.pr.goal.tolerance = 0.5;
+  EXPECT_EQ(validateProblem(f.pr), "");
   f.pr.goal.knowledge = GoalKnowledge::kBearing;
   f.pr.goal.bearing = {0.6, 0.8};
   EXPECT_EQ(validateProblem(f.pr), "");
   f.pr.goal.knowledge = GoalKnowledge::kNone;
   f.pr.goal.position = {kNan, kNan};  // unused without kPosition
   EXPECT_EQ(validateProblem(f.pr), "");
+}
+
+TEST(ValidateProblem, RefusesANegativeGoalTolerance) {
+  Fixture f;
+  f.pr.goal.tolerance = -0.5;
+  EXPECT_TRUE(refuses(f.pr, "goal.tolerance"));
 }
 
 TEST(ValidateProblem, RefusesNonFiniteNumbersByName) {
@@ -63,6 +71,11 @@ TEST(ValidateProblem, RefusesNonFiniteNumbersByName) {
       Fixture f;
       f.pr.goal.position.y = bad;
       EXPECT_TRUE(refuses(f.pr, "goal.position"));
+    }
+    {
+      Fixture f;
+      f.pr.goal.tolerance = bad;
+      EXPECT_TRUE(refuses(f.pr, "goal.tolerance"));
     }
     {
       Fixture f;

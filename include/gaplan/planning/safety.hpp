@@ -35,6 +35,12 @@ struct SafetyParams {
 // farther than radii + margin.
 bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas = kUncertaintySigmas);
 
+// The same check for a later move: from -> to over the cycle that starts t0 seconds
+// after the planning time, against the obstacles predicted to then (their uncertainty
+// grown to the cycle's end). stepIsSafe(pr, to, ...) is moveIsSafe(pr, pr.robot, to, 0, ...).
+bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double margin,
+                double sigmas = kUncertaintySigmas);
+
 // Checks path[1]; when unsafe, replaces the plan by {robot, best admissible step}
 // (waiting, shorter or turned steps, nearest to the planned point; when nothing is
 // admissible, the one that keeps the largest clearance). Returns true when it changed

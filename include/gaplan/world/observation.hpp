@@ -50,6 +50,9 @@ struct GoalInfo {
   // What the planner is told this cycle (kNone turns into kPosition once the goal is seen).
   GoalKnowledge knowledge = GoalKnowledge::kPosition;
   Vec2 position;  // valid for kPosition
+  // The goal counts as reached within this distance of `position` (world units, >= 0;
+  // 0: only at the position itself), as the simulator judges arrival.
+  double tolerance = 0.0;
   Vec2 bearing;   // unit vector, valid for kBearing
 };
 
