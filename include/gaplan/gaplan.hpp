@@ -23,6 +23,7 @@
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/budget.hpp"
+#include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/planning/problem_check.hpp"

@@ -1,5 +1,7 @@
 #include "gaplan/ga/ga_params.hpp"
 
+#include "gaplan/planning/final_approach.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -41,6 +43,9 @@ const ParamTable<GaParams> kTable{
                  "chance a mutation also changes the wait by one step"),
   intParam<G>("smooth_lookahead", [](G& p) -> int& { return p.smooth_lookahead; }, 0, 1000, "cells",
               "shortcut the best path along straight lines up to this far ahead when that does not raise its cost; 0: off"),
+  intParam<G>("approach_steps", [](G& p) -> int& { return p.approach_steps; }, 0, ApproachParams::kMaxSteps, "steps",
+              "once the goal is this near, search the fewest safe steps to it exactly and take them when they "
+              "arrive no later than the GA's plan; 0: off"),
   boolParam<G>("warm_start", [](G& p) -> bool& { return p.warm_start; },
                "seed the population with the last cycle's best path, shifted by the step taken"),
   intParam<G>("warm_start_paths", [](G& p) -> int& { return p.warm_start_paths; }, 0, 10, "",
@@ -129,6 +134,7 @@ GaParams GaParams::paper() {
   p.warm_start = false;
   p.smooth_lookahead = 0;
   p.safety_filter = false;
+  p.approach_steps = 0;
   // The paper runs all t generations from a random 3-point population (N = 40, this
   // project's first reading: the paper gives no N).
   p.population = 40;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "gaplan/geometry/bezier.hpp"
+#include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/safety.hpp"
 #include "gaplan/planning/pursuit.hpp"
 
@@ -689,10 +690,17 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
+  const bool approached = finalSteps(problem, out.path);
   if (params_.safety_filter) shieldFirstStep(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, out.path);
   out.cost = b.cost;
-  previous_.assign(polyline_.begin(), polyline_.end());
-  previous_delay_ = b.delay;
+  if (approached) {
+    // The next cycle starts from the searched approach (its waits are repeated points).
+    previous_.assign(out.path.begin(), out.path.end());
+    previous_delay_ = 0;
+  } else {
+    previous_.assign(polyline_.begin(), polyline_.end());
+    previous_delay_ = b.delay;
+  }
   if (params_.warm_start) rememberRunnersUp(static_cast<std::size_t>(&b - pop_.data()));
   out.command = trackPath(problem, out.path);
   // A robot that cannot stop or turn at once: the command itself (its cycle and the stop
@@ -700,6 +708,30 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
     out.command = shieldCommand(problem, {params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas}, *out.command);
   return true;
+}
+
+bool GaPlanner::finalSteps(const PlanningProblem& problem, std::vector<Vec2>& path) const {
+  // A holonomic robot that can stop at once: a robot that cannot follows its command's
+  // own check (shieldCommand), which these moves do not model.
+  if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition ||
+      problem.model != RobotModel::kHolonomic || std::isfinite(problem.limits.max_accel))
+    return false;
+  // The GA's plan arrives at its first point within the tolerance; the search must do
+  // no worse to replace it.
+  const Vec2 goal = problem.goal.position;
+  int bound = params_.approach_steps;
+  for (int k = 1; k < static_cast<int>(path.size()) && k < bound; ++k) {
+    if (distance(path[static_cast<std::size_t>(k)], goal) <= problem.goal.tolerance) {
+      bound = k;
+      break;
+    }
+  }
+  if (distance(problem.robot, goal) - problem.goal.tolerance > bound * problem.step()) return false;
+  ApproachParams a;
+  a.max_steps = params_.approach_steps;
+  a.margin = params_.safety_margin;
+  a.sigmas = params_.safety_sigmas;
+  return finalApproach(problem, a, bound, path) > 0;
 }
 
 void GaPlanner::rememberRunnersUp(std::size_t best_index) {

@@ -114,8 +114,32 @@ TEST(Ga, ParamsAreValidatedByName) {
   p.safety_margin = 11;
   EXPECT_EQ(p.validate(), "safety_margin: must be in [0, 10] (got 11)");
   p = GaParams{};
+  p.approach_steps = 17;
+  EXPECT_EQ(p.validate(), "approach_steps: must be in [0, 16] (got 17)");
+  p = GaParams{};
   p.map.size = 8;
   EXPECT_EQ(p.validate(), "size: must be 0 or odd (got 8)");
+}
+
+TEST(Ga, TheFinalApproachStopsAtTheArrivalDisc) {
+  // 1.3 from the goal with 0.5 of tolerance: one step arrives. The GA's grid path ends
+  // at the goal (two points after the robot); the approach stops a step in.
+  PlanningProblem pr;
+  pr.robot = {50, 50};
+  pr.goal.position = {51.3, 50};
+  pr.goal.tolerance = 0.5;
+  GaParams params;
+  Plan plan;
+  GaPlanner ga(params, 1);
+  ga.plan(pr, plan);
+  ASSERT_EQ(plan.path.size(), 2u);
+  EXPECT_NEAR(plan.path[1].x, 51.0, 1e-12);
+  EXPECT_NEAR(plan.path[1].y, 50.0, 1e-12);
+  params.approach_steps = 0;
+  GaPlanner off(params, 1);
+  off.plan(pr, plan);
+  ASSERT_EQ(plan.path.size(), 3u);
+  EXPECT_NEAR(plan.path[2].x, 51.3, 1e-9);
 }
 
 }  // namespace

@@ -67,6 +67,17 @@ struct GaParams {
   double safety_sigmas = kUncertaintySigmas;
   // The same in the velocity command's check (SafetyParams::command_sigmas).
   double command_sigmas = SafetyParams{}.command_sigmas;
+  // The final approach: once the goal is within this many steps, the fewest steps to
+  // it are searched exactly (planning/final_approach.hpp: waits, full steps in 16
+  // headings, the move straight at the goal, points of the arrival disc; each move
+  // checked as the safety filter checks the first) and replace the GA's plan when they
+  // arrive no later. 0: off. Holonomic robots without an acceleration limit only.
+  // 6: on table1's 200 obstacles (seeds 1, 2026, 4242) 91.63 / 91.30 / 91.03 avg steps
+  // against 92.03 / 92.30 / 91.37 off, and the crowds no worse (27 contact episodes
+  // against 28; noisy 52 against 56). Longer approaches gain a little more on table1
+  // but trust a pedestrian's constant velocity for longer: 8 gave 34 episodes on the
+  // crowds (BENCHMARKS.md, "Search matters").
+  int approach_steps = 6;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

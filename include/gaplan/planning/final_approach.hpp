@@ -1,0 +1,46 @@
+#pragma once
+// The last few steps to the goal, searched exactly. A planner on a grid of cells aims
+// at the cell nearest the goal and scores it, not the goal or the disc around it that
+// counts as arrival: next to a passing obstacle that cell can be blocked while the goal
+// is free, or a step can reach the disc where the grid path takes two. Once the goal
+// is a few steps away, the moves that far ahead are few enough to search outright,
+// each checked as the safety filter checks the first step (swept against the visible
+// obstacles' constant-velocity prediction).
+
+#include <vector>
+
+#include "gaplan/geometry/vec2.hpp"
+#include "gaplan/planning/safety.hpp"
+#include "gaplan/world/observation.hpp"
+
+namespace gaplan {
+
+struct ApproachParams {
+  // Arrivals within this many steps are searched for (1 .. kMaxSteps).
+  int max_steps = 4;
+  // Full steps tried from each point, in evenly spaced headings (4 .. kMaxHeadings),
+  // besides waiting, the move straight at the goal and, from within a step of the
+  // arrival disc, points of that disc.
+  int headings = 16;
+  // Clearance each move keeps, in robot steps, and the sigmas of an uncertain
+  // obstacle's position it adds (moveIsSafe).
+  double margin = 0.05;
+  double sigmas = kUncertaintySigmas;
+  // Moves checked at most; the search gives up (finds nothing) past it.
+  int max_moves = 20000;
+
+  static constexpr int kMaxSteps = 16;
+  static constexpr int kMaxHeadings = 64;
+};
+
+// The fewest steps, at most `bound` and params.max_steps, that take the robot from
+// pr.robot to within pr.goal.tolerance of pr.goal.position (the goal's position must
+// be known), every move safe by moveIsSafe at its time. Each move is a wait, a full
+// step in one of params.headings headings, the straight move at the goal (onto it
+// when it is within a step) or, when the arrival disc is within a step, a move onto
+// one of `headings` points inside it. Writes {robot, p1, .., pk} to `path` and
+// returns k; returns 0 and leaves `path` alone when it finds no such arrival (or the
+// robot has arrived already). Allocates nothing when `path` holds k + 1 points.
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path);
+
+}  // namespace gaplan

@@ -1,0 +1,112 @@
+#include "gaplan/planning/final_approach.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace gaplan {
+namespace {
+
+class Approach {
+ public:
+  Approach(const PlanningProblem& pr, const ApproachParams& p)
+      : pr_(pr), p_(p), goal_(pr.goal.position), tol_(pr.goal.tolerance), step_(pr.step()) {
+    headings_ = std::clamp(p.headings, 4, ApproachParams::kMaxHeadings);
+  }
+
+  // Steps still needed from q at best: straight at the disc, a full step each.
+  int stepsLeft(Vec2 q) const {
+    const double d = distance(q, goal_) - tol_;
+    return d <= 0 ? 0 : static_cast<int>(std::ceil(d / step_ - 1e-9));
+  }
+  bool arrived(Vec2 q) const { return distance(q, goal_) <= tol_ * (1.0 - 1e-9); }
+
+  // Iterative deepening: the first limit that finds an arrival is the fewest steps.
+  int run(int bound) {
+    at_[0] = pr_.robot;
+    if (arrived(pr_.robot)) return 0;
+    for (int limit = std::max(1, stepsLeft(pr_.robot)); limit <= bound; ++limit) {
+      if (search(0, limit)) return limit;
+      if (moves_ > p_.max_moves) return 0;
+    }
+    return 0;
+  }
+  Vec2 at(int k) const { return at_[static_cast<std::size_t>(k)]; }
+
+ private:
+  struct Candidate {
+    Vec2 q;
+    double left;  // distance to the goal after the move
+  };
+
+  bool search(int depth, int limit) {
+    const Vec2 from = at_[static_cast<std::size_t>(depth)];
+    std::array<Candidate, 2 * ApproachParams::kMaxHeadings + 2> c;
+    int n = 0;
+    auto add = [&](Vec2 q) {
+      // Only moves that can still arrive within the limit.
+      if (depth + 1 + stepsLeft(q) > limit) return;
+      c[static_cast<std::size_t>(n++)] = {q, distance(q, goal_)};
+    };
+    const Vec2 d = goal_ - from;
+    const double dist = norm(d);
+    add(dist <= step_ ? goal_ : from + d * (step_ / dist));  // straight at the goal
+    for (int h = 0; h < headings_; ++h) {
+      const double a = 2.0 * std::numbers::pi * h / headings_;
+      add(from + Vec2{std::cos(a), std::sin(a)} * step_);
+    }
+    if (tol_ > 0 && dist - tol_ < step_) {
+      // Points inside the disc that counts as arrival, beside the goal itself (which
+      // a passing obstacle may cover while the rest of the disc is free).
+      for (int h = 0; h < headings_; ++h) {
+        const double a = 2.0 * std::numbers::pi * h / headings_;
+        const Vec2 q = goal_ + Vec2{std::cos(a), std::sin(a)} * (0.9 * tol_);
+        if (distance(q, from) <= step_) add(q);
+      }
+    }
+    add(from);  // waiting
+    // Nearest the goal first, ties in the order added: the first arrival found is also
+    // the most direct (an insertion sort: std::stable_sort may allocate).
+    for (int i = 1; i < n; ++i) {
+      const Candidate v = c[static_cast<std::size_t>(i)];
+      int j = i - 1;
+      for (; j >= 0 && v.left < c[static_cast<std::size_t>(j)].left; --j)
+        c[static_cast<std::size_t>(j + 1)] = c[static_cast<std::size_t>(j)];
+      c[static_cast<std::size_t>(j + 1)] = v;
+    }
+    const double t0 = depth * pr_.time_step;
+    for (int i = 0; i < n; ++i) {
+      if (++moves_ > p_.max_moves) return false;
+      const Vec2 q = c[static_cast<std::size_t>(i)].q;
+      if (!moveIsSafe(pr_, from, q, t0, p_.margin, p_.sigmas)) continue;
+      at_[static_cast<std::size_t>(depth + 1)] = q;
+      if (arrived(q) || (depth + 1 < limit && search(depth + 1, limit))) return true;
+    }
+    return false;
+  }
+
+  const PlanningProblem& pr_;
+  const ApproachParams& p_;
+  Vec2 goal_;
+  double tol_, step_;
+  int headings_ = 16;
+  int moves_ = 0;
+  std::array<Vec2, ApproachParams::kMaxSteps + 1> at_{};
+};
+
+}  // namespace
+
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path) {
+  if (pr.goal.knowledge != GoalKnowledge::kPosition) return 0;
+  bound = std::min({bound, params.max_steps, ApproachParams::kMaxSteps});
+  if (bound < 1) return 0;
+  Approach a(pr, params);
+  const int k = a.run(bound);
+  if (k == 0) return 0;
+  path.resize(static_cast<std::size_t>(k) + 1);
+  for (int i = 0; i <= k; ++i) path[static_cast<std::size_t>(i)] = a.at(i);
+  return k;
+}
+
+}  // namespace gaplan

@@ -1,0 +1,104 @@
+#include "gaplan/planning/final_approach.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "gaplan/planning/safety.hpp"
+
+namespace gaplan {
+namespace {
+
+// A unit step (speed 1, 1 s cycles) from the origin in the default 100 x 100 bounds
+// shifted so that the origin is well inside.
+struct Fixture {
+  std::vector<ObservedObstacle> obstacles;
+  PlanningProblem pr;
+  Fixture(Vec2 goal, double tolerance) {
+    pr.robot = {0, 0};
+    pr.bounds = {{-50, -50}, {50, 50}};
+    pr.goal.position = goal;
+    pr.goal.tolerance = tolerance;
+  }
+  void add(Vec2 p, Vec2 v, double r) {
+    obstacles.push_back({static_cast<std::int64_t>(obstacles.size() + 1), p, v, r});
+    pr.obstacles = obstacles;
+  }
+};
+
+void expectPath(const std::vector<Vec2>& got, const std::vector<Vec2>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_NEAR(got[k].x, want[k].x, 1e-12) << "point " << k;
+    EXPECT_NEAR(got[k].y, want[k].y, 1e-12) << "point " << k;
+  }
+}
+
+TEST(MoveIsSafe, ChecksTheObstaclesWhereTheyWillBe) {
+  // A disc of radius 0.5 from (2, 0) at speed 1 towards the robot, which waits at the
+  // origin: over the first cycle it comes to (1, 0), 0.5 clear; over the second to
+  // the origin itself.
+  Fixture f({10, 0}, 0.0);
+  f.add({2, 0}, {-1, 0}, 0.5);
+  EXPECT_TRUE(moveIsSafe(f.pr, {0, 0}, {0, 0}, 0.0, 0.05));
+  EXPECT_TRUE(stepIsSafe(f.pr, {0, 0}, 0.05));
+  EXPECT_FALSE(moveIsSafe(f.pr, {0, 0}, {0, 0}, 1.0, 0.05));
+  // Stepping back to (-1, 0) over the second cycle keeps 0.5 (the disc ends at the origin).
+  EXPECT_TRUE(moveIsSafe(f.pr, {0, 0}, {-1, 0}, 1.0, 0.05));
+  EXPECT_FALSE(moveIsSafe(f.pr, {0, 0}, {-1, 0}, 1.0, 0.6));
+}
+
+TEST(FinalApproach, StopsAtTheArrivalDiscNotAtTheGoal) {
+  // 2.3 to go and 0.5 of tolerance: two full steps straight at the goal end 0.3 from it.
+  Fixture f({2.3, 0}, 0.5);
+  std::vector<Vec2> path{{9, 9}};
+  ASSERT_EQ(finalApproach(f.pr, ApproachParams{}, 4, path), 2);
+  expectPath(path, {{0, 0}, {1, 0}, {2, 0}});
+  // Without a tolerance the third step lands on the goal itself.
+  f.pr.goal.tolerance = 0.0;
+  ASSERT_EQ(finalApproach(f.pr, ApproachParams{}, 4, path), 3);
+  expectPath(path, {{0, 0}, {1, 0}, {2, 0}, {2.3, 0}});
+}
+
+TEST(FinalApproach, FindsNothingWithinTooSmallABound) {
+  Fixture f({2.3, 0}, 0.5);
+  std::vector<Vec2> path{{9, 9}};
+  EXPECT_EQ(finalApproach(f.pr, ApproachParams{}, 1, path), 0);
+  expectPath(path, {{9, 9}});  // untouched
+  ApproachParams one;
+  one.max_steps = 1;
+  EXPECT_EQ(finalApproach(f.pr, one, 4, path), 0);
+  expectPath(path, {{9, 9}});
+}
+
+TEST(FinalApproach, ArrivesBesideAGoalAnObstacleCovers) {
+  // A disc of radius 0.55 resting at (1.9, 0) covers the goal (1.4, 0), 0.5 from its
+  // centre; the step to (1, 0) is 0.35 clear of it and 0.4 from the goal, within the
+  // tolerance: one step. With no tolerance the goal is never free.
+  Fixture f({1.4, 0}, 0.5);
+  f.add({1.9, 0}, {0, 0}, 0.55);
+  std::vector<Vec2> path;
+  ASSERT_EQ(finalApproach(f.pr, ApproachParams{}, 4, path), 1);
+  expectPath(path, {{0, 0}, {1, 0}});
+  f.pr.goal.tolerance = 0.0;
+  EXPECT_EQ(finalApproach(f.pr, ApproachParams{}, 4, path), 0);
+}
+
+TEST(FinalApproach, WaitsForAnObstacleToPass) {
+  // The goal is a step away; a disc of radius 0.3 coming down x = 1 at speed 1 is at
+  // (1, -0.1) after the first cycle, on the goal. With the four axis headings the only
+  // two-step ways are the straight one (unsafe) and waiting first: the wait keeps 0.7
+  // (the disc passes (1, 0) one away), and the move over the second cycle, with the
+  // disc going from (1, -0.1) to (1, -1.1), is nearest at a quarter of the way:
+  // relative position (0.55, -0.55), 0.778 apart, 0.478 clear.
+  Fixture f({1, 0}, 0.0);
+  f.add({1, 0.9}, {0, -1}, 0.3);
+  ApproachParams p;
+  p.headings = 4;
+  std::vector<Vec2> path;
+  ASSERT_EQ(finalApproach(f.pr, p, 4, path), 2);
+  expectPath(path, {{0, 0}, {0, 0}, {1, 0}});
+}
+
+}  // namespace
+}  // namespace gaplan
