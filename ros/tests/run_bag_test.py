@@ -134,7 +134,10 @@ def main():
         return cb
     for t in want:
         rospy.Subscriber(t, rospy.AnyMsg, counter(t), queue_size=10000)
-    play = start(["rosbag", "play", "-q", "-r", "40", "--wait-for-subscribers", os.path.join(tmp, "run.bag")], env,
+    # --wait-for-subscribers sees a subscriber registered before its connection carries
+    # messages: on a loaded machine every topic lost its first one (88 of 89). -d 1
+    # sleeps a second after each advertise, so the connections are up when play starts.
+    play = start(["rosbag", "play", "-q", "-r", "40", "-d", "1", "--wait-for-subscribers", os.path.join(tmp, "run.bag")], env,
                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     play.wait(timeout=90)
     for _ in range(50):
