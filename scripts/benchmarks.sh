@@ -33,6 +33,16 @@ for s in 2026 31337; do
 done
 $g bench --suite crowds --runs 30 --planner ga,ga:generations=0 --jobs 2 --quiet --json "$out/search-crowds.json" \
   > "$out/search-crowds.txt"
+scripts/contact_totals.py "$out/search-crowds.json" > "$out/search-crowds-totals.txt"
+scripts/contact_free.py "$out/search-crowds.json" > "$out/search-crowds-contact-free.txt"
+$g bench --suite clutter --runs 13 --seed 777 --planner ga,ga:generations=0 --jobs 2 --quiet \
+  --json "$out/search-clutter-777.json" > "$out/search-clutter-777.txt"
+scripts/contact_free.py "$out/search-clutter-777.json" > "$out/search-clutter-777-contact-free.txt"
+# The final approach on table1 (approach_steps; its fresh seeds 31337 and 777 included).
+for s in 1 2026 4242 31337 777; do
+  $g bench --suite table1 --runs 30 --seed $s --planner ga,ga:approach_steps=0,oracle --jobs 2 --quiet \
+    --json "$out/approach-table1-seed$s.json" > "$out/approach-table1-seed$s.txt"
+done
 $g bench --suite table1 --runs 30 --seed 2026 --rows 200 --planner ga --jobs 2 --quiet \
   --convergence --convergence-svg "$out/figure2-ga-200.svg" > "$out/convergence-ga-200.txt"
 # ga-paper: every reading the paper leaves open (picked on seed 1, checked on 2026).
