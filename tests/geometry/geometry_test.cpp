@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,6 +50,78 @@ TEST(Bezier, RespectsMaxSize) {
   std::vector<Cell> out;
   EXPECT_FALSE(appendBezier({0, 0}, {5.0, 0.0}, {10, 0}, out, 5));
   EXPECT_LE(out.size(), 5u);
+}
+
+// The rasteriser as it was before the fast path (every coordinate through
+// roundHalfAway, pushCell a call): the reference the fast one must equal cell for cell.
+bool referenceBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size_t max_size) {
+  auto roundInt = [](double v) { return static_cast<int>(roundHalfAway(v)); };
+  auto push = [&](Cell c, std::size_t floor_index) {
+    while (out.size() >= 2 && out.size() - 1 > floor_index && chebyshev(out[out.size() - 2], c) <= 1)
+      out.pop_back();
+    if (!out.empty() && out.back() == c) return true;
+    if (out.size() >= max_size) return false;
+    out.push_back(c);
+    return true;
+  };
+  if (out.empty()) {
+    if (max_size == 0) return false;
+    out.push_back(p0);
+  }
+  const std::size_t floor_index = out.size() - 1;
+  const Vec2 a{double(p0.x), double(p0.y)}, c{double(p2.x), double(p2.y)};
+  const double reach = std::max({std::fabs(ctrl.x - a.x), std::fabs(ctrl.y - a.y), std::fabs(c.x - ctrl.x),
+                                 std::fabs(c.y - ctrl.y)});
+  const int samples = std::max(1, static_cast<int>(std::ceil(std::min(2.0 * reach, 1e9))));
+  Cell last = p0;
+  for (int i = 1; i <= samples; ++i) {
+    const Vec2 q = bezierPoint(a, ctrl, c, double(i) / samples);
+    const Cell cell = (i == samples) ? p2 : Cell{roundInt(q.x), roundInt(q.y)};
+    if (cell == last) continue;
+    if (chebyshev(cell, last) > 1) {
+      const int dx = cell.x - last.x, dy = cell.y - last.y;
+      const int n = std::max(std::abs(dx), std::abs(dy));
+      for (int k = 1; k < n; ++k) {
+        const double s = static_cast<double>(k) / n;
+        if (!push({last.x + roundInt(dx * s), last.y + roundInt(dy * s)}, floor_index)) return false;
+      }
+    }
+    if (!push(cell, floor_index)) return false;
+    last = cell;
+  }
+  return true;
+}
+
+TEST(Bezier, EqualsTheReferenceRasteriser) {
+  // The GA's curves: cells of a 61-cell map, control points anywhere on it or on a
+  // half-cell grid (a mutation's control point, whose samples often fall on halves);
+  // then curves off the map (negative or huge coordinates take the general rounding).
+  // Each with a random prefix in `out` and a cap that sometimes cuts the curve short.
+  Rng rng(11);
+  int cut = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    const int kind = trial % 4;
+    const int span = kind == 3 ? 200 : 61, shift = kind == 3 ? -100 : 0;
+    auto cell = [&] { return Cell{shift + rng.belowInt(span), shift + rng.belowInt(span)}; };
+    const Cell a = cell(), b = cell();
+    Vec2 ctrl{shift + rng.uniform(0, span - 1), shift + rng.uniform(0, span - 1)};
+    if (kind == 1) ctrl = {0.5 * rng.belowInt(2 * span - 1), 0.5 * rng.belowInt(2 * span - 1)};
+    if (kind == 2) ctrl = {double(a.x + b.x) * 0.5 + rng.belowInt(3) - 1, double(a.y + b.y) * 0.5};
+    if (trial % 97 == 0) ctrl.x = 3e9;  // past 2^30: the general rounding
+    std::vector<Cell> want, got;
+    const int prefix = rng.belowInt(3);
+    for (int k = 0; k < prefix; ++k) want.push_back(cell());
+    if (prefix > 0) want.push_back(a);
+    got = want;
+    std::size_t cap = rng.below(4) == 0 ? want.size() + rng.below(40) : 100000;
+    if (ctrl.x > 1e9) cap = want.size() + 200;  // a billion samples: stop early
+    const bool ok_want = referenceBezier(a, ctrl, b, want, cap);
+    const bool ok_got = appendBezier(a, ctrl, b, got, cap);
+    ASSERT_EQ(ok_got, ok_want) << trial;
+    ASSERT_EQ(got, want) << trial;
+    cut += ok_want ? 0 : 1;
+  }
+  EXPECT_GT(cut, 500);  // the cap's early return was exercised
 }
 
 TEST(Line, EightConnected) {
@@ -141,6 +214,16 @@ TEST(Numeric, RoundHalfAwayIsStdRound) {
     EXPECT_EQ(std::signbit(got), std::signbit(want)) << x;
   }
   EXPECT_TRUE(std::isnan(roundHalfAway(NAN)));
+}
+
+TEST(Numeric, RoundNonNegativeIsRoundHalfAway) {
+  // Every half up to 2^30 and beyond (sparser further out), its neighbours, zeros.
+  std::vector<double> v{0.0, -0.0, 0.49999999999999994, 0.5, 1.0, 2147483645.5, 2147483646.0};
+  for (double h = 0.5; h < 2.1e9; h = h * 1.01 + 1.0) {
+    const double half = std::floor(h) + 0.5;
+    for (const double x : {half, std::nextafter(half, 0.0), std::nextafter(half, 1e10), std::floor(h)}) v.push_back(x);
+  }
+  for (const double x : v) EXPECT_EQ(roundNonNegative(x), static_cast<int>(roundHalfAway(x))) << x;
 }
 
 }  // namespace

@@ -33,6 +33,15 @@ inline double roundHalfAway(double v) {
   return std::copysign(f >= 0.5 ? t + 1.0 : (f <= -0.5 ? t - 1.0 : t), v);
 }
 
+// roundHalfAway(v) as an int, for v in [0, 2^31 - 1) only (callers check the range
+// once per loop, not per value): there truncation is floor and v minus it is exact, so
+// this is the same value in about half the instructions (no sign fix-up, no double
+// result). The GA rasterises about two thousand points a planning cycle.
+inline int roundNonNegative(double v) {
+  const int t = static_cast<int>(v);
+  return v - t >= 0.5 ? t + 1 : t;
+}
+
 // The nearest cell (halves away from zero, as std::lround), held as cellIndex is.
 inline int cellRound(double v) {
   constexpr int kFar = 1 << 28;
