@@ -69,32 +69,63 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
     hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
            std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
   }
+  // Whether a cell is a wall depends on its row's and its column's world coordinate
+  // (toWorld's origin + index * resolution) alone: every row inside the bounds is the
+  // first such row again, copied, and the end costs are written where they are stored.
+  // Tested per cell, this loop over S^2 cells was 9 % of a GA cycle's instructions.
+  const float wall = static_cast<float>(params.obstacle_cost);
+  const double x_lo = b.min.x + r, x_hi = b.max.x - r, y_lo = b.min.y + r, y_hi = b.max.y - r;
+  const float* inner = nullptr;  // the first row inside the bounds, once written
   for (int y = 0; y < size_; ++y) {
-    for (int x = 0; x < size_; ++x) {
-      const Vec2 w = toWorld({x, y});
-      const bool out = w.x < b.min.x + r || w.x > b.max.x - r || w.y < b.min.y + r ||
-                       w.y > b.max.y - r;
-      float c = out ? static_cast<float>(params.obstacle_cost) : 0.0f;
-      if (knows_goal && params.path_weight > 0)
-        c += static_cast<float>(params.path_weight * distance(w, goal_) / res_);
-      base_[static_cast<std::size_t>(y) * size_ + x] = c;
-      float e = 0.0f;
-      if (knows_goal) {
-        // The interior's are computed when read (endCost).
-        if (x == 0 || y == 0 || x == size_ - 1 || y == size_ - 1)
-          e = static_cast<float>(params.border_weight * distance(w, goal_) / res_);
-      } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
-        // Only the direction is known: reward progress along it, measured as the distance
-        // to a stand-in goal twice the map's reach ahead (not the real distance, which is
-        // unknown). Straight ahead this is half - progress; unlike the progress alone it
-        // also ranks border cells of equal progress, so bestEnd() lies on the bearing
-        // (with progress alone every cell of a side tied and bestEnd() was a corner).
-        const double ahead = 2.0 * half_;
-        const Vec2 d = Vec2{double(x - half_), double(y - half_)};
-        e = static_cast<float>(params.border_weight *
-                               (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
+    const double wy = origin_.y + y * res_;
+    float* row = base_.data() + static_cast<std::size_t>(y) * size_;
+    if (wy < y_lo || wy > y_hi) {
+      std::fill(row, row + size_, wall);
+    } else if (inner) {
+      std::copy(inner, inner + size_, row);
+    } else {
+      for (int x = 0; x < size_; ++x) {
+        const double wx = origin_.x + x * res_;
+        row[x] = (wx < x_lo || wx > x_hi) ? wall : 0.0f;
       }
-      end_[static_cast<std::size_t>(y) * size_ + x] = e;
+      inner = row;
+    }
+  }
+  if (knows_goal && params.path_weight > 0) {  // after the walls: rows are copied above
+    for (int y = 0; y < size_; ++y)
+      for (int x = 0; x < size_; ++x)
+        base_[static_cast<std::size_t>(y) * size_ + x] +=
+            static_cast<float>(params.path_weight * distance(toWorld({x, y}), goal_) / res_);
+  }
+  std::fill(end_.begin(), end_.end(), 0.0f);
+  if (!knows_goal && pr.goal.knowledge == GoalKnowledge::kBearing) {
+    // Only the direction is known: reward progress along it, measured as the distance
+    // to a stand-in goal twice the map's reach ahead (not the real distance, which is
+    // unknown). Straight ahead this is half - progress; unlike the progress alone it
+    // also ranks border cells of equal progress, so bestEnd() lies on the bearing
+    // (with progress alone every cell of a side tied and bestEnd() was a corner).
+    const double ahead = 2.0 * half_;
+    for (int y = 0; y < size_; ++y)
+      for (int x = 0; x < size_; ++x) {
+        const Vec2 d = Vec2{double(x - half_), double(y - half_)};
+        end_[static_cast<std::size_t>(y) * size_ + x] =
+            static_cast<float>(params.border_weight * (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
+      }
+  }
+  if (knows_goal) {
+    // The border's straight-line end costs; the interior's are computed when read
+    // (endCost).
+    auto border = [&](int x, int y) {
+      end_[static_cast<std::size_t>(y) * size_ + x] =
+          static_cast<float>(params.border_weight * distance(toWorld({x, y}), goal_) / res_);
+    };
+    for (int x = 0; x < size_; ++x) {
+      border(x, 0);
+      border(x, size_ - 1);
+    }
+    for (int y = 1; y + 1 < size_; ++y) {
+      border(0, y);
+      border(size_ - 1, y);
     }
   }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;

@@ -172,6 +172,55 @@ TEST(LocalMap, BearingOnlyDestinationsNearACornerAreInsideTheWorld) {
   EXPECT_LT(m.cost(0, m.bestEnd()), 1000.0f);  // not a wall
 }
 
+// build() fills walls, Path(p) and end costs row by row (rows copied, end costs only
+// where stored): every cell must equal the formula written per cell, bit for bit, for
+// each goal model, near corners (walls on two sides) and with the goal on the map.
+TEST(LocalMap, WallsPathAndEndCostsEqualThePerCellFormula) {
+  for (int trial = 0; trial < 24; ++trial) {
+    PlanningProblem pr;
+    const Vec2 robots[] = {{2.3, 97.1}, {50.0, 50.0}, {99.2, 0.6}};
+    pr.robot = robots[trial % 3];
+    pr.robot_radius = 0.35;
+    pr.bounds = {{0, 0}, {100, 100}};
+    pr.sensor_range = 6.0 + trial % 2;
+    pr.goal.position = trial % 6 < 3 ? Vec2{94.5, 50} : pr.robot + Vec2{1.7, -2.2};
+    pr.goal.bearing = Vec2{0.6, -0.8};
+    const GoalKnowledge kinds[] = {GoalKnowledge::kPosition, GoalKnowledge::kPosition, GoalKnowledge::kBearing,
+                                   GoalKnowledge::kNone};
+    pr.goal.knowledge = kinds[(trial / 6) % 4];
+    CostMapParams p;
+    p.resolution = 0.5;
+    p.path_weight = (trial / 6) % 4 == 1 ? 0.3 : 0.0;
+    p.border_weight = 1.7;
+    LocalMap m;
+    m.build(pr, p);
+    const Vec2 origin = m.toWorld({0, 0});
+    const int s = m.size(), half = s / 2;
+    const bool knows = pr.goal.knowledge == GoalKnowledge::kPosition;
+    for (int y = 0; y < s; ++y)
+      for (int x = 0; x < s; ++x) {
+        const Vec2 w = m.toWorld({x, y});
+        ASSERT_EQ(w.x, origin.x + x * 0.5);
+        ASSERT_EQ(w.y, origin.y + y * 0.5);
+        const double r = pr.robot_radius;
+        const bool out = w.x < 0 + r || w.x > 100 - r || w.y < 0 + r || w.y > 100 - r;
+        float c = out ? static_cast<float>(p.obstacle_cost) : 0.0f;
+        if (knows && p.path_weight > 0) c += static_cast<float>(p.path_weight * distance(w, pr.goal.position) / 0.5);
+        EXPECT_EQ(m.cost(m.layers() - 1, {x, y}), c) << trial << " " << x << " " << y;
+        float e = 0.0f;
+        if (knows) {
+          e = static_cast<float>(p.border_weight * distance(w, pr.goal.position) / 0.5);
+          if (m.goalCell() && *m.goalCell() == Cell{x, y}) e = 0.0f;
+        } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
+          const double ahead = 2.0 * half;
+          const Vec2 d{double(x - half), double(y - half)};
+          e = static_cast<float>(p.border_weight * (half - ahead + distance(d, pr.goal.bearing * ahead)));
+        }
+        EXPECT_EQ(m.endCost({x, y}), e) << trial << " " << x << " " << y;
+      }
+  }
+}
+
 TEST(LocalMap, PathCostHandWorked) {
   LocalMap m;
   m.build(paperProblem(), paperMap());
