@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
 
@@ -218,6 +219,24 @@ TEST(LocalMap, WallsPathAndEndCostsEqualThePerCellFormula) {
         }
         EXPECT_EQ(m.endCost({x, y}), e) << trial << " " << x << " " << y;
       }
+  }
+}
+
+TEST(LocalMap, LayerAtRoundsTheArcInStepsHalvesAway) {
+  PlanningProblem pr = paperProblem();
+  CostMapParams p;
+  p.resolution = 0.75;  // 0.75 steps a cell: many arcs land on a half step
+  LocalMap m;
+  m.build(pr, p);
+  const double spc = m.resolution() / pr.step();
+  std::vector<double> arcs{-1.0, -0.5, -0.0, 0.0, 1e12, INFINITY, -INFINITY, NAN};
+  for (int k = 0; k < 400; ++k) {
+    const double a = k / 3.0;
+    arcs.insert(arcs.end(), {a, (k + 0.5) / spc, std::nextafter((k + 0.5) / spc, 0.0), k * 1.4142135623730951});
+  }
+  for (const double a : arcs) {
+    const int want = clampToInt(roundHalfAway(a * spc), 0, m.layers() - 1);
+    EXPECT_EQ(m.layerAt(a), want) << a;
   }
 }
 

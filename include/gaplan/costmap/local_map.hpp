@@ -2,6 +2,7 @@
 // The local cost map: an S x S grid centred on the robot (the paper's equation 1),
 // with time layers when the fitness is space-time.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -92,7 +93,10 @@ class LocalMap {
   // Inline: pathCost and the GA's smoothing call it for every path cell.
   int layerAt(double arc_cells) const {
     if (layers_ == 1) return 0;
-    return clampToInt(roundHalfAway(arc_cells * steps_per_cell_), 0, layers_ - 1);
+    const double steps = arc_cells * steps_per_cell_;
+    // A path's arc is never negative: there the cheaper rounding gives the same layer.
+    if (steps >= 0.0 && steps < 1e9) return std::min(roundNonNegative(steps), layers_ - 1);
+    return clampToInt(roundHalfAway(steps), 0, layers_ - 1);
   }
 
   // The fitness of a path (cells from the centre) that starts after waiting `delay`
