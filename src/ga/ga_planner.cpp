@@ -240,23 +240,34 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
     scan_ = {&a, &b, id, j, p, q, diagonal};
     return true;
   };
-  for (std::size_t j = j0; j < lb; ++j) {
+  // A cut where b's cell j lies on a (stamped) or where b's move j -> j + 1 crosses a
+  // diagonal of a; true when it is the first one wanted.
+  auto cellCut = [&](std::size_t j) {
     const Cell u = b[j];
-    if (j >= 1 && !skip_cell) {
-      const CellStamp st = stamp_[static_cast<std::size_t>(u.y) * s + u.x];
-      if (st.id == id && consider(static_cast<std::size_t>(st.index), j) && first_only) return found(j, false);
-    }
-    skip_cell = false;
-    if (j + 1 < lb) {
-      const Cell v = b[j + 1];
-      if (u.x == v.x || u.y == v.y) continue;
-      const DiagStamp& d = diag_[static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x)];
-      const int kind = (v.x - u.x) == (v.y - u.y) ? 1 : -1;
-      // The same diagonal shares both cells (a cell cut); the other one crosses it.
-      if (d.id == id && d.kind == -kind && consider(static_cast<std::size_t>(d.index), j) && first_only)
-        return found(j, true);
-    }
+    const CellStamp st = stamp_[static_cast<std::size_t>(u.y) * s + u.x];
+    return st.id == id && consider(static_cast<std::size_t>(st.index), j) && first_only;
+  };
+  auto diagonalCut = [&](std::size_t j) {
+    const Cell u = b[j], v = b[j + 1];
+    if (u.x == v.x || u.y == v.y) return false;
+    const DiagStamp& d = diag_[static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x)];
+    const int kind = (v.x - u.x) == (v.y - u.y) ? 1 : -1;
+    // The same diagonal shares both cells (a cell cut); the other one crosses it.
+    return d.id == id && d.kind == -kind && consider(static_cast<std::size_t>(d.index), j) && first_only;
+  };
+  // The first and the last j apart, so that the loop between tests nothing else: the
+  // first cell may be the shared start or already checked, the last has no move after it.
+  std::size_t j = j0;
+  if (j < lb) {
+    if (j >= 1 && !skip_cell && cellCut(j)) return found(j, false);
+    if (j + 1 < lb && diagonalCut(j)) return found(j, true);
+    ++j;
   }
+  for (; j + 1 < lb; ++j) {
+    if (cellCut(j)) return found(j, false);
+    if (diagonalCut(j)) return found(j, true);
+  }
+  if (j < lb && cellCut(j)) return found(j, false);
   return !cuts_.empty();
 }
 
