@@ -178,8 +178,11 @@ int GaPlanner::turnDelay(const std::vector<Cell>& cells) const {
   const Cell a = cells.front(), b = cells[std::min<std::size_t>(2, cells.size() - 1)];
   const double want = std::atan2(b.y - a.y, b.x - a.x);
   const double turn = std::abs(std::remainder(want - heading_, 2.0 * std::numbers::pi));
-  // Whole steps of turning only: a part of a step's turn is made while moving on.
-  return static_cast<int>(turn / turn_per_step_ * params_.turn_cost);
+  // Whole steps of turning only: a part of a step's turn is made while moving on. Cut in
+  // double before the cast (a turn rate near 0 would overflow int), at 64 steps: each
+  // wait is a loop step of the path's cost, and a turn that long is no way anyway.
+  const double steps = std::min(turn / turn_per_step_ * params_.turn_cost, 64.0);
+  return static_cast<int>(steps);
 }
 
 double GaPlanner::score(const std::vector<Cell>& cells, int delay) const {

@@ -45,8 +45,10 @@ class Approach {
     std::array<Candidate, 2 * ApproachParams::kMaxHeadings + 2> c;
     int n = 0;
     auto add = [&](Vec2 q) {
-      // Only moves that can still arrive within the limit.
-      if (depth + 1 + stepsLeft(q) > limit) return;
+      // Only moves that can still arrive within the limit, and inside the world (the
+      // simulator would clamp a move out of it, so it would not drive the move checked;
+      // the check sees the bounds only for a robot with a radius).
+      if (depth + 1 + stepsLeft(q) > limit || !pr_.bounds.contains(q)) return;
       c[static_cast<std::size_t>(n++)] = {q, distance(q, goal_)};
     };
     const Vec2 d = goal_ - from;

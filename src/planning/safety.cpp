@@ -34,15 +34,47 @@ double growth(const PlanningProblem& pr, const ObservedObstacle& o, double sigma
 // (relative position d0 -> d1), less the obstacle's growth, which is small now and
 // larger later: a track just born (its velocity unknown) grows fast, and a robot next
 // to one must still be able to step away from it, so each instant gets its own growth
-// (in two halves, within which it is taken as linear between its ends: the capped
-// growth is not linear) rather than the piece's end's at every instant.
+// rather than the piece's end's at every instant. sigmas x sigma(t) is convex in t (the
+// root of a quadratic with a positive semi-definite form), so its chord lies above it:
+// one chord is conservative. The cap of one step breaks that, so a piece that crosses
+// the cap is split where the growth reaches it: the chord on one side, the cap on the other.
 double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
                 double sigmas) {
+  const double cap = pr.step();
   const double g0 = growth(pr, o, sigmas, t0), g1 = growth(pr, o, sigmas, t1);
   if (g0 == 0.0 && g1 == 0.0) return sweepMinDistance(d0, d1).distance;  // exact sensing
-  const double tm = 0.5 * (t0 + t1), gm = growth(pr, o, sigmas, tm);
-  const Vec2 dm = 0.5 * (d0 + d1);
-  return std::min(sweepMinGap(d0, dm, g0, gm), sweepMinGap(dm, d1, gm, g1));
+  // Convex: below the cap at both ends means below it in between.
+  if ((g0 < cap) == (g1 < cap) || !(t1 > t0)) return sweepMinGap(d0, d1, g0, g1);
+  // sigma(t)^2 = (cap / sigmas)^2: vv t^2 + 2 pv t + pp - (cap / sigmas)^2 = 0, the root
+  // where the growth rises through the cap (g0 below) or falls through it (g0 at it).
+  const AxisCovariance& c = o.covariance;
+  const double a = c.vv, b = 2.0 * c.pv, q = c.pp - (cap / sigmas) * (cap / sigmas);
+  double tc;
+  if (a == 0.0) {
+    tc = -q / b;
+  } else {
+    const double sq = std::sqrt(std::max(0.0, b * b - 4.0 * a * q));
+    tc = g0 < cap ? (-b + sq) / (2.0 * a) : (-b - sq) / (2.0 * a);
+  }
+  const double u = std::isfinite(tc) ? std::clamp((tc - t0) / (t1 - t0), 0.0, 1.0) : 0.5;
+  const Vec2 dc = d0 + (d1 - d0) * u;
+  return g0 < cap ? std::min(sweepMinGap(d0, dc, g0, cap), sweepMinGap(dc, d1, cap, cap))
+                  : std::min(sweepMinGap(d0, dc, cap, cap), sweepMinGap(dc, d1, cap, g1));
+}
+
+// The gap to one obstacle over a move of the robot (relative position d0 -> d1 over
+// [t0, t1]) less radii. At the start of a check (`first`) a robot already within `need`
+// of it (a disc that came close, a pedestrian that appeared) is judged by the move's
+// second half, as staticGap judges static geometry: otherwise every move, away too,
+// starts at that gap, all tie, and the first candidate (waiting) is kept. A cheap lower
+// bound first: an obstacle that cannot come nearer than `best` is not looked at closer.
+double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
+                   double sigmas, double need, bool first, double best) {
+  const double radii = o.radius + pr.robot_radius;
+  if (norm(d0) - norm(d1 - d0) - pr.step() - radii > best) return best;
+  if (first && norm(d0) - growth(pr, o, sigmas, t0) - radii <= need)
+    return grownGap(pr, o, 0.5 * (d0 + d1), d1, 0.5 * (t0 + t1), t1, sigmas) - radii;
+  return grownGap(pr, o, d0, d1, t0, t1, sigmas) - radii;
 }
 
 // Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
@@ -54,7 +86,7 @@ double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, d
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position + o.velocity * t0 - from;
     const Vec2 d1 = o.position + o.velocity * t1 - to;
-    best = std::min(best, grownGap(pr, o, d0, d1, t0, t1, sigmas) - o.radius - pr.robot_radius);
+    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, best));
   }
   const double r = pr.robot_radius;
   if (r > 0) {
@@ -131,7 +163,7 @@ constexpr int kPieces = 4;  // chords a cycle (and over the stop) in the command
 // stays clear (a robot that stops where a disc is coming is not safe, a robot that could
 // still turn away is).
 enum class Escape {
-  kStop,      // brake at the limit along the command's curvature, then stay at rest
+  kStop,      // brake at the limits (speed and turn to 0), then stay at rest
   kStraight,  // speed up to max_speed (unicycle: turning to w = 0; holonomic: straight on)
   kLeft,      // unicycle: full speed, full turn rate to the left; holonomic: 90 deg left
   kRight,     // the same to the right
@@ -155,7 +187,7 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
   double best = std::numeric_limits<double>::infinity();
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
-    best = std::min(best, grownGap(pr, o, d0, d1, t0, t1, sigmas) - o.radius - r);
+    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, first, best));
   }
   if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
   if (pr.statics && !pr.statics->empty()) {
@@ -167,54 +199,54 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
 }
 
 // The command's cycle and then `escape` for `cycles` more cycles (kStop: at least until
-// the robot is at rest), each cycle's command clamped to the limits from the last one
-// as the simulator clamps it. Stops at the first piece within `need` when `early`.
+// the robot is at rest, at most 64 cycles more), each cycle's command clamped to the
+// limits from the last one as the simulator clamps and holds it. A unicycle's piece
+// counts its arc's distance from the chord (chordError). Stops at the first piece
+// within `need` when `early`.
 Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape escape, int cycles, double sigmas,
                 double need, bool early) {
   const double dt = pr.time_step;
   const bool uni = pr.model == RobotModel::kUnicycle;
-  const double speed = uni ? std::abs(c.v) : norm(c.velocity);
-  const double a = pr.limits.max_accel;
   Rollout out;
   Vec2 prev = pr.robot;
   double t_prev = 0.0;
   bool first = true;
-  auto piece = [&](Vec2 p, double t) {
-    const double gap = pieceGap(pr, prev, p, t_prev, t, sigmas, need, first);
+  auto piece = [&](Vec2 p, double t, double bow) {
+    const double gap = pieceGap(pr, prev, p, t_prev, t, sigmas, need, first) - bow;
     first = false;
     out.clearance = std::min(out.clearance, gap);
-    if (gap <= need && !std::isfinite(out.touch)) out.touch = t;
+    if (!(gap > need) && !std::isfinite(out.touch)) out.touch = t;  // NaN counts as touching
     prev = p;
     t_prev = t;
     return !(early && std::isfinite(out.touch));
   };
+  // One cycle of `now` from `pose` starting at t0, in kPieces chords.
+  auto drive = [&](const RobotPose& pose, const VelocityCommand& now, double t0) {
+    const double bow = uni ? chordError(now, dt / kPieces) : 0.0;
+    for (int k = 1; k <= kPieces; ++k)
+      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, t0 + dt * k / kPieces, bow)) return false;
+    return true;
+  };
   const RobotPose start{pr.robot, pr.heading};
-  for (int k = 1; k <= kPieces; ++k)
-    if (!piece(poseAfter(pr.model, start, c, dt * k / kPieces).position, dt * k / kPieces)) return out;
-  const RobotPose end = poseAfter(pr.model, start, c, dt);
-  const double horizon = dt * (1 + cycles);
+  if (!drive(start, c, 0.0)) return out;
+  RobotPose pose = poseAfter(pr.model, start, c, dt);
+  VelocityCommand target, now = c;
   if (escape == Escape::kStop) {
-    const double stop = std::isfinite(a) && speed > 0 ? speed / a : 0.0;  // s to rest after the cycle
-    if (stop > 0) {
-      VelocityCommand unit = c;  // the same curvature at unit speed
-      if (uni) {
-        unit.v = c.v >= 0 ? 1.0 : -1.0;
-        unit.w = c.v != 0 ? c.w / std::abs(c.v) : 0.0;
-      } else {
-        unit.velocity = c.velocity / speed;
-      }
-      for (int k = 1; k <= kPieces; ++k) {
-        const double u = stop * k / kPieces, s = speed * u - 0.5 * a * u * u;  // distance braked so far
-        if (!piece(poseAfter(pr.model, end, unit, s).position, dt + u)) return out;
-      }
+    // Brake at the limits, a held command a cycle as the simulator drives it, then stand
+    // where it stopped while the discs come on.
+    int cyc = 1;
+    for (; cyc <= cycles + 64; ++cyc) {
+      now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
+      const bool rest = uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{};
+      if (rest) break;
+      if (!drive(pose, now, dt * cyc)) return out;
+      pose = poseAfter(pr.model, pose, now, dt);
     }
-    // At rest where it stopped, while the discs come on.
-    const Vec2 rest = prev;
-    for (int k = 1; t_prev < horizon; ++k)
-      if (!piece(rest, std::min(horizon, t_prev + dt))) return out;
+    for (; cyc <= cycles; ++cyc)
+      if (!piece(pose.position, dt * (cyc + 1), 0.0)) return out;
     return out;
   }
-  VelocityCommand target, now = c;
+  const double speed = uni ? std::abs(c.v) : norm(c.velocity);
   if (uni) {
     target.v = pr.max_speed;
     const double wmax = std::min(pr.limits.max_angular_speed, std::numbers::pi / dt);
@@ -224,11 +256,9 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     const Vec2 side = escape == Escape::kLeft ? Vec2{-dir.y, dir.x} : escape == Escape::kRight ? Vec2{dir.y, -dir.x} : dir;
     target.velocity = side * pr.max_speed;
   }
-  RobotPose pose = end;
   for (int cyc = 1; cyc <= cycles; ++cyc) {
     now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
-    for (int k = 1; k <= kPieces; ++k)
-      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, dt * cyc + dt * k / kPieces)) return out;
+    if (!drive(pose, now, dt * cyc)) return out;
     pose = poseAfter(pr.model, pose, now, dt);
   }
   return out;
@@ -241,9 +271,10 @@ Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, cons
   Rollout best;
   best.touch = -1.0;
   best.clearance = -std::numeric_limits<double>::infinity();
+  const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
   for (const Escape e : kEscapes) {
-    if (e != Escape::kStop && params.escape_cycles == 0) break;
-    const Rollout r = rollout(pr, c, e, params.escape_cycles, params.command_sigmas, need, true);
+    if (e != Escape::kStop && cycles == 0) break;
+    const Rollout r = rollout(pr, c, e, cycles, params.command_sigmas, need, true);
     if (!std::isfinite(r.touch)) return r;  // admissible: no need to look further
     if (r.touch > best.touch || (r.touch == best.touch && r.clearance > best.clearance)) best = r;
   }
@@ -257,12 +288,12 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
   if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
-  if (!std::isfinite(commandRollout(pr, c0, params, need).touch)) return c0;
+  // The wanted command is the fallback to beat: a candidate replaces it only when it
+  // touches later, or as late with more room.
+  Rollout fallback_seen = commandRollout(pr, c0, params, need);
+  if (!std::isfinite(fallback_seen.touch)) return c0;
   VelocityCommand best_ok = c0, fallback = c0;
   double best_d = std::numeric_limits<double>::infinity();
-  Rollout fallback_seen;
-  fallback_seen.touch = -1.0;
-  fallback_seen.clearance = -std::numeric_limits<double>::infinity();
   auto consider = [&](const VelocityCommand& want) {
     const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
     const Rollout seen = commandRollout(pr, c, params, need);

@@ -101,5 +101,64 @@ TEST(CommandEscape, ASafeWaitIsKept) {
   EXPECT_EQ(c.w, 0.0);
 }
 
+TEST(CommandEscape, ARobotWithinTheMarginOfADiscGetsAway) {
+  // A review's input: a holonomic robot (speed 1, acceleration 1) at rest at the origin,
+  // 0.02 from a disc of radius 0.5 at (0.52, 0) that follows it at 0.5 a cycle. Every
+  // move starts at that gap, so judged from its start all tie and the first candidate
+  // won: straight back at 0.5, which the disc follows, 0.02 behind. Judged by the
+  // move's second half (as static geometry is) the robot ends the cycle clear of the
+  // margin (0.05) of where the disc will be.
+  PlanningProblem pr;
+  pr.robot = {0.0, 0.0};
+  pr.bounds = {{-20, -20}, {20, 20}};
+  pr.limits.max_accel = 1.0;
+  std::vector<ObservedObstacle> seen(1);
+  seen[0].position = {0.52, 0.0};
+  seen[0].velocity = {-0.5, 0.0};
+  seen[0].radius = 0.5;
+  pr.obstacles = seen;
+  const VelocityCommand c = shieldCommand(pr, SafetyParams{}, VelocityCommand{});
+  const Vec2 robot_end = c.velocity * pr.time_step, disc_end = seen[0].position + seen[0].velocity * pr.time_step;
+  EXPECT_GT(distance(robot_end, disc_end) - 0.5, SafetyParams{}.margin);
+}
+
+TEST(SafetyFilter, ATrackJustBornGrowsUpToTheCapWithinTheStep) {
+  // A review's input: a robot of radius 0 steps from the origin to (-1, 0) away from a
+  // disc of radius 0.5 at (1.45, 0) at rest whose velocity is unknown (vv = 100: sigma
+  // 10 t). At 2 sigmas it grows by min(1, 20 t): at t = 0.05 the gap is
+  // 1.45 + 0.05 - 0.5 - 1 = 0, under the margin, so the step is unsafe (a chord of the
+  // growth from 0 to the cap over the whole step said 0.45 there).
+  PlanningProblem pr;
+  pr.robot = {0.0, 0.0};
+  pr.bounds = {{-20, -20}, {20, 20}};
+  std::vector<ObservedObstacle> seen(1);
+  seen[0].position = {1.45, 0.0};
+  seen[0].radius = 0.5;
+  seen[0].covariance.vv = 100.0;
+  pr.obstacles = seen;
+  EXPECT_FALSE(stepIsSafe(pr, {-1.0, 0.0}, 0.05, 2.0));
+  // Without the uncertainty it is safe (0.95 at the start, farther later).
+  EXPECT_TRUE(stepIsSafe(pr, {-1.0, 0.0}, 0.05, 0.0));
+}
+
+TEST(CommandEscape, ARobotThatCannotSlowDownTurnsAway) {
+  // A unicycle at speed 1 whose acceleration limit (1e-200) lets it neither brake nor
+  // speed up, a disc of radius 1.5 at (3.2, 0) dead ahead: the check's braking overflowed
+  // to NaN, NaN read as clear, and it drove straight on. Now it turns.
+  PlanningProblem pr;
+  pr.robot = {0.0, 0.0};
+  pr.bounds = {{-20, -20}, {20, 20}};
+  pr.model = RobotModel::kUnicycle;
+  pr.limits = {1.0, 1e-200, 1.0};
+  pr.velocity.v = 1.0;
+  std::vector<ObservedObstacle> seen(1);
+  seen[0].position = {3.2, 0.0};
+  seen[0].radius = 1.5;
+  pr.obstacles = seen;
+  VelocityCommand straight;
+  straight.v = 1.0;
+  EXPECT_NE(shieldCommand(pr, SafetyParams{}, straight).w, 0.0);
+}
+
 }  // namespace
 }  // namespace gaplan

@@ -100,5 +100,24 @@ TEST(FinalApproach, WaitsForAnObstacleToPass) {
   expectPath(path, {{0, 0}, {0, 0}, {1, 0}});
 }
 
+TEST(FinalApproach, StaysInsideTheWorld) {
+  // A review's input: near the east edge of a 10 x 10 world, two discs about the goal;
+  // a robot of radius 0 (the bounds are not in its move check). Every point of the
+  // approach lies inside the world (it once went to x = 10.51, which the simulator
+  // would have clamped).
+  PlanningProblem pr;
+  pr.robot = {9.8003, 3.1687};
+  pr.bounds = {{0, 0}, {10, 10}};
+  pr.goal.position = {9.3325, 4.5053};
+  pr.goal.tolerance = 0.02;
+  std::vector<ObservedObstacle> seen{{1, {9.5709, 3.8062}, {-0.1964, -0.0464}, 0.5027},
+                                     {2, {8.9380, 4.9886}, {0.1076, 0.0988}, 0.5761}};
+  pr.obstacles = seen;
+  std::vector<Vec2> path{pr.robot};
+  ApproachParams a;
+  finalApproach(pr, a, a.max_steps, path);
+  for (const Vec2 q : path) EXPECT_TRUE(pr.bounds.contains(q)) << q.x << ", " << q.y;
+}
+
 }  // namespace
 }  // namespace gaplan

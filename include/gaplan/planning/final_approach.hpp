@@ -40,7 +40,7 @@ struct ApproachParams {
 // when it is within a step) or, when the arrival disc is within a step, a move onto
 // one of `headings` points inside it. Writes {robot, p1, .., pk} to `path` and
 // returns k; returns 0 and leaves `path` alone when it finds no such arrival (or the
-// robot has arrived already). Allocates nothing when `path` holds k + 1 points.
+// robot has arrived already). Allocates nothing when `path` has capacity for k + 1 points.
 int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path);
 
 }  // namespace gaplan

@@ -32,9 +32,10 @@ struct SafetyParams {
   // episodes against 92 with 0 (exact sensing) and 113 against 142 (noisy, seed 1);
   // before the look-ahead 2 was worse than 0 (BENCHMARKS.md, robot models).
   double command_sigmas = 2.0;
-  // Cycles after the command's own that its check looks ahead (>= 0): the command is
-  // safe when braking and then standing, or speeding up straight on, to the left or to
-  // the right, keeps every gap over that horizon (0: the cycle and the stop only).
+  // Cycles after the command's own that its check looks ahead (>= 0; less reads as 0):
+  // the command is safe when braking and then standing, or speeding up straight on, to
+  // the left or to the right, keeps every gap over that horizon (0: the cycle and the
+  // stop only).
   int escape_cycles = kEscapeCycles;
 };
 
@@ -57,8 +58,9 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 
 // The same for a velocity command (a unicycle's, or a holonomic robot's with an
 // acceleration limit): the command is safe when after its cycle one way of going on
-// for escape_cycles more (brake at the limit along the same curvature and stand;
-// speed up straight on, turning fully left or fully right) keeps every visible
+// for escape_cycles more (brake at the limits and stand; speed up straight on,
+// turning fully left or fully right; each a command held a cycle, clamped to the
+// limits as the simulator clamps it) keeps every visible
 // obstacle farther than radii (grown by command_sigmas of their uncertainty) + margin
 // steps: a robot that cannot sidestep must not wait where a disc will cross. And
 // a robot already within the margin of static geometry is judged by where it goes (as
