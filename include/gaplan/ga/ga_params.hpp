@@ -54,9 +54,10 @@ struct GaParams {
   // A unicycle's turn to a path's first move counts as this many times the whole steps
   // it takes at max_angular_speed, as waits in the space-time fitness (0: paths are
   // scored as if the robot could go any way at once). Off by measurement: at 1 the GA as
-  // a unicycle arrives sooner on the crowds (31.75 against 33.32 steps, 150 against 147
-  // of 150 windows) but touches more pedestrians with noisy sensing (107 and 116 contact
-  // episodes against 102 and 77 on seeds 1 and 4242; BENCHMARKS.md, robot models).
+  // a unicycle arrives sooner on the crowds (31.47 against 32.67 steps, 149 against 145
+  // of 150 windows) but touches more pedestrians (61 contact episodes against 53; noisy
+  // sensing 106 and 103 against 88 and 91 on seeds 1 and 4242; BENCHMARKS.md, "Safety
+  // in time").
   double turn_cost = 0.0;
   // Chance that a mutation also changes the wait by one step.
   double wait_mutation = 0.3;

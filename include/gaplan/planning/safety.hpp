@@ -28,9 +28,9 @@ struct SafetyParams {
   // Sigmas of an uncertain obstacle's predicted position added to its radius (>= 0),
   double uncertainty_sigmas = kUncertaintySigmas;
   // and in the velocity command's check (shieldCommand). 2 by measurement, once the
-  // check looks ahead (escape_cycles): the GA as a unicycle on the crowds has 55 contact
-  // episodes against 92 with 0 (exact sensing) and 113 against 142 (noisy, seed 1);
-  // before the look-ahead 2 was worse than 0 (BENCHMARKS.md, robot models).
+  // check looks ahead (escape_cycles): the GA as a unicycle on the crowds has 53 contact
+  // episodes against 71 with 0 (exact sensing) and 88 against 162 (noisy, seed 1);
+  // before the look-ahead 2 was worse than 0 (BENCHMARKS.md, "Safety in time").
   double command_sigmas = 2.0;
   // Cycles after the command's own that its check looks ahead (>= 0; less reads as 0):
   // the command is safe when braking and then standing, or speeding up straight on, to
