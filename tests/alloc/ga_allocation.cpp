@@ -85,5 +85,26 @@ TEST(GaAllocation, NoneWithThePapersSettings) {
   EXPECT_EQ(allocationsOver(ga, problems, 10), 0);
 }
 
+TEST(GaAllocation, NoneNearTheGoalNorInTheCommandCheckWithUncertainTracks) {
+  // The drive on to x = 94, half a step from the goal: its last cycles run the final
+  // approach (approach_steps 6). Then the same as a unicycle moving at full speed with
+  // uncertain tracks: every cycle runs the velocity command's look-ahead check and
+  // the grown gap.
+  const Scenario s = table1Scenario(200, 2026, 3);
+  std::vector<std::vector<ObservedObstacle>> seen;
+  auto problems = drive(s, seen, 75);
+  GaPlanner ga(GaParams{}, 1);
+  EXPECT_EQ(allocationsOver(ga, problems, 10), 0);
+  for (auto& cycle : seen)
+    for (auto& o : cycle) o.covariance = {0.01, 0.0, 0.04};
+  for (auto& pr : problems) {
+    pr.model = RobotModel::kUnicycle;
+    pr.limits = {1.0, 0.5, 1.0};
+    pr.velocity.v = 1.0;
+  }
+  GaPlanner uni(GaParams{}, 1);
+  EXPECT_EQ(allocationsOver(uni, problems, 10), 0);
+}
+
 }  // namespace
 }  // namespace gaplan
