@@ -725,7 +725,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  const bool approached = finalSteps(problem, out.path);
+  const bool approached = finalSteps(problem, until, out.path);
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
                             params_.escape_cycles};
   if (params_.safety_filter) shieldFirstStep(problem, safety, out.path);
@@ -747,7 +747,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   return true;
 }
 
-bool GaPlanner::finalSteps(const PlanningProblem& problem, std::vector<Vec2>& path) const {
+bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const {
   // A holonomic robot that can stop at once: a robot that cannot follows its command's
   // own check (shieldCommand), which these moves do not model.
   if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition ||
@@ -768,7 +768,7 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, std::vector<Vec2>& pa
   a.max_steps = params_.approach_steps;
   a.margin = params_.safety_margin;
   a.sigmas = params_.safety_sigmas;
-  return finalApproach(problem, a, bound, path) > 0;
+  return finalApproach(problem, a, bound, path, until) > 0;
 }
 
 void GaPlanner::rememberRunnersUp(std::size_t best_index) {

@@ -10,8 +10,8 @@ namespace {
 
 class Approach {
  public:
-  Approach(const PlanningProblem& pr, const ApproachParams& p)
-      : pr_(pr), p_(p), goal_(pr.goal.position), tol_(pr.goal.tolerance), step_(pr.step()) {
+  Approach(const PlanningProblem& pr, const ApproachParams& p, const Deadline& until)
+      : pr_(pr), p_(p), until_(until), goal_(pr.goal.position), tol_(pr.goal.tolerance), step_(pr.step()) {
     headings_ = std::clamp(p.headings, 4, ApproachParams::kMaxHeadings);
   }
 
@@ -28,7 +28,7 @@ class Approach {
     if (arrived(pr_.robot)) return 0;
     for (int limit = std::max(1, stepsLeft(pr_.robot)); limit <= bound; ++limit) {
       if (search(0, limit)) return limit;
-      if (moves_ > p_.max_moves) return 0;
+      if (moves_ > p_.max_moves || late_) return 0;
     }
     return 0;
   }
@@ -80,6 +80,11 @@ class Approach {
     const double t0 = depth * pr_.time_step;
     for (int i = 0; i < n; ++i) {
       if (++moves_ > p_.max_moves) return false;
+      // The planning deadline, read every 64 moves (a clock read costs about a move).
+      if (moves_ % 64 == 0 && until_.passed()) {
+        late_ = true;
+        return false;
+      }
       const Vec2 q = c[static_cast<std::size_t>(i)].q;
       if (!moveIsSafe(pr_, from, q, t0, p_.margin, p_.sigmas)) continue;
       at_[static_cast<std::size_t>(depth + 1)] = q;
@@ -90,6 +95,8 @@ class Approach {
 
   const PlanningProblem& pr_;
   const ApproachParams& p_;
+  const Deadline& until_;
+  bool late_ = false;
   Vec2 goal_;
   double tol_, step_;
   int headings_ = 16;
@@ -99,11 +106,12 @@ class Approach {
 
 }  // namespace
 
-int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path) {
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path,
+                  const Deadline& until) {
   if (pr.goal.knowledge != GoalKnowledge::kPosition) return 0;
   bound = std::min({bound, params.max_steps, ApproachParams::kMaxSteps});
   if (bound < 1) return 0;
-  Approach a(pr, params);
+  Approach a(pr, params, until);
   const int k = a.run(bound);
   if (k == 0) return 0;
   path.resize(static_cast<std::size_t>(k) + 1);

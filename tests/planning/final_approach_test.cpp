@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <vector>
 
 #include "gaplan/planning/safety.hpp"
@@ -117,6 +118,24 @@ TEST(FinalApproach, StaysInsideTheWorld) {
   ApproachParams a;
   finalApproach(pr, a, a.max_steps, path);
   for (const Vec2 q : path) EXPECT_TRUE(pr.bounds.contains(q)) << q.x << ", " << q.y;
+}
+
+TEST(FinalApproach, GivesUpAtAPassedDeadline) {
+  // A disc of radius 1.5 on the goal (3, 0), leaving it upwards at 0.25 a cycle: the
+  // arrival disc's lowest point (3, -0.45) is first 1.55 clear (radius + margin) after
+  // 4.4 cycles, so the limits 3 and 4 find no arrival (thousands of moves) and 5 does.
+  // With a deadline already passed the search gives up at its first look at the clock
+  // (after 64 moves) and leaves the path alone.
+  Fixture f({3, 0}, 0.5);
+  f.add({3, 0}, {0, 0.25}, 1.5);
+  ApproachParams a;
+  a.max_steps = 8;
+  std::vector<Vec2> path{f.pr.robot};
+  ASSERT_EQ(finalApproach(f.pr, a, 8, path), 5);
+  std::vector<Vec2> late{f.pr.robot};
+  EXPECT_EQ(finalApproach(f.pr, a, 8, late, Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1))), 0);
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_EQ(late[0], f.pr.robot);
 }
 
 }  // namespace

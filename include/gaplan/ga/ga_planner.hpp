@@ -102,7 +102,7 @@ class GaPlanner final : public Planner {
   bool seedFrom(const std::vector<Vec2>& previous, std::vector<Cell>& out);
   // Once the goal is within params_.approach_steps, replaces `path` (the plan) by the
   // fewest safe steps to it (finalApproach) when that arrives no later; true if so.
-  bool finalSteps(const PlanningProblem& problem, std::vector<Vec2>& path) const;
+  bool finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const;
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gaplan/geometry/vec2.hpp"
+#include "gaplan/planning/planner.hpp"
 #include "gaplan/planning/safety.hpp"
 #include "gaplan/world/observation.hpp"
 
@@ -40,7 +41,10 @@ struct ApproachParams {
 // when it is within a step) or, when the arrival disc is within a step, a move onto
 // one of `headings` points inside it. Writes {robot, p1, .., pk} to `path` and
 // returns k; returns 0 and leaves `path` alone when it finds no such arrival (or the
-// robot has arrived already). Allocates nothing when `path` has capacity for k + 1 points.
-int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path);
+// robot has arrived already), also when `until` passes during the search (the
+// caller's planning deadline: the search gives up, the caller keeps its own plan).
+// Allocates nothing when `path` has capacity for k + 1 points.
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path,
+                  const Deadline& until = Deadline::none());
 
 }  // namespace gaplan
