@@ -740,8 +740,9 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   }
   if (params_.warm_start) rememberRunnersUp(static_cast<std::size_t>(&b - pop_.data()));
   out.command = trackPath(problem, out.path);
-  // A robot that cannot stop or turn at once: the command itself (its cycle and the stop
-  // after it) is checked, as the first step is above.
+  // A robot that cannot stop or turn at once: the command itself (its cycle and a way on
+  // after it: braking, or speeding up straight, left or right) is checked, as the first
+  // step is above.
   if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
     out.command = shieldCommand(problem, safety, *out.command);
   return true;
