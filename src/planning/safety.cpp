@@ -264,6 +264,11 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
   return out;
 }
 
+// The ranking of rollouts that touch: the later first touch, then the larger gap.
+bool touchesLater(const Rollout& a, const Rollout& b) {
+  return a.touch > b.touch || (a.touch == b.touch && a.clearance > b.clearance);
+}
+
 // The command judged by its best way of going on: admissible when one of them keeps
 // more than `need` over the whole horizon; otherwise the latest first touch, then the
 // largest gap, ranks it.
@@ -276,7 +281,7 @@ Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, cons
     if (e != Escape::kStop && cycles == 0) break;
     const Rollout r = rollout(pr, c, e, cycles, params.command_sigmas, need, true);
     if (!std::isfinite(r.touch)) return r;  // admissible: no need to look further
-    if (r.touch > best.touch || (r.touch == best.touch && r.clearance > best.clearance)) best = r;
+    if (touchesLater(r, best)) best = r;
   }
   return best;
 }
@@ -306,8 +311,7 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
         best_d = d;
         best_ok = c;
       }
-    } else if (seen.touch > fallback_seen.touch ||
-               (seen.touch == fallback_seen.touch && seen.clearance > fallback_seen.clearance)) {
+    } else if (touchesLater(seen, fallback_seen)) {
       fallback_seen = seen;
       fallback = c;
     }
