@@ -141,4 +141,32 @@ for r in holonomic unicycle; do
       > "$out/escape-crowds-noisy-$r-seed$s-causes.txt"
   done
 done
+# The first step's way on and the map without inflation (issues 10 and 11): table1's high
+# density on the tuning seeds (1, 2026) at 300 runs, each change undone beside it; five
+# seeds no choice was made on at 30 runs, with the oracle; the crowds, exact and noisy;
+# the static suites.
+wv=ga,ga:escape_cycles=0,ga:inflation=0.1,ga:inflation=0.1:escape_cycles=0
+for s in 1 2026; do
+  $g bench --suite table1 --rows 200 --runs 300 --seed $s --planner $wv,oracle --jobs 2 --quiet \
+    --json "$out/wayon-table1-300-seed$s.json" > "$out/wayon-table1-300-seed$s.txt"
+done
+for s in 31337 777 9001 5150 27182; do
+  $g bench --suite table1 --runs 30 --seed $s --planner ga,ga:inflation=0.1,oracle --jobs 2 --quiet \
+    --json "$out/wayon-table1-seed$s.json" > "$out/wayon-table1-seed$s.txt"
+done
+for r in holonomic unicycle; do
+  $g bench --suite crowds --runs 30 --robot $r --planner $wv --jobs 2 --quiet --json "$out/wayon-crowds-$r.json" \
+    > "$out/wayon-crowds-$r.txt"
+  scripts/contact_totals.py "$out/wayon-crowds-$r.json" > "$out/wayon-crowds-$r-totals.txt"
+done
+for s in 1 4242 777; do
+  $g bench --suite crowds --runs 30 --seed $s --sensing noisy --planner $wv --jobs 2 --quiet \
+    --json "$out/wayon-crowds-noisy-seed$s.json" > "$out/wayon-crowds-noisy-seed$s.txt"
+  scripts/contact_totals.py "$out/wayon-crowds-noisy-seed$s.json" > "$out/wayon-crowds-noisy-seed$s-totals.txt"
+done
+for su in clutter clutter-dynamic rooms; do
+  $g bench --suite $su --runs 30 --seed 2026 --planner $wv --jobs 2 --quiet --json "$out/wayon-$su.json" \
+    > "$out/wayon-$su.txt"
+  scripts/contact_free.py "$out/wayon-$su.json" > "$out/wayon-$su-free.txt"
+done
 echo "wrote $out/"

@@ -26,7 +26,9 @@ struct HeapLess {
 }  // namespace
 
 CostMapParams AstarPlanner::defaultMap() {
-  CostMapParams m;  // the GA's default map (GaParams::map is a default CostMapParams)
+  // The GA's map as it was before its inflation went to 0 (GaParams::map): A* has no
+  // safety filter, so it keeps the tenth of a cell off the discs.
+  CostMapParams m;
   m.fitness = Fitness::kPaper;
   return m;
 }

@@ -80,7 +80,10 @@ double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0
 // Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
 // step) over the straight move from -> to during the cycle that starts `t0` seconds
 // after the planning time (negative: overlap).
-double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need) {
+// `fixed`: also the boundary and the static geometry (a robot that stands where it was
+// clear of them stays clear: the way-on check's standing leaves them out).
+double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need,
+                     bool fixed = true) {
   double best = std::numeric_limits<double>::infinity();
   const double t1 = t0 + pr.time_step;
   for (const auto& o : pr.obstacles) {
@@ -88,6 +91,7 @@ double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, d
     const Vec2 d1 = o.position + o.velocity * t1 - to;
     best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, best));
   }
+  if (!fixed) return best;
   const double r = pr.robot_radius;
   if (r > 0) {
     // The world's boundary (a disc that touches it is in contact: sim/simulator.cpp), a
@@ -118,24 +122,69 @@ bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double
   return moveClearance(pr, from, to, t0, sigmas, margin * pr.step()) > margin * pr.step();
 }
 
+namespace {
+
+// True when, after the move to `to`, some way of going on keeps clear for `cycles` more
+// cycles: standing at `to`, going on in the step's own direction, or a full step a cycle
+// along one of `headings` directions. A step can be clear over its own cycle and still
+// end in a pocket that closes (two discs converging on it, a disc faster than the robot
+// coming at it): the receding horizon then has no safe step next cycle. A disc that is
+// seen is not a surprise, so such a step is refused like one that touches.
+// A robot that cannot step any way at once (a unicycle, an acceleration limit) is not
+// judged here: its velocity command's check (shieldCommand) rolls out the ways it can go on.
+bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, double need) {
+  const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
+  if (cycles == 0 || pr.model != RobotModel::kHolonomic || std::isfinite(pr.limits.max_accel)) return true;
+  const double dt = pr.time_step, step = pr.step();
+  auto clearAlong = [&](Vec2 per_cycle) {
+    const bool stand = per_cycle == Vec2{};
+    Vec2 p = to;
+    for (int k = 1; k <= cycles; ++k) {
+      const Vec2 q = p + per_cycle;
+      if (!pr.bounds.contains(q)) return false;
+      if (!(moveClearance(pr, p, q, dt * k, params.uncertainty_sigmas, need, !stand) > need)) return false;
+      p = q;
+    }
+    return true;
+  };
+  if (clearAlong(Vec2{})) return true;
+  const Vec2 d = to - pr.robot;
+  const double len = norm(d);
+  if (len > 0 && clearAlong(d * (step / len))) return true;
+  for (int h = 0; h < params.headings; ++h) {
+    const double a = 2.0 * std::numbers::pi * h / params.headings;
+    if (clearAlong(Vec2{std::cos(a), std::sin(a)} * step)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {
   if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0)) return false;
   const Vec2 planned = path[1];
-  if (stepIsSafe(pr, planned, params.margin, params.uncertainty_sigmas)) return false;
   const double step = pr.step();
-  Vec2 best = pr.robot;
+  const double need = params.margin * step;
+  const bool planned_clear = stepClearance(pr, planned, params.uncertainty_sigmas, need) > need;
+  if (planned_clear && hasWayOn(pr, params, planned, need)) return false;
+  // Three tiers: clear with a way on, nearest to the planned point; else clear for this
+  // cycle, nearest (the planned step itself when it is); else the largest clearance.
+  Vec2 best = pr.robot, clear_only = planned_clear ? planned : pr.robot;
   double best_dist = std::numeric_limits<double>::infinity();
+  double clear_dist = planned_clear ? 0.0 : std::numeric_limits<double>::infinity();
   Vec2 fallback = pr.robot;
-  const double need = params.margin * pr.step();
   double fallback_clear = stepClearance(pr, pr.robot, params.uncertainty_sigmas, need);
   auto consider = [&](Vec2 to) {
     if (!pr.bounds.contains(to)) return;
     const double clear = stepClearance(pr, to, params.uncertainty_sigmas, need);
-    if (clear > params.margin * step) {
+    if (clear > need) {
       const double d = distance(to, planned);
-      if (d < best_dist) {
+      if (d < best_dist && hasWayOn(pr, params, to, need)) {
         best_dist = d;
         best = to;
+      } else if (d < clear_dist) {
+        clear_dist = d;
+        clear_only = to;
       }
     } else if (clear > fallback_clear) {
       fallback_clear = clear;
@@ -149,8 +198,10 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
       consider(pr.robot + Vec2{std::cos(a), std::sin(a)} * (step * frac));
     }
   }
+  const Vec2 chosen = std::isfinite(best_dist) ? best : std::isfinite(clear_dist) ? clear_only : fallback;
+  if (chosen == planned) return false;
   path.resize(2);
-  path[1] = std::isfinite(best_dist) ? best : fallback;
+  path[1] = chosen;
   return true;
 }
 

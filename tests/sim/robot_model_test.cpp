@@ -130,8 +130,10 @@ TEST(RobotModel, HolonomicDefaultMovesAsBeforeCommands) {
   // Recorded before velocity commands (commit b7d7f2b, gaplan run --json): table1 200
   // obstacles, seed 3, run 1, the GA; and the crowd-like world of 0.4 s steps (a time
   // step whose velocity d / dt does not always give d back: simulator.cpp's move).
+  // The GA's map inflation was 0.1 then (0 since the first-step way on).
+  const ParamSet then{Param("inflation", 0.1)};
   Scenario s = table1Scenario(200, 3, 1);
-  MadePlanner m = makePlanner("ga", {}, s);
+  MadePlanner m = makePlanner("ga", then, s);
   const RunResult r = simulate(s, *m.planner);
   EXPECT_EQ(r.steps, 93);
   EXPECT_EQ(r.path_length, 89.71747962780786);
@@ -139,7 +141,7 @@ TEST(RobotModel, HolonomicDefaultMovesAsBeforeCommands) {
   // Its obstacle is a track, whose velocity the Kalman tracker estimates since the
   // sensing commit: recorded there (a2e224e, before velocity commands, gaplan run --json).
   const Scenario c = crowdLike(0, RobotModel::kHolonomic);
-  MadePlanner mc = makePlanner("ga", {}, c);
+  MadePlanner mc = makePlanner("ga", then, c);
   const RunResult rc = simulate(c, *mc.planner);
   EXPECT_EQ(rc.steps, 28);
   EXPECT_EQ(rc.path_length, 16.800000000000004);

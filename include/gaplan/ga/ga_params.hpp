@@ -11,8 +11,16 @@
 namespace gaplan {
 
 struct GaParams {
-  // The local map (S, resolution, the three terms, the border penalty).
-  CostMapParams map;
+  // The local map (S, resolution, the three terms, the border penalty). No inflation:
+  // the safety filter checks the executed step exactly and looks for a way on after it,
+  // so the map need not keep paths a tenth of a cell further off; with it (0.1) table1's
+  // high density took 92.05 / 91.97 avg steps against 91.32 / 91.50 (seeds 1 and 2026,
+  // 300 runs each), with 0 contacts either way (BENCHMARKS.md, "The way on").
+  CostMapParams map = [] {
+    CostMapParams m;
+    m.inflation = 0.0;
+    return m;
+  }();
   // N, paths in the population. Cost O(N) per generation. 20: on table1's tuning seeds
   // (1, 7; 200 obstacles) 20 paths planned as well as 40 (92.0 / 91.9 against 92.9 /
   // 92.3 avg steps) in 0.8x the time, now that crossover makes new paths and the side
