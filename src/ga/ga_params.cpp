@@ -61,8 +61,9 @@ const ParamTable<GaParams> kTable{
   numberParam<G>("command_sigmas", [](G& p) -> double& { return p.command_sigmas; }, 0, 100, "sigmas",
                  "the same in the check of the velocity command (unicycle, acceleration limits)"),
   intParam<G>("escape_cycles", [](G& p) -> int& { return p.escape_cycles; }, 0, 100, "cycles",
-              "the velocity command's check looks this far past its cycle for a way on (brake and stand, "
-              "or speed up straight, left or right) that keeps clear; 0: the cycle and the stop only"),
+              "the safety filter looks this far past the cycle for a way on that keeps clear: after the "
+              "velocity command (brake and stand, or speed up straight, left or right), or after a holonomic "
+              "step (stand, go on, or step along a heading); 0: the cycle (and the stop) only"),
   numberParam<G>("safety_margin", [](G& p) -> double& { return p.safety_margin; }, 0, 10, "steps",
                  "clearance the safety filter demands"),
   // The local map (CostMapParams, GaParams::map).

@@ -728,7 +728,9 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   const bool approached = finalSteps(problem, until, out.path);
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
                             params_.escape_cycles};
-  if (params_.safety_filter) shieldFirstStep(problem, safety, out.path);
+  // The filter answers to the caller's deadline, not the GA's own budget (a search
+  // budget): past the deadline it keeps to the planned step's own check.
+  if (params_.safety_filter) shieldFirstStep(problem, safety, out.path, deadline);
   out.cost = b.cost;
   if (approached) {
     // The next cycle starts from the searched approach (its waits are repeated points).
@@ -744,7 +746,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // after it: braking, or speeding up straight, left or right) is checked, as the first
   // step is above.
   if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
-    out.command = shieldCommand(problem, safety, *out.command);
+    out.command = shieldCommand(problem, safety, *out.command, deadline);
   return true;
 }
 

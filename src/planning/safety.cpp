@@ -132,7 +132,7 @@ namespace {
 // seen is not a surprise, so such a step is refused like one that touches.
 // A robot that cannot step any way at once (a unicycle, an acceleration limit) is not
 // judged here: its velocity command's check (shieldCommand) rolls out the ways it can go on.
-bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, double need) {
+bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, double need, const Deadline& until) {
   const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
   if (cycles == 0 || pr.model != RobotModel::kHolonomic || std::isfinite(pr.limits.max_accel)) return true;
   const double dt = pr.time_step, step = pr.step();
@@ -151,7 +151,7 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, do
   const Vec2 d = to - pr.robot;
   const double len = norm(d);
   if (len > 0 && clearAlong(d * (step / len))) return true;
-  for (int h = 0; h < params.headings; ++h) {
+  for (int h = 0; h < params.headings && !until.passed(); ++h) {
     const double a = 2.0 * std::numbers::pi * h / params.headings;
     if (clearAlong(Vec2{std::cos(a), std::sin(a)} * step)) return true;
   }
@@ -160,13 +160,14 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, do
 
 }  // namespace
 
-bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path) {
+bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path,
+                     const Deadline& until) {
   if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0)) return false;
   const Vec2 planned = path[1];
   const double step = pr.step();
   const double need = params.margin * step;
   const bool planned_clear = stepClearance(pr, planned, params.uncertainty_sigmas, need) > need;
-  if (planned_clear && hasWayOn(pr, params, planned, need)) return false;
+  if (planned_clear && (until.passed() || hasWayOn(pr, params, planned, need, until))) return false;
   // Three tiers: clear with a way on, nearest to the planned point; else clear for this
   // cycle, nearest (the planned step itself when it is); else the largest clearance.
   Vec2 best = pr.robot, clear_only = planned_clear ? planned : pr.robot;
@@ -175,11 +176,11 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
   Vec2 fallback = pr.robot;
   double fallback_clear = stepClearance(pr, pr.robot, params.uncertainty_sigmas, need);
   auto consider = [&](Vec2 to) {
-    if (!pr.bounds.contains(to)) return;
+    if (!pr.bounds.contains(to) || until.passed()) return;
     const double clear = stepClearance(pr, to, params.uncertainty_sigmas, need);
     if (clear > need) {
       const double d = distance(to, planned);
-      if (d < best_dist && hasWayOn(pr, params, to, need)) {
+      if (d < best_dist && hasWayOn(pr, params, to, need, until)) {
         best_dist = d;
         best = to;
       } else if (d < clear_dist) {
@@ -339,11 +340,12 @@ Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, cons
 
 }  // namespace
 
-VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted) {
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted,
+                              const Deadline& until) {
   const double dt = pr.time_step, need = params.margin * pr.step();
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
-  if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
+  if ((pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) || until.passed()) return c0;
   // The wanted command is the fallback to beat: a candidate replaces it only when it
   // touches later, or as late with more room.
   Rollout fallback_seen = commandRollout(pr, c0, params, need);
@@ -351,6 +353,7 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   VelocityCommand best_ok = c0, fallback = c0;
   double best_d = std::numeric_limits<double>::infinity();
   auto consider = [&](const VelocityCommand& want) {
+    if (until.passed()) return;
     const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
     const Rollout seen = commandRollout(pr, c, params, need);
     if (!std::isfinite(seen.touch)) {

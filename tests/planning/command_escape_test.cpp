@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -88,6 +89,20 @@ TEST(CommandEscape, WaitingWhereAFasterDiscWillCrossIsRefused) {
   EXPECT_GT(c.v, 0.0);  // it moves now
   // ... and from where that takes it a way on stays clear by more than the margin.
   EXPECT_GT(bestWayOn(x.pr, c), SafetyParams{}.margin);
+}
+
+TEST(CommandEscape, PastTheDeadlineTheWantedCommandIsTaken) {
+  // The crossing that makes the check move the robot (above); with the caller's
+  // deadline already passed it tries no candidate and keeps the wanted command.
+  const Crossing x;
+  const VelocityCommand wait;
+  const Deadline gone = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));
+  const VelocityCommand c = shieldCommand(x.pr, SafetyParams{}, wait, gone);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_EQ(c.w, 0.0);
+  // A deadline still ahead changes nothing.
+  const Deadline ahead = Deadline::after(std::chrono::hours(1));
+  EXPECT_GT(shieldCommand(x.pr, SafetyParams{}, wait, ahead).v, 0.0);
 }
 
 TEST(CommandEscape, ASafeWaitIsKept) {

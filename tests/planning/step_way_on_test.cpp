@@ -3,6 +3,7 @@
 // and then no step is safe. Checked against brute force over second moves.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -104,6 +105,29 @@ TEST(StepWayOn, NoStepWithAWayOnKeepsTheClearPlannedStep) {
   std::vector<Vec2> path{x.pr.robot, east};
   EXPECT_FALSE(shieldFirstStep(x.pr, p, path));
   EXPECT_EQ(path[1], east);
+}
+
+TEST(StepWayOn, PastTheDeadlineOnlyThePlannedStepIsChecked) {
+  const Oncoming x;
+  SafetyParams p;
+  p.escape_cycles = 1;
+  const Deadline gone = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));
+  // Clear over its cycle, so it is kept without its way on being looked for.
+  std::vector<Vec2> path{x.pr.robot, {1.0, 0.0}};
+  EXPECT_FALSE(shieldFirstStep(x.pr, p, path, gone));
+  EXPECT_EQ(path[1], (Vec2{1.0, 0.0}));
+  // A planned step into the disc: no other step is tried, the robot waits.
+  std::vector<Vec2> into{x.pr.robot, {1.0, 0.0}};
+  Oncoming y;
+  y.seen[0].position = {1.5, 0.0};
+  y.seen[0].velocity = {0.0, 0.0};
+  y.pr.obstacles = y.seen;
+  EXPECT_TRUE(shieldFirstStep(y.pr, p, into, gone));
+  EXPECT_EQ(into[1], y.pr.robot);
+  // With time left it steps away instead of waiting.
+  std::vector<Vec2> away{y.pr.robot, {1.0, 0.0}};
+  EXPECT_TRUE(shieldFirstStep(y.pr, p, away, Deadline::after(std::chrono::hours(1))));
+  EXPECT_NE(away[1], y.pr.robot);
 }
 
 TEST(StepWayOn, AUnicycleIsLeftToItsCommandCheck) {

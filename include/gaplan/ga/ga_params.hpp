@@ -83,7 +83,8 @@ struct GaParams {
   double safety_sigmas = kUncertaintySigmas;
   // The same in the velocity command's check (SafetyParams::command_sigmas).
   double command_sigmas = SafetyParams{}.command_sigmas;
-  // Cycles the command check looks ahead for a way out (SafetyParams::escape_cycles).
+  // Cycles the safety filter looks past the cycle for a way on, after the velocity command
+  // or a holonomic first step (SafetyParams::escape_cycles).
   int escape_cycles = kEscapeCycles;
   // The final approach: once the goal is within this many steps, the fewest steps to
   // it are searched exactly (planning/final_approach.hpp: waits, full steps in 16

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gaplan/geometry/vec2.hpp"
+#include "gaplan/planning/planner.hpp"
 #include "gaplan/world/observation.hpp"
 
 namespace gaplan {
@@ -35,7 +36,8 @@ struct SafetyParams {
   // Cycles after the command's own that its check looks ahead (>= 0; less reads as 0):
   // the command is safe when braking and then standing, or speeding up straight on, to
   // the left or to the right, keeps every gap over that horizon (0: the cycle and the
-  // stop only).
+  // stop only). The first step of a holonomic robot is looked past as far: standing,
+  // going on, or a step a cycle in one of `headings` directions must keep clear.
   int escape_cycles = kEscapeCycles;
 };
 
@@ -52,9 +54,18 @@ bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double
 
 // Checks path[1]; when unsafe, replaces the plan by {robot, best admissible step}
 // (waiting, shorter or turned steps, nearest to the planned point; when nothing is
-// admissible, the one that keeps the largest clearance). Returns true when it changed
-// the plan. Allocates nothing when the path already has capacity for two points.
-bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path);
+// admissible, the one that keeps the largest clearance). A holonomic robot's step is
+// admissible when, besides keeping clear over its cycle, it leaves a way on that keeps
+// clear for escape_cycles more (standing at its end, going on in its direction, or a
+// step a cycle along one of `headings` directions): a step into a pocket that closes
+// is refused. When no clear step has a way on, the clear one nearest the plan is
+// taken (the planned step itself when it is clear). A robot that cannot step any way
+// at once is left to shieldCommand. Returns true when it changed the plan. Allocates
+// nothing when the path already has capacity for two points.
+// At `until` it stops looking and takes the best seen so far: the planned step's own
+// check always runs, the way on and the other steps only before the deadline.
+bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path,
+                     const Deadline& until = Deadline::none());
 
 // The same for a velocity command (a unicycle's, or a holonomic robot's with an
 // acceleration limit): the command is safe when after its cycle one way of going on
@@ -68,7 +79,9 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
 // headings) nearest to it; when none is safe, the one whose best way on touches last
 // (then: with the largest clearance).
-// Allocates nothing.
-VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted);
+// Allocates nothing. At `until` it stops trying candidates and takes the best so far
+// (the wanted command, clamped, when the deadline has passed before any was tried).
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted,
+                              const Deadline& until = Deadline::none());
 
 }  // namespace gaplan
