@@ -130,8 +130,13 @@ TEST(FinalApproach, GivesUpAtAPassedDeadline) {
   f.add({3, 0}, {0, 0.25}, 1.5);
   ApproachParams a;
   a.max_steps = 8;
+  a.max_moves = 20000;
   std::vector<Vec2> path{f.pr.robot};
   ASSERT_EQ(finalApproach(f.pr, a, 8, path), 5);
+  // The default budget of moves (1000) gives up before the limit 5 is reached.
+  std::vector<Vec2> budget{f.pr.robot};
+  EXPECT_EQ(finalApproach(f.pr, ApproachParams{.max_steps = 8}, 8, budget), 0);
+  EXPECT_EQ(budget.size(), 1u);
   std::vector<Vec2> late{f.pr.robot};
   EXPECT_EQ(finalApproach(f.pr, a, 8, late, Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1))), 0);
   ASSERT_EQ(late.size(), 1u);

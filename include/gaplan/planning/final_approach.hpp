@@ -27,8 +27,11 @@ struct ApproachParams {
   // obstacle's position it adds (moveIsSafe).
   double margin = 0.05;
   double sigmas = kUncertaintySigmas;
-  // Moves checked at most; the search gives up (finds nothing) past it.
-  int max_moves = 20000;
+  // Moves checked at most; the search gives up (finds nothing) past it. 1000: a search
+  // that finds no arrival checks them all, and at 20,000 one such cycle took 5 ms (table1,
+  // seed 31337, run 29); table1's high density lost 0.01 avg steps at 1000 (seeds 1 and
+  // 2026, 300 runs: 91.33 / 91.51 against 91.32 / 91.50).
+  int max_moves = 1000;
 
   static constexpr int kMaxSteps = 16;
   static constexpr int kMaxHeadings = 64;
