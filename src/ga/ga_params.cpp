@@ -49,6 +49,9 @@ const ParamTable<GaParams> kTable{
   intParam<G>("approach_steps", [](G& p) -> int& { return p.approach_steps; }, 0, ApproachParams::kMaxSteps, "steps",
               "once the goal is this near, search the fewest safe steps to it exactly and take them when they "
               "arrive no later than the GA's plan; 0: off"),
+  intParam<G>("skip_waits", [](G& p) -> int& { return p.skip_waits; }, 0, 8, "moves",
+              "a plan that starts by waiting is replaced by the fewest safe steps to where it is this many "
+              "moves after its waits, when they get there sooner; 0: off"),
   boolParam<G>("warm_start", [](G& p) -> bool& { return p.warm_start; },
                "seed the population with the last cycle's best path, shifted by the step taken"),
   intParam<G>("warm_start_paths", [](G& p) -> int& { return p.warm_start_paths; }, 0, 10, "",

@@ -77,6 +77,7 @@ void GaPlanner::ensureBuffers() {
   mutant_.reserve(cap);
   scratch_.reserve(cap);
   polyline_.reserve(cap);
+  repair_.reserve(ApproachParams::kMaxSteps + 1);
   previous_.reserve(cap);
   prefix_cost_.reserve(cap);
   prefix_arc_.reserve(cap);
@@ -725,7 +726,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  const bool approached = finalSteps(problem, until, out.path);
+  const bool approached = finalSteps(problem, until, out.path) || skipWaits(problem, until, out.path);
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
                             params_.escape_cycles};
   // The filter answers to the caller's deadline, not the GA's own budget (a search
@@ -772,6 +773,20 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until
   a.margin = params_.safety_margin;
   a.sigmas = params_.safety_sigmas;
   return finalApproach(problem, a, bound, path, until) > 0;
+}
+
+bool GaPlanner::skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) {
+  // As the final approach: a robot that can step any way at once. Not among static
+  // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
+  // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
+  // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
+  if (params_.skip_waits == 0 || problem.model != RobotModel::kHolonomic || std::isfinite(problem.limits.max_accel) ||
+      (problem.statics && !problem.statics->empty()))
+    return false;
+  ApproachParams a;
+  a.margin = params_.safety_margin;
+  a.sigmas = params_.safety_sigmas;
+  return shortenWaits(problem, a, params_.skip_waits, path, repair_, until);
 }
 
 void GaPlanner::rememberRunnersUp(std::size_t best_index) {

@@ -119,4 +119,33 @@ int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int b
   return k;
 }
 
+bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves, std::vector<Vec2>& path,
+                  std::vector<Vec2>& scratch, const Deadline& until) {
+  if (moves < 1) return false;
+  std::size_t w = 0;
+  while (w + 1 < path.size() && path[w + 1] == pr.robot) ++w;
+  if (w == 0) return false;
+  const std::size_t j = w + static_cast<std::size_t>(moves);  // the point to reach, at step j
+  if (j >= path.size() || j - 1 > static_cast<std::size_t>(ApproachParams::kMaxSteps)) return false;
+  PlanningProblem to_point = pr;
+  to_point.goal.knowledge = GoalKnowledge::kPosition;
+  to_point.goal.position = path[j];
+  to_point.goal.tolerance = 0.0;
+  ApproachParams a = params;
+  a.max_steps = static_cast<int>(j - 1);
+  scratch.assign(1, pr.robot);
+  const int k = finalApproach(to_point, a, a.max_steps, scratch, until);
+  if (k == 0) return false;
+  for (std::size_t i = 0; i < 3 && j + i + 1 < path.size(); ++i)
+    if (!moveIsSafe(pr, path[j + i], path[j + i + 1], (k + static_cast<double>(i)) * pr.time_step, params.margin,
+                    params.sigmas))
+      return false;
+  // The search's steps (their last is path[j]), then the plan after path[j].
+  const std::size_t head = scratch.size(), tail = path.size() - (j + 1);
+  for (std::size_t i = 0; i < head; ++i) path[i] = scratch[i];
+  for (std::size_t i = 0; i < tail; ++i) path[head + i] = path[j + 1 + i];  // head <= j: forward copy
+  path.resize(head + tail);
+  return true;
+}
+
 }  // namespace gaplan

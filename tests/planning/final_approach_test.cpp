@@ -143,5 +143,44 @@ TEST(FinalApproach, GivesUpAtAPassedDeadline) {
   EXPECT_EQ(late[0], f.pr.robot);
 }
 
+TEST(ShortenWaits, AWaitWithNothingInTheWayIsSkipped) {
+  // The plan waits a step, then goes east a step a cycle: (2, 0), two moves after the
+  // wait, is reached at step 3; straight there it takes 2, and the plan goes on from it.
+  Fixture f({50, 0}, 0.5);
+  std::vector<Vec2> path{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  std::vector<Vec2> scratch;
+  EXPECT_TRUE(shortenWaits(f.pr, ApproachParams{}, 2, path, scratch));
+  expectPath(path, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}});
+}
+
+TEST(ShortenWaits, APlanThatGoesOnSoonerIntoADiscIsKept) {
+  // A disc of radius 0.5 coming down x = 3 at 1 a cycle, at (3, 0) at t = 2.5. Straight
+  // to (2, 0) by t = 2 is clear (at t = 2 the disc is at (3, 0.5), 0.62 off), but the
+  // plan's next move (2, 0) -> (3, 0) would then run over [2, 3] and meet it at (2.5, 0)
+  // at t = 2.5; at its own time, [3, 4], the disc is below.
+  Fixture f({50, 0}, 0.5);
+  f.add({3, 2.5}, {0, -1}, 0.5);
+  std::vector<Vec2> path{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  const std::vector<Vec2> plan = path;
+  ASSERT_TRUE(moveIsSafe(f.pr, {2, 0}, {3, 0}, 3.0, 0.05));
+  ASSERT_FALSE(moveIsSafe(f.pr, {2, 0}, {3, 0}, 2.0, 0.05));
+  std::vector<Vec2> scratch;
+  EXPECT_FALSE(shortenWaits(f.pr, ApproachParams{}, 2, path, scratch));
+  expectPath(path, plan);
+}
+
+TEST(ShortenWaits, APlanWithoutAWaitIsLeftAlone) {
+  Fixture f({50, 0}, 0.5);
+  std::vector<Vec2> path{{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  const std::vector<Vec2> plan = path;
+  std::vector<Vec2> scratch;
+  EXPECT_FALSE(shortenWaits(f.pr, ApproachParams{}, 2, path, scratch));
+  expectPath(path, plan);
+  // Nor a plan too short to reach the point after its waits.
+  std::vector<Vec2> short_plan{{0, 0}, {0, 0}, {1, 0}};
+  EXPECT_FALSE(shortenWaits(f.pr, ApproachParams{}, 2, short_plan, scratch));
+  EXPECT_EQ(short_plan.size(), 3u);
+}
+
 }  // namespace
 }  // namespace gaplan

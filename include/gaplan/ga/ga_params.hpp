@@ -97,6 +97,14 @@ struct GaParams {
   // but trust a pedestrian's constant velocity for longer: 8 gave 34 episodes on the
   // crowds (BENCHMARKS.md, "Search matters").
   int approach_steps = 6;
+  // Wait repair: a plan that starts by waiting is replaced by the fewest safe steps to
+  // where it is this many moves after its waits, when they get there sooner
+  // (shortenWaits; holonomic robots without an acceleration limit, no static map). 0:
+  // off, the default by measurement: 2 shortens table1's high density (91.22 / 91.31
+  // avg steps against 91.33 / 91.51, seeds 1 and 2026, 300 runs) but on the crowds it
+  // trusts a pedestrian's constant velocity too far: 17 contact episodes against 12,
+  // 133 contact-free arrivals against 138 (BENCHMARKS.md, "The way on").
+  int skip_waits = 0;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

@@ -103,6 +103,9 @@ class GaPlanner final : public Planner {
   // Once the goal is within params_.approach_steps, replaces `path` (the plan) by the
   // fewest safe steps to it (finalApproach) when that arrives no later; true if so.
   bool finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const;
+  // A plan that starts by waiting: the fewest safe steps (finalApproach) to where it is
+  // two moves after its waits, when they get there sooner; true if `path` changed.
+  bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();
@@ -127,6 +130,7 @@ class GaPlanner final : public Planner {
   std::vector<int> order_;
   std::vector<Cell> child_[2], mutant_, scratch_;
   std::vector<Vec2> polyline_;
+  std::vector<Vec2> repair_;
   std::vector<double> prefix_cost_, prefix_arc_;  // along the best path, for smoothing
   std::vector<Cut> cuts_;
   // Per cell: the stamp of the last marked path through it and its index there; per

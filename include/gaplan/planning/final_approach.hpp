@@ -50,4 +50,14 @@ struct ApproachParams {
 int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path,
                   const Deadline& until = Deadline::none());
 
+// A plan {robot, robot, .., p1, p2, ..} (one point a step) that starts by waiting: the
+// fewest safe steps (finalApproach, exact: tolerance 0) to the point it reaches `moves`
+// moves after its waits, when they get there in fewer steps than the plan does; the plan
+// then goes on from that point, sooner than it was made for, so its next 3 moves must be
+// safe at their new times too. Replaces the start of `path` and returns true if so;
+// otherwise leaves it alone. `scratch` holds the search's steps (no allocation when it
+// has capacity for kMaxSteps + 1 points).
+bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves, std::vector<Vec2>& path,
+                  std::vector<Vec2>& scratch, const Deadline& until = Deadline::none());
+
 }  // namespace gaplan
