@@ -145,7 +145,7 @@ done
 # density on the tuning seeds (1, 2026) at 300 runs, each change undone beside it; five
 # seeds no choice was made on at 30 runs, with the oracle; the crowds, exact and noisy;
 # the static suites.
-wv=ga,ga:escape_cycles=0,ga:inflation=0.1,ga:inflation=0.1:escape_cycles=0
+wv=ga,ga:escape_cycles=0,ga:inflation=0.1,ga:inflation=0.1:escape_cycles=0,ga:skip_waits=2
 for s in 1 2026; do
   $g bench --suite table1 --rows 200 --runs 300 --seed $s --planner $wv,oracle --jobs 2 --quiet \
     --json "$out/wayon-table1-300-seed$s.json" > "$out/wayon-table1-300-seed$s.txt"
