@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "gaplan/gaplan.hpp"
@@ -170,6 +171,48 @@ void BM_Crossing(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Crossing)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The first-step safety filter (shieldFirstStep) on table1's visible obstacles: the
+// usual cycle, a planned step that is clear and has a way on (standing at its end).
+void BM_SafetyFilterClear(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)));
+  const SafetyParams p;
+  std::vector<Vec2> path;
+  path.reserve(4);
+  for (auto _ : state) {
+    path.assign({f.pr.robot, f.pr.robot + Vec2{1.0, 0.0}});
+    benchmark::DoNotOptimize(shieldFirstStep(f.pr, p, path));
+  }
+}
+BENCHMARK(BM_SafetyFilterClear)->Arg(20)->Arg(80)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// Its worst case: a closed ring of discs closing in at twice the robot's speed, so
+// that no step has a way on and every one of the 49 candidates tries all 26 ways for
+// 3 cycles; N more discs within sight but far enough not to matter.
+void BM_SafetyFilterTrapped(benchmark::State& state) {
+  PlanningProblem pr;
+  pr.robot = {0.0, 0.0};
+  pr.bounds = {{-100, -100}, {100, 100}};
+  std::vector<ObservedObstacle> seen;
+  for (int h = 0; h < 16; ++h) {
+    const double a = 2.0 * 3.141592653589793 * h / 16;
+    seen.push_back({h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
+  }
+  const int extra = static_cast<int>(state.range(0));
+  for (int k = 0; k < extra; ++k) {
+    const double a = 2.0 * 3.141592653589793 * k / std::max(1, extra);
+    seen.push_back({100 + k, Vec2{std::cos(a), std::sin(a)} * 14.0, Vec2{}, 0.2});
+  }
+  pr.obstacles = seen;
+  const SafetyParams p;
+  std::vector<Vec2> path;
+  path.reserve(4);
+  for (auto _ : state) {
+    path.assign({pr.robot, pr.robot + Vec2{1.0, 0.0}});
+    benchmark::DoNotOptimize(shieldFirstStep(pr, p, path));
+  }
+}
+BENCHMARK(BM_SafetyFilterTrapped)->Arg(0)->Arg(200)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gaplan

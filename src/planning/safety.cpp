@@ -67,11 +67,12 @@ double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, V
 // of it (a disc that came close, a pedestrian that appeared) is judged by the move's
 // second half, as staticGap judges static geometry: otherwise every move, away too,
 // starts at that gap, all tie, and the first candidate (waiting) is kept. A cheap lower
-// bound first: an obstacle that cannot come nearer than `best` is not looked at closer.
+// bound first: an obstacle that cannot come nearer than `best` is not looked at closer
+// (infinity: it cannot lower a smallest gap).
 double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
                    double sigmas, double need, bool first, double best) {
   const double radii = o.radius + pr.robot_radius;
-  if (norm(d0) - norm(d1 - d0) - pr.step() - radii > best) return best;
+  if (norm(d0) - norm(d1 - d0) - pr.step() - radii > best) return std::numeric_limits<double>::infinity();
   if (first && norm(d0) - growth(pr, o, sigmas, t0) - radii <= need)
     return grownGap(pr, o, 0.5 * (d0 + d1), d1, 0.5 * (t0 + t1), t1, sigmas) - radii;
   return grownGap(pr, o, d0, d1, t0, t1, sigmas) - radii;
@@ -81,15 +82,19 @@ double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0
 // step) over the straight move from -> to during the cycle that starts `t0` seconds
 // after the planning time (negative: overlap).
 // `fixed`: also the boundary and the static geometry (a robot that stands where it was
-// clear of them stays clear: the way-on check's standing leaves them out).
+// clear of them stays clear: the way-on check's standing leaves them out). `cutoff`
+// (finite) asks only whether the gap exceeds it: obstacles that cannot come within it
+// are skipped and the first gap at or under it is returned at once.
 double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need,
-                     bool fixed = true) {
+                     bool fixed = true, double cutoff = std::numeric_limits<double>::infinity()) {
   double best = std::numeric_limits<double>::infinity();
   const double t1 = t0 + pr.time_step;
+  const bool yes_no = std::isfinite(cutoff);
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position + o.velocity * t0 - from;
     const Vec2 d1 = o.position + o.velocity * t1 - to;
-    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, best));
+    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, std::min(best, cutoff)));
+    if (yes_no && !(best > cutoff)) return best;
   }
   if (!fixed) return best;
   const double r = pr.robot_radius;
@@ -142,7 +147,7 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, do
     for (int k = 1; k <= cycles; ++k) {
       const Vec2 q = p + per_cycle;
       if (!pr.bounds.contains(q)) return false;
-      if (!(moveClearance(pr, p, q, dt * k, params.uncertainty_sigmas, need, !stand) > need)) return false;
+      if (!(moveClearance(pr, p, q, dt * k, params.uncertainty_sigmas, need, !stand, need) > need)) return false;
       p = q;
     }
     return true;
