@@ -145,6 +145,7 @@ GaParams GaParams::paper() {
   p.smooth_lookahead = 0;
   p.safety_filter = false;
   p.approach_steps = 0;
+  p.skip_waits = 0;
   // The paper runs all t generations from a random 3-point population (N = 40, this
   // project's first reading: the paper gives no N).
   p.population = 40;

@@ -730,7 +730,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
                             params_.escape_cycles};
   // The filter answers to the caller's deadline, not the GA's own budget (a search
-  // budget): past the deadline it keeps to the planned step's own check.
+  // budget): past the deadline it leaves out its look-ahead, not its checks.
   if (params_.safety_filter) shieldFirstStep(problem, safety, out.path, deadline);
   out.cost = b.cost;
   if (approached) {

@@ -1,6 +1,7 @@
 #include "gaplan/planning/safety.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -81,12 +82,12 @@ double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0
 // Smallest gap to any visible obstacle (grown by `sigmas` of its uncertainty, at most a
 // step) over the straight move from -> to during the cycle that starts `t0` seconds
 // after the planning time (negative: overlap).
-// `fixed`: also the boundary and the static geometry (a robot that stands where it was
-// clear of them stays clear: the way-on check's standing leaves them out). `cutoff`
+// `check_fixed`: also the boundary and the static geometry (a robot that stands where it
+// was clear of them stays clear: the way-on check's standing leaves them out). `cutoff`
 // (finite) asks only whether the gap exceeds it: obstacles that cannot come within it
 // are skipped and the first gap at or under it is returned at once.
 double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need,
-                     bool fixed = true, double cutoff = std::numeric_limits<double>::infinity()) {
+                     bool check_fixed = true, double cutoff = std::numeric_limits<double>::infinity()) {
   double best = std::numeric_limits<double>::infinity();
   const double t1 = t0 + pr.time_step;
   const bool yes_no = std::isfinite(cutoff);
@@ -96,7 +97,7 @@ double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, d
     best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, std::min(best, cutoff)));
     if (yes_no && !(best > cutoff)) return best;
   }
-  if (!fixed) return best;
+  if (!check_fixed) return best;
   const double r = pr.robot_radius;
   if (r > 0) {
     // The world's boundary (a disc that touches it is in contact: sim/simulator.cpp), a
@@ -137,9 +138,12 @@ namespace {
 // seen is not a surprise, so such a step is refused like one that touches.
 // A robot that cannot step any way at once (a unicycle, an acceleration limit) is not
 // judged here: its velocity command's check (shieldCommand) rolls out the ways it can go on.
+// Past the caller's deadline the look-ahead is left out (a way on is assumed): the
+// step's own check still runs.
 bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, double need, const Deadline& until) {
   const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
-  if (cycles == 0 || pr.model != RobotModel::kHolonomic || std::isfinite(pr.limits.max_accel)) return true;
+  if (cycles == 0 || pr.model != RobotModel::kHolonomic || std::isfinite(pr.limits.max_accel) || until.passed())
+    return true;
   const double dt = pr.time_step, step = pr.step();
   auto clearAlong = [&](Vec2 per_cycle) {
     const bool stand = per_cycle == Vec2{};
@@ -172,42 +176,57 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
   const double step = pr.step();
   const double need = params.margin * step;
   const bool planned_clear = stepClearance(pr, planned, params.uncertainty_sigmas, need) > need;
-  if (planned_clear && (until.passed() || hasWayOn(pr, params, planned, need, until))) return false;
-  // Three tiers: clear with a way on, nearest to the planned point; else clear for this
-  // cycle, nearest (the planned step itself when it is); else the largest clearance.
-  Vec2 best = pr.robot, clear_only = planned_clear ? planned : pr.robot;
-  double best_dist = std::numeric_limits<double>::infinity();
-  double clear_dist = planned_clear ? 0.0 : std::numeric_limits<double>::infinity();
-  Vec2 fallback = pr.robot;
-  double fallback_clear = stepClearance(pr, pr.robot, params.uncertainty_sigmas, need);
-  auto consider = [&](Vec2 to) {
-    if (!pr.bounds.contains(to) || until.passed()) return;
-    const double clear = stepClearance(pr, to, params.uncertainty_sigmas, need);
-    if (clear > need) {
-      const double d = distance(to, planned);
-      if (d < best_dist && hasWayOn(pr, params, to, need, until)) {
-        best_dist = d;
-        best = to;
-      } else if (d < clear_dist) {
-        clear_dist = d;
-        clear_only = to;
-      }
-    } else if (clear > fallback_clear) {
-      fallback_clear = clear;
-      fallback = to;
-    }
+  if (planned_clear && hasWayOn(pr, params, planned, need, until)) return false;
+  // The candidates: waiting, then full and half steps along `headings` directions,
+  // nearest the planned point first (ties in that order: a stable insertion sort on the
+  // stack), so the first clear one with a way on is the answer.
+  struct Candidate {
+    Vec2 to;
+    double dist;
+    int order;
   };
-  consider(pr.robot);  // waiting
+  std::array<Candidate, 2 * kMaxFilterHeadings + 1> c;
+  int n = 0;
+  const int headings = std::clamp(params.headings, 0, kMaxFilterHeadings);
+  auto add = [&](Vec2 to) {
+    if (!pr.bounds.contains(to)) return;
+    Candidate v{to, distance(to, planned), n};
+    int j = n++ - 1;
+    for (; j >= 0 && v.dist < c[static_cast<std::size_t>(j)].dist; --j)
+      c[static_cast<std::size_t>(j + 1)] = c[static_cast<std::size_t>(j)];
+    c[static_cast<std::size_t>(j + 1)] = v;
+  };
+  add(pr.robot);
   for (const double frac : {1.0, 0.5}) {
-    for (int h = 0; h < params.headings; ++h) {
-      const double a = 2.0 * std::numbers::pi * h / params.headings;
-      consider(pr.robot + Vec2{std::cos(a), std::sin(a)} * (step * frac));
+    for (int h = 0; h < headings; ++h) {
+      const double a = 2.0 * std::numbers::pi * h / headings;
+      add(pr.robot + Vec2{std::cos(a), std::sin(a)} * (step * frac));
     }
   }
-  const Vec2 chosen = std::isfinite(best_dist) ? best : std::isfinite(clear_dist) ? clear_only : fallback;
-  if (chosen == planned) return false;
+  // Three tiers: clear with a way on, nearest to the planned point; else clear for this
+  // cycle, nearest (the planned step itself when it is); else the largest clearance
+  // (the first candidate of the largest; waiting when none is larger than its own).
+  const Vec2* clear_only = planned_clear ? &planned : nullptr;
+  Vec2 fallback = pr.robot;
+  double fallback_clear = stepClearance(pr, pr.robot, params.uncertainty_sigmas, need);
+  int fallback_order = -1;
+  const Vec2* chosen = nullptr;
+  for (int i = 0; i < n && !chosen; ++i) {
+    const Candidate& k = c[static_cast<std::size_t>(i)];
+    const double clear = stepClearance(pr, k.to, params.uncertainty_sigmas, need);
+    if (clear > need) {
+      if (hasWayOn(pr, params, k.to, need, until)) chosen = &k.to;
+      else if (!clear_only) clear_only = &k.to;
+    } else if (clear > fallback_clear || (clear == fallback_clear && k.order < fallback_order)) {
+      fallback_clear = clear;
+      fallback = k.to;
+      fallback_order = k.order;
+    }
+  }
+  const Vec2 to = chosen ? *chosen : clear_only ? *clear_only : fallback;
+  if (to == planned) return false;
   path.resize(2);
-  path[1] = chosen;
+  path[1] = to;
   return true;
 }
 
@@ -329,11 +348,14 @@ bool touchesLater(const Rollout& a, const Rollout& b) {
 // The command judged by its best way of going on: admissible when one of them keeps
 // more than `need` over the whole horizon; otherwise the latest first touch, then the
 // largest gap, ranks it.
-Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, const SafetyParams& params, double need) {
+// Past the caller's deadline only the cycle and the stop are looked at.
+Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, const SafetyParams& params, double need,
+                       const Deadline& until) {
   Rollout best;
   best.touch = -1.0;
   best.clearance = -std::numeric_limits<double>::infinity();
-  const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
+  // A negative count reads as 0.
+  const int cycles = until.passed() ? 0 : std::clamp(params.escape_cycles, 0, 1000);
   for (const Escape e : kEscapes) {
     if (e != Escape::kStop && cycles == 0) break;
     const Rollout r = rollout(pr, c, e, cycles, params.command_sigmas, need, true);
@@ -350,17 +372,16 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   const double dt = pr.time_step, need = params.margin * pr.step();
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);
-  if ((pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) || until.passed()) return c0;
+  if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
   // The wanted command is the fallback to beat: a candidate replaces it only when it
   // touches later, or as late with more room.
-  Rollout fallback_seen = commandRollout(pr, c0, params, need);
+  Rollout fallback_seen = commandRollout(pr, c0, params, need, until);
   if (!std::isfinite(fallback_seen.touch)) return c0;
   VelocityCommand best_ok = c0, fallback = c0;
   double best_d = std::numeric_limits<double>::infinity();
   auto consider = [&](const VelocityCommand& want) {
-    if (until.passed()) return;
     const VelocityCommand c = clampCommand(pr.model, pr.max_speed, l, pr.velocity, want, dt);
-    const Rollout seen = commandRollout(pr, c, params, need);
+    const Rollout seen = commandRollout(pr, c, params, need, until);
     if (!std::isfinite(seen.touch)) {
       // Nearest in the robot's own units: speed over max_speed, turn over the window.
       const double d = pr.model == RobotModel::kUnicycle

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
 #include "gaplan/ga/ga_planner.hpp"
+#include "gaplan/planning/final_approach.hpp"
+#include "gaplan/planning/safety.hpp"
 #include "gaplan/suite/table1.hpp"
 
 namespace {
@@ -104,6 +107,36 @@ TEST(GaAllocation, NoneNearTheGoalNorInTheCommandCheckWithUncertainTracks) {
   }
   GaPlanner uni(GaParams{}, 1);
   EXPECT_EQ(allocationsOver(uni, problems, 10), 0);
+}
+
+TEST(GaAllocation, NoneInTheWaitRepairOrTheTrappedFilter) {
+  // The GA's drives seldom plan a wait, so the wait repair (shortenWaits) is called
+  // directly, with buffers sized as the GA sizes them; and the first-step filter in a
+  // closing ring, where every candidate looks for a way on.
+  PlanningProblem pr;
+  pr.bounds = {{-50, -50}, {50, 50}};
+  pr.goal.position = {40, 0};
+  std::vector<ObservedObstacle> ring;
+  for (int h = 0; h < 16; ++h) {
+    const double a = 2.0 * 3.141592653589793 * h / 16;
+    ring.push_back({h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
+  }
+  std::vector<Vec2> path, scratch, step;
+  path.reserve(16);
+  scratch.reserve(ApproachParams::kMaxSteps + 1);
+  step.reserve(4);
+  g_allocations = 0;
+  g_counting = true;
+  path.assign({{0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}});
+  const bool repaired = shortenWaits(pr, ApproachParams{}, 2, path, scratch);
+  pr.obstacles = ring;
+  step.assign({{0, 0}, {1, 0}});
+  SafetyParams p;
+  p.escape_cycles = 1;
+  shieldFirstStep(pr, p, step);
+  g_counting = false;
+  EXPECT_TRUE(repaired);
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 }  // namespace

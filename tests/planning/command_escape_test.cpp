@@ -91,9 +91,10 @@ TEST(CommandEscape, WaitingWhereAFasterDiscWillCrossIsRefused) {
   EXPECT_GT(bestWayOn(x.pr, c), SafetyParams{}.margin);
 }
 
-TEST(CommandEscape, PastTheDeadlineTheWantedCommandIsTaken) {
+TEST(CommandEscape, PastTheDeadlineOnlyTheCycleAndTheStopAreChecked) {
   // The crossing that makes the check move the robot (above); with the caller's
-  // deadline already passed it tries no candidate and keeps the wanted command.
+  // deadline already passed a command is judged as with escape_cycles 0, over its cycle
+  // and the stop, and waiting looks safe then.
   const Crossing x;
   const VelocityCommand wait;
   const Deadline gone = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));

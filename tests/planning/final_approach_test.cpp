@@ -154,16 +154,20 @@ TEST(ShortenWaits, AWaitWithNothingInTheWayIsSkipped) {
 }
 
 TEST(ShortenWaits, APlanThatGoesOnSoonerIntoADiscIsKept) {
-  // A disc of radius 0.5 coming down x = 3 at 1 a cycle, at (3, 0) at t = 2.5. Straight
-  // to (2, 0) by t = 2 is clear (at t = 2 the disc is at (3, 0.5), 0.62 off), but the
-  // plan's next move (2, 0) -> (3, 0) would then run over [2, 3] and meet it at (2.5, 0)
-  // at t = 2.5; at its own time, [3, 4], the disc is below.
+  // A disc of radius 0.5 coming down x = 3 at 2 a cycle, at (3, 0) at t = 2.5. Straight
+  // to (2, 0) by t = 2 is clear (then the disc is at (3, 1), 0.91 off), but the plan's
+  // next move (2, 0) -> (3, 0) would then run over [2, 3] and come within 0.45 of its
+  // centre at t = 2.6; at its own time, [3, 4], the disc is below (0.91 off at the
+  // start), and a cycle earlier, [1, 2], above (0.5 off at the end): only the time the
+  // repair gives it is unsafe.
   Fixture f({50, 0}, 0.5);
-  f.add({3, 2.5}, {0, -1}, 0.5);
+  f.add({3, 5}, {0, -2}, 0.5);
   std::vector<Vec2> path{{0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
   const std::vector<Vec2> plan = path;
   ASSERT_TRUE(moveIsSafe(f.pr, {2, 0}, {3, 0}, 3.0, 0.05));
+  ASSERT_TRUE(moveIsSafe(f.pr, {2, 0}, {3, 0}, 1.0, 0.05));
   ASSERT_FALSE(moveIsSafe(f.pr, {2, 0}, {3, 0}, 2.0, 0.05));
+  ASSERT_TRUE(moveIsSafe(f.pr, {1, 0}, {2, 0}, 1.0, 0.05));  // the repair's own moves are clear
   std::vector<Vec2> scratch;
   EXPECT_FALSE(shortenWaits(f.pr, ApproachParams{}, 2, path, scratch));
   expectPath(path, plan);

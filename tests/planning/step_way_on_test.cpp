@@ -3,6 +3,7 @@
 // and then no step is safe. Checked against brute force over second moves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -107,27 +108,110 @@ TEST(StepWayOn, NoStepWithAWayOnKeepsTheClearPlannedStep) {
   EXPECT_EQ(path[1], east);
 }
 
-TEST(StepWayOn, PastTheDeadlineOnlyThePlannedStepIsChecked) {
+TEST(StepWayOn, PastTheDeadlineTheLookAheadIsLeftOut) {
   const Oncoming x;
   SafetyParams p;
   p.escape_cycles = 1;
   const Deadline gone = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));
-  // Clear over its cycle, so it is kept without its way on being looked for.
+  // The step the look-ahead replaces (above) is clear over its cycle: past the deadline
+  // its way on is not looked for, and it is kept.
   std::vector<Vec2> path{x.pr.robot, {1.0, 0.0}};
   EXPECT_FALSE(shieldFirstStep(x.pr, p, path, gone));
   EXPECT_EQ(path[1], (Vec2{1.0, 0.0}));
-  // A planned step into the disc: no other step is tried, the robot waits.
-  std::vector<Vec2> into{x.pr.robot, {1.0, 0.0}};
-  Oncoming y;
-  y.seen[0].position = {1.5, 0.0};
-  y.seen[0].velocity = {0.0, 0.0};
-  y.pr.obstacles = y.seen;
-  EXPECT_TRUE(shieldFirstStep(y.pr, p, into, gone));
-  EXPECT_EQ(into[1], y.pr.robot);
-  // With time left it steps away instead of waiting.
-  std::vector<Vec2> away{y.pr.robot, {1.0, 0.0}};
-  EXPECT_TRUE(shieldFirstStep(y.pr, p, away, Deadline::after(std::chrono::hours(1))));
-  EXPECT_NE(away[1], y.pr.robot);
+}
+
+TEST(StepWayOn, PastTheDeadlineAStepIntoADiscIsStillReplaced) {
+  // A review's input: the disc from (2.5, 0) at 2 a cycle is at (0.5, 0) after one: both
+  // the planned step east and waiting end inside it. Past the deadline the filter still
+  // checks every candidate step over its cycle and takes a clear one.
+  Oncoming x;
+  x.seen[0].position = {2.5, 0.0};
+  x.pr.obstacles = x.seen;
+  const SafetyParams p;
+  ASSERT_FALSE(stepIsSafe(x.pr, {1.0, 0.0}, p.margin));
+  ASSERT_FALSE(stepIsSafe(x.pr, x.pr.robot, p.margin));
+  const Deadline gone = Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1));
+  std::vector<Vec2> path{x.pr.robot, {1.0, 0.0}};
+  EXPECT_TRUE(shieldFirstStep(x.pr, p, path, gone));
+  EXPECT_TRUE(stepIsSafe(x.pr, path[1], p.margin));
+}
+
+TEST(StepWayOn, NoWayOnAnywhereKeepsAPlannedStepOffTheCandidates) {
+  // The closing ring again, with a planned step that is none of the filter's candidates
+  // (they lie at a full or half step along 24 headings): clear over its cycle, it is the
+  // nearest clear step to itself and is kept as it is.
+  Oncoming x;
+  x.seen.clear();
+  for (int h = 0; h < 16; ++h) {
+    const double a = 2.0 * std::numbers::pi * h / 16;
+    ObservedObstacle o;
+    o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
+    o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
+    o.radius = 1.0;
+    x.seen.push_back(o);
+  }
+  x.pr.obstacles = x.seen;
+  const Vec2 planned{0.8, 0.35};
+  SafetyParams p;
+  p.escape_cycles = 1;
+  ASSERT_TRUE(stepIsSafe(x.pr, planned, p.margin));
+  ASSERT_FALSE(anySecondMoveSafe(x.pr, planned, p.margin));
+  std::vector<Vec2> path{x.pr.robot, planned};
+  EXPECT_FALSE(shieldFirstStep(x.pr, p, path));
+  EXPECT_EQ(path[1], planned);
+}
+
+TEST(StepWayOn, NoWayOnAndAnUnsafePlanTakesTheNearestClearStep) {
+  // The ring, and a small disc standing on the planned step (1, 0): no step has a way
+  // on, so the middle tier decides: the clear candidate nearest the plan, not the one
+  // with the most room. Brute force over the same candidates (waiting, and full and half
+  // steps along 24 headings).
+  Oncoming x;
+  x.seen.clear();
+  for (int h = 0; h < 16; ++h) {
+    const double a = 2.0 * std::numbers::pi * h / 16;
+    ObservedObstacle o;
+    o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
+    o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
+    o.radius = 1.0;
+    x.seen.push_back(o);
+  }
+  ObservedObstacle post;
+  post.position = {1.0, 0.0};
+  post.radius = 0.3;
+  x.seen.push_back(post);
+  x.pr.obstacles = x.seen;
+  const Vec2 planned{1.0, 0.0};
+  SafetyParams p;
+  p.escape_cycles = 1;
+  ASSERT_FALSE(stepIsSafe(x.pr, planned, p.margin));
+  std::vector<Vec2> candidates{x.pr.robot};
+  for (const double frac : {1.0, 0.5})
+    for (int h = 0; h < 24; ++h) {
+      const double a = 2.0 * std::numbers::pi * h / 24;
+      candidates.push_back(Vec2{std::cos(a), std::sin(a)} * frac);
+    }
+  double nearest = 1e9, most_room = -1e9;
+  Vec2 roomiest;
+  for (const Vec2 q : candidates) {
+    ASSERT_FALSE(stepIsSafe(x.pr, q, p.margin) && anySecondMoveSafe(x.pr, q, p.margin));
+    if (stepIsSafe(x.pr, q, p.margin)) nearest = std::min(nearest, distance(q, planned));
+    double room = 1e9;
+    for (double m = 0.05; m < 20; m += 0.05)
+      if (!stepIsSafe(x.pr, q, m)) {
+        room = m;
+        break;
+      }
+    if (room > most_room) {
+      most_room = room;
+      roomiest = q;
+    }
+  }
+  std::vector<Vec2> path{x.pr.robot, planned};
+  EXPECT_TRUE(shieldFirstStep(x.pr, p, path));
+  EXPECT_TRUE(stepIsSafe(x.pr, path[1], p.margin));
+  EXPECT_NEAR(distance(path[1], planned), nearest, 1e-12);
+  EXPECT_GT(distance(roomiest, planned), nearest);  // the tiers differ here
 }
 
 TEST(StepWayOn, AUnicycleIsLeftToItsCommandCheck) {

@@ -14,8 +14,10 @@ struct GaParams {
   // The local map (S, resolution, the three terms, the border penalty). No inflation:
   // the safety filter checks the executed step exactly and looks for a way on after it,
   // so the map need not keep paths a tenth of a cell further off; with it (0.1) table1's
-  // high density took 92.05 / 91.97 avg steps against 91.32 / 91.50 (seeds 1 and 2026,
-  // 300 runs each), with 0 contacts either way (BENCHMARKS.md, "The way on").
+  // high density took 92.05 / 91.97 avg steps against 91.33 / 91.51 (seeds 1 and 2026,
+  // 300 runs each), with 0 contacts either way. On the crowds: noisy sensing 116 contact
+  // episodes over three seeds against 134; exact sensing 12 against 8, and 57 against 53
+  // as a unicycle, within the crowds' noise (BENCHMARKS.md, "The way on").
   CostMapParams map = [] {
     CostMapParams m;
     m.inflation = 0.0;

@@ -103,8 +103,9 @@ class GaPlanner final : public Planner {
   // Once the goal is within params_.approach_steps, replaces `path` (the plan) by the
   // fewest safe steps to it (finalApproach) when that arrives no later; true if so.
   bool finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const;
-  // A plan that starts by waiting: the fewest safe steps (finalApproach) to where it is
-  // two moves after its waits, when they get there sooner; true if `path` changed.
+  // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
+  // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
+  // changed.
   bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);

@@ -21,10 +21,14 @@ inline constexpr double kUncertaintySigmas = 2.0;
 // The velocity command check's look-ahead (SafetyParams::escape_cycles).
 inline constexpr int kEscapeCycles = 3;
 
+// The most candidate headings the first-step filter tries (SafetyParams::headings is
+// clamped to it).
+inline constexpr int kMaxFilterHeadings = 128;
+
 struct SafetyParams {
   // Extra clearance demanded of the first step, in robot steps (>= 0).
   double margin = 0.05;
-  // Candidate headings tried when the planned step is unsafe (>= 4).
+  // Candidate headings tried when the planned step is unsafe (>= 4, at most kMaxFilterHeadings).
   int headings = 24;
   // Sigmas of an uncertain obstacle's predicted position added to its radius (>= 0),
   double uncertainty_sigmas = kUncertaintySigmas;
@@ -62,8 +66,8 @@ bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double
 // taken (the planned step itself when it is clear). A robot that cannot step any way
 // at once is left to shieldCommand. Returns true when it changed the plan. Allocates
 // nothing when the path already has capacity for two points.
-// At `until` it stops looking and takes the best seen so far: the planned step's own
-// check always runs, the way on and the other steps only before the deadline.
+// Past `until` (the caller's deadline) the way on is no longer looked for: the steps'
+// own checks, and the choice among them, still run.
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path,
                      const Deadline& until = Deadline::none());
 
@@ -79,8 +83,8 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
 // headings) nearest to it; when none is safe, the one whose best way on touches last
 // (then: with the largest clearance).
-// Allocates nothing. At `until` it stops trying candidates and takes the best so far
-// (the wanted command, clamped, when the deadline has passed before any was tried).
+// Allocates nothing. Past `until` (the caller's deadline) a command is judged over its
+// cycle and the stop only (as with escape_cycles 0); every candidate is still tried.
 VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted,
                               const Deadline& until = Deadline::none());
 
