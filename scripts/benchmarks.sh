@@ -164,6 +164,12 @@ for s in 1 4242 777; do
     --json "$out/wayon-crowds-noisy-seed$s.json" > "$out/wayon-crowds-noisy-seed$s.txt"
   scripts/contact_totals.py "$out/wayon-crowds-noisy-seed$s.json" > "$out/wayon-crowds-noisy-seed$s-totals.txt"
 done
+# Noisy crowds on a seed nothing was looked at on before, both models, every baseline.
+for r in holonomic unicycle; do
+  $g bench --suite crowds --runs 30 --seed 9001 --robot $r --sensing noisy --planner ga,dwa,vo,astar,straight \
+    --jobs 2 --quiet --json "$out/wayon-crowds-noisy-$r-seed9001.json" > "$out/wayon-crowds-noisy-$r-seed9001.txt"
+  scripts/contact_totals.py "$out/wayon-crowds-noisy-$r-seed9001.json" > "$out/wayon-crowds-noisy-$r-seed9001-totals.txt"
+done
 for su in clutter clutter-dynamic rooms; do
   $g bench --suite $su --runs 30 --seed 2026 --planner $wv --jobs 2 --quiet --json "$out/wayon-$su.json" \
     > "$out/wayon-$su.txt"

@@ -746,16 +746,23 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // A robot that cannot stop or turn at once: the command itself (its cycle and a way on
   // after it: braking, or speeding up straight, left or right) is checked, as the first
   // step is above.
-  if (params_.safety_filter && (problem.model == RobotModel::kUnicycle || std::isfinite(problem.limits.max_accel)))
+  if (params_.safety_filter && !problem.stepsAnyWay())
     out.command = shieldCommand(problem, safety, *out.command, deadline);
   return true;
+}
+
+ApproachParams GaPlanner::approachParams() const {
+  // The searched moves keep the safety filter's clearance.
+  ApproachParams a;
+  a.margin = params_.safety_margin;
+  a.sigmas = params_.safety_sigmas;
+  return a;
 }
 
 bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const {
   // A holonomic robot that can stop at once: a robot that cannot follows its command's
   // own check (shieldCommand), which these moves do not model.
-  if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition ||
-      problem.model != RobotModel::kHolonomic || std::isfinite(problem.limits.max_accel))
+  if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition || !problem.stepsAnyWay())
     return false;
   // The GA's plan arrives at its first point within the tolerance; the search must do
   // no worse to replace it.
@@ -768,10 +775,8 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until
     }
   }
   if (distance(problem.robot, goal) - problem.goal.tolerance > bound * problem.step()) return false;
-  ApproachParams a;
+  ApproachParams a = approachParams();
   a.max_steps = params_.approach_steps;
-  a.margin = params_.safety_margin;
-  a.sigmas = params_.safety_sigmas;
   return finalApproach(problem, a, bound, path, until) > 0;
 }
 
@@ -780,13 +785,9 @@ bool GaPlanner::skipWaits(const PlanningProblem& problem, const Deadline& until,
   // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
   // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
   // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
-  if (params_.skip_waits == 0 || problem.model != RobotModel::kHolonomic || std::isfinite(problem.limits.max_accel) ||
-      (problem.statics && !problem.statics->empty()))
+  if (params_.skip_waits == 0 || !problem.stepsAnyWay() || (problem.statics && !problem.statics->empty()))
     return false;
-  ApproachParams a;
-  a.margin = params_.safety_margin;
-  a.sigmas = params_.safety_sigmas;
-  return shortenWaits(problem, a, params_.skip_waits, path, repair_, until);
+  return shortenWaits(problem, approachParams(), params_.skip_waits, path, repair_, until);
 }
 
 void GaPlanner::rememberRunnersUp(std::size_t best_index) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include "gaplan/geometry/sweep.hpp"
 #include "gaplan/world/robot.hpp"
@@ -140,10 +141,11 @@ namespace {
 // judged here: its velocity command's check (shieldCommand) rolls out the ways it can go on.
 // Past the caller's deadline the look-ahead is left out (a way on is assumed): the
 // step's own check still runs.
-bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, double need, const Deadline& until) {
+// `dirs`: the unit headings (shieldFirstStep's, worked out once a call).
+bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, std::span<const Vec2> dirs, Vec2 to, double need,
+              const Deadline& until) {
   const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
-  if (cycles == 0 || pr.model != RobotModel::kHolonomic || std::isfinite(pr.limits.max_accel) || until.passed())
-    return true;
+  if (cycles == 0 || !pr.stepsAnyWay() || until.passed()) return true;
   const double dt = pr.time_step, step = pr.step();
   auto clearAlong = [&](Vec2 per_cycle) {
     const bool stand = per_cycle == Vec2{};
@@ -160,9 +162,9 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, Vec2 to, do
   const Vec2 d = to - pr.robot;
   const double len = norm(d);
   if (len > 0 && clearAlong(d * (step / len))) return true;
-  for (int h = 0; h < params.headings && !until.passed(); ++h) {
-    const double a = 2.0 * std::numbers::pi * h / params.headings;
-    if (clearAlong(Vec2{std::cos(a), std::sin(a)} * step)) return true;
+  for (const Vec2 u : dirs) {
+    if (until.passed()) break;
+    if (clearAlong(u * step)) return true;
   }
   return false;
 }
@@ -175,8 +177,16 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
   const Vec2 planned = path[1];
   const double step = pr.step();
   const double need = params.margin * step;
+  // The unit headings, for the candidates and the ways on.
+  std::array<Vec2, kMaxFilterHeadings> dir_store;
+  const int headings = std::clamp(params.headings, 0, kMaxFilterHeadings);
+  for (int h = 0; h < headings; ++h) {
+    const double a = 2.0 * std::numbers::pi * h / headings;
+    dir_store[static_cast<std::size_t>(h)] = Vec2{std::cos(a), std::sin(a)};
+  }
+  const std::span<const Vec2> dirs(dir_store.data(), static_cast<std::size_t>(headings));
   const bool planned_clear = stepClearance(pr, planned, params.uncertainty_sigmas, need) > need;
-  if (planned_clear && hasWayOn(pr, params, planned, need, until)) return false;
+  if (planned_clear && hasWayOn(pr, params, dirs, planned, need, until)) return false;
   // The candidates: waiting, then full and half steps along `headings` directions,
   // nearest the planned point first (ties in that order: a stable insertion sort on the
   // stack), so the first clear one with a way on is the answer.
@@ -187,7 +197,6 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
   };
   std::array<Candidate, 2 * kMaxFilterHeadings + 1> c;
   int n = 0;
-  const int headings = std::clamp(params.headings, 0, kMaxFilterHeadings);
   auto add = [&](Vec2 to) {
     if (!pr.bounds.contains(to)) return;
     Candidate v{to, distance(to, planned), n};
@@ -197,12 +206,8 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
     c[static_cast<std::size_t>(j + 1)] = v;
   };
   add(pr.robot);
-  for (const double frac : {1.0, 0.5}) {
-    for (int h = 0; h < headings; ++h) {
-      const double a = 2.0 * std::numbers::pi * h / headings;
-      add(pr.robot + Vec2{std::cos(a), std::sin(a)} * (step * frac));
-    }
-  }
+  for (const double frac : {1.0, 0.5})
+    for (const Vec2 u : dirs) add(pr.robot + u * (step * frac));
   // Three tiers: clear with a way on, nearest to the planned point; else clear for this
   // cycle, nearest (the planned step itself when it is); else the largest clearance
   // (the first candidate of the largest; waiting when none is larger than its own).
@@ -215,7 +220,7 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
     const Candidate& k = c[static_cast<std::size_t>(i)];
     const double clear = stepClearance(pr, k.to, params.uncertainty_sigmas, need);
     if (clear > need) {
-      if (hasWayOn(pr, params, k.to, need, until)) chosen = &k.to;
+      if (hasWayOn(pr, params, dirs, k.to, need, until)) chosen = &k.to;
       else if (!clear_only) clear_only = &k.to;
     } else if (clear > fallback_clear || (clear == fallback_clear && k.order < fallback_order)) {
       fallback_clear = clear;

@@ -30,6 +30,19 @@ struct Oncoming {
     seen[0].radius = 1.0;
     pr.obstacles = seen;
   }
+  // Instead: a closed ring of 16 discs (radius 1, centres 4.5 away) closing in at twice
+  // the robot's speed; the caller sets pr.obstacles once it has added what it wants.
+  void closingRing() {
+    seen.clear();
+    for (int h = 0; h < 16; ++h) {
+      const double a = 2.0 * std::numbers::pi * h / 16;
+      ObservedObstacle o;
+      o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
+      o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
+      o.radius = 1.0;
+      seen.push_back(o);
+    }
+  }
 };
 
 // Brute force: is any second move from `at` during [1, 2] (standing, or 72 headings at
@@ -87,15 +100,7 @@ TEST(StepWayOn, NoStepWithAWayOnKeepsTheClearPlannedStep) {
   // shrunk to 1.5) closing in at twice the robot's speed: over the first cycle its inner
   // edge stays 0.5 past a step, and in the second it closes on every place the robot
   // can be. The planned step is clear now and is kept rather than a worse one.
-  x.seen.clear();
-  for (int h = 0; h < 16; ++h) {
-    const double a = 2.0 * std::numbers::pi * h / 16;
-    ObservedObstacle o;
-    o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
-    o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
-    o.radius = 1.0;
-    x.seen.push_back(o);
-  }
+  x.closingRing();
   x.pr.obstacles = x.seen;
   const Vec2 east{1.0, 0.0};
   SafetyParams p;
@@ -141,15 +146,7 @@ TEST(StepWayOn, NoWayOnAnywhereKeepsAPlannedStepOffTheCandidates) {
   // (they lie at a full or half step along 24 headings): clear over its cycle, it is the
   // nearest clear step to itself and is kept as it is.
   Oncoming x;
-  x.seen.clear();
-  for (int h = 0; h < 16; ++h) {
-    const double a = 2.0 * std::numbers::pi * h / 16;
-    ObservedObstacle o;
-    o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
-    o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
-    o.radius = 1.0;
-    x.seen.push_back(o);
-  }
+  x.closingRing();
   x.pr.obstacles = x.seen;
   const Vec2 planned{0.8, 0.35};
   SafetyParams p;
@@ -167,15 +164,7 @@ TEST(StepWayOn, NoWayOnAndAnUnsafePlanTakesTheNearestClearStep) {
   // with the most room. Brute force over the same candidates (waiting, and full and half
   // steps along 24 headings).
   Oncoming x;
-  x.seen.clear();
-  for (int h = 0; h < 16; ++h) {
-    const double a = 2.0 * std::numbers::pi * h / 16;
-    ObservedObstacle o;
-    o.position = Vec2{std::cos(a), std::sin(a)} * 4.5;
-    o.velocity = Vec2{std::cos(a), std::sin(a)} * -2.0;
-    o.radius = 1.0;
-    x.seen.push_back(o);
-  }
+  x.closingRing();
   ObservedObstacle post;
   post.position = {1.0, 0.0};
   post.radius = 0.3;

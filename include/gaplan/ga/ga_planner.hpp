@@ -11,6 +11,7 @@
 #include "gaplan/ga/ga_params.hpp"
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/planning/budget.hpp"
+#include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/planner.hpp"
 
 namespace gaplan {
@@ -103,6 +104,8 @@ class GaPlanner final : public Planner {
   // Once the goal is within params_.approach_steps, replaces `path` (the plan) by the
   // fewest safe steps to it (finalApproach) when that arrives no later; true if so.
   bool finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const;
+  // The exact searches' settings (finalSteps, skipWaits): the safety filter's margin and sigmas.
+  ApproachParams approachParams() const;
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.

@@ -77,6 +77,9 @@ struct PlanningProblem {
   VelocityCommand velocity;
 
   double step() const { return max_speed * time_step; }  // the longest move of one cycle
+  // A robot that can step any way at once (holonomic, no acceleration limit): its plan's
+  // next point is its move. Any other is driven by its velocity command.
+  bool stepsAnyWay() const { return model == RobotModel::kHolonomic && !std::isfinite(limits.max_accel); }
 };
 
 // Where to head for with what the planner is told: the unit direction and the
