@@ -269,8 +269,10 @@ TEST(GaSelection, CrossoverKeepsTheThreeBestOfFourAndReplacesTheWorst) {
     EXPECT_EQ(kept, want) << "seed " << seed;
     EXPECT_EQ(s.replaced, fresh == 0 ? -1 : w);  // a new child always overwrites the worst
     // The rest of the population is untouched.
-    for (int i = 0; i < static_cast<int>(after.size()); ++i)
-      if (i != s.a && i != s.b && i != w) EXPECT_TRUE(samePath(after[i], before[i]));
+    for (int i = 0; i < static_cast<int>(after.size()); ++i) {
+      if (i == s.a || i == s.b || i == w) continue;
+      EXPECT_TRUE(samePath(after[i], before[i]));
+    }
   }
   EXPECT_GE(crossovers, 5);
 }
