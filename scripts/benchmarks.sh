@@ -175,4 +175,15 @@ for su in clutter clutter-dynamic rooms; do
     > "$out/wayon-$su.txt"
   scripts/contact_free.py "$out/wayon-$su.json" > "$out/wayon-$su-free.txt"
 done
+# Who each planner touches on the crowds (issue 11's contact targets): every model and
+# sensing, ga beside dwa and vo (the oracle reads the recorded future), each episode put
+# in a class by what the planner knew when it began.
+for r in holonomic unicycle; do for se in exact noisy; do
+  $g bench --suite crowds --runs 30 --robot $r --sensing $se --planner ga,dwa,vo,oracle --jobs 2 --quiet \
+    --json "$out/causes-crowds-$r-$se.json" > "$out/causes-crowds-$r-$se.txt"
+  scripts/contact_totals.py "$out/causes-crowds-$r-$se.json" > "$out/causes-crowds-$r-$se-totals.txt"
+  for p in ga dwa vo; do
+    scripts/contact_causes.py $g "$out/causes-crowds-$r-$se.json" --planner $p > "$out/causes-crowds-$r-$se-$p.txt"
+  done
+done; done
 echo "wrote $out/"
