@@ -2,6 +2,7 @@
 // Shared pieces of the gaplan subcommands: error reporting and safe output files.
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -9,6 +10,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "gaplan/planning/budget.hpp"
@@ -37,6 +40,22 @@ inline CLI::Validator seedRange() {
         return {};
       },
       "SEED");
+}
+
+// The check of a real-valued flag: a finite number in [lo, hi]. CLI::Range lets NaN
+// through (every comparison with it is false), and a NaN step never ends a loop.
+inline CLI::Validator numberRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string {
+        double v = 0.0;
+        const char* first = s.data();
+        if (!s.empty() && *first == '+') ++first;
+        const auto [end, ec] = std::from_chars(first, s.data() + s.size(), v);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v) || v < lo || v > hi)
+          return fmt::format("must be a number in [{:g}, {:g}] (got {})", lo, hi, s);
+        return {};
+      },
+      fmt::format("NUMBER in [{:g} - {:g}]", lo, hi));
 }
 
 // `text` with every control character made visible, so a message is one line whatever

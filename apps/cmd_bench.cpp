@@ -1,8 +1,9 @@
 // gaplan bench: every planner on the same scenarios of a suite; gaplan merge: shards into one.
 
-#include <fmt/format.h>
-
+#include <algorithm>
 #include <filesystem>
+
+#include <fmt/format.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -102,6 +103,17 @@ void addBench(CLI::App& app, Action& action) {
       } else {
         suite = table1Suite(o->seed, o->rows);
       }
+      if (!o->convergence_row.empty() &&
+          std::none_of(suite.rows.begin(), suite.rows.end(),
+                       [&](const SuiteRow& r) { return r.label == o->convergence_row; })) {
+        std::string labels;
+        for (const auto& r : suite.rows) {
+          if (!labels.empty()) labels += ", ";
+          labels += r.label;
+        }
+        throw InputError(fmt::format("--convergence-row: the suite {} has no row \"{}\" (its rows: {})", suite.name,
+                                     o->convergence_row, labels));
+      }
       // Outputs are checked and opened before the runs, so a bad path costs no time.
       std::vector<NamedPath> outputs;
       if (!o->json.empty()) outputs.push_back({"--json", o->json});
@@ -126,8 +138,7 @@ void addBench(CLI::App& app, Action& action) {
       if (auto e = runBench(suite, planners, opt, result); !e.empty())
         throw InputError(e.find(" budget of ") != std::string::npos ? e + budgetHint(e) : e);
       progress.finish();
-      fmt::print("{}", benchTableText(result));
-      if (o->convergence) fmt::print("{}", convergenceText(result));
+      // Every check before the first line on stdout: a refused run prints nothing.
       if (conv_out) {
         const ConvergencePick pick = pickConvergence(result, o->convergence_row);
         if (!pick.row)
@@ -138,6 +149,8 @@ void addBench(CLI::App& app, Action& action) {
                                        fmt::format("{} row {}, planner {}: min and mean cost per generation",
                                                    result.suite, pick.row->label, pick.planner->name)));
       }
+      fmt::print("{}", benchTableText(result));
+      if (o->convergence) fmt::print("{}", convergenceText(result));
       if (json_out) json_out->write(benchToJson(result) + "\n");
       for (auto* f : {json_out.get(), conv_out.get()})
         if (f) f->commit();

@@ -177,7 +177,7 @@ void addRun(CLI::App& app, Action& action) {
         }
         fmt::print("{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} contact episodes ({} steps in "
                    "contact), min clearance {}, {}\n",
-                   s.name.empty() ? o->file : s.name, s.planner.name, s.planner.seed,
+                   escapeControl(s.name.empty() ? o->file : s.name), escapeControl(s.planner.name), s.planner.seed,
                    r.reached ? "reached the goal" : "did not reach the goal", r.steps, r.path_length,
                    r.collisions, r.collision_steps,
                    std::isfinite(clearance) ? fmt::format("{:.3f}", clearance) : "none (no obstacle in range)",

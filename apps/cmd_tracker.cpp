@@ -26,17 +26,17 @@ void addTrackerError(CLI::App& app, Action& action) {
       "tracker-error", "The Kalman tracker's velocity error on the recorded pedestrians, beside the last-sighting "
                        "difference (RMS and median, m/s, per scene)");
   sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
-  sub->add_option("--step", o->step, "Seconds between two sightings")->check(CLI::Range(1e-3, 100.0));
+  sub->add_option("--step", o->step, "Seconds between two sightings")->check(numberRange(1e-3, 100.0));
   sub->add_option("--noise", o->noise, "Position noise sigmas to measure at, m a axis")
       ->delimiter(',')
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(numberRange(0.0, 100.0));
   sub->add_option("--seed", o->seed, "Seed of the position noise")->check(seedRange());
   sub->add_option("--accel-sigma", o->accel_sigma,
                   "The tracker's acceleration sigma, m/s^2 (default: the crowds suite's)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(numberRange(0.0, 1e6));
   sub->add_option("--measurement-sigma", o->measurement_sigma,
                   "The tracker's detection sigma, m (default: the crowds suite's for each noise)")
-      ->check(CLI::Range(1e-9, 1e6));
+      ->check(numberRange(1e-9, 1e6));
   sub->callback([o, &action] {
     action = [o] {
       LoadedCrowds crowds = loadCrowds(pedestrianDataDir(o->data));

@@ -82,6 +82,14 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
         return out;
       }
     const double t = v[0] / clock.frame_step * clock.frame_seconds;
+    // A scenario file holds times within the coordinate limit too; past it the clock is
+    // nothing a recording means (and a window over it would be sampled without end).
+    if (!(std::abs(t) <= kMaxCoordinate)) {
+      out.error = fmt::format("{}:{}: frame: {} is {:g} s on the recording's clock (frame / frame_step x "
+                              "frame_seconds), beyond the limit {:g} s", name, line_no,
+                              std::string(fields[0].substr(0, 40)), t, kMaxCoordinate);
+      return out;
+    }
     by_id[static_cast<std::int64_t>(v[1])].push_back({{t, {v[2], v[3]}}, v[0], line_no});
   }
   if (by_id.empty()) {
@@ -110,6 +118,12 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
         return out;
       }
       const TrackPoint& q = rows[i].q;
+      // As a scenario file's track: no faster than the speed limit between two rows.
+      if (i > 0 && distance(q.p, rows[i - 1].q.p) / (q.t - rows[i - 1].q.t) > ScenarioLimits::kMaxSpeed) {
+        out.error = fmt::format("{}:{}: pedestrian {} moves faster than {:g} m/s from frame {:g} (line {})", name,
+                                rows[i].line, id, ScenarioLimits::kMaxSpeed, rows[i - 1].frame, rows[i - 1].line);
+        return out;
+      }
       tr.points.push_back(q);
       rec.extent.min = {std::min(rec.extent.min.x, q.p.x), std::min(rec.extent.min.y, q.p.y)};
       rec.extent.max = {std::max(rec.extent.max.x, q.p.x), std::max(rec.extent.max.y, q.p.y)};

@@ -70,12 +70,16 @@ WindowTracks windowTracks(const PedestrianRecording& rec, double from, double to
 }
 
 // The longest stretch (s, counted in samples of dt) that one pedestrian stays within
-// `reach` of p, sampling t = i dt in [t0, t1]; 0 when nobody comes that close.
-double occupiedFor(const WindowTracks& w, Vec2 p, double reach, double t0, double t1, double dt) {
+// `reach` of p, sampling t = i dt in [t0, t1]; 0 when nobody comes that close. A track
+// longer than kMaxSamples samples is sampled that many times, evenly (a window of days
+// would otherwise be sampled for hours; a recorded window is a few hundred samples).
+double occupiedFor(const WindowTracks& w, Vec2 p, double reach, double t0, double t1, double step) {
+  constexpr double kMaxSamples = 65536;
   double longest = 0.0;
   for (const auto& tr : w.tracks) {
     const double a = std::max(t0, tr.front().t), b = std::min(t1, tr.back().t);
     if (b < a) continue;
+    const double dt = std::max(step, (b - a) / kMaxSamples);
     int run = 0;  // consecutive samples in reach
     for (auto i = static_cast<long long>(std::ceil(a / dt)); static_cast<double>(i) * dt <= b; ++i) {
       const bool in = distance(interpolate(tr, static_cast<double>(i) * dt), p) < reach;
@@ -113,6 +117,12 @@ std::string validateWindow(const PedestrianRecording& rec, const CrowdWindow& w)
       return "the robot's start and goal must be within 1e9 m";
     if (*w.start == *w.goal) return "the robot's start and goal must differ";
   }
+  // max_steps is kTimeSlack x the straight crossing: it must fit a scenario's limit.
+  const Vec2 far = w.start ? *w.goal - *w.start : rec.extent.size();
+  const double steps = CrowdParams::kTimeSlack * norm(far) / (CrowdParams::kMaxSpeed * CrowdParams::kTimeStep);
+  if (!(steps <= Scenario::kMaxSteps))
+    return fmt::format("the robot's crossing ({:g} m) would take more than {} steps, a scenario's most",
+                       norm(far), Scenario::kMaxSteps);
   return {};
 }
 
@@ -238,9 +248,14 @@ Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
     b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y)};
     b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
   }
-  s.world.bounds = {b.min - Vec2{P::kWorldMargin, P::kWorldMargin}, b.max + Vec2{P::kWorldMargin, P::kWorldMargin}};
+  // The margin stops at the coordinate limit, as a scenario file's world must.
+  const Vec2 lo{std::max(b.min.x - P::kWorldMargin, -kMaxCoordinate), std::max(b.min.y - P::kWorldMargin, -kMaxCoordinate)};
+  const Vec2 hi{std::min(b.max.x + P::kWorldMargin, kMaxCoordinate), std::min(b.max.y + P::kWorldMargin, kMaxCoordinate)};
+  s.world.bounds = {lo, hi};
+  // In double before the cast (validateWindow keeps it within the limit).
   const double straight_steps = distance(s.robot.start, s.robot.goal) / step;
-  s.max_steps = std::max(10, static_cast<int>(std::ceil(P::kTimeSlack * straight_steps)));
+  s.max_steps = static_cast<int>(std::clamp(std::ceil(P::kTimeSlack * straight_steps), 10.0,
+                                            static_cast<double>(Scenario::kMaxSteps)));
   return s;
 }
 

@@ -125,4 +125,19 @@ check "a clutter bench merges" '[ $rc -eq 0 ] && grep -q "\"shortest_length\"" "
 check "gen --robot unicycle --sensing noisy is bench's run" 'grep -q "\"model\": \"unicycle\"" "$tmp/un.json" && grep -q "\"velocity\": \"estimated\"" "$tmp/un.json" && [ "$(/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(r[\"steps\"], r[\"collisions\"])" "$tmp/un_run.json")" = "$(/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))[\"planners\"][\"ga\"][\"rows\"][0][\"per_run\"][1]; print(r[\"steps\"], r[\"collisions\"])" "$tmp/un_bench.json")" ]'
 "$g" gen --suite table1 --robot tank > "$tmp/out" 2> "$tmp/err"; rc=$?
 check "gen --robot tank: exit 2" '[ $rc -eq 2 ] && grep -q "^error: " "$tmp/err" && [ ! -s "$tmp/out" ]'
+# A NaN slips past a range check (every comparison with it is false): refused by name.
+"$g" tracker-error --step nan > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "tracker-error --step nan: exit 2, nothing printed" '[ $rc -eq 2 ] && grep -qx "error: --step: must be a number in \[0.001, 100\] (got nan)" "$tmp/err" && [ ! -s "$tmp/out" ]'
+"$g" tracker-error --noise 0,nan > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "tracker-error --noise nan: exit 2" '[ $rc -eq 2 ] && grep -q "^error: --noise: must be a number" "$tmp/err" && [ ! -s "$tmp/out" ]'
+# A convergence row the suite does not have is refused before the runs; a run whose
+# picture cannot be drawn prints no table before its error.
+"$g" bench --runs 1 --jobs 1 --quiet --planner ga --rows 20 --convergence-row 99 --convergence-svg "$tmp/cv.svg" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "bench --convergence-row 99: exit 2, no table" '[ $rc -eq 2 ] && grep -qx "error: --convergence-row: the suite table1 has no row \"99\" (its rows: 20)" "$tmp/err" && [ ! -s "$tmp/out" ] && [ ! -e "$tmp/cv.svg" ]'
+"$g" bench --runs 1 --jobs 1 --quiet --planner straight --rows 20 --convergence-svg "$tmp/cv.svg" > "$tmp/out" 2> "$tmp/err"; rc=$?
+check "bench --convergence-svg without a GA: exit 2, no table" '[ $rc -eq 2 ] && grep -q "no planner in the run has generations" "$tmp/err" && [ ! -s "$tmp/out" ] && [ ! -e "$tmp/cv.svg" ]'
+# The summary line stays one line whatever the scenario's name holds.
+"$g" gen --suite table1 --obstacles 20 --run 0 | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); d['name']='two\nlines\x1b[31m'; print(json.dumps(d))" > "$tmp/ctl.json"
+"$g" run "$tmp/ctl.json" --planner straight > "$tmp/out"; rc=$?
+check "run summary escapes the name" '[ $rc -eq 0 ] && [ "$(wc -l < "$tmp/out")" -eq 1 ] && grep -qF "two\\nlines\\x1b[31m: planner straight" "$tmp/out"'
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }

@@ -55,9 +55,12 @@ void expectWithinLimits(const Scenario& s, const std::string& planner) {
     EXPECT_LE(std::abs(c.v - was.v), l.max_accel * dt + tol) << planner << " step " << r.step;
     EXPECT_LE(std::abs(c.w - was.w), l.max_angular_accel * dt + tol) << planner << " step " << r.step;
     const RobotPose end = poseAfter(s.robot.model, {r.robot, r.heading}, c, dt);
-    if (inner.contains(end.position))
+    if (inner.contains(end.position)) {
       EXPECT_LE(distance(end.position, r.next), 1e-9) << planner << " step " << r.step;
-    if (r.step == 0) EXPECT_EQ(was.v, 0.0);  // at rest at the start
+    }
+    if (r.step == 0) {
+      EXPECT_EQ(was.v, 0.0);  // at rest at the start
+    }
     was = c;
     ++steps;
   };

@@ -83,6 +83,14 @@ TEST(CrowdsRead, ErrorsNameFileAndLine) {
             "f.txt: no pedestrian rows (expected lines \"frame pedestrian_id x y\")");
   EXPECT_EQ(parseRecording("0 1 0 0\n", "f.txt", RecordingClock{0.0, 10.0}).error,
             "f.txt: frame_seconds: must be > 0");
+  // Times past the coordinate limit (frame 10 at 1e300 s a frame), and a track faster
+  // than a scenario file's limit (1e7 m in 0.4 s): what a scenario file refuses too.
+  EXPECT_EQ(parseRecording("0 1 0 0\n10 1 1 0\n", "f.txt", RecordingClock{1e300, 10.0}).error,
+            "f.txt:2: frame: 10 is 1e+300 s on the recording's clock (frame / frame_step x frame_seconds), beyond "
+            "the limit 1e+09 s");
+  EXPECT_EQ(parseRecording("0 1 0 0\n10 1 1e7 0\n", "f.txt", c).error,
+            "f.txt:2: pedestrian 1 moves faster than 1e+06 m/s from frame 0 (line 1)");
+  EXPECT_TRUE(parseRecording("0 1 0 0\n10 1 4e5 0\n", "f.txt", c).recording);  // 1e6 m/s: at the limit
   EXPECT_EQ(loadRecording("/nonexistent/p.txt", c).error, "/nonexistent/p.txt: cannot read: no such file");
   EXPECT_EQ(loadRecording(GAPLAN_TEST_DATA, c).error, std::string(GAPLAN_TEST_DATA) + ": cannot read: not a regular file");
   // Rows out of order are sorted per pedestrian; CRLF and spaces are fine.
@@ -151,6 +159,26 @@ TEST(CrowdsWindow, ValidatesTheWindow) {
   EXPECT_NE(validateWindow(r, {5.0, 9.0, std::nullopt, std::nullopt}), "");
   EXPECT_NE(validateWindow(r, {0.0, 1.0, Vec2{1, 1}, std::nullopt}), "");
   EXPECT_NE(validateWindow(r, {0.0, 1.0, Vec2{1, 1}, Vec2{1, 1}}), "");
+  // max_steps is 3 x the straight crossing at 0.6 m a step: 2e6 m is 1e7 steps, the
+  // most; a metre more is refused (an int would have overflowed at 4e8 m).
+  EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6, 0}}), "");
+  EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6 + 1, 0}}),
+            "the robot's crossing (2e+06 m) would take more than 10000000 steps, a scenario's most");
+  const Scenario far = crowdScenario(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6, 0}});
+  EXPECT_EQ(far.max_steps, Scenario::kMaxSteps);
+}
+
+TEST(CrowdsWindow, WhatItWritesAFileHolds) {
+  // A start at the coordinate limit: the world's margin stops there, and the scenario
+  // reads back from its own file (every generator's output must).
+  const PedestrianRecording r = small();
+  const Scenario s = crowdScenario(r, {0.0, 1.0, Vec2{-1e9, 0}, Vec2{-1e9 + 100, 0}});
+  EXPECT_EQ(s.world.bounds.min.x, -1e9);
+  const LoadedScenario back = parseScenario(scenarioToJson(s), "s.json");
+  EXPECT_EQ(back.error, "");
+  ASSERT_TRUE(back.scenario);
+  EXPECT_EQ(back.scenario->world.bounds.min.x, -1e9);
+  EXPECT_EQ(back.scenario->max_steps, s.max_steps);
 }
 
 TEST(CrowdsFlow, SmallFile) {

@@ -111,9 +111,10 @@ TEST(ClutterSuite, WorldsHaveAPathAndRepeat) {
       // Only the field's rows hold clutter, and its side columns are walls.
       for (int y = 0; y < g.height; ++y) {
         const bool field = y >= ClutterLayout::kFieldRow && y < ClutterLayout::kFieldRow + ClutterLayout::kFieldRows;
-        for (int x = 0; x < g.width; ++x)
-          if (!field) EXPECT_FALSE(g.at(x, y));
-        if (field) EXPECT_TRUE(g.at(0, y) && g.at(29, y)) << s.name << " row " << y;
+        for (int x = 0; x < g.width && !field; ++x) EXPECT_FALSE(g.at(x, y));
+        if (field) {
+          EXPECT_TRUE(g.at(0, y) && g.at(29, y)) << s.name << " row " << y;
+        }
       }
       const ShortestPath p = shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
       EXPECT_TRUE(p.found) << s.name;

@@ -26,7 +26,7 @@ struct ScenarioLimits {
   static constexpr std::size_t kMaxParams = 256;                        // keys of planner/params
   // Obstacle ids: [-kMaxId - 1, kMaxId] (2^62), room to number the rest after the largest.
   static constexpr std::int64_t kMaxId = std::numeric_limits<std::int64_t>::max() / 2;
-  static constexpr int kMaxSteps = 10'000'000;
+  static constexpr int kMaxSteps = Scenario::kMaxSteps;
   static constexpr int kMaxDepth = 64;  // JSON nesting
   // JSON values in a file (every number, string, array, object): the largest files
   // the other limits admit have about 60 M (5 M obstacles with tracks and ids, 10 M

@@ -42,6 +42,9 @@ struct PlannerSpec {
 };
 
 struct Scenario {
+  // The most steps a run may have (a scenario file's max_steps is in [1, this]).
+  static constexpr int kMaxSteps = 10'000'000;
+
   std::string name;
   World world;
   // The scenario file's "static_map" as written (a map_server YAML, relative to the
