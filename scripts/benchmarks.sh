@@ -186,4 +186,17 @@ for r in holonomic unicycle; do for se in exact noisy; do
     scripts/contact_causes.py $g "$out/causes-crowds-$r-$se.json" --planner $p > "$out/causes-crowds-$r-$se-$p.txt"
   done
 done; done
+# A way on brakes to rest short of the walls (the unicycle's command check): the static
+# suites and the crowds as a unicycle (the build before: check out e8c6015, run the same).
+for su in clutter clutter-dynamic rooms; do
+  $g bench --suite $su --runs 30 --seed 2026 --robot unicycle --planner ga --jobs 2 --quiet \
+    --json "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle.txt"
+  scripts/contact_totals.py "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle-totals.txt"
+  scripts/contact_free.py "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle-free.txt"
+done
+for se in exact noisy; do
+  $g bench --suite crowds --runs 30 --robot unicycle --sensing $se --planner ga --jobs 2 --quiet \
+    --json "$out/brake-crowds-unicycle-$se.json" > "$out/brake-crowds-unicycle-$se.txt"
+  scripts/contact_totals.py "$out/brake-crowds-unicycle-$se.json" > "$out/brake-crowds-unicycle-$se-totals.txt"
+done
 echo "wrote $out/"

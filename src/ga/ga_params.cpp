@@ -65,7 +65,8 @@ const ParamTable<GaParams> kTable{
                  "the same in the check of the velocity command (unicycle, acceleration limits)"),
   intParam<G>("escape_cycles", [](G& p) -> int& { return p.escape_cycles; }, 0, 100, "cycles",
               "the safety filter looks this far past the cycle for a way on that keeps clear: after the "
-              "velocity command (brake and stand, or speed up straight, left or right), or after a holonomic "
+              "velocity command (brake and stand, or speed up straight, left or right and then brake to rest "
+              "short of walls and static geometry), or after a holonomic "
               "step (stand, go on, or step along a heading); 0: the cycle (and the stop) only"),
   numberParam<G>("safety_margin", [](G& p) -> double& { return p.safety_margin; }, 0, 10, "steps",
                  "clearance the safety filter demands"),

@@ -260,13 +260,14 @@ struct Rollout {
 
 // Gap of the robot's piece prev -> p over times [t0, t1] to the visible obstacles (at
 // their observed velocities, grown by `sigmas` of their uncertainty, at most a step:
-// grownGap), the boundary and the static geometry (the rollout's first piece by staticGap's
-// escape rule).
+// grownGap; left out when not `discs`), the boundary and the static geometry (the
+// rollout's first piece by staticGap's escape rule).
 double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double t1, double sigmas, double need,
-                bool first) {
+                bool first, bool discs = true) {
   const double r = pr.robot_radius;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& o : pr.obstacles) {
+    if (!discs) break;
     const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
     best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, first, best));
   }
@@ -292,8 +293,8 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
   Vec2 prev = pr.robot;
   double t_prev = 0.0;
   bool first = true;
-  auto piece = [&](Vec2 p, double t, double bow) {
-    const double gap = pieceGap(pr, prev, p, t_prev, t, sigmas, need, first) - bow;
+  auto piece = [&](Vec2 p, double t, double bow, bool discs = true) {
+    const double gap = pieceGap(pr, prev, p, t_prev, t, sigmas, need, first, discs) - bow;
     first = false;
     out.clearance = std::min(out.clearance, gap);
     if (!(gap > need) && !std::isfinite(out.touch)) out.touch = t;  // NaN counts as touching
@@ -302,10 +303,11 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     return !(early && std::isfinite(out.touch));
   };
   // One cycle of `now` from `pose` starting at t0, in kPieces chords.
-  auto drive = [&](const RobotPose& pose, const VelocityCommand& now, double t0) {
+  auto drive = [&](const RobotPose& pose, const VelocityCommand& now, double t0, bool discs = true) {
     const double bow = uni ? chordError(now, dt / kPieces) : 0.0;
     for (int k = 1; k <= kPieces; ++k)
-      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, t0 + dt * k / kPieces, bow)) return false;
+      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, t0 + dt * k / kPieces, bow, discs))
+        return false;
     return true;
   };
   const RobotPose start{pr.robot, pr.heading};
@@ -337,9 +339,22 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     const Vec2 side = escape == Escape::kLeft ? Vec2{-dir.y, dir.x} : escape == Escape::kRight ? Vec2{dir.y, -dir.x} : dir;
     target.velocity = side * pr.max_speed;
   }
-  for (int cyc = 1; cyc <= cycles; ++cyc) {
+  int cyc = 1;
+  for (; cyc <= cycles; ++cyc) {
     now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
     if (!drive(pose, now, dt * cyc)) return out;
+    pose = poseAfter(pr.model, pose, now, dt);
+  }
+  // And then brake to rest short of the walls and the static geometry: a way on must be
+  // able to stop before them. Without it a short horizon (3 cycles of 0.1 s) ends before
+  // the wall a robot at speed can no longer miss. The discs are left out past the
+  // horizon: where they will be by then is a guess, and standing is no escape from them.
+  if (!pr.statics && pr.robot_radius <= 0) return out;
+  const VelocityCommand rest{};
+  for (int k = 0; k < 64; ++k, ++cyc) {
+    now = clampCommand(pr.model, pr.max_speed, pr.limits, now, rest, dt);
+    if (uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{}) break;
+    if (!drive(pose, now, dt * cyc, false)) return out;
     pose = poseAfter(pr.model, pose, now, dt);
   }
   return out;

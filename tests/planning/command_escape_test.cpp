@@ -176,5 +176,41 @@ TEST(CommandEscape, ARobotThatCannotSlowDownTurnsAway) {
   EXPECT_NE(shieldCommand(pr, SafetyParams{}, straight).w, 0.0);
 }
 
+TEST(CommandEscape, AWayOnMustStopShortOfTheWall) {
+  // A unicycle of radius 0.1 at 1 unit/s heading for the world's edge, 0.5 from touching
+  // it, in cycles of 0.1 s (accel 1, turn rate at most 0.5). Held a cycle, 1.0 then a
+  // brake covers 0.1 + 0.45 = 0.55: it cannot stop in time. A turn at full speed keeps
+  // clear for the three cycles looked at (0.4 of the 0.5), and the check took that as
+  // a way on; it could not stop after it either. Braking now (0.45) is the one safe
+  // command: the check must pick a slower one, and from it braking stays clear.
+  PlanningProblem pr;
+  pr.robot = {9.4, 5.0};
+  pr.robot_radius = 0.1;
+  pr.heading = 0.0;
+  pr.max_speed = 1.0;
+  pr.time_step = 0.1;
+  pr.bounds = {{0, 0}, {10, 10}};
+  pr.model = RobotModel::kUnicycle;
+  pr.limits = {0.5, 1.0, 10.0};
+  pr.velocity.v = 1.0;
+  VelocityCommand full;
+  full.v = 1.0;
+  const VelocityCommand c = shieldCommand(pr, SafetyParams{}, full);
+  EXPECT_LT(c.v, 1.0);
+  // Brute force: the command, then braking at the limits to rest, 100 samples a cycle.
+  RobotPose pose{pr.robot, pr.heading};
+  VelocityCommand now = c;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int cycle = 0; cycle < 100 && (now.v != 0.0 || now.w != 0.0); ++cycle) {
+    for (int i = 1; i <= 100; ++i) {
+      const Vec2 p = poseAfter(pr.model, pose, now, pr.time_step * i / 100.0).position;
+      gap = std::min(gap, pr.bounds.inset(p) - pr.robot_radius);
+    }
+    pose = poseAfter(pr.model, pose, now, pr.time_step);
+    now = clampCommand(pr.model, pr.max_speed, pr.limits, now, VelocityCommand{}, pr.time_step);
+  }
+  EXPECT_GT(gap, 0.0);
+}
+
 }  // namespace
 }  // namespace gaplan

@@ -77,9 +77,11 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // turning fully left or fully right; each a command held a cycle, clamped to the
 // limits as the simulator clamps it) keeps every visible
 // obstacle farther than radii (grown by command_sigmas of their uncertainty) + margin
-// steps: a robot that cannot sidestep must not wait where a disc will cross. And
-// a robot already within the margin of static geometry is judged by where it goes (as
-// shieldFirstStep judges it). An unsafe command is replaced by the safe one
+// steps: a robot that cannot sidestep must not wait where a disc will cross. The
+// ways that keep moving then brake to rest, kept clear of the boundary (for a robot
+// with a radius) and the static geometry, not of the discs: a way on must be able to
+// stop before a wall, whose place is known. And a robot already within the margin of
+// static geometry is judged by where it goes (as shieldFirstStep judges it). An unsafe command is replaced by the safe one
 // of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
 // headings) nearest to it; when none is safe, the one whose best way on touches last
 // (then: with the largest clearance).
