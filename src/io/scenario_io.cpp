@@ -823,6 +823,16 @@ std::string validateScenario(const Scenario& s) {
                            "{:.6g} from it)", ptr, r, d);
     }
   }
+  // The robot's disc must start and end inside the world: its edge counts as a contact
+  // (the simulator's), so a start across it would touch before the first step.
+  if (s.robot.radius > 0) {
+    for (const auto& [ptr, p] : {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
+      const double d = s.world.bounds.inset(p);
+      if (d < s.robot.radius)
+        return fmt::format("{}: the robot's disc (radius {}) crosses the world's edge (its centre is {:.6g} from it)",
+                           ptr, s.robot.radius, d);
+    }
+  }
   const double half_cells = s.robot.sensor_range / s.step();
   if (half_cells > ScenarioLimits::kMaxMapHalfCells)
     return fmt::format("/robot/sensor_range: sensor_range / (max_speed x time_step) is {:.0f}; at most {} "

@@ -112,9 +112,11 @@ std::string validateWindow(const PedestrianRecording& rec, const CrowdWindow& w)
   if (w.start.has_value() != w.goal.has_value()) return "give both the robot's start and goal, or neither";
   if (w.start) {
     if (!isFinite(*w.start) || !isFinite(*w.goal)) return "the robot's start and goal must be finite";
-    if (std::abs(w.start->x) > kMaxCoordinate || std::abs(w.start->y) > kMaxCoordinate ||
-        std::abs(w.goal->x) > kMaxCoordinate || std::abs(w.goal->y) > kMaxCoordinate)
-      return "the robot's start and goal must be within 1e9 m";
+    // The world's margin round them must fit within the coordinate limit too.
+    const double lim = kMaxCoordinate - CrowdParams::kWorldMargin;
+    if (std::abs(w.start->x) > lim || std::abs(w.start->y) > lim || std::abs(w.goal->x) > lim ||
+        std::abs(w.goal->y) > lim)
+      return fmt::format("the robot's start and goal must be within {:.0f} m of 0", lim);
     if (*w.start == *w.goal) return "the robot's start and goal must differ";
   }
   // max_steps is kTimeSlack x the straight crossing: it must fit a scenario's limit.

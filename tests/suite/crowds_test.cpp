@@ -169,10 +169,13 @@ TEST(CrowdsWindow, ValidatesTheWindow) {
 }
 
 TEST(CrowdsWindow, WhatItWritesAFileHolds) {
-  // A start at the coordinate limit: the world's margin stops there, and the scenario
-  // reads back from its own file (every generator's output must).
+  // A start as far out as a window takes (its margin reaches the coordinate limit), and
+  // the scenario reads back from its own file (every generator's output must).
   const PedestrianRecording r = small();
-  const Scenario s = crowdScenario(r, {0.0, 1.0, Vec2{-1e9, 0}, Vec2{-1e9 + 100, 0}});
+  EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e9 + 1, 0}, Vec2{0, 0}}),
+            "the robot's start and goal must be within 999999998 m of 0");
+  EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e9 + 2, 0}, Vec2{-1e9 + 100, 0}}), "");
+  const Scenario s = crowdScenario(r, {0.0, 1.0, Vec2{-1e9 + 2, 0}, Vec2{-1e9 + 100, 0}});
   EXPECT_EQ(s.world.bounds.min.x, -1e9);
   const LoadedScenario back = parseScenario(scenarioToJson(s), "s.json");
   EXPECT_EQ(back.error, "");
