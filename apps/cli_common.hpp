@@ -49,7 +49,7 @@ inline CLI::Validator numberRange(double lo, double hi) {
       [lo, hi](std::string& s) -> std::string {
         double v = 0.0;
         const char* first = s.data();
-        if (!s.empty() && *first == '+') ++first;
+        if (!s.empty() && *first == '+' && s.size() > 1 && s[1] != '-') ++first;
         const auto [end, ec] = std::from_chars(first, s.data() + s.size(), v);
         if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v) || v < lo || v > hi)
           return fmt::format("must be a number in [{:g}, {:g}] (got {})", lo, hi, s);

@@ -199,4 +199,8 @@ for se in exact noisy; do
     --json "$out/brake-crowds-unicycle-$se.json" > "$out/brake-crowds-unicycle-$se.txt"
   scripts/contact_totals.py "$out/brake-crowds-unicycle-$se.json" > "$out/brake-crowds-unicycle-$se-totals.txt"
 done
+for s in 1 31337; do
+  $g bench --suite table1 --rows 200 --runs 30 --seed $s --robot unicycle --planner ga --jobs 2 --quiet \
+    --json "$out/brake-table1-unicycle-seed$s.json" > "$out/brake-table1-unicycle-seed$s.txt"
+done
 echo "wrote $out/"

@@ -746,8 +746,27 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // A robot that cannot stop or turn at once: the command itself (its cycle and a way on
   // after it: braking, or speeding up straight, left or right) is checked, as the first
   // step is above.
-  if (params_.safety_filter && !problem.stepsAnyWay())
-    out.command = shieldCommand(problem, safety, *out.command, deadline);
+  if (params_.safety_filter && !problem.stepsAnyWay()) {
+    const VelocityCommand wanted = *out.command;
+    out.command = shieldCommand(problem, safety, wanted, deadline);
+    // Held at rest when the tracker wants to go: the tracker aims past the plan's first
+    // points, and a unicycle next to a wall may only leave by turning first. Turn on the
+    // spot towards the plan's first point that is a move away, when that is safe (else a
+    // robot that stopped short of a corner stays there).
+    if (problem.model == RobotModel::kUnicycle && out.command->v == 0.0 && wanted.v > 0.0 &&
+        problem.velocity.v == 0.0) {
+      for (std::size_t k = 1; k < out.path.size(); ++k) {
+        const Vec2 d = out.path[k] - problem.robot;
+        if (norm(d) < 0.5 * problem.step()) continue;
+        const double turn = std::remainder(std::atan2(d.y, d.x) - problem.heading, 2.0 * std::numbers::pi);
+        VelocityCommand spin;
+        spin.w = turn / problem.time_step;
+        const VelocityCommand c = shieldCommand(problem, safety, spin, deadline);
+        if (c.v == 0.0 && c.w != 0.0) out.command = c;
+        break;
+      }
+    }
+  }
   return true;
 }
 

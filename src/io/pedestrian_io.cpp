@@ -113,14 +113,16 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
       if (i > 0 && !(rows[i].q.t > rows[i - 1].q.t)) {
         const auto& a = rows[i - 1].line < rows[i].line ? rows[i - 1] : rows[i];
         const auto& b = rows[i - 1].line < rows[i].line ? rows[i] : rows[i - 1];
-        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {:g} (first on line {})", name,
+        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {} (first on line {})", name,
                                 b.line, id, b.frame, a.line);
         return out;
       }
       const TrackPoint& q = rows[i].q;
       // As a scenario file's track: no faster than the speed limit between two rows.
-      if (i > 0 && distance(q.p, rows[i - 1].q.p) / (q.t - rows[i - 1].q.t) > ScenarioLimits::kMaxSpeed) {
-        out.error = fmt::format("{}:{}: pedestrian {} moves faster than {:g} m/s from frame {:g} (line {})", name,
+      // A relative slack below the limit: a window's clipped and shifted times round, and
+      // the scenario file reader must still take what import-tracks writes.
+      if (i > 0 && distance(q.p, rows[i - 1].q.p) / (q.t - rows[i - 1].q.t) > ScenarioLimits::kMaxSpeed * (1 - 1e-9)) {
+        out.error = fmt::format("{}:{}: pedestrian {} moves faster than {:g} m/s from frame {} (line {})", name,
                                 rows[i].line, id, ScenarioLimits::kMaxSpeed, rows[i - 1].frame, rows[i - 1].line);
         return out;
       }

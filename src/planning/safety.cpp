@@ -346,14 +346,20 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     pose = poseAfter(pr.model, pose, now, dt);
   }
   // And then brake to rest short of the walls and the static geometry: a way on must be
-  // able to stop before them. Without it a short horizon (3 cycles of 0.1 s) ends before
-  // the wall a robot at speed can no longer miss. The discs are left out past the
-  // horizon: where they will be by then is a guess, and standing is no escape from them.
+  // able to stop before them. Without it a short horizon ends before the wall a robot
+  // at speed can no longer miss (the static suites: 3 cycles of 0.05 s against 0.5 s of
+  // braking from 2 m/s). The discs are left out past the horizon: where they will be by
+  // then is a guess, and standing is no escape from them. A robot not at rest after 64
+  // cycles of braking has no way on that stops: that counts as touching.
   if (!pr.statics && pr.robot_radius <= 0) return out;
   const VelocityCommand rest{};
-  for (int k = 0; k < 64; ++k, ++cyc) {
+  for (int k = 0;; ++k, ++cyc) {
     now = clampCommand(pr.model, pr.max_speed, pr.limits, now, rest, dt);
     if (uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{}) break;
+    if (k == 64) {
+      if (!std::isfinite(out.touch)) out.touch = dt * cyc;
+      break;
+    }
     if (!drive(pose, now, dt * cyc, false)) return out;
     pose = poseAfter(pr.model, pose, now, dt);
   }

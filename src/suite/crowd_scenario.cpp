@@ -119,6 +119,11 @@ std::string validateWindow(const PedestrianRecording& rec, const CrowdWindow& w)
       return fmt::format("the robot's start and goal must be within {:.0f} m of 0", lim);
     if (*w.start == *w.goal) return "the robot's start and goal must differ";
   }
+  // A scenario's times start at the window's: they must fit the coordinate limit (and
+  // the robot placement samples them).
+  if (!(std::min(w.to, rec.end) - w.from <= kMaxCoordinate))
+    return fmt::format("the window starts {} s before the recording's last time it covers; at most {:g} s",
+                       std::min(w.to, rec.end) - w.from, kMaxCoordinate);
   // max_steps is kTimeSlack x the straight crossing: it must fit a scenario's limit.
   const Vec2 far = w.start ? *w.goal - *w.start : rec.extent.size();
   const double steps = CrowdParams::kTimeSlack * norm(far) / (CrowdParams::kMaxSpeed * CrowdParams::kTimeStep);

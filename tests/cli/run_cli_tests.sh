@@ -140,4 +140,9 @@ check "bench --convergence-svg without a GA: exit 2, no table" '[ $rc -eq 2 ] &&
 "$g" gen --suite table1 --obstacles 20 --run 0 | /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); d['name']='two\nlines\x1b[31m'; print(json.dumps(d))" > "$tmp/ctl.json"
 "$g" run "$tmp/ctl.json" --planner straight > "$tmp/out"; rc=$?
 check "run summary escapes the name" '[ $rc -eq 0 ] && [ "$(wc -l < "$tmp/out")" -eq 1 ] && grep -qF "two\\nlines\\x1b[31m: planner straight" "$tmp/out"'
+# A unicycle in a 0.1 s map world that drove at a wall corner (a way on that could not
+# stop) cut it by 2.4 cm; braking to rest stopped it 3 mm short, where it stayed, its
+# tracker aiming past the corner. It must arrive, touching nothing.
+"$g" run "$data/robot/unicycle_corner.json" --json > "$tmp/corner.json"; rc=$?
+check "a unicycle at a wall corner arrives without a contact" '[ $rc -eq 0 ] && [ "$(/usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(r[\"reached\"], r[\"collisions\"])" "$tmp/corner.json")" = "True 0" ]'
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }

@@ -88,7 +88,8 @@ TEST(StaticField, TheLocalMapsBorderPenaltyIsTheWayRound) {
   for (int k = 0; k < map.borderCount(); ++k) {
     const Cell c = map.borderCell(k);
     const double g = f.toGoal(map.toWorld(c));
-    if (std::isfinite(g)) EXPECT_NEAR(map.endCost(c), g / map.resolution(), 1e-3);
+    if (!std::isfinite(g)) continue;
+    EXPECT_NEAR(map.endCost(c), g / map.resolution(), 1e-3);
   }
   // The best destination lies up the wall's side (y > robot), not towards the wall.
   EXPECT_GT(map.toWorld(map.bestEnd()).y, pr.robot.y + 0.5);

@@ -90,7 +90,8 @@ TEST(CrowdsRead, ErrorsNameFileAndLine) {
             "the limit 1e+09 s");
   EXPECT_EQ(parseRecording("0 1 0 0\n10 1 1e7 0\n", "f.txt", c).error,
             "f.txt:2: pedestrian 1 moves faster than 1e+06 m/s from frame 0 (line 1)");
-  EXPECT_TRUE(parseRecording("0 1 0 0\n10 1 4e5 0\n", "f.txt", c).recording);  // 1e6 m/s: at the limit
+  // Just under it is read (a relative 1e-9 is left for a window's rounding of times).
+  EXPECT_TRUE(parseRecording("0 1 0 0\n10 1 3.9999e5 0\n", "f.txt", c).recording);
   EXPECT_EQ(loadRecording("/nonexistent/p.txt", c).error, "/nonexistent/p.txt: cannot read: no such file");
   EXPECT_EQ(loadRecording(GAPLAN_TEST_DATA, c).error, std::string(GAPLAN_TEST_DATA) + ": cannot read: not a regular file");
   // Rows out of order are sorted per pedestrian; CRLF and spaces are fine.
@@ -164,8 +165,11 @@ TEST(CrowdsWindow, ValidatesTheWindow) {
   EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6, 0}}), "");
   EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6 + 1, 0}}),
             "the robot's crossing (2e+06 m) would take more than 10000000 steps, a scenario's most");
-  const Scenario far = crowdScenario(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6, 0}});
-  EXPECT_EQ(far.max_steps, Scenario::kMaxSteps);
+  EXPECT_EQ(crowdScenario(r, {0.0, 1.0, Vec2{-300, 0}, Vec2{300, 0}}).max_steps, 3000);
+  // A window that starts long before the recording: its times (from its start) would
+  // pass the coordinate limit, and a file refuses those.
+  EXPECT_EQ(validateWindow(r, {-1e20, 1.0, std::nullopt, std::nullopt}),
+            "the window starts 1e+20 s before the recording's last time it covers; at most 1e+09 s");
 }
 
 TEST(CrowdsWindow, WhatItWritesAFileHolds) {
