@@ -11,11 +11,14 @@ H='{"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [100, 100]}, 
 measure=()
 [ -x /usr/bin/time ] && measure=(/usr/bin/time -f %M -o "$tmp/rss")
 # Under a sanitizer the peak RSS is mostly its shadow memory: checked in plain builds only.
-[ -n "${ASAN_OPTIONS:-}${TSAN_OPTIONS:-}" ] && measure=()
-# refused NAME FILE WANT: exit 2, one line holding WANT, within 60 s and 2 GB, no trace.
+# Its runs are several times slower too (the 10^8 values took 60 s under ASan on a loaded
+# machine): the time limit is a guard against a hang, not a benchmark, so it is wider.
+limit=60
+[ -n "${ASAN_OPTIONS:-}${TSAN_OPTIONS:-}" ] && { measure=(); limit=240; }
+# refused NAME FILE WANT: exit 2, one line holding WANT, within the time limit and 2 GB, no trace.
 refused() {
   local start=$SECONDS
-  timeout 60 "${measure[@]}" "$g" run "$2" --trace "$tmp/t.jsonl" > "$tmp/out" 2> "$tmp/err"; local rc=$?
+  timeout $limit "${measure[@]}" "$g" run "$2" --trace "$tmp/t.jsonl" > "$tmp/out" 2> "$tmp/err"; local rc=$?
   local secs=$((SECONDS - start)); rss=0
   [ -s "$tmp/rss" ] && rss=$(tail -1 "$tmp/rss")
   echo "  $1: ${secs} s, peak ${rss} KB"
