@@ -92,9 +92,9 @@ void addImportTracks(CLI::App& app, Action& action) {
       if (auto e = validateWindow(*loaded.recording, w); !e.empty())
         throw InputError(fmt::format("{}: {}", path, e));
       const Scenario s = crowdScenario(*loaded.recording, w);
-      if (auto e = validateScenario(s); !e.empty()) throw InputError(fmt::format("{}: {}", path, e));
       const std::string text = scenarioToJson(s) + "\n";
-      // What it writes, `run` must read: the file reader's own checks, before any output.
+      // What it writes, `run` must read: the file reader's checks (validateScenario among
+      // them) on the text itself, before any output.
       if (auto back = parseScenario(text, path); !back.error.empty()) throw InputError(back.error);
       if (o->out.empty()) fmt::print("{}", text);
       else writeFileAtomically(o->out, text);

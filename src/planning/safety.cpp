@@ -266,10 +266,11 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
                 bool first, bool discs = true) {
   const double r = pr.robot_radius;
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& o : pr.obstacles) {
-    if (!discs) break;
-    const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
-    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, first, best));
+  if (discs) {
+    for (const auto& o : pr.obstacles) {
+      const Vec2 d0 = o.position + o.velocity * t0 - prev, d1 = o.position + o.velocity * t1 - p;
+      best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, first, best));
+    }
   }
   if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
   if (pr.statics && !pr.statics->empty()) {
@@ -314,17 +315,23 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
   if (!drive(start, c, 0.0)) return out;
   RobotPose pose = poseAfter(pr.model, start, c, dt);
   VelocityCommand target, now = c;
-  if (escape == Escape::kStop) {
-    // Brake at the limits, a held command a cycle as the simulator drives it, then stand
-    // where it stopped while the discs come on.
-    int cyc = 1;
-    for (; cyc <= cycles + 64; ++cyc) {
-      now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
-      const bool rest = uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{};
-      if (rest) break;
-      if (!drive(pose, now, dt * cyc)) return out;
+  int cyc = 1;
+  // Brake at the limits from cycle `cyc` on, a held command a cycle as the simulator
+  // drives it, driving at most `most` cycles (pieces judged against the discs when
+  // `discs`); `cyc` ends at the first cycle at rest.
+  enum class Braked { kAtRest, kStillMoving, kDone };  // kDone: the rollout touched (early)
+  auto brake = [&](int most, bool discs) {
+    for (int k = 0;; ++k, ++cyc) {
+      now = clampCommand(pr.model, pr.max_speed, pr.limits, now, VelocityCommand{}, dt);
+      if (uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{}) return Braked::kAtRest;
+      if (k == most) return Braked::kStillMoving;
+      if (!drive(pose, now, dt * cyc, discs)) return Braked::kDone;
       pose = poseAfter(pr.model, pose, now, dt);
     }
+  };
+  if (escape == Escape::kStop) {
+    // Brake, then stand where it stopped while the discs come on.
+    if (brake(cycles + 64, true) == Braked::kDone) return out;
     for (; cyc <= cycles; ++cyc)
       if (!piece(pose.position, dt * (cyc + 1), 0.0)) return out;
     return out;
@@ -339,7 +346,6 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     const Vec2 side = escape == Escape::kLeft ? Vec2{-dir.y, dir.x} : escape == Escape::kRight ? Vec2{dir.y, -dir.x} : dir;
     target.velocity = side * pr.max_speed;
   }
-  int cyc = 1;
   for (; cyc <= cycles; ++cyc) {
     now = clampCommand(pr.model, pr.max_speed, pr.limits, now, target, dt);
     if (!drive(pose, now, dt * cyc)) return out;
@@ -352,17 +358,7 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
   // then is a guess, and standing is no escape from them. A robot not at rest after 64
   // cycles of braking has no way on that stops: that counts as touching.
   if (!pr.statics && pr.robot_radius <= 0) return out;
-  const VelocityCommand rest{};
-  for (int k = 0;; ++k, ++cyc) {
-    now = clampCommand(pr.model, pr.max_speed, pr.limits, now, rest, dt);
-    if (uni ? now.v == 0.0 && now.w == 0.0 : now.velocity == Vec2{}) break;
-    if (k == 64) {
-      if (!std::isfinite(out.touch)) out.touch = dt * cyc;
-      break;
-    }
-    if (!drive(pose, now, dt * cyc, false)) return out;
-    pose = poseAfter(pr.model, pose, now, dt);
-  }
+  if (brake(64, false) == Braked::kStillMoving && !std::isfinite(out.touch)) out.touch = dt * cyc;
   return out;
 }
 

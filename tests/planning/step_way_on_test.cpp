@@ -94,23 +94,32 @@ TEST(StepWayOn, AStepWithAWayOnIsKept) {
   EXPECT_EQ(path[1], (Vec2{1.0, 0.0}));
 }
 
-TEST(StepWayOn, NoStepWithAWayOnKeepsTheClearPlannedStep) {
+// In the closing ring (Oncoming::closingRing) with a look-ahead of one cycle, a planned
+// step that is clear over its cycle but has no way on: no step has one, so the filter
+// keeps it (it is the nearest clear step to itself).
+void expectKeptInTheClosingRing(Vec2 planned) {
   Oncoming x;
+  x.closingRing();
+  x.pr.obstacles = x.seen;
+  SafetyParams p;
+  p.escape_cycles = 1;
+  ASSERT_TRUE(stepIsSafe(x.pr, planned, p.margin));
+  ASSERT_FALSE(anySecondMoveSafe(x.pr, planned, p.margin));
+  std::vector<Vec2> path{x.pr.robot, planned};
+  EXPECT_FALSE(shieldFirstStep(x.pr, p, path));
+  EXPECT_EQ(path[1], planned);
+}
+
+TEST(StepWayOn, NoStepWithAWayOnKeepsTheClearPlannedStep) {
   // A closed ring of 16 discs (radius 1, centres 4.5 away, 0.59 apart when the ring has
   // shrunk to 1.5) closing in at twice the robot's speed: over the first cycle its inner
   // edge stays 0.5 past a step, and in the second it closes on every place the robot
-  // can be. The planned step is clear now and is kept rather than a worse one.
+  // can be, waiting too. The planned step is clear now and is kept rather than a worse one.
+  Oncoming x;
   x.closingRing();
   x.pr.obstacles = x.seen;
-  const Vec2 east{1.0, 0.0};
-  SafetyParams p;
-  p.escape_cycles = 1;
-  ASSERT_TRUE(stepIsSafe(x.pr, east, p.margin));
-  ASSERT_FALSE(anySecondMoveSafe(x.pr, east, p.margin));
-  ASSERT_FALSE(anySecondMoveSafe(x.pr, x.pr.robot, p.margin));
-  std::vector<Vec2> path{x.pr.robot, east};
-  EXPECT_FALSE(shieldFirstStep(x.pr, p, path));
-  EXPECT_EQ(path[1], east);
+  ASSERT_FALSE(anySecondMoveSafe(x.pr, x.pr.robot, SafetyParams{}.margin));
+  expectKeptInTheClosingRing({1.0, 0.0});
 }
 
 TEST(StepWayOn, PastTheDeadlineTheLookAheadIsLeftOut) {
@@ -143,19 +152,8 @@ TEST(StepWayOn, PastTheDeadlineAStepIntoADiscIsStillReplaced) {
 
 TEST(StepWayOn, NoWayOnAnywhereKeepsAPlannedStepOffTheCandidates) {
   // The closing ring again, with a planned step that is none of the filter's candidates
-  // (they lie at a full or half step along 24 headings): clear over its cycle, it is the
-  // nearest clear step to itself and is kept as it is.
-  Oncoming x;
-  x.closingRing();
-  x.pr.obstacles = x.seen;
-  const Vec2 planned{0.8, 0.35};
-  SafetyParams p;
-  p.escape_cycles = 1;
-  ASSERT_TRUE(stepIsSafe(x.pr, planned, p.margin));
-  ASSERT_FALSE(anySecondMoveSafe(x.pr, planned, p.margin));
-  std::vector<Vec2> path{x.pr.robot, planned};
-  EXPECT_FALSE(shieldFirstStep(x.pr, p, path));
-  EXPECT_EQ(path[1], planned);
+  // (they lie at a full or half step along 24 headings).
+  expectKeptInTheClosingRing({0.8, 0.35});
 }
 
 TEST(StepWayOn, NoWayOnAndAnUnsafePlanTakesTheNearestClearStep) {
