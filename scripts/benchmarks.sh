@@ -193,6 +193,13 @@ for su in clutter clutter-dynamic rooms; do
     --json "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle.txt"
   scripts/contact_totals.py "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle-totals.txt"
   scripts/contact_free.py "$out/brake-$su-unicycle.json" > "$out/brake-$su-unicycle-free.txt"
+  # Fresh seeds (the fixes were made on 2026).
+  for s in 777 9001; do
+    $g bench --suite $su --runs 30 --seed $s --robot unicycle --planner ga --jobs 2 --quiet \
+      --json "$out/brake-$su-unicycle-seed$s.json" > "$out/brake-$su-unicycle-seed$s.txt"
+    scripts/contact_totals.py "$out/brake-$su-unicycle-seed$s.json" > "$out/brake-$su-unicycle-seed$s-totals.txt"
+    scripts/contact_free.py "$out/brake-$su-unicycle-seed$s.json" > "$out/brake-$su-unicycle-seed$s-free.txt"
+  done
 done
 for se in exact noisy; do
   $g bench --suite crowds --runs 30 --robot unicycle --sensing $se --planner ga --jobs 2 --quiet \
