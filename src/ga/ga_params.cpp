@@ -19,6 +19,13 @@ const ParamTable<GaParams> kTable{
               "t, generations per planning cycle; cost linear"),
   intParam<G>("stall_generations", [](G& p) -> int& { return p.stall_generations; }, 0, 10000, "",
               "stop once the best path has not improved for this many generations; 0: never early"),
+  intParam<G>("restarts", [](G& p) -> int& { return p.restarts; }, 0, 1000, "",
+              "when the best has stalled and costs more than last cycle's, replace all but the restart_keep "
+              "best paths by new random ones and go on, at most this many times a cycle; 0: off"),
+  intParam<G>("restart_keep", [](G& p) -> int& { return p.restart_keep; }, 1, 1000, "",
+              "the best paths a restart keeps"),
+  boolParam<G>("restart_uncertain", [](G& p) -> bool& { return p.restart_uncertain; },
+               "restart also with an uncertain obstacle (nonzero covariance: a tracker, noisy sensing) in view"),
   numberParam<G>("budget_ms", [](G& p) -> double& { return p.budget_ms; }, 0, 1e6, "ms",
                  "time budget per planning cycle (0: none, only the caller's deadline); makes runs machine-dependent"),
   intParam<G>("elite", [](G& p) -> int& { return p.elite; }, 1, 1000, "",
@@ -151,6 +158,7 @@ GaParams GaParams::paper() {
   // project's first reading: the paper gives no N).
   p.population = 40;
   p.stall_generations = 0;
+  p.restarts = 0;
   // Equation 1 read literally: Path(p), the distance to the goal, on every cell the path
   // passes; the end cell's own Path term is then its border penalty. Measured against
   // the end-cell-only reading on seed 1: 102.6 against 114.4 avg steps, 1 contact

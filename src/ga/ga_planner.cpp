@@ -42,6 +42,7 @@ void GaPlanner::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   previous_.clear();
   previous_delay_ = 0;
+  previous_cost_ = INFINITY;
   runners_up_count_ = 0;
   explore_.reset();
   field_.clear();
@@ -491,6 +492,28 @@ GenerationStats statsOf(const std::vector<GaPlanner::Individual>& pop) {
 }
 }  // namespace
 
+void GaPlanner::restart(int keep) {
+  const int n = params_.population;
+  for (int i = 0; i < n; ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.begin() + n, [&](int x, int y) {
+    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
+  });
+  // Half the new paths aim at the best end: on table1 (6 seeds x 60 runs) a quarter or
+  // all of them planned worse (91.26, 91.25 avg steps against 91.15).
+  const Cell goal_end = map_.bestEnd();
+  for (int r = keep; r < n; ++r) {
+    const int i = order_[r];
+    const Cell end = rng_.uniform() < 0.5 ? goal_end : map_.borderCell(rng_.belowInt(map_.borderCount()));
+    randomPath(end, mutant_);
+    int delay = 0;
+    if (params_.max_wait > 0 && rng_.uniform() < 0.3) delay = rng_.belowInt(params_.max_wait + 1);
+    // A copy of a path in the population would only crowd out a different one: the old
+    // path stays.
+    if (isDuplicate(mutant_, delay, pathHash(mutant_, delay), i)) continue;
+    setPath(i, mutant_, delay);
+  }
+}
+
 void GaPlanner::beginGeneration() {
   // Step 4: every path unused and not taboo; the costs are kept up to date as paths
   // change, so they need no recomputing here.
@@ -703,6 +726,17 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   out.path.reserve(static_cast<std::size_t>(std::min(static_cast<double>(kMaxGaPlanPoints), longest)));
   out.history.push_back(statsOf(pop_));
   generations_run_ = 0;
+  restarts_run_ = 0;
+  // A restart only where every obstacle in view is known exactly, unless asked for.
+  bool may_restart = params_.restarts > 0;
+  if (may_restart && !params_.restart_uncertain) {
+    for (const ObservedObstacle& o : problem.obstacles) {
+      if (o.covariance.pp != 0.0 || o.covariance.pv != 0.0 || o.covariance.vv != 0.0) {
+        may_restart = false;
+        break;
+      }
+    }
+  }
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -713,6 +747,12 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
     // means "no better path found".
     stalled = out.history.back().min < before ? 0 : stalled + 1;
     if (params_.stall_generations > 0 && stalled >= params_.stall_generations) {
+      if (may_restart && restarts_run_ < params_.restarts && out.history.back().min > previous_cost_) {
+        restart(params_.restart_keep);
+        ++restarts_run_;
+        stalled = 0;
+        continue;
+      }
       converged = true;
       break;
     }
@@ -733,6 +773,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // budget): past the deadline it leaves out its look-ahead, not its checks.
   if (params_.safety_filter) shieldFirstStep(problem, safety, out.path, deadline);
   out.cost = b.cost;
+  previous_cost_ = b.cost;
   if (approached) {
     // The next cycle starts from the searched approach (its waits are repeated points).
     previous_.assign(out.path.begin(), out.path.end());

@@ -1,10 +1,11 @@
 // The GA's steps one at a time, each against an answer worked out by hand or by brute
 // force: cut points (shared cells and diagonal crossings, never the shared prefix or
 // suffix), children, duplicates, taboo, keep 3 of 4, the worst path replaced, mutation,
-// the anytime stops, the safety filter, and the map's obstacle discs.
+// the anytime stops, restarts, the safety filter, and the map's obstacle discs.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "gaplan/geometry/bezier.hpp"
@@ -348,6 +349,88 @@ TEST(GaAnytime, StopsWhenStalledAtTheDeadlineAndWithoutGenerations) {
   GaPlanner init(p, 7);
   init.initialise(b.pr);
   EXPECT_EQ(po.cost, init.best().cost);
+}
+
+TEST(GaRestart, KeepsTheCheapestPathsAndDrawsTheRestAnew) {
+  Busy b;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    GaPlanner ga(GaParams{}, seed);
+    ga.initialise(b.pr);
+    for (int g = 0; g < 3; ++g) ga.generation();
+    const std::vector<GaPlanner::Individual> before = ga.population();
+    // The 5 cheapest, by cost and then index, worked out here by sorting indices.
+    std::vector<int> order(before.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int x, int y) {
+      return before[x].cost < before[y].cost || (before[x].cost == before[y].cost && x < y);
+    });
+    ga.restart(5);
+    const auto& after = ga.population();
+    ASSERT_EQ(after.size(), before.size());
+    for (int r = 0; r < 5; ++r) EXPECT_TRUE(samePath(after[order[r]], before[order[r]])) << "seed " << seed;
+    int changed = 0;
+    for (std::size_t r = 5; r < order.size(); ++r) changed += !samePath(after[order[r]], before[order[r]]);
+    EXPECT_GE(changed, 10) << "seed " << seed;  // a draw may repeat a path; then the old one stays
+    EXPECT_EQ(ga.best().cost, before[order[0]].cost);
+    const Cell centre = ga.localMap()->centre();
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      const auto& ind = after[i];
+      EXPECT_EQ(ind.cells.front(), centre);
+      EXPECT_TRUE(isEightConnected(ind.cells));
+      EXPECT_TRUE(noRepeatedCell(ind.cells));
+      EXPECT_TRUE(ga.localMap()->isBorder(ind.cells.back()));
+      EXPECT_EQ(ind.cost, ga.localMap()->pathCost(ind.cells, ind.delay));
+      for (std::size_t j = i + 1; j < after.size(); ++j) EXPECT_FALSE(samePath(ind, after[j]));
+    }
+  }
+}
+
+TEST(GaRestart, OnlyWhenTheBestCostsMoreThanLastCyclesAndNothingInViewIsUncertain) {
+  // An empty world with the goal east beyond the map: the chord is the cheapest path
+  // from the start, so the best never improves and every run of stall_generations
+  // generations ends in a stall. A first cycle with the goal 5 cells away costs 5; the
+  // second, with the goal 30 away, costs 30 > 5 and restarts after each stall.
+  const PlanningProblem near = open({55, 50}), far = open({80, 50});
+  GaParams p;
+  p.restarts = 3;
+  Plan out;
+  {
+    GaPlanner ga(p, 7);
+    ga.plan(near, out);
+    EXPECT_EQ(ga.restartsRun(), 0);  // nothing before the first cycle
+    ga.plan(far, out);
+    EXPECT_EQ(ga.restartsRun(), 3);
+    EXPECT_EQ(ga.generationsRun(), 4 * p.stall_generations);
+    ga.plan(far, out);  // costs no more than the cycle before
+    EXPECT_EQ(ga.restartsRun(), 0);
+    EXPECT_EQ(ga.generationsRun(), p.stall_generations);
+    ga.reset(7);  // forgets the last cycle's cost
+    ga.plan(far, out);
+    EXPECT_EQ(ga.restartsRun(), 0);
+  }
+  // An obstacle in view whose estimate is uncertain (a tracker's covariance), off the
+  // path: no restart, unless restart_uncertain says so.
+  std::vector<ObservedObstacle> seen{{1, {50, 60}, {0, 0}, 0.5}};
+  seen[0].covariance.pp = 0.01;
+  PlanningProblem far_tracked = far;
+  far_tracked.obstacles = seen;
+  for (const bool uncertain : {false, true}) {
+    p.restart_uncertain = uncertain;
+    GaPlanner ga(p, 7);
+    ga.plan(near, out);
+    ga.plan(far_tracked, out);
+    EXPECT_EQ(ga.restartsRun(), uncertain ? 3 : 0);
+  }
+  // The same obstacle known exactly restarts; restarts = 0 never does.
+  seen[0].covariance = {};
+  for (const int restarts : {0, 3}) {
+    p.restart_uncertain = false;
+    p.restarts = restarts;
+    GaPlanner ga(p, 7);
+    ga.plan(near, out);
+    ga.plan(far_tracked, out);
+    EXPECT_EQ(ga.restartsRun(), restarts);
+  }
 }
 
 TEST(GaSafety, RefusesAStepIntoADiscThatArrivesMidStepAndKeepsASafeOne) {

@@ -133,8 +133,9 @@ TEST(RobotModel, HolonomicDefaultMovesAsBeforeCommands) {
   // Recorded before velocity commands (commit b7d7f2b, gaplan run --json): table1 200
   // obstacles, seed 3, run 1, the GA; and the crowd-like world of 0.4 s steps (a time
   // step whose velocity d / dt does not always give d back: simulator.cpp's move).
-  // The GA's map inflation was 0.1 then (0 since the first-step way on).
-  const ParamSet then{Param("inflation", 0.1)};
+  // The GA's map inflation was 0.1 then (0 since the first-step way on), and it had no
+  // restarts.
+  const ParamSet then{Param("inflation", 0.1), Param("restarts", 0.0)};
   Scenario s = table1Scenario(200, 3, 1);
   MadePlanner m = makePlanner("ga", then, s);
   const RunResult r = simulate(s, *m.planner);

@@ -34,6 +34,23 @@ struct GaParams {
   // Anytime: stop once the best path has not improved for this many generations in a
   // row (0: never stop early). Deterministic, unlike a time budget.
   int stall_generations = 3;
+  // Restarts: when the best path has stalled and costs more than the last cycle's best
+  // did (the step taken gained nothing: the world took away what the last plan
+  // promised), all but the restart_keep best paths are replaced by new random 3-point
+  // curves and evolution goes on, at most this many times a cycle, within `generations`.
+  // A stalled population of 20 has lost the paths it would need (on one table1 cycle 8
+  // seeds of the GA found costs from 72.7 to 94.5 where 71.9 exists). 1: table1's high
+  // density 91.15 avg steps against 91.37 without (6 seeds x 60 runs; BENCHMARKS.md,
+  // "Restarts"); 2 gained no more but took the p99 cycle to 0.25 ms. 0: off.
+  int restarts = 1;
+  // The best paths a restart keeps (so the best is never lost). 3 / 10 planned as well.
+  int restart_keep = 5;
+  // Whether a restart may happen with an uncertain obstacle in view (a tracker's or a
+  // noisy sensor's estimate: a nonzero covariance). Off by measurement: the paths a
+  // restart finds thread gaps that only an exact prediction keeps open; on the crowds
+  // (pedestrian tracks always carry a covariance) it gave 18 contact episodes against 12
+  // and 134 contact-free arrivals against 138.
+  bool restart_uncertain = false;
   // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
   // Deadline still applies). A budget makes runs depend on the machine's speed.
   double budget_ms = 0.0;

@@ -3,6 +3,7 @@
 // population of 3-point Bezier paths from the robot to the map's border, evolved
 // by crossover where two paths intersect, Bezier mutation and taboo.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,6 +70,9 @@ class GaPlanner final : public Planner {
   // generation; generation() is beginGeneration() and MAX_ITER of these).
   void beginGeneration();
   Step select(int iteration);
+  // A restart: all but the `keep` cheapest paths are replaced by new random 3-point
+  // curves, half to the best end cell and half to any border cell.
+  void restart(int keep);
   const std::vector<Individual>& population() const { return pop_; }
   const Individual& best() const;
   // Replaces path i of the population (tests build populations by hand); scores it.
@@ -84,6 +88,8 @@ class GaPlanner final : public Planner {
   bool mutate(const std::vector<Cell>& in, std::vector<Cell>& out);
   // Generations run by the last plan() (it stops early at the deadline or a stall).
   int generationsRun() const { return generations_run_; }
+  // Restarts made by the last plan().
+  int restartsRun() const { return restarts_run_; }
 
  private:
   void ensureBuffers();
@@ -165,6 +171,10 @@ class GaPlanner final : public Planner {
   // Warm start: the previous best path, in world coordinates.
   std::vector<Vec2> previous_;
   int previous_delay_ = 0;
+  // The last cycle's best cost (a restart's trigger); infinite before the first cycle.
+  double previous_cost_ = INFINITY;
+  // Restarts in the last plan() call.
+  int restarts_run_ = 0;
   // This cycle's heading and the turn a step can make (rad; 0: turning costs nothing).
   double heading_ = 0.0;
   double turn_per_step_ = 0.0;
