@@ -212,10 +212,20 @@ for s in 1 31337; do
 done
 # Restarts (issue 10, fourth pass): table1's high density with and without, on the six
 # seeds the choice was made on (60 runs each) and on eight no choice was made on (30 runs,
-# the suite's count); the crowds, whose tracks always carry a covariance, so that ga runs
-# as ga:restarts=0 there (checked run by run), with restart_uncertain beside it; noisy
-# table1 (also a covariance); the static suites and the unicycle; the speed.
+# the suite's count). Where there is a covariance (pedestrian tracks always, noisy
+# sensing) or a static map, ga runs as ga:restarts=0 (checked run by run); beside it
+# ga:restart_uncertain=true (the crowds, noisy table1) and, on the static suites, the
+# restarts that the open-world rule leaves out (the build before it: 015d71c). The speed.
 rs=ga,ga:restarts=0
+same() {  # BENCH.json: are ga and ga:restarts=0 the same, run for run?
+  /usr/bin/env python3 - "$1" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))["planners"]
+strip = lambda row: [{k: v for k, v in r.items() if k != "plan_ms"} for r in row["per_run"]]
+same = all(strip(a) == strip(b) for a, b in zip(p["ga"]["rows"], p["ga:restarts=0"]["rows"]))
+print("ga and ga:restarts=0 run for run:", "the same" if same else "DIFFERENT")
+PY
+}
 for s in 1 2026 31337 9001 777 5150; do
   $g bench --suite table1 --rows 200 --runs 60 --seed $s --planner $rs,ga:restarts=2 --jobs 2 --quiet \
     --json "$out/restart-table1-tune-seed$s.json" > "$out/restart-table1-tune-seed$s.txt"
@@ -226,35 +236,39 @@ for s in 101 202 303 404 505 606 707 808; do
     --json "$out/restart-table1-fresh-seed$s.json" > "$out/restart-table1-fresh-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-fresh-seed*.json > "$out/restart-table1-fresh.md"
+ru=$rs,ga:restart_uncertain=true
 for n in 30 90; do
-  $g bench --suite crowds --runs $n --planner $rs,ga:restart_uncertain=true,ga:generations=0 --jobs 2 --quiet \
+  $g bench --suite crowds --runs $n --planner $ru,ga:generations=0 --jobs 2 --quiet \
     --json "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n.txt"
-  scripts/contact_totals.py "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n-totals.txt"
-  scripts/contact_free.py "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n-free.txt"
 done
-$g bench --suite table1 --rows 200 --runs 30 --seed 1 --sensing noisy --planner $rs --jobs 2 --quiet \
-  --json "$out/restart-table1-noisy.json" > "$out/restart-table1-noisy.txt"
-for f in restart-crowds-30 restart-table1-noisy; do
-  /usr/bin/env python3 - "$out/$f.json" > "$out/$f-same.txt" <<'PY'
-import json, sys
-p = json.load(open(sys.argv[1]))["planners"]
-strip = lambda row: [{k: v for k, v in r.items() if k != "plan_ms"} for r in row["per_run"]]
-same = all(strip(a) == strip(b) for a, b in zip(p["ga"]["rows"], p["ga:restarts=0"]["rows"]))
-print("ga and ga:restarts=0 run for run:", "the same" if same else "DIFFERENT")
-PY
+for s in 1 4242 777; do
+  $g bench --suite crowds --runs 30 --seed $s --sensing noisy --planner $ru --jobs 2 --quiet \
+    --json "$out/restart-crowds-noisy-seed$s.json" > "$out/restart-crowds-noisy-seed$s.txt"
 done
+$g bench --suite crowds --runs 30 --robot unicycle --planner $ru --jobs 2 --quiet \
+  --json "$out/restart-crowds-unicycle.json" > "$out/restart-crowds-unicycle.txt"
+for f in restart-crowds-30 restart-crowds-90 restart-crowds-noisy-seed1 restart-crowds-noisy-seed4242 \
+  restart-crowds-noisy-seed777 restart-crowds-unicycle; do
+  scripts/contact_totals.py "$out/$f.json" > "$out/$f-totals.txt"
+  scripts/contact_free.py "$out/$f.json" > "$out/$f-free.txt"
+  same "$out/$f.json" > "$out/$f-same.txt"
+done
+for s in 1 4242; do
+  $g bench --suite table1 --rows 200 --runs 30 --seed $s --sensing noisy --planner $ru --jobs 2 --quiet \
+    --json "$out/restart-table1-noisy-seed$s.json" > "$out/restart-table1-noisy-seed$s.txt"
+  same "$out/restart-table1-noisy-seed$s.json" > "$out/restart-table1-noisy-seed$s-same.txt"
+done
+scripts/table1_seeds.py "$out"/restart-table1-noisy-seed*.json > "$out/restart-table1-noisy.md"
 for su in clutter clutter-dynamic rooms; do for r in holonomic unicycle; do
   $g bench --suite $su --runs 30 --seed 2026 --robot $r --planner $rs --jobs 2 --quiet \
     --json "$out/restart-$su-$r.json" > "$out/restart-$su-$r.txt"
-  scripts/contact_free.py "$out/restart-$su-$r.json" > "$out/restart-$su-$r-free.txt"
+  same "$out/restart-$su-$r.json" > "$out/restart-$su-$r-same.txt"
 done; done
-$g bench --suite clutter --runs 13 --seed 777 --planner ga,ga:generations=0 --jobs 2 --quiet \
-  --json "$out/restart-search-clutter-777.json" > "$out/restart-search-clutter-777.txt"
-scripts/contact_free.py "$out/restart-search-clutter-777.json" > "$out/restart-search-clutter-777-free.txt"
 for s in 1 31337; do
   $g bench --suite table1 --runs 30 --seed $s --robot unicycle --planner $rs --jobs 2 --quiet \
     --json "$out/restart-table1-unicycle-seed$s.json" > "$out/restart-table1-unicycle-seed$s.txt"
 done
+rm -f "$out/restart-speed.txt"
 for k in 1 2 3; do for p in ga ga:restarts=0; do
   $g bench --suite table1 --runs 30 --planner $p --jobs 2 --quiet --json "$out/restart-speed-$k-$p.json" > /dev/null
   /usr/bin/env python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['planners'][sys.argv[2]]['rows'][-1]

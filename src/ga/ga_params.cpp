@@ -21,7 +21,7 @@ const ParamTable<GaParams> kTable{
               "stop once the best path has not improved for this many generations; 0: never early"),
   intParam<G>("restarts", [](G& p) -> int& { return p.restarts; }, 0, 1000, "",
               "when the best has stalled and costs more than last cycle's, replace all but the restart_keep "
-              "best paths by new random ones and go on, at most this many times a cycle; 0: off"),
+              "best paths by new random ones and go on, at most this many times a cycle (open worlds only); 0: off"),
   intParam<G>("restart_keep", [](G& p) -> int& { return p.restart_keep; }, 1, 1000, "",
               "the best paths a restart keeps"),
   boolParam<G>("restart_uncertain", [](G& p) -> bool& { return p.restart_uncertain; },

@@ -727,8 +727,11 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   out.history.push_back(statsOf(pop_));
   generations_run_ = 0;
   restarts_run_ = 0;
-  // A restart only where every obstacle in view is known exactly, unless asked for.
-  bool may_restart = params_.restarts > 0;
+  // A restart only in open worlds (among static geometry the new curves mostly end in
+  // walls, and one that beats the way down the static field can undo the last step:
+  // clutter, seed 2026, livelocked in 2 of 120 runs) and, unless asked for, where every
+  // obstacle in view is known exactly.
+  bool may_restart = params_.restarts > 0 && !(problem.statics && !problem.statics->empty());
   if (may_restart && !params_.restart_uncertain) {
     for (const ObservedObstacle& o : problem.obstacles) {
       if (o.covariance.pp != 0.0 || o.covariance.pv != 0.0 || o.covariance.vv != 0.0) {

@@ -385,7 +385,7 @@ TEST(GaRestart, KeepsTheCheapestPathsAndDrawsTheRestAnew) {
   }
 }
 
-TEST(GaRestart, OnlyWhenTheBestCostsMoreThanLastCyclesAndNothingInViewIsUncertain) {
+TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSeenIsUncertain) {
   // An empty world with the goal east beyond the map: the chord is the cheapest path
   // from the start, so the best never improves and every run of stall_generations
   // generations ends in a stall. A first cycle with the goal 5 cells away costs 5; the
@@ -420,6 +420,17 @@ TEST(GaRestart, OnlyWhenTheBestCostsMoreThanLastCyclesAndNothingInViewIsUncertai
     ga.plan(near, out);
     ga.plan(far_tracked, out);
     EXPECT_EQ(ga.restartsRun(), uncertain ? 3 : 0);
+  }
+  // Static geometry in the world, however far off: no restart.
+  {
+    StaticMap walls;
+    walls.polygons.push_back({{{95, 95}, {99, 95}, {99, 99}}});
+    PlanningProblem far_walls = far;
+    far_walls.statics = &walls;
+    GaPlanner ga(p, 7);
+    ga.plan(near, out);
+    ga.plan(far_walls, out);
+    EXPECT_EQ(ga.restartsRun(), 0);
   }
   // The same obstacle known exactly restarts; restarts = 0 never does.
   seen[0].covariance = {};

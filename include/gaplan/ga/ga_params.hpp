@@ -37,19 +37,24 @@ struct GaParams {
   // Restarts: when the best path has stalled and costs more than the last cycle's best
   // did (the step taken gained nothing: the world took away what the last plan
   // promised), all but the restart_keep best paths are replaced by new random 3-point
-  // curves and evolution goes on, at most this many times a cycle, within `generations`.
-  // A stalled population of 20 has lost the paths it would need (on one table1 cycle 8
-  // seeds of the GA found costs from 72.7 to 94.5 where 71.9 exists). 1: table1's high
-  // density 91.15 avg steps against 91.37 without (6 seeds x 60 runs; BENCHMARKS.md,
-  // "Restarts"); 2 gained no more but took the p99 cycle to 0.25 ms. 0: off.
+  // curves and evolution goes on, at most this many times a cycle, within `generations`
+  // (so only with stall_generations > 0). A stalled population of 20 has lost the paths
+  // it would need: on one table1 cycle 8 seeds of the GA found best costs from 72.7 to
+  // 94.5 where 71.9 exists. Open worlds only: among static geometry 2 of 120 clutter runs
+  // livelocked (seed 2026). 1: table1's high density 91.15 avg steps against 91.38
+  // without on the 6 seeds it was chosen on (60 runs each), 91.31 against 91.56 on 8 it
+  // was not (30 runs each), 0 contacts; 2 gave 91.08 on the first 6 but a p99 cycle near
+  // 0.25 ms (BENCHMARKS.md, "Restarts"). 0: off.
   int restarts = 1;
-  // The best paths a restart keeps (so the best is never lost). 3 / 10 planned as well.
+  // The best paths a restart keeps (so the best is never lost): 3 and 10 planned no better.
   int restart_keep = 5;
   // Whether a restart may happen with an uncertain obstacle in view (a tracker's or a
-  // noisy sensor's estimate: a nonzero covariance). Off by measurement: the paths a
-  // restart finds thread gaps that only an exact prediction keeps open; on the crowds
-  // (pedestrian tracks always carry a covariance) it gave 18 contact episodes against 12
-  // and 134 contact-free arrivals against 138.
+  // noisy sensor's estimate: a nonzero covariance; pedestrian tracks always have one).
+  // Off by measurement: the paths a restart finds thread gaps that an uncertain
+  // prediction does not keep open. With it, noisy crowds (seeds 1, 4242, 777) had 352
+  // contact-free arrivals of 450 against 365, the unicycle on exact crowds 67 contact
+  // episodes against 56, and noisy table1 97.80 / 98.10 avg steps against 97.50 / 98.03
+  // (seeds 1, 4242); holonomic exact crowds came out even.
   bool restart_uncertain = false;
   // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
   // Deadline still applies). A budget makes runs depend on the machine's speed.
