@@ -210,33 +210,33 @@ for s in 1 31337; do
   $g bench --suite table1 --rows 200 --runs 30 --seed $s --robot unicycle --planner ga --jobs 2 --quiet \
     --json "$out/brake-table1-unicycle-seed$s.json" > "$out/brake-table1-unicycle-seed$s.txt"
 done
-# Restarts (issue 10, fourth pass): table1's high density with and without, on the six
-# seeds the choice was made on (60 runs each) and on eight no choice was made on (30 runs,
-# the suite's count). Where there is a covariance (pedestrian tracks always, noisy
-# sensing) or a static map, ga runs as ga:restarts=0 (checked run by run); beside it
-# ga:restart_uncertain=true (the crowds, noisy table1) and, on the static suites, the
-# restarts that the open-world rule leaves out (the build before it: 015d71c). The speed.
-rs=ga,ga:restarts=0
-same() {  # BENCH.json: are ga and ga:restarts=0 the same, run for run?
-  /usr/bin/env python3 - "$1" <<'PY'
+# Restarts and the wait repair (issue 10, fourth pass): table1's high density with both
+# (the default), with restarts alone and with neither (the build before), on the six seeds
+# the choices were made on (60 runs each) and on eight no choice was made on (30 runs, the
+# suite's count). Where there is a covariance (pedestrian tracks always, noisy sensing)
+# or a static map, ga runs as the build before (checked run by run); beside it
+# ga:trust_uncertain=true, with and without the wait repair. The speed.
+old=ga:restarts=0:skip_waits=0
+same() {  # BENCH.json: are ga and $old the same, run for run?
+  /usr/bin/env python3 - "$1" "$old" <<'PY'
 import json, sys
 p = json.load(open(sys.argv[1]))["planners"]
 strip = lambda row: [{k: v for k, v in r.items() if k != "plan_ms"} for r in row["per_run"]]
-same = all(strip(a) == strip(b) for a, b in zip(p["ga"]["rows"], p["ga:restarts=0"]["rows"]))
-print("ga and ga:restarts=0 run for run:", "the same" if same else "DIFFERENT")
+same = all(strip(a) == strip(b) for a, b in zip(p["ga"]["rows"], p[sys.argv[2]]["rows"]))
+print("ga and", sys.argv[2], "run for run:", "the same" if same else "DIFFERENT")
 PY
 }
 for s in 1 2026 31337 9001 777 5150; do
-  $g bench --suite table1 --rows 200 --runs 60 --seed $s --planner $rs,ga:restarts=2 --jobs 2 --quiet \
-    --json "$out/restart-table1-tune-seed$s.json" > "$out/restart-table1-tune-seed$s.txt"
+  $g bench --suite table1 --rows 200 --runs 60 --seed $s --planner ga,ga:skip_waits=0,$old,ga:restarts=2:skip_waits=0 \
+    --jobs 2 --quiet --json "$out/restart-table1-tune-seed$s.json" > "$out/restart-table1-tune-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-tune-seed*.json > "$out/restart-table1-tune.md"
 for s in 101 202 303 404 505 606 707 808; do
-  $g bench --suite table1 --rows 200 --runs 30 --seed $s --planner $rs --jobs 2 --quiet \
+  $g bench --suite table1 --rows 200 --runs 30 --seed $s --planner ga,ga:skip_waits=0,$old --jobs 2 --quiet \
     --json "$out/restart-table1-fresh-seed$s.json" > "$out/restart-table1-fresh-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-fresh-seed*.json > "$out/restart-table1-fresh.md"
-ru=$rs,ga:restart_uncertain=true
+ru=ga,$old,ga:trust_uncertain=true,ga:trust_uncertain=true:skip_waits=0
 for n in 30 90; do
   $g bench --suite crowds --runs $n --planner $ru,ga:generations=0 --jobs 2 --quiet \
     --json "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n.txt"
@@ -260,19 +260,21 @@ for s in 1 4242; do
 done
 scripts/table1_seeds.py "$out"/restart-table1-noisy-seed*.json > "$out/restart-table1-noisy.md"
 for su in clutter clutter-dynamic rooms; do for r in holonomic unicycle; do
-  $g bench --suite $su --runs 30 --seed 2026 --robot $r --planner $rs --jobs 2 --quiet \
+  $g bench --suite $su --runs 30 --seed 2026 --robot $r --planner ga,$old --jobs 2 --quiet \
     --json "$out/restart-$su-$r.json" > "$out/restart-$su-$r.txt"
   same "$out/restart-$su-$r.json" > "$out/restart-$su-$r-same.txt"
 done; done
 for s in 1 31337; do
-  $g bench --suite table1 --runs 30 --seed $s --robot unicycle --planner $rs --jobs 2 --quiet \
+  $g bench --suite table1 --runs 30 --seed $s --robot unicycle --planner ga,$old --jobs 2 --quiet \
     --json "$out/restart-table1-unicycle-seed$s.json" > "$out/restart-table1-unicycle-seed$s.txt"
+  same "$out/restart-table1-unicycle-seed$s.json" > "$out/restart-table1-unicycle-seed$s-same.txt"
 done
 rm -f "$out/restart-speed.txt"
-for k in 1 2 3; do for p in ga ga:restarts=0; do
-  $g bench --suite table1 --runs 30 --planner $p --jobs 2 --quiet --json "$out/restart-speed-$k-$p.json" > /dev/null
+for k in 1 2 3; do for p in ga $old; do
+  /usr/bin/time -f "%e s wall" -a -o "$out/restart-speed.txt" \
+    $g bench --suite table1 --runs 30 --planner $p --jobs 2 --quiet --json "$out/restart-speed-$k.json" > /dev/null
   /usr/bin/env python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['planners'][sys.argv[2]]['rows'][-1]
 print(sys.argv[2], r['label'], 'median', r['plan_ms']['median'], 'p99', r['plan_ms']['p99'])" \
-    "$out/restart-speed-$k-$p.json" "$p" >> "$out/restart-speed.txt"
+    "$out/restart-speed-$k.json" "$p" >> "$out/restart-speed.txt"
 done; done
 echo "wrote $out/"

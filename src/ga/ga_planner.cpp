@@ -727,19 +727,22 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   out.history.push_back(statsOf(pop_));
   generations_run_ = 0;
   restarts_run_ = 0;
-  // A restart only in open worlds (among static geometry the new curves mostly end in
-  // walls, and one that beats the way down the static field can undo the last step:
-  // clutter, seed 2026, livelocked in 2 of 120 runs) and, unless asked for, where every
-  // obstacle in view is known exactly.
-  bool may_restart = params_.restarts > 0 && !(problem.statics && !problem.statics->empty());
-  if (may_restart && !params_.restart_uncertain) {
+  // Restarts and the wait repair lean on the prediction: unless asked for, only where
+  // every obstacle in view is known exactly.
+  trusted_ = params_.trust_uncertain;
+  if (!trusted_) {
+    trusted_ = true;
     for (const ObservedObstacle& o : problem.obstacles) {
       if (o.covariance.pp != 0.0 || o.covariance.pv != 0.0 || o.covariance.vv != 0.0) {
-        may_restart = false;
+        trusted_ = false;
         break;
       }
     }
   }
+  // A restart only in open worlds: among static geometry the new curves mostly end in
+  // walls, and one that beats the way down the static field can undo the last step
+  // (clutter, seed 2026, livelocked in 2 of 120 runs).
+  const bool may_restart = params_.restarts > 0 && trusted_ && !(problem.statics && !problem.statics->empty());
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -844,11 +847,13 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until
 }
 
 bool GaPlanner::skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) {
-  // As the final approach: a robot that can step any way at once. Not among static
+  // As the final approach: a robot that can step any way at once. Only where the
+  // prediction is trusted (trust_uncertain). Not among static
   // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
   // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
   // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
-  if (params_.skip_waits == 0 || !problem.stepsAnyWay() || (problem.statics && !problem.statics->empty()))
+  if (params_.skip_waits == 0 || !trusted_ || !problem.stepsAnyWay() ||
+      (problem.statics && !problem.statics->empty()))
     return false;
   return shortenWaits(problem, approachParams(), params_.skip_waits, path, repair_, until);
 }

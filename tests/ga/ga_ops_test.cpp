@@ -409,13 +409,13 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     EXPECT_EQ(ga.restartsRun(), 0);
   }
   // An obstacle in view whose estimate is uncertain (a tracker's covariance), off the
-  // path: no restart, unless restart_uncertain says so.
+  // path: no restart, unless trust_uncertain says so.
   std::vector<ObservedObstacle> seen{{1, {50, 60}, {0, 0}, 0.5}};
   seen[0].covariance.pp = 0.01;
   PlanningProblem far_tracked = far;
   far_tracked.obstacles = seen;
   for (const bool uncertain : {false, true}) {
-    p.restart_uncertain = uncertain;
+    p.trust_uncertain = uncertain;
     GaPlanner ga(p, 7);
     ga.plan(near, out);
     ga.plan(far_tracked, out);
@@ -435,7 +435,7 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
   // The same obstacle known exactly restarts; restarts = 0 never does.
   seen[0].covariance = {};
   for (const int restarts : {0, 3}) {
-    p.restart_uncertain = false;
+    p.trust_uncertain = false;
     p.restarts = restarts;
     GaPlanner ga(p, 7);
     ga.plan(near, out);

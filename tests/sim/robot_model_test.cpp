@@ -134,8 +134,8 @@ TEST(RobotModel, HolonomicDefaultMovesAsBeforeCommands) {
   // obstacles, seed 3, run 1, the GA; and the crowd-like world of 0.4 s steps (a time
   // step whose velocity d / dt does not always give d back: simulator.cpp's move).
   // The GA's map inflation was 0.1 then (0 since the first-step way on), and it had no
-  // restarts.
-  const ParamSet then{Param("inflation", 0.1), Param("restarts", 0.0)};
+  // restarts and no wait repair.
+  const ParamSet then{Param("inflation", 0.1), Param("restarts", 0.0), Param("skip_waits", 0.0)};
   Scenario s = table1Scenario(200, 3, 1);
   MadePlanner m = makePlanner("ga", then, s);
   const RunResult r = simulate(s, *m.planner);

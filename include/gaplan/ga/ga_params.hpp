@@ -48,14 +48,6 @@ struct GaParams {
   int restarts = 1;
   // The best paths a restart keeps (so the best is never lost): 3 and 10 planned no better.
   int restart_keep = 5;
-  // Whether a restart may happen with an uncertain obstacle in view (a tracker's or a
-  // noisy sensor's estimate: a nonzero covariance; pedestrian tracks always have one).
-  // Off by measurement: the paths a restart finds thread gaps that an uncertain
-  // prediction does not keep open. With it, noisy crowds (seeds 1, 4242, 777) had 352
-  // contact-free arrivals of 450 against 365, the unicycle on exact crowds 67 contact
-  // episodes against 56, and noisy table1 97.80 / 98.10 avg steps against 97.50 / 98.03
-  // (seeds 1, 4242); holonomic exact crowds came out even.
-  bool restart_uncertain = false;
   // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
   // Deadline still applies). A budget makes runs depend on the machine's speed.
   double budget_ms = 0.0;
@@ -123,12 +115,21 @@ struct GaParams {
   int approach_steps = 6;
   // Wait repair: a plan that starts by waiting is replaced by the fewest safe steps to
   // where it is this many moves after its waits, when they get there sooner
-  // (shortenWaits; holonomic robots without an acceleration limit, no static map). 0:
-  // off, the default by measurement: 2 shortens table1's high density (91.22 / 91.31
-  // avg steps against 91.33 / 91.51, seeds 1 and 2026, 300 runs) but on the crowds it
-  // trusts a pedestrian's constant velocity too far: 17 contact episodes against 12,
-  // 133 contact-free arrivals against 138 (BENCHMARKS.md, "The way on").
-  int skip_waits = 0;
+  // (shortenWaits; holonomic robots without an acceleration limit, no static map, and
+  // only where trust_uncertain allows). 0: off. 1: table1's high density 90.94 / 91.06
+  // avg steps against 91.15 / 91.31 (the restarts' tuning and fresh seeds; BENCHMARKS.md,
+  // "Restarts"); 2 and 3 gave 91.02 and 91.06 on the first.
+  int skip_waits = 1;
+  // Whether the two searches that lean on the constant-velocity prediction (restarts and
+  // the wait repair) also run with an uncertain obstacle in view: a tracker's or a noisy
+  // sensor's estimate, a nonzero covariance (pedestrian tracks always have one). Off by
+  // measurement: the paths they find thread gaps that an uncertain prediction does not
+  // keep open. Restarts with it: noisy crowds (seeds 1, 4242, 777) 352 contact-free
+  // arrivals of 450 against 365, the unicycle on exact crowds 67 contact episodes against
+  // 56, noisy table1 97.80 / 98.10 avg steps against 97.50 / 98.03 (seeds 1, 4242). The
+  // wait repair (2) with it, before this rule: 17 contact episodes on the crowds against
+  // 12, 133 contact-free arrivals against 138 (BENCHMARKS.md, "The way on").
+  bool trust_uncertain = false;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
   bool warm_start = true;

@@ -175,6 +175,8 @@ class GaPlanner final : public Planner {
   double previous_cost_ = INFINITY;
   // Restarts in the last plan() call.
   int restarts_run_ = 0;
+  // This cycle may lean on the prediction (GaParams::trust_uncertain).
+  bool trusted_ = false;
   // This cycle's heading and the turn a step can make (rad; 0: turning costs nothing).
   double heading_ = 0.0;
   double turn_per_step_ = 0.0;
