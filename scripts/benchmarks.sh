@@ -236,6 +236,12 @@ for s in 101 202 303 404 505 606 707 808; do
     --json "$out/restart-table1-fresh-seed$s.json" > "$out/restart-table1-fresh-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-fresh-seed*.json > "$out/restart-table1-fresh.md"
+# Where the build before lost steps to the oracle: driving further, or waiting.
+for s in 606 101 31337; do
+  $g bench --suite table1 --rows 200 --runs 30 --seed $s --planner $old,oracle --jobs 2 --quiet \
+    --json "$out/restart-driven-seed$s.json" > /dev/null
+done
+scripts/table1_seeds.py --driven "$out"/restart-driven-seed*.json > "$out/restart-driven.txt"
 ru=ga,$old,ga:trust_uncertain=true,ga:trust_uncertain=true:skip_waits=0
 for n in 30 90; do
   $g bench --suite crowds --runs $n --planner $ru,ga:generations=0 --jobs 2 --quiet \
