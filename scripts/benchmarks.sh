@@ -247,6 +247,8 @@ for n in 30 90; do
   $g bench --suite crowds --runs $n --planner $ru,ga:generations=0 --jobs 2 --quiet \
     --json "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n.txt"
 done
+# The 300 windows of the 450 that the 150 do not hold (never looked at before this pass).
+scripts/contact_totals.py "$out/restart-crowds-90.json" --from-run 30 > "$out/restart-crowds-90-new-totals.txt"
 for s in 1 4242 777; do
   $g bench --suite crowds --runs 30 --seed $s --sensing noisy --planner $ru --jobs 2 --quiet \
     --json "$out/restart-crowds-noisy-seed$s.json" > "$out/restart-crowds-noisy-seed$s.txt"
