@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces every number in BENCHMARKS.md into out/bench/ (about 2 minutes on 2 cores).
+# Reproduces every number in BENCHMARKS.md into out/bench/ (tens of minutes on 2 cores).
 # Usage: scripts/benchmarks.sh [BUILD_DIR]   (default build/release; run `make build` first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -226,8 +226,15 @@ same = all(strip(a) == strip(b) for a, b in zip(p["ga"]["rows"], p[sys.argv[2]][
 print("ga and", sys.argv[2], "run for run:", "the same" if same else "DIFFERENT")
 PY
 }
+scripts/one_cycle.py $g "$out" > "$out/one-cycle.txt"
+# The choices and what was tried beside them (each with the restart alone, skip_waits=0,
+# where it was tried so).
+tv=ga,ga:skip_waits=0,$old,ga:restarts=2:skip_waits=0,ga:restart_keep=3:skip_waits=0,ga:restart_keep=10:skip_waits=0
+tv=$tv,ga:restart_keep=3,ga:skip_waits=2,ga:skip_waits=3
+tv=$tv,$old:stall_generations=4,$old:stall_generations=5,$old:stall_generations=6,$old:mutation_radius=2
+tv=$tv,$old:mutation_radius=3,$old:mutation_radius=6,$old:max_iter=15,$old:elite=5,$old:side_seeds=12
 for s in 1 2026 31337 9001 777 5150; do
-  $g bench --suite table1 --rows 200 --runs 60 --seed $s --planner ga,ga:skip_waits=0,$old,ga:restarts=2:skip_waits=0 \
+  $g bench --suite table1 --rows 200 --runs 60 --seed $s --planner $tv \
     --jobs 2 --quiet --json "$out/restart-table1-tune-seed$s.json" > "$out/restart-table1-tune-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-tune-seed*.json > "$out/restart-table1-tune.md"
@@ -236,6 +243,8 @@ for s in 101 202 303 404 505 606 707 808; do
     --json "$out/restart-table1-fresh-seed$s.json" > "$out/restart-table1-fresh-seed$s.txt"
 done
 scripts/table1_seeds.py "$out"/restart-table1-fresh-seed*.json > "$out/restart-table1-fresh.md"
+scripts/table1_seeds.py "$out"/restart-table1-tune-seed*.json "$out"/restart-table1-fresh-seed*.json \
+  > "$out/restart-table1-all14.md"
 # Where the build before lost steps to the oracle: driving further, or waiting.
 for s in 606 101 31337; do
   $g bench --suite table1 --rows 200 --runs 30 --seed $s --planner $old,oracle --jobs 2 --quiet \
@@ -247,6 +256,10 @@ for n in 30 90; do
   $g bench --suite crowds --runs $n --planner $ru,ga:generations=0 --jobs 2 --quiet \
     --json "$out/restart-crowds-$n.json" > "$out/restart-crowds-$n.txt"
 done
+# side_seeds 12 (tried on table1 above): what it does to the search on 450 crowd windows.
+$g bench --suite crowds --runs 90 --planner $old,$old:generations=0,$old:side_seeds=12,$old:side_seeds=12:generations=0 \
+  --jobs 2 --quiet --json "$out/restart-crowds-sides.json" > "$out/restart-crowds-sides.txt"
+scripts/contact_totals.py "$out/restart-crowds-sides.json" > "$out/restart-crowds-sides-totals.txt"
 # The 300 windows of the 450 that the 150 do not hold (never looked at before this pass).
 scripts/contact_totals.py "$out/restart-crowds-90.json" --from-run 30 > "$out/restart-crowds-90-new-totals.txt"
 for s in 1 4242 777; do
@@ -275,10 +288,9 @@ done; done
 for s in 1 31337; do
   $g bench --suite table1 --runs 30 --seed $s --robot unicycle --planner ga,$old --jobs 2 --quiet \
     --json "$out/restart-table1-unicycle-seed$s.json" > "$out/restart-table1-unicycle-seed$s.txt"
-  same "$out/restart-table1-unicycle-seed$s.json" > "$out/restart-table1-unicycle-seed$s-same.txt"
 done
 rm -f "$out/restart-speed.txt"
-for k in 1 2 3; do for p in ga $old; do
+for k in 1 2 3; do for p in ga $old ga:restarts=2:skip_waits=0; do
   /usr/bin/time -f "%e s wall" -a -o "$out/restart-speed.txt" \
     $g bench --suite table1 --runs 30 --planner $p --jobs 2 --quiet --json "$out/restart-speed-$k.json" > /dev/null
   /usr/bin/env python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['planners'][sys.argv[2]]['rows'][-1]

@@ -11,6 +11,8 @@ args = sys.argv[1:]
 first = 0
 if "--from-run" in args:
     i = args.index("--from-run")
+    if i + 1 >= len(args):
+        sys.exit("error: --from-run needs a run number")
     first = int(args[i + 1])
     del args[i : i + 2]
 d=json.load(open(args[0]))
@@ -23,4 +25,6 @@ for p,pj in d["planners"].items():
         free+=sum(1 for x in runs if x["reached"] and x["collisions"]==0)
         steps+=sum(x["steps"] for x in runs)
         rows.append("%s:%d"%(r["label"],c))
+    if n == 0:
+        sys.exit("error: no run numbered %d or more" % first)
     print("%-28s contacts %4d  per run %.3f  reached %d/%d  mean steps %.2f  contact-free %d  | %s"%(p,tot,tot/n,reached,n,steps/n,free," ".join(rows)))

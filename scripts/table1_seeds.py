@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Table1 at one row over several seeds: per planner, each seed's avg steps and contact
 episodes, the mean over the seeds, and on how many seeds the avg is at most a bound.
-With --driven, each seed's avg path length driven and avg steps beyond it instead (time
-spent waiting or on short steps).
+Planners missing from any file are left out. With --driven, each seed's avg path length
+driven and avg steps beyond it instead (time spent waiting or on short steps).
 
 Usage: scripts/table1_seeds.py [--row 200] [--bound 91.5] [--driven] BENCH.json...   (one
-bench JSON per seed, each with the same planners; the seed is read from the file)"""
+bench JSON per seed; the seed is read from the file)"""
 import argparse
 import json
+import sys
 
 ap = argparse.ArgumentParser()
 ap.add_argument("files", nargs="+")
@@ -15,26 +16,31 @@ ap.add_argument("--row", default="200")
 ap.add_argument("--bound", type=float, default=91.5)
 ap.add_argument("--driven", action="store_true")
 a = ap.parse_args()
+
+
+def row_of(path, name, p):
+    for r in p["rows"]:
+        if r["label"] == a.row:
+            return r
+    sys.exit(f"error: {path}: planner {name} has no row {a.row}")
+
+
+files = [(f, json.load(open(f))) for f in a.files]
 if a.driven:
-    for f in a.files:
-        d = json.load(open(f))
+    for f, d in files:
         for name, p in d["planners"].items():
-            runs = next(r for r in p["rows"] if r["label"] == a.row)["per_run"]
+            runs = row_of(f, name, p)["per_run"]
             path = sum(r["path_length"] for r in runs) / len(runs)
             beyond = sum(r["steps"] - r["path_length"] for r in runs) / len(runs)
             print(f"seed {d['seed']} {name}: driven {path:.2f}, steps beyond it {beyond:.2f}")
     raise SystemExit(0)
-table = {}  # planner -> [(seed, avg, contacts, runs)]
-for f in a.files:
-    d = json.load(open(f))
-    for name, p in d["planners"].items():
-        row = next(r for r in p["rows"] if r["label"] == a.row)
-        contacts = sum(run["collisions"] for run in row["per_run"])
-        table.setdefault(name, []).append((d["seed"], row["steps"]["avg"], contacts, row["count"]))
-for name, rows in table.items():
-    cells = " | ".join(f"{avg:.2f} / {c}" for _, avg, c, _ in rows)
-    mean = sum(avg for _, avg, _, _ in rows) / len(rows)
-    under = sum(avg <= a.bound for _, avg, _, _ in rows)
+names = [n for n in files[0][1]["planners"] if all(n in d["planners"] for _, d in files)]
+for name in names:
+    rows = [row_of(f, name, d["planners"][name]) for f, d in files]
+    cells = " | ".join(f"{r['steps']['avg']:.2f} / {sum(x['collisions'] for x in r['per_run'])}" for r in rows)
+    mean = sum(r["steps"]["avg"] for r in rows) / len(rows)
+    under = sum(r["steps"]["avg"] <= a.bound for r in rows)
     print(f"| {name} | {cells} | {mean:.2f} | {under} of {len(rows)} |")
-print("seeds: " + " ".join(str(s) for s, _, _, _ in next(iter(table.values()))) +
-      f"; runs per seed: {next(iter(table.values()))[0][3]}; cells: avg steps / contact episodes")
+counts = sorted({r["count"] for _, d in files for p in d["planners"].values() for r in p["rows"] if r["label"] == a.row})
+print("seeds: " + " ".join(str(d["seed"]) for _, d in files) + "; runs per seed: " +
+      "/".join(map(str, counts)) + "; cells: avg steps / contact episodes")

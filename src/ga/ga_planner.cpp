@@ -498,8 +498,8 @@ void GaPlanner::restart(int keep) {
   std::sort(order_.begin(), order_.begin() + n, [&](int x, int y) {
     return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
   });
-  // Half the new paths aim at the best end: on table1 (6 seeds x 60 runs) a quarter or
-  // all of them planned worse (91.26, 91.25 avg steps against 91.15).
+  // Half the new paths aim at the best end, half at any border cell (a scratch build's
+  // quarter and all planned no better on table1's tuning seeds).
   const Cell goal_end = map_.bestEnd();
   for (int r = keep; r < n; ++r) {
     const int i = order_[r];
@@ -742,7 +742,9 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // A restart only in open worlds: among static geometry the new curves mostly end in
   // walls, and one that beats the way down the static field can undo the last step
   // (clutter, seed 2026, livelocked in 2 of 120 runs).
-  const bool may_restart = params_.restarts > 0 && trusted_ && !(problem.statics && !problem.statics->empty());
+  // A restart that keeps the whole population would only add generations.
+  const bool may_restart = params_.restarts > 0 && params_.restart_keep < params_.population && trusted_ &&
+                           !(problem.statics && !problem.statics->empty());
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -753,7 +755,10 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
     // means "no better path found".
     stalled = out.history.back().min < before ? 0 : stalled + 1;
     if (params_.stall_generations > 0 && stalled >= params_.stall_generations) {
-      if (may_restart && restarts_run_ < params_.restarts && out.history.back().min > previous_cost_) {
+      // Not when no generation can follow (the cap or the deadline): its new paths
+      // would never be evolved.
+      if (may_restart && restarts_run_ < params_.restarts && out.history.back().min > previous_cost_ &&
+          g + 1 < params_.generations && !until.passed()) {
         restart(params_.restart_keep);
         ++restarts_run_;
         stalled = 0;
@@ -779,6 +784,8 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // budget): past the deadline it leaves out its look-ahead, not its checks.
   if (params_.safety_filter) shieldFirstStep(problem, safety, out.path, deadline);
   out.cost = b.cost;
+  // The GA's own best, whatever the final approach, the wait repair or the filter made
+  // of it: the next cycle's restart compares its best with this.
   previous_cost_ = b.cost;
   if (approached) {
     // The next cycle starts from the searched approach (its waits are repeated points).

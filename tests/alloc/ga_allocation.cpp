@@ -109,6 +109,28 @@ TEST(GaAllocation, NoneNearTheGoalNorInTheCommandCheckWithUncertainTracks) {
   EXPECT_EQ(allocationsOver(uni, problems, 10), 0);
 }
 
+TEST(GaAllocation, NoneInARestart) {
+  // An empty world, goal east: a cycle with the goal 5 away, then three with it 30 away
+  // (the first of them restarts after each stall: the best never improves on the chord).
+  PlanningProblem near, far;
+  near.robot = far.robot = {50, 50};
+  near.bounds = far.bounds = {{0, 0}, {100, 100}};
+  near.goal.position = {55, 50};
+  far.goal.position = {80, 50};
+  GaParams p;
+  p.restarts = 3;
+  GaPlanner ga(p, 7);
+  Plan plan;
+  ga.plan(far, plan);  // sizes every buffer
+  ga.plan(near, plan);
+  g_allocations = 0;
+  g_counting = true;
+  ga.plan(far, plan);
+  g_counting = false;
+  EXPECT_EQ(ga.restartsRun(), 3);
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
 TEST(GaAllocation, NoneInTheWaitRepairOrTheTrappedFilter) {
   // The GA's drives seldom plan a wait, so the wait repair (shortenWaits) is called
   // directly, with buffers sized as the GA sizes them; and the first-step filter in a

@@ -404,9 +404,11 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     ga.plan(far, out);  // costs no more than the cycle before
     EXPECT_EQ(ga.restartsRun(), 0);
     EXPECT_EQ(ga.generationsRun(), p.stall_generations);
-    ga.reset(7);  // forgets the last cycle's cost
+    ga.plan(near, out);
+    ga.reset(7);  // forgets the last cycle's cost (5: else the next would restart)
     ga.plan(far, out);
     EXPECT_EQ(ga.restartsRun(), 0);
+    EXPECT_EQ(out.history.size(), static_cast<std::size_t>(p.generations) + 1);
   }
   // An obstacle in view whose estimate is uncertain (a tracker's covariance), off the
   // path: no restart, unless trust_uncertain says so.
@@ -432,6 +434,15 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     ga.plan(far_walls, out);
     EXPECT_EQ(ga.restartsRun(), 0);
   }
+  // A restart that would keep every path is none.
+  {
+    GaParams all = p;
+    all.restart_keep = all.population;
+    GaPlanner ga(all, 7);
+    ga.plan(near, out);
+    ga.plan(far, out);
+    EXPECT_EQ(ga.restartsRun(), 0);
+  }
   // The same obstacle known exactly restarts; restarts = 0 never does.
   seen[0].covariance = {};
   for (const int restarts : {0, 3}) {
@@ -442,6 +453,46 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     ga.plan(far_tracked, out);
     EXPECT_EQ(ga.restartsRun(), restarts);
   }
+}
+
+TEST(GaWaitRepair, OnlyWhereEveryObstacleInViewIsKnownExactly) {
+  // A first cycle (no restart) along table1's crossing whose plan the wait repair
+  // changes: found by search, so that the test does not hang on one seed's numbers.
+  GaParams off, on;
+  off.skip_waits = 0;
+  on.skip_waits = 1;
+  Plan a, b;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Scenario s = table1Scenario(200, seed, 1);
+    for (int x = 8; x <= 90; ++x) {
+      PlanningProblem pr;
+      pr.robot = {double(x), 50.0};
+      pr.bounds = s.world.bounds;
+      pr.goal.position = s.robot.goal;
+      std::vector<ObservedObstacle> seen;
+      for (const auto& o : s.obstacles)
+        if (distance(o.position, pr.robot) <= pr.sensor_range + o.radius) seen.push_back({o.id, o.position, o.velocity, o.radius});
+      pr.obstacles = seen;
+      GaPlanner(off, 3).plan(pr, a);
+      GaPlanner(on, 3).plan(pr, b);
+      if (a.path == b.path) continue;
+      // The repaired plan's waits were cut: it leaves sooner.
+      ASSERT_GE(a.path.size(), 2u);
+      EXPECT_EQ(a.path[1], pr.robot);
+      // One obstacle in view becomes a track with a covariance too small to move any
+      // cell of the map: the repair is left out, unless trust_uncertain says so.
+      seen.front().covariance.pp = 1e-18;
+      pr.obstacles = seen;
+      GaPlanner(off, 3).plan(pr, a);
+      GaPlanner(on, 3).plan(pr, b);
+      EXPECT_EQ(a.path, b.path);
+      on.trust_uncertain = true;
+      GaPlanner(on, 3).plan(pr, b);
+      EXPECT_NE(a.path, b.path);
+      return;
+    }
+  }
+  FAIL() << "no first cycle the wait repair changes";
 }
 
 TEST(GaSafety, RefusesAStepIntoADiscThatArrivesMidStepAndKeepsASafeOne) {

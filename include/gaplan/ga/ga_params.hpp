@@ -35,18 +35,21 @@ struct GaParams {
   // row (0: never stop early). Deterministic, unlike a time budget.
   int stall_generations = 3;
   // Restarts: when the best path has stalled and costs more than the last cycle's best
-  // did (the step taken gained nothing: the world took away what the last plan
-  // promised), all but the restart_keep best paths are replaced by new random 3-point
-  // curves and evolution goes on, at most this many times a cycle, within `generations`
-  // (so only with stall_generations > 0). A stalled population of 20 has lost the paths
-  // it would need: on one table1 cycle 8 seeds of the GA found best costs from 72.7 to
-  // 94.5 where 71.9 exists. Open worlds only: among static geometry 2 of 120 clutter runs
-  // livelocked (seed 2026). 1: table1's high density 91.15 avg steps against 91.38
-  // without on the 6 seeds it was chosen on (60 runs each), 91.31 against 91.56 on 8 it
-  // was not (30 runs each), 0 contacts; 2 gave 91.08 on the first 6 but a p99 cycle near
-  // 0.25 ms (BENCHMARKS.md, "Restarts"). 0: off.
+  // did (by the GA's own measure the step taken gained nothing: the world took away what
+  // the last plan promised), all but the restart_keep best paths are replaced by new
+  // random 3-point curves and evolution goes on, at most this many times a cycle, within
+  // `generations` (so only with stall_generations > 0). A stalled population of 20 has
+  // lost the paths it would need: on one table1 cycle 8 seeds of the GA found best costs
+  // from 72.7 to 94.5 where 71.9 exists (scripts/one_cycle.py). Open worlds only, and only
+  // where trust_uncertain allows: among static geometry 2 of 120 clutter runs livelocked
+  // (seed 2026). 1, without the wait repair: table1's high density 91.15 avg steps
+  // against 91.38 without on the 6 seeds it was chosen on (60 runs each), 91.31 against
+  // 91.56 on 8 it was not (30 runs each), 0 contacts; 2 gave 91.08 on the first 6, but a
+  // p99 cycle of 0.24 to 0.29 ms (BENCHMARKS.md, "Restarts and the wait repair"). 0: off.
   int restarts = 1;
-  // The best paths a restart keeps (so the best is never lost): 3 and 10 planned no better.
+  // The best paths a restart keeps (so the best is never lost); fewer than population,
+  // else there is no restart. 3 planned as well (91.06 against 91.15 on the tuning seeds
+  // without the wait repair, 90.95 against 90.94 with it), 10 worse (91.23).
   int restart_keep = 5;
   // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
   // Deadline still applies). A budget makes runs depend on the machine's speed.
@@ -116,19 +119,20 @@ struct GaParams {
   // Wait repair: a plan that starts by waiting is replaced by the fewest safe steps to
   // where it is this many moves after its waits, when they get there sooner
   // (shortenWaits; holonomic robots without an acceleration limit, no static map, and
-  // only where trust_uncertain allows). 0: off. 1: table1's high density 90.94 / 91.06
-  // avg steps against 91.15 / 91.31 (the restarts' tuning and fresh seeds; BENCHMARKS.md,
-  // "Restarts"); 2 and 3 gave 91.02 and 91.06 on the first.
+  // only where trust_uncertain allows). 0: off. 1: table1's high density 90.94 / 91.05
+  // avg steps against 91.15 / 91.31 with restarts alone (their tuning and fresh seeds;
+  // BENCHMARKS.md, "Restarts and the wait repair"); 2 and 3 gave 91.02 and 91.06 on the
+  // first.
   int skip_waits = 1;
   // Whether the two searches that lean on the constant-velocity prediction (restarts and
   // the wait repair) also run with an uncertain obstacle in view: a tracker's or a noisy
   // sensor's estimate, a nonzero covariance (pedestrian tracks always have one). Off by
   // measurement: the paths they find thread gaps that an uncertain prediction does not
-  // keep open. Restarts with it: noisy crowds (seeds 1, 4242, 777) 352 contact-free
-  // arrivals of 450 against 365, the unicycle on exact crowds 67 contact episodes against
-  // 56, noisy table1 97.80 / 98.10 avg steps against 97.50 / 98.03 (seeds 1, 4242). The
-  // wait repair (2) with it, before this rule: 17 contact episodes on the crowds against
-  // 12, 133 contact-free arrivals against 138 (BENCHMARKS.md, "The way on").
+  // keep open. With it, noisy table1 gains 1 to 1.7 avg steps but touches (1 contact
+  // episode in 30 runs on seed 4242: 0.033 a run), the unicycle on exact crowds has 67
+  // contact episodes against 56, and the crowds otherwise come out about even (noisy,
+  // seeds 1, 4242, 777: 362 contact-free arrivals of 450 against 365, 115 episodes against
+  // 116; BENCHMARKS.md, "Restarts and the wait repair").
   bool trust_uncertain = false;
   // Warm start: seed the population with the previous cycle's best path, shifted by
   // the step taken, and mutants of it.
