@@ -163,7 +163,7 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
   const double w_hi = std::min(wmax, std::max(-wmax, was.w + l.max_angular_accel * dt));
   const double goal_angle = std::atan2(dir.y, dir.x);
   const double arrive = dist / dt;
-  const bool statics = pr.statics && !pr.statics->empty();
+  const bool statics = pr.hasStatics();
   const double r = pr.robot_radius;
   // Chords: at least two a cycle, at most 64 over the horizon.
   const int chords = static_cast<int>(std::clamp(2.0 * std::ceil(H / dt - 1e-9), 4.0, 64.0));

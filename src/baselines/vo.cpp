@@ -47,7 +47,7 @@ double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
   }
   // Static geometry: walls and clutter are obstacles that never move. Beyond its own
   // horizon a wall is no contact at all (the moving obstacles' horizon decides).
-  if (pr.statics && !pr.statics->empty()) {
+  if (pr.hasStatics()) {
     const double h = params_.static_horizon * pr.time_step;
     first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, pr.robot_radius + params_.margin, h));
   }

@@ -62,6 +62,10 @@ void GaPlanner::setExplorationEnds(const PlanningProblem& problem) {
   map_.updateBestEnd();
 }
 
+int GaPlanner::randomDelay() {
+  return params_.max_wait > 0 && rng_.uniform() < 0.3 ? rng_.belowInt(params_.max_wait + 1) : 0;
+}
+
 int GaPlanner::mutateDelay(int delay) {
   if (params_.max_wait == 0 || rng_.uniform() >= params_.wait_mutation) return delay;
   return std::clamp(delay + (rng_.below(2) ? 1 : -1), 0, params_.max_wait);
@@ -459,8 +463,7 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   while (filled < n) {
     const Cell end = rng_.uniform() < params_.goal_bias ? goal_end : map_.borderCell(rng_.belowInt(border));
     randomPath(end, pop_[filled].cells);
-    int delay = 0;
-    if (params_.max_wait > 0 && rng_.uniform() < 0.3) delay = rng_.belowInt(params_.max_wait + 1);
+    const int delay = randomDelay();
     if (!admit(delay) && ++retries > 2 * n) {
       pop_[filled].hash = pathHash(pop_[filled].cells, delay);
       ++filled;  // a tiny map may not hold N different paths
@@ -505,8 +508,7 @@ void GaPlanner::restart(int keep) {
     const int i = order_[r];
     const Cell end = rng_.uniform() < 0.5 ? goal_end : map_.borderCell(rng_.belowInt(map_.borderCount()));
     randomPath(end, mutant_);
-    int delay = 0;
-    if (params_.max_wait > 0 && rng_.uniform() < 0.3) delay = rng_.belowInt(params_.max_wait + 1);
+    const int delay = randomDelay();
     // A copy of a path in the population would only crowd out a different one: the old
     // path stays.
     if (isDuplicate(mutant_, delay, pathHash(mutant_, delay), i)) continue;
@@ -729,22 +731,14 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   restarts_run_ = 0;
   // Restarts and the wait repair lean on the prediction: unless asked for, only where
   // every obstacle in view is known exactly.
-  trusted_ = params_.trust_uncertain;
-  if (!trusted_) {
-    trusted_ = true;
-    for (const ObservedObstacle& o : problem.obstacles) {
-      if (o.covariance.pp != 0.0 || o.covariance.pv != 0.0 || o.covariance.vv != 0.0) {
-        trusted_ = false;
-        break;
-      }
-    }
-  }
+  const bool trusted = params_.trust_uncertain || std::all_of(problem.obstacles.begin(), problem.obstacles.end(),
+                                                               [](const ObservedObstacle& o) { return o.exact(); });
   // A restart only in open worlds: among static geometry the new curves mostly end in
   // walls, and one that beats the way down the static field can undo the last step
   // (clutter, seed 2026, livelocked in 2 of 120 runs).
   // A restart that keeps the whole population would only add generations.
-  const bool may_restart = params_.restarts > 0 && params_.restart_keep < params_.population && trusted_ &&
-                           !(problem.statics && !problem.statics->empty());
+  const bool may_restart =
+      params_.restarts > 0 && params_.restart_keep < params_.population && trusted && !problem.hasStatics();
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -777,7 +771,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  const bool approached = finalSteps(problem, until, out.path) || skipWaits(problem, until, out.path);
+  const bool approached = finalSteps(problem, until, out.path) || skipWaits(problem, trusted, until, out.path);
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
                             params_.escape_cycles};
   // The filter answers to the caller's deadline, not the GA's own budget (a search
@@ -853,15 +847,14 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until
   return finalApproach(problem, a, bound, path, until) > 0;
 }
 
-bool GaPlanner::skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) {
+bool GaPlanner::skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until,
+                          std::vector<Vec2>& path) {
   // As the final approach: a robot that can step any way at once. Only where the
   // prediction is trusted (trust_uncertain). Not among static
   // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
   // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
   // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
-  if (params_.skip_waits == 0 || !trusted_ || !problem.stepsAnyWay() ||
-      (problem.statics && !problem.statics->empty()))
-    return false;
+  if (params_.skip_waits == 0 || !trusted || !problem.stepsAnyWay() || problem.hasStatics()) return false;
   return shortenWaits(problem, approachParams(), params_.skip_waits, path, repair_, until);
 }
 

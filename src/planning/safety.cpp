@@ -107,7 +107,7 @@ double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, d
     const double start = pr.bounds.inset(from), end = pr.bounds.inset(to);
     best = std::min(best, (start < r + need ? end : std::min(start, end)) - r);
   }
-  if (pr.statics && !pr.statics->empty()) {
+  if (pr.hasStatics()) {
     // Looked at only as far as it could matter: a gap beyond the current best cannot lower it.
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
     best = std::min(best, staticGap(pr, from, to, limit, need) - r);
@@ -273,7 +273,7 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
     }
   }
   if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
-  if (pr.statics && !pr.statics->empty()) {
+  if (pr.hasStatics()) {
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
     const double gap = first ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
     best = std::min(best, gap - r);

@@ -397,8 +397,10 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
   {
     GaPlanner ga(p, 7);
     ga.plan(near, out);
+    EXPECT_EQ(out.cost, 5.0);
     EXPECT_EQ(ga.restartsRun(), 0);  // nothing before the first cycle
     ga.plan(far, out);
+    EXPECT_EQ(out.cost, 30.0);
     EXPECT_EQ(ga.restartsRun(), 3);
     EXPECT_EQ(ga.generationsRun(), 4 * p.stall_generations);
     ga.plan(far, out);  // costs no more than the cycle before

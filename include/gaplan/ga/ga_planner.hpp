@@ -97,6 +97,8 @@ class GaPlanner final : public Planner {
   void buildPolyline(const Individual& best, const PlanningProblem& problem);
   double segmentCost(Cell a, Cell b, double arc0, double& arc_out);
   int mutateDelay(int delay);
+  // A random path's wait: none, or (3 times in 10) up to max_wait steps.
+  int randomDelay();
   // A path's cost: the map's space-time cost with its waits, plus, for a robot that
   // turns at a limited rate, the whole steps it needs to turn to the path's first move
   // (turnDelay), as waits: the cells come that much later.
@@ -115,7 +117,8 @@ class GaPlanner final : public Planner {
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.
-  bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
+  // `trusted`: the cycle may lean on the prediction (GaParams::trust_uncertain).
+  bool skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();
@@ -175,8 +178,6 @@ class GaPlanner final : public Planner {
   double previous_cost_ = INFINITY;
   // Restarts in the last plan() call.
   int restarts_run_ = 0;
-  // This cycle may lean on the prediction (GaParams::trust_uncertain).
-  bool trusted_ = false;
   // This cycle's heading and the turn a step can make (rad; 0: turning costs nothing).
   double heading_ = 0.0;
   double turn_per_step_ = 0.0;

@@ -38,6 +38,9 @@ struct ObservedObstacle {
   // noise with "given" velocities, the tracker's covariance when estimated
   // (sensing, world/sensing.hpp; pedestrian tracks always).
   AxisCovariance covariance{};
+
+  // Known exactly: no uncertainty at all (exact sensing).
+  bool exact() const { return covariance.pp == 0.0 && covariance.pv == 0.0 && covariance.vv == 0.0; }
 };
 
 enum class GoalKnowledge {
@@ -77,6 +80,7 @@ struct PlanningProblem {
   VelocityCommand velocity;
 
   double step() const { return max_speed * time_step; }  // the longest move of one cycle
+  bool hasStatics() const { return statics && !statics->empty(); }
   // A robot that can step any way at once (holonomic, no acceleration limit): its plan's
   // next point is its move. Any other is driven by its velocity command.
   bool stepsAnyWay() const { return model == RobotModel::kHolonomic && !std::isfinite(limits.max_accel); }
