@@ -27,7 +27,8 @@ std::string escapeControl(std::string_view text) {
       out += "\\n";
     } else if (c < 0x20 || c == 0x7f) {
       out += fmt::format("\\x{:02x}", c);
-    } else if (c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+    } else if (c == 0xc2 && i + 1 < text.size() &&
+               static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
                static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
       // U+0080..U+009F: C1 controls (0x9b is a terminal's CSI).
       out += fmt::format("\\xc2\\x{:02x}", static_cast<unsigned char>(text[++i]));
@@ -44,7 +45,8 @@ Action namingInput(const std::string& file, Action run) {
       return run();
     } catch (const std::bad_alloc&) {
       // The failed allocation was large; the frames it came from are gone by now.
-      throw InputError(fmt::format("{}: out of memory (the run needs more memory than it may have)", file));
+      throw InputError(
+          fmt::format("{}: out of memory (the run needs more memory than it may have)", file));
     }
   };
 }
@@ -70,7 +72,8 @@ struct FileIdentity {
 FileIdentity identify(const std::string& path) {
   FileIdentity id;
   struct stat st {};
-  const bool found = path == "-" ? ::fstat(STDOUT_FILENO, &st) == 0 : ::stat(path.c_str(), &st) == 0;
+  const bool found =
+      path == "-" ? ::fstat(STDOUT_FILENO, &st) == 0 : ::stat(path.c_str(), &st) == 0;
   if (found) {
     id.exists = true;
     id.char_device = S_ISCHR(st.st_mode);
@@ -110,7 +113,8 @@ void installHandlers() {
   if (g_handlers_installed.exchange(true)) return;
   for (int sig : kCleanupSignals) {
     struct sigaction old {};
-    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup, `cmd &`
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN)
+      continue;  // nohup, `cmd &`
     struct sigaction sa {};
     sa.sa_handler = removeTempsAndDie;
     sigemptyset(&sa.sa_mask);
@@ -150,10 +154,14 @@ void unregisterTemp(int slot) {
 
 std::string errnoText(int err) {
   switch (err) {
-    case ENOENT: return "no such folder";
-    case EACCES: return "permission denied";
-    case EISDIR: return "is a directory";
-    default: return std::strerror(err);
+    case ENOENT:
+      return "no such folder";
+    case EACCES:
+      return "permission denied";
+    case EISDIR:
+      return "is a directory";
+    default:
+      return std::strerror(err);
   }
 }
 
@@ -166,13 +174,14 @@ void refuseClashes(const std::vector<NamedPath>& inputs, const std::vector<Named
   for (std::size_t a = 0; a < outputs.size(); ++a) {
     for (std::size_t i = 0; i < inputs.size(); ++i)
       if (sameFile(out_ids[a], in_ids[i]))
-        throw InputError(fmt::format("{}: {} names the input file {}; give another path", outputs[a].path,
-                                     outputs[a].option, inputs[i].path));
+        throw InputError(fmt::format("{}: {} names the input file {}; give another path",
+                                     outputs[a].path, outputs[a].option, inputs[i].path));
     for (std::size_t b = 0; b < a; ++b)
       if ((outputs[a].path == "-" && outputs[b].path == "-") ||
           (sameFile(out_ids[a], out_ids[b]) && !out_ids[a].char_device))
-        throw InputError(fmt::format("{}: {} names the same file as {} {}; give each output its own file",
-                                     outputs[a].path, outputs[a].option, outputs[b].option, outputs[b].path));
+        throw InputError(
+            fmt::format("{}: {} names the same file as {} {}; give each output its own file",
+                        outputs[a].path, outputs[a].option, outputs[b].option, outputs[b].path));
   }
 }
 
@@ -196,9 +205,11 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     if (::lstat(path_.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode))
       throw InputError(fmt::format("{}: cannot write: a symbolic link to a missing file", path_));
   }
-  if (exists && S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: cannot write: is a directory", path_));
+  if (exists && S_ISDIR(st.st_mode))
+    throw InputError(fmt::format("{}: cannot write: is a directory", path_));
   struct stat out {};
-  if (exists && ::fstat(STDOUT_FILENO, &out) == 0 && out.st_dev == st.st_dev && out.st_ino == st.st_ino) {
+  if (exists && ::fstat(STDOUT_FILENO, &out) == 0 && out.st_dev == st.st_dev &&
+      out.st_ino == st.st_ino) {
     f_ = stdout;  // /dev/stdout, or the file stdout was sent to: replacing it would lose the report
     return;
   }
@@ -291,9 +302,11 @@ void writeFileAtomically(const std::string& path, std::string_view text) {
 }
 
 void addBudgetOptions(CLI::App& sub, ResourceBudget& budget) {
-  sub.add_option("--max-memory", budget.bytes,
-                 fmt::format("Memory one run may need, and the largest output it may write, in bytes (default {})",
-                             budget.bytes))
+  sub.add_option(
+         "--max-memory", budget.bytes,
+         fmt::format(
+             "Memory one run may need, and the largest output it may write, in bytes (default {})",
+             budget.bytes))
       ->check(CLI::Range(std::uint64_t{1} << 20, std::uint64_t{1} << 50));
   sub.add_option("--max-steps-budget", budget.steps,
                  fmt::format("Steps one run may take (its max_steps; default {})", budget.steps))
@@ -302,7 +315,7 @@ void addBudgetOptions(CLI::App& sub, ResourceBudget& budget) {
 
 std::string budgetHint(std::string_view message) {
   return message.find("step budget") != std::string_view::npos ? " (--max-steps-budget raises it)"
-                                                                : " (--max-memory raises it)";
+                                                               : " (--max-memory raises it)";
 }
 
 }  // namespace gaplan::cli

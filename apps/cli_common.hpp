@@ -51,7 +51,8 @@ inline CLI::Validator numberRange(double lo, double hi) {
         const char* first = s.data();
         if (!s.empty() && *first == '+' && s.size() > 1 && s[1] != '-') ++first;
         const auto [end, ec] = std::from_chars(first, s.data() + s.size(), v);
-        if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v) || v < lo || v > hi)
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v) ||
+            v < lo || v > hi)
           return fmt::format("must be a number in [{:g}, {:g}] (got {})", lo, hi, s);
         return {};
       },
@@ -85,7 +86,8 @@ struct NamedPath {
 // Throws InputError when an output names the same file as an input or as another
 // output (compared by device and inode when the file exists, else by the absolute
 // path with its symlinks resolved). Two outputs may share a character device
-// (/dev/null), but not both be "-" (stdout). Call it before any work, so nothing is made when it throws.
+// (/dev/null), but not both be "-" (stdout). Call it before any work, so nothing is made when it
+// throws.
 void refuseClashes(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 
 // An output file, written piece by piece and committed only on success. The rules

@@ -45,37 +45,48 @@ void addBench(CLI::App& app, Action& action) {
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
   sub->add_option("--suite", o->suite,
-                  "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, clutter-dynamic (BARN's "
+                  "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, "
+                  "clutter-dynamic (BARN's "
                   "cluttered corridors), rooms (a floor plan)")
       ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms"}));
-  sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
-  sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
+  sub->add_option("--maps", o->maps,
+                  "rooms: folder of rooms.yaml (default: data/maps found above)");
+  sub->add_option("--data", o->data,
+                  "Folder of the pedestrian recordings (default: shared/data found upwards)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
-  sub->add_option("--planner", o->planners,
-                  "Comma-separated planners; a variant adds parameters: ga:warm_start=false:population=20");
+  sub->add_option(
+      "--planner", o->planners,
+      "Comma-separated planners; a variant adds parameters: ga:warm_start=false:population=20");
   sub->add_option("--jobs", o->jobs, "Scenarios run in parallel (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   sub->add_option("--json", o->json, "Write the result (with every run) to this file");
-  sub->add_option("--shard", o->shard, "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
+  sub->add_option("--shard", o->shard,
+                  "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
   sub->add_option("--sensing", o->sensing,
-                  "Sensor of every scenario: exact (as the suite makes it) or noisy (position noise 0.05 m, or 0.05 "
+                  "Sensor of every scenario: exact (as the suite makes it) or noisy (position "
+                  "noise 0.05 m, or 0.05 "
                   "of a step in table1; dropout 0.1; latency 1 cycle; estimated velocities)")
       ->check(CLI::IsMember({"exact", "noisy"}));
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
-  sub->add_option("--robot", o->robot,
-                  "Robot model of every scenario: holonomic (the suite's), or unicycle with the suite's "
-                  "TurtleBot- or Jackal-like limits (BENCHMARKS.md)")
+  sub->add_option(
+         "--robot", o->robot,
+         "Robot model of every scenario: holonomic (the suite's), or unicycle with the suite's "
+         "TurtleBot- or Jackal-like limits (BENCHMARKS.md)")
       ->check(CLI::IsMember({"holonomic", "unicycle"}));
-  sub->add_flag("--convergence", o->convergence, "Also print the GA's min and mean cost per generation");
+  sub->add_flag("--convergence", o->convergence,
+                "Also print the GA's min and mean cost per generation");
   sub->add_flag("--quiet", o->quiet, "No progress output");
   sub->add_option("--convergence-svg", o->convergence_svg,
-                  "Write the paper's Figure 2 (min and mean GA cost per generation, averaged over the cycles of "
+                  "Write the paper's Figure 2 (min and mean GA cost per generation, averaged over "
+                  "the cycles of "
                   "a row) for the first planner that has generations");
-  sub->add_option("--convergence-row", o->convergence_row, "With --convergence-svg: the row (default: the first)");
-  sub->add_option("--svg", o->svg_dir,
-                  "Write pictures to this folder: <suite>.svg (planners per row: steps, collisions, planning "
-                  "time) and <suite>-convergence-<planner>-<row>.svg");
+  sub->add_option("--convergence-row", o->convergence_row,
+                  "With --convergence-svg: the row (default: the first)");
+  sub->add_option(
+      "--svg", o->svg_dir,
+      "Write pictures to this folder: <suite>.svg (planners per row: steps, collisions, planning "
+      "time) and <suite>-convergence-<planner>-<row>.svg");
   addBudgetOptions(*sub, o->budget);
   sub->callback([o, &action] {
     action = [o] {
@@ -86,7 +97,8 @@ void addBench(CLI::App& app, Action& action) {
       opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
       opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
       if (!o->shard.empty())
-        if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty()) throw InputError(e);
+        if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty())
+          throw InputError(e);
       std::vector<PlannerVariant> planners;
       if (auto e = parsePlannerList(o->planners, planners); !e.empty()) throw InputError(e);
       if (auto e = checkTable1Rows(o->rows); !e.empty()) throw InputError(e);
@@ -111,15 +123,17 @@ void addBench(CLI::App& app, Action& action) {
           if (!labels.empty()) labels += ", ";
           labels += r.label;
         }
-        throw InputError(fmt::format("--convergence-row: the suite {} has no row \"{}\" (its rows: {})", suite.name,
-                                     o->convergence_row, labels));
+        throw InputError(
+            fmt::format("--convergence-row: the suite {} has no row \"{}\" (its rows: {})",
+                        suite.name, o->convergence_row, labels));
       }
       // Outputs are checked and opened before the runs, so a bad path costs no time.
       std::vector<NamedPath> outputs;
       if (!o->json.empty()) outputs.push_back({"--json", o->json});
       if (!o->convergence_svg.empty()) outputs.push_back({"--convergence-svg", o->convergence_svg});
       if (!o->svg_dir.empty())
-        outputs.push_back({"--svg", (std::filesystem::path(o->svg_dir) / (suite.name + ".svg")).string()});
+        outputs.push_back(
+            {"--svg", (std::filesystem::path(o->svg_dir) / (suite.name + ".svg")).string()});
       refuseClashes({}, outputs);
       std::unique_ptr<AtomicFile> json_out, conv_out;
       if (!o->json.empty()) json_out = std::make_unique<AtomicFile>(o->json);
@@ -130,9 +144,10 @@ void addBench(CLI::App& app, Action& action) {
         if (ec || !std::filesystem::is_directory(o->svg_dir))
           throw InputError(fmt::format("--svg {}: cannot make the folder", o->svg_dir));
       }
-      Progress progress(static_cast<long long>(runsInShard(opt.runs, opt.shard_index, opt.shard_count)) *
-                            static_cast<long long>(suite.rows.size()) * static_cast<long long>(planners.size()),
-                        !o->quiet);
+      Progress progress(
+          static_cast<long long>(runsInShard(opt.runs, opt.shard_index, opt.shard_count)) *
+              static_cast<long long>(suite.rows.size()) * static_cast<long long>(planners.size()),
+          !o->quiet);
       opt.on_run_done = [&progress] { progress.tick(); };
       BenchResult result;
       if (auto e = runBench(suite, planners, opt, result); !e.empty())
@@ -142,12 +157,14 @@ void addBench(CLI::App& app, Action& action) {
       if (conv_out) {
         const ConvergencePick pick = pickConvergence(result, o->convergence_row);
         if (!pick.row)
-          throw InputError(o->convergence_row.empty()
-                               ? std::string("--convergence-svg: no planner in the run has generations (a GA)")
-                               : "--convergence-svg: no GA row \"" + o->convergence_row + "\"");
-        conv_out->write(convergenceSvg(pick.row->convergence(),
-                                       fmt::format("{} row {}, planner {}: min and mean cost per generation",
-                                                   result.suite, pick.row->label, pick.planner->name)));
+          throw InputError(
+              o->convergence_row.empty()
+                  ? std::string("--convergence-svg: no planner in the run has generations (a GA)")
+                  : "--convergence-svg: no GA row \"" + o->convergence_row + "\"");
+        conv_out->write(
+            convergenceSvg(pick.row->convergence(),
+                           fmt::format("{} row {}, planner {}: min and mean cost per generation",
+                                       result.suite, pick.row->label, pick.planner->name)));
       }
       fmt::print("{}", benchTableText(result));
       if (o->convergence) fmt::print("{}", convergenceText(result));
@@ -160,9 +177,10 @@ void addBench(CLI::App& app, Action& action) {
         for (const auto& p : result.planners)
           for (const auto& r : p.rows)
             if (const auto c = r.convergence(); !c.empty())
-              writeFileAtomically((dir / convergencePictureName(result.suite, p.name, r.label)).string(),
-                                  convergenceSvg(c, fmt::format("convergence: {} row {}, planner {}", result.suite,
-                                                                r.label, p.name)));
+              writeFileAtomically(
+                  (dir / convergencePictureName(result.suite, p.name, r.label)).string(),
+                  convergenceSvg(c, fmt::format("convergence: {} row {}, planner {}", result.suite,
+                                                r.label, p.name)));
       }
       return 0;
     };
@@ -171,7 +189,8 @@ void addBench(CLI::App& app, Action& action) {
 
 void addMerge(CLI::App& app, Action& action) {
   auto files = std::make_shared<std::vector<std::string>>();
-  auto* sub = app.add_subcommand("merge", "Combine bench shards (--shard K/M) into one result on stdout");
+  auto* sub =
+      app.add_subcommand("merge", "Combine bench shards (--shard K/M) into one result on stdout");
   sub->add_option("files", *files, "Bench JSON files")->required();
   sub->callback([files, &action] {
     action = [files] {
@@ -185,8 +204,10 @@ void addMerge(CLI::App& app, Action& action) {
 
 void addReport(CLI::App& app, Action& action) {
   auto o = std::make_shared<std::pair<std::string, bool>>();
-  auto* sub = app.add_subcommand("report", "Print the table of a bench or merge JSON file (as gaplan bench prints it)");
-  sub->add_option("file", o->first, "Bench JSON file (gaplan bench --json, gaplan merge)")->required();
+  auto* sub = app.add_subcommand(
+      "report", "Print the table of a bench or merge JSON file (as gaplan bench prints it)");
+  sub->add_option("file", o->first, "Bench JSON file (gaplan bench --json, gaplan merge)")
+      ->required();
   sub->add_flag("--convergence", o->second, "Also print the GA's min and mean cost per generation");
   sub->callback([o, &action] {
     action = [o] {
@@ -194,9 +215,10 @@ void addReport(CLI::App& app, Action& action) {
       LoadedBench loaded = loadBench(o->first);
       if (!loaded.error.empty()) throw InputError(loaded.error);
       if (loaded.bench.shard_count > 1)
-        throw InputError(fmt::format("{}: /shard: shard {}/{} holds part of the sweep; merge the shards first "
-                                     "(gaplan merge)",
-                                     o->first, loaded.bench.shard_index, loaded.bench.shard_count));
+        throw InputError(
+            fmt::format("{}: /shard: shard {}/{} holds part of the sweep; merge the shards first "
+                        "(gaplan merge)",
+                        o->first, loaded.bench.shard_index, loaded.bench.shard_count));
       fmt::print("{}", benchTableText(loaded.bench));
       if (o->second) fmt::print("{}", convergenceText(loaded.bench));
       return 0;

@@ -31,7 +31,8 @@ std::size_t rowIndex(const SuiteDef& suite, const std::string& label) {
     if (suite.rows[i].label == label) return i;
     known += (i ? ", " : "") + suite.rows[i].label;
   }
-  throw InputError(fmt::format("--row {}: no such row of suite {} (rows: {})", label, suite.name, known));
+  throw InputError(
+      fmt::format("--row {}: no such row of suite {} (rows: {})", label, suite.name, known));
 }
 
 // Writes the scenario to `out` ("" : stdout); a generated static grid goes beside it
@@ -40,13 +41,16 @@ void writeScenario(Scenario s, const std::string& out) {
   const bool grid = s.world.hasStatics() && !s.world.statics->grid.empty() && s.static_map.empty();
   if (!grid) {
     const std::string text = scenarioToJson(s) + "\n";
-    if (out.empty()) fmt::print("{}", text);
-    else writeFileAtomically(out, text);
+    if (out.empty())
+      fmt::print("{}", text);
+    else
+      writeFileAtomically(out, text);
     return;
   }
   if (out.empty())
-    throw InputError(fmt::format("gen: the scenario's static map is written beside it as a map_server map; "
-                                 "give --out FILE.json"));
+    throw InputError(
+        fmt::format("gen: the scenario's static map is written beside it as a map_server map; "
+                    "give --out FILE.json"));
   const fs::path o(out);
   const std::string stem = o.stem().string();
   const std::string yaml = (o.parent_path() / (stem + ".map.yaml")).string();
@@ -70,8 +74,8 @@ void addGen(CLI::App& app, Action& action) {
     int obstacles = 80;
     std::uint64_t seed = 1;
     int run = 0;
-    std::string scene;  // crowds
-    std::string data;   // crowds
+    std::string scene;           // crowds
+    std::string data;            // crowds
     std::string goal_knowledge;  // empty: the suite's (position)
     int max_steps = 0;           // 0: the suite's
     std::string row;             // clutter, clutter-dynamic, rooms
@@ -82,29 +86,39 @@ void addGen(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
-  sub->add_option("--suite", o->suite, "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms)")
+  sub->add_option("--suite", o->suite,
+                  "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms)")
       ->check(CLI::IsMember({"table1", "crowds", "scale", "clutter", "clutter-dynamic", "rooms"}));
-  auto* obstacles = sub->add_option("--obstacles", o->obstacles, "Number of obstacles (20, 80, 200 are the paper's rows)")
+  auto* obstacles = sub->add_option("--obstacles", o->obstacles,
+                                    "Number of obstacles (20, 80, 200 are the paper's rows)")
                         ->check(CLI::Range(0, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
-  auto* scene = sub->add_option("--scene", o->scene, "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
-  auto* data = sub->add_option("--data", o->data, "crowds: folder of the pedestrian files (default: found above)");
+  auto* scene = sub->add_option("--scene", o->scene,
+                                "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
+  auto* data = sub->add_option("--data", o->data,
+                               "crowds: folder of the pedestrian files (default: found above)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
-  auto* row = sub->add_option("--row", o->row,
-                               "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
-                               "default the first");
-  auto* maps = sub->add_option("--maps", o->maps, "rooms: folder of rooms.yaml (default: data/maps found above)");
+  auto* row = sub->add_option(
+      "--row", o->row,
+      "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
+      "default the first");
+  auto* maps = sub->add_option("--maps", o->maps,
+                               "rooms: folder of rooms.yaml (default: data/maps found above)");
   sub->add_option("--robot", o->robot,
-                  "Robot model: holonomic (the suite's) or unicycle with the suite's limits, as bench --robot")
+                  "Robot model: holonomic (the suite's) or unicycle with the suite's limits, as "
+                  "bench --robot")
       ->check(CLI::IsMember({"holonomic", "unicycle"}));
-  sub->add_option("--sensing", o->sensing, "Sensor: exact (the suite's) or noisy, as bench --sensing")
+  sub->add_option("--sensing", o->sensing,
+                  "Sensor: exact (the suite's) or noisy, as bench --sensing")
       ->check(CLI::IsMember({"exact", "noisy"}));
-  sub->add_option("-o,--out", o->out,
-                  "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
-                  "STEM.map.yaml and STEM.map.pgm)");
-  sub->add_option("--max-steps", o->max_steps, "Steps before a run counts as failed (0: the suite's)")
+  sub->add_option(
+      "-o,--out", o->out,
+      "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
+      "STEM.map.yaml and STEM.map.pgm)");
+  sub->add_option("--max-steps", o->max_steps,
+                  "Steps before a run counts as failed (0: the suite's)")
       ->check(CLI::Range(0, ScenarioLimits::kMaxSteps));  // what a file may hold
   sub->callback([o, &action, obstacles, scene, data, row, maps] {
     action = [o, obstacles, scene, data, row, maps] {
@@ -115,9 +129,11 @@ void addGen(CLI::App& app, Action& action) {
       for (const auto& [opt, fits, which] :
            {std::tuple{obstacles, su == "table1" || su == "scale", "table1, scale"},
             std::tuple{scene, su == "crowds", "crowds"}, std::tuple{data, su == "crowds", "crowds"},
-            std::tuple{row, grid, "clutter, clutter-dynamic, rooms"}, std::tuple{maps, su == "rooms", "rooms"}})
+            std::tuple{row, grid, "clutter, clutter-dynamic, rooms"},
+            std::tuple{maps, su == "rooms", "rooms"}})
         if (opt->count() > 0 && !fits)
-          throw InputError(fmt::format("gen --suite {}: {} is for {} only", su, opt->get_name(), which));
+          throw InputError(
+              fmt::format("gen --suite {}: {} is for {} only", su, opt->get_name(), which));
       // The scenario bench runs (benchScenario), so that `--robot unicycle` and
       // `--sensing noisy` give the file of one run of `bench` with those flags.
       BenchOptions opt;

@@ -51,17 +51,23 @@ void addImportTracks(CLI::App& app, Action& action) {
     std::string out;
   };
   auto o = std::make_shared<Opts>();
-  auto* sub = app.add_subcommand("import-tracks",
-                                 "Turn a time window of a recorded pedestrian file (frame id x y) into a scenario");
-  sub->add_option("file", o->file, "Pedestrian file: a path, or a name in the --data folder (biwi_eth, ...)")
+  auto* sub = app.add_subcommand(
+      "import-tracks",
+      "Turn a time window of a recorded pedestrian file (frame id x y) into a scenario");
+  sub->add_option("file", o->file,
+                  "Pedestrian file: a path, or a name in the --data folder (biwi_eth, ...)")
       ->required();
-  auto* fs_opt = sub->add_option("--frame-seconds", o->frame_seconds,
-                                 "Seconds between annotated frames (default: known for the ETH / UCY files)");
-  sub->add_option("--frame-step", o->frame_step, "Frame numbers between annotated frames (default 10)");
+  auto* fs_opt =
+      sub->add_option("--frame-seconds", o->frame_seconds,
+                      "Seconds between annotated frames (default: known for the ETH / UCY files)");
+  sub->add_option("--frame-step", o->frame_step,
+                  "Frame numbers between annotated frames (default 10)");
   sub->add_option("--from", o->from, "Window start T0, s on the recording's clock")->required();
   sub->add_option("--to", o->to, "Window end T1 > T0, s")->required();
-  sub->add_option("--robot", o->robot, "Robot start and goal SX,SY,GX,GY (default: across the main flow, against it)");
-  sub->add_option("--data", o->data, "Folder of the pedestrian files (default: shared/data/pedestrians found above)");
+  sub->add_option("--robot", o->robot,
+                  "Robot start and goal SX,SY,GX,GY (default: across the main flow, against it)");
+  sub->add_option("--data", o->data,
+                  "Folder of the pedestrian files (default: shared/data/pedestrians found above)");
   sub->add_option("-o,--out", o->out, "Write the scenario here instead of printing it");
   sub->callback([o, fs_opt, &action] {
     const bool fs_given = fs_opt->count() > 0;
@@ -77,7 +83,8 @@ void addImportTracks(CLI::App& app, Action& action) {
         throw InputError(fmt::format("{}: unknown recording; give --frame-seconds", path));
       }
       clock.frame_step = o->frame_step;
-      if (auto e = clock.validate(); !e.empty()) throw InputError(fmt::format("--frame-seconds / --frame-step: {}", e));
+      if (auto e = clock.validate(); !e.empty())
+        throw InputError(fmt::format("--frame-seconds / --frame-step: {}", e));
       LoadedRecording loaded = loadRecording(path, clock);
       if (!loaded.recording) throw InputError(loaded.error);
       CrowdWindow w;
@@ -96,8 +103,10 @@ void addImportTracks(CLI::App& app, Action& action) {
       // What it writes, `run` must read: the file reader's checks (validateScenario among
       // them) on the text itself, before any output.
       if (auto back = parseScenario(text, path); !back.error.empty()) throw InputError(back.error);
-      if (o->out.empty()) fmt::print("{}", text);
-      else writeFileAtomically(o->out, text);
+      if (o->out.empty())
+        fmt::print("{}", text);
+      else
+        writeFileAtomically(o->out, text);
       return 0;
     });
   });

@@ -40,38 +40,49 @@ void addRun(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("run", "Drive a scenario file to the end and report the run");
-  // Not ->required(): without it the callback says how to get a scenario, not only that one is missing.
+  // Not ->required(): without it the callback says how to get a scenario, not only that one is
+  // missing.
   sub->add_option("scenario", o->file, "Scenario file (gaplan-scenario/1 JSON)");
-  auto* planner_opt = sub->add_option("--planner", o->planner, "Planner name (default: the scenario's)");
-  auto* seed_opt = sub->add_option("--seed", o->seed, "Planner seed (default: the scenario's)")->check(seedRange());
+  auto* planner_opt =
+      sub->add_option("--planner", o->planner, "Planner name (default: the scenario's)");
+  auto* seed_opt = sub->add_option("--seed", o->seed, "Planner seed (default: the scenario's)")
+                       ->check(seedRange());
   sub->add_flag("--json", o->json, "Print the result as one JSON object");
   sub->add_option("--trace", o->trace, "Write one JSON line per step to this file");
-  sub->add_option("--param", o->params, "Planner parameter key=value (repeatable; overrides the file's)");
-  auto* svg_opt = sub->add_option("--svg", o->svg,
-                                  "Write a picture of the run (SVG): obstacle trails, the robot's path by time, "
-                                  "contacts");
-  sub->add_option("--map-step", o->map_step, "With --svg: also draw the local cost map of step K as a heat map")
+  sub->add_option("--param", o->params,
+                  "Planner parameter key=value (repeatable; overrides the file's)");
+  auto* svg_opt = sub->add_option(
+      "--svg", o->svg,
+      "Write a picture of the run (SVG): obstacle trails, the robot's path by time, "
+      "contacts");
+  sub->add_option("--map-step", o->map_step,
+                  "With --svg: also draw the local cost map of step K as a heat map")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()))
       ->needs(svg_opt);
-  sub->add_option("--convergence-svg", o->convergence_svg,
-                  "Write the GA's min and mean cost per generation, averaged over the cycles (SVG)");
+  sub->add_option(
+      "--convergence-svg", o->convergence_svg,
+      "Write the GA's min and mean cost per generation, averaged over the cycles (SVG)");
   sub->add_option("--html", o->html,
                   "Write a self-contained replay page (HTML): play, pause, step, slider, toggles");
-  sub->add_option("--bag", o->bag, "Write the run as a ROS 1 bag: robot, plan, obstacles, cost map (docs/ros.md)");
-  sub->add_flag("--quiet", o->quiet, "No progress bar (it is drawn only when stderr is a terminal)");
+  sub->add_option("--bag", o->bag,
+                  "Write the run as a ROS 1 bag: robot, plan, obstacles, cost map (docs/ros.md)");
+  sub->add_flag("--quiet", o->quiet,
+                "No progress bar (it is drawn only when stderr is a terminal)");
   addBudgetOptions(*sub, o->budget);
   sub->callback([o, planner_opt, seed_opt, &action] {
     if (o->file.empty())
       throw CLI::ValidationError(
-          "run: no scenario file; usage: gaplan run SCENARIO.json [--svg run.svg] (make one with `gaplan gen > "
+          "run: no scenario file; usage: gaplan run SCENARIO.json [--svg run.svg] (make one with "
+          "`gaplan gen > "
           "s.json`; gaplan run --help lists the options)");
     const bool planner_given = planner_opt->count() > 0, seed_given = seed_opt->count() > 0;
     action = namingInput(o->file, [o, planner_given, seed_given] {
       // Before anything is read or made: no output may be the input or another output.
       std::vector<NamedPath> outputs;
-      for (const auto& [option, path] : {std::pair{"--trace", &o->trace}, std::pair{"--svg", &o->svg},
-                                         std::pair{"--convergence-svg", &o->convergence_svg},
-                                         std::pair{"--html", &o->html}, std::pair{"--bag", &o->bag}})
+      for (const auto& [option, path] :
+           {std::pair{"--trace", &o->trace}, std::pair{"--svg", &o->svg},
+            std::pair{"--convergence-svg", &o->convergence_svg}, std::pair{"--html", &o->html},
+            std::pair{"--bag", &o->bag}})
         if (!path->empty()) outputs.push_back({option, *path});
       refuseClashes({{"scenario", o->file}}, outputs);
       LoadedScenario loaded = loadScenario(o->file);
@@ -85,7 +96,8 @@ void addRun(CLI::App& app, Action& action) {
       for (const auto& p : o->params) s.planner.params.push_back(parseParamArg(p));
       MadePlanner made = makePlanner(s.planner.name, s.planner.params, s);
       if (!made.planner) {
-        if (findPlanner(s.planner.name)) throw InputError(made.error);  // names the file's key or the flag
+        if (findPlanner(s.planner.name))
+          throw InputError(made.error);  // names the file's key or the flag
         throw InputError(planner_given ? fmt::format("--planner {}: {}", o->planner, made.error)
                                        : fmt::format("{}: /planner/name: {}", o->file, made.error));
       }
@@ -95,8 +107,8 @@ void addRun(CLI::App& app, Action& action) {
       if (auto e = checkRunBudget(s, o->budget, recording); !e.empty())
         throw InputError(fmt::format("{}: {}{}", o->file, e, budgetHint(e)));
       if (o->map_step >= s.max_steps)
-        throw InputError(fmt::format("--map-step {}: the scenario has at most {} steps (0 to {})", o->map_step,
-                                     s.max_steps, s.max_steps - 1));
+        throw InputError(fmt::format("--map-step {}: the scenario has at most {} steps (0 to {})",
+                                     o->map_step, s.max_steps, s.max_steps - 1));
 
       // Every output is opened first (a bad path fails before the run) and
       // committed only when all of them have been made.
@@ -129,8 +141,9 @@ void addRun(CLI::App& app, Action& action) {
           const std::string line = traceLine(r) + "\n";
           trace_bytes += static_cast<double>(line.size());
           if (trace_bytes > static_cast<double>(o->budget.bytes))
-            throw InputError(fmt::format("--trace {}: the trace passed the output limit of {} bytes at step {}{}",
-                                         o->trace, o->budget.bytes, r.step, budgetHint("memory")));
+            throw InputError(fmt::format(
+                "--trace {}: the trace passed the output limit of {} bytes at step {}{}", o->trace,
+                o->budget.bytes, r.step, budgetHint("memory")));
           trace->write(line);
         }
         if (record) recorder(r);
@@ -140,22 +153,26 @@ void addRun(CLI::App& app, Action& action) {
       const RunResult r = simulate(s, *made.planner, opts);
       progress.finish();
 
-      const std::string title = fmt::format("{}{}planner {}, seed {}", s.name, s.name.empty() ? "" : ": ",
-                                            s.planner.name, s.planner.seed);
+      const std::string title =
+          fmt::format("{}{}planner {}, seed {}", s.name, s.name.empty() ? "" : ": ", s.planner.name,
+                      s.planner.seed);
       if (svg) {
         if (o->map_step >= 0) {
           if (!made.planner->localMap())
-            throw InputError(fmt::format("--map-step: planner {} builds no cost map", s.planner.name));
+            throw InputError(
+                fmt::format("--map-step: planner {} builds no cost map", s.planner.name));
           if (o->map_step >= r.steps)
-            throw InputError(fmt::format("--map-step {}: the run ended after {} steps (0 to {})", o->map_step,
-                                         r.steps, r.steps - 1));
+            throw InputError(fmt::format("--map-step {}: the run ended after {} steps (0 to {})",
+                                         o->map_step, r.steps, r.steps - 1));
         }
         RunSvgOptions so;
         so.map_step = o->map_step;
         svg->write(runSvg(s, recorder.recording(), r, so));
       }
-      if (conv) conv->write(convergenceSvg(r.convergence, fmt::format("convergence: {}{}planner {}", s.name,
-                                                                      s.name.empty() ? "" : ", ", s.planner.name)));
+      if (conv)
+        conv->write(
+            convergenceSvg(r.convergence, fmt::format("convergence: {}{}planner {}", s.name,
+                                                      s.name.empty() ? "" : ", ", s.planner.name)));
       if (html) html->write(replayHtml(s, recorder.recording(), r, title));
       for (auto* f : {trace.get(), svg.get(), conv.get(), html.get()})
         if (f) f->commit();
@@ -175,13 +192,15 @@ void addRun(CLI::App& app, Action& action) {
           plan = fmt::format("plan {:.3f} ms per search ({} search{}, replayed between)",
                              n > 0 ? total / static_cast<double>(n) : 0.0, n, n == 1 ? "" : "es");
         }
-        fmt::print("{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} contact episodes ({} steps in "
-                   "contact), min clearance {}, {}\n",
-                   escapeControl(s.name.empty() ? o->file : s.name), escapeControl(s.planner.name), s.planner.seed,
-                   r.reached ? "reached the goal" : "did not reach the goal", r.steps, r.path_length,
-                   r.collisions, r.collision_steps,
-                   std::isfinite(clearance) ? fmt::format("{:.3f}", clearance) : "none (no obstacle in range)",
-                   plan);
+        fmt::print(
+            "{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} contact episodes ({} steps in "
+            "contact), min clearance {}, {}\n",
+            escapeControl(s.name.empty() ? o->file : s.name), escapeControl(s.planner.name),
+            s.planner.seed, r.reached ? "reached the goal" : "did not reach the goal", r.steps,
+            r.path_length, r.collisions, r.collision_steps,
+            std::isfinite(clearance) ? fmt::format("{:.3f}", clearance)
+                                     : "none (no obstacle in range)",
+            plan);
       }
       return 0;
     });

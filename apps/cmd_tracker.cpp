@@ -23,10 +23,13 @@ void addTrackerError(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand(
-      "tracker-error", "The Kalman tracker's velocity error on the recorded pedestrians, beside the last-sighting "
-                       "difference (RMS and median, m/s, per scene)");
-  sub->add_option("--data", o->data, "Folder of the pedestrian recordings (default: shared/data found upwards)");
-  sub->add_option("--step", o->step, "Seconds between two sightings")->check(numberRange(1e-3, 100.0));
+      "tracker-error",
+      "The Kalman tracker's velocity error on the recorded pedestrians, beside the last-sighting "
+      "difference (RMS and median, m/s, per scene)");
+  sub->add_option("--data", o->data,
+                  "Folder of the pedestrian recordings (default: shared/data found upwards)");
+  sub->add_option("--step", o->step, "Seconds between two sightings")
+      ->check(numberRange(1e-3, 100.0));
   sub->add_option("--noise", o->noise, "Position noise sigmas to measure at, m a axis")
       ->delimiter(',')
       ->check(numberRange(0.0, 100.0));
@@ -42,16 +45,18 @@ void addTrackerError(CLI::App& app, Action& action) {
       LoadedCrowds crowds = loadCrowds(pedestrianDataDir(o->data));
       if (!crowds.error.empty()) throw InputError(crowds.error);
       fmt::print("sighting every {} s; velocity error |v_est - v_true|, m/s\n\n", o->step);
-      fmt::print("| scene | noise (m) | sightings | tracker RMS | tracker median | last-sighting RMS | "
-                 "last-sighting median |\n|---|---|---|---|---|---|---|\n");
+      fmt::print(
+          "| scene | noise (m) | sightings | tracker RMS | tracker median | last-sighting RMS | "
+          "last-sighting median |\n|---|---|---|---|---|---|---|\n");
       for (const double noise : o->noise) {
         TrackerParams p = crowdTrackerParams(noise);
         if (o->accel_sigma >= 0) p.accel_sigma = o->accel_sigma;
         if (o->measurement_sigma > 0) p.measurement_sigma = o->measurement_sigma;
         for (const auto& rec : crowds.recordings) {
           const TrackerErrorRow r = trackerError(rec, o->step, noise, o->seed, p);
-          fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", r.scene, noise, r.tracker.samples,
-                     r.tracker.rms, r.tracker.median, r.last_sighting.rms, r.last_sighting.median);
+          fmt::print("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", r.scene, noise,
+                     r.tracker.samples, r.tracker.rms, r.tracker.median, r.last_sighting.rms,
+                     r.last_sighting.median);
         }
       }
       return 0;

@@ -24,7 +24,8 @@ std::string findUpwards(fs::path from) {
   from = fs::weakly_canonical(from, ec);
   if (ec) return {};
   for (fs::path p = from;; p = p.parent_path()) {
-    if (isDir(p / "shared" / "data" / "pedestrians")) return (p / "shared" / "data" / "pedestrians").string();
+    if (isDir(p / "shared" / "data" / "pedestrians"))
+      return (p / "shared" / "data" / "pedestrians").string();
     if (p == p.parent_path()) return {};
   }
 }

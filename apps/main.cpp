@@ -23,9 +23,10 @@ void errorLine(std::string_view message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{fmt::format("gaplan {}: plans a robot's path among moving obstacles with the genetic "
-                           "algorithm of Koryakovskiy, Nguyen and Lee, and compares it with baselines.",
-                           gaplan::version())};
+  CLI::App app{
+      fmt::format("gaplan {}: plans a robot's path among moving obstacles with the genetic "
+                  "algorithm of Koryakovskiy, Nguyen and Lee, and compares it with baselines.",
+                  gaplan::version())};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(gaplan::version()));
   // Every subcommand's help shows each option's default (the value before parsing).

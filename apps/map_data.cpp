@@ -17,7 +17,8 @@ RoomsMap loadRoomsMap(const std::string& given) {
   std::string path;
   std::error_code ec;
   if (!given.empty()) {
-    if (!fs::is_directory(given, ec)) throw InputError(fmt::format("--maps {}: not a folder", given));
+    if (!fs::is_directory(given, ec))
+      throw InputError(fmt::format("--maps {}: not a folder", given));
     path = (fs::path(given) / "rooms.yaml").string();
   } else {
     std::vector<fs::path> starts;
@@ -37,8 +38,9 @@ RoomsMap loadRoomsMap(const std::string& given) {
       if (!path.empty()) break;
     }
     if (path.empty())
-      throw InputError("no rooms map: found no data/maps/rooms.yaml above the current folder or the gaplan "
-                       "executable; give --maps DIR");
+      throw InputError(
+          "no rooms map: found no data/maps/rooms.yaml above the current folder or the gaplan "
+          "executable; give --maps DIR");
   }
   LoadedMap m = loadRosMap(path);
   if (!m.grid) throw InputError(m.error);

@@ -18,20 +18,24 @@ Progress::Progress(long long total, bool enabled, std::string label)
 
 Progress::~Progress() { finish(); }
 
-std::string Progress::line(long long done, long long total, double elapsed_s, const std::string& label, int width) {
-  const double share = total > 0 ? std::clamp(static_cast<double>(done) / static_cast<double>(total), 0.0, 1.0) : 1.0;
+std::string Progress::line(long long done, long long total, double elapsed_s,
+                           const std::string& label, int width) {
+  const double share =
+      total > 0 ? std::clamp(static_cast<double>(done) / static_cast<double>(total), 0.0, 1.0)
+                : 1.0;
   const int filled = static_cast<int>(std::lround(share * width));
   std::string eta = "--:--";
   if (done > 0 && done < total) {
-    const auto left = static_cast<long long>(std::lround(elapsed_s / static_cast<double>(done) *
-                                                         static_cast<double>(total - done)));
+    const auto left = static_cast<long long>(
+        std::lround(elapsed_s / static_cast<double>(done) * static_cast<double>(total - done)));
     eta = left >= 3600 ? fmt::format("{}:{:02}:{:02}", left / 3600, left / 60 % 60, left % 60)
                        : fmt::format("{}:{:02}", left / 60, left % 60);
   } else if (done >= total) {
     eta = "0:00";
   }
   return fmt::format("[{}{}] {}/{} {}  ETA {}", std::string(static_cast<std::size_t>(filled), '#'),
-                     std::string(static_cast<std::size_t>(width - filled), '.'), done, total, label, eta);
+                     std::string(static_cast<std::size_t>(width - filled), '.'), done, total, label,
+                     eta);
 }
 
 void Progress::draw(bool force) {

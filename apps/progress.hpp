@@ -25,8 +25,8 @@ class Progress {
 
   bool active() const { return active_; }
   // The text of the bar, e.g. "[#####.....] 5/10 runs  ETA 0:12"; exposed for tests.
-  static std::string line(long long done, long long total, double elapsed_s, const std::string& label,
-                          int width = 30);
+  static std::string line(long long done, long long total, double elapsed_s,
+                          const std::string& label, int width = 30);
 
  private:
   void draw(bool force);

@@ -84,7 +84,8 @@ struct Drive {
       const Vec2 robot{30.0 + k, 50.0};
       for (const auto& o : s.obstacles) {
         const Vec2 p = o.position + o.velocity * (k * s.time_step);
-        if (distance(p, robot) <= s.robot.sensor_range + o.radius) visible[k].push_back({o.id, p, o.velocity, o.radius});
+        if (distance(p, robot) <= s.robot.sensor_range + o.radius)
+          visible[k].push_back({o.id, p, o.velocity, o.radius});
       }
       PlanningProblem pr;
       pr.robot = robot;
@@ -137,12 +138,15 @@ void BM_PlanningCycleQuantiles(benchmark::State& state) {
       clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
       ga.plan(d.problems[k], plan);
       clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
-      if (us.size() < us.capacity()) us.push_back((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3);
+      if (us.size() < us.capacity())
+        us.push_back((t1.tv_sec - t0.tv_sec) * 1e6 + (t1.tv_nsec - t0.tv_nsec) * 1e-3);
       benchmark::DoNotOptimize(plan.path.data());
     }
   }
   std::sort(us.begin(), us.end());
-  auto at = [&](double q) { return us.empty() ? 0.0 : us[static_cast<std::size_t>(q * (us.size() - 1))]; };
+  auto at = [&](double q) {
+    return us.empty() ? 0.0 : us[static_cast<std::size_t>(q * (us.size() - 1))];
+  };
   state.counters["cpu_us_median"] = at(0.5);
   state.counters["cpu_us_p99"] = at(0.99);
 }
@@ -196,7 +200,8 @@ void BM_SafetyFilterTrapped(benchmark::State& state) {
   std::vector<ObservedObstacle> seen;
   for (int h = 0; h < 16; ++h) {
     const double a = 2.0 * 3.141592653589793 * h / 16;
-    seen.push_back({h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
+    seen.push_back(
+        {h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
   }
   const int extra = static_cast<int>(state.range(0));
   for (int k = 0; k < extra; ++k) {

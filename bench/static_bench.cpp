@@ -16,7 +16,9 @@ namespace {
 struct World {
   Scenario s = clutterScenario(3, 31337, 8, 6);
   double res = 0.05, limit = 0.2 + 3.1 * 0.1;
-  void build(StaticField& f) const { f.build(*s.world.statics, s.world.bounds, s.robot.radius, res, limit); }
+  void build(StaticField& f) const {
+    f.build(*s.world.statics, s.world.bounds, s.robot.radius, res, limit);
+  }
 };
 
 void BM_StaticFieldBuild(benchmark::State& state) {
@@ -57,7 +59,8 @@ void BM_StaticFieldReroute(benchmark::State& state) {
     f.follow(robot, seen, 1, 0.1);
     reroutes += f.rerouted() ? 1 : 0;
   }
-  state.counters["rerouted"] = benchmark::Counter(static_cast<double>(reroutes) / state.iterations());
+  state.counters["rerouted"] =
+      benchmark::Counter(static_cast<double>(reroutes) / state.iterations());
 }
 BENCHMARK(BM_StaticFieldReroute)->Unit(benchmark::kMillisecond);
 

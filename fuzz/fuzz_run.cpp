@@ -33,6 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!s.world.bounds.contains(r.next)) std::abort();
   };
   const gaplan::RunResult r = gaplan::simulate(s, *made.planner, opts);
-  if (r.steps < 0 || r.steps > s.max_steps || r.collisions < 0 || !std::isfinite(r.path_length)) std::abort();
+  if (r.steps < 0 || r.steps > s.max_steps || r.collisions < 0 || !std::isfinite(r.path_length))
+    std::abort();
   return 0;
 }

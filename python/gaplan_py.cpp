@@ -22,8 +22,12 @@ namespace py = pybind11;
 namespace gaplan {
 namespace {
 
-py::object jsonLoads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
-std::string jsonDumps(const py::handle& o) { return py::module_::import("json").attr("dumps")(o).cast<std::string>(); }
+py::object jsonLoads(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
+std::string jsonDumps(const py::handle& o) {
+  return py::module_::import("json").attr("dumps")(o).cast<std::string>();
+}
 
 // A scenario from a file path (str or os.PathLike) or a dict in the file's format.
 Scenario scenarioFrom(const py::object& src) {
@@ -33,9 +37,11 @@ Scenario scenarioFrom(const py::object& src) {
   } else {
     // os.fspath gives str or bytes; str(bytes) would be "b'...'", not the path.
     const py::object fs = py::module_::import("os").attr("fspath")(src);
-    const std::string path = py::isinstance<py::bytes>(fs) ? fs.cast<std::string>() : py::str(fs).cast<std::string>();
+    const std::string path =
+        py::isinstance<py::bytes>(fs) ? fs.cast<std::string>() : py::str(fs).cast<std::string>();
     // The C library would read up to the NUL: another file than the one named.
-    if (path.find('\0') != std::string::npos) throw py::value_error("scenario: the path contains a NUL character");
+    if (path.find('\0') != std::string::npos)
+      throw py::value_error("scenario: the path contains a NUL character");
     l = loadScenario(path);
   }
   if (!l.scenario) throw py::value_error(l.error);
@@ -47,14 +53,17 @@ ParamSet paramsFrom(const py::object& params) {
   if (params.is_none()) return out;
   for (const auto& [k, v] : params.cast<py::dict>()) {
     Param p{py::str(k), {}};
-    if (py::isinstance<py::bool_>(v)) p.value = v.cast<bool>();
+    if (py::isinstance<py::bool_>(v))
+      p.value = v.cast<bool>();
     else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) {
       const double d = v.cast<double>();
-      if (!std::isfinite(d)) throw py::value_error("params: " + p.key + " must be finite");  // as in files
+      if (!std::isfinite(d))
+        throw py::value_error("params: " + p.key + " must be finite");  // as in files
       p.value = d;
-    }
-    else if (py::isinstance<py::str>(v)) p.value = v.cast<std::string>();
-    else throw py::type_error("params: " + p.key + " must be a number, a bool or a str");
+    } else if (py::isinstance<py::str>(v))
+      p.value = v.cast<std::string>();
+    else
+      throw py::type_error("params: " + p.key + " must be a number, a bool or a str");
     out.push_back(std::move(p));
   }
   return out;
@@ -69,13 +78,15 @@ std::uint64_t seedFrom(const py::object& seed) {
   return seed.cast<std::uint64_t>();
 }
 
-py::dict run(const py::object& src, const py::object& planner, const py::object& seed, const py::object& params) {
+py::dict run(const py::object& src, const py::object& planner, const py::object& seed,
+             const py::object& params) {
   Scenario s = scenarioFrom(src);
   if (!planner.is_none()) {
     const auto name = planner.cast<std::string>();
     if (name != s.planner.name) {
       s.planner.name = name;
-      s.planner.params.clear();  // as `gaplan run --planner`: the file's parameters are its own planner's
+      s.planner.params
+          .clear();  // as `gaplan run --planner`: the file's parameters are its own planner's
     }
   }
   if (!seed.is_none()) s.planner.seed = seedFrom(seed);
@@ -102,7 +113,9 @@ bool haveNumpy() {
   }
 }
 
-bool isSequence(const py::object& o) { return py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o); }
+bool isSequence(const py::object& o) {
+  return py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o);
+}
 
 double numberAt(const py::handle& v, const std::string& what) {
   if (!py::isinstance<py::int_>(v) && !py::isinstance<py::float_>(v) && !PyNumber_Check(v.ptr()))
@@ -129,7 +142,8 @@ std::vector<Vec2> points(const py::object& o, const char* what) {
   auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
   if (!a) throw py::type_error(std::string(what) + ": must be an array of [x, y] rows");
   if (a.size() == 0) return out;
-  if (a.ndim() != 2 || a.shape(1) != 2) throw py::value_error(std::string(what) + ": must have shape (n, 2)");
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(what) + ": must have shape (n, 2)");
   const auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < r.shape(0); ++i) out.push_back({r(i, 0), r(i, 1)});
   return out;
@@ -147,12 +161,14 @@ std::string inArgumentNames(std::string e) {
   if (e.rfind("obstacles[", 0) == 0) {
     const auto close = e.find(']');
     const std::string index = e.substr(9, close - 8);  // "[3]"
-    for (auto [field, arg] : {std::pair{".position", "positions"}, {".velocity", "velocities"}, {".radius", "radii"}})
+    for (auto [field, arg] :
+         {std::pair{".position", "positions"}, {".velocity", "velocities"}, {".radius", "radii"}})
       if (e.compare(close + 1, std::string_view(field).size(), field) == 0)
         return arg + index + e.substr(close + 1 + std::string_view(field).size());
     return e;
   }
-  for (auto [field, arg] : {std::pair{"goal.position", "goal"}, {"bounds.min", "bounds"}, {"bounds.max", "bounds"}})
+  for (auto [field, arg] :
+       {std::pair{"goal.position", "goal"}, {"bounds.min", "bounds"}, {"bounds.max", "bounds"}})
     if (e.rfind(field, 0) == 0) return arg + e.substr(std::string_view(field).size());
   return e;
 }
@@ -162,7 +178,8 @@ std::string inArgumentNames(std::string e) {
 // so a thread waiting for it never holds the GIL another needs to finish.
 class PyPlanner {
  public:
-  PyPlanner(const std::string& name, const py::object& params, std::uint64_t seed, const py::object& scenario) {
+  PyPlanner(const std::string& name, const py::object& params, std::uint64_t seed,
+            const py::object& scenario) {
     if (!scenario.is_none()) scenario_ = scenarioFrom(scenario);
     scenario_.planner.name = name;
     scenario_.planner.seed = seed;
@@ -186,14 +203,17 @@ class PyPlanner {
   }
 
   py::dict plan(const py::object& robot, const py::object& goal, const py::object& positions,
-                const py::object& velocities, const py::object& radii, double robot_radius, double max_speed,
-                double time_step, double sensor_range, const py::object& bounds, double time, const py::object& ids) {
+                const py::object& velocities, const py::object& radii, double robot_radius,
+                double max_speed, double time_step, double sensor_range, const py::object& bounds,
+                double time, const py::object& ids) {
     // Everything is read into locals with the GIL held; nothing shared is touched.
-    const std::vector<Vec2> pos = points(positions, "positions"), vel = points(velocities, "velocities");
+    const std::vector<Vec2> pos = points(positions, "positions"),
+                            vel = points(velocities, "velocities");
     std::vector<double> rad;
     if (!radii.is_none() && (isSequence(radii) || !haveNumpy())) {
       if (isSequence(radii)) {
-        for (const auto& v : radii) rad.push_back(numberAt(v, "radii[" + std::to_string(rad.size()) + "]"));
+        for (const auto& v : radii)
+          rad.push_back(numberAt(v, "radii[" + std::to_string(rad.size()) + "]"));
       } else {
         rad.push_back(numberAt(radii, "radii"));
       }
@@ -207,11 +227,14 @@ class PyPlanner {
         rad.assign(a.data(), a.data() + a.size());
       }
     }
-    if (vel.size() != pos.size()) throw py::value_error("velocities: must have as many rows as positions");
-    if (rad.size() != pos.size()) throw py::value_error("radii: must have one value per position (or one for all)");
+    if (vel.size() != pos.size())
+      throw py::value_error("velocities: must have as many rows as positions");
+    if (rad.size() != pos.size())
+      throw py::value_error("radii: must have one value per position (or one for all)");
     std::vector<std::int64_t> id;
     if (!ids.is_none()) id = ids.cast<std::vector<std::int64_t>>();
-    if (!id.empty() && id.size() != pos.size()) throw py::value_error("ids: must have one value per position");
+    if (!id.empty() && id.size() != pos.size())
+      throw py::value_error("ids: must have one value per position");
 
     std::vector<ObservedObstacle> obstacles(pos.size());
     for (std::size_t i = 0; i < pos.size(); ++i)
@@ -232,7 +255,8 @@ class PyPlanner {
     pr.goal.knowledge = GoalKnowledge::kPosition;
     pr.goal.position = point(goal, "goal");
     pr.obstacles = obstacles;
-    if (std::string e = validateProblem(pr); !e.empty()) throw py::value_error(inArgumentNames(std::move(e)));
+    if (std::string e = validateProblem(pr); !e.empty())
+      throw py::value_error(inArgumentNames(std::move(e)));
 
     bool ok = false;
     std::vector<Vec2> path_points;
@@ -248,7 +272,8 @@ class PyPlanner {
     }
     py::object path;
     if (haveNumpy()) {
-      py::array_t<double> a({static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
+      py::array_t<double> a(
+          {static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
       auto w = a.mutable_unchecked<2>();
       for (std::size_t i = 0; i < path_points.size(); ++i) {
         w(static_cast<py::ssize_t>(i), 0) = path_points[i].x;
@@ -291,7 +316,8 @@ class PyPlanner {
       py::list rows;  // [y][x], as the array is indexed
       for (int y = 0; y < s.size; ++y) {
         py::list row;
-        for (int x = 0; x < s.size; ++x) row.append(s.cost[static_cast<std::size_t>(y * s.size + x)]);
+        for (int x = 0; x < s.size; ++x)
+          row.append(s.cost[static_cast<std::size_t>(y * s.size + x)]);
         rows.append(row);
       }
       out["cost"] = rows;
@@ -304,7 +330,7 @@ class PyPlanner {
  private:
   Scenario scenario_;  // outlives planner_ (the oracle reads it)
   std::unique_ptr<Planner> planner_;
-  std::mutex mutex_;   // guards planner_'s state and plan_
+  std::mutex mutex_;  // guards planner_'s state and plan_
   Plan plan_;
 };
 
@@ -330,29 +356,43 @@ PYBIND11_MODULE(_gaplan, m) {
     // Without numpy the module still works: plan() and local_map() take and give lists.
   }
   m.attr("__version__") = std::string(version());
-  m.def("run", &run, "scenario"_a, "planner"_a = py::none(), "seed"_a = py::none(), "params"_a = py::none(),
-        "Drives a scenario (file path or dict in the gaplan-scenario/1 format) to the end and returns the\n"
-        "dict `gaplan run --json` prints. planner, seed: default the scenario's (\"ga\" and 1 unless it\n"
+  m.def("run", &run, "scenario"_a, "planner"_a = py::none(), "seed"_a = py::none(),
+        "params"_a = py::none(),
+        "Drives a scenario (file path or dict in the gaplan-scenario/1 format) to the end and "
+        "returns the\n"
+        "dict `gaplan run --json` prints. planner, seed: default the scenario's (\"ga\" and 1 "
+        "unless it\n"
         "says otherwise); params: planner parameters added to the file's.");
-  m.def("load_scenario", [](const py::object& src) { return jsonLoads(scenarioToJson(scenarioFrom(src))); },
-        "scenario"_a, "Reads and checks a scenario (path or dict); returns it as a dict with every default filled in.");
-  m.def("gen", [](int obstacles, std::uint64_t seed, int run) {
-          if (obstacles < 0) throw py::value_error("obstacles: must be >= 0");
-          return jsonLoads(scenarioToJson(table1Scenario(obstacles, seed, run)));
-        },
-        "obstacles"_a = 80, "seed"_a = 1, "run"_a = 0, "The scenario `gaplan gen` prints, as a dict.");
+  m.def(
+      "load_scenario",
+      [](const py::object& src) { return jsonLoads(scenarioToJson(scenarioFrom(src))); },
+      "scenario"_a,
+      "Reads and checks a scenario (path or dict); returns it as a dict with every default filled "
+      "in.");
+  m.def(
+      "gen",
+      [](int obstacles, std::uint64_t seed, int run) {
+        if (obstacles < 0) throw py::value_error("obstacles: must be >= 0");
+        return jsonLoads(scenarioToJson(table1Scenario(obstacles, seed, run)));
+      },
+      "obstacles"_a = 80, "seed"_a = 1, "run"_a = 0,
+      "The scenario `gaplan gen` prints, as a dict.");
   m.def("planners", &plannerNames, "The planner names gaplan knows.");
-  py::class_<PyPlanner>(m, "Planner",
-                        "One planner, planning one cycle at a time from your own loop (no simulator).")
-      .def(py::init<const std::string&, const py::object&, std::uint64_t, const py::object&>(), "name"_a = "ga",
-           "params"_a = py::none(), "seed"_a = 1, "scenario"_a = py::none())
+  py::class_<PyPlanner>(
+      m, "Planner", "One planner, planning one cycle at a time from your own loop (no simulator).")
+      .def(py::init<const std::string&, const py::object&, std::uint64_t, const py::object&>(),
+           "name"_a = "ga", "params"_a = py::none(), "seed"_a = 1, "scenario"_a = py::none())
       .def_property_readonly("name", &PyPlanner::name)
       .def("reset", &PyPlanner::reset, "seed"_a, "Forgets earlier cycles and reseeds.")
-      .def("plan", &PyPlanner::plan, "robot"_a, "goal"_a, "positions"_a = py::none(), "velocities"_a = py::none(),
-           "radii"_a = py::none(), py::kw_only(), "robot_radius"_a = 0.0, "max_speed"_a = 1.0, "time_step"_a = 1.0,
+      .def("plan", &PyPlanner::plan, "robot"_a, "goal"_a, "positions"_a = py::none(),
+           "velocities"_a = py::none(), "radii"_a = py::none(), py::kw_only(),
+           "robot_radius"_a = 0.0, "max_speed"_a = 1.0, "time_step"_a = 1.0,
            "sensor_range"_a = 15.0, "bounds"_a = py::none(), "time"_a = 0.0, "ids"_a = py::none(),
-           "Plans one cycle. positions, velocities: (n, 2); radii: (n,) or one value. Returns a dict with ok,\n"
-           "path ((k, 2) array, path[0] is the robot), next (where to drive this cycle), cost and history\n"
+           "Plans one cycle. positions, velocities: (n, 2); radii: (n,) or one value. Returns a "
+           "dict with ok,\n"
+           "path ((k, 2) array, path[0] is the robot), next (where to drive this cycle), cost and "
+           "history\n"
            "(per-generation (min, mean) for the GA).")
-      .def("local_map", &PyPlanner::localMap, "The last cycle's cost map (dict: cost [y, x], origin, resolution) or None.");
+      .def("local_map", &PyPlanner::localMap,
+           "The last cycle's cost map (dict: cost [y, x], origin, resolution) or None.");
 }

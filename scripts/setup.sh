@@ -10,6 +10,8 @@ pkgs=(cmake ninja-build g++ make nlohmann-json3-dev libcli11-dev libfmt-dev libg
 pkgs+=(python3-pip python3-setuptools python3-wheel python3-venv)
 # Sanitizer builds, libFuzzer (clang 14) and peak-RSS checks (/usr/bin/time): make check-sanitize, fuzz-smoke.
 pkgs+=(clang-14 libclang-rt-14-dev time)
+# The style checks of .ci/run: scripts/check_format.sh (and clang-tidy, .clang-tidy).
+pkgs+=(clang-format-14 clang-tidy-14)
 # ROS 1 (Debian's Noetic-era packages): gaplan_node, `gaplan run --bag` and their tests
 # (docs/ros.md); a one-node Slurm and GNU parallel for the sweep test (docs/cluster.md).
 pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev

@@ -53,7 +53,7 @@ int main() {
   }
   std::printf("gaplan %s: %s after %d cycles at (%.2f, %.2f), last plan cost %.1f\n",
               std::string(gaplan::version()).c_str(),
-              gaplan::distance(robot, goal) <= 0.5 ? "reached the goal" : "stopped", cycle, robot.x, robot.y,
-              plan.cost);
+              gaplan::distance(robot, goal) <= 0.5 ? "reached the goal" : "stopped", cycle, robot.x,
+              robot.y, plan.cost);
   return gaplan::distance(robot, goal) <= 0.5 ? 0 : 1;
 }

@@ -13,14 +13,15 @@ bool BagWriter::available() { return false; }
 
 BagWriter::BagWriter(const std::string&) {
   throw std::runtime_error(
-      "this gaplan was built without ROS bag support (install librosbag-dev with scripts/setup.sh, then "
+      "this gaplan was built without ROS bag support (install librosbag-dev with scripts/setup.sh, "
+      "then "
       "rebuild)");
 }
 
 BagWriter::~BagWriter() = default;
 void BagWriter::writeStaticMap(double, const GridMessage&) {}
-void BagWriter::writeStep(double, Point2, const std::vector<Point2>&, const std::vector<DiscMarker>&, double,
-                          const GridMessage*) {}
+void BagWriter::writeStep(double, Point2, const std::vector<Point2>&,
+                          const std::vector<DiscMarker>&, double, const GridMessage*) {}
 void BagWriter::commit() {}
 const std::string& BagWriter::tempPath() const {
   throw std::logic_error("BagWriter: never constructed without rosbag");

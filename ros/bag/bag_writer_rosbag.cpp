@@ -69,7 +69,9 @@ BagWriter::BagWriter(const std::string& path) : impl_(std::make_unique<Impl>()) 
   // A unique name beside the target, made with O_EXCL (mkstemp), renamed over it on commit.
   std::string tmpl = dir + "." + base + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw std::runtime_error(std::string("cannot create a file beside it: ") + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error(std::string("cannot create a file beside it: ") +
+                             std::strerror(errno));
   // mkstemp makes it 0600; the bag gets the mode a new file would (0666 less the umask).
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -109,7 +111,8 @@ void BagWriter::writeStaticMap(double stamp, const GridMessage& map) {
 }
 
 void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan,
-                          const std::vector<DiscMarker>& obstacles, double marker_lifetime, const GridMessage* costmap) {
+                          const std::vector<DiscMarker>& obstacles, double marker_lifetime,
+                          const GridMessage* costmap) {
   const ros::Time t(stamp);
   rosbag::Bag& bag = impl_->bag;
   bag.write("/gaplan/robot", t, poseAt(robot, t));
@@ -128,7 +131,8 @@ void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>&
     visualization_msgs::Marker m;
     m.header = path.header;
     m.ns = "obstacles";
-    m.id = static_cast<std::int32_t>(o.id);  // a marker id is 32-bit; ids beyond wrap (display only)
+    m.id =
+        static_cast<std::int32_t>(o.id);  // a marker id is 32-bit; ids beyond wrap (display only)
     m.type = visualization_msgs::Marker::CYLINDER;
     m.action = visualization_msgs::Marker::ADD;
     m.pose.position.x = o.position.x;
@@ -155,7 +159,8 @@ void BagWriter::commit() {
   if (std::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
     const int err = errno;
     ::unlink(impl_->tmp.c_str());
-    throw std::runtime_error(std::string("cannot rename the bag into place: ") + std::strerror(err));
+    throw std::runtime_error(std::string("cannot rename the bag into place: ") +
+                             std::strerror(err));
   }
 }
 

@@ -50,12 +50,18 @@ void collect(const XmlRpc::XmlRpcValue& v, const std::string& key, const std::st
       n.value = static_cast<double>(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
       n.is_integer = true;
       break;
-    case XmlRpc::XmlRpcValue::TypeDouble: n.value = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v)); break;
-    case XmlRpc::XmlRpcValue::TypeBoolean: n.value = static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v)); break;
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      n.value = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v));
+      break;
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      n.value = static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v));
+      break;
     case XmlRpc::XmlRpcValue::TypeString:
       n.value = static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v));
       break;
-    default: n.value = std::string("<a list or binary value>"); break;  // refused by the checks as a mistyped value
+    default:
+      n.value = std::string("<a list or binary value>");
+      break;  // refused by the checks as a mistyped value
   }
   out.push_back(std::move(n));
 }
@@ -67,8 +73,8 @@ gr::GridMessage toWire(const nav_msgs::OccupancyGrid& m) {
   g.width = m.info.width;
   g.height = m.info.height;
   g.origin = {m.info.origin.position.x, m.info.origin.position.y};
-  g.orientation = {m.info.origin.orientation.x, m.info.origin.orientation.y, m.info.origin.orientation.z,
-                   m.info.origin.orientation.w};
+  g.orientation = {m.info.origin.orientation.x, m.info.origin.orientation.y,
+                   m.info.origin.orientation.z, m.info.origin.orientation.w};
   g.data = m.data;
   return g;
 }
@@ -91,7 +97,8 @@ class GaplanNode {
  public:
   GaplanNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<gr::NodeCore> core)
       : core_(std::move(core)) {
-    ROS_INFO("gaplan_node: planner %s, one cycle every %g s", core_->plannerName().c_str(), core_->timeStep());
+    ROS_INFO("gaplan_node: planner %s, one cycle every %g s", core_->plannerName().c_str(),
+             core_->timeStep());
     cmd_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     path_ = nh.advertise<nav_msgs::Path>("plan", 1);
     costmap_ = nh.advertise<nav_msgs::OccupancyGrid>("local_costmap", 1);
@@ -106,8 +113,10 @@ class GaplanNode {
   // time_step s of steady time; the planner stops at the cycle budget (Deadline).
   void run() {
     using Clock = std::chrono::steady_clock;
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(core_->timeStep()));
-    const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(core_->cycleBudget()));
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(core_->timeStep()));
+    const auto budget = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(core_->cycleBudget()));
     auto start = Clock::now();
     std::string last_why;
     while (ros::ok()) {
@@ -135,7 +144,8 @@ class GaplanNode {
       const std::lock_guard<std::mutex> lock(frame_mutex_);
       frame_ = m->header.frame_id;
     }
-    core_->setOdometry({m->pose.pose.position.x, m->pose.pose.position.y}, yawOf(m->pose.pose.orientation));
+    core_->setOdometry({m->pose.pose.position.x, m->pose.pose.position.y},
+                       yawOf(m->pose.pose.orientation));
   }
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& m) {
     if (!sameFrame(m->header.frame_id, "goal")) return;
@@ -144,8 +154,11 @@ class GaplanNode {
   }
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& m) {
     if (!sameFrame(m->header.frame_id, "map")) return;
-    if (auto e = core_->setMap(toWire(*m)); !e.empty()) ROS_ERROR("gaplan_node: refused: %s", e.c_str());
-    else ROS_INFO("gaplan_node: static map %u x %u at %g m", m->info.width, m->info.height, m->info.resolution);
+    if (auto e = core_->setMap(toWire(*m)); !e.empty())
+      ROS_ERROR("gaplan_node: refused: %s", e.c_str());
+    else
+      ROS_INFO("gaplan_node: static map %u x %u at %g m", m->info.width, m->info.height,
+               m->info.resolution);
   }
   void onObstacles(const sensor_msgs::PointCloud2::ConstPtr& m) {
     if (!sameFrame(m->header.frame_id, "obstacles")) return;
@@ -156,8 +169,10 @@ class GaplanNode {
   bool sameFrame(const std::string& got, const char* what) {
     const std::string odom = frame();
     if (odom.empty() || got.empty() || got == odom) return true;
-    ROS_ERROR_THROTTLE(5.0, "gaplan_node: refused %s in frame \"%s\": inputs must be in the odometry's frame \"%s\"",
-                       what, got.c_str(), odom.c_str());
+    ROS_ERROR_THROTTLE(
+        5.0,
+        "gaplan_node: refused %s in frame \"%s\": inputs must be in the odometry's frame \"%s\"",
+        what, got.c_str(), odom.c_str());
     return false;
   }
 

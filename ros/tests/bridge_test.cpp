@@ -31,10 +31,11 @@ TEST(RosSettings, DefaultsAreAScenarioFilesDefaults) {
 }
 
 TEST(RosSettings, ReadsScenarioNames) {
-  const ReadSettings r = readSettings({named("time_step", 0.1), named("robot/max_speed", 2.0),
-                                       named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
-                                       named("planner/name", std::string("vo")), named("planner/seed", 7.0, true)},
-                                      "/gaplan_node/");
+  const ReadSettings r =
+      readSettings({named("time_step", 0.1), named("robot/max_speed", 2.0),
+                    named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
+                    named("planner/name", std::string("vo")), named("planner/seed", 7.0, true)},
+                   "/gaplan_node/");
   ASSERT_EQ(r.error, "");
   EXPECT_DOUBLE_EQ(r.settings.step(), 0.2);
   EXPECT_EQ(r.settings.radius, 0.3);
@@ -49,19 +50,24 @@ TEST(RosSettings, BadValuesNameTheParameter) {
             "/gaplan_node/robot/max_speed: must be a number");
   // A typo is an error, never a default.
   EXPECT_EQ(readSettings({named("robot/max_sped", 1.0)}, "/n/").error,
-            "/gaplan_node/robot/max_sped: unknown parameter (known: time_step, robot/max_speed, robot/radius, "
-            "robot/sensor_range, robot/goal_tolerance, cycle_budget, map/occupied_threshold, planner/name, "
+            "/gaplan_node/robot/max_sped: unknown parameter (known: time_step, robot/max_speed, "
+            "robot/radius, "
+            "robot/sensor_range, robot/goal_tolerance, cycle_budget, map/occupied_threshold, "
+            "planner/name, "
             "planner/seed, planner/params/KEY)");
   // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
-  EXPECT_EQ(readSettings({named("time_step", 0.01)}, "/n/").error.rfind("/n/robot/sensor_range: ", 0), 0u);
+  EXPECT_EQ(
+      readSettings({named("time_step", 0.01)}, "/n/").error.rfind("/n/robot/sensor_range: ", 0),
+      0u);
   EXPECT_EQ(readSettings({named("planner/seed", -1.0, true)}, "/n/").error,
             "/gaplan_node/planner/seed: must be an integer in [0, 9223372036854775807]");
   EXPECT_EQ(readSettings({named("planner/seed", 1.5)}, "/n/").error,
             "/gaplan_node/planner/seed: must be an integer in [0, 9223372036854775807]");
-  EXPECT_EQ(readSettings({named("planner/seed", std::string("9223372036854775807"))}, "/n/").settings.seed,
+  EXPECT_EQ(readSettings({named("planner/seed", std::string("9223372036854775807"))}, "/n/")
+                .settings.seed,
             9223372036854775807u);
-  EXPECT_EQ(readSettings({named("planner/name", std::string("nope"))}, "/n/").error.rfind(
-                "/n/planner/name: unknown planner \"nope\"", 0),
+  EXPECT_EQ(readSettings({named("planner/name", std::string("nope"))}, "/n/")
+                .error.rfind("/n/planner/name: unknown planner \"nope\"", 0),
             0u);
   // The planner's own parameters: the registry's table and message, with the server's name.
   EXPECT_EQ(readSettings({named("planner/params/population", 2.0, true)}, "/n/").error,
@@ -75,7 +81,7 @@ GridMessage grid3x2() {
   g.resolution = 0.5;
   g.width = 3;
   g.height = 2;
-  g.origin = {10, 20};  // Point2
+  g.origin = {10, 20};               // Point2
   g.data = {0, 100, -1, 64, 65, 0};  // row 0 (bottom): free, occupied, unknown
   return g;
 }
@@ -107,7 +113,8 @@ TEST(RosStaticMapFromGrid, RefusesBrokenMaps) {
   EXPECT_NE(staticMapFromGrid(g, 65).error.find("rotated"), std::string::npos);
   g = grid3x2();
   g.resolution = 0;
-  EXPECT_EQ(staticMapFromGrid(g, 65).error, "map: info.resolution must be a positive number (got 0)");
+  EXPECT_EQ(staticMapFromGrid(g, 65).error,
+            "map: info.resolution must be a positive number (got 0)");
   g = grid3x2();
   g.width = 100000;
   g.height = 100000;
@@ -147,16 +154,19 @@ TEST(RosCloud, RefusesWhatDoesNotHoldThePoints) {
             "obstacles: the cloud has no field \"radius\" (needs x, y, vx, vy, radius)");
   CloudMessage short_data = c;
   short_data.data.resize(47);
-  EXPECT_EQ(obstaclesFromCloud(short_data).error, "obstacles: data holds 47 bytes; row_step 48 x height 1 needs more");
+  EXPECT_EQ(obstaclesFromCloud(short_data).error,
+            "obstacles: data holds 47 bytes; row_step 48 x height 1 needs more");
   CloudMessage int_x = c;
   int_x.fields[0].datatype = 5;
   EXPECT_EQ(obstaclesFromCloud(int_x).error,
             "obstacles: field \"x\" has datatype 5; must be FLOAT32 (7) or FLOAT64 (8)");
   CloudMessage past_point = c;
   past_point.fields[5].offset = 44;  // 44 + 8 > 48
-  EXPECT_NE(obstaclesFromCloud(past_point).error.find("does not fit a point of 48 bytes"), std::string::npos);
+  EXPECT_NE(obstaclesFromCloud(past_point).error.find("does not fit a point of 48 bytes"),
+            std::string::npos);
   // Values by validateProblem's rules, named by the point.
-  const auto bad = obstaclesFromCloud(cloudFromObstacles({{1, {1, 2}, {0, 0}, 0.3}, {2, {1, 2}, {0, 0}, -1}}, "", 0));
+  const auto bad = obstaclesFromCloud(
+      cloudFromObstacles({{1, {1, 2}, {0, 0}, 0.3}, {2, {1, 2}, {0, 0}, -1}}, "", 0));
   EXPECT_EQ(bad.error, "obstacles: obstacles[1].radius: must be > 0 and <= 1000000000 (got -1)");
   CloudMessage big = c;
   big.is_bigendian = true;
@@ -239,7 +249,8 @@ TEST(RosNodeCore, OneCycleFromMessages) {
   std::string error;
   EXPECT_EQ(NodeCore::create({named("robot/radius", -1.0)}, "/n/", error), nullptr);
   EXPECT_EQ(error, "/gaplan_node/robot/radius: must be in [0, 1000000000] (got -1)");
-  auto core = NodeCore::create({named("time_step", 0.5), named("robot/goal_tolerance", 0.2)}, "/n/", error);
+  auto core =
+      NodeCore::create({named("time_step", 0.5), named("robot/goal_tolerance", 0.2)}, "/n/", error);
   ASSERT_NE(core, nullptr) << error;
   EXPECT_EQ(core->cycleBudget(), 0.25);  // half the cycle by default
   const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
@@ -269,7 +280,8 @@ TEST(RosNodeCore, OneCycleFromMessages) {
 // three hand-made steps. Skipped when run alone (no directory) or built without rosbag.
 TEST(RosRunBag, StaticMapOnceStepsEach) {
   const char* dir = std::getenv("GAPLAN_BAG_DIR");
-  if (!dir || !BagWriter::available()) GTEST_SKIP() << "GAPLAN_BAG_DIR unset or no rosbag: run by ros_bag";
+  if (!dir || !BagWriter::available())
+    GTEST_SKIP() << "GAPLAN_BAG_DIR unset or no rosbag: run by ros_bag";
   Scenario s;
   s.time_step = 0.5;
   auto map = staticMapFromGrid(grid3x2(), 65);

@@ -43,9 +43,11 @@ Need astarNeed(const CostMapParams& map, const ProblemShape& s) {
   const double bytes = n * 12.0 + n * (8 + 4 + 4 + 4 + 9 * 16 + 8 + 16);
   Need need;
   // The plan: at most every cell, a diagonal each, at one point a step.
-  need.path_points = std::min(static_cast<double>(kMaxAstarPlanPoints), n * kSqrt2 * m.resolution / s.step() + 2);
+  need.path_points =
+      std::min(static_cast<double>(kMaxAstarPlanPoints), n * kSqrt2 * m.resolution / s.step() + 2);
   need.bytes = bytes + need.path_points * sizeof(Vec2);
-  need.what = fmt::format("a map of {} x {} cells and its search ({})", m.size, m.size, bytesText(bytes));
+  need.what =
+      fmt::format("a map of {} x {} cells and its search ({})", m.size, m.size, bytesText(bytes));
   return need;
 }
 
@@ -90,9 +92,10 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   cells_.clear();
   expanded_ = 0;
   const double res = mapShape(params_, pr.step(), pr.sensor_range).resolution;
-  const bool statics = updateStaticField(field_, pr, 0.5 * res,
-                                         pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res,
-                                         params_.reroute_patience);
+  const bool statics = updateStaticField(
+      field_, pr, 0.5 * res,
+      pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res,
+      params_.reroute_patience);
   map_.build(pr, params_, statics ? &field_ : nullptr);
   ensureBuffers();
   if (pr.goal.knowledge == GoalKnowledge::kNone) return false;
@@ -121,7 +124,8 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   // the order of paths and makes the last edge non-negative (the bearing penalty
   // can be negative at the corners), as Dijkstra and A* need.
   float min_end = goal_cell ? map_.endCost(*goal_cell) : std::numeric_limits<float>::infinity();
-  for (int k = 0, n = map_.borderCount(); k < n; ++k) min_end = std::min(min_end, map_.endCost(map_.borderCell(k)));
+  for (int k = 0, n = map_.borderCount(); k < n; ++k)
+    min_end = std::min(min_end, map_.endCost(map_.borderCell(k)));
   const double shift = min_end;
   auto h = [&](Cell c) { return use_h ? std::max(0.0, heuristic(c) - shift) : 0.0; };
 
@@ -175,8 +179,10 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   polyline_.push_back(pr.robot);
   for (std::size_t k = 1; k < cells_.size(); ++k) polyline_.push_back(map_.toWorld(cells_[k]));
   if (goal_cell && cells_.back() == *goal_cell) {
-    if (cells_.size() > 1) polyline_.back() = map_.goal();
-    else polyline_.push_back(map_.goal());
+    if (cells_.size() > 1)
+      polyline_.back() = map_.goal();
+    else
+      polyline_.push_back(map_.goal());
   }
   out.path.clear();
   resampleAtSteps(polyline_, pr.step(), out.path, kMaxAstarPlanPoints);

@@ -41,11 +41,15 @@ const ParamTable<DwaParams>& dwaParamTable() { return kTable; }
 
 std::string DwaParams::validate() const { return validateParams(kTable, *this); }
 
-std::string applyDwaParams(const ParamSet& set, DwaParams& p) { return applyParams(kTable, set, p, "dwa"); }
+std::string applyDwaParams(const ParamSet& set, DwaParams& p) {
+  return applyParams(kTable, set, p, "dwa");
+}
 
 Need dwaNeed(const DwaParams& p, const ProblemShape& s) {
   Need need;
-  need.path_points = 1.0 + std::min<double>(kMaxDwaPathPoints, std::max(1.0, std::ceil(p.horizon / s.time_step - 1e-9)));
+  need.path_points =
+      1.0 +
+      std::min<double>(kMaxDwaPathPoints, std::max(1.0, std::ceil(p.horizon / s.time_step - 1e-9)));
   need.bytes = (need.path_points + 65) * sizeof(Vec2);  // and a unicycle's rollout
   need.what = "its rollout";
   return need;
@@ -61,7 +65,8 @@ void DwaPlanner::reset(std::uint64_t) {
 bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
-  const bool statics = updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const bool statics =
+      updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
   const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) {
     last_velocity_ = Vec2{};
@@ -78,7 +83,8 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
   const double dt = pr.time_step, H = params_.horizon, vmax = pr.max_speed;
   const double goal_angle = std::atan2(dir.y, dir.x);
   // The window: velocities reachable from the last one within one cycle.
-  const double dv = params_.max_accel > 0 ? params_.max_accel * dt : std::numeric_limits<double>::infinity();
+  const double dv =
+      params_.max_accel > 0 ? params_.max_accel * dt : std::numeric_limits<double>::infinity();
   const Bounds& b = pr.bounds;
   const double r = pr.robot_radius;
   const double arrive = dist / dt;  // the speed that stops on the goal this cycle
@@ -107,13 +113,17 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
     if (statics) {
       // Static geometry as the simulator sees it: the rollout's gap, and when it touches, when.
       const double reach = r + params_.margin;
-      const double gap = pr.statics->segmentDistance(pr.robot, pr.robot + v * H, reach + params_.clearance_cap) - reach;
+      const double gap =
+          pr.statics->segmentDistance(pr.robot, pr.robot + v * H, reach + params_.clearance_cap) -
+          reach;
       clearance = std::min(clearance, gap);
-      if (gap <= 0) first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, reach, H));
+      if (gap <= 0)
+        first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, reach, H));
     }
     const double heading = speed > 0 ? 0.5 * (1.0 + dot(v / speed, dir)) : 0.0;
     const double s = params_.heading_weight * heading +
-                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) / params_.clearance_cap +
+                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) /
+                         params_.clearance_cap +
                      params_.speed_weight * std::min(speed, arrive) / vmax;
     if (first > H) {
       if (s > ok.score) ok = {v, s};
@@ -138,8 +148,9 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
 
   // The rollout, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
   const double speed = norm(v);
-  const int steps = std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
-                               kMaxDwaPathPoints);
+  const int steps =
+      std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
+                 kMaxDwaPathPoints);
   for (int k = 1; k <= steps; ++k) {
     const Vec2 p = pr.robot + v * (k * dt);
     out.path.push_back(b.clamp(p));
@@ -149,8 +160,8 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
   return true;
 }
 
-bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, const Deadline& deadline,
-                              Plan& out) {
+bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
+                              const Deadline& deadline, Plan& out) {
   const double dt = pr.time_step, H = std::max(params_.horizon, dt), vmax = pr.max_speed;
   const RobotLimits& l = pr.limits;
   const VelocityCommand& was = pr.velocity;
@@ -184,13 +195,15 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
     c.v = v;
     c.w = w;
     for (int k = 0; k <= chords; ++k)
-      rollout_[static_cast<std::size_t>(k)] = poseAfter(RobotModel::kUnicycle, start, c, k * ds).position;
+      rollout_[static_cast<std::size_t>(k)] =
+          poseAfter(RobotModel::kUnicycle, start, c, k * ds).position;
     if (v > 0 && !inner.contains(poseAfter(RobotModel::kUnicycle, start, c, dt).position)) return;
     const double inflate = chordError(c, ds);
     double clearance = std::numeric_limits<double>::infinity();
     double first = std::numeric_limits<double>::infinity();
     for (int k = 0; k < chords && first > k * ds; ++k) {
-      const Vec2 a = rollout_[static_cast<std::size_t>(k)], b = rollout_[static_cast<std::size_t>(k) + 1];
+      const Vec2 a = rollout_[static_cast<std::size_t>(k)],
+                 b = rollout_[static_cast<std::size_t>(k) + 1];
       const double ta = k * ds, tb = ta + ds;
       for (const auto& o : pr.obstacles) {
         const double reach = r + o.radius + params_.margin + inflate;
@@ -207,7 +220,8 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
     }
     const double heading = 0.5 * (1.0 + std::cos(wrapAngle(pr.heading + w * dt - goal_angle)));
     const double s = params_.heading_weight * heading +
-                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) / params_.clearance_cap +
+                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) /
+                         params_.clearance_cap +
                      params_.speed_weight * std::min(v, arrive) / vmax;
     if (first > H) {
       if (s > ok.score) ok = {c, s};
@@ -217,18 +231,22 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, 
     }
   };
   const int nv = params_.speeds, nw = params_.headings;
-  for (int i = nv; i >= 0 && (i == nv || !deadline.passed()); --i) {  // the fastest ring first; it always runs
+  for (int i = nv; i >= 0 && (i == nv || !deadline.passed());
+       --i) {  // the fastest ring first; it always runs
     const double v = std::min(v_lo + (v_hi - v_lo) * i / nv, std::max(v_lo, arrive));
-    for (int j = 0; j < nw; ++j) score(v, nw > 1 ? w_lo + (w_hi - w_lo) * j / (nw - 1) : 0.5 * (w_lo + w_hi));
+    for (int j = 0; j < nw; ++j)
+      score(v, nw > 1 ? w_lo + (w_hi - w_lo) * j / (nw - 1) : 0.5 * (w_lo + w_hi));
   }
   const bool found = ok.score > -std::numeric_limits<double>::infinity();
   const VelocityCommand c = found ? ok.c : any.c;
   out.command = c;
   // The arc, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
-  const int steps = std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
-                               kMaxDwaPathPoints);
+  const int steps =
+      std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
+                 kMaxDwaPathPoints);
   for (int k = 1; k <= steps; ++k) {
-    out.path.push_back(pr.bounds.clamp(poseAfter(RobotModel::kUnicycle, start, c, k * dt).position));
+    out.path.push_back(
+        pr.bounds.clamp(poseAfter(RobotModel::kUnicycle, start, c, k * dt).position));
     if (c.v == 0.0 || k * dt * c.v >= dist) break;
   }
   out.cost = -(found ? ok.score : any.score);

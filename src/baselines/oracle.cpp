@@ -59,13 +59,15 @@ GridShape gridShape(Vec2 size, double reach, std::size_t obstacles) {
 }
 
 // How far an obstacle that can touch a move starts from the robot.
-double moveReach(double step, double robot_radius, double rmax, double margin, double vmax, double dt) {
+double moveReach(double step, double robot_radius, double rmax, double margin, double vmax,
+                 double dt) {
   return step + robot_radius + rmax + margin + vmax * dt;
 }
 
 // Closed-set slots at most: the table doubles when half full, from 2^16.
 double tableSlots(int max_nodes) {
-  return static_cast<double>(std::max<std::uint64_t>(1 << 16, std::bit_ceil(2 * (static_cast<std::uint64_t>(max_nodes) + 1))));
+  return static_cast<double>(std::max<std::uint64_t>(
+      1 << 16, std::bit_ceil(2 * (static_cast<std::uint64_t>(max_nodes) + 1))));
 }
 
 }  // namespace
@@ -92,14 +94,17 @@ const ParamTable<OracleParams>& oracleParamTable() { return kTable; }
 
 std::string OracleParams::validate() const { return validateParams(kTable, *this); }
 
-std::string applyOracleParams(const ParamSet& set, OracleParams& p) { return applyParams(kTable, set, p, "oracle"); }
+std::string applyOracleParams(const ParamSet& set, OracleParams& p) {
+  return applyParams(kTable, set, p, "oracle");
+}
 
 Need oracleNeed(const OracleParams& p, const ProblemShape& s) {
   // Cycles searched at most: from cycle 0 to the horizon or the run's end.
   const double layers = (p.horizon > 0 ? std::min(s.max_steps, p.horizon) : s.max_steps) + 1.0;
   const double n = static_cast<double>(s.obstacles);
-  const GridShape g = gridShape(s.bounds.size(), moveReach(s.step(), s.robot_radius, s.max_obstacle_radius, p.margin,
-                                                           s.max_obstacle_speed, s.time_step),
+  const GridShape g = gridShape(s.bounds.size(),
+                                moveReach(s.step(), s.robot_radius, s.max_obstacle_radius, p.margin,
+                                          s.max_obstacle_speed, s.time_step),
                                 s.obstacles);
   const double plane = static_cast<double>(g.gx) * g.gy;
   // Per cycle and obstacle: a position, a flag and a grid entry; per cycle and cell two
@@ -111,9 +116,10 @@ Need oracleNeed(const OracleParams& p, const ProblemShape& s) {
   need.bytes = layer_bytes + search_bytes;
   need.path_points = layers;
   need.what = layer_bytes >= search_bytes
-                  ? fmt::format("{} cycles x {} obstacles and a grid of {} x {} cells per cycle "
-                                "({}; set its horizon to search fewer cycles)",
-                                layers, s.obstacles, g.gx, g.gy, bytesText(layer_bytes))
+                  ? fmt::format(
+                        "{} cycles x {} obstacles and a grid of {} x {} cells per cycle "
+                        "({}; set its horizon to search fewer cycles)",
+                        layers, s.obstacles, g.gx, g.gy, bytesText(layer_bytes))
                   : fmt::format("max_nodes {} ({})", p.max_nodes, bytesText(search_bytes));
   return need;
 }
@@ -145,7 +151,8 @@ int OraclePlanner::lowerBound(Vec2 p, double step) const {
   // to 2.7 % and a cell at either end, so it is shrunk by those to stay a lower bound.
   if (field_.hasGoal()) {
     const double way = field_.toGoal(p);
-    if (std::isfinite(way)) left = std::max(left, way / 1.03 - 2.0 * field_.resolution() - know_.goal_tolerance);
+    if (std::isfinite(way))
+      left = std::max(left, way / 1.03 - 2.0 * field_.resolution() - know_.goal_tolerance);
   }
   return left <= 0 ? 0 : static_cast<int>(std::ceil(left / step - 1e-9));
 }
@@ -176,8 +183,8 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
   // A move can only touch an obstacle that starts its cycle within this of the
   // robot, so a grid of this pitch needs the robot's cell and its 8 neighbours.
   const Bounds& b = know_.world.bounds;
-  const GridShape g =
-      gridShape(b.size(), moveReach(step, robot_radius, rmax_, params_.margin, vmax_obstacles_, dt_), n);
+  const GridShape g = gridShape(
+      b.size(), moveReach(step, robot_radius, rmax_, params_.margin, vmax_obstacles_, dt_), n);
   grid_cell_ = g.cell;
   grid_origin_ = b.min;
   gx_ = g.gx;
@@ -186,8 +193,10 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
   grid_start_.assign(plane * layers_ + 1, 0);
   grid_items_.resize(cells);
   auto cellOf = [&](Vec2 p) {
-    const int cx = std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
-    const int cy = std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+    const int cx =
+        std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+    const int cy =
+        std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
     return static_cast<std::size_t>(cy) * gx_ + cx;
   };
   for (int l = 0; l < layers_; ++l)
@@ -198,7 +207,8 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
   for (int l = 0; l < layers_; ++l)
     for (std::size_t i = 0; i < n; ++i)
       if (!know_.obstacles[i].tracked())
-        grid_items_[grid_cursor_[plane * l + cellOf(pos_[l * n + i])]++] = static_cast<std::uint32_t>(i);
+        grid_items_[grid_cursor_[plane * l + cellOf(pos_[l * n + i])]++] =
+            static_cast<std::uint32_t>(i);
 }
 
 int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius) {
@@ -206,14 +216,16 @@ int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_r
   const double t = k * dt_;
   // The simulator's own test (world/contact.hpp), piece by piece between breakpoints.
   auto piecewise = [&](const Obstacle& o) {
-    return stepContact(o, know_.world, p, q, t, dt_, robot_radius + o.radius + params_.margin, false, breaks_,
-                       false)
+    return stepContact(o, know_.world, p, q, t, dt_, robot_radius + o.radius + params_.margin,
+                       false, breaks_, false)
         .any;
   };
   int contacts = 0;
   const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
-  const int cx = std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+  const int cx =
+      std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+  const int cy =
+      std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
   const Vec2* now = pos_.data() + static_cast<std::size_t>(layer) * n;
   const Vec2* next = now + n;
   const std::uint8_t* exact = exact_.data() + static_cast<std::size_t>(layer) * n;
@@ -225,7 +237,8 @@ int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_r
         const Obstacle& o = know_.obstacles[i];
         if (exact[i]) {
           contacts += piecewise(o) ? 1 : 0;
-        } else if (sweepContact(now[i] - p, next[i] - q, robot_radius + o.radius + params_.margin)) {
+        } else if (sweepContact(now[i] - p, next[i] - q,
+                                robot_radius + o.radius + params_.margin)) {
           ++contacts;
         }
       }
@@ -266,10 +279,11 @@ bool OraclePlanner::visit(std::uint64_t key, int contacts) {
   }
 }
 
-void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b, const Deadline& deadline,
-                           std::size_t node_limit) {
+void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b,
+                           const Deadline& deadline, std::size_t node_limit) {
   ++searches_;
-  const int k_end = params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
+  const int k_end =
+      params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
   const int k1 = std::max(k0, k_end);
   prepareLayers(k0, k1, step, robot_radius);
 
@@ -280,7 +294,9 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   auto keyOf = [&](Vec2 p, int k) {
     const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - b.min.x) / pitch)));
     const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - b.min.y) / pitch)));
-    return ((static_cast<std::uint64_t>(k - k0) * ny + std::min(iy, ny - 1)) * nx + std::min(ix, nx - 1)) + 1;
+    return ((static_cast<std::uint64_t>(k - k0) * ny + std::min(iy, ny - 1)) * nx +
+            std::min(ix, nx - 1)) +
+           1;
   };
   auto inside = [&](Vec2 p) {
     return p.x >= b.min.x + robot_radius && p.x <= b.max.x - robot_radius &&
@@ -368,13 +384,15 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
   const double step = pr.step();
   const int k = static_cast<int>(std::lround(pr.time / dt_));
   const long idx = static_cast<long>(k) - path_start_;
-  const bool on_plan = path_start_ >= 0 && idx >= 0 && idx + 1 < static_cast<long>(path_.size()) &&
-                       distance(pr.robot, path_[static_cast<std::size_t>(idx)]) <= 1e-6 * step + 1e-12;
+  const bool on_plan =
+      path_start_ >= 0 && idx >= 0 && idx + 1 < static_cast<long>(path_.size()) &&
+      distance(pr.robot, path_[static_cast<std::size_t>(idx)]) <= 1e-6 * step + 1e-12;
   std::size_t from = static_cast<std::size_t>(idx);
   if (!on_plan) {
     // max_nodes bounds the whole run: repeated searches (a robot that cannot follow
     // any plan, such as one inside a huge disc) must not cost max_nodes each.
-    const std::size_t limit = static_cast<std::size_t>(params_.max_nodes) - std::min<std::size_t>(run_nodes_, params_.max_nodes);
+    const std::size_t limit = static_cast<std::size_t>(params_.max_nodes) -
+                              std::min<std::size_t>(run_nodes_, params_.max_nodes);
     if (limit < static_cast<std::size_t>(params_.directions) + 3) {
       path_.assign(1, pr.robot);  // spent: stay
       path_start_ = k;

@@ -34,7 +34,9 @@ const ParamTable<VoParams>& voParamTable() { return kTable; }
 
 std::string VoParams::validate() const { return validateParams(kTable, *this); }
 
-std::string applyVoParams(const ParamSet& set, VoParams& p) { return applyParams(kTable, set, p, "vo"); }
+std::string applyVoParams(const ParamSet& set, VoParams& p) {
+  return applyParams(kTable, set, p, "vo");
+}
 
 VoPlanner::VoPlanner(VoParams params) : params_(params) {}
 
@@ -49,7 +51,8 @@ double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
   // horizon a wall is no contact at all (the moving obstacles' horizon decides).
   if (pr.hasStatics()) {
     const double h = params_.static_horizon * pr.time_step;
-    first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, pr.robot_radius + params_.margin, h));
+    first = std::min(
+        first, staticTimeToContact(*pr.statics, pr.robot, v, pr.robot_radius + params_.margin, h));
   }
   return first;
 }
@@ -58,7 +61,8 @@ bool VoPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& 
   out.clear();
   out.path.push_back(pr.robot);
   chosen_ = preferred_ = Vec2{};
-  const bool statics = updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const bool statics =
+      updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
   const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) return false;  // nothing to head for
   const Vec2 dir = heading->dir;

@@ -15,8 +15,11 @@ MapShape mapShape(const CostMapParams& params, double step, double sensor_range)
   MapShape m;
   m.resolution = params.resolution > 0 ? params.resolution : step;
   // In double first: a resolution far below the sensor range must not overflow int.
-  m.size = params.size > 0 ? params.size : 2 * clampToInt(std::ceil(sensor_range / m.resolution - 1e-9), 2, 500) + 1;
-  m.layers = params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : m.size / 2 + 2);
+  m.size = params.size > 0
+               ? params.size
+               : 2 * clampToInt(std::ceil(sensor_range / m.resolution - 1e-9), 2, 500) + 1;
+  m.layers =
+      params.fitness == Fitness::kPaper ? 1 : (params.layers > 0 ? params.layers : m.size / 2 + 2);
   return m;
 }
 
@@ -25,7 +28,8 @@ Cell LocalMap::toCell(Vec2 p) const {
   return {cellRound(q.x), cellRound(q.y)};
 }
 
-void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, const StaticField* field) {
+void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
+                     const StaticField* field) {
   p_ = params;
   const double step = pr.step();
   const MapShape shape = mapShape(params, step, pr.sensor_range);
@@ -65,7 +69,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
   } else {
     // Bearing or nothing known: the stand-in target may lie past a wall (a goal in a
     // corner), so the destinations are the border of the part inside the world.
-    lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_), std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
+    lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_),
+           std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
     hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
            std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
   }
@@ -108,8 +113,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
     for (int y = 0; y < size_; ++y)
       for (int x = 0; x < size_; ++x) {
         const Vec2 d = Vec2{double(x - half_), double(y - half_)};
-        end_[static_cast<std::size_t>(y) * size_ + x] =
-            static_cast<float>(params.border_weight * (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
+        end_[static_cast<std::size_t>(y) * size_ + x] = static_cast<float>(
+            params.border_weight * (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
       }
   }
   if (knows_goal) {
@@ -131,7 +136,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
   end_full_ = !knows_goal;
 
-  if (field && field->built()) applyStatic(*field, knows_goal && field->hasGoal());
+  if (field && field->built())
+    applyStatic(*field, knows_goal && field->hasGoal());
   else {
     static_.clear();
     nav_.clear();
@@ -162,7 +168,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params, con
     for (const auto& o : pr.obstacles) {
       // The fixed rate is the floor; an uncertain estimate grows by its sigmas.
       const double sigma =
-          std::min(params.uncertainty_cap, params.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
+          std::min(params.uncertainty_cap,
+                   params.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius, std::max(fixed, sigma));
     }
   }
@@ -226,7 +233,8 @@ bool LocalMap::descentPath(std::vector<Cell>& out) const {
         const Cell q{c.x + dx, c.y + dy};
         if ((dx == 0 && dy == 0) || !inside(q) || staticLethal(q)) continue;
         // A diagonal between two lethal cells would cut a corner.
-        if (dx != 0 && dy != 0 && staticLethal({c.x + dx, c.y}) && staticLethal({c.x, c.y + dy})) continue;
+        if (dx != 0 && dy != 0 && staticLethal({c.x + dx, c.y}) && staticLethal({c.x, c.y + dy}))
+          continue;
         const float v = navAt(q);
         if (v < best_v) {
           best_v = v;
@@ -248,7 +256,8 @@ void LocalMap::fillEndCosts() {
   for (int y = 1; y + 1 < size_; ++y)
     for (int x = 1; x + 1 < size_; ++x) {
       const Cell c{x, y};
-      if (!(goal_cell_ && c == *goal_cell_)) end_[static_cast<std::size_t>(y) * size_ + x] = straightEndCost(c);
+      if (!(goal_cell_ && c == *goal_cell_))
+        end_[static_cast<std::size_t>(y) * size_ + x] = straightEndCost(c);
     }
   end_full_ = true;
 }
@@ -369,7 +378,8 @@ double LocalMap::pathCost(const std::vector<Cell>& path, int delay) const {
   double total = 0.0;
   const Cell start = path.front();
   // Waiting in the start cell costs time, and whatever comes by meanwhile.
-  for (int w = 1; w <= delay; ++w) total += p_.step_cost + cost(layerAt(w / steps_per_cell_), start);
+  for (int w = 1; w <= delay; ++w)
+    total += p_.step_cost + cost(layerAt(w / steps_per_cell_), start);
   double arc = delay / steps_per_cell_;
   const std::size_t n = path.size();
   const int last = layers_ - 1;

@@ -7,8 +7,8 @@
 
 namespace gaplan {
 
-void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution,
-                        double limit) {
+void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot_radius,
+                        double resolution, double limit) {
   map_ = &map;
   bounds_ = bounds;
   radius_ = robot_radius;
@@ -18,7 +18,8 @@ void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot
   const Vec2 size = bounds.size();
   res_ = resolution > 0 ? resolution : 1.0;
   // Coarsen until the raster fits (in double: a tiny resolution must not overflow).
-  while (std::ceil(size.x / res_) * std::ceil(size.y / res_) > static_cast<double>(kMaxCells)) res_ *= 1.25;
+  while (std::ceil(size.x / res_) * std::ceil(size.y / res_) > static_cast<double>(kMaxCells))
+    res_ *= 1.25;
   w_ = std::max(1, clampToInt(std::ceil(size.x / res_), 1, 1 << 22));
   h_ = std::max(1, clampToInt(std::ceil(size.y / res_), 1, 1 << 22));
   const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
@@ -106,15 +107,17 @@ void StaticField::navigate(const std::vector<std::uint8_t>& open) {
   const float r = static_cast<float>(res_);
   const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
   static constexpr int kMoves = 16;
-  const Move moves[kMoves] = {{1, 0, d1},  {-1, 0, d1},  {0, 1, d1},   {0, -1, d1},  {1, 1, d2},   {1, -1, d2},
-                              {-1, 1, d2}, {-1, -1, d2}, {2, 1, d5},   {2, -1, d5},  {-2, 1, d5},  {-2, -1, d5},
-                              {1, 2, d5},  {-1, 2, d5},  {1, -2, d5},  {-1, -2, d5}};
+  const Move moves[kMoves] = {{1, 0, d1}, {-1, 0, d1}, {0, 1, d1},  {0, -1, d1},
+                              {1, 1, d2}, {1, -1, d2}, {-1, 1, d2}, {-1, -1, d2},
+                              {2, 1, d5}, {2, -1, d5}, {-2, 1, d5}, {-2, -1, d5},
+                              {1, 2, d5}, {-1, 2, d5}, {1, -2, d5}, {-1, -2, d5}};
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const Node n = heap_.back();
     heap_.pop_back();
     if (n.d > dist_[n.i]) continue;
-    const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)), y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
+    const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)),
+              y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
     for (const Move& m : moves) {
       const int nx = x + m.dx, ny = y + m.dy;
       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !open[at(nx, ny)]) continue;
@@ -145,7 +148,8 @@ void StaticField::startWatch(double distance) {
   stalled_ = 0;
 }
 
-void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int patience, double progress) {
+void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int patience,
+                         double progress) {
   if (!has_goal_ || patience <= 0) return;
   if (rerouted_ && toGoalStatic(robot) < past_) {
     // Past where the discs were: the static way again (it no longer leads through them).
@@ -169,12 +173,16 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
     const Vec2 lo = (o.position - Vec2{reach, reach} - bounds_.min) / res_;
     const Vec2 hi = (o.position + Vec2{reach, reach} - bounds_.min) / res_;
     if (!(hi.x >= 0 && hi.y >= 0 && lo.x < w_ && lo.y < h_)) continue;  // off the raster (or NaN)
-    const int x0 = clampToInt(std::floor(lo.x), 0, w_ - 1), x1 = clampToInt(std::floor(hi.x), 0, w_ - 1);
-    const int y0 = clampToInt(std::floor(lo.y), 0, h_ - 1), y1 = clampToInt(std::floor(hi.y), 0, h_ - 1);
+    const int x0 = clampToInt(std::floor(lo.x), 0, w_ - 1),
+              x1 = clampToInt(std::floor(hi.x), 0, w_ - 1);
+    const int y0 = clampToInt(std::floor(lo.y), 0, h_ - 1),
+              y1 = clampToInt(std::floor(hi.y), 0, h_ - 1);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
-        if (distance(c, o.position) >= reach || distance(c, robot) <= radius_ + res_ || !free_[at(x, y)]) continue;
+        if (distance(c, o.position) >= reach || distance(c, robot) <= radius_ + res_ ||
+            !free_[at(x, y)])
+          continue;
         open_[at(x, y)] = 0;
         past = std::min(past, static_cast<double>(static_dist_[at(x, y)]));
       }
@@ -194,7 +202,8 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
   startWatch(toGoal(robot));
 }
 
-bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution, double limit, int patience) {
+bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution,
+                       double limit, int patience) {
   if (!pr.statics || pr.statics->empty()) {
     field.clear();
     return false;
@@ -241,8 +250,10 @@ Vec2 StaticField::waypoint(Vec2 p, double lookahead) const {
   return best;
 }
 
-std::optional<GoalHeading> guidedHeading(const PlanningProblem& pr, const StaticField& field, double lookahead) {
-  if (!field.built() || !field.hasGoal() || pr.goal.knowledge != GoalKnowledge::kPosition) return goalHeading(pr);
+std::optional<GoalHeading> guidedHeading(const PlanningProblem& pr, const StaticField& field,
+                                         double lookahead) {
+  if (!field.built() || !field.hasGoal() || pr.goal.knowledge != GoalKnowledge::kPosition)
+    return goalHeading(pr);
   const double way = field.toGoal(pr.robot);
   const Vec2 to_goal = pr.goal.position - pr.robot;
   // In sight of the goal (or off the raster): the goal itself.
@@ -257,12 +268,15 @@ std::optional<GoalHeading> guidedHeading(const PlanningProblem& pr, const Static
 
 double staticTimeToContact(const StaticMap& map, Vec2 p, Vec2 v, double reach, double horizon) {
   if (map.distance(p, reach) < reach) return 0.0;
-  if (map.segmentDistance(p, p + v * horizon, reach) >= reach) return std::numeric_limits<double>::infinity();
+  if (map.segmentDistance(p, p + v * horizon, reach) >= reach)
+    return std::numeric_limits<double>::infinity();
   double lo = 0.0, hi = horizon;  // free at lo, touching by hi
   for (int i = 0; i < 10; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (map.segmentDistance(p, p + v * mid, reach) < reach) hi = mid;
-    else lo = mid;
+    if (map.segmentDistance(p, p + v * mid, reach) < reach)
+      hi = mid;
+    else
+      lo = mid;
   }
   return lo;
 }

@@ -41,9 +41,11 @@ void ExplorationMemory::observe(const PlanningProblem& pr) {
 
   const double r = pr.sensor_range;
   const int x0 = std::max(0, static_cast<int>(std::floor((pr.robot.x - r - origin_.x) / cell_)));
-  const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((pr.robot.x + r - origin_.x) / cell_)));
+  const int x1 =
+      std::min(nx_ - 1, static_cast<int>(std::floor((pr.robot.x + r - origin_.x) / cell_)));
   const int y0 = std::max(0, static_cast<int>(std::floor((pr.robot.y - r - origin_.y) / cell_)));
-  const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((pr.robot.y + r - origin_.y) / cell_)));
+  const int y1 =
+      std::min(ny_ - 1, static_cast<int>(std::floor((pr.robot.y + r - origin_.y) / cell_)));
   const double r2 = r * r;
   for (int iy = y0; iy <= y1; ++iy) {
     for (int ix = x0; ix <= x1; ++ix) {
@@ -52,8 +54,10 @@ void ExplorationMemory::observe(const PlanningProblem& pr) {
     }
   }
   // The robot's own cell counts as seen even when cells are larger than the sensor range.
-  const int rx = std::clamp(static_cast<int>(std::floor((pr.robot.x - origin_.x) / cell_)), 0, nx_ - 1);
-  const int ry = std::clamp(static_cast<int>(std::floor((pr.robot.y - origin_.y) / cell_)), 0, ny_ - 1);
+  const int rx =
+      std::clamp(static_cast<int>(std::floor((pr.robot.x - origin_.x) / cell_)), 0, nx_ - 1);
+  const int ry =
+      std::clamp(static_cast<int>(std::floor((pr.robot.y - origin_.y) / cell_)), 0, ny_ - 1);
   seen_at_[indexOf(rx, ry)] = cycle_;
 }
 

@@ -127,9 +127,12 @@ const ParamTable<GaParams> kTable{
 
 // What one parameter's range cannot say.
 std::string crossChecks(const GaParams& p) {
-  if (p.elite > p.population) return fmt::format("elite: must be <= population ({}) (got {})", p.population, p.elite);
-  if (p.map.size != 0 && p.map.size % 2 == 0) return fmt::format("size: must be 0 or odd (got {})", p.map.size);
-  if (p.map.size != 0 && p.map.size < 5) return fmt::format("size: must be 0 or at least 5 (got {})", p.map.size);
+  if (p.elite > p.population)
+    return fmt::format("elite: must be <= population ({}) (got {})", p.population, p.elite);
+  if (p.map.size != 0 && p.map.size % 2 == 0)
+    return fmt::format("size: must be 0 or odd (got {})", p.map.size);
+  if (p.map.size != 0 && p.map.size < 5)
+    return fmt::format("size: must be 0 or at least 5 (got {})", p.map.size);
   return {};
 }
 
@@ -180,7 +183,8 @@ std::string applyGaParams(const ParamSet& set, GaParams& p, std::string_view pla
   for (const auto& q : set)
     if (q.key == field) return (q.origin.empty() ? q.key : q.origin) + e.substr(field.size());
   for (const auto& q : set)
-    if (q.key == "population" && field == "elite") return fmt::format("{}: {}", q.origin.empty() ? q.key : q.origin, e);
+    if (q.key == "population" && field == "elite")
+      return fmt::format("{}: {}", q.origin.empty() ? q.key : q.origin, e);
   return e;
 }
 

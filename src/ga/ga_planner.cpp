@@ -29,10 +29,12 @@ Need gaNeed(const GaParams& p, const ProblemShape& s) {
   // The plan: waits, then the smoothed path (at most 6 S cells, a diagonal each) at one
   // point a step, cut at kMaxGaPlanPoints.
   Need need;
-  need.path_points = std::min(static_cast<double>(kMaxGaPlanPoints),
-                              p.max_wait + cells * 1.4142135623730951 * m.resolution / s.step() + 2);
+  need.path_points =
+      std::min(static_cast<double>(kMaxGaPlanPoints),
+               p.max_wait + cells * 1.4142135623730951 * m.resolution / s.step() + 2);
   need.bytes = map_bytes + path_bytes + need.path_points * 16.0 * (2 + p.warm_start_paths);
-  need.what = fmt::format("a map of {} x {} cells x {} layers ({})", m.size, m.size, m.layers, bytesText(map_bytes));
+  need.what = fmt::format("a map of {} x {} cells x {} layers ({})", m.size, m.size, m.layers,
+                          bytesText(map_bytes));
   return need;
 }
 
@@ -276,10 +278,12 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
   auto diagonalCut = [&](std::size_t j) {
     const Cell u = b[j], v = b[j + 1];
     if (u.x == v.x || u.y == v.y) return false;
-    const DiagStamp& d = diag_[static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x)];
+    const DiagStamp& d =
+        diag_[static_cast<std::size_t>(std::min(u.y, v.y)) * s + std::min(u.x, v.x)];
     const int kind = (v.x - u.x) == (v.y - u.y) ? 1 : -1;
     // The same diagonal shares both cells (a cell cut); the other one crosses it.
-    return d.id == id && d.kind == -kind && consider(static_cast<std::size_t>(d.index), j) && first_only;
+    return d.id == id && d.kind == -kind && consider(static_cast<std::size_t>(d.index), j) &&
+           first_only;
   };
   // The first and the last j apart, so that the loop between tests nothing else: the
   // first cell may be the shared start or already checked, the last has no move after it.
@@ -297,7 +301,8 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
   return !cuts_.empty();
 }
 
-const std::vector<GaPlanner::Cut>& GaPlanner::cutPoints(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+const std::vector<GaPlanner::Cut>& GaPlanner::cutPoints(const std::vector<Cell>& a,
+                                                        const std::vector<Cell>& b) {
   markPath(a);
   findCuts(a, b, false);
   return cuts_;
@@ -309,8 +314,8 @@ bool GaPlanner::crossover(const std::vector<Cell>& a, const std::vector<Cell>& b
   return crossAtCuts(a, b, c1, c2);
 }
 
-bool GaPlanner::crossAtCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
-                            std::vector<Cell>& c2) {
+bool GaPlanner::crossAtCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
+                            std::vector<Cell>& c1, std::vector<Cell>& c2) {
   // Removing a loop can turn a child back into a parent (its tail revisits the other
   // parent's shared prefix): such a cut is dropped and another one drawn.
   while (!cuts_.empty()) {
@@ -427,7 +432,8 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
       if (mutate(pop_[0].cells, pop_[filled].cells)) admit(mutateDelay(pop_[0].delay));
     }
     for (int r = 0; r < runners_up_count_ && filled < n; ++r) {
-      if (seedFrom(runners_up_[r], pop_[filled].cells)) admit(std::max(0, runners_up_delay_[r] - 1));
+      if (seedFrom(runners_up_[r], pop_[filled].cells))
+        admit(std::max(0, runners_up_delay_[r] - 1));
     }
   }
   const Cell centre = map_.centre(), goal_end = map_.bestEnd();
@@ -449,7 +455,8 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   const Vec2 mid{(centre.x + goal_end.x) * 0.5, (centre.y + goal_end.y) * 0.5};
   const Vec2 chord{double(goal_end.x - centre.x), double(goal_end.y - centre.y)};
   const double chord_len = norm(chord);
-  const Vec2 side = chord_len > 0 ? Vec2{-chord.y / chord_len, chord.x / chord_len} : Vec2{0.0, 1.0};
+  const Vec2 side =
+      chord_len > 0 ? Vec2{-chord.y / chord_len, chord.x / chord_len} : Vec2{0.0, 1.0};
   const double spread = params_.control_spread * (map_.size() / 2);
   const int pairs = (params_.side_seeds + 1) / 2;
   for (int k = 0; k < params_.side_seeds && filled < n; ++k) {
@@ -461,7 +468,8 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   // a path already drawn is drawn again, a few times at most.
   int retries = 0;
   while (filled < n) {
-    const Cell end = rng_.uniform() < params_.goal_bias ? goal_end : map_.borderCell(rng_.belowInt(border));
+    const Cell end =
+        rng_.uniform() < params_.goal_bias ? goal_end : map_.borderCell(rng_.belowInt(border));
     randomPath(end, pop_[filled].cells);
     const int delay = randomDelay();
     if (!admit(delay) && ++retries > 2 * n) {
@@ -506,7 +514,8 @@ void GaPlanner::restart(int keep) {
   const Cell goal_end = map_.bestEnd();
   for (int r = keep; r < n; ++r) {
     const int i = order_[r];
-    const Cell end = rng_.uniform() < 0.5 ? goal_end : map_.borderCell(rng_.belowInt(map_.borderCount()));
+    const Cell end =
+        rng_.uniform() < 0.5 ? goal_end : map_.borderCell(rng_.belowInt(map_.borderCount()));
     randomPath(end, mutant_);
     const int delay = randomDelay();
     // A copy of a path in the population would only crowd out a different one: the old
@@ -724,21 +733,24 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // The caller's plan is sized once for the longest plan of this map (a path of at most
   // maxLength() cells, a diagonal each, after the waits), so later cycles reuse it.
   out.history.reserve(static_cast<std::size_t>(params_.generations) + 1);
-  const double longest = params_.max_wait + maxLength() * 1.5 * map_.resolution() / problem.step() + 4;
-  out.path.reserve(static_cast<std::size_t>(std::min(static_cast<double>(kMaxGaPlanPoints), longest)));
+  const double longest =
+      params_.max_wait + maxLength() * 1.5 * map_.resolution() / problem.step() + 4;
+  out.path.reserve(
+      static_cast<std::size_t>(std::min(static_cast<double>(kMaxGaPlanPoints), longest)));
   out.history.push_back(statsOf(pop_));
   generations_run_ = 0;
   restarts_run_ = 0;
   // Restarts and the wait repair lean on the prediction: unless asked for, only where
   // every obstacle in view is known exactly.
-  const bool trusted = params_.trust_uncertain || std::all_of(problem.obstacles.begin(), problem.obstacles.end(),
-                                                               [](const ObservedObstacle& o) { return o.exact(); });
+  const bool trusted =
+      params_.trust_uncertain || std::all_of(problem.obstacles.begin(), problem.obstacles.end(),
+                                             [](const ObservedObstacle& o) { return o.exact(); });
   // A restart only in open worlds: among static geometry the new curves mostly end in
   // walls, and one that beats the way down the static field can undo the last step
   // (clutter, seed 2026, livelocked in 2 of 120 runs).
   // A restart that keeps the whole population would only add generations.
-  const bool may_restart =
-      params_.restarts > 0 && params_.restart_keep < params_.population && trusted && !problem.hasStatics();
+  const bool may_restart = params_.restarts > 0 && params_.restart_keep < params_.population &&
+                           trusted && !problem.hasStatics();
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -751,8 +763,9 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
     if (params_.stall_generations > 0 && stalled >= params_.stall_generations) {
       // Not when no generation can follow (the cap or the deadline): its new paths
       // would never be evolved.
-      if (may_restart && restarts_run_ < params_.restarts && out.history.back().min > previous_cost_ &&
-          g + 1 < params_.generations && !until.passed()) {
+      if (may_restart && restarts_run_ < params_.restarts &&
+          out.history.back().min > previous_cost_ && g + 1 < params_.generations &&
+          !until.passed()) {
         restart(params_.restart_keep);
         ++restarts_run_;
         stalled = 0;
@@ -766,14 +779,16 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   // last statistics, so the convergence figure averages every cycle at every generation
   // (a deadline's cut stays visible: the history then ends where the GA stopped).
   if (converged)
-    while (static_cast<int>(out.history.size()) < params_.generations + 1) out.history.push_back(out.history.back());
+    while (static_cast<int>(out.history.size()) < params_.generations + 1)
+      out.history.push_back(out.history.back());
   const Individual& b = best();
   buildPolyline(b, problem);
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
-  const bool approached = finalSteps(problem, until, out.path) || skipWaits(problem, trusted, until, out.path);
-  const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas, params_.command_sigmas,
-                            params_.escape_cycles};
+  const bool approached =
+      finalSteps(problem, until, out.path) || skipWaits(problem, trusted, until, out.path);
+  const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas,
+                            params_.command_sigmas, params_.escape_cycles};
   // The filter answers to the caller's deadline, not the GA's own budget (a search
   // budget): past the deadline it leaves out its look-ahead, not its checks.
   if (params_.safety_filter) shieldFirstStep(problem, safety, out.path, deadline);
@@ -806,7 +821,8 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
       for (std::size_t k = 1; k < out.path.size(); ++k) {
         const Vec2 d = out.path[k] - problem.robot;
         if (norm(d) < 0.5 * problem.step()) continue;
-        const double turn = std::remainder(std::atan2(d.y, d.x) - problem.heading, 2.0 * std::numbers::pi);
+        const double turn =
+            std::remainder(std::atan2(d.y, d.x) - problem.heading, 2.0 * std::numbers::pi);
         VelocityCommand spin;
         spin.w = turn / problem.time_step;
         const VelocityCommand c = shieldCommand(problem, safety, spin, deadline);
@@ -826,10 +842,12 @@ ApproachParams GaPlanner::approachParams() const {
   return a;
 }
 
-bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const {
+bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until,
+                           std::vector<Vec2>& path) const {
   // A holonomic robot that can stop at once: a robot that cannot follows its command's
   // own check (shieldCommand), which these moves do not model.
-  if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition || !problem.stepsAnyWay())
+  if (params_.approach_steps == 0 || problem.goal.knowledge != GoalKnowledge::kPosition ||
+      !problem.stepsAnyWay())
     return false;
   // The GA's plan arrives at its first point within the tolerance; the search must do
   // no worse to replace it.
@@ -854,7 +872,8 @@ bool GaPlanner::skipWaits(const PlanningProblem& problem, bool trusted, const De
   // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
   // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
   // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
-  if (params_.skip_waits == 0 || !trusted || !problem.stepsAnyWay() || problem.hasStatics()) return false;
+  if (params_.skip_waits == 0 || !trusted || !problem.stepsAnyWay() || problem.hasStatics())
+    return false;
   return shortenWaits(problem, approachParams(), params_.skip_waits, path, repair_, until);
 }
 
@@ -872,8 +891,8 @@ void GaPlanner::rememberRunnersUp(std::size_t best_index) {
     std::size_t pick = pop_.size();
     for (std::size_t i = 0; i < pop_.size(); ++i) {
       if (i == best_index) continue;
-      const bool after_last = r == 0 || pop_[i].cost > pop_[last].cost ||
-                              (pop_[i].cost == pop_[last].cost && i > last);
+      const bool after_last =
+          r == 0 || pop_[i].cost > pop_[last].cost || (pop_[i].cost == pop_[last].cost && i > last);
       if (!after_last) continue;
       if (pick == pop_.size() || pop_[i].cost < pop_[pick].cost) pick = i;
     }

@@ -27,7 +27,9 @@ namespace {
 
 // ---------------------------------------------------------------- writing
 
-json statJson(const Stat& s) { return {{"best", s.best}, {"worst", s.worst}, {"avg", s.avg}, {"std", s.std}}; }
+json statJson(const Stat& s) {
+  return {{"best", s.best}, {"worst", s.worst}, {"avg", s.avg}, {"std", s.std}};
+}
 
 json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -239,7 +241,8 @@ struct Node {
   Node at(std::size_t i) const { return {j.at(i), ptr + "/" + std::to_string(i)}; }
 
   // An object with exactly these keys, and any of the `optional` ones.
-  void object(std::initializer_list<std::string_view> keys, std::initializer_list<std::string_view> optional = {}) const {
+  void object(std::initializer_list<std::string_view> keys,
+              std::initializer_list<std::string_view> optional = {}) const {
     if (!j.is_object()) fail(ptr, "must be an object, not " + typeName(j));
     for (const auto& [k, v] : j.items()) {
       if (std::find(keys.begin(), keys.end(), k) == keys.end() &&
@@ -271,19 +274,23 @@ struct Node {
       if (v < lo || v > hi) fail(ptr, fmt::format("{} (got {})", range(), v));
       return v;
     }
-    fail(ptr, fmt::format("{}, not {}", range(), j.is_number_float() ? printable(j.dump(), 40) : typeName(j)));
+    fail(ptr, fmt::format("{}, not {}", range(),
+                          j.is_number_float() ? printable(j.dump(), 40) : typeName(j)));
   }
   int int32(int lo, int hi) const { return static_cast<int>(integer(lo, hi)); }
   std::uint64_t uint64() const {
     if (j.is_number_unsigned()) return j.get<std::uint64_t>();
-    if (j.is_number_integer() && j.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(j.get<std::int64_t>());
-    fail(ptr, fmt::format("must be an integer in [0, {}], not {}", std::numeric_limits<std::uint64_t>::max(),
+    if (j.is_number_integer() && j.get<std::int64_t>() >= 0)
+      return static_cast<std::uint64_t>(j.get<std::int64_t>());
+    fail(ptr, fmt::format("must be an integer in [0, {}], not {}",
+                          std::numeric_limits<std::uint64_t>::max(),
                           j.is_number() ? printable(j.dump(), 40) : typeName(j)));
   }
   double number(double lo, double hi) const {
     if (!j.is_number()) fail(ptr, "must be a number, not " + typeName(j));
     const double v = j.get<double>();
-    if (!(v >= lo && v <= hi)) fail(ptr, fmt::format("must be >= {} and <= {} (got {})", lo, hi, v));
+    if (!(v >= lo && v <= hi))
+      fail(ptr, fmt::format("must be >= {} and <= {} (got {})", lo, hi, v));
     return v;
   }
   bool boolean() const {
@@ -296,7 +303,8 @@ struct Node {
   }
 };
 
-constexpr double kBig = 1e300;  // finite doubles only: JSON cannot hold inf, this refuses what overflows later
+constexpr double kBig =
+    1e300;  // finite doubles only: JSON cannot hold inf, this refuses what overflows later
 
 GenerationStats readGeneration(const Node& n) {
   if (!n.j.is_array() || n.j.size() != 2) fail(n.ptr, "must be [min, mean]");
@@ -310,33 +318,39 @@ std::size_t runsInShard(int runs, int k, int m) {
 
 RunRecord readRun(const Node& n, int runs, int expected_run) {
   // Runs of a static world also have the shortest path (both keys or neither).
-  const bool shortest = n.j.is_object() && (n.j.contains("shortest_steps") || n.j.contains("shortest_length"));
+  const bool shortest =
+      n.j.is_object() && (n.j.contains("shortest_steps") || n.j.contains("shortest_length"));
   if (shortest)
-    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
-              "convergence", "plan_ms", "searches", "shortest_length", "shortest_steps"});
+    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length",
+              "min_clearance", "convergence", "plan_ms", "searches", "shortest_length",
+              "shortest_steps"});
   else
-    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length", "min_clearance",
-              "convergence", "plan_ms", "searches"});
+    n.object({"run", "reached", "steps", "collisions", "collision_steps", "path_length",
+              "min_clearance", "convergence", "plan_ms", "searches"});
   RunRecord rr;
   rr.run = n.at("run").int32(0, runs - 1);
   if (rr.run != expected_run)
-    fail(n.ptr + "/run", fmt::format("must be {} (got {}): a shard holds its runs once each, in order", expected_run,
-                                     rr.run));
+    fail(n.ptr + "/run",
+         fmt::format("must be {} (got {}): a shard holds its runs once each, in order",
+                     expected_run, rr.run));
   rr.reached = n.at("reached").boolean();
   rr.steps = n.at("steps").int32(0, ScenarioLimits::kMaxSteps);
   rr.collisions = n.at("collisions").int32(0, std::numeric_limits<int>::max());
   rr.collision_steps = n.at("collision_steps").int32(0, rr.steps);
   rr.path_length = n.at("path_length").number(0.0, kBig);
   const Node mc = n.at("min_clearance");
-  rr.min_clearance = mc.j.is_null() ? std::numeric_limits<double>::infinity() : mc.number(-kBig, kBig);
+  rr.min_clearance =
+      mc.j.is_null() ? std::numeric_limits<double>::infinity() : mc.number(-kBig, kBig);
   const Node conv = n.at("convergence");
   conv.array();
   rr.convergence.reserve(conv.j.size());
-  for (std::size_t g = 0; g < conv.j.size(); ++g) rr.convergence.push_back(readGeneration(conv.at(g)));
+  for (std::size_t g = 0; g < conv.j.size(); ++g)
+    rr.convergence.push_back(readGeneration(conv.at(g)));
   const Node ms = n.at("plan_ms");
   ms.array();
   if (ms.j.size() > static_cast<std::size_t>(rr.steps))
-    fail(ms.ptr, fmt::format("has {} planning cycles, more than the run's {} steps", ms.j.size(), rr.steps));
+    fail(ms.ptr, fmt::format("has {} planning cycles, more than the run's {} steps", ms.j.size(),
+                             rr.steps));
   rr.plan_ms.reserve(ms.j.size());
   for (std::size_t c = 0; c < ms.j.size(); ++c) rr.plan_ms.push_back(ms.at(c).number(0.0, kBig));
   if (shortest) {
@@ -348,7 +362,9 @@ RunRecord readRun(const Node& n, int runs, int expected_run) {
   return rr;
 }
 
-bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
+bool close(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
+}
 
 // The first place where `got` (from the file) differs from `want` (recomputed), or nothing.
 std::optional<std::string> difference(const json& want, const json& got, const std::string& ptr) {
@@ -385,7 +401,8 @@ const json& atPointer(const json& root, const std::string& base, const std::stri
   std::size_t pos = base.size();
   while (pos < ptr.size()) {
     const std::size_t next = ptr.find('/', pos + 1);
-    const std::string seg = ptr.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
+    const std::string seg =
+        ptr.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
     if (j->is_array())
       j = &(*j)[static_cast<std::size_t>(std::stoul(seg))];
     else if (j->is_object() && j->contains(seg))
@@ -399,39 +416,42 @@ const json& atPointer(const json& root, const std::string& base, const std::stri
 
 RowResult readRow(const Node& n, const BenchResult& b) {
   if (n.j.is_object() && n.j.contains("shortest_steps"))  // static suites
-    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions", "path_length", "plan_ms",
-              "convergence", "per_run", "shortest_steps"});
+    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions",
+              "path_length", "plan_ms", "convergence", "per_run", "shortest_steps"});
   else
-    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions", "path_length", "plan_ms",
-              "convergence", "per_run"});
+    n.object({"label", "obstacles", "density", "count", "reached", "steps", "collisions",
+              "path_length", "plan_ms", "convergence", "per_run"});
   RowResult r;
   r.label = n.at("label").string();
   r.obstacles = n.at("obstacles").int32(0, BenchLimits::kMaxObstacles);
   r.density = n.at("density").number(0.0, kBig);
   if (b.suite == "table1") {
     if (r.label != std::to_string(r.obstacles))
-      fail(n.ptr + "/label", fmt::format("must be \"{}\" (table1 rows are named by their obstacles), not \"{}\"",
-                                         r.obstacles, printable(r.label, 60)));
+      fail(n.ptr + "/label",
+           fmt::format("must be \"{}\" (table1 rows are named by their obstacles), not \"{}\"",
+                       r.obstacles, printable(r.label, 60)));
     if (!close(r.density, table1Density(r.obstacles)))
-      fail(n.ptr + "/density",
-           fmt::format("must be {} for {} obstacles (got {})", table1Density(r.obstacles), r.obstacles, r.density));
+      fail(n.ptr + "/density", fmt::format("must be {} for {} obstacles (got {})",
+                                           table1Density(r.obstacles), r.obstacles, r.density));
   }
   const Node pr = n.at("per_run");
   pr.array();
   const std::size_t want = runsInShard(b.runs, b.shard_index, b.shard_count);
   if (pr.j.size() != want)
-    fail(pr.ptr, fmt::format("has {} runs; shard {}/{} of {} runs holds {}", pr.j.size(), b.shard_index,
-                             b.shard_count, b.runs, want));
+    fail(pr.ptr, fmt::format("has {} runs; shard {}/{} of {} runs holds {}", pr.j.size(),
+                             b.shard_index, b.shard_count, b.runs, want));
   r.runs.reserve(want);
   for (std::size_t i = 0; i < want; ++i)
-    r.runs.push_back(readRun(pr.at(i), b.runs, b.shard_index + static_cast<int>(i) * b.shard_count));
+    r.runs.push_back(
+        readRun(pr.at(i), b.runs, b.shard_index + static_cast<int>(i) * b.shard_count));
   // The summaries must be what per_run gives (an edited step count or collision shows here).
-  const json recomputed = json::parse(rowSummaryJson(r).dump());  // non-finite numbers as the writer writes them
+  const json recomputed =
+      json::parse(rowSummaryJson(r).dump());  // non-finite numbers as the writer writes them
   for (const auto& [k, v] : recomputed.items()) {
     if (k == "label" || k == "obstacles" || k == "density") continue;
     if (auto d = difference(v, n.j.at(k), n.ptr + "/" + k))
-      fail(*d, fmt::format("does not match per_run, which gives {}", printable(atPointer(recomputed, n.ptr, *d).dump(),
-                                                                                  80)));
+      fail(*d, fmt::format("does not match per_run, which gives {}",
+                           printable(atPointer(recomputed, n.ptr, *d).dump(), 80)));
   }
   return r;
 }
@@ -440,12 +460,16 @@ void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
   // "sensing" and "robot" are optional: files from before bench --sensing and --robot
   // have none (exact, holonomic: as they ran).
-  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"}, {"sensing", "robot"});
+  n.object({"suite", "runs", "seed", "planners", "shard", "version", "checksum"},
+           {"sensing", "robot"});
   b.suite = n.at("suite").string();
-  if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" && b.suite != "clutter-dynamic" &&
-      b.suite != "rooms")
-    fail("/suite", fmt::format("must be \"table1\", \"crowds\", \"clutter\", \"clutter-dynamic\" or \"rooms\", "
-                               "not \"{}\"", printable(b.suite, 60)));
+  if (b.suite != "table1" && b.suite != "crowds" && b.suite != "clutter" &&
+      b.suite != "clutter-dynamic" && b.suite != "rooms")
+    fail("/suite",
+         fmt::format(
+             "must be \"table1\", \"crowds\", \"clutter\", \"clutter-dynamic\" or \"rooms\", "
+             "not \"{}\"",
+             printable(b.suite, 60)));
   b.runs = n.at("runs").int32(1, BenchLimits::kMaxRuns);
   b.seed = n.at("seed").uint64();
   const Node sh = n.at("shard");
@@ -457,13 +481,18 @@ void readBench(const json& root, BenchResult& b) {
   if (n.j.contains("sensing")) {
     b.sensing = n.at("sensing").string();
     if (b.sensing != "exact" && b.sensing != "noisy")
-      fail("/sensing", fmt::format("must be \"exact\" or \"noisy\", not \"{}\"", printable(b.sensing, 60)));
+      fail("/sensing",
+           fmt::format("must be \"exact\" or \"noisy\", not \"{}\"", printable(b.sensing, 60)));
   }
   if (n.j.contains("robot")) {
     const std::string robot = n.at("robot").string();
-    if (robot == "holonomic") b.robot = RobotModel::kHolonomic;
-    else if (robot == "unicycle") b.robot = RobotModel::kUnicycle;
-    else fail("/robot", fmt::format("must be \"holonomic\" or \"unicycle\", not \"{}\"", printable(robot, 60)));
+    if (robot == "holonomic")
+      b.robot = RobotModel::kHolonomic;
+    else if (robot == "unicycle")
+      b.robot = RobotModel::kUnicycle;
+    else
+      fail("/robot",
+           fmt::format("must be \"holonomic\" or \"unicycle\", not \"{}\"", printable(robot, 60)));
   }
   const Node ps = n.at("planners");
   if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
@@ -486,14 +515,17 @@ void readBench(const json& root, BenchResult& b) {
       const PlannerResult& first = b.planners.front();
       const std::string where = "/planners/" + segment(first.name) + "/rows";
       if (pr.rows.size() != first.rows.size())
-        fail(rows.ptr, fmt::format("has {} rows, but {} has {}", pr.rows.size(), where, first.rows.size()));
+        fail(rows.ptr,
+             fmt::format("has {} rows, but {} has {}", pr.rows.size(), where, first.rows.size()));
       for (std::size_t i = 0; i < pr.rows.size(); ++i) {
         const RowResult &a = pr.rows[i], &f = first.rows[i];
         if (a.label != f.label || a.obstacles != f.obstacles || a.density != f.density)
           fail(rows.ptr + "/" + std::to_string(i),
-               fmt::format("is row \"{}\" ({} obstacles), but {}/{} is \"{}\" ({} obstacles): every planner runs "
+               fmt::format("is row \"{}\" ({} obstacles), but {}/{} is \"{}\" ({} obstacles): "
+                           "every planner runs "
                            "the same rows",
-                           printable(a.label, 60), a.obstacles, where, i, printable(f.label, 60), f.obstacles));
+                           printable(a.label, 60), a.obstacles, where, i, printable(f.label, 60),
+                           f.obstacles));
       }
     }
     b.planners.push_back(std::move(pr));
@@ -501,18 +533,22 @@ void readBench(const json& root, BenchResult& b) {
   // Last, so that a summary that disagrees with per_run is named as such first.
   const std::string sum = n.at(kChecksumKey).string();
   if (sum != checksumOf(root))
-    fail("/checksum", fmt::format("{} does not match the file's contents ({}): a number was changed after "
-                                  "gaplan wrote it; run the shard again",
-                                  printable(sum, 40), checksumOf(root)));
+    fail("/checksum",
+         fmt::format("{} does not match the file's contents ({}): a number was changed after "
+                     "gaplan wrote it; run the shard again",
+                     printable(sum, 40), checksumOf(root)));
 }
 
 LoadedBench parseBench(std::string_view text, std::string_view name, std::size_t& budget) {
   LoadedBench out;
   const std::string file = printable(name, 4096);
-  const auto nlohmannText = [](const std::string& what) { return printable(io_detail::jsonReason(what)); };
+  const auto nlohmannText = [](const std::string& what) {
+    return printable(io_detail::jsonReason(what));
+  };
   try {
     StrictReader rd(budget);
-    if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json, true, false)) {
+    if (!json::sax_parse(text.begin(), text.end(), &rd, nlohmann::detail::input_format_t::json,
+                         true, false)) {
       out.error = fmt::format("{}: /: not valid JSON: {}", file, nlohmannText(rd.syntax_error));
       return out;
     }
@@ -608,64 +644,72 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
   const BenchResult& ref = parts.front();
   if (ref.shard_count < 1 || ref.shard_count > BenchLimits::kMaxRuns)
     return fmt::format("{}: /shard/count: must be in [1, {}]", name(0), BenchLimits::kMaxRuns);
-  std::vector<int> shard_part(static_cast<std::size_t>(ref.shard_count), -1);  // part holding shard k
+  std::vector<int> shard_part(static_cast<std::size_t>(ref.shard_count),
+                              -1);  // part holding shard k
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const BenchResult& b = parts[k];
     const std::string at = name(k) + ": ";
     const std::string of = " (" + name(0) + " has ";
     if (b.suite != ref.suite)
-      return fmt::format("{}/suite: \"{}\" is another sweep{}\"{}\")", at, printable(b.suite, 60), of,
-                         printable(ref.suite, 60));
-    if (b.seed != ref.seed) return fmt::format("{}/seed: {} is another sweep{}{})", at, b.seed, of, ref.seed);
+      return fmt::format("{}/suite: \"{}\" is another sweep{}\"{}\")", at, printable(b.suite, 60),
+                         of, printable(ref.suite, 60));
+    if (b.seed != ref.seed)
+      return fmt::format("{}/seed: {} is another sweep{}{})", at, b.seed, of, ref.seed);
     if (b.sensing != ref.sensing)
-      return fmt::format("{}/sensing: \"{}\" is another sweep{}\"{}\")", at, printable(b.sensing, 60), of,
-                         printable(ref.sensing, 60));
-    if (b.runs != ref.runs) return fmt::format("{}/runs: {} is another sweep{}{})", at, b.runs, of, ref.runs);
+      return fmt::format("{}/sensing: \"{}\" is another sweep{}\"{}\")", at,
+                         printable(b.sensing, 60), of, printable(ref.sensing, 60));
+    if (b.runs != ref.runs)
+      return fmt::format("{}/runs: {} is another sweep{}{})", at, b.runs, of, ref.runs);
     if (b.version != ref.version)
-      return fmt::format("{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
-                         printable(b.version, 60), of, printable(ref.version, 60));
+      return fmt::format(
+          "{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
+          printable(b.version, 60), of, printable(ref.version, 60));
     if (b.robot != ref.robot)
       return fmt::format("{}/robot: \"{}\" is another sweep{}\"{}\")", at,
                          b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic", of,
                          ref.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic");
     if (b.shard_count != ref.shard_count)
-      return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count, name(0),
-                         ref.shard_index, ref.shard_count);
+      return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count,
+                         name(0), ref.shard_index, ref.shard_count);
     if (b.shard_index < 0 || b.shard_index >= b.shard_count)
       return fmt::format("{}/shard/index: must be in [0, {}]", at, b.shard_count - 1);
     int& holder = shard_part[static_cast<std::size_t>(b.shard_index)];
     if (holder >= 0)
-      return fmt::format("{}/shard/index: shard {}/{} is given twice (also {})", at, b.shard_index, b.shard_count,
-                         name(static_cast<std::size_t>(holder)));
+      return fmt::format("{}/shard/index: shard {}/{} is given twice (also {})", at, b.shard_index,
+                         b.shard_count, name(static_cast<std::size_t>(holder)));
     holder = static_cast<int>(k);
     std::string labels, ref_labels;
     for (const auto& p : b.planners) labels += (labels.empty() ? "" : ", ") + p.name;
     for (const auto& p : ref.planners) ref_labels += (ref_labels.empty() ? "" : ", ") + p.name;
     if (labels != ref_labels || b.planners.size() != ref.planners.size())
-      return fmt::format("{}/planners: planners {} are another sweep{}{})", at, printable(labels), of,
-                         printable(ref_labels));
+      return fmt::format("{}/planners: planners {} are another sweep{}{})", at, printable(labels),
+                         of, printable(ref_labels));
     for (std::size_t p = 0; p < b.planners.size(); ++p) {
       const auto& rows = b.planners[p].rows;
       const auto& ref_rows = ref.planners[p].rows;
       const std::string where = at + "/planners/" + segment(b.planners[p].name) + "/rows";
       if (rows.size() != ref_rows.size())
-        return fmt::format("{}: {} rows is another sweep{}{})", where, rows.size(), of, ref_rows.size());
+        return fmt::format("{}: {} rows is another sweep{}{})", where, rows.size(), of,
+                           ref_rows.size());
       for (std::size_t r = 0; r < rows.size(); ++r) {
         const RowResult &a = rows[r], &f = ref_rows[r];
         if (a.label != f.label)
-          return fmt::format("{}/{}/label: \"{}\" is another sweep{}\"{}\")", where, r, printable(a.label, 60), of,
-                             printable(f.label, 60));
+          return fmt::format("{}/{}/label: \"{}\" is another sweep{}\"{}\")", where, r,
+                             printable(a.label, 60), of, printable(f.label, 60));
         if (a.obstacles != f.obstacles)
-          return fmt::format("{}/{}/obstacles: {} is another sweep{}{})", where, r, a.obstacles, of, f.obstacles);
+          return fmt::format("{}/{}/obstacles: {} is another sweep{}{})", where, r, a.obstacles, of,
+                             f.obstacles);
         if (a.density != f.density)
-          return fmt::format("{}/{}/density: {} is another sweep{}{})", where, r, a.density, of, f.density);
+          return fmt::format("{}/{}/density: {} is another sweep{}{})", where, r, a.density, of,
+                             f.density);
       }
     }
   }
   for (std::size_t s = 0; s < shard_part.size(); ++s)
     if (shard_part[s] < 0)
-      return fmt::format("{}: /shard: shard {}/{} is missing (every shard of the sweep must be given)", name(0), s,
-                         ref.shard_count);
+      return fmt::format(
+          "{}: /shard: shard {}/{} is missing (every shard of the sweep must be given)", name(0), s,
+          ref.shard_count);
   out = ref;
   out.shard_index = 0;
   out.shard_count = 1;
@@ -678,15 +722,16 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
       }
   for (auto& p : out.planners) {
     for (auto& r : p.rows) {
-      std::sort(r.runs.begin(), r.runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+      std::sort(r.runs.begin(), r.runs.end(),
+                [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
       // Each shard was checked to hold exactly its runs, so this holds; kept as a guard.
       for (std::size_t i = 0; i < r.runs.size(); ++i)
         if (r.runs[i].run != static_cast<int>(i))
-          return fmt::format("{}: /planners/{}/rows: run {} is not exactly once in the shards", name(0),
-                             segment(p.name), i);
+          return fmt::format("{}: /planners/{}/rows: run {} is not exactly once in the shards",
+                             name(0), segment(p.name), i);
       if (r.runs.size() != static_cast<std::size_t>(out.runs))
-        return fmt::format("{}: /planners/{}/rows: the shards hold {} runs, not {}", name(0), segment(p.name),
-                           r.runs.size(), out.runs);
+        return fmt::format("{}: /planners/{}/rows: the shards hold {} runs, not {}", name(0),
+                           segment(p.name), r.runs.size(), out.runs);
     }
   }
   return {};

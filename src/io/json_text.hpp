@@ -24,15 +24,24 @@ struct Bad {
 inline std::string typeName(const nlohmann::json& j, bool fractions = false) {
   using t = nlohmann::json::value_t;
   switch (j.type()) {
-    case t::null: return "null";
-    case t::boolean: return "a boolean";
-    case t::string: return "a string";
-    case t::array: return "an array";
-    case t::object: return "an object";
-    case t::binary: return "binary";
-    case t::discarded: return "nothing";
-    case t::number_float: return fractions ? "a fraction" : "a number";
-    default: return "a number";
+    case t::null:
+      return "null";
+    case t::boolean:
+      return "a boolean";
+    case t::string:
+      return "a string";
+    case t::array:
+      return "an array";
+    case t::object:
+      return "an object";
+    case t::binary:
+      return "binary";
+    case t::discarded:
+      return "nothing";
+    case t::number_float:
+      return fractions ? "a fraction" : "a number";
+    default:
+      return "a number";
   }
 }
 

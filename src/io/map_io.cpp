@@ -18,8 +18,8 @@
 #include "read_regular_file.hpp"
 
 // In Debian's libstb but declared only in stb_image_write.h's implementation part.
-extern "C" unsigned char* stbi_write_png_to_mem(const unsigned char* pixels, int stride_bytes, int x, int y, int n,
-                                                 int* out_len);
+extern "C" unsigned char* stbi_write_png_to_mem(const unsigned char* pixels, int stride_bytes,
+                                                int x, int y, int n, int* out_len);
 
 namespace gaplan {
 namespace {
@@ -58,10 +58,12 @@ RosMapHeader readHeader(const std::string& yaml_path) {
   try {
     doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    bad(yaml_path, "/", fmt::format("not valid YAML: line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1,
-                                    e.msg));
+    bad(yaml_path, "/",
+        fmt::format("not valid YAML: line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1,
+                    e.msg));
   }
-  if (!doc.IsMap()) bad(yaml_path, "/", "must be a YAML mapping with image, resolution, origin, ...");
+  if (!doc.IsMap())
+    bad(yaml_path, "/", "must be a YAML mapping with image, resolution, origin, ...");
   RosMapHeader h;
   // Keys map_server does not read are ignored, as it ignores them (map_saver and
   // other tools add their own); a misspelt required key is reported missing.
@@ -70,10 +72,12 @@ RosMapHeader readHeader(const std::string& yaml_path) {
   if (!image.IsScalar() || image.Scalar().empty()) bad(yaml_path, "image", "must be a file name");
   h.image = image.Scalar();
   const std::filesystem::path ip(h.image);
-  h.image_path = ip.is_absolute() ? ip.string() : (std::filesystem::path(yaml_path).parent_path() / ip).string();
+  h.image_path = ip.is_absolute() ? ip.string()
+                                  : (std::filesystem::path(yaml_path).parent_path() / ip).string();
 
   h.resolution = yamlNumber(doc, yaml_path, "resolution");
-  if (!(h.resolution > 0)) bad(yaml_path, "resolution", fmt::format("must be > 0 (got {})", h.resolution));
+  if (!(h.resolution > 0))
+    bad(yaml_path, "resolution", fmt::format("must be > 0 (got {})", h.resolution));
   const YAML::Node origin = doc["origin"];
   if (!origin) bad(yaml_path, "origin", "missing");
   if (!origin.IsSequence() || origin.size() != 3) bad(yaml_path, "origin", "must be [x, y, yaw]");
@@ -87,16 +91,20 @@ RosMapHeader readHeader(const std::string& yaml_path) {
     if (!std::isfinite(o[k])) bad(yaml_path, fmt::format("origin/{}", k), "must be finite");
   }
   if (o[2] != 0.0)
-    bad(yaml_path, "origin/2", fmt::format("yaw must be 0 (got {}): gaplan does not rotate maps", o[2]));
+    bad(yaml_path, "origin/2",
+        fmt::format("yaw must be 0 (got {}): gaplan does not rotate maps", o[2]));
   h.origin = {o[0], o[1]};
 
   const YAML::Node negate = doc["negate"];
   if (!negate) bad(yaml_path, "negate", "missing");
   // map_server reads an int (0 or 1); Nav2 also takes true/false.
   const std::string nv = negate.IsScalar() ? negate.Scalar() : "";
-  if (nv == "0" || nv == "false") h.negate = false;
-  else if (nv == "1" || nv == "true") h.negate = true;
-  else bad(yaml_path, "negate", "must be 0 or 1 (or false, true)");
+  if (nv == "0" || nv == "false")
+    h.negate = false;
+  else if (nv == "1" || nv == "true")
+    h.negate = true;
+  else
+    bad(yaml_path, "negate", "must be 0 or 1 (or false, true)");
 
   h.occupied_thresh = yamlNumber(doc, yaml_path, "occupied_thresh");
   h.free_thresh = yamlNumber(doc, yaml_path, "free_thresh");
@@ -110,10 +118,14 @@ RosMapHeader readHeader(const std::string& yaml_path) {
 
   if (const YAML::Node mode = doc["mode"]) {
     const std::string m = mode.IsScalar() ? mode.Scalar() : "";
-    if (m == "trinary") h.mode = MapMode::kTrinary;
-    else if (m == "scale") h.mode = MapMode::kScale;
-    else if (m == "raw") h.mode = MapMode::kRaw;
-    else bad(yaml_path, "mode", "must be trinary, scale or raw");
+    if (m == "trinary")
+      h.mode = MapMode::kTrinary;
+    else if (m == "scale")
+      h.mode = MapMode::kScale;
+    else if (m == "raw")
+      h.mode = MapMode::kRaw;
+    else
+      bad(yaml_path, "mode", "must be trinary, scale or raw");
   }
   return h;
 }
@@ -129,7 +141,9 @@ struct Pixels {
 void checkSize(const std::string& file, std::int64_t w, std::int64_t h) {
   if (w <= 0 || h <= 0) bad(file, "header", fmt::format("has no pixels ({} x {})", w, h));
   if (w > MapLimits::kMaxCells || h > MapLimits::kMaxCells || w * h > MapLimits::kMaxCells)
-    bad(file, "header", fmt::format("{} x {} pixels is more than the limit of {} cells", w, h, MapLimits::kMaxCells));
+    bad(file, "header",
+        fmt::format("{} x {} pixels is more than the limit of {} cells", w, h,
+                    MapLimits::kMaxCells));
 }
 
 // A PGM header: magic, width, height, maxval, with comments; `pos` ends after the
@@ -166,7 +180,8 @@ PgmHeader readPgmHeader(const std::string& file, const std::string& t) {
   if (p >= t.size() || !std::isspace(static_cast<unsigned char>(t[p])))
     bad(file, "header", "bad PGM header: no white space after maxval");
   h.pos = p + 1;
-  if (h.maxval < 1 || h.maxval > 65535) bad(file, "header", fmt::format("maxval must be in [1, 65535] (got {})", h.maxval));
+  if (h.maxval < 1 || h.maxval > 65535)
+    bad(file, "header", fmt::format("maxval must be in [1, 65535] (got {})", h.maxval));
   checkSize(file, h.width, h.height);
   return h;
 }
@@ -191,12 +206,15 @@ Pixels readPgm(const std::string& file, const std::string& t) {
         else
           ++p;
       }
-      if (p >= t.size()) bad(file, "pixels", fmt::format("has {} of the {} pixel values its header gives", i, n));
+      if (p >= t.size())
+        bad(file, "pixels", fmt::format("has {} of the {} pixel values its header gives", i, n));
       std::int64_t v = 0;
-      if (!std::isdigit(static_cast<unsigned char>(t[p]))) bad(file, "pixels", "a pixel value is not a number");
+      if (!std::isdigit(static_cast<unsigned char>(t[p])))
+        bad(file, "pixels", "a pixel value is not a number");
       while (p < t.size() && std::isdigit(static_cast<unsigned char>(t[p]))) {
         v = v * 10 + (t[p++] - '0');
-        if (v > h.maxval) bad(file, "pixels", fmt::format("a pixel value is above maxval {}", h.maxval));
+        if (v > h.maxval)
+          bad(file, "pixels", fmt::format("a pixel value is above maxval {}", h.maxval));
       }
       px.data[i] = scale(v);
     }
@@ -204,11 +222,13 @@ Pixels readPgm(const std::string& file, const std::string& t) {
   }
   const std::size_t bytes = h.maxval > 255 ? 2 : 1;
   if (t.size() - h.pos < n * bytes)
-    bad(file, "pixels", fmt::format("has {} bytes of pixels, the header gives {}", t.size() - h.pos, n * bytes));
+    bad(file, "pixels",
+        fmt::format("has {} bytes of pixels, the header gives {}", t.size() - h.pos, n * bytes));
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t v = static_cast<unsigned char>(t[h.pos + i * bytes]);
     if (bytes == 2) v = v * 256 + static_cast<unsigned char>(t[h.pos + i * 2 + 1]);
-    if (v > h.maxval) bad(file, "pixels", fmt::format("a pixel value is above maxval {}", h.maxval));
+    if (v > h.maxval)
+      bad(file, "pixels", fmt::format("a pixel value is above maxval {}", h.maxval));
     px.data[i] = scale(v);
   }
   return px;
@@ -231,7 +251,8 @@ Pixels readImage(const std::string& file, const std::string& yaml_path) {
   if (!stbi_info_from_memory(bytes, len, &w, &h, &c))
     bad(file, "header", fmt::format("bad PNG header ({})", stbi_failure_reason()));
   checkSize(file, w, h);
-  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, len, &w, &h, &c, 0), stbi_image_free);
+  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, len, &w, &h, &c, 0),
+                                                 stbi_image_free);
   if (!data) bad(file, "pixels", fmt::format("cannot decode the PNG ({})", stbi_failure_reason()));
   Pixels px{w, h, c, {}};
   px.data.assign(data.get(), data.get() + static_cast<std::size_t>(w) * h * c);
@@ -257,9 +278,11 @@ LoadedMap loadRosMap(const std::string& yaml_path, bool keep_states) {
     if (keep_states) out.states.assign(g.occupied.size(), 2);
     const bool has_alpha = px.channels == 2 || px.channels == 4;
     // map_server averages the alpha channel in too in trinary mode (avg_channels).
-    const int avg_channels = (h.mode == MapMode::kTrinary || !has_alpha) ? px.channels : px.channels - 1;
+    const int avg_channels =
+        (h.mode == MapMode::kTrinary || !has_alpha) ? px.channels : px.channels - 1;
     for (int j = 0; j < px.height; ++j) {
-      const std::uint8_t* row = px.data.data() + static_cast<std::size_t>(j) * px.width * px.channels;
+      const std::uint8_t* row =
+          px.data.data() + static_cast<std::size_t>(j) * px.width * px.channels;
       const int y = px.height - 1 - j;  // image row 0 is the top
       for (int i = 0; i < px.width; ++i) {
         const std::uint8_t* p = row + static_cast<std::size_t>(i) * px.channels;
@@ -278,11 +301,14 @@ LoadedMap loadRosMap(const std::string& yaml_path, bool keep_states) {
           // pixel in scale mode), a graded cost in scale mode; not free either way.
           is_free = !is_occupied && occ < h.free_thresh;
         }
-        if (is_free) ++out.free;
-        else if (is_occupied) ++out.occupied;
-        else ++out.unknown;
-        const std::size_t cell =
-            static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(i);
+        if (is_free)
+          ++out.free;
+        else if (is_occupied)
+          ++out.occupied;
+        else
+          ++out.unknown;
+        const std::size_t cell = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) +
+                                 static_cast<std::size_t>(i);
         g.occupied[cell] = is_free ? 0 : 1;
         if (keep_states) out.states[cell] = is_free ? 0 : is_occupied ? 1 : 2;
       }
@@ -300,19 +326,22 @@ std::string mapPicturePng(const LoadedMap& map, int scale) {
   if (!map.grid || map.grid->empty()) return {};
   const OccupancyGrid& g = *map.grid;
   const std::size_t k = static_cast<std::size_t>(std::max(scale, 1));
-  const std::size_t w = static_cast<std::size_t>(g.width) * k, h = static_cast<std::size_t>(g.height) * k;
+  const std::size_t w = static_cast<std::size_t>(g.width) * k,
+                    h = static_cast<std::size_t>(g.height) * k;
   std::vector<std::uint8_t> px(w * h);
   for (std::size_t j = 0; j < h; ++j) {
     const int y = g.height - 1 - static_cast<int>(j / k);
     for (std::size_t i = 0; i < w; ++i) {
-      const std::size_t cell = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + i / k;
+      const std::size_t cell =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + i / k;
       const int st = map.states.empty() ? g.occupied[cell] : map.states[cell];
       px[j * w + i] = st == 0 ? 255 : st == 1 ? 0 : 160;
     }
   }
   int len = 0;
   std::unique_ptr<unsigned char, void (*)(void*)> png(
-      stbi_write_png_to_mem(px.data(), static_cast<int>(w), static_cast<int>(w), static_cast<int>(h), 1, &len),
+      stbi_write_png_to_mem(px.data(), static_cast<int>(w), static_cast<int>(w),
+                            static_cast<int>(h), 1, &len),
       std::free);
   if (!png) throw std::bad_alloc();
   return std::string(reinterpret_cast<const char*>(png.get()), static_cast<std::size_t>(len));
@@ -324,14 +353,16 @@ std::string occupancyPgm(const OccupancyGrid& g) {
   out.resize(head + static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height));
   for (int j = 0; j < g.height; ++j)
     for (int x = 0; x < g.width; ++x)
-      out[head + static_cast<std::size_t>(j) * g.width + x] = static_cast<char>(g.at(x, g.height - 1 - j) ? 0 : 254);
+      out[head + static_cast<std::size_t>(j) * g.width + x] =
+          static_cast<char>(g.at(x, g.height - 1 - j) ? 0 : 254);
   return out;
 }
 
 std::string rosMapYaml(const OccupancyGrid& g, std::string_view image_name) {
   // Numbers in their shortest exact form, so that they read back bit for bit.
   return fmt::format(
-      "image: {}\nmode: trinary\nresolution: {}\norigin: [{}, {}, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
+      "image: {}\nmode: trinary\nresolution: {}\norigin: [{}, {}, 0]\nnegate: 0\noccupied_thresh: "
+      "0.65\n"
       "free_thresh: 0.196\n",
       image_name, g.resolution, g.origin.x, g.origin.y);
 }

@@ -23,7 +23,8 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' ||
 
 }  // namespace
 
-LoadedRecording parseRecording(std::string_view text, std::string_view name, const RecordingClock& clock) {
+LoadedRecording parseRecording(std::string_view text, std::string_view name,
+                               const RecordingClock& clock) {
   LoadedRecording out;
   if (auto e = clock.validate(); !e.empty()) {
     out.error = fmt::format("{}: {}", name, e);
@@ -39,7 +40,8 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
   std::size_t line_no = 0, pos = 0;
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
-    const std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    const std::string_view line =
+        text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() : nl + 1;
     ++line_no;
     std::string_view fields[5];
@@ -55,7 +57,8 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
     }
     if (n == 0) continue;
     if (n != 4) {
-      out.error = fmt::format("{}:{}: expected 4 fields (frame, pedestrian_id, x, y), got {}", name, line_no, n);
+      out.error = fmt::format("{}:{}: expected 4 fields (frame, pedestrian_id, x, y), got {}", name,
+                              line_no, n);
       return out;
     }
     double v[4];
@@ -85,27 +88,31 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
     // A scenario file holds times within the coordinate limit too; past it the clock is
     // nothing a recording means (and a window over it would be sampled without end).
     if (!(std::abs(t) <= kMaxCoordinate)) {
-      out.error = fmt::format("{}:{}: frame: {} is {:g} s on the recording's clock (frame / frame_step x "
-                              "frame_seconds), beyond the limit {:g} s", name, line_no,
-                              std::string(fields[0].substr(0, 40)), t, kMaxCoordinate);
+      out.error = fmt::format(
+          "{}:{}: frame: {} is {:g} s on the recording's clock (frame / frame_step x "
+          "frame_seconds), beyond the limit {:g} s",
+          name, line_no, std::string(fields[0].substr(0, 40)), t, kMaxCoordinate);
       return out;
     }
     by_id[static_cast<std::int64_t>(v[1])].push_back({{t, {v[2], v[3]}}, v[0], line_no});
   }
   if (by_id.empty()) {
-    out.error = fmt::format("{}: no pedestrian rows (expected lines \"frame pedestrian_id x y\")", name);
+    out.error =
+        fmt::format("{}: no pedestrian rows (expected lines \"frame pedestrian_id x y\")", name);
     return out;
   }
   PedestrianRecording rec;
   rec.name = sceneName(name);
   rec.clock = clock;
-  rec.extent = {{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
-                {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+  rec.extent = {
+      {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+      {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
   rec.begin = std::numeric_limits<double>::infinity();
   rec.end = -std::numeric_limits<double>::infinity();
   rec.tracks.reserve(by_id.size());
   for (auto& [id, rows] : by_id) {
-    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.frame < b.frame; });
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const Row& a, const Row& b) { return a.frame < b.frame; });
     PedestrianTrack tr;
     tr.id = id;
     tr.points.reserve(rows.size());
@@ -113,17 +120,19 @@ LoadedRecording parseRecording(std::string_view text, std::string_view name, con
       if (i > 0 && !(rows[i].q.t > rows[i - 1].q.t)) {
         const auto& a = rows[i - 1].line < rows[i].line ? rows[i - 1] : rows[i];
         const auto& b = rows[i - 1].line < rows[i].line ? rows[i] : rows[i - 1];
-        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {} (first on line {})", name,
-                                b.line, id, b.frame, a.line);
+        out.error = fmt::format("{}:{}: pedestrian {} appears twice in frame {} (first on line {})",
+                                name, b.line, id, b.frame, a.line);
         return out;
       }
       const TrackPoint& q = rows[i].q;
       // As a scenario file's track: no faster than the speed limit between two rows.
       // A relative slack below the limit: a window's clipped and shifted times round, and
       // the scenario file reader must still take what import-tracks writes.
-      if (i > 0 && distance(q.p, rows[i - 1].q.p) / (q.t - rows[i - 1].q.t) > ScenarioLimits::kMaxSpeed * (1 - 1e-9)) {
-        out.error = fmt::format("{}:{}: pedestrian {} moves faster than {:g} m/s from frame {} (line {})", name,
-                                rows[i].line, id, ScenarioLimits::kMaxSpeed, rows[i - 1].frame, rows[i - 1].line);
+      if (i > 0 && distance(q.p, rows[i - 1].q.p) / (q.t - rows[i - 1].q.t) >
+                       ScenarioLimits::kMaxSpeed * (1 - 1e-9)) {
+        out.error = fmt::format(
+            "{}:{}: pedestrian {} moves faster than {:g} m/s from frame {} (line {})", name,
+            rows[i].line, id, ScenarioLimits::kMaxSpeed, rows[i - 1].frame, rows[i - 1].line);
         return out;
       }
       tr.points.push_back(q);
@@ -150,7 +159,9 @@ LoadedRecording loadRecording(const std::string& path, const RecordingClock& clo
 
 LoadedRecording loadCrowdScene(const std::string& data_dir, std::string_view scene) {
   for (const auto& sc : crowdScenes())
-    if (sc.name == scene) return loadRecording((std::filesystem::path(data_dir) / (std::string(sc.name) + ".txt")).string(), sc.clock);
+    if (sc.name == scene)
+      return loadRecording(
+          (std::filesystem::path(data_dir) / (std::string(sc.name) + ".txt")).string(), sc.clock);
   LoadedRecording out;
   std::string names;
   for (const auto& sc : crowdScenes()) names += (names.empty() ? "" : ", ") + std::string(sc.name);

@@ -18,7 +18,8 @@ std::string readRegularFile(const std::string& path, std::size_t max_bytes, std:
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(st)) return fmt::format("{}: cannot read: no such file", path);
-  if (!std::filesystem::is_regular_file(st)) return fmt::format("{}: cannot read: not a regular file", path);
+  if (!std::filesystem::is_regular_file(st))
+    return fmt::format("{}: cannot read: not a regular file", path);
   // O_NONBLOCK and fstat on the descriptor: a file swapped for a FIFO after the stat
   // still neither blocks nor is read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -28,7 +29,8 @@ std::string readRegularFile(const std::string& path, std::size_t max_bytes, std:
     ~Closer() { ::close(fd); }
   } closer{fd};
   struct stat fst {};
-  if (::fstat(fd, &fst) != 0 || !S_ISREG(fst.st_mode)) return fmt::format("{}: cannot read: not a regular file", path);
+  if (::fstat(fd, &fst) != 0 || !S_ISREG(fst.st_mode))
+    return fmt::format("{}: cannot read: not a regular file", path);
   if (fst.st_size < 0 || static_cast<std::uintmax_t>(fst.st_size) > max_bytes)
     return fmt::format("{}: cannot read: larger than the limit of {} bytes", path, max_bytes);
   text.resize(static_cast<std::size_t>(fst.st_size));

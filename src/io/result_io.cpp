@@ -35,13 +35,14 @@ std::string runResultToJson(const Scenario& s, std::string_view planner, const R
 std::string traceLine(const StepRecord& rec) {
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
-  fmt::format_to(out, "{{\"step\":{},\"t\":{},\"robot\":[{},{}],\"next\":[{},{}],\"contact\":{},\"cost\":{},",
-                 rec.step, rec.time, rec.robot.x, rec.robot.y, rec.next.x, rec.next.y, rec.contact,
-                 std::isfinite(rec.plan->cost) ? rec.plan->cost : 0.0);
+  fmt::format_to(
+      out, "{{\"step\":{},\"t\":{},\"robot\":[{},{}],\"next\":[{},{}],\"contact\":{},\"cost\":{},",
+      rec.step, rec.time, rec.robot.x, rec.robot.y, rec.next.x, rec.next.y, rec.contact,
+      std::isfinite(rec.plan->cost) ? rec.plan->cost : 0.0);
   // The heading at the step's start and the command driven over it (world/robot.hpp).
   if (rec.model == RobotModel::kUnicycle)
-    fmt::format_to(out, "\"heading\":{},\"command\":{{\"v\":{},\"w\":{}}},", rec.heading, rec.command.v,
-                   rec.command.w);
+    fmt::format_to(out, "\"heading\":{},\"command\":{{\"v\":{},\"w\":{}}},", rec.heading,
+                   rec.command.v, rec.command.w);
   else
     fmt::format_to(out, "\"heading\":{},\"command\":{{\"vx\":{},\"vy\":{}}},", rec.heading,
                    rec.command.velocity.x, rec.command.velocity.y);

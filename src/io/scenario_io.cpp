@@ -36,26 +36,34 @@ constexpr double kMaxRate = 1e9;
 
 // The keys each object of the format may hold: the reader stores only these, and
 // readScenario refuses any other.
-constexpr std::array<std::string_view, 11> kRootKeys{"format",    "name",  "world",     "time_step",
-                                                     "max_steps", "robot", "obstacles", "planner",
-                                                     "static_map", "static_polygons", "sensing"};
-constexpr std::array<std::string_view, 5> kSensingKeys{"position_noise", "dropout", "latency", "velocity", "seed"};
+constexpr std::array<std::string_view, 11> kRootKeys{
+    "format",    "name",    "world",      "time_step",       "max_steps", "robot",
+    "obstacles", "planner", "static_map", "static_polygons", "sensing"};
+constexpr std::array<std::string_view, 5> kSensingKeys{"position_noise", "dropout", "latency",
+                                                       "velocity", "seed"};
 constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
-constexpr std::array<std::string_view, 12> kRobotKeys{"start",        "goal",           "max_speed",     "radius",
-                                                      "sensor_range", "goal_tolerance", "goal_knowledge", "model",
-                                                      "heading",      "max_angular_speed", "max_accel",
-                                                      "max_angular_accel"};
+constexpr std::array<std::string_view, 12> kRobotKeys{"start",          "goal",
+                                                      "max_speed",      "radius",
+                                                      "sensor_range",   "goal_tolerance",
+                                                      "goal_knowledge", "model",
+                                                      "heading",        "max_angular_speed",
+                                                      "max_accel",      "max_angular_accel"};
 constexpr std::array<std::string_view, 3> kPlannerKeys{"name", "seed", "params"};
-constexpr std::array<std::string_view, 5> kObstacleKeys{"id", "radius", "position", "velocity", "track"};
+constexpr std::array<std::string_view, 5> kObstacleKeys{"id", "radius", "position", "velocity",
+                                                        "track"};
 
-bool among(std::string_view k, Keys allowed) { return std::find(allowed.begin(), allowed.end(), k) != allowed.end(); }
+bool among(std::string_view k, Keys allowed) {
+  return std::find(allowed.begin(), allowed.end(), k) != allowed.end();
+}
 
 // One JSON value with its pointer, for messages that name where it is.
 struct Node {
   const json& j;
   std::string ptr;
 
-  Node at(std::string_view key) const { return {j.at(std::string(key)), ptr + "/" + std::string(key)}; }
+  Node at(std::string_view key) const {
+    return {j.at(std::string(key)), ptr + "/" + std::string(key)};
+  }
   Node at(std::size_t i) const { return {j.at(i), ptr + "/" + std::to_string(i)}; }
   bool has(std::string_view key) const { return j.contains(std::string(key)); }
 
@@ -132,7 +140,7 @@ struct TextGuard {
   enum class Trip { kNone, kString, kNumber, kGap };
   bool in_string = false;
   bool escape = false;
-  bool in_word = false;  // a number or a literal
+  bool in_word = false;   // a number or a literal
   std::size_t token = 0;  // bytes of the current string, number or literal
   std::size_t gap = 0;    // bytes outside any since the last one began
   Trip tripped = Trip::kNone;
@@ -140,14 +148,17 @@ struct TextGuard {
   void pass(char c) {
     constexpr std::size_t kMax = ScenarioLimits::kMaxTokenBytes;
     if (in_string) {
-      if (escape) escape = false;
-      else if (c == '\\') escape = true;
-      else if (c == '"') in_string = false;
+      if (escape)
+        escape = false;
+      else if (c == '\\')
+        escape = true;
+      else if (c == '"')
+        in_string = false;
       if (++token > kMax) tripped = Trip::kString;
     } else if (c == '"') {
       in_string = true, in_word = false, token = 1, gap = 0;
-    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '[' || c == ']' || c == '{' || c == '}' ||
-               c == ':' || c == ',') {
+    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '[' || c == ']' ||
+               c == '{' || c == '}' || c == ':' || c == ',') {
       in_word = false;
       if (++gap > kMax) tripped = Trip::kGap;
     } else {
@@ -178,7 +189,9 @@ class GuardedText {
     return t;
   }
   // A tripped guard makes the text end here.
-  bool operator==(const GuardedText& o) const { return p_ == o.p_ || g_->tripped != TextGuard::Trip::kNone; }
+  bool operator==(const GuardedText& o) const {
+    return p_ == o.p_ || g_->tripped != TextGuard::Trip::kNone;
+  }
   bool operator!=(const GuardedText& o) const { return !(*this == o); }
 
  private:
@@ -215,7 +228,7 @@ class Reader {
   json root;
   std::vector<Obstacle> obstacles;  // converted, in file order, up to the first bad one
   std::vector<std::uint8_t> id_given;
-  std::size_t obstacle_count = 0;   // elements of /obstacles, stored or not
+  std::size_t obstacle_count = 0;  // elements of /obstacles, stored or not
   std::optional<Bad> obstacle_error;
   std::size_t obstacle_error_index = 0;
   std::string syntax_error;  // nlohmann's what() when the text is not JSON
@@ -240,7 +253,8 @@ class Reader {
     if (!f.node) return true;
     if (f.shape == Shape::kParams) {
       if (f.node->size() >= ScenarioLimits::kMaxParams)
-        fail(pointer(), fmt::format("more than {} parameters (the limit)", ScenarioLimits::kMaxParams));
+        fail(pointer(),
+             fmt::format("more than {} parameters (the limit)", ScenarioLimits::kMaxParams));
     } else if (f.shape != Shape::kOpaque && !among(k, keysOf(f.shape))) {
       if (!f.unknown || k < *f.unknown) f.unknown = k;  // readScenario names it
       return true;
@@ -266,18 +280,38 @@ class Reader {
     const std::size_t max = ScenarioLimits::kMaxTokenBytes;
     std::string m;
     if (trip == TextGuard::Trip::kGap)
-      m = fmt::format("more than {} bytes of white space, brackets and commas in a row (the limit)", max);
+      m = fmt::format("more than {} bytes of white space, brackets and commas in a row (the limit)",
+                      max);
     else
       m = fmt::format("{} longer than {} bytes (the limit)",
-                      trip == TextGuard::Trip::kNumber ? "a number" : expect_key_ ? "a key" : "a string", max);
+                      trip == TextGuard::Trip::kNumber ? "a number"
+                      : expect_key_                    ? "a key"
+                                                       : "a string",
+                      max);
     return {p.empty() ? "/" : p, m};
   }
 
  private:
   // What a position of the format holds. kOpaque: a value of the wrong kind, kept
   // empty; kSkip: not kept.
-  enum class Shape { kRoot, kWorld, kRobot, kPlanner, kSensing, kParams, kObstacles, kObstacle, kTrack, kRow, kPoint,
-                     kPolygons, kPolygon, kScalar, kOpaque, kSkip };
+  enum class Shape {
+    kRoot,
+    kWorld,
+    kRobot,
+    kPlanner,
+    kSensing,
+    kParams,
+    kObstacles,
+    kObstacle,
+    kTrack,
+    kRow,
+    kPoint,
+    kPolygons,
+    kPolygon,
+    kScalar,
+    kOpaque,
+    kSkip
+  };
   struct Frame {
     json* node;  // nullptr: not kept
     bool array;
@@ -289,13 +323,20 @@ class Reader {
 
   static Keys keysOf(Shape s) {
     switch (s) {
-      case Shape::kRoot: return kRootKeys;
-      case Shape::kWorld: return kWorldKeys;
-      case Shape::kRobot: return kRobotKeys;
-      case Shape::kPlanner: return kPlannerKeys;
-      case Shape::kSensing: return kSensingKeys;
-      case Shape::kObstacle: return kObstacleKeys;
-      default: return {};
+      case Shape::kRoot:
+        return kRootKeys;
+      case Shape::kWorld:
+        return kWorldKeys;
+      case Shape::kRobot:
+        return kRobotKeys;
+      case Shape::kPlanner:
+        return kPlannerKeys;
+      case Shape::kSensing:
+        return kSensingKeys;
+      case Shape::kObstacle:
+        return kObstacleKeys;
+      default:
+        return {};
     }
   }
   // The shape of the value under key `k` (allowed there) of an object of shape `s`.
@@ -309,13 +350,17 @@ class Reader {
         if (k == "sensing") return Shape::kSensing;
         if (k == "static_polygons") return Shape::kPolygons;
         return Shape::kScalar;
-      case Shape::kWorld: return k == "walls" ? Shape::kScalar : Shape::kPoint;
-      case Shape::kRobot: return k == "start" || k == "goal" ? Shape::kPoint : Shape::kScalar;
-      case Shape::kPlanner: return k == "params" ? Shape::kParams : Shape::kScalar;
+      case Shape::kWorld:
+        return k == "walls" ? Shape::kScalar : Shape::kPoint;
+      case Shape::kRobot:
+        return k == "start" || k == "goal" ? Shape::kPoint : Shape::kScalar;
+      case Shape::kPlanner:
+        return k == "params" ? Shape::kParams : Shape::kScalar;
       case Shape::kObstacle:
         if (k == "track") return Shape::kTrack;
         return k == "position" || k == "velocity" ? Shape::kPoint : Shape::kScalar;
-      default: return Shape::kScalar;
+      default:
+        return Shape::kScalar;
     }
   }
   static bool isArrayShape(Shape s) {
@@ -330,7 +375,8 @@ class Reader {
   // Every value, kept or not, is counted: what is not kept still takes the parser's time.
   void countValue() {
     if (++values_ > ScenarioLimits::kMaxValues)
-      fail(pointer(), fmt::format("more than {} JSON values (the limit)", ScenarioLimits::kMaxValues));
+      fail(pointer(),
+           fmt::format("more than {} JSON values (the limit)", ScenarioLimits::kMaxValues));
   }
 
   // The shape the next value takes, from the frame it is in.
@@ -339,16 +385,22 @@ class Reader {
     const Frame& f = frames_.back();
     if (!f.array) return child_;
     switch (f.shape) {
-      case Shape::kObstacles: return element_stored_ ? Shape::kObstacle : Shape::kSkip;
-      case Shape::kTrack: return Shape::kRow;
-      case Shape::kPoint: return f.index < 3 ? Shape::kScalar : Shape::kSkip;
+      case Shape::kObstacles:
+        return element_stored_ ? Shape::kObstacle : Shape::kSkip;
+      case Shape::kTrack:
+        return Shape::kRow;
+      case Shape::kPoint:
+        return f.index < 3 ? Shape::kScalar : Shape::kSkip;
       // One more than a limit is kept, enough for readScenario to refuse it.
-      case Shape::kPolygons: return f.index <= ScenarioLimits::kMaxPolygons ? Shape::kPolygon : Shape::kSkip;
+      case Shape::kPolygons:
+        return f.index <= ScenarioLimits::kMaxPolygons ? Shape::kPolygon : Shape::kSkip;
       case Shape::kPolygon:
-        return f.index <= ScenarioLimits::kMaxPolygonVertices && vertices_ <= ScenarioLimits::kMaxStaticVertices
+        return f.index <= ScenarioLimits::kMaxPolygonVertices &&
+                       vertices_ <= ScenarioLimits::kMaxStaticVertices
                    ? Shape::kPoint
                    : Shape::kSkip;
-      default: return Shape::kSkip;
+      default:
+        return Shape::kSkip;
     }
   }
 
@@ -368,7 +420,8 @@ class Reader {
       shape = Shape::kSkip;
     } else if (shape != Shape::kSkip) {
       // The right kind is kept whole; a wrong one only as its type.
-      const bool right = shape != Shape::kScalar && shape != Shape::kOpaque && isArrayShape(shape) == array;
+      const bool right =
+          shape != Shape::kScalar && shape != Shape::kOpaque && isArrayShape(shape) == array;
       if (!right) shape = Shape::kOpaque;
       node = put(array ? json::array() : json::object());
       if (shape == Shape::kTrack) startTrack();
@@ -385,8 +438,10 @@ class Reader {
     if (!frames_.empty()) {
       Frame& f = frames_.back();
       if (f.shape == Shape::kObstacles) beginElement();
-      if (f.shape == Shape::kRow) rowValue(std::move(v));
-      else if (f.shape == Shape::kTrack) endRow();  // a row that is not an array
+      if (f.shape == Shape::kRow)
+        rowValue(std::move(v));
+      else if (f.shape == Shape::kTrack)
+        endRow();  // a row that is not an array
       else if (nextShape() != Shape::kSkip && f.node) {
         if (f.shape == Shape::kPolygon) ++vertices_;
         put(std::move(v));
@@ -410,8 +465,10 @@ class Reader {
     if (frames_.empty()) return;
     Frame& f = frames_.back();
     if (f.shape == Shape::kObstacles) convertElement();
-    if (f.array) ++f.index;
-    else expect_key_ = true;
+    if (f.array)
+      ++f.index;
+    else
+      expect_key_ = true;
   }
   json* put(json&& v) {
     if (frames_.empty()) {
@@ -476,7 +533,8 @@ class Reader {
     const TrackPoint q{v[0], {v[1], v[2]}};
     const auto& pts = track_.points;
     if (ok && !pts.empty()) {
-      ok = q.t > pts.back().t && distance(q.p, pts.back().p) / (q.t - pts.back().t) <= ScenarioLimits::kMaxSpeed;
+      ok = q.t > pts.back().t &&
+           distance(q.p, pts.back().p) / (q.t - pts.back().t) <= ScenarioLimits::kMaxSpeed;
     }
     if (ok) {
       track_.points.push_back(q);
@@ -486,10 +544,13 @@ class Reader {
     const std::string ptr = rowPointer();
     try {
       if (n != 3) fail(ptr, "must be [t, x, y]");
-      for (std::size_t k = 0; k < 3; ++k) Node{row_[k], ptr + "/" + std::to_string(k)}.number(-L, L);
+      for (std::size_t k = 0; k < 3; ++k)
+        Node{row_[k], ptr + "/" + std::to_string(k)}.number(-L, L);
       if (!(q.t > pts.back().t))
-        fail(ptr + "/0", fmt::format("times must increase strictly ({} after {})", q.t, pts.back().t));
-      fail(ptr, fmt::format("moves faster than {} from the point before", ScenarioLimits::kMaxSpeed));
+        fail(ptr + "/0",
+             fmt::format("times must increase strictly ({} after {})", q.t, pts.back().t));
+      fail(ptr,
+           fmt::format("moves faster than {} from the point before", ScenarioLimits::kMaxSpeed));
     } catch (const Bad& b) {
       track_.error = b;
     }
@@ -498,7 +559,7 @@ class Reader {
   std::string rowPointer() const {
     std::string p = pointer();
     if (frames_.back().shape == Shape::kTrack) return p;  // a row that is not an array
-    return p.substr(0, p.rfind('/'));                      // drop the row's own index
+    return p.substr(0, p.rfind('/'));                     // drop the row's own index
   }
 
   std::string pointer() const {
@@ -508,10 +569,10 @@ class Reader {
   }
 
   std::vector<Frame> frames_;
-  json* slot_ = nullptr;          // where the value after a key goes (nullptr: not kept)
-  Shape child_ = Shape::kSkip;    // the shape of the value after a key
-  bool expect_key_ = false;       // an object's key comes next
-  json element_;                  // the obstacle being read
+  json* slot_ = nullptr;        // where the value after a key goes (nullptr: not kept)
+  Shape child_ = Shape::kSkip;  // the shape of the value after a key
+  bool expect_key_ = false;     // an object's key comes next
+  json element_;                // the obstacle being read
   bool element_stored_ = false;
   TrackRead track_;               // the current obstacle's track
   std::array<json, 3> row_;       // the current row's values
@@ -543,11 +604,13 @@ Obstacle readObstacle(const Node& n, TrackRead& track, std::size_t& track_points
   const Node tr = n.at("track");
   if (!tr.j.is_array()) fail(tr.ptr, "must be an array, not " + typeName(tr.j));
   if (track.rows > ScenarioLimits::kMaxTrackPoints)
-    fail(tr.ptr, fmt::format("has {} points, more than the limit {}", track.rows, ScenarioLimits::kMaxTrackPoints));
+    fail(tr.ptr, fmt::format("has {} points, more than the limit {}", track.rows,
+                             ScenarioLimits::kMaxTrackPoints));
   if (track.rows == 0) fail(tr.ptr, "must have at least one [t, x, y] point");
   track_points += track.rows;
   if (track_points > ScenarioLimits::kMaxTrackPoints)
-    fail(tr.ptr, fmt::format("the scenario has more than {} track points", ScenarioLimits::kMaxTrackPoints));
+    fail(tr.ptr, fmt::format("the scenario has more than {} track points",
+                             ScenarioLimits::kMaxTrackPoints));
   if (track.error) throw *track.error;
   o.track = std::move(track.points);
   if (o.track.capacity() > o.track.size() + o.track.size() / 4) o.track.shrink_to_fit();
@@ -567,20 +630,25 @@ ParamValue readParam(const Node& n) {
 
 // static_polygons: the shapes and limits; simplicity is checked by validateScenario.
 std::vector<Polygon> readPolygons(const Node& ps) {
-  if (!ps.j.is_array()) fail(ps.ptr, "must be an array of polygons [[x, y], ...], not " + typeName(ps.j));
+  if (!ps.j.is_array())
+    fail(ps.ptr, "must be an array of polygons [[x, y], ...], not " + typeName(ps.j));
   if (ps.j.size() > ScenarioLimits::kMaxPolygons)
-    fail(ps.ptr, fmt::format("has more than {} polygons (the limit)", ScenarioLimits::kMaxPolygons));
+    fail(ps.ptr,
+         fmt::format("has more than {} polygons (the limit)", ScenarioLimits::kMaxPolygons));
   std::vector<Polygon> out;
   std::size_t total = 0;
   for (std::size_t i = 0; i < ps.j.size(); ++i) {
     const Node p = ps.at(i);
     if (!p.j.is_array()) fail(p.ptr, "must be an array of [x, y] vertices, not " + typeName(p.j));
-    if (p.j.size() < 3) fail(p.ptr, fmt::format("must have at least 3 vertices (has {})", p.j.size()));
+    if (p.j.size() < 3)
+      fail(p.ptr, fmt::format("must have at least 3 vertices (has {})", p.j.size()));
     if (p.j.size() > ScenarioLimits::kMaxPolygonVertices)
-      fail(p.ptr, fmt::format("has more than {} vertices (the limit)", ScenarioLimits::kMaxPolygonVertices));
+      fail(p.ptr, fmt::format("has more than {} vertices (the limit)",
+                              ScenarioLimits::kMaxPolygonVertices));
     total += p.j.size();
     if (total > ScenarioLimits::kMaxStaticVertices)
-      fail(p.ptr, fmt::format("the polygons have more than {} vertices (the limit)", ScenarioLimits::kMaxStaticVertices));
+      fail(p.ptr, fmt::format("the polygons have more than {} vertices (the limit)",
+                              ScenarioLimits::kMaxStaticVertices));
     Polygon poly;
     for (std::size_t k = 0; k < p.j.size(); ++k) poly.vertices.push_back(p.at(k).point(L));
     out.push_back(std::move(poly));
@@ -604,17 +672,22 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
     if (!w.has("max")) fail("/world/max", "missing");
     s.world.bounds.min = w.at("min").point(L);
     s.world.bounds.max = w.at("max").point(L);
-    if (!(s.world.bounds.min.x < s.world.bounds.max.x) || !(s.world.bounds.min.y < s.world.bounds.max.y))
+    if (!(s.world.bounds.min.x < s.world.bounds.max.x) ||
+        !(s.world.bounds.min.y < s.world.bounds.max.y))
       fail("/world", "min must be below max on both axes");
     if (w.has("walls")) {
       const std::string walls = w.at("walls").string();
-      if (walls == "bounce") s.world.walls = Walls::kBounce;
-      else if (walls == "open") s.world.walls = Walls::kOpen;
-      else fail("/world/walls", "must be \"bounce\" or \"open\"");
+      if (walls == "bounce")
+        s.world.walls = Walls::kBounce;
+      else if (walls == "open")
+        s.world.walls = Walls::kOpen;
+      else
+        fail("/world/walls", "must be \"bounce\" or \"open\"");
     }
   }
   if (n.has("time_step")) s.time_step = n.at("time_step").number(0.0, 1e6, true);
-  if (n.has("max_steps")) s.max_steps = static_cast<int>(n.at("max_steps").integer(1, ScenarioLimits::kMaxSteps));
+  if (n.has("max_steps"))
+    s.max_steps = static_cast<int>(n.at("max_steps").integer(1, ScenarioLimits::kMaxSteps));
   if (!n.has("robot")) fail("/robot", "missing");
   {
     const Node r = n.at("robot");
@@ -625,22 +698,30 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
     s.robot.goal = r.at("goal").point(L);
     if (!s.world.bounds.contains(s.robot.start)) fail("/robot/start", "must be inside the world");
     if (!s.world.bounds.contains(s.robot.goal)) fail("/robot/goal", "must be inside the world");
-    if (r.has("max_speed")) s.robot.max_speed = r.at("max_speed").number(0.0, ScenarioLimits::kMaxSpeed, true);
+    if (r.has("max_speed"))
+      s.robot.max_speed = r.at("max_speed").number(0.0, ScenarioLimits::kMaxSpeed, true);
     if (r.has("radius")) s.robot.radius = r.at("radius").number(0.0, L);
     if (r.has("sensor_range")) s.robot.sensor_range = r.at("sensor_range").number(0.0, L, true);
     if (r.has("goal_tolerance")) s.robot.goal_tolerance = r.at("goal_tolerance").number(0.0, L);
     if (r.has("goal_knowledge")) {
       const std::string k = r.at("goal_knowledge").string();
-      if (k == "position") s.robot.goal_knowledge = GoalKnowledge::kPosition;
-      else if (k == "bearing") s.robot.goal_knowledge = GoalKnowledge::kBearing;
-      else if (k == "none") s.robot.goal_knowledge = GoalKnowledge::kNone;
-      else fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
+      if (k == "position")
+        s.robot.goal_knowledge = GoalKnowledge::kPosition;
+      else if (k == "bearing")
+        s.robot.goal_knowledge = GoalKnowledge::kBearing;
+      else if (k == "none")
+        s.robot.goal_knowledge = GoalKnowledge::kNone;
+      else
+        fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
     }
     if (r.has("model")) {
       const std::string m = r.at("model").string();
-      if (m == "holonomic") s.robot.model = RobotModel::kHolonomic;
-      else if (m == "unicycle") s.robot.model = RobotModel::kUnicycle;
-      else fail("/robot/model", "must be \"holonomic\" or \"unicycle\"");
+      if (m == "holonomic")
+        s.robot.model = RobotModel::kHolonomic;
+      else if (m == "unicycle")
+        s.robot.model = RobotModel::kUnicycle;
+      else
+        fail("/robot/model", "must be \"holonomic\" or \"unicycle\"");
     }
     // Absent limits are no limits; a unicycle's turn limits mean nothing to a holonomic robot.
     const bool unicycle = s.robot.model == RobotModel::kUnicycle;
@@ -651,7 +732,8 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
           std::tuple{"max_accel", &RobotLimits::max_accel, false},
           std::tuple{"max_angular_accel", &RobotLimits::max_angular_accel, true}}) {
       if (!r.has(key)) continue;
-      if (turn && !unicycle) fail(std::string("/robot/") + key, "applies to \"model\": \"unicycle\" only");
+      if (turn && !unicycle)
+        fail(std::string("/robot/") + key, "applies to \"model\": \"unicycle\" only");
       lim.*field = r.at(key).number(0.0, kMaxRate, true);
     }
   }
@@ -685,7 +767,8 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
       if (rd.id_given[i]) continue;
       if (next > ScenarioLimits::kMaxId)
         fail(fmt::format("/obstacles/{}", i),
-             fmt::format("has no id, and the ids after the largest given one ({}) pass the limit {}; give it an id",
+             fmt::format("has no id, and the ids after the largest given one ({}) pass the limit "
+                         "{}; give it an id",
                          given.back().first, ScenarioLimits::kMaxId));
       s.obstacles[i].id = next++;
     }
@@ -698,7 +781,8 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
       if (s.static_map.empty()) fail(m.ptr, "must name a map_server YAML file");
       const std::filesystem::path mp(s.static_map);
       const std::string path =
-          mp.is_absolute() ? mp.string() : (std::filesystem::path(std::string(name)).parent_path() / mp).string();
+          mp.is_absolute() ? mp.string()
+                           : (std::filesystem::path(std::string(name)).parent_path() / mp).string();
       LoadedMap map = loadRosMap(path);
       if (!map.grid) fail(m.ptr, map.error);
       statics->grid = std::move(*map.grid);
@@ -710,11 +794,14 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
     const Node p = n.at("planner");
     p.object(kPlannerKeys);
     if (p.has("name")) s.planner.name = p.at("name").string();
-    if (p.has("seed")) s.planner.seed = static_cast<std::uint64_t>(p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+    if (p.has("seed"))
+      s.planner.seed = static_cast<std::uint64_t>(
+          p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
     if (p.has("params")) {
       const Node ps = p.at("params");
       if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
-      for (const auto& [k, v] : ps.j.items()) s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
+      for (const auto& [k, v] : ps.j.items())
+        s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
     }
   }
   if (n.has("sensing")) {
@@ -725,17 +812,23 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
     if (sn.has("dropout")) {
       const Node d = sn.at("dropout");
       sp.dropout = d.number(0.0, 1.0);
-      if (sp.dropout == 1.0) fail(d.ptr, "must be below 1 (an obstacle missed in every cycle is never seen)");
+      if (sp.dropout == 1.0)
+        fail(d.ptr, "must be below 1 (an obstacle missed in every cycle is never seen)");
     }
-    if (sn.has("latency")) sp.latency = static_cast<int>(sn.at("latency").integer(0, kMaxSensingLatency));
+    if (sn.has("latency"))
+      sp.latency = static_cast<int>(sn.at("latency").integer(0, kMaxSensingLatency));
     if (sn.has("velocity")) {
       const std::string v = sn.at("velocity").string();
-      if (v == "given") sp.velocity = VelocitySource::kGiven;
-      else if (v == "estimated") sp.velocity = VelocitySource::kEstimated;
-      else fail("/sensing/velocity", "must be \"given\" or \"estimated\"");
+      if (v == "given")
+        sp.velocity = VelocitySource::kGiven;
+      else if (v == "estimated")
+        sp.velocity = VelocitySource::kEstimated;
+      else
+        fail("/sensing/velocity", "must be \"given\" or \"estimated\"");
     }
     if (sn.has("seed"))
-      sp.seed = static_cast<std::uint64_t>(sn.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+      sp.seed = static_cast<std::uint64_t>(
+          sn.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
     s.sensing = sp;
   }
   if (auto e = validateScenario(s); !e.empty()) {
@@ -768,10 +861,11 @@ std::string polygonProblem(const std::vector<Vec2>& v) {
            p.y <= std::max(a.y, b.y);
   };
   const auto meet = [&](Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-    const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a),
+              o4 = orient(c, d, b);
     if (o1 != o2 && o3 != o4) return true;
-    return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d)) || (o3 == 0 && onSegment(c, d, a)) ||
-           (o4 == 0 && onSegment(c, d, b));
+    return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d)) ||
+           (o3 == 0 && onSegment(c, d, a)) || (o4 == 0 && onSegment(c, d, b));
   };
   for (std::size_t i = 0; i < n; ++i) {
     // The next edge shares b: they overlap only when it turns straight back.
@@ -783,7 +877,8 @@ std::string polygonProblem(const std::vector<Vec2>& v) {
     const Vec2 a = v[i], b = v[(i + 1) % n];
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // neighbours through vertex 0
-      if (meet(a, b, v[j], v[(j + 1) % n])) return fmt::format("is not simple: edges {} and {} cross or touch", i, j);
+      if (meet(a, b, v[j], v[(j + 1) % n]))
+        return fmt::format("is not simple: edges {} and {} cross or touch", i, j);
     }
   }
   if (area2 == 0) return "has no area";
@@ -803,41 +898,53 @@ std::string validateScenario(const Scenario& s) {
       const Vec2 size{g.width * g.resolution, g.height * g.resolution};
       const Vec2 hi = g.origin + size;
       const Vec2 ws = s.world.bounds.size();
-      if (!(std::abs(g.origin.x) <= L && std::abs(g.origin.y) <= L && std::abs(hi.x) <= L && std::abs(hi.y) <= L))
+      if (!(std::abs(g.origin.x) <= L && std::abs(g.origin.y) <= L && std::abs(hi.x) <= L &&
+            std::abs(hi.y) <= L))
         return fmt::format("/static_map: the map's corners must be within {} of 0", L);
       if (size.x > MapLimits::kMaxWorldRatio * ws.x || size.y > MapLimits::kMaxWorldRatio * ws.y)
-        return fmt::format("/static_map: the map ({} x {}) is more than {} times the world ({} x {}) on a side; "
-                           "crop it to the world", size.x, size.y, MapLimits::kMaxWorldRatio, ws.x, ws.y);
-      if (hi.x <= s.world.bounds.min.x || hi.y <= s.world.bounds.min.y || g.origin.x >= s.world.bounds.max.x ||
-          g.origin.y >= s.world.bounds.max.y)
-        return fmt::format("/static_map: the map ([{}, {}] to [{}, {}]) does not overlap the world", g.origin.x,
-                           g.origin.y, hi.x, hi.y);
+        return fmt::format(
+            "/static_map: the map ({} x {}) is more than {} times the world ({} x {}) on a side; "
+            "crop it to the world",
+            size.x, size.y, MapLimits::kMaxWorldRatio, ws.x, ws.y);
+      if (hi.x <= s.world.bounds.min.x || hi.y <= s.world.bounds.min.y ||
+          g.origin.x >= s.world.bounds.max.x || g.origin.y >= s.world.bounds.max.y)
+        return fmt::format("/static_map: the map ([{}, {}] to [{}, {}]) does not overlap the world",
+                           g.origin.x, g.origin.y, hi.x, hi.y);
     }
     // The robot's disc must start and end clear of the static geometry (touching is
     // allowed; a point robot must not be on it).
     const double r = s.robot.radius;
-    for (const auto& [ptr, p] : {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
+    for (const auto& [ptr, p] :
+         {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
       const double d = m.distance(p, r + 1.0);
       if (d < r || d == 0)
-        return fmt::format("{}: inside static geometry (the robot's disc of radius {} overlaps it; its centre is "
-                           "{:.6g} from it)", ptr, r, d);
+        return fmt::format(
+            "{}: inside static geometry (the robot's disc of radius {} overlaps it; its centre is "
+            "{:.6g} from it)",
+            ptr, r, d);
     }
   }
   // The robot's disc must start and end inside the world: its edge counts as a contact
   // (the simulator's), so a start across it would touch before the first step.
   if (s.robot.radius > 0) {
-    for (const auto& [ptr, p] : {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
+    for (const auto& [ptr, p] :
+         {std::pair{"/robot/start", s.robot.start}, std::pair{"/robot/goal", s.robot.goal}}) {
       const double d = s.world.bounds.inset(p);
       if (d < s.robot.radius)
-        return fmt::format("{}: the robot's disc (radius {}) crosses the world's edge (its centre is {:.6g} from it)",
-                           ptr, s.robot.radius, d);
+        return fmt::format(
+            "{}: the robot's disc (radius {}) crosses the world's edge (its centre is {:.6g} from "
+            "it)",
+            ptr, s.robot.radius, d);
     }
   }
   const double half_cells = s.robot.sensor_range / s.step();
   if (half_cells > ScenarioLimits::kMaxMapHalfCells)
-    return fmt::format("/robot/sensor_range: sensor_range / (max_speed x time_step) is {:.0f}; at most {} "
-                       "(the local map would be too large)", half_cells, ScenarioLimits::kMaxMapHalfCells);
-  if (static_cast<double>(s.max_steps) * s.time_step > 1e12) return "/max_steps: max_steps x time_step is too large";
+    return fmt::format(
+        "/robot/sensor_range: sensor_range / (max_speed x time_step) is {:.0f}; at most {} "
+        "(the local map would be too large)",
+        half_cells, ScenarioLimits::kMaxMapHalfCells);
+  if (static_cast<double>(s.max_steps) * s.time_step > 1e12)
+    return "/max_steps: max_steps x time_step is too large";
   return {};
 }
 
@@ -849,7 +956,8 @@ LoadedScenario parseScenario(std::string_view text, std::string_view name) {
     const GuardedText first(text.data(), &guard), last(text.data() + text.size(), &guard);
     if (!json::sax_parse(first, last, &rd, nlohmann::detail::input_format_t::json, true, false)) {
       if (guard.tripped != TextGuard::Trip::kNone) throw rd.tooLong(guard.tripped);
-      out.error = fmt::format("{}: /: not valid JSON: {}", name, io_detail::jsonReason(rd.syntax_error));
+      out.error =
+          fmt::format("{}: /: not valid JSON: {}", name, io_detail::jsonReason(rd.syntax_error));
       return out;
     }
     out.scenario = readScenario(rd.root, rd, name);
@@ -921,7 +1029,8 @@ std::string scenarioToJson(const Scenario& s, int indent) {
   if (s.world.statics) {
     const StaticMap& m = *s.world.statics;
     if (!m.grid.empty() && s.static_map.empty())
-      throw std::invalid_argument("scenarioToJson: a static grid without a file (write it and set static_map)");
+      throw std::invalid_argument(
+          "scenarioToJson: a static grid without a file (write it and set static_map)");
     if (!m.polygons.empty()) {
       json ps = json::array();
       for (const auto& p : m.polygons) {

@@ -11,7 +11,12 @@ namespace {
 class Approach {
  public:
   Approach(const PlanningProblem& pr, const ApproachParams& p, const Deadline& until)
-      : pr_(pr), p_(p), until_(until), goal_(pr.goal.position), tol_(pr.goal.tolerance), step_(pr.step()) {
+      : pr_(pr),
+        p_(p),
+        until_(until),
+        goal_(pr.goal.position),
+        tol_(pr.goal.tolerance),
+        step_(pr.step()) {
     headings_ = std::clamp(p.headings, 4, ApproachParams::kMaxHeadings);
   }
 
@@ -106,8 +111,8 @@ class Approach {
 
 }  // namespace
 
-int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path,
-                  const Deadline& until) {
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound,
+                  std::vector<Vec2>& path, const Deadline& until) {
   if (pr.goal.knowledge != GoalKnowledge::kPosition) return 0;
   bound = std::min({bound, params.max_steps, ApproachParams::kMaxSteps});
   if (bound < 1) return 0;
@@ -119,8 +124,8 @@ int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int b
   return k;
 }
 
-bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves, std::vector<Vec2>& path,
-                  std::vector<Vec2>& scratch, const Deadline& until) {
+bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves,
+                  std::vector<Vec2>& path, std::vector<Vec2>& scratch, const Deadline& until) {
   if (moves < 1) return false;
   std::size_t w = 0;
   while (w + 1 < path.size() && path[w + 1] == pr.robot) ++w;
@@ -137,13 +142,14 @@ bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int m
   const int k = finalApproach(to_point, a, a.max_steps, scratch, until);
   if (k == 0) return false;
   for (std::size_t i = 0; i < 3 && j + i + 1 < path.size(); ++i)
-    if (!moveIsSafe(pr, path[j + i], path[j + i + 1], (k + static_cast<double>(i)) * pr.time_step, params.margin,
-                    params.sigmas))
+    if (!moveIsSafe(pr, path[j + i], path[j + i + 1], (k + static_cast<double>(i)) * pr.time_step,
+                    params.margin, params.sigmas))
       return false;
   // The search's steps (their last is path[j]), then the plan after path[j].
   const std::size_t head = scratch.size(), tail = path.size() - (j + 1);
   for (std::size_t i = 0; i < head; ++i) path[i] = scratch[i];
-  for (std::size_t i = 0; i < tail; ++i) path[head + i] = path[j + 1 + i];  // head <= j: forward copy
+  for (std::size_t i = 0; i < tail; ++i)
+    path[head + i] = path[j + 1 + i];  // head <= j: forward copy
   path.resize(head + tail);
   return true;
 }

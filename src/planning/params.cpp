@@ -26,14 +26,17 @@ std::string parseParamAssignment(std::string_view text, std::string origin, Para
 
 std::string rangeText(const ParamInfo& info) {
   switch (info.kind) {
-    case ParamKind::kBool: return "true or false";
+    case ParamKind::kBool:
+      return "true or false";
     case ParamKind::kChoice: {
       std::string s;
       for (std::size_t i = 0; i < info.choices.size(); ++i)
-        s += fmt::format("{}\"{}\"", i == 0 ? "" : (i + 1 == info.choices.size() ? " or " : ", "), info.choices[i]);
+        s += fmt::format("{}\"{}\"", i == 0 ? "" : (i + 1 == info.choices.size() ? " or " : ", "),
+                         info.choices[i]);
       return s;
     }
-    default: return fmt::format("{}{}, {}]", info.lo_open ? "(" : "[", info.lo, info.hi);
+    default:
+      return fmt::format("{}{}, {}]", info.lo_open ? "(" : "[", info.lo, info.hi);
   }
 }
 
@@ -67,14 +70,16 @@ std::string checkValue(const ParamInfo& info, const ParamValue& v) {
   }
   const double d = std::get<double>(v);
   const bool below = info.lo_open ? !(d > info.lo) : !(d >= info.lo);
-  if (!std::isfinite(d) || below || d > info.hi) return fmt::format("must be in {} (got {})", rangeText(info), d);
+  if (!std::isfinite(d) || below || d > info.hi)
+    return fmt::format("must be in {} (got {})", rangeText(info), d);
   return {};
 }
 
 std::string where(const Param& p) { return p.origin.empty() ? p.key : p.origin; }
 
 std::string unknownKey(const Param& p, std::string_view planner, std::span<const ParamInfo> known) {
-  if (known.empty()) return fmt::format("{}: unknown parameter (planner {} has none)", where(p), planner);
+  if (known.empty())
+    return fmt::format("{}: unknown parameter (planner {} has none)", where(p), planner);
   std::string names;
   for (const auto& k : known) names += fmt::format("{}{}", names.empty() ? "" : ", ", k.key);
   return fmt::format("{}: unknown parameter of planner {} (known: {})", where(p), planner, names);

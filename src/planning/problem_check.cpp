@@ -84,11 +84,13 @@ std::string validateProblem(const PlanningProblem& pr) {
   if (pr.model != RobotModel::kHolonomic && pr.model != RobotModel::kUnicycle)
     return "model: must be holonomic or unicycle";
   if (!(e = checkNumber("heading", pr.heading, -1e3, 1e3, false)).empty()) return e;
-  if (!isFinite(pr.velocity.velocity) || !std::isfinite(pr.velocity.v) || !std::isfinite(pr.velocity.w))
+  if (!isFinite(pr.velocity.velocity) || !std::isfinite(pr.velocity.v) ||
+      !std::isfinite(pr.velocity.w))
     return "velocity: must be finite";
-  for (const auto& [name, value] : {std::pair{"limits.max_angular_speed", pr.limits.max_angular_speed},
-                                    std::pair{"limits.max_accel", pr.limits.max_accel},
-                                    std::pair{"limits.max_angular_accel", pr.limits.max_angular_accel}})
+  for (const auto& [name, value] :
+       {std::pair{"limits.max_angular_speed", pr.limits.max_angular_speed},
+        std::pair{"limits.max_accel", pr.limits.max_accel},
+        std::pair{"limits.max_angular_accel", pr.limits.max_angular_accel}})
     if (!(value > 0)) return fmt::format("{}: must be > 0 (got {})", name, value);
   if (pr.obstacles.size() > L::kMaxObstacles)
     return fmt::format("obstacles: {} of them, more than the limit {}", pr.obstacles.size(),
@@ -111,8 +113,9 @@ std::string validateProblem(const PlanningProblem& pr) {
     if (!(e = checkNumber(at + ".radius", o.radius, 0.0, L::kMaxCoordinate, true)).empty())
       return e;
     const AxisCovariance& c = o.covariance;
-    return fmt::format("{}.covariance: must be finite with variances >= 0 (got pp {}, pv {}, vv {})", at, c.pp,
-                       c.pv, c.vv);
+    return fmt::format(
+        "{}.covariance: must be finite with variances >= 0 (got pp {}, pv {}, vv {})", at, c.pp,
+        c.pv, c.vv);
   }
   return {};
 }

@@ -11,8 +11,8 @@ namespace {
 double exactRate(double d, double dt) {
   double v = d / dt;
   for (int k = 0; k < 8 && v * dt != d; ++k)
-    v = std::nextafter(v,
-                       v * dt < d ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity());
+    v = std::nextafter(v, v * dt < d ? std::numeric_limits<double>::infinity()
+                                     : -std::numeric_limits<double>::infinity());
   return v * dt == d ? v : d / dt;
 }
 
@@ -26,13 +26,15 @@ double largestScale(double x, double lo, double hi) {
   return a <= b ? b : -1.0;
 }
 
-VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params) {
+VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> path,
+                              const PursuitParams& params) {
   const Vec2 p = pr.robot;
   const double dt = pr.time_step, step = pr.step();
   VelocityCommand want;
   // The plan's speed this cycle, and the lookahead point (the first point at least
   // `lookahead` steps away, else the last one that moves at all).
-  const double speed = path.size() > 1 && isFinite(path[1]) ? std::min(distance(path[1], p), step) / dt : 0.0;
+  const double speed =
+      path.size() > 1 && isFinite(path[1]) ? std::min(distance(path[1], p), step) / dt : 0.0;
   const double look = params.lookahead * step;
   Vec2 target = p;
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -56,7 +58,8 @@ VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> p
   double s = largestScale(want.v, -pr.max_speed, pr.max_speed);
   s = std::min(s, largestScale(want.w, -l.max_angular_speed, l.max_angular_speed));
   s = std::min(s, largestScale(want.v, was.v - l.max_accel * dt, was.v + l.max_accel * dt));
-  s = std::min(s, largestScale(want.w, was.w - l.max_angular_accel * dt, was.w + l.max_angular_accel * dt));
+  s = std::min(
+      s, largestScale(want.w, was.w - l.max_angular_accel * dt, was.w + l.max_angular_accel * dt));
   if (s >= 0.0) {
     want.v *= s;
     want.w *= s;
@@ -82,12 +85,14 @@ Vec2 stepTowards(Vec2 robot, std::span<const Vec2> path, double step) {
 
 Vec2 velocityFor(Vec2 d, double dt) { return {exactRate(d.x, dt), exactRate(d.y, dt)}; }
 
-VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params) {
+VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path,
+                          const PursuitParams& params) {
   if (pr.model == RobotModel::kUnicycle) return trackUnicycle(pr, path, params);
   VelocityCommand want;
   want.velocity = velocityFor(stepTowards(pr.robot, path, pr.step()), pr.time_step);
   if (!std::isfinite(pr.limits.max_accel)) return want;
-  return clampCommand(RobotModel::kHolonomic, pr.max_speed, pr.limits, pr.velocity, want, pr.time_step);
+  return clampCommand(RobotModel::kHolonomic, pr.max_speed, pr.limits, pr.velocity, want,
+                      pr.time_step);
 }
 
 }  // namespace gaplan

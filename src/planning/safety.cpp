@@ -22,7 +22,8 @@ namespace {
 double staticGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double limit, double need) {
   const double r = pr.robot_radius;
   const double here = pr.statics->distance(from, r + need + 1.0);
-  if (here < r + need || (r == 0 && here == 0)) return pr.statics->segmentDistance(0.5 * (from + to), to, limit);
+  if (here < r + need || (r == 0 && here == 0))
+    return pr.statics->segmentDistance(0.5 * (from + to), to, limit);
   return pr.statics->segmentDistance(from, to, limit);
 }
 
@@ -40,8 +41,8 @@ double growth(const PlanningProblem& pr, const ObservedObstacle& o, double sigma
 // root of a quadratic with a positive semi-definite form), so its chord lies above it:
 // one chord is conservative. The cap of one step breaks that, so a piece that crosses
 // the cap is split where the growth reaches it: the chord on one side, the cap on the other.
-double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
-                double sigmas) {
+double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0,
+                double t1, double sigmas) {
   const double cap = pr.step();
   const double g0 = growth(pr, o, sigmas, t0), g1 = growth(pr, o, sigmas, t1);
   if (g0 == 0.0 && g1 == 0.0) return sweepMinDistance(d0, d1).distance;  // exact sensing
@@ -71,10 +72,11 @@ double grownGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, V
 // starts at that gap, all tie, and the first candidate (waiting) is kept. A cheap lower
 // bound first: an obstacle that cannot come nearer than `best` is not looked at closer
 // (infinity: it cannot lower a smallest gap).
-double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1, double t0, double t1,
-                   double sigmas, double need, bool first, double best) {
+double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0, Vec2 d1,
+                   double t0, double t1, double sigmas, double need, bool first, double best) {
   const double radii = o.radius + pr.robot_radius;
-  if (norm(d0) - norm(d1 - d0) - pr.step() - radii > best) return std::numeric_limits<double>::infinity();
+  if (norm(d0) - norm(d1 - d0) - pr.step() - radii > best)
+    return std::numeric_limits<double>::infinity();
   if (first && norm(d0) - growth(pr, o, sigmas, t0) - radii <= need)
     return grownGap(pr, o, 0.5 * (d0 + d1), d1, 0.5 * (t0 + t1), t1, sigmas) - radii;
   return grownGap(pr, o, d0, d1, t0, t1, sigmas) - radii;
@@ -87,15 +89,17 @@ double obstacleGap(const PlanningProblem& pr, const ObservedObstacle& o, Vec2 d0
 // was clear of them stays clear: the way-on check's standing leaves them out). `cutoff`
 // (finite) asks only whether the gap exceeds it: obstacles that cannot come within it
 // are skipped and the first gap at or under it is returned at once.
-double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas, double need,
-                     bool check_fixed = true, double cutoff = std::numeric_limits<double>::infinity()) {
+double moveClearance(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double sigmas,
+                     double need, bool check_fixed = true,
+                     double cutoff = std::numeric_limits<double>::infinity()) {
   double best = std::numeric_limits<double>::infinity();
   const double t1 = t0 + pr.time_step;
   const bool yes_no = std::isfinite(cutoff);
   for (const auto& o : pr.obstacles) {
     const Vec2 d0 = o.position + o.velocity * t0 - from;
     const Vec2 d1 = o.position + o.velocity * t1 - to;
-    best = std::min(best, obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, std::min(best, cutoff)));
+    best = std::min(best,
+                    obstacleGap(pr, o, d0, d1, t0, t1, sigmas, need, true, std::min(best, cutoff)));
     if (yes_no && !(best > cutoff)) return best;
   }
   if (!check_fixed) return best;
@@ -125,7 +129,8 @@ bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas
   return stepClearance(pr, to, sigmas, margin * pr.step()) > margin * pr.step();
 }
 
-bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double margin, double sigmas) {
+bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double margin,
+                double sigmas) {
   return moveClearance(pr, from, to, t0, sigmas, margin * pr.step()) > margin * pr.step();
 }
 
@@ -142,8 +147,8 @@ namespace {
 // Past the caller's deadline the look-ahead is left out (a way on is assumed): the
 // step's own check still runs.
 // `dirs`: the unit headings (shieldFirstStep's, worked out once a call).
-bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, std::span<const Vec2> dirs, Vec2 to, double need,
-              const Deadline& until) {
+bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, std::span<const Vec2> dirs,
+              Vec2 to, double need, const Deadline& until) {
   const int cycles = std::clamp(params.escape_cycles, 0, 1000);  // a negative count reads as 0
   if (cycles == 0 || !pr.stepsAnyWay() || until.passed()) return true;
   const double dt = pr.time_step, step = pr.step();
@@ -153,7 +158,8 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, std::span<c
     for (int k = 1; k <= cycles; ++k) {
       const Vec2 q = p + per_cycle;
       if (!pr.bounds.contains(q)) return false;
-      if (!(moveClearance(pr, p, q, dt * k, params.uncertainty_sigmas, need, !stand, need) > need)) return false;
+      if (!(moveClearance(pr, p, q, dt * k, params.uncertainty_sigmas, need, !stand, need) > need))
+        return false;
       p = q;
     }
     return true;
@@ -173,7 +179,8 @@ bool hasWayOn(const PlanningProblem& pr, const SafetyParams& params, std::span<c
 
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path,
                      const Deadline& until) {
-  if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0)) return false;
+  if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0))
+    return false;
   const Vec2 planned = path[1];
   const double step = pr.step();
   const double need = params.margin * step;
@@ -220,8 +227,10 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
     const Candidate& k = c[static_cast<std::size_t>(i)];
     const double clear = stepClearance(pr, k.to, params.uncertainty_sigmas, need);
     if (clear > need) {
-      if (hasWayOn(pr, params, dirs, k.to, need, until)) chosen = &k.to;
-      else if (!clear_only) clear_only = &k.to;
+      if (hasWayOn(pr, params, dirs, k.to, need, until))
+        chosen = &k.to;
+      else if (!clear_only)
+        clear_only = &k.to;
     } else if (clear > fallback_clear || (clear == fallback_clear && k.order < fallback_order)) {
       fallback_clear = clear;
       fallback = k.to;
@@ -262,8 +271,8 @@ struct Rollout {
 // their observed velocities, grown by `sigmas` of their uncertainty, at most a step:
 // grownGap; left out when not `discs`), the boundary and the static geometry (the
 // rollout's first piece by staticGap's escape rule).
-double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double t1, double sigmas, double need,
-                bool first, bool discs = true) {
+double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double t1, double sigmas,
+                double need, bool first, bool discs = true) {
   const double r = pr.robot_radius;
   double best = std::numeric_limits<double>::infinity();
   if (discs) {
@@ -275,7 +284,8 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
   if (r > 0) best = std::min(best, pr.bounds.inset(p) - r);
   if (pr.hasStatics()) {
     const double limit = std::isfinite(best) ? std::max(0.0, best + r) : r + pr.step() + 1.0;
-    const double gap = first ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
+    const double gap =
+        first ? staticGap(pr, prev, p, limit, need) : pr.statics->segmentDistance(prev, p, limit);
     best = std::min(best, gap - r);
   }
   return best;
@@ -286,8 +296,8 @@ double pieceGap(const PlanningProblem& pr, Vec2 prev, Vec2 p, double t0, double 
 // limits from the last one as the simulator clamps and holds it. A unicycle's piece
 // counts its arc's distance from the chord (chordError). Stops at the first piece
 // within `need` when `early`.
-Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape escape, int cycles, double sigmas,
-                double need, bool early) {
+Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape escape, int cycles,
+                double sigmas, double need, bool early) {
   const double dt = pr.time_step;
   const bool uni = pr.model == RobotModel::kUnicycle;
   Rollout out;
@@ -304,10 +314,12 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     return !(early && std::isfinite(out.touch));
   };
   // One cycle of `now` from `pose` starting at t0, in kPieces chords.
-  auto drive = [&](const RobotPose& pose, const VelocityCommand& now, double t0, bool discs = true) {
+  auto drive = [&](const RobotPose& pose, const VelocityCommand& now, double t0,
+                   bool discs = true) {
     const double bow = uni ? chordError(now, dt / kPieces) : 0.0;
     for (int k = 1; k <= kPieces; ++k)
-      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, t0 + dt * k / kPieces, bow, discs))
+      if (!piece(poseAfter(pr.model, pose, now, dt * k / kPieces).position, t0 + dt * k / kPieces,
+                 bow, discs))
         return false;
     return true;
   };
@@ -342,8 +354,11 @@ Rollout rollout(const PlanningProblem& pr, const VelocityCommand& c, Escape esca
     const double wmax = std::min(pr.limits.max_angular_speed, std::numbers::pi / dt);
     target.w = escape == Escape::kLeft ? wmax : escape == Escape::kRight ? -wmax : 0.0;
   } else {
-    const Vec2 dir = speed > 0 ? c.velocity / speed : Vec2{std::cos(pr.heading), std::sin(pr.heading)};
-    const Vec2 side = escape == Escape::kLeft ? Vec2{-dir.y, dir.x} : escape == Escape::kRight ? Vec2{dir.y, -dir.x} : dir;
+    const Vec2 dir =
+        speed > 0 ? c.velocity / speed : Vec2{std::cos(pr.heading), std::sin(pr.heading)};
+    const Vec2 side = escape == Escape::kLeft    ? Vec2{-dir.y, dir.x}
+                      : escape == Escape::kRight ? Vec2{dir.y, -dir.x}
+                                                 : dir;
     target.velocity = side * pr.max_speed;
   }
   for (; cyc <= cycles; ++cyc) {
@@ -371,8 +386,8 @@ bool touchesLater(const Rollout& a, const Rollout& b) {
 // more than `need` over the whole horizon; otherwise the latest first touch, then the
 // largest gap, ranks it.
 // Past the caller's deadline only the cycle and the stop are looked at.
-Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, const SafetyParams& params, double need,
-                       const Deadline& until) {
+Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c,
+                       const SafetyParams& params, double need, const Deadline& until) {
   Rollout best;
   best.touch = -1.0;
   best.clearance = -std::numeric_limits<double>::infinity();
@@ -389,8 +404,8 @@ Rollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c, cons
 
 }  // namespace
 
-VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted,
-                              const Deadline& until) {
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params,
+                              const VelocityCommand& wanted, const Deadline& until) {
   const double dt = pr.time_step, need = params.margin * pr.step();
   const RobotLimits& l = pr.limits;
   const VelocityCommand c0 = clampCommand(pr.model, pr.max_speed, l, pr.velocity, wanted, dt);

@@ -20,12 +20,15 @@ std::vector<ParamRow> none() { return {}; }
 template <class T>
 MadePlanner makePlain(const ParamSet& params, std::string_view name) {
   MadePlanner m;
-  if (!params.empty()) m.error = detail::unknownKey(params.front(), name, {});
-  else m.planner = std::make_unique<T>();
+  if (!params.empty())
+    m.error = detail::unknownKey(params.front(), name, {});
+  else
+    m.planner = std::make_unique<T>();
   return m;
 }
 
-MadePlanner makeGa(const ParamSet& params, const PlannerContext& c, GaParams p, std::string_view name) {
+MadePlanner makeGa(const ParamSet& params, const PlannerContext& c, GaParams p,
+                   std::string_view name) {
   MadePlanner m;
   m.error = applyGaParams(params, p, name);
   if (m.error.empty()) m.planner = std::make_unique<GaPlanner>(p, c.seed);
@@ -128,10 +131,12 @@ Need plannerNeed(std::string_view name, const ParamSet& params, const ProblemSha
   return n;
 }
 
-MadePlanner makePlanner(std::string_view name, const ParamSet& params, const PlannerContext& context) {
+MadePlanner makePlanner(std::string_view name, const ParamSet& params,
+                        const PlannerContext& context) {
   if (const PlannerEntry* e = findPlanner(name)) return e->make(params, context);
   MadePlanner m;
-  m.error = fmt::format("unknown planner \"{}\" (known: {})", name, fmt::join(plannerNames(), ", "));
+  m.error =
+      fmt::format("unknown planner \"{}\" (known: {})", name, fmt::join(plannerNames(), ", "));
   return m;
 }
 
@@ -140,10 +145,12 @@ std::string paramTablesMarkdown() {
   for (const auto& e : kEntries) {
     const auto rows = e.params();
     if (rows.empty()) continue;
-    out += fmt::format("| `{}` | default | range | unit | meaning, effect on run time |\n|---|---|---|---|---|\n", e.name);
+    out += fmt::format(
+        "| `{}` | default | range | unit | meaning, effect on run time |\n|---|---|---|---|---|\n",
+        e.name);
     for (const auto& r : rows)
-      out += fmt::format("| `{}` | {} | {} | {} | {} |\n", r.info.key, valueText(r.default_value), rangeText(r.info),
-                         r.info.unit, r.info.doc);
+      out += fmt::format("| `{}` | {} | {} | {} | {} |\n", r.info.key, valueText(r.default_value),
+                         rangeText(r.info), r.info.unit, r.info.doc);
     out += "\n";
   }
   return out;

@@ -11,23 +11,26 @@ namespace {
 
 using svg::num;
 
-std::string legendBox(double x, double y, const std::vector<std::pair<std::string, std::string>>& items,
-                      bool lines) {
+std::string legendBox(double x, double y,
+                      const std::vector<std::pair<std::string, std::string>>& items, bool lines) {
   std::string o;
   double w = 0;
   for (const auto& it : items) w = std::max(w, 7.0 * static_cast<double>(it.first.size()));
-  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.9\" "
-                   "stroke=\"#999\"/>\n",
-                   num(x), num(y), num(w + 42), num(items.size() * 20.0 + 8));
+  o += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.9\" "
+      "stroke=\"#999\"/>\n",
+      num(x), num(y), num(w + 42), num(items.size() * 20.0 + 8));
   for (std::size_t i = 0; i < items.size(); ++i) {
     const double yy = y + 16 + 20.0 * static_cast<double>(i);
     if (lines)
-      o += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"2.5\"/>",
-                       num(x + 8), num(x + 30), num(yy - 4), num(yy - 4), items[i].second);
+      o += fmt::format(
+          "<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"2.5\"/>",
+          num(x + 8), num(x + 30), num(yy - 4), num(yy - 4), items[i].second);
     else
-      o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"16\" height=\"12\" fill=\"{}\"/>", num(x + 10),
-                       num(yy - 10), items[i].second);
-    o += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(x + 36), num(yy), svg::escape(items[i].first));
+      o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"16\" height=\"12\" fill=\"{}\"/>",
+                       num(x + 10), num(yy - 10), items[i].second);
+    o += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", num(x + 36), num(yy),
+                     svg::escape(items[i].first));
   }
   return o;
 }
@@ -57,16 +60,18 @@ std::string convergenceSvg(const std::vector<GenerationStats>& history, std::str
   const double W = 760, H = 420;
   svg::Frame f{80, 56, 640, 296, 0, 1, 0, 1};
   std::string o = svg::header(W, H, title);
-  o += fmt::format("<text x=\"{}\" y=\"26\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(f.left),
-                   svg::escape(title));
-  o += fmt::format("<text x=\"{}\" y=\"44\" fill=\"#444\">cost of the population per generation, averaged over "
-                   "the planning cycles</text>\n",
-                   num(f.left));
+  o += fmt::format("<text x=\"{}\" y=\"26\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+                   num(f.left), svg::escape(title));
+  o += fmt::format(
+      "<text x=\"{}\" y=\"44\" fill=\"#444\">cost of the population per generation, averaged over "
+      "the planning cycles</text>\n",
+      num(f.left));
   if (history.empty()) {
     o += f.axes("generation", "cost");
-    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#666\">no generations "
-                     "(this planner has no population)</text>\n",
-                     num(f.left + f.width / 2), num(f.top + f.height / 2));
+    o += fmt::format(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#666\">no generations "
+        "(this planner has no population)</text>\n",
+        num(f.left + f.width / 2), num(f.top + f.height / 2));
     return o + svg::footer();
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -96,19 +101,23 @@ std::string convergenceSvg(const std::vector<GenerationStats>& history, std::str
       if (!std::isfinite(v)) continue;
       const double x = f.px(static_cast<double>(g + 1)), y = f.py(v);
       pts += fmt::format("{},{} ", num(x), num(y));
-      if (which == 0 && history.size() <= 200) dots += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"2\"/>", num(x), num(y));
+      if (which == 0 && history.size() <= 200)
+        dots += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"2\"/>", num(x), num(y));
     }
     if (which == 1)
-      o += fmt::format("<polyline class=\"mean\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" "
-                       "stroke-opacity=\"0.55\" stroke-linejoin=\"round\"/>\n",
-                       pts, colours[1]);
+      o += fmt::format(
+          "<polyline class=\"mean\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"5\" "
+          "stroke-opacity=\"0.55\" stroke-linejoin=\"round\"/>\n",
+          pts, colours[1]);
     else
-      o += fmt::format("<polyline class=\"min\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.6\"/>\n"
-                       "<g class=\"min-points\" fill=\"{}\">{}</g>\n",
-                       pts, colours[0], colours[0], dots);
+      o += fmt::format(
+          "<polyline class=\"min\" points=\"{}\" fill=\"none\" stroke=\"{}\" "
+          "stroke-width=\"1.6\"/>\n"
+          "<g class=\"min-points\" fill=\"{}\">{}</g>\n",
+          pts, colours[0], colours[0], dots);
   }
-  o += legendBox(f.left + f.width - 170, f.top + 10, {{"min cost (on top)", colours[0]}, {"mean cost", colours[1]}},
-                 true);
+  o += legendBox(f.left + f.width - 170, f.top + 10,
+                 {{"min cost (on top)", colours[0]}, {"mean cost", colours[1]}}, true);
   return o + svg::footer();
 }
 
@@ -125,7 +134,8 @@ std::string benchSvg(const BenchResult& result) {
       3, std::vector<std::vector<Bar>>(np, std::vector<Bar>(nr)));
   for (int p = 0; p < np; ++p) {
     for (const RowResult& row : result.planners[p].rows) {
-      const int ri = static_cast<int>(std::find(rows.begin(), rows.end(), row.label) - rows.begin());
+      const int ri =
+          static_cast<int>(std::find(rows.begin(), rows.end(), row.label) - rows.begin());
       if (row.runs.empty()) continue;
       std::vector<double> steps, coll, ms;
       for (const RunRecord& run : row.runs) {
@@ -137,34 +147,42 @@ std::string benchSvg(const BenchResult& result) {
       bars[1][p][ri] = {meanOf(coll), meanOf(coll) + sampleStd(coll), true};
       // A planner that replays (the oracle) by its time per search, not a median of replays.
       const double plan = row.replays() ? row.msPerSearch() : timingOf(ms).median;
-      bars[2][p][ri] = {plan, std::numeric_limits<double>::quiet_NaN(), true};  // p99 would dwarf it
+      bars[2][p][ri] = {plan, std::numeric_limits<double>::quiet_NaN(),
+                        true};  // p99 would dwarf it
     }
   }
 
-  const char* titles[3] = {"average steps", "average contact episodes", "planning time, median (ms)"};
-  
+  const char* titles[3] = {"average steps", "average contact episodes",
+                           "planning time, median (ms)"};
+
   // Long row names (the crowds' scenes) are set at a slant so that they do not overlap.
   std::size_t longest = 0;
   for (const auto& r : rows) longest = std::max(longest, r.size());
   const bool slanted = longest * 7.0 > 300.0 / std::max<std::size_t>(1, rows.size()) - 4;
-  const double label_room = slanted ? 7.0 * static_cast<double>(std::min<std::size_t>(longest, 24)) * 0.6 + 10 : 0;
+  const double label_room =
+      slanted ? 7.0 * static_cast<double>(std::min<std::size_t>(longest, 24)) * 0.6 + 10 : 0;
   const double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
   const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70 + label_room;
-  const std::string title = fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
+  const std::string title =
+      fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
   std::string o = svg::header(W, H, title);
-  o += fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", num(left),
-                   svg::escape(title));
+  o += fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+                   num(left), svg::escape(title));
   // Planner legend along the top.
   double lx = left;
   for (int p = 0; p < np; ++p) {
-    o += fmt::format("<rect x=\"{}\" y=\"38\" width=\"16\" height=\"12\" fill=\"{}\"/><text x=\"{}\" y=\"49\">{}</text>\n",
-                     num(lx), svg::series(p), num(lx + 22), svg::escape(result.planners[p].name));
+    o += fmt::format(
+        "<rect x=\"{}\" y=\"38\" width=\"16\" height=\"12\" fill=\"{}\"/><text x=\"{}\" "
+        "y=\"49\">{}</text>\n",
+        num(lx), svg::series(p), num(lx + 22), svg::escape(result.planners[p].name));
     lx += 40 + 7.5 * static_cast<double>(result.planners[p].name.size());
   }
-  o += fmt::format("<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: +1 sample std over the runs</text>\n",
-                   num(lx + 10));
+  o += fmt::format(
+      "<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: +1 sample std over the runs</text>\n",
+      num(lx + 10));
   if (np == 0 || nr == 0) {
-    o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left), num(top + 40));
+    o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left),
+                     num(top + 40));
     return o + svg::footer();
   }
   bool replayed = false;
@@ -192,48 +210,63 @@ std::string benchSvg(const BenchResult& result) {
     }
     const double y_top = hi + 0.15 * (hi - base);
     const auto yt = svg::ticks(base, y_top);
-    svg::Frame f{left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), base,
-                 std::max(y_top, yt.back())};
-    o += fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
-                     num(f.left + f.width / 2), num(top - 10), titles[m]);
+    svg::Frame f{
+        left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), base,
+        std::max(y_top, yt.back())};
+    o += fmt::format(
+        "<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
+        num(f.left + f.width / 2), num(top - 10), titles[m]);
     o += f.axes("", titles[m], false);
-    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(f.left + f.width / 2),
-                     num(f.top + f.height + 40 + label_room), result.suite == "crowds" ? "scene" : "row (obstacles)");
+    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+                     num(f.left + f.width / 2), num(f.top + f.height + 40 + label_room),
+                     result.suite == "crowds" ? "scene" : "row (obstacles)");
     // Notes at the panel's top left, above the bars' usual reach.
     std::string note;
     if (base > 0) note = fmt::format("axis from {}", svg::tickLabel(base));
     if (m == 2 && replayed) note = "a planner that replays (the oracle): per search";
     if (!note.empty())
-      o += fmt::format("<text class=\"axis-note\" x=\"{}\" y=\"{}\" fill=\"#555\" font-size=\"11\">{}</text>\n",
-                       num(f.left + 4), num(f.top + 13), note);
+      o += fmt::format(
+          "<text class=\"axis-note\" x=\"{}\" y=\"{}\" fill=\"#555\" font-size=\"11\">{}</text>\n",
+          num(f.left + 4), num(f.top + 13), note);
     const double group = f.width / nr, bw = group * 0.8 / np;
     for (int r = 0; r < nr; ++r) {
       const double lx = f.left + group * (r + 0.5), ly = f.top + f.height + 16;
       if (slanted)
-        o += fmt::format("<text class=\"row-label\" x=\"{0}\" y=\"{1}\" text-anchor=\"end\" "
-                         "transform=\"rotate(-35 {0} {1})\">{2}</text>\n",
-                         num(lx), num(ly), svg::escape(rows[r]));
+        o += fmt::format(
+            "<text class=\"row-label\" x=\"{0}\" y=\"{1}\" text-anchor=\"end\" "
+            "transform=\"rotate(-35 {0} {1})\">{2}</text>\n",
+            num(lx), num(ly), svg::escape(rows[r]));
       else
-        o += fmt::format("<text class=\"row-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                         num(lx), num(ly), svg::escape(rows[r]));
+        o += fmt::format(
+            "<text class=\"row-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+            num(lx), num(ly), svg::escape(rows[r]));
       for (int p = 0; p < np; ++p) {
         const Bar& b = bars[m][p][r];
         if (!b.present) continue;
         const double x = f.left + group * r + group * 0.1 + bw * p;
         const double v = std::max(base, b.value);
-        o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: {}</title></rect>\n",
-                         num(x), num(f.py(v)), num(std::max(1.0, bw - 2)), num(f.py(base) - f.py(v)),
-                         svg::series(p), svg::escape(result.planners[p].name), svg::escape(rows[r]),
-                         svg::tickLabel(b.value));
+        o += fmt::format(
+            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: "
+            "{}</title></rect>\n",
+            num(x), num(f.py(v)), num(std::max(1.0, bw - 2)), num(f.py(base) - f.py(v)),
+            svg::series(p), svg::escape(result.planners[p].name), svg::escape(rows[r]),
+            svg::tickLabel(b.value));
         // Every bar's value written over it: a 0 reads as 0, not as a planner that was not run.
         if (bw >= 9)
-          o += fmt::format("<text class=\"bar-value\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
-                           num(x + (bw - 2) / 2), num(f.py(std::isfinite(b.whisker) ? std::max(v, b.whisker) : v) - 3), bw >= 22 ? 10 : 8,
-                           svg::num(b.value, b.value >= 100 ? 0 : b.value >= 10 ? 1 : 2));
+          o += fmt::format(
+              "<text class=\"bar-value\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" "
+              "font-size=\"{}\">{}</text>\n",
+              num(x + (bw - 2) / 2),
+              num(f.py(std::isfinite(b.whisker) ? std::max(v, b.whisker) : v) - 3),
+              bw >= 22 ? 10 : 8,
+              svg::num(b.value, b.value >= 100  ? 0
+                                : b.value >= 10 ? 1
+                                                : 2));
         if (std::isfinite(b.whisker) && b.whisker > b.value) {
           const double cx = x + (bw - 2) / 2;
-          o += fmt::format("<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n", num(cx),
-                           num(f.py(b.value)), num(f.py(b.whisker)), num(cx - 3), num(cx + 3));
+          o += fmt::format(
+              "<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n",
+              num(cx), num(f.py(b.value)), num(f.py(b.whisker)), num(cx - 3), num(cx + 3));
         }
       }
     }

@@ -8,18 +8,19 @@
 
 namespace gaplan::palette {
 
-inline constexpr std::string_view kStart = "#2ca02c";         // start disc
-inline constexpr std::string_view kGoal = "#c000c0";          // goal star and its tolerance ring
-inline constexpr std::string_view kPlan = "#ff7f0e";          // a step's planned path (dashed)
-inline constexpr std::string_view kContact = "#e00000";       // contact ring and cross
-inline constexpr std::string_view kObstacle = "#6b6b6b";      // an obstacle disc
-inline constexpr std::string_view kObstacleSeen = "#d62728";  // in the robot's sensor range (replay)
-inline constexpr std::string_view kTrail = "#8a8a8a";         // obstacle trail
-inline constexpr std::string_view kStatic = "#3f4a57";        // walls, occupied cells, solid polygons
-inline constexpr std::string_view kSensor = "#1f5fbf";        // the sensor range ring
-inline constexpr std::string_view kWorld = "#f7f7f4";         // the world's background
-inline constexpr std::string_view kHeading = "#111111";       // the robot's heading (a wedge)
-inline constexpr std::string_view kCommand = "#0b7a75";       // the commanded velocity (an arrow)
+inline constexpr std::string_view kStart = "#2ca02c";     // start disc
+inline constexpr std::string_view kGoal = "#c000c0";      // goal star and its tolerance ring
+inline constexpr std::string_view kPlan = "#ff7f0e";      // a step's planned path (dashed)
+inline constexpr std::string_view kContact = "#e00000";   // contact ring and cross
+inline constexpr std::string_view kObstacle = "#6b6b6b";  // an obstacle disc
+inline constexpr std::string_view kObstacleSeen =
+    "#d62728";                                           // in the robot's sensor range (replay)
+inline constexpr std::string_view kTrail = "#8a8a8a";    // obstacle trail
+inline constexpr std::string_view kStatic = "#3f4a57";   // walls, occupied cells, solid polygons
+inline constexpr std::string_view kSensor = "#1f5fbf";   // the sensor range ring
+inline constexpr std::string_view kWorld = "#f7f7f4";    // the world's background
+inline constexpr std::string_view kHeading = "#111111";  // the robot's heading (a wedge)
+inline constexpr std::string_view kCommand = "#0b7a75";  // the commanded velocity (an arrow)
 // The robot's path is coloured by time with svg::viridis in both pictures.
 
 // For the replay page: name -> colour, each turned into a JavaScript constant.

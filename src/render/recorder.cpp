@@ -13,7 +13,8 @@ MapSnapshot snapshotOf(const LocalMap& map, int step) {
   m.origin = map.toWorld(Cell{0, 0});
   m.cost.resize(static_cast<std::size_t>(m.size) * m.size);
   for (int y = 0; y < m.size; ++y)
-    for (int x = 0; x < m.size; ++x) m.cost[static_cast<std::size_t>(y) * m.size + x] = map.cost(0, {x, y});
+    for (int x = 0; x < m.size; ++x)
+      m.cost[static_cast<std::size_t>(y) * m.size + x] = map.cost(0, {x, y});
   return m;
 }
 
@@ -40,7 +41,8 @@ void Recorder::operator()(const StepRecord& r) {
   if (options_.map_budget > 0 && map_every_ == 0) {
     const long long per_map = static_cast<long long>(map->size()) * map->size();
     const long long steps = std::max(1, options_.expected_steps);
-    map_every_ = static_cast<int>(std::max<long long>(1, (per_map * steps + options_.map_budget - 1) / options_.map_budget));
+    map_every_ = static_cast<int>(
+        std::max<long long>(1, (per_map * steps + options_.map_budget - 1) / options_.map_budget));
   }
   const bool every = map_every_ > 0 && r.step % map_every_ == 0;
   if (every || r.step == options_.map_step) rec_.maps.push_back(snapshotOf(*map, r.step));

@@ -34,11 +34,13 @@ std::string jsString(std::string_view s) {
 }
 
 std::string base64(const std::vector<unsigned char>& in) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string o;
   o.reserve((in.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < in.size(); i += 3) {
-    const unsigned v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) | (i + 2 < in.size() ? in[i + 2] : 0);
+    const unsigned v = (in[i] << 16) | ((i + 1 < in.size() ? in[i + 1] : 0) << 8) |
+                       (i + 2 < in.size() ? in[i + 2] : 0);
     o += kAlphabet[(v >> 18) & 63];
     o += kAlphabet[(v >> 12) & 63];
     o += i + 1 < in.size() ? kAlphabet[(v >> 6) & 63] : '=';
@@ -53,7 +55,8 @@ std::string point(Vec2 p) { return fmt::format("[{},{}]", num(p.x, 3), num(p.y, 
 template <class Colour>
 std::string gradientStops(Colour colour) {
   std::string o;
-  for (int i = 0; i <= 10; ++i) o += fmt::format("{}{} {}%", i ? ", " : "", colour(i / 10.0), i * 10);
+  for (int i = 0; i <= 10; ++i)
+    o += fmt::format("{}{} {}%", i ? ", " : "", colour(i / 10.0), i * 10);
   return o;
 }
 
@@ -63,7 +66,8 @@ std::string staticsJson(const World& w) {
   if (!w.hasStatics()) return "null";
   const StaticMap& m = *w.statics;
   const OccupancyGrid& g = m.grid;
-  std::string o = fmt::format("{{\"origin\":{},\"res\":{},\"rows\":[", point(g.origin), num(g.resolution, 6));
+  std::string o =
+      fmt::format("{{\"origin\":{},\"res\":{},\"rows\":[", point(g.origin), num(g.resolution, 6));
   bool first = true;
   g.forEachRun([&](int y, int x, int x1) {
     o += fmt::format("{}[{},{},{}]", first ? "" : ",", y, x, x1);
@@ -73,7 +77,8 @@ std::string staticsJson(const World& w) {
   for (std::size_t i = 0; i < m.polygons.size(); ++i) {
     o += i ? ",[" : "[";
     const auto& v = m.polygons[i].vertices;
-    for (std::size_t k = 0; k < v.size(); ++k) o += fmt::format("{}{},{}", k ? "," : "", num(v[k].x, 3), num(v[k].y, 3));
+    for (std::size_t k = 0; k < v.size(); ++k)
+      o += fmt::format("{}{},{}", k ? "," : "", num(v[k].x, 3), num(v[k].y, 3));
     o += "]";
   }
   return o + "]}";
@@ -349,20 +354,24 @@ const DATA = @DATA@;
 
 }  // namespace
 
-std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult& r, std::string_view title) {
+std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult& r,
+                       std::string_view title) {
   const int n = static_cast<int>(rec.steps.size());
   std::string d = "{";
   d += fmt::format("\"title\":{},", jsString(title));
-  d += fmt::format("\"summary\":{},",
-                   jsString(fmt::format("planner {}, seed {}: {} in {} steps, path {:.2f} m, {} contact episodes, "
-                                        "{} obstacles",
-                                        s.planner.name, s.planner.seed,
-                                        r.reached ? "reached the goal" : "did not reach the goal", r.steps,
-                                        r.path_length, r.collisions, s.obstacles.size())));
-  d += fmt::format("\"world\":{{\"min\":{},\"max\":{}}},", point(s.world.bounds.min), point(s.world.bounds.max));
-  d += fmt::format("\"dt\":{},\"robotRadius\":{},\"sensor\":{},\"tol\":{},\"start\":{},\"goal\":{},\n",
-                   num(s.time_step, 6), num(s.robot.radius, 4), num(s.robot.sensor_range, 4),
-                   num(s.goalTolerance(), 4), point(s.robot.start), point(s.robot.goal));
+  d += fmt::format(
+      "\"summary\":{},",
+      jsString(fmt::format(
+          "planner {}, seed {}: {} in {} steps, path {:.2f} m, {} contact episodes, "
+          "{} obstacles",
+          s.planner.name, s.planner.seed, r.reached ? "reached the goal" : "did not reach the goal",
+          r.steps, r.path_length, r.collisions, s.obstacles.size())));
+  d += fmt::format("\"world\":{{\"min\":{},\"max\":{}}},", point(s.world.bounds.min),
+                   point(s.world.bounds.max));
+  d += fmt::format(
+      "\"dt\":{},\"robotRadius\":{},\"sensor\":{},\"tol\":{},\"start\":{},\"goal\":{},\n",
+      num(s.time_step, 6), num(s.robot.radius, 4), num(s.robot.sensor_range, 4),
+      num(s.goalTolerance(), 4), point(s.robot.start), point(s.robot.goal));
   // Robot: frame k is the start of step k; the last frame is where it ended.
   d += "\"robot\":[";
   for (int k = 0; k < n; ++k) d += point(rec.steps[k].robot) + ",";
@@ -383,7 +392,8 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   for (int k = 0; k < n; ++k) {
     d += k ? ",[" : "[";
     const auto& p = rec.steps[k].plan;
-    for (std::size_t i = 0; i < p.size(); ++i) d += fmt::format("{}{},{}", i ? "," : "", num(p[i].x, 3), num(p[i].y, 3));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      d += fmt::format("{}{},{}", i ? "," : "", num(p[i].x, 3), num(p[i].y, 3));
     d += "]";
   }
   d += "],\n\"visible\":[";
@@ -403,9 +413,11 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   for (const auto& o : s.obstacles)
     if (all || ever_seen.count(o.id)) shown.push_back(&o);
   d += "\"obstacles\":{\"id\":[";
-  for (std::size_t i = 0; i < shown.size(); ++i) d += fmt::format("{}{}", i ? "," : "", shown[i]->id);
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    d += fmt::format("{}{}", i ? "," : "", shown[i]->id);
   d += "],\"r\":[";
-  for (std::size_t i = 0; i < shown.size(); ++i) d += fmt::format("{}{}", i ? "," : "", num(shown[i]->radius, 3));
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    d += fmt::format("{}{}", i ? "," : "", num(shown[i]->radius, 3));
   d += "],\"pos\":[\n";
   for (int k = 0; k <= n; ++k) {
     d += k ? ",[" : "[";
@@ -426,16 +438,20 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
       const double v = hi > 0 ? std::log1p(std::max(0.0f, m.cost[i])) / std::log1p(hi) : 0.0;
       bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
     }
-    d += fmt::format("{}{{\"step\":{},\"size\":{},\"res\":{},\"origin\":{},\"max\":{},\"data\":\"{}\"}}\n",
-                     first ? "" : ",", m.step, m.size, num(m.resolution, 6), point(m.origin), num(hi, 3), base64(bytes));
+    d += fmt::format(
+        "{}{{\"step\":{},\"size\":{},\"res\":{},\"origin\":{},\"max\":{},\"data\":\"{}\"}}\n",
+        first ? "" : ",", m.step, m.size, num(m.resolution, 6), point(m.origin), num(hi, 3),
+        base64(bytes));
     first = false;
   }
   d += "],\n\"colours\":{";
   for (std::size_t i = 0; i < palette::kNamed.size(); ++i)
-    d += fmt::format("{}\"{}\":\"{}\"", i ? "," : "", palette::kNamed[i].first, palette::kNamed[i].second);
+    d += fmt::format("{}\"{}\":\"{}\"", i ? "," : "", palette::kNamed[i].first,
+                     palette::kNamed[i].second);
   d += "},\"viridis\":[";
   constexpr int kTimeColours = 64;
-  for (int i = 0; i < kTimeColours; ++i) d += fmt::format("{}\"{}\"", i ? "," : "", svg::viridis(i / (kTimeColours - 1.0)));
+  for (int i = 0; i < kTimeColours; ++i)
+    d += fmt::format("{}\"{}\"", i ? "," : "", svg::viridis(i / (kTimeColours - 1.0)));
   d += "],\n\"statics\":" + staticsJson(s.world) + "}";
 
   std::string page = kPage;
@@ -446,10 +462,11 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   for (const auto& [name, colour] : palette::kNamed) put(fmt::format("@C_{}@", name), colour);
   put("@HEAT_STOPS@", gradientStops(svg::heat));
   put("@VIRIDIS_STOPS@", gradientStops(svg::viridis));
-  put("@STATIC_LEGEND@", s.world.hasStatics() ? fmt::format("<span><i class=\"sw\" style=\"background:{}\"></i>wall / "
-                                                            "static map</span>",
-                                                            palette::kStatic)
-                                              : std::string());
+  put("@STATIC_LEGEND@",
+      s.world.hasStatics() ? fmt::format("<span><i class=\"sw\" style=\"background:{}\"></i>wall / "
+                                         "static map</span>",
+                                         palette::kStatic)
+                           : std::string());
   // The title and the data last, the later in the page first: either may hold any key above.
   const auto t = page.find("@TITLE@"), p = page.find("@DATA@");
   page.replace(p, 6, d);

@@ -22,11 +22,21 @@ std::string escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
       default:
         // Control characters are not allowed in XML 1.0.
         if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
@@ -47,7 +57,9 @@ std::string lerpStops(const Rgb* stops, int n, double s) {
   const int i = std::min(static_cast<int>(x), n - 2);
   const double f = x - i;
   const Rgb a = stops[i], b = stops[i + 1];
-  auto c = [f](double u, double v) { return static_cast<int>(std::lround(255.0 * (u + (v - u) * f))); };
+  auto c = [f](double u, double v) {
+    return static_cast<int>(std::lround(255.0 * (u + (v - u) * f)));
+  };
   return fmt::format("#{:02x}{:02x}{:02x}", c(a.r, b.r), c(a.g, b.g), c(a.b, b.b));
 }
 
@@ -64,8 +76,11 @@ std::string viridis(double s) {
 }
 
 std::string heat(double s) {
-  static constexpr std::array<Rgb, 5> kStops{
-      {{1.0, 1.0, 1.0}, {1.0, 0.93, 0.55}, {0.99, 0.55, 0.24}, {0.80, 0.10, 0.10}, {0.25, 0.0, 0.05}}};
+  static constexpr std::array<Rgb, 5> kStops{{{1.0, 1.0, 1.0},
+                                              {1.0, 0.93, 0.55},
+                                              {0.99, 0.55, 0.24},
+                                              {0.80, 0.10, 0.10},
+                                              {0.25, 0.0, 0.05}}};
   return lerpStops(kStops.data(), static_cast<int>(kStops.size()), s);
 }
 
@@ -78,7 +93,8 @@ std::string series(int i) {
 std::string header(double width, double height, std::string_view title) {
   return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} "
+      "{1}\" "
       "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
       "<title>{2}</title>\n<rect width=\"{0}\" height=\"{1}\" fill=\"#ffffff\"/>\n",
       num(width), num(height), escape(title));
@@ -110,24 +126,29 @@ std::string tickLabel(double v) {
 std::string Frame::axes(std::string_view x_title, std::string_view y_title, bool x_ticks) const {
   std::string s = "<g class=\"axes\" stroke-width=\"1\">\n";
   for (const double y : ticks(y0, y1)) {
-    s += fmt::format("<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>"
-                     "<text x=\"{3}\" y=\"{4}\" text-anchor=\"end\" fill=\"#333\">{5}</text>\n",
-                     num(left), num(left + width), num(py(y)), num(left - 6), num(py(y) + 4), tickLabel(y));
+    s += fmt::format(
+        "<line x1=\"{0}\" x2=\"{1}\" y1=\"{2}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>"
+        "<text x=\"{3}\" y=\"{4}\" text-anchor=\"end\" fill=\"#333\">{5}</text>\n",
+        num(left), num(left + width), num(py(y)), num(left - 6), num(py(y) + 4), tickLabel(y));
   }
   if (x_ticks) {
     for (const double x : ticks(x0, x1)) {
-      s += fmt::format("<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#333\"/>"
-                       "<text x=\"{0}\" y=\"{3}\" text-anchor=\"middle\" fill=\"#333\">{4}</text>\n",
-                       num(px(x)), num(top + height), num(top + height + 5), num(top + height + 18),
-                       tickLabel(x));
+      s += fmt::format(
+          "<line x1=\"{0}\" x2=\"{0}\" y1=\"{1}\" y2=\"{2}\" stroke=\"#333\"/>"
+          "<text x=\"{0}\" y=\"{3}\" text-anchor=\"middle\" fill=\"#333\">{4}</text>\n",
+          num(px(x)), num(top + height), num(top + height + 5), num(top + height + 18),
+          tickLabel(x));
     }
   }
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n",
-                   num(left), num(top), num(width), num(height));
+  s += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n",
+      num(left), num(top), num(width), num(height));
   s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#000\">{}</text>\n",
                    num(left + width / 2), num(top + height + 36), escape(x_title));
-  s += fmt::format("<text transform=\"translate({} {}) rotate(-90)\" text-anchor=\"middle\" fill=\"#000\">{}</text>\n",
-                   num(left - 44), num(top + height / 2), escape(y_title));
+  s += fmt::format(
+      "<text transform=\"translate({} {}) rotate(-90)\" text-anchor=\"middle\" "
+      "fill=\"#000\">{}</text>\n",
+      num(left - 44), num(top + height / 2), escape(y_title));
   s += "</g>\n";
   return s;
 }

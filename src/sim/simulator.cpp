@@ -35,8 +35,12 @@ double indexWindow(const Scenario& s, double vmax, double cell) {
 class Run {
  public:
   Run(const Scenario& sc, Planner& planner, const RunOptions& options)
-      : sc_(sc), planner_(planner), options_(options), in_contact_(sc.obstacles.size(), 0),
-        touched_(sc.obstacles.size(), -1), sensing_(sc.sensing.value_or(SensingSpec{})) {
+      : sc_(sc),
+        planner_(planner),
+        options_(options),
+        in_contact_(sc.obstacles.size(), 0),
+        touched_(sc.obstacles.size(), -1),
+        sensing_(sc.sensing.value_or(SensingSpec{})) {
     double vmax = 0.0;
     for (const auto& o : sc.obstacles) {
       vmax = std::max(vmax, maxSpeed(o));
@@ -131,7 +135,8 @@ class Run {
       robot_at_.push_back(robot_);
       for (const std::uint32_t i : candidates_) {  // the clearance's "in range" is the truth's
         const auto s = stateAt(obs[i], sc_.world, t);
-        if (s && distance(s->p, robot_) <= sc_.robot.sensor_range + obs[i].radius) res_.any_obstacle_seen = true;
+        if (s && distance(s->p, robot_) <= sc_.robot.sensor_range + obs[i].radius)
+          res_.any_obstacle_seen = true;
       }
     }
     detect(k, t, t_meas);
@@ -178,7 +183,8 @@ class Run {
       } else {
         // Given velocities: the late detection carried on at its true velocity.
         const AxisCovariance c{sigma * sigma, 0.0, 0.0};
-        exact_.push_back({i, ObservedObstacle{obs[i].id, z + s->v * (t - t_meas), s->v, obs[i].radius, c}});
+        exact_.push_back(
+            {i, ObservedObstacle{obs[i].id, z + s->v * (t - t_meas), s->v, obs[i].radius, c}});
       }
     }
   }
@@ -205,7 +211,8 @@ class Run {
       pr.goal.knowledge = GoalKnowledge::kPosition;  // the goal is in sight
     if (pr.goal.knowledge == GoalKnowledge::kPosition) pr.goal.position = sc_.robot.goal;
     pr.goal.tolerance = sc_.goalTolerance();
-    if (pr.goal.knowledge == GoalKnowledge::kBearing) pr.goal.bearing = (sc_.robot.goal - robot_) / to_goal;
+    if (pr.goal.knowledge == GoalKnowledge::kBearing)
+      pr.goal.bearing = (sc_.robot.goal - robot_) / to_goal;
     return pr;
   }
 
@@ -221,7 +228,8 @@ class Run {
     if (!plan_.command) plan_.command = trackPath(pr, plan_.path);
     res_.plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     if (plan_.history.empty()) return;
-    if (res_.convergence.size() < plan_.history.size()) res_.convergence.resize(plan_.history.size());
+    if (res_.convergence.size() < plan_.history.size())
+      res_.convergence.resize(plan_.history.size());
     for (std::size_t g = 0; g < plan_.history.size(); ++g) {
       res_.convergence[g].min += plan_.history[g].min;
       res_.convergence[g].mean += plan_.history[g].mean;
@@ -235,7 +243,8 @@ class Run {
   // drives into the boundary slides along it.
   Vec2 move() {
     const RobotSpec& rs = sc_.robot;
-    command_ = clampCommand(rs.model, rs.max_speed, rs.limits, velocity_, *plan_.command, sc_.time_step);
+    command_ =
+        clampCommand(rs.model, rs.max_speed, rs.limits, velocity_, *plan_.command, sc_.time_step);
     const RobotPose start{robot_, heading_};
     sweepOf(rs.model, start, command_, sc_.time_step, arc_tolerance_, sweep_);
     if (rs.model == RobotModel::kHolonomic) {
@@ -245,7 +254,8 @@ class Run {
       const Vec2 d = stepTowards(robot_, plan_.path, sc_.step());
       if (velocityFor(d, sc_.time_step) == command_.velocity) sweep_.points[1] = robot_ + d;
     }
-    for (std::size_t i = 1; i < sweep_.points.size(); ++i) sweep_.points[i] = inner_.clamp(sweep_.points[i]);
+    for (std::size_t i = 1; i < sweep_.points.size(); ++i)
+      sweep_.points[i] = inner_.clamp(sweep_.points[i]);
     next_heading_ = poseAfter(rs.model, start, command_, sc_.time_step).heading;
     return sweep_.points.back();
   }
@@ -300,8 +310,9 @@ class Run {
     for (const std::uint32_t i : candidates_) {
       const Obstacle& o = sc_.obstacles[i];
       touched_[i] = k;
-      const StepContact c = stepContact(o, sc_.world, sweep_.points, sweep_.inflate, t, sc_.time_step,
-                                        sc_.robot.radius + o.radius, in_contact_[i] != 0, breaks_);
+      const StepContact c =
+          stepContact(o, sc_.world, sweep_.points, sweep_.inflate, t, sc_.time_step,
+                      sc_.robot.radius + o.radius, in_contact_[i] != 0, breaks_);
       if (!c.exists) continue;
       res_.min_clearance = std::min(res_.min_clearance, c.min_gap);
       res_.collisions_moving += c.episodes;
@@ -393,7 +404,8 @@ constexpr int kTrackerCoast = 3;
 TrackerParams trackerParamsOf(const Scenario& s) {
   TrackerParams p;
   const double step = s.step();
-  p.measurement_sigma = std::max(s.sensing ? s.sensing->position_noise : 0.0, kTrackerNoiseFloor * step);
+  p.measurement_sigma =
+      std::max(s.sensing ? s.sensing->position_noise : 0.0, kTrackerNoiseFloor * step);
   // Capped so that its square (the process noise) stays a finite double whatever the step.
   p.accel_sigma = std::min(kTrackerAccel * step / (s.time_step * s.time_step), 1e150);
   p.birth_speed_sigma = s.robot.max_speed;
@@ -425,49 +437,60 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
   double track_points = 0;
   for (const auto& o : s.obstacles) track_points += static_cast<double>(o.track.size());
   const double steps = s.max_steps;
-  // The scenario; per obstacle the simulator's state (contact flag, stamp), its candidates (three lists) and what it sees; the index (world/
-  // obstacle_index.cpp: cells of the run's pitch, at most 2048 a side, of two offsets;
-  // per obstacle at most 16 cells, a range and a stamp); a time per step.
+  // The scenario; per obstacle the simulator's state (contact flag, stamp), its candidates (three
+  // lists) and what it sees; the index (world/ obstacle_index.cpp: cells of the run's pitch, at
+  // most 2048 a side, of two offsets; per obstacle at most 16 cells, a range and a stamp); a time
+  // per step.
   const double scenario = n * sizeof(Obstacle) + track_points * sizeof(TrackPoint);
   // With sensing or tracks, the tracker's slot per obstacle (a filter, an id, a count,
   // two flags, a live entry), a given detection, a sensed index, and the robot per step.
-  const double tracking = s.sensing || track_points > 0
-                              ? n * (sizeof(KalmanTrack) + 8 + 4 + 2 + 4 + 4 + sizeof(ObservedObstacle) + 8) +
-                                    steps * sizeof(Vec2)
-                              : 0.0;
+  const double tracking =
+      s.sensing || track_points > 0
+          ? n * (sizeof(KalmanTrack) + 8 + 4 + 2 + 4 + 4 + sizeof(ObservedObstacle) + 8) +
+                steps * sizeof(Vec2)
+          : 0.0;
   const double simulator = n * (1 + 4 + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8 + tracking;
   const double cell = std::max(s.robot.sensor_range, 2.0 * s.step() + s.robot.radius);  // as Run's
   const Vec2 size = s.world.bounds.size();
-  const double index = std::min(2048.0, std::ceil(size.x / cell) + 1) * std::min(2048.0, std::ceil(size.y / cell) + 1) * 8 +
+  const double index = std::min(2048.0, std::ceil(size.x / cell) + 1) *
+                           std::min(2048.0, std::ceil(size.y / cell) + 1) * 8 +
                        n * (16 * 4 + 16 + 8);
   const double own = scenario + simulator + index;
   const double record =
-      recording.plans ? steps * (kRecordBytesPerStep + kRecordBytesPerPoint * r.planner.path_points) : 0.0;
+      recording.plans ? steps * (kRecordBytesPerStep + kRecordBytesPerPoint * r.planner.path_points)
+                      : 0.0;
   r.memory = own + r.planner.bytes + record;
-  if (recording.trace) r.trace_bytes = steps * (kTraceBytesPerStep + kTraceBytesPerPoint * r.planner.path_points);
+  if (recording.trace)
+    r.trace_bytes = steps * (kTraceBytesPerStep + kTraceBytesPerPoint * r.planner.path_points);
   // The message names the largest part.
   if (record >= r.planner.bytes && record >= own)
-    r.what = fmt::format("the recording for pictures and the replay page: {} steps of up to {:.0f} plan points ({})",
-                         s.max_steps, r.planner.path_points, bytesText(record));
+    r.what = fmt::format(
+        "the recording for pictures and the replay page: {} steps of up to {:.0f} plan points ({})",
+        s.max_steps, r.planner.path_points, bytesText(record));
   else if (own > r.planner.bytes)
-    r.what = fmt::format("the scenario and the simulator: {} obstacles ({})", s.obstacles.size(), bytesText(own));
+    r.what = fmt::format("the scenario and the simulator: {} obstacles ({})", s.obstacles.size(),
+                         bytesText(own));
   else
     r.what = r.planner.what;
   return r;
 }
 
-std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget, const RunRecording& recording) {
+std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget,
+                           const RunRecording& recording) {
   if (s.max_steps > budget.steps)
-    return fmt::format("/max_steps: {} steps, more than the step budget of {}", s.max_steps, budget.steps);
+    return fmt::format("/max_steps: {} steps, more than the step budget of {}", s.max_steps,
+                       budget.steps);
   const RunNeed r = runNeed(s, recording);
   const auto limit = static_cast<double>(budget.bytes);
   if (r.memory > limit)
-    return fmt::format("the run would need up to {:.0f} bytes ({}; {}), more than the memory budget of {} bytes",
-                       r.memory, bytesText(r.memory), r.what, budget.bytes);
+    return fmt::format(
+        "the run would need up to {:.0f} bytes ({}; {}), more than the memory budget of {} bytes",
+        r.memory, bytesText(r.memory), r.what, budget.bytes);
   if (r.trace_bytes > limit)
-    return fmt::format("the trace would take up to {:.0f} bytes ({} steps of {:.0f} plan points), more than the "
-                       "output limit of {} bytes",
-                       r.trace_bytes, s.max_steps, r.planner.path_points, budget.bytes);
+    return fmt::format(
+        "the trace would take up to {:.0f} bytes ({} steps of {:.0f} plan points), more than the "
+        "output limit of {} bytes",
+        r.trace_bytes, s.max_steps, r.planner.path_points, budget.bytes);
   return {};
 }
 

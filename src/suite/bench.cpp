@@ -142,7 +142,8 @@ std::string parsePlannerList(const std::string& list, std::vector<PlannerVariant
     const std::size_t b = std::min(list.find(',', a), list.size());
     if (b > a || b < list.size()) {  // an empty item is an error unless it is the trailing one
       PlannerVariant v;
-      if (auto e = parsePlannerVariant(list.substr(a, b - a), v); !e.empty()) return "--planner: " + e;
+      if (auto e = parsePlannerVariant(list.substr(a, b - a), v); !e.empty())
+        return "--planner: " + e;
       for (const auto& w : out)
         if (w.label == v.label) return fmt::format("--planner: \"{}\" is given twice", v.label);
       out.push_back(std::move(v));
@@ -160,8 +161,8 @@ std::string parseShard(const std::string& text, int& index, int& count) {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     return !s.empty() && ec == std::errc() && end == s.data() + s.size();
   };
-  if (slash == std::string::npos || !whole(text.substr(0, slash), k) || !whole(text.substr(slash + 1), m) || m < 1 ||
-      k < 0 || k >= m)
+  if (slash == std::string::npos || !whole(text.substr(0, slash), k) ||
+      !whole(text.substr(slash + 1), m) || m < 1 || k < 0 || k >= m)
     return fmt::format("--shard {}: expected K/M with 0 <= K < M", text);
   index = k;
   count = m;
@@ -190,7 +191,8 @@ ConvergencePick pickConvergence(const BenchResult& result, const std::string& ro
   return {};
 }
 
-std::string convergencePictureName(const std::string& suite, const std::string& planner, const std::string& row) {
+std::string convergencePictureName(const std::string& suite, const std::string& planner,
+                                   const std::string& row) {
   std::string safe = planner;  // variants hold ':' and '='
   for (char& ch : safe)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
@@ -203,7 +205,8 @@ Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size
     s.robot.model = RobotModel::kUnicycle;
     s.robot.limits = suite.unicycle;
   }
-  if (opt.sensing == SensingPreset::kNoisy) s.sensing = noisySensing(s, suite.noisy_position_noise, suite.seed);
+  if (opt.sensing == SensingPreset::kNoisy)
+    s.sensing = noisySensing(s, suite.noisy_position_noise, suite.seed);
   return s;
 }
 
@@ -219,7 +222,9 @@ SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {
   return s;
 }
 
-const char* sensingPresetName(SensingPreset p) { return p == SensingPreset::kNoisy ? "noisy" : "exact"; }
+const char* sensingPresetName(SensingPreset p) {
+  return p == SensingPreset::kNoisy ? "noisy" : "exact";
+}
 
 SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_seed) {
   SensingSpec sp;
@@ -245,15 +250,17 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
   out.robot = opt.robot;
   for (const auto& row : suite.rows)
     if (row.obstacles > kMaxBenchRowObstacles)
-      return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have", row.label,
-                         row.obstacles, kMaxBenchRowObstacles);
+      return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have",
+                         row.label, row.obstacles, kMaxBenchRowObstacles);
   // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
     const Scenario probe = benchScenario(suite, opt, 0, 0);
     for (const auto& p : planners) {
       MadePlanner m = makePlanner(p.name, p.params, probe);
       if (!m.planner)
-        return m.error.rfind("--planner ", 0) == 0 ? m.error : fmt::format("--planner {}: {}", p.label, m.error);
+        return m.error.rfind("--planner ", 0) == 0
+                   ? m.error
+                   : fmt::format("--planner {}: {}", p.label, m.error);
     }
   }
   // And every row against the budget, with its first run.
@@ -316,7 +323,8 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
         rec.convergence = res.convergence;
         if (s.world.hasStatics()) {
           // The reference the static suites are measured by; the same for every planner.
-          const ShortestPath sp = shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
+          const ShortestPath sp =
+              shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
           if (sp.found) {
             rec.shortest_length = sp.length;
             rec.shortest_steps = stepsAlong(sp.length, s.step(), s.goalTolerance());

@@ -13,7 +13,9 @@
 namespace gaplan {
 
 void clutterSmooth(std::vector<std::uint8_t>& f, int cols, int rows) {
-  const auto at = [cols](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + x; };
+  const auto at = [cols](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(cols) + x;
+  };
   std::vector<std::uint8_t> next(f.size());
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {
@@ -22,8 +24,10 @@ void clutterSmooth(std::vector<std::uint8_t>& f, int cols, int rows) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (dx == 0 && dy == 0) continue;
           const int nx = x + dx, ny = y + dy;
-          if (nx < 0 || nx >= cols) ++filled;                      // beyond a side wall
-          else if (ny >= 0 && ny < rows) filled += f[at(nx, ny)];  // beyond an open end: empty
+          if (nx < 0 || nx >= cols)
+            ++filled;  // beyond a side wall
+          else if (ny >= 0 && ny < rows)
+            filled += f[at(nx, ny)];  // beyond an open end: empty
         }
       next[at(x, y)] = filled > 4 ? 1 : filled < 2 ? 0 : f[at(x, y)];
     }
@@ -47,7 +51,8 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
   const double fill = kClutterFills[level];
   const int smoothing = 2 + run % 3;
   Scenario s;
-  s.name = fmt::format("clutter{}-fill{:.0f}-seed{}-run{}", moving > 0 ? "-dynamic" : "", fill * 100, seed, run);
+  s.name = fmt::format("clutter{}-fill{:.0f}-seed{}-run{}", moving > 0 ? "-dynamic" : "",
+                       fill * 100, seed, run);
   s.world.bounds = {{0.0, 0.0}, {L::kCols * L::kCell, L::kRows * L::kCell}};
   s.world.walls = Walls::kBounce;
   s.time_step = L::kTimeStep;
@@ -60,7 +65,8 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
   s.robot.goal_tolerance = 0.5 * s.step();
   s.planner.seed = Rng::mix(seed, 0xc1077e4, static_cast<std::uint64_t>(run)) >> 16;
   for (int attempt = 0; attempt < L::kMaxAttempts; ++attempt) {
-    Rng rng(Rng::mix(seed, static_cast<std::uint64_t>(level) << 32 | static_cast<std::uint64_t>(attempt),
+    Rng rng(Rng::mix(seed,
+                     static_cast<std::uint64_t>(level) << 32 | static_cast<std::uint64_t>(attempt),
                      static_cast<std::uint64_t>(run)));
     const auto field = clutterField(L::kCols, L::kFieldRows, fill, smoothing, rng);
     auto map = std::make_shared<StaticMap>();
@@ -70,7 +76,8 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
     g.width = L::kCols;
     g.height = L::kRows;
     g.occupied.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
-    std::copy(field.begin(), field.end(), g.occupied.begin() + static_cast<std::ptrdiff_t>(L::kFieldRow * L::kCols));
+    std::copy(field.begin(), field.end(),
+              g.occupied.begin() + static_cast<std::ptrdiff_t>(L::kFieldRow * L::kCols));
     s.world.statics = map;
     if (!shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius).found) continue;
     if (moving > 0) {
@@ -84,8 +91,9 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
     }
     return s;
   }
-  throw std::runtime_error(fmt::format("clutter: no field with a path in {} attempts (fill {}, run {})",
-                                       L::kMaxAttempts, fill, run));
+  throw std::runtime_error(
+      fmt::format("clutter: no field with a path in {} attempts (fill {}, run {})", L::kMaxAttempts,
+                  fill, run));
 }
 
 SuiteDef clutterSuite(std::uint64_t seed, bool dynamic) {
@@ -93,7 +101,8 @@ SuiteDef clutterSuite(std::uint64_t seed, bool dynamic) {
   s.name = dynamic ? "clutter-dynamic" : "clutter";
   s.seed = seed;
   const int moving = dynamic ? kClutterDynamicDiscs : 0;
-  for (const double fill : kClutterFills) s.rows.push_back({fmt::format("fill{:.0f}", fill * 100), moving, fill});
+  for (const double fill : kClutterFills)
+    s.rows.push_back({fmt::format("fill{:.0f}", fill * 100), moving, fill});
   s.noisy_position_noise = 0.05;  // m, as a lidar tracker among people
   s.make = [seed, moving](std::size_t row, int run) {
     return clutterScenario(static_cast<int>(row), seed, run, moving);

@@ -17,7 +17,8 @@ constexpr double kMaxCoordinate = ProblemLimits::kMaxCoordinate;  // as scenario
 
 // Position on a track at t, inside [front.t, back.t]; exact at the track's own points.
 Vec2 interpolate(const std::vector<TrackPoint>& tr, double t) {
-  auto it = std::lower_bound(tr.begin(), tr.end(), t, [](const TrackPoint& q, double v) { return q.t < v; });
+  auto it = std::lower_bound(tr.begin(), tr.end(), t,
+                             [](const TrackPoint& q, double v) { return q.t < v; });
   if (it == tr.end()) return tr.back().p;
   if (it->t == t || it == tr.begin()) return it->p;
   const TrackPoint& a = *(it - 1);
@@ -81,7 +82,8 @@ double occupiedFor(const WindowTracks& w, Vec2 p, double reach, double t0, doubl
     if (b < a) continue;
     const double dt = std::max(step, (b - a) / kMaxSamples);
     int run = 0;  // consecutive samples in reach
-    for (auto i = static_cast<long long>(std::ceil(a / dt)); static_cast<double>(i) * dt <= b; ++i) {
+    for (auto i = static_cast<long long>(std::ceil(a / dt)); static_cast<double>(i) * dt <= b;
+         ++i) {
       const bool in = distance(interpolate(tr, static_cast<double>(i) * dt), p) < reach;
       run = in ? run + 1 : 0;
       longest = std::max(longest, run * dt);
@@ -105,13 +107,17 @@ std::vector<TrackPoint> clipTrack(const std::vector<TrackPoint>& tr, double from
 
 std::string validateWindow(const PedestrianRecording& rec, const CrowdWindow& w) {
   if (!std::isfinite(w.from) || !std::isfinite(w.to)) return "the window's ends must be finite";
-  if (!(w.to > w.from)) return fmt::format("the window must end after it starts (from {:g} to {:g})", w.from, w.to);
+  if (!(w.to > w.from))
+    return fmt::format("the window must end after it starts (from {:g} to {:g})", w.from, w.to);
   if (w.to < rec.begin || w.from > rec.end)
-    return fmt::format("the window [{:g}, {:g}] s is outside the recording, which runs from {:g} to {:g} s",
-                       w.from, w.to, rec.begin, rec.end);
-  if (w.start.has_value() != w.goal.has_value()) return "give both the robot's start and goal, or neither";
+    return fmt::format(
+        "the window [{:g}, {:g}] s is outside the recording, which runs from {:g} to {:g} s",
+        w.from, w.to, rec.begin, rec.end);
+  if (w.start.has_value() != w.goal.has_value())
+    return "give both the robot's start and goal, or neither";
   if (w.start) {
-    if (!isFinite(*w.start) || !isFinite(*w.goal)) return "the robot's start and goal must be finite";
+    if (!isFinite(*w.start) || !isFinite(*w.goal))
+      return "the robot's start and goal must be finite";
     // The world's margin round them must fit within the coordinate limit too.
     const double lim = kMaxCoordinate - CrowdParams::kWorldMargin;
     if (std::abs(w.start->x) > lim || std::abs(w.start->y) > lim || std::abs(w.goal->x) > lim ||
@@ -122,14 +128,17 @@ std::string validateWindow(const PedestrianRecording& rec, const CrowdWindow& w)
   // A scenario's times start at the window's: they must fit the coordinate limit (and
   // the robot placement samples them).
   if (!(std::min(w.to, rec.end) - w.from <= kMaxCoordinate))
-    return fmt::format("the window starts {} s before the recording's last time it covers; at most {:g} s",
-                       std::min(w.to, rec.end) - w.from, kMaxCoordinate);
+    return fmt::format(
+        "the window starts {} s before the recording's last time it covers; at most {:g} s",
+        std::min(w.to, rec.end) - w.from, kMaxCoordinate);
   // max_steps is kTimeSlack x the straight crossing: it must fit a scenario's limit.
   const Vec2 far = w.start ? *w.goal - *w.start : rec.extent.size();
-  const double steps = CrowdParams::kTimeSlack * norm(far) / (CrowdParams::kMaxSpeed * CrowdParams::kTimeStep);
+  const double steps =
+      CrowdParams::kTimeSlack * norm(far) / (CrowdParams::kMaxSpeed * CrowdParams::kTimeStep);
   if (!(steps <= Scenario::kMaxSteps))
-    return fmt::format("the robot's crossing ({:g} m) would take more than {} steps, a scenario's most",
-                       norm(far), Scenario::kMaxSteps);
+    return fmt::format(
+        "the robot's crossing ({:g} m) would take more than {} steps, a scenario's most", norm(far),
+        Scenario::kMaxSteps);
   return {};
 }
 
@@ -234,7 +243,8 @@ Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
         best_goal = gl;
         have_fallback = true;
       }
-      const bool start_clear = occupiedFor(wt, st, reach, 0.0, 2.0 * P::kTimeStep, P::kTimeStep) == 0.0;
+      const bool start_clear =
+          occupiedFor(wt, st, reach, 0.0, 2.0 * P::kTimeStep, P::kTimeStep) == 0.0;
       const bool goal_free = occupiedFor(wt, gl, reach, 0.0, duration, P::kTimeStep) < 5.0;
       if (start_clear && goal_free) {
         best_start = st;
@@ -256,8 +266,10 @@ Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
     b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
   }
   // The margin stops at the coordinate limit, as a scenario file's world must.
-  const Vec2 lo{std::max(b.min.x - P::kWorldMargin, -kMaxCoordinate), std::max(b.min.y - P::kWorldMargin, -kMaxCoordinate)};
-  const Vec2 hi{std::min(b.max.x + P::kWorldMargin, kMaxCoordinate), std::min(b.max.y + P::kWorldMargin, kMaxCoordinate)};
+  const Vec2 lo{std::max(b.min.x - P::kWorldMargin, -kMaxCoordinate),
+                std::max(b.min.y - P::kWorldMargin, -kMaxCoordinate)};
+  const Vec2 hi{std::min(b.max.x + P::kWorldMargin, kMaxCoordinate),
+                std::min(b.max.y + P::kWorldMargin, kMaxCoordinate)};
   s.world.bounds = {lo, hi};
   // In double before the cast (validateWindow keeps it within the limit).
   const double straight_steps = distance(s.robot.start, s.robot.goal) / step;

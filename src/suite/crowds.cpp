@@ -24,8 +24,9 @@ std::uint64_t fnv1a(std::string_view s) {
 
 const std::vector<CrowdScene>& crowdScenes() {
   static const std::vector<CrowdScene> kScenes = {
-      {"biwi_eth", {10.0 / 15.0, 10.0}},   {"biwi_hotel", {0.4, 10.0}},  {"crowds_zara01", {0.4, 10.0}},
-      {"crowds_zara02", {0.4, 10.0}}, {"students003", {0.4, 10.0}},
+      {"biwi_eth", {10.0 / 15.0, 10.0}}, {"biwi_hotel", {0.4, 10.0}},
+      {"crowds_zara01", {0.4, 10.0}},    {"crowds_zara02", {0.4, 10.0}},
+      {"students003", {0.4, 10.0}},
   };
   return kScenes;
 }
@@ -42,7 +43,8 @@ CrowdWindow crowdsWindow(const PedestrianRecording& rec, int run) {
   const double dt = rec.clock.frame_seconds;
   const auto frames = static_cast<long long>(std::floor(span / dt));  // window starts 0 .. frames
   const double u = std::fmod(0.5 + static_cast<double>(run) * 0.6180339887498949, 1.0);
-  const long long k0 = std::min(frames, static_cast<long long>(std::floor(u * static_cast<double>(frames + 1))));
+  const long long k0 =
+      std::min(frames, static_cast<long long>(std::floor(u * static_cast<double>(frames + 1))));
   const long long stride = std::max(1LL, static_cast<long long>(std::llround(5.0 / dt)));
   long long k = k0;
   const long long tries = frames / stride + 1;

@@ -20,8 +20,8 @@ void addMovingDiscs(Scenario& s, const MovingDiscSpec& spec, Rng& rng) {
     int draws = 0;
     for (;; ++draws) {
       if (draws >= spec.max_draws)
-        throw std::runtime_error(fmt::format("{}: no free space for moving disc {} in {} draws", s.name, i,
-                                             spec.max_draws));
+        throw std::runtime_error(fmt::format("{}: no free space for moving disc {} in {} draws",
+                                             s.name, i, spec.max_draws));
       c = {rng.uniform(b.min.x + r, b.max.x - r), rng.uniform(b.min.y + r, b.max.y - r)};
       if (distance(c, s.robot.start) < away || distance(c, s.robot.goal) < away) continue;
       const double need = r + spec.clearance;

@@ -11,7 +11,8 @@ namespace {
 
 // Free spots in the six rooms of data/maps/rooms.pgm, away from the furniture:
 // north rooms west to east, then south rooms.
-constexpr Vec2 kRoomGoals[6] = {{10.0, 10.5}, {14.0, 11.2}, {18.0, 10.0}, {10.0, 2.0}, {14.0, 2.5}, {19.0, 2.0}};
+constexpr Vec2 kRoomGoals[6] = {{10.0, 10.5}, {14.0, 11.2}, {18.0, 10.0},
+                                {10.0, 2.0},  {14.0, 2.5},  {19.0, 2.0}};
 
 }  // namespace
 
@@ -32,7 +33,8 @@ Scenario roomsScenario(std::shared_ptr<const StaticMap> map, const std::string& 
   s.robot.sensor_range = L::kSensorRange;
   s.robot.goal_tolerance = 0.5 * s.step();
   s.planner.seed = Rng::mix(seed, 0x4005, static_cast<std::uint64_t>(run)) >> 16;
-  Rng rng(Rng::mix(seed, 0x4005 + static_cast<std::uint64_t>(discs), static_cast<std::uint64_t>(run)));
+  Rng rng(
+      Rng::mix(seed, 0x4005 + static_cast<std::uint64_t>(discs), static_cast<std::uint64_t>(run)));
   s.robot.start = {1.2, rng.uniform(5.5, 6.5)};
   s.robot.goal = kRoomGoals[run % 6];
   MovingDiscSpec spec;
@@ -44,7 +46,8 @@ Scenario roomsScenario(std::shared_ptr<const StaticMap> map, const std::string& 
   return s;
 }
 
-SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map_file, std::uint64_t seed) {
+SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map_file,
+                    std::uint64_t seed) {
   SuiteDef s;
   s.name = "rooms";
   s.seed = seed;

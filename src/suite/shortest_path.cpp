@@ -19,14 +19,19 @@ struct Grid {
   std::vector<std::uint8_t> free;
 
   Vec2 centre(int x, int y) const { return origin + Vec2{(x + 0.5) * cell, (y + 0.5) * cell}; }
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x; }
-  bool isFree(int x, int y) const { return x >= 0 && y >= 0 && x < w && y < h && free[index(x, y)] != 0; }
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x;
+  }
+  bool isFree(int x, int y) const {
+    return x >= 0 && y >= 0 && x < w && y < h && free[index(x, y)] != 0;
+  }
 };
 
 // Inside the world shrunk by the radius, and clear of the static geometry.
 bool pointClear(const World& world, Vec2 p, double r) {
   const Bounds& b = world.bounds;
-  if (p.x < b.min.x + r || p.x > b.max.x - r || p.y < b.min.y + r || p.y > b.max.y - r) return false;
+  if (p.x < b.min.x + r || p.x > b.max.x - r || p.y < b.min.y + r || p.y > b.max.y - r)
+    return false;
   if (!world.hasStatics()) return true;
   const double d = world.statics->distance(p, r + 1e-9);
   return d >= r && d > 0;  // touching is clear for a disc; a point on the geometry is not
@@ -47,7 +52,8 @@ int stepsAlong(double length, double step, double tolerance) {
   return static_cast<int>(std::ceil((length - tolerance) / step - 1e-9));
 }
 
-ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radius, const ShortestPathParams& params) {
+ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radius,
+                          const ShortestPathParams& params) {
   ShortestPath out;
   if (!pointClear(world, start, radius) || !pointClear(world, goal, radius)) return out;
   if (segmentClear(world, start, goal, radius)) {
@@ -59,12 +65,14 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
   const Vec2 size = world.bounds.size();
   g.cell = params.cell;
   const double cells = (size.x / g.cell) * (size.y / g.cell);
-  if (cells > static_cast<double>(params.max_cells)) g.cell *= std::sqrt(cells / static_cast<double>(params.max_cells));
+  if (cells > static_cast<double>(params.max_cells))
+    g.cell *= std::sqrt(cells / static_cast<double>(params.max_cells));
   g.w = std::max(1, static_cast<int>(std::floor(size.x / g.cell)));
   g.h = std::max(1, static_cast<int>(std::floor(size.y / g.cell)));
   g.free.resize(static_cast<std::size_t>(g.w) * static_cast<std::size_t>(g.h));
   for (int y = 0; y < g.h; ++y)
-    for (int x = 0; x < g.w; ++x) g.free[g.index(x, y)] = pointClear(world, g.centre(x, y), radius) ? 1 : 0;
+    for (int x = 0; x < g.w; ++x)
+      g.free[g.index(x, y)] = pointClear(world, g.centre(x, y), radius) ? 1 : 0;
 
   const std::size_t n = g.free.size();
   std::vector<double> dist(n, kInf);
@@ -108,7 +116,8 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
       best = d + to_goal[i];
       best_cell = i;
     }
-    const int x = static_cast<int>(i % static_cast<std::size_t>(g.w)), y = static_cast<int>(i / static_cast<std::size_t>(g.w));
+    const int x = static_cast<int>(i % static_cast<std::size_t>(g.w)),
+              y = static_cast<int>(i / static_cast<std::size_t>(g.w));
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (!g.isFree(nx, ny)) continue;
@@ -125,7 +134,8 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
   if (best_cell == n) return out;
   // start, the cells, goal
   std::vector<Vec2> pts{goal};
-  for (std::int64_t c = static_cast<std::int64_t>(best_cell); c >= 0; c = parent[static_cast<std::size_t>(c)]) {
+  for (std::int64_t c = static_cast<std::int64_t>(best_cell); c >= 0;
+       c = parent[static_cast<std::size_t>(c)]) {
     const auto ci = static_cast<std::size_t>(c);
     pts.push_back(g.centre(static_cast<int>(ci % static_cast<std::size_t>(g.w)),
                            static_cast<int>(ci / static_cast<std::size_t>(g.w))));
@@ -148,7 +158,8 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
     return kept;
   };
   out.points = pull(pull(pts));
-  for (std::size_t k = 1; k < out.points.size(); ++k) out.length += distance(out.points[k - 1], out.points[k]);
+  for (std::size_t k = 1; k < out.points.size(); ++k)
+    out.length += distance(out.points[k - 1], out.points[k]);
   return out;
 }
 

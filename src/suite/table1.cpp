@@ -35,9 +35,12 @@ void addMovingDiscs(Scenario& s, int n, double radius, Rng& rng) {
 
 double table1Density(int obstacles) {
   switch (obstacles) {
-    case 20: return 0.01;
-    case 200: return 0.12;
-    default: return 0.04;
+    case 20:
+      return 0.01;
+    case 200:
+      return 0.12;
+    default:
+      return 0.04;
   }
 }
 
@@ -67,8 +70,10 @@ Scenario scaleScenario(int obstacles, std::uint64_t seed, int run) {
   Scenario s = table1Scenario(0, seed, run);
   s.name = fmt::format("scale-n{}-seed{}-run{}", obstacles, seed, run);
   constexpr double kDensity = 0.04;
-  const double radius = std::sqrt(kDensity * 10000.0 / (80 * std::numbers::pi));  // table1's medium row
-  const double side = std::max(100.0, std::sqrt(obstacles * std::numbers::pi * radius * radius / kDensity));
+  const double radius =
+      std::sqrt(kDensity * 10000.0 / (80 * std::numbers::pi));  // table1's medium row
+  const double side =
+      std::max(100.0, std::sqrt(obstacles * std::numbers::pi * radius * radius / kDensity));
   s.world.bounds = {{0.0, 0.0}, {side, side}};
   const Vec2 mid{side / 2, side / 2};
   s.robot.start = mid - Vec2{44.5, 0.0};

@@ -37,8 +37,8 @@ TrackerParams crowdTrackerParams(double noise) {
   return trackerParamsOf(s);
 }
 
-TrackerErrorRow trackerError(const PedestrianRecording& rec, double step, double noise, std::uint64_t seed,
-                             const TrackerParams& params) {
+TrackerErrorRow trackerError(const PedestrianRecording& rec, double step, double noise,
+                             std::uint64_t seed, const TrackerParams& params) {
   TrackerErrorRow row;
   row.scene = rec.name;
   SensingNoise draw;

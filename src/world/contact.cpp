@@ -7,13 +7,15 @@
 namespace gaplan {
 
 StepContact stepContact(const Obstacle& o, const World& w, Vec2 from, Vec2 to, double t, double dt,
-                        double reach, bool in_contact_before, std::vector<double>& breaks, bool gaps) {
+                        double reach, bool in_contact_before, std::vector<double>& breaks,
+                        bool gaps) {
   const Vec2 points[2] = {from, to};
   return stepContact(o, w, points, 0.0, t, dt, reach, in_contact_before, breaks, gaps);
 }
 
-StepContact stepContact(const Obstacle& o, const World& w, std::span<const Vec2> points, double inflate, double t,
-                        double dt, double reach, bool in_contact_before, std::vector<double>& breaks, bool gaps) {
+StepContact stepContact(const Obstacle& o, const World& w, std::span<const Vec2> points,
+                        double inflate, double t, double dt, double reach, bool in_contact_before,
+                        std::vector<double>& breaks, bool gaps) {
   StepContact c;
   double a = t, b = t + dt;
   if (o.tracked()) {

@@ -21,7 +21,8 @@ namespace {
 
 // The bounced path at t: linear between corners, on at the last velocity after them.
 ObstacleState bouncedAt(const std::vector<TrackPoint>& c, double t) {
-  auto it = std::upper_bound(c.begin(), c.end(), t, [](double v, const TrackPoint& q) { return v < q.t; });
+  auto it = std::upper_bound(c.begin(), c.end(), t,
+                             [](double v, const TrackPoint& q) { return v < q.t; });
   if (it == c.begin()) it = c.begin() + 1;
   if (it == c.end()) {
     const TrackPoint& a = c[c.size() - 2];
@@ -137,7 +138,9 @@ void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t
     const double cell = m.grid.empty() ? rho : std::min(rho, m.grid.resolution);
     const double len = std::max(1e-3, 0.2 * std::max(cell, 1e-3));
     const double h = len / speed;
-    auto touches = [&](Vec2 p) { return m.distance(p, rho + len) < rho || (rho == 0 && m.distance(p, len) == 0); };
+    auto touches = [&](Vec2 p) {
+      return m.distance(p, rho + len) < rho || (rho == 0 && m.distance(p, len) == 0);
+    };
     if (touches(o.position)) continue;  // starts in a wall: the closed form, as before
     Vec2 p = o.position, v = o.velocity;
     double t = 0.0;
@@ -162,14 +165,18 @@ void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t
         double lo = 0.0, hi = dt;
         for (int i = 0; i < 30; ++i) {
           const double mid = 0.5 * (lo + hi);
-          if (touches(p + v * mid)) hi = mid;
-          else lo = mid;
+          if (touches(p + v * mid))
+            hi = mid;
+          else
+            lo = mid;
         }
         t += lo;
         p = p + v * lo;
         const Vec2 n = staticNormal(m, p, 0.25 * len, rho + 2 * len);
-        if (dot(v, n) < 0) v = v - n * (2.0 * dot(v, n));
-        else v = v * -1.0;  // no usable normal (a corner): back the way it came
+        if (dot(v, n) < 0)
+          v = v - n * (2.0 * dot(v, n));
+        else
+          v = v * -1.0;  // no usable normal (a corner): back the way it came
         o.bounced.push_back({t, p});
         continue;
       }
@@ -177,14 +184,17 @@ void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t
       p = q;
       if (wall) {
         for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
-          if ((v.*axis > 0 && p.*axis >= b.max.*axis) || (v.*axis < 0 && p.*axis <= b.min.*axis)) v.*axis = -(v.*axis);
+          if ((v.*axis > 0 && p.*axis >= b.max.*axis) || (v.*axis < 0 && p.*axis <= b.min.*axis))
+            v.*axis = -(v.*axis);
         }
         o.bounced.push_back({t, p});
       }
     }
     // The last corner and where it heads: the path goes on straight after it.
-    if (t > o.bounced.back().t) o.bounced.push_back({t, p});
-    else o.bounced.push_back({t + h, p + v * h});
+    if (t > o.bounced.back().t)
+      o.bounced.push_back({t, p});
+    else
+      o.bounced.push_back({t + h, p + v * h});
   }
 }
 

@@ -33,7 +33,8 @@ bool windowBox(const Obstacle& o, const World& w, double t0, double t1, Box& box
   const double a = std::max(t0, o.track.front().t), b = std::min(t1, o.track.back().t);
   if (a > b) return false;
   const Vec2 pa = stateAt(o, w, a)->p, pb = stateAt(o, w, b)->p;
-  box = {{std::min(pa.x, pb.x), std::min(pa.y, pb.y)}, {std::max(pa.x, pb.x), std::max(pa.y, pb.y)}};
+  box = {{std::min(pa.x, pb.x), std::min(pa.y, pb.y)},
+         {std::max(pa.x, pb.x), std::max(pa.y, pb.y)}};
   for (const auto& q : o.track) {
     if (q.t > a && q.t < b) {
       box.lo = {std::min(box.lo.x, q.p.x), std::min(box.lo.y, q.p.y)};
@@ -47,9 +48,13 @@ bool windowBox(const Obstacle& o, const World& w, double t0, double t1, Box& box
 
 }  // namespace
 
-int ObstacleIndex::cellX(double x) const { return clampToInt(std::floor((x - origin_.x) / cell_), 0, nx_ - 1); }
+int ObstacleIndex::cellX(double x) const {
+  return clampToInt(std::floor((x - origin_.x) / cell_), 0, nx_ - 1);
+}
 
-int ObstacleIndex::cellY(double y) const { return clampToInt(std::floor((y - origin_.y) / cell_), 0, ny_ - 1); }
+int ObstacleIndex::cellY(double y) const {
+  return clampToInt(std::floor((y - origin_.y) / cell_), 0, ny_ - 1);
+}
 
 void ObstacleIndex::build(const std::vector<Obstacle>& obstacles, const World& world, double t0,
                           double window, double cell_size) {

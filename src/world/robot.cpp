@@ -17,7 +17,8 @@ double clampChange(double x, double from, double step, double limit) {
 }  // namespace
 
 VelocityCommand clampCommand(RobotModel model, double max_speed, const RobotLimits& limits,
-                             const VelocityCommand& previous, const VelocityCommand& wanted, double dt) {
+                             const VelocityCommand& previous, const VelocityCommand& wanted,
+                             double dt) {
   VelocityCommand c;
   if (model == RobotModel::kHolonomic) {
     Vec2 v{finiteOr0(wanted.velocity.x), finiteOr0(wanted.velocity.y)};
@@ -35,7 +36,8 @@ VelocityCommand clampCommand(RobotModel model, double max_speed, const RobotLimi
     return c;
   }
   c.v = clampChange(finiteOr0(wanted.v), previous.v, limits.max_accel * dt, max_speed);
-  c.w = clampChange(finiteOr0(wanted.w), previous.w, limits.max_angular_accel * dt, limits.max_angular_speed);
+  c.w = clampChange(finiteOr0(wanted.w), previous.w, limits.max_angular_accel * dt,
+                    limits.max_angular_speed);
   return c;
 }
 
@@ -51,29 +53,35 @@ RobotPose poseAfter(RobotModel model, const RobotPose& start, const VelocityComm
   if (std::abs(turn) < 1e-9) {
     // The arc's series to second order in the turn (the closed form loses digits).
     const double d = c.v * s;
-    p.position =
-        start.position + Vec2{std::cos(h0) - 0.5 * turn * std::sin(h0), std::sin(h0) + 0.5 * turn * std::cos(h0)} * d;
+    p.position = start.position + Vec2{std::cos(h0) - 0.5 * turn * std::sin(h0),
+                                       std::sin(h0) + 0.5 * turn * std::cos(h0)} *
+                                      d;
     return p;
   }
   const double r = c.v / c.w;
-  p.position = start.position + Vec2{std::sin(p.heading) - std::sin(h0), std::cos(h0) - std::cos(p.heading)} * r;
+  p.position = start.position +
+               Vec2{std::sin(p.heading) - std::sin(h0), std::cos(h0) - std::cos(p.heading)} * r;
   return p;
 }
 
 int chordsFor(RobotModel model, const VelocityCommand& c, double dt, double tolerance) {
   if (model == RobotModel::kHolonomic || c.w == 0.0 || c.v == 0.0) return 1;
   // chordError(c, dt / n) <= tolerance: n >= dt sqrt(|v w| / (8 tolerance)).
-  const double n = tolerance > 0 ? std::ceil(dt * std::sqrt(std::abs(c.v * c.w) / (8.0 * tolerance))) : 4096.0;
+  const double n =
+      tolerance > 0 ? std::ceil(dt * std::sqrt(std::abs(c.v * c.w) / (8.0 * tolerance))) : 4096.0;
   return static_cast<int>(std::clamp(n, 1.0, 4096.0));
 }
 
-void sweepOf(RobotModel model, const RobotPose& start, const VelocityCommand& c, double dt, double tolerance,
-             RobotSweep& out) {
+void sweepOf(RobotModel model, const RobotPose& start, const VelocityCommand& c, double dt,
+             double tolerance, RobotSweep& out) {
   const int n = chordsFor(model, c, dt, tolerance);
   out.points.clear();
   out.points.push_back(start.position);
-  for (int i = 1; i <= n; ++i) out.points.push_back(poseAfter(model, start, c, i == n ? dt : dt * i / n).position);
-  out.inflate = n == 1 && (model == RobotModel::kHolonomic || c.w == 0.0 || c.v == 0.0) ? 0.0 : chordError(c, dt / n);
+  for (int i = 1; i <= n; ++i)
+    out.points.push_back(poseAfter(model, start, c, i == n ? dt : dt * i / n).position);
+  out.inflate = n == 1 && (model == RobotModel::kHolonomic || c.w == 0.0 || c.v == 0.0)
+                    ? 0.0
+                    : chordError(c, dt / n);
 }
 
 }  // namespace gaplan

@@ -33,8 +33,10 @@ bool segmentMeetsBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
       continue;
     }
     const double r = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, r);
-    else t1 = std::min(t1, r);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
     if (t0 > t1) return false;
   }
   return true;
@@ -52,7 +54,8 @@ double segmentBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi) {
 bool segmentsCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
   // Touching counts: an endpoint on the other segment.
   return (d1 == 0 && pointSegment(c, a, b) == 0) || (d2 == 0 && pointSegment(d, a, b) == 0) ||
          (d3 == 0 && pointSegment(a, c, d) == 0) || (d4 == 0 && pointSegment(b, c, d) == 0);
@@ -101,7 +104,8 @@ double StaticMap::distance(Vec2 p, double limit) const { return segmentDistance(
 
 double StaticMap::segmentDistance(Vec2 a, Vec2 b, double limit) const {
   double best = gridSegmentDistance(a, b, limit);
-  for (std::size_t i = 0; i < polygons.size() && best > 0; ++i) best = polygonSegmentDistance(i, a, b, best);
+  for (std::size_t i = 0; i < polygons.size() && best > 0; ++i)
+    best = polygonSegmentDistance(i, a, b, best);
   return best;
 }
 
@@ -129,11 +133,14 @@ double StaticMap::polygonSegmentDistance(std::size_t i, Vec2 a, Vec2 b, double l
   const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)};
   const Vec2 hi{std::max(a.x, b.x), std::max(a.y, b.y)};
   const Box bb = boxOf(v);
-  if (bb.lo.x > hi.x + best || bb.hi.x < lo.x - best || bb.lo.y > hi.y + best || bb.hi.y < lo.y - best) return best;
+  if (bb.lo.x > hi.x + best || bb.hi.x < lo.x - best || bb.lo.y > hi.y + best ||
+      bb.hi.y < lo.y - best)
+    return best;
   if (insidePolygon(a, v) || insidePolygon(b, v)) return 0.0;
   for (std::size_t k = 0, j = v.size() - 1; k < v.size(); j = k++) {
     if (segmentsCross(a, b, v[j], v[k])) return 0.0;
-    best = std::min({best, pointSegment(a, v[j], v[k]), pointSegment(b, v[j], v[k]), pointSegment(v[k], a, b)});
+    best = std::min(
+        {best, pointSegment(a, v[j], v[k]), pointSegment(b, v[j], v[k]), pointSegment(v[k], a, b)});
   }
   return best;
 }

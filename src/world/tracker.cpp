@@ -39,7 +39,8 @@ void KalmanTrack::update(Vec2 z, const TrackerParams& p) {
   c_.vv = c.vv - kv * c.pv;
   // A state that overflowed (a process noise near the double's range over a long
   // coast) says nothing: the track starts again from the detection.
-  if (!isFinite(p_) || !isFinite(v_) || !std::isfinite(c_.pp) || !std::isfinite(c_.pv) || !std::isfinite(c_.vv))
+  if (!isFinite(p_) || !isFinite(v_) || !std::isfinite(c_.pp) || !std::isfinite(c_.pv) ||
+      !std::isfinite(c_.vv))
     start(t_, z, p);
 }
 

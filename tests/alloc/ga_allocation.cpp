@@ -20,7 +20,8 @@ std::atomic<bool> g_counting{false};
 }  // namespace
 
 void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (g_counting.load(std::memory_order_relaxed))
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
@@ -35,7 +36,8 @@ namespace {
 
 // A drive along y = 50 through table1 at 200 obstacles, the obstacles moving on:
 // each cycle a new map, population and warm start, as in a run.
-std::vector<PlanningProblem> drive(const Scenario& s, std::vector<std::vector<ObservedObstacle>>& seen, int cycles) {
+std::vector<PlanningProblem> drive(const Scenario& s,
+                                   std::vector<std::vector<ObservedObstacle>>& seen, int cycles) {
   seen.assign(static_cast<std::size_t>(cycles), {});
   std::vector<PlanningProblem> out;
   for (int k = 0; k < cycles; ++k) {
@@ -46,7 +48,8 @@ std::vector<PlanningProblem> drive(const Scenario& s, std::vector<std::vector<Ob
     pr.goal.position = s.robot.goal;
     for (const auto& o : s.obstacles) {
       const Vec2 p = o.position + o.velocity * double(k);
-      if (distance(p, pr.robot) <= pr.sensor_range + o.radius) seen[k].push_back({o.id, p, o.velocity, o.radius});
+      if (distance(p, pr.robot) <= pr.sensor_range + o.radius)
+        seen[k].push_back({o.id, p, o.velocity, o.radius});
     }
     pr.obstacles = seen[k];
     out.push_back(pr);
@@ -141,7 +144,8 @@ TEST(GaAllocation, NoneInTheWaitRepairOrTheTrappedFilter) {
   std::vector<ObservedObstacle> ring;
   for (int h = 0; h < 16; ++h) {
     const double a = 2.0 * 3.141592653589793 * h / 16;
-    ring.push_back({h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
+    ring.push_back(
+        {h + 1, Vec2{std::cos(a), std::sin(a)} * 4.5, Vec2{std::cos(a), std::sin(a)} * -2.0, 1.0});
   }
   std::vector<Vec2> path, scratch, step;
   path.reserve(16);

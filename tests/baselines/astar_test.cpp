@@ -113,8 +113,10 @@ TEST(Astar, MatchesBruteForceAmongObstacles) {
     }
     std::vector<ObservedObstacle> obs;
     for (int i = 0; i < 12; ++i) {
-      obs.push_back({i, pr.robot + Vec2{rng.uniform(-15, 15), rng.uniform(-15, 15)},
-                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)}, rng.uniform(0.5, 2.5)});
+      obs.push_back({i,
+                     pr.robot + Vec2{rng.uniform(-15, 15), rng.uniform(-15, 15)},
+                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)},
+                     rng.uniform(0.5, 2.5)});
     }
     pr.obstacles = obs;
     AstarPlanner astar{CostMapParams{}};

@@ -25,8 +25,10 @@ TEST(Dwa, NeverExceedsMaxSpeed) {
     pr.time_step = rng.uniform(0.2, 1.5);
     std::vector<ObservedObstacle> obs;
     for (int i = 0; i < 10; ++i)
-      obs.push_back({i, pr.robot + Vec2{rng.uniform(-15, 15), rng.uniform(-15, 15)},
-                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)}, rng.uniform(0.5, 2.0)});
+      obs.push_back({i,
+                     pr.robot + Vec2{rng.uniform(-15, 15), rng.uniform(-15, 15)},
+                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)},
+                     rng.uniform(0.5, 2.0)});
     pr.obstacles = obs;
     DwaPlanner dwa;
     Plan plan;

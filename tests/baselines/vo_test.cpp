@@ -50,9 +50,9 @@ TEST(TimeToContact, MatchesBruteForce) {
       EXPECT_NEAR(t, brute, 2e-4) << trial;
     }
   }
-  EXPECT_EQ(timeToContact({1, 0}, {0, 0}, 2.0), 0.0);  // already overlapping
+  EXPECT_EQ(timeToContact({1, 0}, {0, 0}, 2.0), 0.0);            // already overlapping
   EXPECT_TRUE(std::isinf(timeToContact({5, 0}, {-1, 0}, 1.0)));  // moving apart
-  EXPECT_DOUBLE_EQ(timeToContact({5, 0}, {1, 0}, 1.0), 4.0);  // head-on: gap 4 at speed 1
+  EXPECT_DOUBLE_EQ(timeToContact({5, 0}, {1, 0}, 1.0), 4.0);     // head-on: gap 4 at speed 1
 }
 
 TEST(Vo, PreferredVelocityWhenNothingIsNear) {
@@ -85,14 +85,19 @@ TEST(Vo, ChosenVelocityIsAdmissibleByBruteForce) {
     PlanningProblem pr = crossing({50, 50}, {90, 50});
     std::vector<ObservedObstacle> obs;
     // One obstacle on a collision course (head-on with some offset), and others around.
-    obs.push_back({0, {50 + rng.uniform(4, 10), 50 + rng.uniform(-1, 1)}, {-rng.uniform(0.2, 0.6), 0},
+    obs.push_back({0,
+                   {50 + rng.uniform(4, 10), 50 + rng.uniform(-1, 1)},
+                   {-rng.uniform(0.2, 0.6), 0},
                    rng.uniform(0.8, 1.5)});
     for (int i = 1; i < 4; ++i) {
-      obs.push_back({i, {50 + rng.uniform(-12, 12), 50 + rng.uniform(-12, 12)},
-                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)}, rng.uniform(0.8, 1.5)});
+      obs.push_back({i,
+                     {50 + rng.uniform(-12, 12), 50 + rng.uniform(-12, 12)},
+                     {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6)},
+                     rng.uniform(0.8, 1.5)});
     }
     bool overlap = false;
-    for (const auto& o : obs) overlap |= distance(o.position, pr.robot) < o.radius + params.margin + 0.5;
+    for (const auto& o : obs)
+      overlap |= distance(o.position, pr.robot) < o.radius + params.margin + 0.5;
     if (overlap) continue;
     pr.obstacles = obs;
     VoPlanner vo(params);
@@ -120,14 +125,16 @@ TEST(Vo, KeepsTheAdmissibleCandidateClosestToThePreferred) {
   params.speeds = 4;
   params.headings = 16;
   PlanningProblem pr = crossing({50, 50}, {90, 50});
-  const std::vector<ObservedObstacle> obs{{1, {55, 50.3}, {-0.5, 0}, 1.2}, {2, {53, 46}, {0, 0.4}, 1.0}};
+  const std::vector<ObservedObstacle> obs{{1, {55, 50.3}, {-0.5, 0}, 1.2},
+                                          {2, {53, 46}, {0, 0.4}, 1.0}};
   pr.obstacles = obs;
   VoPlanner vo(params);
   Plan plan;
   ASSERT_TRUE(vo.plan(pr, plan));
   double best = std::numeric_limits<double>::infinity();
   auto check = [&](Vec2 v) {
-    if (vo.timeToFirstContact(pr, v) > params.time_horizon) best = std::min(best, norm(v - vo.preferred()));
+    if (vo.timeToFirstContact(pr, v) > params.time_horizon)
+      best = std::min(best, norm(v - vo.preferred()));
   };
   check(vo.preferred());
   check({});
@@ -163,7 +170,8 @@ TEST(Vo, WithNothingAdmissibleItMaximisesTimeToContact) {
   for (int i = 1; i <= params.speeds; ++i)
     for (int j = 0; j < params.headings; ++j) {
       const double a = 2.0 * std::numbers::pi * j / params.headings;
-      EXPECT_GE(chosen_t, vo.timeToFirstContact(pr, Vec2{std::cos(a), std::sin(a)} * (1.0 * i / 3)));
+      EXPECT_GE(chosen_t,
+                vo.timeToFirstContact(pr, Vec2{std::cos(a), std::sin(a)} * (1.0 * i / 3)));
     }
 }
 

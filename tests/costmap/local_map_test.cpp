@@ -79,8 +79,8 @@ TEST(LocalMap, ObstacleTermsHandWorked) {
   LocalMap m;
   m.build(paperProblem({&o, 1}), paperMap());
   const Cell c{18, 15};
-  EXPECT_FLOAT_EQ(m.cost(0, c), 1005.0f);                // inside: Obstacles + the Gaussian's peak
-  EXPECT_FLOAT_EQ(m.cost(0, {19, 16}), 1005.0f);         // sqrt 2 = 1.414 < 1.46
+  EXPECT_FLOAT_EQ(m.cost(0, c), 1005.0f);         // inside: Obstacles + the Gaussian's peak
+  EXPECT_FLOAT_EQ(m.cost(0, {19, 16}), 1005.0f);  // sqrt 2 = 1.414 < 1.46
   // Two cells away: 0.54 beyond the edge, behind (a still disc points along +x):
   // 5 exp(-0.54^2 / 2) = 4.3212...
   EXPECT_NEAR(m.cost(0, {16, 15}), 5.0 * std::exp(-0.54 * 0.54 / 2.0), 1e-5);
@@ -119,8 +119,8 @@ TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   EXPECT_EQ(m.layerWindow(0), 15);
   EXPECT_EQ(m.layerWindow(9), 15);
   // Past the horizon (the last layer) only walls count, unless beyond_horizon.
-  EXPECT_FLOAT_EQ(m.cost(9, {16, 15}), 0.0f);      // the disc is at offset 1 at step 9
-  EXPECT_FLOAT_EQ(m.cost(9, {4, 15}), 1000.0f);    // a wall, 11 cells out
+  EXPECT_FLOAT_EQ(m.cost(9, {16, 15}), 0.0f);    // the disc is at offset 1 at step 9
+  EXPECT_FLOAT_EQ(m.cost(9, {4, 15}), 1000.0f);  // a wall, 11 cells out
   p.beyond_horizon = true;
   m.build(paperProblem({&o, 1}), p);
   EXPECT_FLOAT_EQ(m.cost(9, {16, 15}), 1000.0f);
@@ -186,8 +186,8 @@ TEST(LocalMap, WallsPathAndEndCostsEqualThePerCellFormula) {
     pr.sensor_range = 6.0 + trial % 2;
     pr.goal.position = trial % 6 < 3 ? Vec2{94.5, 50} : pr.robot + Vec2{1.7, -2.2};
     pr.goal.bearing = Vec2{0.6, -0.8};
-    const GoalKnowledge kinds[] = {GoalKnowledge::kPosition, GoalKnowledge::kPosition, GoalKnowledge::kBearing,
-                                   GoalKnowledge::kNone};
+    const GoalKnowledge kinds[] = {GoalKnowledge::kPosition, GoalKnowledge::kPosition,
+                                   GoalKnowledge::kBearing, GoalKnowledge::kNone};
     pr.goal.knowledge = kinds[(trial / 6) % 4];
     CostMapParams p;
     p.resolution = 0.5;
@@ -206,7 +206,8 @@ TEST(LocalMap, WallsPathAndEndCostsEqualThePerCellFormula) {
         const double r = pr.robot_radius;
         const bool out = w.x < 0 + r || w.x > 100 - r || w.y < 0 + r || w.y > 100 - r;
         float c = out ? static_cast<float>(p.obstacle_cost) : 0.0f;
-        if (knows && p.path_weight > 0) c += static_cast<float>(p.path_weight * distance(w, pr.goal.position) / 0.5);
+        if (knows && p.path_weight > 0)
+          c += static_cast<float>(p.path_weight * distance(w, pr.goal.position) / 0.5);
         EXPECT_EQ(m.cost(m.layers() - 1, {x, y}), c) << trial << " " << x << " " << y;
         float e = 0.0f;
         if (knows) {
@@ -215,7 +216,8 @@ TEST(LocalMap, WallsPathAndEndCostsEqualThePerCellFormula) {
         } else if (pr.goal.knowledge == GoalKnowledge::kBearing) {
           const double ahead = 2.0 * half;
           const Vec2 d{double(x - half), double(y - half)};
-          e = static_cast<float>(p.border_weight * (half - ahead + distance(d, pr.goal.bearing * ahead)));
+          e = static_cast<float>(p.border_weight *
+                                 (half - ahead + distance(d, pr.goal.bearing * ahead)));
         }
         EXPECT_EQ(m.endCost({x, y}), e) << trial << " " << x << " " << y;
       }
@@ -232,7 +234,8 @@ TEST(LocalMap, LayerAtRoundsTheArcInStepsHalvesAway) {
   std::vector<double> arcs{-1.0, -0.5, -0.0, 0.0, 1e12, INFINITY, -INFINITY, NAN};
   for (int k = 0; k < 400; ++k) {
     const double a = k / 3.0;
-    arcs.insert(arcs.end(), {a, (k + 0.5) / spc, std::nextafter((k + 0.5) / spc, 0.0), k * 1.4142135623730951});
+    arcs.insert(arcs.end(),
+                {a, (k + 0.5) / spc, std::nextafter((k + 0.5) / spc, 0.0), k * 1.4142135623730951});
   }
   for (const double a : arcs) {
     const int want = clampToInt(roundHalfAway(a * spc), 0, m.layers() - 1);

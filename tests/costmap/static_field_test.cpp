@@ -27,8 +27,8 @@ TEST(StaticField, OpenWorldDistanceIsEuclideanWithinTheMetricsError) {
   f.setGoal({1.025, 1.025});
   for (const Vec2 p : {Vec2{5.025, 1.025}, Vec2{5.025, 5.025}, Vec2{3.025, 8.025}}) {
     const double e = distance(p, {1.025, 1.025});
-    EXPECT_GE(f.toGoal(p), e - 1e-4);           // never shorter than the straight line
-    EXPECT_LE(f.toGoal(p), e * 1.027 + 0.05);   // the 16-neighbourhood's bound
+    EXPECT_GE(f.toGoal(p), e - 1e-4);          // never shorter than the straight line
+    EXPECT_LE(f.toGoal(p), e * 1.027 + 0.05);  // the 16-neighbourhood's bound
   }
 }
 

@@ -35,7 +35,8 @@ struct Busy {
     pr.bounds = s.world.bounds;
     pr.goal.position = s.robot.goal;
     for (const auto& o : s.obstacles)
-      if (distance(o.position, pr.robot) < 16) visible.push_back({o.id, o.position, o.velocity, o.radius});
+      if (distance(o.position, pr.robot) < 16)
+        visible.push_back({o.id, o.position, o.velocity, o.radius});
     pr.obstacles = visible;
   }
 };
@@ -57,22 +58,42 @@ TEST(GaCut, TheSharedPrefixAndSuffixAreNoCutPoints) {
   // their shared suffix, so every cut gives back the parents.
   std::vector<Cell> a{{15, 15}};
   appendLine({15, 15}, {25, 15}, a);
-  const auto b = cells({{15, 15}, {16, 15}, {17, 16}, {18, 16}, {19, 16}, {20, 15}, {21, 15}, {22, 15},
-                        {23, 15}, {24, 15}, {25, 15}});
+  const auto b = cells({{15, 15},
+                        {16, 15},
+                        {17, 16},
+                        {18, 16},
+                        {19, 16},
+                        {20, 15},
+                        {21, 15},
+                        {22, 15},
+                        {23, 15},
+                        {24, 15},
+                        {25, 15}});
   EXPECT_TRUE(ga.cutPoints(a, b).empty());
   std::vector<Cell> c1, c2;
   EXPECT_FALSE(ga.crossover(a, b, c1, c2));
   // The same bow with b turning north-east after (20,15): one cut, at (20,15), index 5
   // in both. (16,15), index 1 in both, lies in the shared prefix {(15,15), (16,15)}.
-  const auto b2 = cells({{15, 15}, {16, 15}, {17, 16}, {18, 16}, {19, 16}, {20, 15}, {21, 16}, {22, 17}});
+  const auto b2 =
+      cells({{15, 15}, {16, 15}, {17, 16}, {18, 16}, {19, 16}, {20, 15}, {21, 16}, {22, 17}});
   const auto& cuts = ga.cutPoints(a, b2);
   ASSERT_EQ(cuts.size(), 1u);
   EXPECT_EQ(cuts[0].i, 5);
   EXPECT_EQ(cuts[0].j, 5);
   ASSERT_TRUE(ga.crossover(a, b2, c1, c2));
-  EXPECT_EQ(c1, cells({{15, 15}, {16, 15}, {17, 15}, {18, 15}, {19, 15}, {20, 15}, {21, 16}, {22, 17}}));
-  EXPECT_EQ(c2, cells({{15, 15}, {16, 15}, {17, 16}, {18, 16}, {19, 16}, {20, 15}, {21, 15}, {22, 15}, {23, 15},
-                       {24, 15}, {25, 15}}));
+  EXPECT_EQ(
+      c1, cells({{15, 15}, {16, 15}, {17, 15}, {18, 15}, {19, 15}, {20, 15}, {21, 16}, {22, 17}}));
+  EXPECT_EQ(c2, cells({{15, 15},
+                       {16, 15},
+                       {17, 16},
+                       {18, 16},
+                       {19, 16},
+                       {20, 15},
+                       {21, 15},
+                       {22, 15},
+                       {23, 15},
+                       {24, 15},
+                       {25, 15}}));
   // Only the start in common (east and west): nothing; a path with itself: nothing.
   std::vector<Cell> west{{15, 15}};
   appendLine({15, 15}, {5, 15}, west);
@@ -122,26 +143,26 @@ TEST(GaCut, ChildrenOfAFreshPopulationAreNewValidPaths) {
   std::vector<Cell> c1, c2;
   int crossed = 0, pairs = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-  GaPlanner ga(GaParams{}, seed);
-  ga.initialise(b.pr);
-  const auto& pop = ga.population();
-  for (std::size_t i = 0; i < pop.size(); ++i) {
-    for (std::size_t j = i + 1; j < pop.size(); ++j) {
-      ++pairs;
-      if (!ga.crossover(pop[i].cells, pop[j].cells, c1, c2)) continue;
-      ++crossed;
-      expectValidPath(c1, *ga.localMap());
-      expectValidPath(c2, *ga.localMap());
-      // New paths: neither child is a parent (67 % were, before cuts skipped the
-      // shared prefix), and each ends where the parent it finishes with did.
-      EXPECT_NE(c1, pop[i].cells);
-      EXPECT_NE(c1, pop[j].cells);
-      EXPECT_NE(c2, pop[i].cells);
-      EXPECT_NE(c2, pop[j].cells);
-      EXPECT_EQ(c1.back(), pop[j].cells.back());
-      EXPECT_EQ(c2.back(), pop[i].cells.back());
+    GaPlanner ga(GaParams{}, seed);
+    ga.initialise(b.pr);
+    const auto& pop = ga.population();
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      for (std::size_t j = i + 1; j < pop.size(); ++j) {
+        ++pairs;
+        if (!ga.crossover(pop[i].cells, pop[j].cells, c1, c2)) continue;
+        ++crossed;
+        expectValidPath(c1, *ga.localMap());
+        expectValidPath(c2, *ga.localMap());
+        // New paths: neither child is a parent (67 % were, before cuts skipped the
+        // shared prefix), and each ends where the parent it finishes with did.
+        EXPECT_NE(c1, pop[i].cells);
+        EXPECT_NE(c1, pop[j].cells);
+        EXPECT_NE(c2, pop[i].cells);
+        EXPECT_NE(c2, pop[j].cells);
+        EXPECT_EQ(c1.back(), pop[j].cells.back());
+        EXPECT_EQ(c2.back(), pop[i].cells.back());
+      }
     }
-  }
   }
   // 10 x 190 pairs. Paths bent to opposite sides of the chord meet only at their ends,
   // so most pairs of a fresh population have no cut (measured: 289 crossed).
@@ -183,7 +204,8 @@ TEST(GaPopulation, HoldsNoDuplicatesBeforeOrAfterEvolution) {
       const auto& pop = ga.population();
       for (std::size_t i = 0; i < pop.size(); ++i)
         for (std::size_t j = i + 1; j < pop.size(); ++j)
-          ASSERT_FALSE(samePath(pop[i], pop[j])) << "seed " << seed << " generation " << g << ": " << i << ", " << j;
+          ASSERT_FALSE(samePath(pop[i], pop[j]))
+              << "seed " << seed << " generation " << g << ": " << i << ", " << j;
       ga.generation();
     }
   }
@@ -367,9 +389,11 @@ TEST(GaRestart, KeepsTheCheapestPathsAndDrawsTheRestAnew) {
     ga.restart(5);
     const auto& after = ga.population();
     ASSERT_EQ(after.size(), before.size());
-    for (int r = 0; r < 5; ++r) EXPECT_TRUE(samePath(after[order[r]], before[order[r]])) << "seed " << seed;
+    for (int r = 0; r < 5; ++r)
+      EXPECT_TRUE(samePath(after[order[r]], before[order[r]])) << "seed " << seed;
     int changed = 0;
-    for (std::size_t r = 5; r < order.size(); ++r) changed += !samePath(after[order[r]], before[order[r]]);
+    for (std::size_t r = 5; r < order.size(); ++r)
+      changed += !samePath(after[order[r]], before[order[r]]);
     EXPECT_GE(changed, 10) << "seed " << seed;  // a draw may repeat a path; then the old one stays
     EXPECT_EQ(ga.best().cost, before[order[0]].cost);
     const Cell centre = ga.localMap()->centre();
@@ -473,7 +497,8 @@ TEST(GaWaitRepair, OnlyWhereEveryObstacleInViewIsKnownExactly) {
       pr.goal.position = s.robot.goal;
       std::vector<ObservedObstacle> seen;
       for (const auto& o : s.obstacles)
-        if (distance(o.position, pr.robot) <= pr.sensor_range + o.radius) seen.push_back({o.id, o.position, o.velocity, o.radius});
+        if (distance(o.position, pr.robot) <= pr.sensor_range + o.radius)
+          seen.push_back({o.id, o.position, o.velocity, o.radius});
       pr.obstacles = seen;
       GaPlanner(off, 3).plan(pr, a);
       GaPlanner(on, 3).plan(pr, b);
@@ -581,7 +606,8 @@ TEST(LocalMapEnds, EveryCellsEndCostIsTheStraightLineToTheGoal) {
   ASSERT_TRUE(m.goalCell());
   const Vec2 origin = pr.robot - Vec2{15.0, 15.0};
   auto straight = [&](Cell c) {
-    return static_cast<float>(cp.border_weight * distance(origin + Vec2{double(c.x), double(c.y)}, pr.goal.position));
+    return static_cast<float>(cp.border_weight *
+                              distance(origin + Vec2{double(c.x), double(c.y)}, pr.goal.position));
   };
   auto checkAll = [&](Cell skip) {
     for (int y = 0; y < m.size(); ++y)
@@ -608,7 +634,8 @@ TEST(GaTurn, AUnicycleScoresTheWholeStepsOfItsTurnAsWaits) {
     appendLine({15, 15}, to, p);
     return p;
   };
-  const std::vector<std::vector<Cell>> paths{line({25, 15}), line({15, 25}), line({5, 15}), line({8, 22})};
+  const std::vector<std::vector<Cell>> paths{line({25, 15}), line({15, 25}), line({5, 15}),
+                                             line({8, 22})};
   const int want[] = {0, 1, 3, 2};
   GaPlanner holo;
   holo.initialise(open());

@@ -16,7 +16,8 @@ struct Busy {
     pr.bounds = s.world.bounds;
     pr.goal.position = s.robot.goal;
     for (const auto& o : s.obstacles)
-      if (distance(o.position, pr.robot) < 16) visible.push_back({o.id, o.position, o.velocity, o.radius});
+      if (distance(o.position, pr.robot) < 16)
+        visible.push_back({o.id, o.position, o.velocity, o.radius});
     pr.obstacles = visible;
   }
 };
@@ -36,7 +37,8 @@ TEST(Ga, InitialPopulationIsValidBezierPaths) {
   for (const auto& ind : ga.population()) {
     expectValidPath(ind.cells, *ga.localMap());
     const Cell e = ind.cells.back();
-    EXPECT_TRUE(ga.localMap()->isBorder(e) || (ga.localMap()->goalCell() && e == *ga.localMap()->goalCell()));
+    EXPECT_TRUE(ga.localMap()->isBorder(e) ||
+                (ga.localMap()->goalCell() && e == *ga.localMap()->goalCell()));
     EXPECT_DOUBLE_EQ(ind.cost, ga.localMap()->pathCost(ind.cells, ind.delay));
   }
 }
@@ -98,13 +100,16 @@ TEST(Ga, SameSeedSamePlan) {
 TEST(Ga, ParamsAreValidatedByName) {
   GaParams p;
   EXPECT_EQ(applyGaParams({{"population", 3.0}}, p), "population: must be in [4, 1000] (got 3)");
-  EXPECT_EQ(applyGaParams({{"fitness", std::string("nope")}}, p), "fitness: must be \"paper\" or \"spacetime\"");
-  EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p).substr(0, 51), "populaton: unknown parameter of planner ga (known: ");
+  EXPECT_EQ(applyGaParams({{"fitness", std::string("nope")}}, p),
+            "fitness: must be \"paper\" or \"spacetime\"");
+  EXPECT_EQ(applyGaParams({{"populaton", 30.0}}, p).substr(0, 51),
+            "populaton: unknown parameter of planner ga (known: ");
   EXPECT_EQ(applyGaParams({{"elite", 50.0}}, p), "elite: must be <= population (20) (got 50)");
   // The message names where the value came from.
   EXPECT_EQ(applyGaParams({{"population", 2.0, "s.json: /planner/params/population"}}, p),
             "s.json: /planner/params/population: must be in [4, 1000] (got 2)");
-  EXPECT_EQ(applyGaParams({{"elite", 50.0, "--param elite=50"}}, p), "--param elite=50: must be <= population (20) (got 50)");
+  EXPECT_EQ(applyGaParams({{"elite", 50.0, "--param elite=50"}}, p),
+            "--param elite=50: must be <= population (20) (got 50)");
   p = GaParams{};
   EXPECT_TRUE(applyGaParams({{"population", 20.0}, {"warm_start", false}}, p).empty());
   EXPECT_EQ(p.population, 20);

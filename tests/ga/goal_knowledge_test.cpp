@@ -41,7 +41,8 @@ TEST(GoalKnowledge, NoneEndCostsFavourUnseenArea) {
   Plan plan;
   // Drive the planner along y = 50 from x = 5 to x = 20: the sensor has covered
   // x <= 35, and the heading is +x.
-  for (double x = 5.0; x <= 20.0; x += 1.0) ga.plan(emptyProblem({x, 50.0}, GoalKnowledge::kNone), plan);
+  for (double x = 5.0; x <= 20.0; x += 1.0)
+    ga.plan(emptyProblem({x, 50.0}, GoalKnowledge::kNone), plan);
   const ExplorationMemory& e = ga.exploration();
   EXPECT_TRUE(e.seen({5.0, 50.0}));
   EXPECT_TRUE(e.seen({20.0, 60.0}));

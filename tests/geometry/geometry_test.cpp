@@ -57,7 +57,8 @@ TEST(Bezier, RespectsMaxSize) {
 bool referenceBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size_t max_size) {
   auto roundInt = [](double v) { return static_cast<int>(roundHalfAway(v)); };
   auto push = [&](Cell c, std::size_t floor_index) {
-    while (out.size() >= 2 && out.size() - 1 > floor_index && chebyshev(out[out.size() - 2], c) <= 1)
+    while (out.size() >= 2 && out.size() - 1 > floor_index &&
+           chebyshev(out[out.size() - 2], c) <= 1)
       out.pop_back();
     if (!out.empty() && out.back() == c) return true;
     if (out.size() >= max_size) return false;
@@ -70,8 +71,8 @@ bool referenceBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::s
   }
   const std::size_t floor_index = out.size() - 1;
   const Vec2 a{double(p0.x), double(p0.y)}, c{double(p2.x), double(p2.y)};
-  const double reach = std::max({std::fabs(ctrl.x - a.x), std::fabs(ctrl.y - a.y), std::fabs(c.x - ctrl.x),
-                                 std::fabs(c.y - ctrl.y)});
+  const double reach = std::max({std::fabs(ctrl.x - a.x), std::fabs(ctrl.y - a.y),
+                                 std::fabs(c.x - ctrl.x), std::fabs(c.y - ctrl.y)});
   const int samples = std::max(1, static_cast<int>(std::ceil(std::min(2.0 * reach, 1e9))));
   Cell last = p0;
   for (int i = 1; i <= samples; ++i) {
@@ -83,7 +84,8 @@ bool referenceBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::s
       const int n = std::max(std::abs(dx), std::abs(dy));
       for (int k = 1; k < n; ++k) {
         const double s = static_cast<double>(k) / n;
-        if (!push({last.x + roundInt(dx * s), last.y + roundInt(dy * s)}, floor_index)) return false;
+        if (!push({last.x + roundInt(dx * s), last.y + roundInt(dy * s)}, floor_index))
+          return false;
       }
     }
     if (!push(cell, floor_index)) return false;
@@ -142,7 +144,8 @@ double bruteMin(Vec2 d0, Vec2 d1) {
 TEST(Sweep, MinDistanceMatchesBruteForce) {
   Rng rng(3);
   for (int trial = 0; trial < 200; ++trial) {
-    const Vec2 d0{rng.uniform(-5, 5), rng.uniform(-5, 5)}, d1{rng.uniform(-5, 5), rng.uniform(-5, 5)};
+    const Vec2 d0{rng.uniform(-5, 5), rng.uniform(-5, 5)},
+        d1{rng.uniform(-5, 5), rng.uniform(-5, 5)};
     EXPECT_NEAR(sweepMinDistance(d0, d1).distance, bruteMin(d0, d1), 1e-6);
   }
 }
@@ -164,7 +167,8 @@ TEST(Sweep, ContactIntervalHandWorked) {
 TEST(Sweep, ContactAgreesWithBruteForce) {
   Rng rng(11);
   for (int trial = 0; trial < 300; ++trial) {
-    const Vec2 d0{rng.uniform(-3, 3), rng.uniform(-3, 3)}, d1{rng.uniform(-3, 3), rng.uniform(-3, 3)};
+    const Vec2 d0{rng.uniform(-3, 3), rng.uniform(-3, 3)},
+        d1{rng.uniform(-3, 3), rng.uniform(-3, 3)};
     const double reach = rng.uniform(0.1, 2.0);
     const bool brute = bruteMin(d0, d1) < reach - 1e-9;
     const bool none = bruteMin(d0, d1) > reach + 1e-9;
@@ -199,8 +203,16 @@ namespace {
 TEST(Numeric, RoundHalfAwayIsStdRound) {
   // Every half and its two neighbouring doubles, out to 2^53 and beyond, and
   // the special values: the inline version must agree with libm bit for bit.
-  std::vector<double> v{0.0, -0.0, 0.49999999999999994, -0.49999999999999994, 4503599627370495.5,
-                        4503599627370497.0, 1e300, -1e300, INFINITY, -INFINITY};
+  std::vector<double> v{0.0,
+                        -0.0,
+                        0.49999999999999994,
+                        -0.49999999999999994,
+                        4503599627370495.5,
+                        4503599627370497.0,
+                        1e300,
+                        -1e300,
+                        INFINITY,
+                        -INFINITY};
   for (double h = 0.5; h < 1e7; h = h * 1.37 + 1.0) {
     const double half = std::floor(h) + 0.5;
     for (const double x : {half, std::nextafter(half, 0.0), std::nextafter(half, 1e9)}) {
@@ -221,7 +233,9 @@ TEST(Numeric, RoundNonNegativeIsRoundHalfAway) {
   std::vector<double> v{0.0, -0.0, 0.49999999999999994, 0.5, 1.0, 2147483645.5, 2147483646.0};
   for (double h = 0.5; h < 2.1e9; h = h * 1.01 + 1.0) {
     const double half = std::floor(h) + 0.5;
-    for (const double x : {half, std::nextafter(half, 0.0), std::nextafter(half, 1e10), std::floor(h)}) v.push_back(x);
+    for (const double x :
+         {half, std::nextafter(half, 0.0), std::nextafter(half, 1e10), std::floor(h)})
+      v.push_back(x);
   }
   for (const double x : v) EXPECT_EQ(roundNonNegative(x), static_cast<int>(roundHalfAway(x))) << x;
 }

@@ -23,7 +23,8 @@ TEST(SweepMinGap, HandWorked) {
   // Passing 1 from the origin while the margin grows 0 -> 2 over the pass: with
   // s = 1/2 + u, f = sqrt(1 + 36 u^2) - 1 - 2u, least where 36 u / sqrt(1 + 36 u^2) = 2,
   // u = 1 / (6 sqrt 8): sqrt(1 + 1/8) - 1 - 1 / (3 sqrt 8).
-  EXPECT_NEAR(sweepMinGap({-3, 1}, {3, 1}, 0.0, 2.0), std::sqrt(1.125) - 1.0 - 1.0 / (3.0 * std::sqrt(8.0)), 1e-12);
+  EXPECT_NEAR(sweepMinGap({-3, 1}, {3, 1}, 0.0, 2.0),
+              std::sqrt(1.125) - 1.0 - 1.0 / (3.0 * std::sqrt(8.0)), 1e-12);
 }
 
 TEST(SweepMinGap, EqualsDenseSampling) {

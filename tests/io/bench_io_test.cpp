@@ -86,7 +86,8 @@ json withoutTimings(json v) {
   if (v.is_object()) {
     json o = json::object();
     for (auto& [k, x] : v.items())
-      if (k != "plan_ms" && k != "checksum") o[k] = withoutTimings(x);  // the checksum covers the timings
+      if (k != "plan_ms" && k != "checksum")
+        o[k] = withoutTimings(x);  // the checksum covers the timings
     return o;
   }
   if (v.is_array())
@@ -107,27 +108,32 @@ TEST_F(MergeTest, NewKeysComeAfterTheOldOnes) {
   const json top = j(s1_);
   for (const auto& [k, v] : top.items()) keys.push_back(k);
   // An exact, holonomic sweep writes neither "sensing" nor "robot": its file is as before them.
-  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version", "checksum"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version",
+                                            "checksum"}));
   const json uni = rewritten(s1_, [](BenchResult& b) { b.robot = RobotModel::kUnicycle; });
   keys.clear();
   for (const auto& [k, v] : uni.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version", "robot",
-                                            "checksum"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"suite", "runs", "seed", "planners", "shard", "version",
+                                            "robot", "checksum"}));
   EXPECT_EQ(j(s1_)["shard"], json({{"index", 1}, {"count", 2}}));
 }
 
 TEST_F(MergeTest, AnotherRobotIsAnotherSweep) {
   const json uni = rewritten(s1_, [](BenchResult& b) { b.robot = RobotModel::kUnicycle; });
   EXPECT_EQ(uni["robot"], "unicycle");
-  EXPECT_EQ(merge(j(s0_), uni), "b.json: /robot: \"unicycle\" is another sweep (a.json has \"holonomic\")");
+  EXPECT_EQ(merge(j(s0_), uni),
+            "b.json: /robot: \"unicycle\" is another sweep (a.json has \"holonomic\")");
   json bad = j(s1_);
   bad["robot"] = "tank";
-  EXPECT_EQ(merge({bad.dump()}).rfind("a.json: /robot: must be \"holonomic\" or \"unicycle\", not \"tank\"", 0), 0u)
+  EXPECT_EQ(merge({bad.dump()})
+                .rfind("a.json: /robot: must be \"holonomic\" or \"unicycle\", not \"tank\"", 0),
+            0u)
       << merge({bad.dump()});
 }
 
 TEST_F(MergeTest, OneShardAloneIsRefused) {
-  EXPECT_EQ(merge({*s0_}), "a.json: /shard: shard 1/2 is missing (every shard of the sweep must be given)");
+  EXPECT_EQ(merge({*s0_}),
+            "a.json: /shard: shard 1/2 is missing (every shard of the sweep must be given)");
 }
 
 TEST_F(MergeTest, AShardTwiceIsRefused) {
@@ -141,7 +147,8 @@ TEST_F(MergeTest, ShardsOfAnotherCountAreRefused) {
 TEST_F(MergeTest, AnEmptyPerRunIsRefused) {
   json b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"] = json::array();
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/straight/rows/0/per_run: has 0 runs; shard 1/2 of 3 runs holds 1");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /planners/straight/rows/0/per_run: has 0 runs; shard 1/2 of 3 runs holds 1");
 }
 
 TEST_F(MergeTest, EditedStepsAreRefused) {
@@ -157,14 +164,19 @@ TEST_F(MergeTest, EditedStepsAreRefused) {
   EXPECT_EQ(e.rfind("b.json: /planners/dwa/rows/1/per_run/0/plan_ms: has ", 0), 0u) << e;
   b = j(s0_);
   b["planners"]["dwa"]["rows"][1]["steps"]["avg"] = 1.5;  // the summary alone
-  EXPECT_EQ(merge(j(s1_), b).rfind("b.json: /planners/dwa/rows/1/steps/avg: does not match per_run, which gives ", 0), 0u);
+  EXPECT_EQ(merge(j(s1_), b).rfind(
+                "b.json: /planners/dwa/rows/1/steps/avg: does not match per_run, which gives ", 0),
+            0u);
 }
 
 TEST_F(MergeTest, EditedCollisionsAreRefused) {
   json b = j(s0_);
   b["planners"]["straight"]["rows"][0]["collisions"]["worst"] = 1000;
   const std::string e = merge(j(s1_), b);
-  EXPECT_EQ(e.rfind("b.json: /planners/straight/rows/0/collisions/worst: does not match per_run, which gives ", 0), 0u)
+  EXPECT_EQ(e.rfind("b.json: /planners/straight/rows/0/collisions/worst: does not match per_run, "
+                    "which gives ",
+                    0),
+            0u)
       << e;
   b = j(s0_);
   b["planners"]["straight"]["rows"][0]["reached"] = 0;
@@ -175,12 +187,17 @@ TEST_F(MergeTest, EditedCollisionsAreRefused) {
 TEST_F(MergeTest, RunIndicesOutOfTheShardAreRefused) {
   json b = j(s0_);
   b["planners"]["straight"]["rows"][0]["per_run"][1]["run"] = 99;
-  EXPECT_EQ(merge(j(s1_), b), "b.json: /planners/straight/rows/0/per_run/1/run: must be an integer in [0, 2] (got 99)");
+  EXPECT_EQ(
+      merge(j(s1_), b),
+      "b.json: /planners/straight/rows/0/per_run/1/run: must be an integer in [0, 2] (got 99)");
   b["planners"]["straight"]["rows"][0]["per_run"][1]["run"] = -3;
-  EXPECT_EQ(merge(j(s1_), b), "b.json: /planners/straight/rows/0/per_run/1/run: must be an integer in [0, 2] (got -3)");
+  EXPECT_EQ(
+      merge(j(s1_), b),
+      "b.json: /planners/straight/rows/0/per_run/1/run: must be an integer in [0, 2] (got -3)");
   b["planners"]["straight"]["rows"][0]["per_run"][1]["run"] = 1;  // shard 0/2 holds runs 0 and 2
   EXPECT_EQ(merge(j(s1_), b),
-            "b.json: /planners/straight/rows/0/per_run/1/run: must be 2 (got 1): a shard holds its runs once each, in "
+            "b.json: /planners/straight/rows/0/per_run/1/run: must be 2 (got 1): a shard holds its "
+            "runs once each, in "
             "order");
 }
 
@@ -193,14 +210,16 @@ TEST_F(MergeTest, ChangedRowMetadataIsRefused) {
       p.rows[1].density = table1Density(81);
     }
   });
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/straight/rows/1/label: \"81\" is another sweep (a.json has \"80\")");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /planners/straight/rows/1/label: \"81\" is another sweep (a.json has \"80\")");
   // One planner's row only.
   b = j(s1_);
   b["planners"]["dwa"]["rows"][1]["label"] = "81";
   b["planners"]["dwa"]["rows"][1]["obstacles"] = 81;
   b["planners"]["dwa"]["rows"][1]["density"] = table1Density(81);
   EXPECT_EQ(merge(j(s0_), b),
-            "b.json: /planners/dwa/rows/1: is row \"81\" (81 obstacles), but /planners/straight/rows/1 is \"80\" (80 "
+            "b.json: /planners/dwa/rows/1: is row \"81\" (81 obstacles), but "
+            "/planners/straight/rows/1 is \"80\" (80 "
             "obstacles): every planner runs the same rows");
   // A density that is not table1's.
   b = j(s1_);
@@ -242,18 +261,22 @@ TEST_F(MergeTest, AnotherSweepIsRefused) {
   EXPECT_EQ(merge(j(s0_), b), "b.json: /seed: 6 is another sweep (a.json has 5)");
   b = j(s1_);
   b["runs"] = 4;  // per_run no longer fits
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/straight/rows/0/per_run: has 1 runs; shard 1/2 of 4 runs holds 2");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /planners/straight/rows/0/per_run: has 1 runs; shard 1/2 of 4 runs holds 2");
   b = rewritten(s1_, [](BenchResult& r) { r.version = "0.0.1"; });
   EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /version: \"0.0.1\" is another gaplan", 0), 0u);
   b = rewritten(s1_, [](BenchResult& r) { r.planners[0].name = "straight:goal_weight=2"; });
   EXPECT_EQ(merge(j(s0_), b),
-            "b.json: /planners: planners straight:goal_weight=2, dwa are another sweep (a.json has straight, dwa)");
+            "b.json: /planners: planners straight:goal_weight=2, dwa are another sweep (a.json has "
+            "straight, dwa)");
   b["planners"] = {{"nosuch", j(s1_)["planners"]["straight"]}};
   EXPECT_EQ(merge(j(s0_), b), "b.json: /planners/nosuch: unknown planner \"nosuch\"");
   b = rewritten(s1_, [](BenchResult& r) { r.sensing = "noisy"; });
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /sensing: \"noisy\" is another sweep (a.json has \"exact\")");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /sensing: \"noisy\" is another sweep (a.json has \"exact\")");
   b = rewritten(s1_, [](BenchResult& r) { r.suite = "crowds"; });
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /suite: \"crowds\" is another sweep (a.json has \"table1\")");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /suite: \"crowds\" is another sweep (a.json has \"table1\")");
   b = j(s1_);
   b["seed"] = 6;  // edited by hand: the checksum no longer fits
   EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /checksum: fnv1a64:", 0), 0u);
@@ -268,7 +291,9 @@ TEST_F(MergeTest, TheChecksumFindsAnEditTheSummariesCannot) {
   ASSERT_EQ(sum.size(), 8u + 16u);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["min_clearance"] = 1.5;
   const std::string e = merge(j(s0_), b);
-  EXPECT_EQ(e.rfind("b.json: /checksum: " + sum + " does not match the file's contents (fnv1a64:", 0), 0u) << e;
+  EXPECT_EQ(
+      e.rfind("b.json: /checksum: " + sum + " does not match the file's contents (fnv1a64:", 0), 0u)
+      << e;
   EXPECT_EQ(merge({*s0_, j(s1_).dump(2)}), "");  // indented: the same values, the same checksum
   b = j(s1_);
   b.erase("checksum");
@@ -289,18 +314,22 @@ TEST_F(MergeTest, HugeNumbersAreRefusedNotWrapped) {
   json b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["steps"] = 1e300;
   EXPECT_EQ(merge(j(s0_), b),
-            "b.json: /planners/straight/rows/0/per_run/0/steps: must be an integer in [0, 10000000], not 1e+300");
+            "b.json: /planners/straight/rows/0/per_run/0/steps: must be an integer in [0, "
+            "10000000], not 1e+300");
   b = j(s1_);
   b["runs"] = std::uint64_t{1} << 40;
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /runs: must be an integer in [1, 1000000] (got 1099511627776)");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /runs: must be an integer in [1, 1000000] (got 1099511627776)");
   b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["collisions"] = std::uint64_t{1} << 63;
   EXPECT_EQ(merge(j(s0_), b),
-            "b.json: /planners/straight/rows/0/per_run/0/collisions: must be an integer in [0, 2147483647] (got "
+            "b.json: /planners/straight/rows/0/per_run/0/collisions: must be an integer in [0, "
+            "2147483647] (got "
             "9223372036854775808)");
   b = j(s1_);
   b["seed"] = -1;
-  EXPECT_EQ(merge(j(s0_), b), "b.json: /seed: must be an integer in [0, 18446744073709551615], not -1");
+  EXPECT_EQ(merge(j(s0_), b),
+            "b.json: /seed: must be an integer in [0, 18446744073709551615], not -1");
   b = j(s1_);
   b["shard"]["count"] = 3.0;
   EXPECT_EQ(merge(j(s0_), b), "b.json: /shard/count: must be an integer in [1, 1000000], not 3.0");
@@ -310,7 +339,8 @@ TEST_F(MergeTest, HugeNumbersAreRefusedNotWrapped) {
   b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["path_length"] = -1;
   EXPECT_EQ(merge(j(s0_), b),
-            "b.json: /planners/straight/rows/0/per_run/0/path_length: must be >= 0 and <= 1e+300 (got -1)");
+            "b.json: /planners/straight/rows/0/per_run/0/path_length: must be >= 0 and <= 1e+300 "
+            "(got -1)");
 }
 
 TEST_F(MergeTest, OtherShapesAreRefused) {
@@ -319,13 +349,18 @@ TEST_F(MergeTest, OtherShapesAreRefused) {
   EXPECT_EQ(merge(j(s0_), b), "b.json: /shard: missing");
   b = j(s1_);
   b["planners"]["straight"]["rows"][0]["colour"] = 1;
-  EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /planners/straight/rows/0/colour: unknown key (allowed here: ", 0), 0u);
+  EXPECT_EQ(merge(j(s0_), b).rfind(
+                "b.json: /planners/straight/rows/0/colour: unknown key (allowed here: ", 0),
+            0u);
   b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["plan_ms"] = json::array({1, 2, 3, 4, 5});
   b["planners"]["straight"]["rows"][0]["per_run"][0]["steps"] = 2;
-  EXPECT_EQ(merge(j(s0_), b).rfind("b.json: /planners/straight/rows/0/per_run/0/plan_ms: has 5 planning cycles", 0), 0u);
+  EXPECT_EQ(merge(j(s0_), b).rfind(
+                "b.json: /planners/straight/rows/0/per_run/0/plan_ms: has 5 planning cycles", 0),
+            0u);
   EXPECT_EQ(merge({*s0_, "[1, 2"}).rfind("b.json: /: not valid JSON: ", 0), 0u);
-  EXPECT_EQ(merge({*s0_, std::string(100, '[')}), "b.json: /0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0: nested deeper than 16 levels");
+  EXPECT_EQ(merge({*s0_, std::string(100, '[')}),
+            "b.json: /0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0: nested deeper than 16 levels");
   // A newline in a key stays inside the one line.
   b = j(s1_);
   b["planners"]["straight"]["rows"][0]["per_run"][0]["x\nerror: y"] = 1;

@@ -82,13 +82,15 @@ TEST(MapIo, ThresholdsAreStrict) {
 TEST(MapIo, NegateSwapsBlackAndWhite) {
   TempDir d;
   // negate: p = v / 255: 0 -> 0 (free), 255 -> 1 (occupied), 100 -> 0.392 (unknown).
-  const Row r = loadRow(d, "P2\n3 1\n255\n0 255 100\n", yaml("negate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const Row r = loadRow(d, "P2\n3 1\n255\n0 255 100\n",
+                        yaml("negate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
   EXPECT_EQ(r.occupied, (std::vector<std::uint8_t>{0, 1, 1}));
   EXPECT_EQ(r.fr, 1);
   EXPECT_EQ(r.occ, 1);
   EXPECT_EQ(r.unk, 1);
   // Nav2 spells it as a boolean.
-  const Row b = loadRow(d, "P2\n3 1\n255\n0 255 100\n", yaml("negate: true\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const Row b = loadRow(d, "P2\n3 1\n255\n0 255 100\n",
+                        yaml("negate: true\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
   EXPECT_EQ(b.occupied, r.occupied);
 }
 
@@ -128,7 +130,8 @@ TEST(MapIo, RowsFlipAndOriginPlacesCells) {
 
 TEST(MapIo, BinaryPgmAndOtherMaxvals) {
   TempDir d;
-  // P5, maxval 15: 15 -> 255 (free), 0 -> 0 (occupied), 8 -> (8 x 255 + 7) / 15 = 136 -> p 0.467 (unknown).
+  // P5, maxval 15: 15 -> 255 (free), 0 -> 0 (occupied), 8 -> (8 x 255 + 7) / 15 = 136 -> p 0.467
+  // (unknown).
   const std::string pgm = std::string("P5\n# a comment\n3 1\n15\n") + '\x0f' + '\x00' + '\x08';
   const Row r = loadRow(d, pgm, yaml(kDefaults));
   EXPECT_EQ(r.occupied, (std::vector<std::uint8_t>{0, 1, 1}));
@@ -139,8 +142,10 @@ TEST(MapIo, BinaryPgmAndOtherMaxvals) {
 
 TEST(MapIo, SixteenBitPgm) {
   TempDir d;
-  // maxval 65535, big-endian: 65535 -> 255 (free), 0 -> 0 (occupied), 32768 -> 128 (p 0.498, unknown).
-  const std::string pgm = std::string("P5\n3 1\n65535\n") + "\xff\xff" + std::string(2, '\0') + "\x80" + '\0';
+  // maxval 65535, big-endian: 65535 -> 255 (free), 0 -> 0 (occupied), 32768 -> 128 (p 0.498,
+  // unknown).
+  const std::string pgm =
+      std::string("P5\n3 1\n65535\n") + "\xff\xff" + std::string(2, '\0') + "\x80" + '\0';
   const Row r = loadRow(d, pgm, yaml(kDefaults));
   EXPECT_EQ(r.occupied, (std::vector<std::uint8_t>{0, 1, 1}));
   EXPECT_EQ(r.unk, 1);
@@ -231,34 +236,46 @@ TEST(MapIo, BadMapsNameTheFileAndTheKey) {
   EXPECT_EQ(mapError(d, "", yaml(kDefaults, "nosuch.pgm")),
             y + ": image: " + (d.path / "nosuch.pgm").string() + ": cannot read: no such file");
   EXPECT_EQ(mapError(d, ok, "image: m.pgm\n"), y + ": resolution: missing");
-  EXPECT_EQ(mapError(d, ok, "[1, 2]"), y + ": /: must be a YAML mapping with image, resolution, origin, ...");
-  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: [0"), y + ": /: not valid YAML: line 2, column 1: end of sequence flow not found");
-  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: 0\n"), y + ": resolution: must be > 0 (got 0)");
-  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: fine\n"), y + ": resolution: must be a number, not \"fine\"");
-  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: 1\norigin: [0, 0]\n"), y + ": origin: must be [x, y, yaw]");
+  EXPECT_EQ(mapError(d, ok, "[1, 2]"),
+            y + ": /: must be a YAML mapping with image, resolution, origin, ...");
+  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: [0"),
+            y + ": /: not valid YAML: line 2, column 1: end of sequence flow not found");
+  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: 0\n"),
+            y + ": resolution: must be > 0 (got 0)");
+  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: fine\n"),
+            y + ": resolution: must be a number, not \"fine\"");
+  EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: 1\norigin: [0, 0]\n"),
+            y + ": origin: must be [x, y, yaw]");
   EXPECT_EQ(mapError(d, ok, "image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\n"),
             y + ": origin/2: yaw must be 0 (got 0.5): gaplan does not rotate maps");
   EXPECT_EQ(mapError(d, ok, yaml("negate: 2\n")), y + ": negate: must be 0 or 1 (or false, true)");
-  EXPECT_EQ(mapError(d, ok, yaml("negate: 0\noccupied_thresh: 0.65\n")), y + ": free_thresh: missing");
+  EXPECT_EQ(mapError(d, ok, yaml("negate: 0\noccupied_thresh: 0.65\n")),
+            y + ": free_thresh: missing");
   EXPECT_EQ(mapError(d, ok, yaml("negate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.6\n")),
             y + ": free_thresh: must be <= occupied_thresh (0.6 > 0.2)");
   EXPECT_EQ(mapError(d, ok, yaml("negate: 0\noccupied_thresh: 1.5\nfree_thresh: 0.6\n")),
             y + ": occupied_thresh: must be in [0, 1] (got 1.5)");
-  EXPECT_EQ(mapError(d, ok, yaml(kDefaults + "mode: fancy\n")), y + ": mode: must be trinary, scale or raw");
+  EXPECT_EQ(mapError(d, ok, yaml(kDefaults + "mode: fancy\n")),
+            y + ": mode: must be trinary, scale or raw");
   EXPECT_EQ(mapError(d, "P2\n2 x\n255\n", yaml(kDefaults)),
             p + ": header: bad PGM header: expected width, height and maxval");
-  EXPECT_EQ(mapError(d, "GIF89a....", yaml(kDefaults)), p + ": header: not a PGM (P2, P5) or PNG image");
+  EXPECT_EQ(mapError(d, "GIF89a....", yaml(kDefaults)),
+            p + ": header: not a PGM (P2, P5) or PNG image");
   EXPECT_EQ(mapError(d, "P5\n100000 100000\n255\n", yaml(kDefaults)),
             p + ": header: 100000 x 100000 pixels is more than the limit of 33554432 cells");
-  EXPECT_EQ(mapError(d, "P5\n4 4\n255\nabc", yaml(kDefaults)), p + ": pixels: has 3 bytes of pixels, the header gives 16");
-  EXPECT_EQ(mapError(d, "P2\n2 1\n255\n7\n", yaml(kDefaults)), p + ": pixels: has 1 of the 2 pixel values its header gives");
-  EXPECT_EQ(mapError(d, "P2\n1 1\n100\n101\n", yaml(kDefaults)), p + ": pixels: a pixel value is above maxval 100");
+  EXPECT_EQ(mapError(d, "P5\n4 4\n255\nabc", yaml(kDefaults)),
+            p + ": pixels: has 3 bytes of pixels, the header gives 16");
+  EXPECT_EQ(mapError(d, "P2\n2 1\n255\n7\n", yaml(kDefaults)),
+            p + ": pixels: has 1 of the 2 pixel values its header gives");
+  EXPECT_EQ(mapError(d, "P2\n1 1\n100\n101\n", yaml(kDefaults)),
+            p + ": pixels: a pixel value is above maxval 100");
   EXPECT_EQ(mapError(d, "P2\n0 1\n255\n", yaml(kDefaults)), p + ": header: has no pixels (0 x 1)");
 }
 
 // ---------------------------------------------------------------- in scenarios
 
-std::string scenarioText(const std::string& statics, const std::string& robot = R"("start": [3, 1], "goal": [9, 9])") {
+std::string scenarioText(const std::string& statics,
+                         const std::string& robot = R"("start": [3, 1], "goal": [9, 9])") {
   return R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]}, "robot": {"radius": 0.2, )" +
          robot + "}" + (statics.empty() ? "" : ", " + statics) + "}";
 }
@@ -270,8 +287,8 @@ TEST(ScenarioStatics, MapAndPolygonsLoadAndRoundTrip) {
   // the grid's (0, 1), the square [3, 4] x [5, 6].
   d.write("maps/m.pgm", "P2\n4 2\n255\n0 254 254 254\n254 254 254 254\n");
   d.write("maps/m.yaml", "image: m.pgm\nresolution: 1\norigin: [3, 4, 0]\n" + kDefaults);
-  const std::string text =
-      scenarioText(R"("static_map": "maps/m.yaml", "static_polygons": [[[6, 1], [8, 1], [7, 2.5]]])");
+  const std::string text = scenarioText(
+      R"("static_map": "maps/m.yaml", "static_polygons": [[[6, 1], [8, 1], [7, 2.5]]])");
   const std::string file = d.write("s.json", text);
   const LoadedScenario l = loadScenario(file);
   ASSERT_TRUE(l.scenario) << l.error;
@@ -308,7 +325,8 @@ TEST(ScenarioStatics, AGeneratedGridNeedsAFileToBeWritten) {
 
 std::string scenarioError(const TempDir& d, const std::string& statics,
                           const std::string& robot = R"("start": [3, 1], "goal": [9, 9])") {
-  const LoadedScenario l = parseScenario(scenarioText(statics, robot), (d.path / "s.json").string());
+  const LoadedScenario l =
+      parseScenario(scenarioText(statics, robot), (d.path / "s.json").string());
   EXPECT_EQ(l.scenario.has_value(), l.error.empty());
   const std::string prefix = (d.path / "s.json").string() + ": ";
   return l.error.rfind(prefix, 0) == 0 ? l.error.substr(prefix.size()) : l.error;
@@ -322,24 +340,33 @@ TEST(ScenarioStatics, BadStaticsNameThePointer) {
   d.write("far.yaml", "image: m.pgm\nresolution: 1\norigin: [10, 0, 0]\n" + kDefaults);
   d.write("bad.yaml", "image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n" + kDefaults);
   EXPECT_EQ(scenarioError(d, R"("static_map": "ok.yaml")"), "");
-  EXPECT_EQ(scenarioError(d, R"("static_map": "bad.yaml")"),
-            "/static_map: " + (d.path / "bad.yaml").string() + ": resolution: must be > 0 (got -1)");
+  EXPECT_EQ(
+      scenarioError(d, R"("static_map": "bad.yaml")"),
+      "/static_map: " + (d.path / "bad.yaml").string() + ": resolution: must be > 0 (got -1)");
   EXPECT_EQ(scenarioError(d, R"("static_map": 3)"), "/static_map: must be a string, not a number");
   EXPECT_EQ(scenarioError(d, R"("static_map": "big.yaml")"),
-            "/static_map: the map (41 x 41) is more than 4 times the world (10 x 10) on a side; crop it to the world");
+            "/static_map: the map (41 x 41) is more than 4 times the world (10 x 10) on a side; "
+            "crop it to the world");
   EXPECT_EQ(scenarioError(d, R"("static_map": "far.yaml")"),
             "/static_map: the map ([10, 0] to [12, 2]) does not overlap the world");
   // The start (0.5, 1.5) is in the occupied cell; (1.1, 1.5) is 0.1 from it, within the radius 0.2;
   // (1.25, 1.5) is 0.25 from it, clear.
-  EXPECT_EQ(scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [0.5, 1.5], "goal": [9, 9])"),
-            "/robot/start: inside static geometry (the robot's disc of radius 0.2 overlaps it; its centre is 0 "
-            "from it)");
-  EXPECT_EQ(scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [1.1, 1.5], "goal": [9, 9])"),
-            "/robot/start: inside static geometry (the robot's disc of radius 0.2 overlaps it; its centre is 0.1 "
-            "from it)");
-  EXPECT_EQ(scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [1.25, 1.5], "goal": [9, 9])"), "");
+  EXPECT_EQ(
+      scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [0.5, 1.5], "goal": [9, 9])"),
+      "/robot/start: inside static geometry (the robot's disc of radius 0.2 overlaps it; its "
+      "centre is 0 "
+      "from it)");
+  EXPECT_EQ(
+      scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [1.1, 1.5], "goal": [9, 9])"),
+      "/robot/start: inside static geometry (the robot's disc of radius 0.2 overlaps it; its "
+      "centre is 0.1 "
+      "from it)");
+  EXPECT_EQ(
+      scenarioError(d, R"("static_map": "ok.yaml")", R"("start": [1.25, 1.5], "goal": [9, 9])"),
+      "");
   EXPECT_EQ(scenarioError(d, R"("static_polygons": [[[8, 8], [10, 8], [10, 10]]])"),
-            "/robot/goal: inside static geometry (the robot's disc of radius 0.2 overlaps it; its centre is 0 from "
+            "/robot/goal: inside static geometry (the robot's disc of radius 0.2 overlaps it; its "
+            "centre is 0 from "
             "it)");
   // Polygons: shapes, then simplicity.
   EXPECT_EQ(scenarioError(d, R"("static_polygons": {})"),
@@ -355,12 +382,19 @@ TEST(ScenarioStatics, BadStaticsNameThePointer) {
   EXPECT_EQ(scenarioError(d, R"("static_polygons": [[[3, 3], [5, 3], [5, 3], [4, 5]]])"),
             "/static_polygons/0: vertices 1 and 2 are the same point");
   // A square with a spike that doubles back along its own edge: edges 3 and 4 fold.
-  EXPECT_EQ(scenarioError(d, R"("static_polygons": [[[3, 3], [5, 3], [5, 5], [3, 5], [3, 6], [3, 4]]])"),
-            "/static_polygons/0: edges 3 and 4 fold back on each other");
+  EXPECT_EQ(
+      scenarioError(d, R"("static_polygons": [[[3, 3], [5, 3], [5, 5], [3, 5], [3, 6], [3, 4]]])"),
+      "/static_polygons/0: edges 3 and 4 fold back on each other");
   // Two squares touching at a vertex (a figure eight through one point).
-  EXPECT_EQ(scenarioError(d, R"("static_polygons": [[[3, 3], [4, 3], [4, 4], [5, 4], [5, 5], [4, 5], [4, 4], [3, 4]]])"),
-            "/static_polygons/0: is not simple: edges 1 and 5 cross or touch");
-  EXPECT_EQ(scenarioError(d, R"("static_polygons": [[[3, 3], [4, 3], [4, 4], [3, 4]], [[6, 6], [7, 6], [7, 7]]])"), "");
+  EXPECT_EQ(
+      scenarioError(
+          d,
+          R"("static_polygons": [[[3, 3], [4, 3], [4, 4], [5, 4], [5, 5], [4, 5], [4, 4], [3, 4]]])"),
+      "/static_polygons/0: is not simple: edges 1 and 5 cross or touch");
+  EXPECT_EQ(
+      scenarioError(
+          d, R"("static_polygons": [[[3, 3], [4, 3], [4, 4], [3, 4]], [[6, 6], [7, 6], [7, 7]]])"),
+      "");
 }
 
 TEST(ScenarioStatics, PolygonLimits) {

@@ -54,7 +54,8 @@ TEST(ScenarioIo, RobotModelKeysRoundTripAndDefaultsWriteNone) {
   ASSERT_TRUE(d.scenario) << d.error;
   EXPECT_EQ(d.scenario->robot.model, RobotModel::kHolonomic);
   EXPECT_TRUE(std::isnan(d.scenario->robot.heading));
-  EXPECT_DOUBLE_EQ(d.scenario->robot.startHeading(), std::numbers::pi / 2);  // (1, 1) towards (1, 5)
+  EXPECT_DOUBLE_EQ(d.scenario->robot.startHeading(),
+                   std::numbers::pi / 2);  // (1, 1) towards (1, 5)
   EXPECT_EQ(d.scenario->robot.limits.max_accel, 2.0);
   EXPECT_FALSE(std::isfinite(d.scenario->robot.limits.max_angular_speed));
 }
@@ -85,9 +86,9 @@ TEST(ScenarioIo, ErrorsNameTheFileAndThePointer) {
   const char* base = R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
       "robot": {"start": [1, 1], "goal": [9, 9]}, "obstacles": [{"radius": 1, "position": [2, 2],
       "velocity": [0, "fast"]}]})";
-  EXPECT_EQ(parseScenario(base, "f.json").error, "f.json: /obstacles/0/velocity/1: must be a number, not a string");
+  EXPECT_EQ(parseScenario(base, "f.json").error,
+            "f.json: /obstacles/0/velocity/1: must be a number, not a string");
 }
-
 
 // Scenario text with values drawn from the whole accepted range, their edges most
 // often (ids at the id limits or left to be numbered, goal_tolerance absent or at
@@ -102,12 +103,17 @@ std::string randomScenarioText(std::uint64_t seed) {
   constexpr double L = ScenarioLimits::kMaxCoordinate;
   const double lo = pick({-L, 0, -1e-300}, -L, L - 1);
   const double hi = pick({L}, lo + 1e-6 * (std::abs(lo) + 1), L);
-  json j = {{"format", "gaplan-scenario/1"},
-            {"world", {{"min", {lo, lo}}, {"max", {hi, hi}}, {"walls", rng.uniform() < 0.5 ? "open" : "bounce"}}}};
+  json j = {
+      {"format", "gaplan-scenario/1"},
+      {"world",
+       {{"min", {lo, lo}}, {"max", {hi, hi}}, {"walls", rng.uniform() < 0.5 ? "open" : "bounce"}}}};
   if (rng.uniform() < 0.5) j["name"] = "n" + std::to_string(seed);
   j["time_step"] = pick({1e6, 1e-9, 1}, 1e-3, 10);
-  j["max_steps"] = rng.uniform() < 0.5 ? json(ScenarioLimits::kMaxSteps) : json(1 + rng.belowInt(1000));
-  json r = {{"start", {lo, hi}}, {"goal", {hi, lo}}, {"max_speed", pick({1e6, 1e-9}, 0.1, 10)},
+  j["max_steps"] =
+      rng.uniform() < 0.5 ? json(ScenarioLimits::kMaxSteps) : json(1 + rng.belowInt(1000));
+  json r = {{"start", {lo, hi}},
+            {"goal", {hi, lo}},
+            {"max_speed", pick({1e6, 1e-9}, 0.1, 10)},
             {"sensor_range", pick({1e-9, 1}, 1e-3, 5)}};
   if (rng.uniform() < 0.5) r["goal_tolerance"] = pick({0, L}, 0, 10);
   if (rng.uniform() < 0.5) r["radius"] = pick({0, L}, 0, 3);
@@ -124,7 +130,8 @@ std::string randomScenarioText(std::uint64_t seed) {
     } else {
       json tr = json::array();
       double t = pick({-L, 0}, -5, 5);
-      for (int k = 0, m = 1 + rng.belowInt(4); k < m; ++k, t += rng.uniform(0.5, 2)) tr.push_back({t, lo, hi});
+      for (int k = 0, m = 1 + rng.belowInt(4); k < m; ++k, t += rng.uniform(0.5, 2))
+        tr.push_back({t, lo, hi});
       o["track"] = tr;
     }
     os.push_back(o);
@@ -164,13 +171,16 @@ TEST(ScenarioIo, WhatLoadsRoundTrips) {
 
 // The cases of issue 14.8 by name.
 TEST(ScenarioIo, LoadAndWriteAgreeAtTheLimits) {
-  const std::string head = R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+  const std::string head =
+      R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
       "robot": {"start": [1, 1], "goal": [9, 9], "max_speed": 1000000, "sensor_range": 1e9}, "time_step": 10000,)";
   // The default goal tolerance, half a step (5e9 here, 5e11 at the largest step),
   // is not written when it passes the file's 10^9.
-  for (const char* tail : {R"("obstacles": [{"id": 4611686018427387902, "radius": 1, "position": [2, 2],
+  for (const char* tail :
+       {R"("obstacles": [{"id": 4611686018427387902, "radius": 1, "position": [2, 2],
                                              "velocity": [0, 0]}, {"radius": 1, "position": [3, 3], "velocity": [0, 0]}]})",
-                           R"("planner": {"seed": 9223372036854775807}})", R"("planner": {"seed": 9.2233720368547748e18}})"}) {
+        R"("planner": {"seed": 9223372036854775807}})",
+        R"("planner": {"seed": 9.2233720368547748e18}})"}) {
     const LoadedScenario a = parseScenario(head + tail, "a");
     ASSERT_TRUE(a.scenario) << a.error;
     const LoadedScenario b = parseScenario(scenarioToJson(*a.scenario), "b");

@@ -40,7 +40,8 @@ struct Crossing {
 // Brute force, independent of the check's pieces: the robot executes `first` for a
 // cycle, then heads for `target` at the limits for three more, sampled 400 times a
 // cycle; the smallest gap to the disc.
-double gapThen(const PlanningProblem& pr, const VelocityCommand& first, const VelocityCommand& target) {
+double gapThen(const PlanningProblem& pr, const VelocityCommand& first,
+               const VelocityCommand& target) {
   RobotPose pose{pr.robot, pr.heading};
   VelocityCommand c = first, last;
   double best = std::numeric_limits<double>::infinity();
@@ -134,7 +135,8 @@ TEST(CommandEscape, ARobotWithinTheMarginOfADiscGetsAway) {
   seen[0].radius = 0.5;
   pr.obstacles = seen;
   const VelocityCommand c = shieldCommand(pr, SafetyParams{}, VelocityCommand{});
-  const Vec2 robot_end = c.velocity * pr.time_step, disc_end = seen[0].position + seen[0].velocity * pr.time_step;
+  const Vec2 robot_end = c.velocity * pr.time_step,
+             disc_end = seen[0].position + seen[0].velocity * pr.time_step;
   EXPECT_GT(distance(robot_end, disc_end) - 0.5, SafetyParams{}.margin);
 }
 

@@ -138,7 +138,9 @@ TEST(FinalApproach, GivesUpAtAPassedDeadline) {
   EXPECT_EQ(finalApproach(f.pr, ApproachParams{.max_steps = 8}, 8, budget), 0);
   EXPECT_EQ(budget.size(), 1u);
   std::vector<Vec2> late{f.pr.robot};
-  EXPECT_EQ(finalApproach(f.pr, a, 8, late, Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1))), 0);
+  EXPECT_EQ(finalApproach(f.pr, a, 8, late,
+                          Deadline::at(Deadline::Clock::now() - std::chrono::seconds(1))),
+            0);
   ASSERT_EQ(late.size(), 1u);
   EXPECT_EQ(late[0], f.pr.robot);
 }

@@ -52,7 +52,8 @@ bool anySecondMoveSafe(const PlanningProblem& pr, Vec2 at, double margin) {
   for (int h = 0; h < 72; ++h)
     for (int f = 1; f <= 4; ++f) {
       const double a = 2.0 * std::numbers::pi * h / 72;
-      if (moveIsSafe(pr, at, at + Vec2{std::cos(a), std::sin(a)} * (f / 4.0), 1.0, margin)) return true;
+      if (moveIsSafe(pr, at, at + Vec2{std::cos(a), std::sin(a)} * (f / 4.0), 1.0, margin))
+        return true;
     }
   return false;
 }

@@ -69,7 +69,8 @@ struct Step {
 };
 
 RunResult runRecorded(const Scenario& s, const std::string& planner, const ParamSet& params,
-                      std::vector<Step>& steps, const std::function<void(const StepRecord&)>& also = {}) {
+                      std::vector<Step>& steps,
+                      const std::function<void(const StepRecord&)>& also = {}) {
   MadePlanner made = makePlanner(planner, params, s);
   EXPECT_TRUE(made.planner) << made.error;
   RunOptions opts;
@@ -86,20 +87,24 @@ TEST(Properties, RobotNeverTooFastNeverOutsideAndPathsStartAtRobot) {
       const Scenario s = randomScenario(k);
       const double step = s.step();
       std::vector<Step> steps;
-      runRecorded(s, planner, planner == "straight" ? ParamSet{} : smallGa(), steps, [&](const StepRecord& r) {
-        SCOPED_TRACE(planner + " scenario " + std::to_string(k) + " step " + std::to_string(r.step));
-        EXPECT_LE(distance(r.robot, r.next), step * (1 + 1e-12));
-        EXPECT_TRUE(s.world.bounds.contains(r.next));
-        ASSERT_NE(r.plan, nullptr);
-        ASSERT_FALSE(r.plan->path.empty());
-        EXPECT_EQ(r.plan->path.front().x, r.robot.x);
-        EXPECT_EQ(r.plan->path.front().y, r.robot.y);
-        for (std::size_t i = 1; i < r.plan->path.size(); ++i)
-          EXPECT_LE(distance(r.plan->path[i - 1], r.plan->path[i]), step * (1 + 1e-9)) << "point " << i;
-        // The GA's best cost never rises within a cycle.
-        for (std::size_t g = 1; g < r.plan->history.size(); ++g)
-          EXPECT_LE(r.plan->history[g].min, r.plan->history[g - 1].min) << "generation " << g;
-      });
+      runRecorded(s, planner, planner == "straight" ? ParamSet{} : smallGa(), steps,
+                  [&](const StepRecord& r) {
+                    SCOPED_TRACE(planner + " scenario " + std::to_string(k) + " step " +
+                                 std::to_string(r.step));
+                    EXPECT_LE(distance(r.robot, r.next), step * (1 + 1e-12));
+                    EXPECT_TRUE(s.world.bounds.contains(r.next));
+                    ASSERT_NE(r.plan, nullptr);
+                    ASSERT_FALSE(r.plan->path.empty());
+                    EXPECT_EQ(r.plan->path.front().x, r.robot.x);
+                    EXPECT_EQ(r.plan->path.front().y, r.robot.y);
+                    for (std::size_t i = 1; i < r.plan->path.size(); ++i)
+                      EXPECT_LE(distance(r.plan->path[i - 1], r.plan->path[i]), step * (1 + 1e-9))
+                          << "point " << i;
+                    // The GA's best cost never rises within a cycle.
+                    for (std::size_t g = 1; g < r.plan->history.size(); ++g)
+                      EXPECT_LE(r.plan->history[g].min, r.plan->history[g - 1].min)
+                          << "generation " << g;
+                  });
       EXPECT_FALSE(steps.empty());
     }
   }
@@ -137,7 +142,8 @@ TEST(Properties, GaCellsAreConnectedAndStartAtTheCentre) {
         EXPECT_EQ(ind.cells.front(), centre);
         for (std::size_t i = 1; i < ind.cells.size(); ++i) {
           EXPECT_LE(chebyshev(ind.cells[i - 1], ind.cells[i]), 1) << "cell " << i;  // 0: a wait
-          EXPECT_TRUE(ind.cells[i].x >= 0 && ind.cells[i].y >= 0 && ind.cells[i].x < size && ind.cells[i].y < size);
+          EXPECT_TRUE(ind.cells[i].x >= 0 && ind.cells[i].y >= 0 && ind.cells[i].x < size &&
+                      ind.cells[i].y < size);
         }
       }
       EXPECT_LE(ga.best().cost, best);
@@ -190,7 +196,8 @@ TEST(Properties, ContactCountingAgreesWithFineSteps) {
       Scenario s = randomScenario(200 + k);
       s.max_steps = 25;
       std::vector<Step> steps;
-      const RunResult r = runRecorded(s, planner, planner == "straight" ? ParamSet{} : smallGa(), steps);
+      const RunResult r =
+          runRecorded(s, planner, planner == "straight" ? ParamSet{} : smallGa(), steps);
       const Brute b = bruteContacts(s, steps);
       SCOPED_TRACE(planner + " scenario " + std::to_string(200 + k));
       EXPECT_EQ(r.collisions, b.collisions);

@@ -25,11 +25,14 @@ TEST(Registry, EveryDeclaredRangeIsEnforcedAtItsEnds) {
         continue;
       }
       if (info.kind == ParamKind::kChoice) {
-        for (auto c : info.choices) EXPECT_TRUE(makePlanner(e.name, {{std::string(info.key), std::string(c)}}, s).planner);
-        EXPECT_FALSE(makePlanner(e.name, {{std::string(info.key), std::string("nope")}}, s).planner);
+        for (auto c : info.choices)
+          EXPECT_TRUE(makePlanner(e.name, {{std::string(info.key), std::string(c)}}, s).planner);
+        EXPECT_FALSE(
+            makePlanner(e.name, {{std::string(info.key), std::string("nope")}}, s).planner);
         continue;
       }
-      const double eps = info.kind == ParamKind::kInt ? 1.0 : 1e-6 * std::max(1.0, std::abs(info.lo));
+      const double eps =
+          info.kind == ParamKind::kInt ? 1.0 : 1e-6 * std::max(1.0, std::abs(info.lo));
       if (!info.lo_open) {
         // The low end itself (some have cross checks: skip those that fail only on them).
         MadePlanner lo = makePlanner(e.name, {{std::string(info.key), info.lo}}, s);
@@ -37,10 +40,12 @@ TEST(Registry, EveryDeclaredRangeIsEnforcedAtItsEnds) {
           EXPECT_EQ(lo.error.find("must be in"), std::string::npos) << lo.error;
         }
       }
-      MadePlanner below = makePlanner(e.name, {{std::string(info.key), info.lo_open ? info.lo : info.lo - eps}}, s);
+      MadePlanner below =
+          makePlanner(e.name, {{std::string(info.key), info.lo_open ? info.lo : info.lo - eps}}, s);
       EXPECT_FALSE(below.planner);
       EXPECT_EQ(below.error.rfind(std::string(info.key) + ": must be", 0), 0u) << below.error;
-      MadePlanner above = makePlanner(e.name, {{std::string(info.key), info.hi + eps * std::max(1.0, info.hi)}}, s);
+      MadePlanner above =
+          makePlanner(e.name, {{std::string(info.key), info.hi + eps * std::max(1.0, info.hi)}}, s);
       EXPECT_FALSE(above.planner);
       EXPECT_EQ(above.error.rfind(std::string(info.key) + ": must be", 0), 0u) << above.error;
     }
@@ -49,7 +54,8 @@ TEST(Registry, EveryDeclaredRangeIsEnforcedAtItsEnds) {
 
 TEST(Registry, NamesAndUnknowns) {
   Scenario s;
-  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"ga", "ga-paper", "straight", "astar", "dwa", "vo", "oracle"}));
+  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"ga", "ga-paper", "straight", "astar", "dwa",
+                                                      "vo", "oracle"}));
   EXPECT_EQ(makePlanner("nosuch", {}, s).error,
             "unknown planner \"nosuch\" (known: ga, ga-paper, straight, astar, dwa, vo, oracle)");
   EXPECT_EQ(makePlanner("astar", {{"size", 5.0, "--param size=5"}}, s).error,

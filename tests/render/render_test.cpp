@@ -28,7 +28,8 @@ bool wellFormed(const std::string& s) {
   std::vector<std::string> open;
   const std::regex tag(R"(<(/?)([A-Za-z][A-Za-z0-9]*)[^<>]*?(/?)>)");
   std::size_t last = s.find("?>") + 2;
-  for (auto it = std::sregex_iterator(s.begin() + static_cast<long>(last), s.end(), tag); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(s.begin() + static_cast<long>(last), s.end(), tag);
+       it != std::sregex_iterator(); ++it) {
     const auto& m = *it;
     if (m[1] == "/") {
       if (open.empty() || open.back() != m[2]) return false;
@@ -214,8 +215,12 @@ TEST(Render, StaticGeometryIsDrawnUnderEverything) {
   ASSERT_FALSE(g.empty());
   EXPECT_LT(svg.find("class=\"statics\""), svg.find("class=\"trails\""));  // first: under the rest
   // Row 0: [1, 3] x [1, 2] -> x 96, y 736 (its top, y = 2), 76 x 38 px; row 2: [2, 5] x [3, 4].
-  EXPECT_NE(g.find("<rect x=\"96\" y=\"736\" width=\"76.05\" height=\"38.05\"/>"), std::string::npos) << g;
-  EXPECT_NE(g.find("<rect x=\"134\" y=\"660\" width=\"114.05\" height=\"38.05\"/>"), std::string::npos) << g;
+  EXPECT_NE(g.find("<rect x=\"96\" y=\"736\" width=\"76.05\" height=\"38.05\"/>"),
+            std::string::npos)
+      << g;
+  EXPECT_NE(g.find("<rect x=\"134\" y=\"660\" width=\"114.05\" height=\"38.05\"/>"),
+            std::string::npos)
+      << g;
   std::size_t rects = 0;
   for (auto p = g.find("<rect"); p != std::string::npos; p = g.find("<rect", p + 1)) ++rects;
   EXPECT_EQ(rects, 2u);  // one per run of occupied cells, not one per cell
@@ -223,21 +228,25 @@ TEST(Render, StaticGeometryIsDrawnUnderEverything) {
   EXPECT_NE(svg.find("wall / static map"), std::string::npos);
 
   const std::string html = replayHtml(run.s, run.rec, run.r, "statics");
-  EXPECT_NE(html.find("\"statics\":{\"origin\":[1,1],\"res\":1,\"rows\":[[0,0,2],[2,1,4]],\"polygons\":[[6,6,9,6,7.5,9]]}"),
+  EXPECT_NE(html.find("\"statics\":{\"origin\":[1,1],\"res\":1,\"rows\":[[0,0,2],[2,1,4]],"
+                      "\"polygons\":[[6,6,9,6,7.5,9]]}"),
             std::string::npos);
-  EXPECT_NE(replayHtml(PassingRun().s, run.rec, run.r, "none").find("\"statics\":null"), std::string::npos);
+  EXPECT_NE(replayHtml(PassingRun().s, run.rec, run.r, "none").find("\"statics\":null"),
+            std::string::npos);
 }
 
 TEST(Render, ThePageAndThePictureShareTheirColours) {
   const PassingRun run;
   const std::string html = replayHtml(run.s, run.rec, run.r, "colours");
   const std::string svg = runSvg(run.s, run.rec, run.r);
-  for (const char* colour : {"#2ca02c", "#c000c0", "#e00000"}) {  // start, goal, contact (palette.hpp)
+  for (const char* colour :
+       {"#2ca02c", "#c000c0", "#e00000"}) {  // start, goal, contact (palette.hpp)
     EXPECT_NE(html.find(colour), std::string::npos) << colour;
     EXPECT_NE(svg.find(colour), std::string::npos) << colour;
   }
   // The path's time colours are svg::viridis in both: the page carries them.
-  EXPECT_NE(html.find("\"viridis\":[\"#440154\""), std::string::npos);  // viridis(0): (0.267, 0.005, 0.329) x 255
+  EXPECT_NE(html.find("\"viridis\":[\"#440154\""),
+            std::string::npos);                  // viridis(0): (0.267, 0.005, 0.329) x 255
   EXPECT_EQ(html.find('@'), std::string::npos);  // every template key was filled
 }
 
@@ -264,7 +273,8 @@ TEST(Render, BenchBarsOfZeroSayZeroAndTheStepsAxisIsZoomed) {
   // Every bar is labelled, the zero one too: 93, 89 steps; 0, 5 episodes; 1, 1 ms.
   std::vector<std::string> values;
   const std::regex label(R"(class="bar-value"[^>]*>([^<]*)<)");
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), label); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), label); it != std::sregex_iterator();
+       ++it)
     values.push_back((*it)[1]);
   EXPECT_EQ(values, (std::vector<std::string>{"93", "89", "0", "5", "1", "1"}));
   // Steps from 89 to 93: ticks of 1, so the axis starts at 88 (one step below 89), not 0.
@@ -277,7 +287,8 @@ TEST(Render, LongSceneNamesAreSlanted) {
   b.runs = 1;
   PlannerResult p;
   p.name = "ga";
-  for (const char* scene : {"biwi_eth", "biwi_hotel", "crowds_zara01", "crowds_zara02", "students003"}) {
+  for (const char* scene :
+       {"biwi_eth", "biwi_hotel", "crowds_zara01", "crowds_zara02", "students003"}) {
     RowResult row;
     row.label = scene;
     RunRecord r;
@@ -293,7 +304,8 @@ TEST(Render, LongSceneNamesAreSlanted) {
 }
 
 TEST(Render, TheMinIsDrawnOverTheMean) {
-  const std::string s = convergenceSvg({{5, 5}, {4, 4}}, "converged");  // min == mean: the lines coincide
+  const std::string s =
+      convergenceSvg({{5, 5}, {4, 4}}, "converged");  // min == mean: the lines coincide
   EXPECT_LT(s.find("class=\"mean\""), s.find("class=\"min\""));
   EXPECT_NE(s.find("class=\"min-points\""), std::string::npos);
 }

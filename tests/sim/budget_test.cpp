@@ -156,13 +156,15 @@ TEST(Budget, CheckNamesTheLimitAndTheValue) {
   EXPECT_EQ(checkRunBudget(s, b), "");
   b.bytes = 100000;  // 272 + 20001 x 8 + 512 = 160,792 bytes
   EXPECT_EQ(checkRunBudget(s, b),
-            "the run would need up to 160792 bytes (160.8 kB; the scenario and the simulator: 0 obstacles "
+            "the run would need up to 160792 bytes (160.8 kB; the scenario and the simulator: 0 "
+            "obstacles "
             "(160.5 kB)), more than the memory budget of 100000 bytes");
   s.max_steps = 100;
   RunRecording rec;
   rec.trace = true;  // 100 x (320 + 17 x 52) = 120,400 bytes
   EXPECT_EQ(checkRunBudget(s, b, rec),
-            "the trace would take up to 120400 bytes (100 steps of 17 plan points), more than the output limit of "
+            "the trace would take up to 120400 bytes (100 steps of 17 plan points), more than the "
+            "output limit of "
             "100000 bytes");
 }
 

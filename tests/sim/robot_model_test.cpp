@@ -53,7 +53,8 @@ void expectWithinLimits(const Scenario& s, const std::string& planner) {
     EXPECT_LE(std::abs(c.v), s.robot.max_speed + tol) << planner << " step " << r.step;
     EXPECT_LE(std::abs(c.w), l.max_angular_speed + tol) << planner << " step " << r.step;
     EXPECT_LE(std::abs(c.v - was.v), l.max_accel * dt + tol) << planner << " step " << r.step;
-    EXPECT_LE(std::abs(c.w - was.w), l.max_angular_accel * dt + tol) << planner << " step " << r.step;
+    EXPECT_LE(std::abs(c.w - was.w), l.max_angular_accel * dt + tol)
+        << planner << " step " << r.step;
     const RobotPose end = poseAfter(s.robot.model, {r.robot, r.heading}, c, dt);
     if (inner.contains(end.position)) {
       EXPECT_LE(distance(end.position, r.next), 1e-9) << planner << " step " << r.step;

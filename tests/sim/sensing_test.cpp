@@ -14,7 +14,9 @@ namespace {
 std::vector<std::vector<ObservedObstacle>> seen(const Scenario& s, RunResult* out = nullptr) {
   std::vector<std::vector<ObservedObstacle>> steps;
   RunOptions opt;
-  opt.on_step = [&](const StepRecord& r) { steps.emplace_back(r.visible.begin(), r.visible.end()); };
+  opt.on_step = [&](const StepRecord& r) {
+    steps.emplace_back(r.visible.begin(), r.visible.end());
+  };
   MadePlanner m = makePlanner(s);
   EXPECT_TRUE(m.planner) << m.error;
   const RunResult r = simulate(s, *m.planner, opt);
@@ -23,9 +25,9 @@ std::vector<std::vector<ObservedObstacle>> seen(const Scenario& s, RunResult* ou
 }
 
 bool same(const ObservedObstacle& a, const ObservedObstacle& b) {
-  return a.id == b.id && a.position == b.position && a.velocity == b.velocity && a.radius == b.radius &&
-         a.covariance.pp == b.covariance.pp && a.covariance.pv == b.covariance.pv &&
-         a.covariance.vv == b.covariance.vv;
+  return a.id == b.id && a.position == b.position && a.velocity == b.velocity &&
+         a.radius == b.radius && a.covariance.pp == b.covariance.pp &&
+         a.covariance.pv == b.covariance.pv && a.covariance.vv == b.covariance.vv;
 }
 
 Scenario crossing() {
@@ -42,7 +44,8 @@ TEST(Sensing, ExactSensingSeesTheTruthNow) {
   std::size_t n = 0;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     for (const auto& o : steps[k]) {
-      const Obstacle& truth = s.obstacles[static_cast<std::size_t>(o.id - 1)];  // table1 ids are 1..n
+      const Obstacle& truth =
+          s.obstacles[static_cast<std::size_t>(o.id - 1)];  // table1 ids are 1..n
       const auto st = stateAt(truth, s.world, k * s.time_step);
       ASSERT_TRUE(st);
       EXPECT_EQ(o.position, st->p);
@@ -66,7 +69,8 @@ TEST(Sensing, ANoiselessGivenSensorIsTheExactOne) {
   ASSERT_EQ(sa.size(), sb.size());
   for (std::size_t k = 0; k < sa.size(); ++k) {
     ASSERT_EQ(sa[k].size(), sb[k].size()) << k;
-    for (std::size_t i = 0; i < sa[k].size(); ++i) EXPECT_TRUE(same(sa[k][i], sb[k][i])) << k << " " << i;
+    for (std::size_t i = 0; i < sa[k].size(); ++i)
+      EXPECT_TRUE(same(sa[k][i], sb[k][i])) << k << " " << i;
   }
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.collisions, b.collisions);
@@ -163,7 +167,8 @@ TEST(Sensing, PedestrianTracksAreEstimatedWithoutSensing) {
   std::size_t first = 0;
   while (first < steps.size() && steps[first].empty()) ++first;
   ASSERT_LT(first, 20u);
-  EXPECT_EQ(steps[first][0].velocity, (Vec2{}));  // born at rest, as the last-sighting difference was
+  EXPECT_EQ(steps[first][0].velocity,
+            (Vec2{}));  // born at rest, as the last-sighting difference was
   ASSERT_EQ(steps[35].size(), 1u);
   EXPECT_NEAR(steps[35][0].velocity.x, -0.3, 1e-6);
   EXPECT_NEAR(steps[35][0].velocity.y, 0.2, 1e-6);

@@ -12,7 +12,9 @@
 namespace gaplan {
 namespace {
 
-Polygon box(double x0, double y0, double x1, double y1) { return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}; }
+Polygon box(double x0, double y0, double x1, double y1) {
+  return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
 
 Scenario corridor(std::vector<Polygon> polys) {
   Scenario s;
@@ -103,7 +105,8 @@ TEST(StaticPlanning, PlannersFindTheWayRoundADeadEndWithoutContact) {
     ASSERT_TRUE(m.planner) << m.error;
     const RunResult r = simulate(s, *m.planner);
     EXPECT_TRUE(r.reached) << name << " at " << r.final_position.x << ", " << r.final_position.y;
-    EXPECT_EQ(r.collisions, 0) << name << ": " << r.collisions_static << " static, " << r.steps << " steps";
+    EXPECT_EQ(r.collisions, 0) << name << ": " << r.collisions_static << " static, " << r.steps
+                               << " steps";
     // The way round: above or below the U, about 23.7 units (hand-measured bound 30).
     EXPECT_LE(r.steps, 30) << name;
   }

@@ -11,8 +11,11 @@ TEST(BenchCli, Shards) {
   EXPECT_EQ(parseShard("1/4", k, m), "");
   EXPECT_EQ(k, 1);
   EXPECT_EQ(m, 4);
-  for (const char* bad : {"4/4", "-1/2", "1/0", "1/", "/2", "1/2/3", "a/b", " 1/2", "1/2 ", "0x1/2", "+1/2"})
-    EXPECT_EQ(parseShard(bad, k, m), std::string("--shard ") + bad + ": expected K/M with 0 <= K < M") << bad;
+  for (const char* bad :
+       {"4/4", "-1/2", "1/0", "1/", "/2", "1/2/3", "a/b", " 1/2", "1/2 ", "0x1/2", "+1/2"})
+    EXPECT_EQ(parseShard(bad, k, m),
+              std::string("--shard ") + bad + ": expected K/M with 0 <= K < M")
+        << bad;
   // Runs 0..9 in 3 shards: 0,3,6,9 / 1,4,7 / 2,5,8.
   EXPECT_EQ(runsInShard(10, 0, 3), 4);
   EXPECT_EQ(runsInShard(10, 1, 3), 3);
@@ -30,7 +33,8 @@ TEST(BenchCli, PlannerLists) {
   EXPECT_EQ(parsePlannerList("ga,ga", v), "--planner: \"ga\" is given twice");
   EXPECT_EQ(parsePlannerList("ga,,vo", v), "--planner: planner \"\": empty name");
   EXPECT_EQ(checkTable1Rows({20, 1000001}), "--rows: 1000001 is out of range");
-  EXPECT_EQ(convergencePictureName("table1", "ga:population=20", "80"), "table1-convergence-ga_population_20-80.svg");
+  EXPECT_EQ(convergencePictureName("table1", "ga:population=20", "80"),
+            "table1-convergence-ga_population_20-80.svg");
 }
 
 // A hand-made result: two runs of 89 and 93 steps (std of {89, 93} = 2.83), one contact.
@@ -54,7 +58,8 @@ TEST(BenchCli, TableTextAndConvergencePick) {
   b.planners = {straight, ga};
   const std::string text = benchTableText(b);
   // A crowd row names its scene, with no density (0.00 for every scene before).
-  EXPECT_NE(text.find("zara                   |      89      93   91.00    2.83 |       0       1    0.50    0.71 |   1/2"),
+  EXPECT_NE(text.find("zara                   |      89      93   91.00    2.83 |       0       1  "
+                      "  0.50    0.71 |   1/2"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("\nscene                  |"), std::string::npos) << text;

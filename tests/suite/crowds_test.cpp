@@ -74,9 +74,12 @@ TEST(CrowdsRead, ErrorsNameFileAndLine) {
   const RecordingClock c;
   EXPECT_EQ(parseRecording("0\t1\t2\t3\n0\t1\t2\n", "f.txt", c).error,
             "f.txt:2: expected 4 fields (frame, pedestrian_id, x, y), got 3");
-  EXPECT_EQ(parseRecording("0\t1\tabc\t3\n", "f.txt", c).error, "f.txt:1: x: not a number: \"abc\"");
-  EXPECT_EQ(parseRecording("0\t1\tnan\t3\n", "f.txt", c).error, "f.txt:1: x: not a number: \"nan\"");
-  EXPECT_EQ(parseRecording("1.5\t1\t0\t3\n", "f.txt", c).error, "f.txt:1: frame: must be an integer (got 1.5)");
+  EXPECT_EQ(parseRecording("0\t1\tabc\t3\n", "f.txt", c).error,
+            "f.txt:1: x: not a number: \"abc\"");
+  EXPECT_EQ(parseRecording("0\t1\tnan\t3\n", "f.txt", c).error,
+            "f.txt:1: x: not a number: \"nan\"");
+  EXPECT_EQ(parseRecording("1.5\t1\t0\t3\n", "f.txt", c).error,
+            "f.txt:1: frame: must be an integer (got 1.5)");
   EXPECT_EQ(parseRecording("0 1 0 0\n\n10 2 0 0\n0 1 1 1\n", "f.txt", c).error,
             "f.txt:4: pedestrian 1 appears twice in frame 0 (first on line 1)");
   EXPECT_EQ(parseRecording("\n  \n", "f.txt", c).error,
@@ -86,14 +89,17 @@ TEST(CrowdsRead, ErrorsNameFileAndLine) {
   // Times past the coordinate limit (frame 10 at 1e300 s a frame), and a track faster
   // than a scenario file's limit (1e7 m in 0.4 s): what a scenario file refuses too.
   EXPECT_EQ(parseRecording("0 1 0 0\n10 1 1 0\n", "f.txt", RecordingClock{1e300, 10.0}).error,
-            "f.txt:2: frame: 10 is 1e+300 s on the recording's clock (frame / frame_step x frame_seconds), beyond "
+            "f.txt:2: frame: 10 is 1e+300 s on the recording's clock (frame / frame_step x "
+            "frame_seconds), beyond "
             "the limit 1e+09 s");
   EXPECT_EQ(parseRecording("0 1 0 0\n10 1 1e7 0\n", "f.txt", c).error,
             "f.txt:2: pedestrian 1 moves faster than 1e+06 m/s from frame 0 (line 1)");
   // Just under it is read (a relative 1e-9 is left for a window's rounding of times).
   EXPECT_TRUE(parseRecording("0 1 0 0\n10 1 3.9999e5 0\n", "f.txt", c).recording);
-  EXPECT_EQ(loadRecording("/nonexistent/p.txt", c).error, "/nonexistent/p.txt: cannot read: no such file");
-  EXPECT_EQ(loadRecording(GAPLAN_TEST_DATA, c).error, std::string(GAPLAN_TEST_DATA) + ": cannot read: not a regular file");
+  EXPECT_EQ(loadRecording("/nonexistent/p.txt", c).error,
+            "/nonexistent/p.txt: cannot read: no such file");
+  EXPECT_EQ(loadRecording(GAPLAN_TEST_DATA, c).error,
+            std::string(GAPLAN_TEST_DATA) + ": cannot read: not a regular file");
   // Rows out of order are sorted per pedestrian; CRLF and spaces are fine.
   const auto r = parseRecording("10 1 1 0\r\n0 1 0 0\r\n", "f.txt", c);
   ASSERT_TRUE(r.recording);
@@ -163,13 +169,15 @@ TEST(CrowdsWindow, ValidatesTheWindow) {
   // max_steps is 3 x the straight crossing at 0.6 m a step: 2e6 m is 1e7 steps, the
   // most; a metre more is refused (an int would have overflowed at 4e8 m).
   EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6, 0}}), "");
-  EXPECT_EQ(validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6 + 1, 0}}),
-            "the robot's crossing (2e+06 m) would take more than 10000000 steps, a scenario's most");
+  EXPECT_EQ(
+      validateWindow(r, {0.0, 1.0, Vec2{-1e6, 0}, Vec2{1e6 + 1, 0}}),
+      "the robot's crossing (2e+06 m) would take more than 10000000 steps, a scenario's most");
   EXPECT_EQ(crowdScenario(r, {0.0, 1.0, Vec2{-300, 0}, Vec2{300, 0}}).max_steps, 3000);
   // A window that starts long before the recording: its times (from its start) would
   // pass the coordinate limit, and a file refuses those.
-  EXPECT_EQ(validateWindow(r, {-1e20, 1.0, std::nullopt, std::nullopt}),
-            "the window starts 1e+20 s before the recording's last time it covers; at most 1e+09 s");
+  EXPECT_EQ(
+      validateWindow(r, {-1e20, 1.0, std::nullopt, std::nullopt}),
+      "the window starts 1e+20 s before the recording's last time it covers; at most 1e+09 s");
 }
 
 TEST(CrowdsWindow, WhatItWritesAFileHolds) {
@@ -309,7 +317,8 @@ TEST(CrowdsSuite, WindowsAreDeterministicAndSpread) {
   EXPECT_EQ(scenarioToJson(crowdsRunScenario(r, 3)), scenarioToJson(crowdsRunScenario(r, 3)));
   EXPECT_NE(crowdsRunScenario(r, 3).planner.seed, crowdsRunScenario(r, 4).planner.seed);
   EXPECT_NE(loadCrowds("/nonexistent").error, "");
-  EXPECT_NE(loadCrowdScene("/nonexistent", "nosuch").error.find("not a crowds scene"), std::string::npos);
+  EXPECT_NE(loadCrowdScene("/nonexistent", "nosuch").error.find("not a crowds scene"),
+            std::string::npos);
 }
 
 // ---- the command line (found beside this test binary: build/tests -> build/apps) ----
@@ -337,11 +346,12 @@ std::string slurp(const std::string& path) {
 TEST(CrowdsCli, ImportTracksRoundTrip) {
   const std::string g = cliPath();
   if (g.empty()) GTEST_SKIP() << "gaplan binary not found beside the tests";
-  const auto dir = std::filesystem::temp_directory_path() / ("gaplan_crowds_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gaplan_crowds_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "s.json").string(), err = (dir / "err").string();
-  ASSERT_EQ(sh(g + " import-tracks " + kSmall + " --frame-seconds 0.4 --from 0.6 --to 1.4 --robot 0,0,6,0 > " +
-               out),
+  ASSERT_EQ(sh(g + " import-tracks " + kSmall +
+               " --frame-seconds 0.4 --from 0.6 --to 1.4 --robot 0,0,6,0 > " + out),
             0);
   const LoadedScenario s = loadScenario(out);
   ASSERT_TRUE(s.scenario) << s.error;
@@ -350,20 +360,23 @@ TEST(CrowdsCli, ImportTracksRoundTrip) {
   EXPECT_EQ(sh(g + " run " + out + " --planner straight --json > " + (dir / "r.json").string()), 0);
   EXPECT_NE(slurp((dir / "r.json").string()).find("\"reached\":true"), std::string::npos);
   // By name in --data, without the extension, and the default robot.
-  EXPECT_EQ(sh(g + " import-tracks pedestrians_small --frame-seconds 0.4 --from 0 --to 2.4 --data " +
-               GAPLAN_TEST_DATA + " -o " + out),
-            0);
+  EXPECT_EQ(
+      sh(g + " import-tracks pedestrians_small --frame-seconds 0.4 --from 0 --to 2.4 --data " +
+         GAPLAN_TEST_DATA + " -o " + out),
+      0);
   EXPECT_TRUE(loadScenario(out).scenario);
   // Bad input: exit 2, one "error:" line.
-  for (const std::string bad : {" --from 2 --to 1", " --from 0 --to 1 --robot 1,2,3", " --from 50 --to 60",
-                                " --from 0 --to 1 --frame-seconds -1"}) {
-    EXPECT_EQ(sh(g + " import-tracks " + kSmall + (bad.find("frame") == std::string::npos ? " --frame-seconds 0.4" : "") +
-                 bad + " > /dev/null 2> " + err),
+  for (const std::string bad : {" --from 2 --to 1", " --from 0 --to 1 --robot 1,2,3",
+                                " --from 50 --to 60", " --from 0 --to 1 --frame-seconds -1"}) {
+    EXPECT_EQ(sh(g + " import-tracks " + kSmall +
+                 (bad.find("frame") == std::string::npos ? " --frame-seconds 0.4" : "") + bad +
+                 " > /dev/null 2> " + err),
               2)
         << bad;
     EXPECT_EQ(slurp(err).rfind("error: ", 0), 0u) << slurp(err);
   }
-  EXPECT_EQ(sh(g + " import-tracks /nonexistent/x.txt --from 0 --to 1 --frame-seconds 0.4 2> " + err), 2);
+  EXPECT_EQ(
+      sh(g + " import-tracks /nonexistent/x.txt --from 0 --to 1 --frame-seconds 0.4 2> " + err), 2);
   EXPECT_NE(slurp(err).find("x.txt: cannot read"), std::string::npos) << slurp(err);
   EXPECT_EQ(sh(g + " import-tracks " + kSmall + " --from 0 --to 1 2> " + err), 2);  // unknown clock
   EXPECT_NE(slurp(err).find("give --frame-seconds"), std::string::npos) << slurp(err);

@@ -38,7 +38,8 @@ TEST(ClutterField, FillZeroLeavesTheSideWallsOnly) {
   Rng rng(3);
   const auto f = clutterField(6, 4, 0.0, 3, rng);
   for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 6; ++x) EXPECT_EQ(f[y * 6 + x], (x == 0 || x == 5) ? 1 : 0) << x << "," << y;
+    for (int x = 0; x < 6; ++x)
+      EXPECT_EQ(f[y * 6 + x], (x == 0 || x == 5) ? 1 : 0) << x << "," << y;
 }
 
 World box(double w, double h) {
@@ -64,8 +65,8 @@ TEST(ShortestPath, AroundAWallCorner) {
   const double exact = std::sqrt(40.0) + 1.0 + std::sqrt(45.0);
   const ShortestPath p = shortestPath(w, {2, 2}, {2, 8}, 0.0);
   ASSERT_TRUE(p.found);
-  EXPECT_GE(p.length, exact - 1e-9);         // a real path is never shorter
-  EXPECT_LE(p.length, exact * 1.01);         // and the pulled one is close
+  EXPECT_GE(p.length, exact - 1e-9);          // a real path is never shorter
+  EXPECT_LE(p.length, exact * 1.01);          // and the pulled one is close
   EXPECT_GE(p.grid_length, p.length - 1e-9);  // pulling only shortens
   for (std::size_t k = 1; k < p.points.size(); ++k)
     EXPECT_GE(m->segmentDistance(p.points[k - 1], p.points[k], 1.0), 0.0);
@@ -110,7 +111,8 @@ TEST(ClutterSuite, WorldsHaveAPathAndRepeat) {
       EXPECT_EQ(g.height, 74);
       // Only the field's rows hold clutter, and its side columns are walls.
       for (int y = 0; y < g.height; ++y) {
-        const bool field = y >= ClutterLayout::kFieldRow && y < ClutterLayout::kFieldRow + ClutterLayout::kFieldRows;
+        const bool field = y >= ClutterLayout::kFieldRow &&
+                           y < ClutterLayout::kFieldRow + ClutterLayout::kFieldRows;
         for (int x = 0; x < g.width && !field; ++x) EXPECT_FALSE(g.at(x, y));
         if (field) {
           EXPECT_TRUE(g.at(0, y) && g.at(29, y)) << s.name << " row " << y;
@@ -121,8 +123,10 @@ TEST(ClutterSuite, WorldsHaveAPathAndRepeat) {
       EXPECT_GE(p.length, 10.0 - 1e-9);
       EXPECT_EQ(clutterScenario(level, 7, run).world.statics->grid.occupied, g.occupied);
     }
-  EXPECT_NE(clutterScenario(2, 7, 0).world.statics->grid.occupied, clutterScenario(2, 7, 3).world.statics->grid.occupied);
-  EXPECT_NE(clutterScenario(2, 7, 0).world.statics->grid.occupied, clutterScenario(2, 8, 0).world.statics->grid.occupied);
+  EXPECT_NE(clutterScenario(2, 7, 0).world.statics->grid.occupied,
+            clutterScenario(2, 7, 3).world.statics->grid.occupied);
+  EXPECT_NE(clutterScenario(2, 7, 0).world.statics->grid.occupied,
+            clutterScenario(2, 8, 0).world.statics->grid.occupied);
 }
 
 TEST(ClutterSuite, MoreFillMoreClutter) {
@@ -141,7 +145,8 @@ TEST(ClutterSuite, MoreFillMoreClutter) {
 
 void expectFreeStarts(const Scenario& s, double clearance) {
   for (const auto& o : s.obstacles) {
-    EXPECT_GE(s.world.statics->distance(o.position, o.radius + 1), o.radius + clearance) << s.name << " " << o.id;
+    EXPECT_GE(s.world.statics->distance(o.position, o.radius + 1), o.radius + clearance)
+        << s.name << " " << o.id;
     EXPECT_GE(distance(o.position, s.robot.start), 1.5 + o.radius + s.robot.radius);
     EXPECT_GE(distance(o.position, s.robot.goal), 1.5 + o.radius + s.robot.radius);
     EXPECT_TRUE(s.world.bounds.contains(o.position));
@@ -155,12 +160,14 @@ TEST(ClutterSuite, DynamicDiscsStartInFreeSpaceAndCross) {
     expectFreeStarts(s, 0.05);
     for (const auto& o : s.obstacles) {
       // Within 30 degrees of the x axis: |vy| <= tan(30) |vx|.
-      EXPECT_LE(std::abs(o.velocity.y), std::tan(std::acos(-1.0) / 6) * std::abs(o.velocity.x) + 1e-12);
+      EXPECT_LE(std::abs(o.velocity.y),
+                std::tan(std::acos(-1.0) / 6) * std::abs(o.velocity.x) + 1e-12);
       EXPECT_GE(norm(o.velocity), 0.3);
       EXPECT_LT(norm(o.velocity), 0.8);
     }
     // The static field is the clutter suite's.
-    EXPECT_EQ(s.world.statics->grid.occupied, clutterScenario(3, 1, run).world.statics->grid.occupied);
+    EXPECT_EQ(s.world.statics->grid.occupied,
+              clutterScenario(3, 1, run).world.statics->grid.occupied);
   }
 }
 
@@ -178,7 +185,8 @@ TEST(RoomsSuite, TheDrawnPlanHasItsDeadEndAndEveryRoomIsReachable) {
     EXPECT_GT(p.length, distance(s.robot.start, s.robot.goal));
     // The U's back wall (x = 6 to 6.15, y = 4.5 to 7.5) faces the start: the line
     // east from the start runs into it.
-    EXPECT_LT(map->segmentDistance(s.robot.start, s.robot.start + Vec2{6.0, 0.0}, 1.0), s.robot.radius);
+    EXPECT_LT(map->segmentDistance(s.robot.start, s.robot.start + Vec2{6.0, 0.0}, 1.0),
+              s.robot.radius);
   }
 }
 

@@ -34,10 +34,12 @@ TEST(RobotModel, UnicycleArcEndsWhereTheClosedFormSays) {
   EXPECT_NEAR(half.position.y, 1.0, 1e-14);
   EXPECT_DOUBLE_EQ(half.heading, -kPi / 2);
   // No turn: a straight line; a turn of 1e-12 rad stays within 1e-12 of it.
-  const RobotPose line = poseAfter(RobotModel::kUnicycle, {{0, 0}, kPi / 4}, vw(std::sqrt(2.0), 0.0), 1.0);
+  const RobotPose line =
+      poseAfter(RobotModel::kUnicycle, {{0, 0}, kPi / 4}, vw(std::sqrt(2.0), 0.0), 1.0);
   EXPECT_NEAR(line.position.x, 1.0, 1e-15);
   EXPECT_NEAR(line.position.y, 1.0, 1e-15);
-  const RobotPose nearly = poseAfter(RobotModel::kUnicycle, {{0, 0}, kPi / 4}, vw(std::sqrt(2.0), 1e-12), 1.0);
+  const RobotPose nearly =
+      poseAfter(RobotModel::kUnicycle, {{0, 0}, kPi / 4}, vw(std::sqrt(2.0), 1e-12), 1.0);
   EXPECT_NEAR(nearly.position.x, 1.0, 1e-12);
   EXPECT_NEAR(nearly.position.y, 1.0, 1e-12);
   // Turning on the spot moves nothing.
@@ -52,7 +54,8 @@ TEST(RobotModel, HolonomicMovesInALineAndFacesItsWay) {
   const RobotPose p = poseAfter(RobotModel::kHolonomic, {{1, 1}, 0.3}, c, 0.5);
   EXPECT_EQ(p.position, (Vec2{1, 0}));
   EXPECT_DOUBLE_EQ(p.heading, -kPi / 2);
-  EXPECT_DOUBLE_EQ(poseAfter(RobotModel::kHolonomic, {{1, 1}, 0.3}, {}, 0.5).heading, 0.3);  // still: unchanged
+  EXPECT_DOUBLE_EQ(poseAfter(RobotModel::kHolonomic, {{1, 1}, 0.3}, {}, 0.5).heading,
+                   0.3);  // still: unchanged
 }
 
 TEST(RobotModel, ClampKeepsEveryLimit) {
@@ -61,14 +64,18 @@ TEST(RobotModel, ClampKeepsEveryLimit) {
   l.max_accel = 0.25;
   l.max_angular_accel = 0.5;
   // From v = 0.5, w = 0, asked v = 2, w = 3 (dt = 1): v to 0.5 + 0.25, w to 0 + 0.5.
-  const VelocityCommand u = clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.5, 0.0), vw(2.0, 3.0), 1.0);
+  const VelocityCommand u =
+      clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.5, 0.0), vw(2.0, 3.0), 1.0);
   EXPECT_DOUBLE_EQ(u.v, 0.75);
   EXPECT_DOUBLE_EQ(u.w, 0.5);
   // Near the speed limit the speed limit binds: from 0.9, asked 2: 1.0.
-  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(2.0, 3.0), 1.0).v, 1.0);
-  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(2.0, 3.0), 1.0).w, 1.0);
+  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(2.0, 3.0), 1.0).v,
+                   1.0);
+  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(2.0, 3.0), 1.0).w,
+                   1.0);
   // NaN asks for nothing: 0, as far as the acceleration allows.
-  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(NAN, NAN), 1.0).v, 0.65);
+  EXPECT_DOUBLE_EQ(clampCommand(RobotModel::kUnicycle, 1.0, l, vw(0.9, 0.9), vw(NAN, NAN), 1.0).v,
+                   0.65);
   // Holonomic, from (1, 0) asked (0, 1) with max_accel 0.5: the change (-1, 1) is cut to
   // length 0.5: (1 - 0.5 / sqrt 2, 0.5 / sqrt 2).
   VelocityCommand was, want;
@@ -97,8 +104,8 @@ Vec2 along(const std::vector<Vec2>& pts, double u) {
 }
 
 TEST(RobotModel, ChordsStayWithinTheirToleranceOfTheArc) {
-  for (const auto& [v, w, dt] : {std::tuple{1.0, 1.0, 1.0}, std::tuple{1.5, 2.0, 0.4}, std::tuple{2.0, -3.0, 0.05},
-                                 std::tuple{1.0, 6.0, 1.0}}) {
+  for (const auto& [v, w, dt] : {std::tuple{1.0, 1.0, 1.0}, std::tuple{1.5, 2.0, 0.4},
+                                 std::tuple{2.0, -3.0, 0.05}, std::tuple{1.0, 6.0, 1.0}}) {
     const VelocityCommand c = vw(v, w);
     const double tol = 1e-3 * v * dt;
     RobotSweep sweep;
@@ -110,10 +117,13 @@ TEST(RobotModel, ChordsStayWithinTheirToleranceOfTheArc) {
     double worst = 0;
     for (int k = 0; k <= 10000; ++k) {
       const double u = k / 10000.0;
-      worst = std::max(worst, distance(along(sweep.points, u), poseAfter(RobotModel::kUnicycle, start, c, u * dt).position));
+      worst =
+          std::max(worst, distance(along(sweep.points, u),
+                                   poseAfter(RobotModel::kUnicycle, start, c, u * dt).position));
     }
     EXPECT_LE(worst, sweep.inflate * (1 + 1e-9)) << v << " " << w;
-    EXPECT_GE(worst, 0.5 * sweep.inflate) << "the bound is not loose: the sagitta is reached at mid-chord";
+    EXPECT_GE(worst, 0.5 * sweep.inflate)
+        << "the bound is not loose: the sagitta is reached at mid-chord";
   }
   // 12 chords at table1's limits (1 rad/s at 1 unit/s) and a tolerance of 0.001 step.
   EXPECT_EQ(chordsFor(RobotModel::kUnicycle, vw(1.0, 1.0), 1.0, 1e-3), 12);
@@ -139,17 +149,19 @@ TEST(RobotModel, ArcContactAgreesWithDenseSampling) {
     o.position = {rng.uniform(-2, 2), rng.uniform(-2, 2)};
     o.velocity = {rng.uniform(-1, 1), rng.uniform(-1, 1)};
     const double reach = o.radius + 0.2;
-    const StepContact got = stepContact(o, world, sweep.points, sweep.inflate, 0.0, dt, reach, false, breaks);
+    const StepContact got =
+        stepContact(o, world, sweep.points, sweep.inflate, 0.0, dt, reach, false, breaks);
     double dense = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= 5000; ++k) {
       const double s = dt * k / 5000.0;
-      dense = std::min(dense, distance(poseAfter(RobotModel::kUnicycle, start, c, s).position, o.position + o.velocity * s));
+      dense = std::min(dense, distance(poseAfter(RobotModel::kUnicycle, start, c, s).position,
+                                       o.position + o.velocity * s));
     }
     if (dense < reach) ++contacts;
     if (dense < reach && !got.any) ++misses;
     // The chords are within `inflate` of the arc and are judged with reach + inflate.
     if (got.any && dense >= reach + 2 * sweep.inflate + 1e-6) ++far_alarms;
-    EXPECT_LE(got.min_gap, dense - reach + 1e-9);  // a lower bound ...
+    EXPECT_LE(got.min_gap, dense - reach + 1e-9);                      // a lower bound ...
     EXPECT_GE(got.min_gap, dense - reach - 2 * sweep.inflate - 1e-6);  // ... within the tolerance
   }
   EXPECT_GT(contacts, 150);  // the test sees contacts at all

@@ -27,15 +27,15 @@ TEST(StaticMap, PointDistanceToAnOccupiedSquare) {
   EXPECT_DOUBLE_EQ(m.distance({1.5, 1.5}, 10), 0.0);
   EXPECT_DOUBLE_EQ(m.distance({0.5, 1.5}, 10), 0.5);
   EXPECT_DOUBLE_EQ(m.distance({0.0, 0.0}, 10), std::sqrt(2.0));
-  EXPECT_DOUBLE_EQ(m.distance({2.0, 2.0}, 10), 0.0);  // a corner touches
+  EXPECT_DOUBLE_EQ(m.distance({2.0, 2.0}, 10), 0.0);   // a corner touches
   EXPECT_DOUBLE_EQ(m.distance({0.0, 0.0}, 1.0), 1.0);  // beyond the limit: the limit
 }
 
 TEST(StaticMap, SegmentDistanceCrossingAndPassing) {
   const StaticMap m = oneCell();
-  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 1.5}, {3, 1.5}, 10), 0.0);      // through the square
-  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 2.5}, {3, 2.5}, 10), 0.5);      // above it
-  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 3}, {3, 0}, 10), 0.0);  // x + y = 3 passes (1.5, 1.5)
+  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 1.5}, {3, 1.5}, 10), 0.0);  // through the square
+  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 2.5}, {3, 2.5}, 10), 0.5);  // above it
+  EXPECT_DOUBLE_EQ(m.segmentDistance({0, 3}, {3, 0}, 10), 0.0);      // x + y = 3 passes (1.5, 1.5)
   // x + y = 6 between (2.5, 3.5) and (3.5, 2.5): nearest the corner (2, 2), at the foot (3, 3).
   EXPECT_NEAR(m.segmentDistance({2.5, 3.5}, {3.5, 2.5}, 10), std::sqrt(2.0), 1e-12);
 }
@@ -59,7 +59,8 @@ TEST(StaticMap, SegmentDistanceEqualsDenseSampling) {
     const Vec2 a{rng.uniform(-1, 7), rng.uniform(-1, 7)}, b{rng.uniform(-1, 7), rng.uniform(-1, 7)};
     double sampled = 1e9;
     const int n = 4000;
-    for (int i = 0; i <= n; ++i) sampled = std::min(sampled, m.distance(a + (b - a) * (double(i) / n), 20));
+    for (int i = 0; i <= n; ++i)
+      sampled = std::min(sampled, m.distance(a + (b - a) * (double(i) / n), 20));
     const double exact = m.segmentDistance(a, b, 20);
     EXPECT_LE(exact, sampled + 1e-12);
     EXPECT_NEAR(exact, sampled, 4e-3 * distance(a, b) + 1e-12);

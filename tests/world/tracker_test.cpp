@@ -106,7 +106,8 @@ TEST(Tracker, CoastsThroughDropoutsThenDeletes) {
 TEST(Tracker, LiveTracksAreInSlotOrder) {
   Tracker tr;
   tr.reset(5, handParams());
-  for (const std::size_t i : {4u, 0u, 2u}) tr.measure(i, static_cast<std::int64_t>(10 + i), 0.0, {});
+  for (const std::size_t i : {4u, 0u, 2u})
+    tr.measure(i, static_cast<std::int64_t>(10 + i), 0.0, {});
   tr.endCycle();
   EXPECT_EQ(tr.live(), (std::vector<std::uint32_t>{0, 2, 4}));
 }

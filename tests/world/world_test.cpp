@@ -14,10 +14,22 @@ Vec2 bruteBounce(Vec2 p, Vec2 v, double t, const Bounds& b) {
   const double h = t / n;
   for (int i = 0; i < n; ++i) {
     p += v * h;
-    if (p.x < b.min.x) { p.x = 2 * b.min.x - p.x; v.x = -v.x; }
-    if (p.x > b.max.x) { p.x = 2 * b.max.x - p.x; v.x = -v.x; }
-    if (p.y < b.min.y) { p.y = 2 * b.min.y - p.y; v.y = -v.y; }
-    if (p.y > b.max.y) { p.y = 2 * b.max.y - p.y; v.y = -v.y; }
+    if (p.x < b.min.x) {
+      p.x = 2 * b.min.x - p.x;
+      v.x = -v.x;
+    }
+    if (p.x > b.max.x) {
+      p.x = 2 * b.max.x - p.x;
+      v.x = -v.x;
+    }
+    if (p.y < b.min.y) {
+      p.y = 2 * b.min.y - p.y;
+      v.y = -v.y;
+    }
+    if (p.y > b.max.y) {
+      p.y = 2 * b.max.y - p.y;
+      v.y = -v.y;
+    }
   }
   return p;
 }

@@ -21,7 +21,8 @@ Need astarNeed(const CostMapParams& map, const ProblemShape& shape);
 
 class AstarPlanner final : public Planner {
  public:
-  // A default CostMapParams (inflation 0.1, unlike the GA's 0) scored with the paper's snapshot fitness.
+  // A default CostMapParams (inflation 0.1, unlike the GA's 0) scored with the paper's snapshot
+  // fitness.
   static CostMapParams defaultMap();
 
   // `map` is the cost map to search; its fitness is forced to the paper's snapshot.

@@ -72,12 +72,13 @@ class DwaPlanner final : public Planner {
 
  private:
   // The unicycle's window: (v, w) pairs, each arc rolled out against the obstacles.
-  bool planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, const Deadline& deadline, Plan& out);
+  bool planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist, const Deadline& deadline,
+                    Plan& out);
 
   DwaParams params_;
   Vec2 last_velocity_;
   std::vector<Vec2> rollout_;  // a candidate arc's chord ends (sized once)
-  StaticField field_;  // the static map's way round, for the heading
+  StaticField field_;          // the static map's way round, for the heading
 };
 
 }  // namespace gaplan

@@ -87,16 +87,17 @@ class OraclePlanner final : public Planner {
   };
   struct OpenItem {
     int contacts;
-    int f;         // steps so far + lower bound of steps left
-    double left;   // distance left to the goal: the tie-break
+    int f;        // steps so far + lower bound of steps left
+    double left;  // distance left to the goal: the tie-break
     int node;
   };
-  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds, const Deadline& deadline,
-              std::size_t node_limit);
+  void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds,
+              const Deadline& deadline, std::size_t node_limit);
   void prepareLayers(int k0, int k1, double step, double robot_radius);
   int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
   int lowerBound(Vec2 p, double step) const;
-  // Closed set: cell x cycle -> fewest contacts seen; returns true when (key, contacts) is new or better.
+  // Closed set: cell x cycle -> fewest contacts seen; returns true when (key, contacts) is new or
+  // better.
   bool visit(std::uint64_t key, int contacts);
   void growTable();
 
@@ -108,9 +109,9 @@ class OraclePlanner final : public Planner {
   // Obstacle positions at each cycle of the searched window, and a uniform grid of
   // them per cycle (CSR), so a move only looks at obstacles that can reach it.
   int layer_k0_ = 0, layers_ = 0;
-  std::vector<Vec2> pos_;                 // layers x obstacles
-  std::vector<std::uint8_t> exact_;       // layers x obstacles: 1 = bounces in the cycle
-  std::vector<std::uint32_t> tracked_;    // track obstacles: always checked piecewise
+  std::vector<Vec2> pos_;               // layers x obstacles
+  std::vector<std::uint8_t> exact_;     // layers x obstacles: 1 = bounces in the cycle
+  std::vector<std::uint32_t> tracked_;  // track obstacles: always checked piecewise
   double grid_cell_ = 1.0;
   Vec2 grid_origin_;
   int gx_ = 1, gy_ = 1;

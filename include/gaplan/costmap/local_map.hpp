@@ -30,7 +30,8 @@ class LocalMap {
   // With a static field (built for problem.statics), static geometry is lethal and
   // inflated, and the border penalty is the navigation function's way round to the
   // goal instead of the straight line.
-  void build(const PlanningProblem& problem, const CostMapParams& params, const StaticField* field = nullptr);
+  void build(const PlanningProblem& problem, const CostMapParams& params,
+             const StaticField* field = nullptr);
 
   // Whether the static geometry (or a wall) makes c lethal; false without a field.
   bool staticLethal(Cell c) const {
@@ -69,7 +70,8 @@ class LocalMap {
   }
   // The border penalty of a path that ends in c.
   float endCost(Cell c) const {
-    if (end_full_ || c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1 || (goal_cell_ && c == *goal_cell_))
+    if (end_full_ || c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1 ||
+        (goal_cell_ && c == *goal_cell_))
       return end_[static_cast<std::size_t>(c.y) * size_ + c.x];
     return straightEndCost(c);
   }
@@ -129,7 +131,7 @@ class LocalMap {
   // the map's border and the goal cell: the straight line's hypot for each of the other
   // S^2 - 4 S cells was 7.6 % of a GA cycle's instructions, and paths end on the border.
   bool end_full_ = true;
-  std::vector<int> window_;  // per layer: the half-width around the centre that is filled
+  std::vector<int> window_;           // per layer: the half-width around the centre that is filled
   std::vector<std::uint8_t> static_;  // S x S with a field: 1 where static geometry is lethal
   std::vector<float> nav_;            // S x S with a field and a goal: the way round, cells
 };

@@ -31,12 +31,13 @@ class StaticField {
   // when the answer is no.
   bool matches(const StaticMap* map, const Bounds& bounds, double robot_radius, double resolution,
                double limit) const {
-    return map == map_ && bounds.min == bounds_.min && bounds.max == bounds_.max && robot_radius == radius_ &&
-           resolution == asked_res_ && limit == limit_;
+    return map == map_ && bounds.min == bounds_.min && bounds.max == bounds_.max &&
+           robot_radius == radius_ && resolution == asked_res_ && limit == limit_;
   }
   // Rasterises the clearance of `map` over `bounds` at `resolution` (coarser when the
   // world would need more than kMaxCells), up to `limit` (world units). Forgets the goal.
-  void build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution, double limit);
+  void build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution,
+             double limit);
 
   // The navigation function towards `goal` (Dijkstra over the 16-neighbourhood: its
   // metric is within 2.7 % of the Euclidean one; knight moves need both cells they
@@ -93,15 +94,17 @@ class StaticField {
   // The navigation function into dist_ through the cells `open` marks.
   void navigate(const std::vector<std::uint8_t>& open);
   void startWatch(double distance);
-  std::size_t at(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + x; }
+  std::size_t at(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + x;
+  }
 
   const StaticMap* map_ = nullptr;
   Bounds bounds_;
   double radius_ = 0.0, asked_res_ = 0.0, res_ = 1.0, limit_ = 0.0;
   int w_ = 0, h_ = 0;
-  std::vector<float> clear_;    // per cell
+  std::vector<float> clear_;  // per cell
   std::vector<std::uint8_t> free_;
-  std::vector<float> dist_;     // per cell, to the goal (rerouted or not)
+  std::vector<float> dist_;         // per cell, to the goal (rerouted or not)
   std::vector<float> static_dist_;  // per cell, to the goal through static geometry alone
   bool has_goal_ = false;
   Vec2 goal_;
@@ -125,13 +128,14 @@ class StaticField {
 // radius, resolution or limit changed; the goal set when its position is known; then
 // follow() with `patience` and a step of progress). Returns whether there is a field to
 // use (false without static geometry).
-bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution, double limit,
-                       int patience = kReroutePatience);
+bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution,
+                       double limit, int patience = kReroutePatience);
 
 // Where a planner that steers by a heading (dwa, vo) should head: with a field that
 // knows the goal, towards its waypoint `lookahead` ahead, at the way round's
 // distance; otherwise goalHeading(problem).
-std::optional<GoalHeading> guidedHeading(const PlanningProblem& problem, const StaticField& field, double lookahead);
+std::optional<GoalHeading> guidedHeading(const PlanningProblem& problem, const StaticField& field,
+                                         double lookahead);
 
 // The first t in [0, horizon] at which a disc moving from p at velocity v comes
 // closer than `reach` to the static geometry: 0 when it already does, infinity when

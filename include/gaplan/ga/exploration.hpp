@@ -32,7 +32,9 @@ class ExplorationMemory {
 
  private:
   std::size_t indexOf(int ix, int iy) const { return static_cast<std::size_t>(iy) * nx_ + ix; }
-  Vec2 centreOf(int ix, int iy) const { return origin_ + Vec2{(ix + 0.5) * cell_, (iy + 0.5) * cell_}; }
+  Vec2 centreOf(int ix, int iy) const {
+    return origin_ + Vec2{(ix + 0.5) * cell_, (iy + 0.5) * cell_};
+  }
 
   Bounds bounds_;
   Vec2 origin_;

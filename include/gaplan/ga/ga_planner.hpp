@@ -43,10 +43,10 @@ class GaPlanner final : public Planner {
   // The pieces of the algorithm, public so that tests can check each one.
   struct Individual {
     std::vector<Cell> cells;  // from the map centre to an end cell, 8-connected
-    int delay = 0;  // steps to wait in the centre before setting off
+    int delay = 0;            // steps to wait in the centre before setting off
     double cost = 0.0;
     bool used = false;
-    int taboo_until = -1;  // taboo while the iteration counter is below this
+    int taboo_until = -1;    // taboo while the iteration counter is below this
     std::uint64_t hash = 0;  // of cells and delay: duplicates are found by it first
   };
   // A place where two paths may be cut and their tails swapped: after a[i] and after
@@ -58,9 +58,9 @@ class GaPlanner final : public Planner {
   // What one selection (step 5.1 and its 5.3 or 5.4) did.
   struct Step {
     enum Kind { kStop, kMutation, kCrossover, kNoCut } kind = kStop;  // kStop: no A left
-    int a = -1, b = -1;    // the parents' population indices
-    int replaced = -1;     // crossover: the worst path that a child overwrote (-1: none)
-    int inserted = 0;      // new paths that entered the population
+    int a = -1, b = -1;  // the parents' population indices
+    int replaced = -1;   // crossover: the worst path that a child overwrote (-1: none)
+    int inserted = 0;    // new paths that entered the population
   };
   // Builds the map and the initial population (steps 1 and 2).
   void initialise(const PlanningProblem& problem);
@@ -111,14 +111,16 @@ class GaPlanner final : public Planner {
   bool seedFrom(const std::vector<Vec2>& previous, std::vector<Cell>& out);
   // Once the goal is within params_.approach_steps, replaces `path` (the plan) by the
   // fewest safe steps to it (finalApproach) when that arrives no later; true if so.
-  bool finalSteps(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path) const;
+  bool finalSteps(const PlanningProblem& problem, const Deadline& until,
+                  std::vector<Vec2>& path) const;
   // The exact searches' settings (finalSteps, skipWaits): the safety filter's margin and sigmas.
   ApproachParams approachParams() const;
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.
   // `trusted`: the cycle may lean on the prediction (GaParams::trust_uncertain).
-  bool skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until, std::vector<Vec2>& path);
+  bool skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until,
+                 std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();

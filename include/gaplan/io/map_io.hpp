@@ -16,8 +16,10 @@ namespace gaplan {
 
 // Limits checked before memory is taken (docs/scenario-format.md#static-maps).
 struct MapLimits {
-  static constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 20;    // 1 MiB: a map YAML has 7 keys
-  static constexpr std::size_t kMaxImageBytes = std::size_t{1} << 28;   // 256 MiB: an ASCII PGM at the cell cap
+  static constexpr std::size_t kMaxYamlBytes = std::size_t{1}
+                                               << 20;  // 1 MiB: a map YAML has 7 keys
+  static constexpr std::size_t kMaxImageBytes = std::size_t{1}
+                                                << 28;  // 256 MiB: an ASCII PGM at the cell cap
   // 2^25 cells (a 290 m square at 0.05 m): the grid takes 32 MiB, an RGBA PNG of that
   // size 128 MiB while it is decoded. A header asking for more is refused unread.
   static constexpr std::int64_t kMaxCells = std::int64_t{1} << 25;
@@ -31,10 +33,10 @@ enum class MapMode { kTrinary, kScale, kRaw };
 
 // What the YAML file says.
 struct RosMapHeader {
-  std::string image;            // as written (relative to the YAML file's folder)
-  std::string image_path;       // resolved
-  double resolution = 0.0;      // metres per cell, > 0
-  Vec2 origin;                  // the lower-left corner of the bottom-left cell
+  std::string image;        // as written (relative to the YAML file's folder)
+  std::string image_path;   // resolved
+  double resolution = 0.0;  // metres per cell, > 0
+  Vec2 origin;              // the lower-left corner of the bottom-left cell
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;

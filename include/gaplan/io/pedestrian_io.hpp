@@ -19,7 +19,8 @@ struct LoadedRecording {
 // Parses the text of a pedestrian file; `name` is the file name used in messages and
 // (its base name without extension) as the scene name. Empty lines are skipped; any
 // other line must be four numbers, frame and id integral, separated by tabs or spaces.
-LoadedRecording parseRecording(std::string_view text, std::string_view name, const RecordingClock& clock);
+LoadedRecording parseRecording(std::string_view text, std::string_view name,
+                               const RecordingClock& clock);
 // Reads and parses a file (a regular file of at most 1 GiB).
 LoadedRecording loadRecording(const std::string& path, const RecordingClock& clock);
 

@@ -17,13 +17,14 @@ namespace gaplan {
 // Limits enforced before memory is taken (documented in docs/scenario-format.md).
 struct ScenarioLimits {
   static constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;  // 1 GiB
-  static constexpr std::size_t kMaxObstacles = ProblemLimits::kMaxObstacles;  // the limits a planner checks too
+  static constexpr std::size_t kMaxObstacles =
+      ProblemLimits::kMaxObstacles;  // the limits a planner checks too
   // Over all tracks: 24 bytes each once read (240 MB), at most 600 MB while one
   // track's vector doubles; a 1 GiB file of them peaks at 1.7 GB (docs/bad-inputs.md).
   static constexpr std::size_t kMaxTrackPoints = 10'000'000;
   // One key, string or number, and one run of white space, brackets and commas: 1 MiB.
   static constexpr std::size_t kMaxTokenBytes = std::size_t{1} << 20;
-  static constexpr std::size_t kMaxParams = 256;                        // keys of planner/params
+  static constexpr std::size_t kMaxParams = 256;  // keys of planner/params
   // Obstacle ids: [-kMaxId - 1, kMaxId] (2^62), room to number the rest after the largest.
   static constexpr std::int64_t kMaxId = std::numeric_limits<std::int64_t>::max() / 2;
   static constexpr int kMaxSteps = Scenario::kMaxSteps;
@@ -34,7 +35,8 @@ struct ScenarioLimits {
   static constexpr std::size_t kMaxValues = 100'000'000;
   static constexpr double kMaxCoordinate = ProblemLimits::kMaxCoordinate;
   static constexpr double kMaxSpeed = ProblemLimits::kMaxSpeed;
-  static constexpr double kMaxMapHalfCells = ProblemLimits::kMaxMapHalfCells;  // sensor_range / step
+  static constexpr double kMaxMapHalfCells =
+      ProblemLimits::kMaxMapHalfCells;  // sensor_range / step
   // static_polygons: each is checked for self-intersection pair by pair (n^2 / 2
   // edge pairs), so a polygon has at most 1,000 vertices (0.5 M pairs) and all of
   // them at most 100,000 (at most 5 x 10^7 pairs, about 0.2 s); they take 10 MB.

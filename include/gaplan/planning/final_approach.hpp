@@ -47,8 +47,8 @@ struct ApproachParams {
 // robot has arrived already), also when `until` passes during the search (the
 // caller's planning deadline: the search gives up, the caller keeps its own plan).
 // Allocates nothing when `path` has capacity for k + 1 points.
-int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound, std::vector<Vec2>& path,
-                  const Deadline& until = Deadline::none());
+int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int bound,
+                  std::vector<Vec2>& path, const Deadline& until = Deadline::none());
 
 // A plan {robot, robot, .., p1, p2, ..} (one point a step) that starts by waiting: the
 // fewest safe steps (finalApproach, exact: tolerance 0) to the point it reaches `moves`
@@ -57,7 +57,8 @@ int finalApproach(const PlanningProblem& pr, const ApproachParams& params, int b
 // safe at their new times too. Replaces the start of `path` and returns true if so;
 // otherwise leaves it alone. `scratch` holds the search's steps (no allocation when it
 // has capacity for kMaxSteps + 1 points).
-bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves, std::vector<Vec2>& path,
-                  std::vector<Vec2>& scratch, const Deadline& until = Deadline::none());
+bool shortenWaits(const PlanningProblem& pr, const ApproachParams& params, int moves,
+                  std::vector<Vec2>& path, std::vector<Vec2>& scratch,
+                  const Deadline& until = Deadline::none());
 
 }  // namespace gaplan

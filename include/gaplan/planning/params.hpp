@@ -20,7 +20,8 @@ using ParamValue = std::variant<double, bool, std::string>;
 
 struct Param {
   Param() = default;
-  Param(std::string k, ParamValue v, std::string o = {}) : key(std::move(k)), value(std::move(v)), origin(std::move(o)) {}
+  Param(std::string k, ParamValue v, std::string o = {})
+      : key(std::move(k)), value(std::move(v)), origin(std::move(o)) {}
 
   std::string key;
   ParamValue value;
@@ -37,11 +38,11 @@ enum class ParamKind { kInt, kNumber, kBool, kChoice };
 struct ParamInfo {
   std::string_view key;
   ParamKind kind = ParamKind::kNumber;
-  double lo = 0.0, hi = 0.0;  // kInt, kNumber: the range, inclusive
-  bool lo_open = false;       // kNumber: (lo, hi] instead of [lo, hi]
+  double lo = 0.0, hi = 0.0;                  // kInt, kNumber: the range, inclusive
+  bool lo_open = false;                       // kNumber: (lo, hi] instead of [lo, hi]
   std::span<const std::string_view> choices;  // kChoice
-  std::string_view unit;      // "" when unitless
-  std::string_view doc;       // one line: meaning, and effect on run time
+  std::string_view unit;                      // "" when unitless
+  std::string_view doc;                       // one line: meaning, and effect on run time
 };
 
 // A value as a command line writes it: true, false, a decimal number (no hex, no
@@ -69,10 +70,14 @@ struct ParamDecl {
   ParamValue get(const P& p) const {
     P& q = const_cast<P&>(p);  // the accessors only read here
     switch (info.kind) {
-      case ParamKind::kInt: return static_cast<double>(as_int(q));
-      case ParamKind::kNumber: return as_number(q);
-      case ParamKind::kBool: return as_bool(q);
-      case ParamKind::kChoice: return std::string(info.choices[static_cast<std::size_t>(get_choice(p))]);
+      case ParamKind::kInt:
+        return static_cast<double>(as_int(q));
+      case ParamKind::kNumber:
+        return as_number(q);
+      case ParamKind::kBool:
+        return as_bool(q);
+      case ParamKind::kChoice:
+        return std::string(info.choices[static_cast<std::size_t>(get_choice(p))]);
     }
     return 0.0;
   }
@@ -99,7 +104,8 @@ std::string unknownKey(const Param& p, std::string_view planner, std::span<const
 // Applies named values to `p`: "" or "ORIGIN: what is wrong" (ORIGIN is the param's
 // origin, or its key). Unknown keys are errors; a bad value leaves p unchanged.
 template <class P>
-std::string applyParams(const ParamTable<P>& table, const ParamSet& set, P& p, std::string_view planner) {
+std::string applyParams(const ParamTable<P>& table, const ParamSet& set, P& p,
+                        std::string_view planner) {
   for (const Param& q : set) {
     const ParamDecl<P>* d = nullptr;
     for (const auto& t : table)
@@ -108,11 +114,18 @@ std::string applyParams(const ParamTable<P>& table, const ParamSet& set, P& p, s
       const auto infos = paramInfos(table);
       return detail::unknownKey(q, planner, infos);
     }
-    if (auto e = detail::checkValue(d->info, q.value); !e.empty()) return detail::where(q) + ": " + e;
+    if (auto e = detail::checkValue(d->info, q.value); !e.empty())
+      return detail::where(q) + ": " + e;
     switch (d->info.kind) {
-      case ParamKind::kInt: d->as_int(p) = static_cast<int>(std::get<double>(q.value)); break;
-      case ParamKind::kNumber: d->as_number(p) = std::get<double>(q.value); break;
-      case ParamKind::kBool: d->as_bool(p) = std::get<bool>(q.value); break;
+      case ParamKind::kInt:
+        d->as_int(p) = static_cast<int>(std::get<double>(q.value));
+        break;
+      case ParamKind::kNumber:
+        d->as_number(p) = std::get<double>(q.value);
+        break;
+      case ParamKind::kBool:
+        d->as_bool(p) = std::get<bool>(q.value);
+        break;
       case ParamKind::kChoice: {
         const auto& s = std::get<std::string>(q.value);
         for (std::size_t i = 0; i < d->info.choices.size(); ++i)
@@ -128,7 +141,8 @@ std::string applyParams(const ParamTable<P>& table, const ParamSet& set, P& p, s
 template <class P>
 std::string validateParams(const ParamTable<P>& table, const P& p) {
   for (const auto& d : table)
-    if (auto e = detail::checkValue(d.info, d.get(p)); !e.empty()) return fmt::format("{}: {}", d.info.key, e);
+    if (auto e = detail::checkValue(d.info, d.get(p)); !e.empty())
+      return fmt::format("{}: {}", d.info.key, e);
   return {};
 }
 
@@ -142,8 +156,8 @@ ParamDecl<P> intParam(std::string_view key, int& (*f)(P&), int lo, int hi, std::
   return d;
 }
 template <class P>
-ParamDecl<P> numberParam(std::string_view key, double& (*f)(P&), double lo, double hi, std::string_view unit,
-                         std::string_view doc, bool lo_open = false) {
+ParamDecl<P> numberParam(std::string_view key, double& (*f)(P&), double lo, double hi,
+                         std::string_view unit, std::string_view doc, bool lo_open = false) {
   ParamDecl<P> d;
   d.info = {key, ParamKind::kNumber, lo, hi, lo_open, {}, unit, doc};
   d.as_number = f;
@@ -157,8 +171,8 @@ ParamDecl<P> boolParam(std::string_view key, bool& (*f)(P&), std::string_view do
   return d;
 }
 template <class P>
-ParamDecl<P> choiceParam(std::string_view key, std::span<const std::string_view> choices, int (*get)(const P&),
-                         void (*set)(P&, int), std::string_view doc) {
+ParamDecl<P> choiceParam(std::string_view key, std::span<const std::string_view> choices,
+                         int (*get)(const P&), void (*set)(P&, int), std::string_view doc) {
   ParamDecl<P> d;
   d.info = {key, ParamKind::kChoice, 0, 0, false, choices, "", doc};
   d.get_choice = get;

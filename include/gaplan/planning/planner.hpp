@@ -82,7 +82,9 @@ class Planner {
   // just the robot (stay).
   virtual bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) = 0;
   // Without a deadline. (Derived classes say `using Planner::plan;` to keep it.)
-  bool plan(const PlanningProblem& problem, Plan& out) { return plan(problem, Deadline::none(), out); }
+  bool plan(const PlanningProblem& problem, Plan& out) {
+    return plan(problem, Deadline::none(), out);
+  }
   // The cost map of the last cycle, for planners that build one (pictures, replay).
   virtual const LocalMap* localMap() const { return nullptr; }
 };

@@ -33,7 +33,8 @@ struct PursuitParams {
 
 // The command for the next cycle (allocates nothing; reads path[0..] only as far as
 // the lookahead point).
-VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path, const PursuitParams& params = {});
+VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path,
+                          const PursuitParams& params = {});
 
 // The holonomic move of one cycle towards path[1], at most `step` long (none when the
 // path has no finite path[1]): the move before velocity commands.

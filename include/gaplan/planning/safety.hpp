@@ -48,11 +48,13 @@ struct SafetyParams {
 // True when the straight move robot -> to over one time step keeps every visible
 // obstacle (moving at its observed velocity, grown by `sigmas` of its uncertainty)
 // farther than radii + margin.
-bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin, double sigmas = kUncertaintySigmas);
+bool stepIsSafe(const PlanningProblem& pr, Vec2 to, double margin,
+                double sigmas = kUncertaintySigmas);
 
 // The same check for a later move: from -> to over the cycle that starts t0 seconds
 // after the planning time, against the obstacles predicted to then (their uncertainty
-// grown with the time over the cycle). stepIsSafe(pr, to, ...) is moveIsSafe(pr, pr.robot, to, 0, ...).
+// grown with the time over the cycle). stepIsSafe(pr, to, ...) is moveIsSafe(pr, pr.robot, to, 0,
+// ...).
 bool moveIsSafe(const PlanningProblem& pr, Vec2 from, Vec2 to, double t0, double margin,
                 double sigmas = kUncertaintySigmas);
 
@@ -81,13 +83,14 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // ways that keep moving then brake to rest, kept clear of the boundary (for a robot
 // with a radius) and the static geometry, not of the discs: a way on must be able to
 // stop before a wall, whose place is known. And a robot already within the margin of
-// static geometry is judged by where it goes (as shieldFirstStep judges it). An unsafe command is replaced by the safe one
-// of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5 speeds x 16
-// headings) nearest to it; when none is safe, the one whose best way on touches last
+// static geometry is judged by where it goes (as shieldFirstStep judges it). An unsafe command is
+// replaced by the safe one of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5
+// speeds x 16 headings) nearest to it; when none is safe, the one whose best way on touches last
 // (then: with the largest clearance).
 // Allocates nothing. Past `until` (the caller's deadline) a command is judged over its
 // cycle and the stop only (as with escape_cycles 0); every candidate is still tried.
-VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params, const VelocityCommand& wanted,
+VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params,
+                              const VelocityCommand& wanted,
                               const Deadline& until = Deadline::none());
 
 }  // namespace gaplan

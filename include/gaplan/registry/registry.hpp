@@ -58,7 +58,8 @@ std::vector<std::string> plannerNames();
 Need plannerNeed(std::string_view name, const ParamSet& params, const ProblemShape& shape);
 
 // Makes a planner by name; unknown names and bad parameters come back as errors.
-MadePlanner makePlanner(std::string_view name, const ParamSet& params, const PlannerContext& context);
+MadePlanner makePlanner(std::string_view name, const ParamSet& params,
+                        const PlannerContext& context);
 
 // Rows of a parameter table with the defaults of `defaults`.
 template <class P>

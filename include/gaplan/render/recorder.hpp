@@ -28,15 +28,15 @@ MapSnapshot snapshotOf(const LocalMap& map, int step);
 struct RecordedStep {
   int step = 0;
   double time = 0.0;
-  Vec2 robot;  // at the start of the step
-  Vec2 next;   // at its end
-  double heading = 0.0;     // rad, at the start of the step
+  Vec2 robot;                 // at the start of the step
+  Vec2 next;                  // at its end
+  double heading = 0.0;       // rad, at the start of the step
   double next_heading = 0.0;  // at its end
-  VelocityCommand command;  // what the robot drove over the step
+  VelocityCommand command;    // what the robot drove over the step
   bool contact = false;
-  double cost = 0.0;                     // the plan's own score
-  std::vector<Vec2> plan;                // the planned path (empty unless RecorderOptions::plans)
-  std::vector<std::int64_t> visible;     // ids of the obstacles in sensor range
+  double cost = 0.0;                  // the plan's own score
+  std::vector<Vec2> plan;             // the planned path (empty unless RecorderOptions::plans)
+  std::vector<std::int64_t> visible;  // ids of the obstacles in sensor range
 };
 
 struct Recording {
@@ -45,8 +45,8 @@ struct Recording {
 };
 
 struct RecorderOptions {
-  bool plans = true;   // keep every step's planned path
-  int map_step = -1;   // keep the cost map of this step (< 0: none)
+  bool plans = true;  // keep every step's planned path
+  int map_step = -1;  // keep the cost map of this step (< 0: none)
   // Keep cost maps for the replay page, every k-th step with k chosen from the
   // first map's size so that all kept maps hold about this many cells (0: none).
   long long map_budget = 0;

@@ -14,7 +14,7 @@ namespace gaplan {
 
 // `recording` should hold the plans (RecorderOptions::plans) and, for the cost-map
 // toggle, maps (RecorderOptions::map_budget).
-std::string replayHtml(const Scenario& scenario, const Recording& recording, const RunResult& result,
-                       std::string_view title);
+std::string replayHtml(const Scenario& scenario, const Recording& recording,
+                       const RunResult& result, std::string_view title);
 
 }  // namespace gaplan

@@ -12,9 +12,9 @@
 namespace gaplan {
 
 struct RunSvgOptions {
-  std::string title;      // "" : the scenario's name and the planner
-  int width = 760;        // px of the world's longer side
-  int map_step = -1;      // draw the recorded cost map of this step (< 0: none)
+  std::string title;           // "" : the scenario's name and the planner
+  int width = 760;             // px of the world's longer side
+  int map_step = -1;           // draw the recorded cost map of this step (< 0: none)
   int max_trail_points = 400;  // per obstacle; longer runs are subsampled
 };
 

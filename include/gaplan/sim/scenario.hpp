@@ -20,10 +20,10 @@ namespace gaplan {
 struct RobotSpec {
   Vec2 start{5.5, 50.0};
   Vec2 goal{94.5, 50.0};
-  double max_speed = 1.0;     // world units per s
-  double radius = 0.0;        // world units
-  double sensor_range = 15.0; // world units
-  double goal_tolerance = -1; // world units; < 0: half a step
+  double max_speed = 1.0;      // world units per s
+  double radius = 0.0;         // world units
+  double sensor_range = 15.0;  // world units
+  double goal_tolerance = -1;  // world units; < 0: half a step
   GoalKnowledge goal_knowledge = GoalKnowledge::kPosition;
   // The kinematic model (world/robot.hpp): holonomic, today's robot, by default.
   RobotModel model = RobotModel::kHolonomic;
@@ -61,7 +61,9 @@ struct Scenario {
   std::optional<SensingSpec> sensing;
 
   double step() const { return robot.max_speed * time_step; }
-  double goalTolerance() const { return robot.goal_tolerance >= 0 ? robot.goal_tolerance : 0.5 * step(); }
+  double goalTolerance() const {
+    return robot.goal_tolerance >= 0 ? robot.goal_tolerance : 0.5 * step();
+  }
 };
 
 // The scenario's truth (for planners that know the future); refers to its obstacles.
@@ -71,6 +73,8 @@ WorldTruth truthOf(const Scenario& s);
 // gets the scenario's truth). `s` must outlive the planner.
 MadePlanner makePlanner(std::string_view name, const ParamSet& params, const Scenario& s);
 // The scenario's own planner.
-inline MadePlanner makePlanner(const Scenario& s) { return makePlanner(s.planner.name, s.planner.params, s); }
+inline MadePlanner makePlanner(const Scenario& s) {
+  return makePlanner(s.planner.name, s.planner.params, s);
+}
 
 }  // namespace gaplan

@@ -15,12 +15,12 @@ namespace gaplan {
 
 struct RunResult {
   bool reached = false;
-  int steps = 0;             // cycles taken (max_steps when the goal was not reached)
-  double path_length = 0.0;  // world units driven
-  int collisions = 0;        // contact episodes, per obstacle and per static structure: the sum of
-  int collisions_moving = 0; //   those with moving (or static-disc) obstacles
-  int collisions_static = 0; //   and those with static geometry and the world's boundary
-  int collision_steps = 0;   // steps with any contact
+  int steps = 0;              // cycles taken (max_steps when the goal was not reached)
+  double path_length = 0.0;   // world units driven
+  int collisions = 0;         // contact episodes, per obstacle and per static structure: the sum of
+  int collisions_moving = 0;  //   those with moving (or static-disc) obstacles
+  int collisions_static = 0;  //   and those with static geometry and the world's boundary
+  int collision_steps = 0;    // steps with any contact
   // Smallest gap between the robot's and an obstacle's disc over the run, over the
   // obstacles in sensor range (< 0: overlap; infinite when none was ever in range).
   double min_clearance = 0;
@@ -37,9 +37,10 @@ struct StepRecord {
   Vec2 robot;         // where the robot was then
   Vec2 next;          // where it was at the end of the step
   RobotModel model = RobotModel::kHolonomic;
-  double heading = 0.0;     // rad, at the step's start
+  double heading = 0.0;       // rad, at the step's start
   double next_heading = 0.0;  // at its end
-  VelocityCommand command;  // what the robot drove over the step (the plan's, clamped to its limits)
+  VelocityCommand
+      command;  // what the robot drove over the step (the plan's, clamped to its limits)
   const Plan* plan = nullptr;
   std::span<const ObservedObstacle> visible;
   bool contact = false;
@@ -71,16 +72,18 @@ ProblemShape shapeOf(const Scenario& s);
 // What a run records for its outputs, beside what the simulator keeps.
 struct RunRecording {
   bool trace = false;  // a trace file: one line per step, written as the run goes
-  bool plans = false;  // every step's plan kept in memory, then a page written (render/recorder.hpp)
+  bool plans =
+      false;  // every step's plan kept in memory, then a page written (render/recorder.hpp)
 };
 
 // A run's needs, upper bounds computed before it starts.
 struct RunNeed {
   int steps = 0;
-  double memory = 0.0;       // bytes: the scenario, the simulator, the planner and the recording
-  double trace_bytes = 0.0;  // the trace's size, not counting visible obstacles (checked as it is written)
-  Need planner;              // the planner's own part
-  std::string what;          // the largest part, for messages
+  double memory = 0.0;  // bytes: the scenario, the simulator, the planner and the recording
+  double trace_bytes =
+      0.0;           // the trace's size, not counting visible obstacles (checked as it is written)
+  Need planner;      // the planner's own part
+  std::string what;  // the largest part, for messages
 };
 // Bytes of one step's trace line (io/result_io.hpp traceLine) besides its plan points
 // and obstacles, and of each plan point (two shortest round-trip doubles).
@@ -93,7 +96,8 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording = {});
 // "" when the run fits the budget, else one message that names the limit and the
 // value: max_steps against budget.steps, the memory against budget.bytes (naming the
 // planner's largest part), the trace's size against budget.bytes.
-std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget, const RunRecording& recording = {});
+std::string checkRunBudget(const Scenario& s, const ResourceBudget& budget,
+                           const RunRecording& recording = {});
 
 // Summary statistics of plan_ms.
 struct Timing {

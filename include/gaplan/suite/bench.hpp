@@ -20,7 +20,7 @@ struct RunRecord {
   int collisions = 0;
   int collision_steps = 0;
   double path_length = 0.0;
-  double min_clearance = 0.0;  // reportedClearance: infinity when no obstacle came in range
+  double min_clearance = 0.0;   // reportedClearance: infinity when no obstacle came in range
   std::vector<double> plan_ms;  // every planning cycle
   std::vector<GenerationStats> convergence;  // per generation, averaged over the run's cycles
   // Worlds with static geometry: the shortest collision-free path of the robot's disc

@@ -29,8 +29,8 @@ void clutterSmooth(std::vector<std::uint8_t>& field, int cols, int rows);
 struct ClutterLayout {
   static constexpr double kCell = 0.15;
   static constexpr int kCols = 30;
-  static constexpr int kRows = 74;        // the whole corridor
-  static constexpr int kFieldRow = 22;    // the field's first row
+  static constexpr int kRows = 74;      // the whole corridor
+  static constexpr int kFieldRow = 22;  // the field's first row
   static constexpr int kFieldRows = 30;
   static constexpr double kRobotRadius = 0.2;
   static constexpr double kSpeed = 2.0;

@@ -13,8 +13,8 @@ namespace gaplan {
 
 // A time window of a recording, and optionally where the robot starts and ends.
 struct CrowdWindow {
-  double from = 0.0;  // T0, s on the recording's clock
-  double to = 0.0;    // T1 > T0
+  double from = 0.0;                // T0, s on the recording's clock
+  double to = 0.0;                  // T1 > T0
   std::optional<Vec2> start, goal;  // both or neither; default: crossing against the flow
 };
 

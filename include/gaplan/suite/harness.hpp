@@ -101,7 +101,8 @@ struct ConvergencePick {
 ConvergencePick pickConvergence(const BenchResult& result, const std::string& row);
 // The file name of a row's convergence picture in bench --svg DIR:
 // "<suite>-convergence-<planner>-<row>.svg", the planner label made file-safe.
-std::string convergencePictureName(const std::string& suite, const std::string& planner, const std::string& row);
+std::string convergencePictureName(const std::string& suite, const std::string& planner,
+                                   const std::string& row);
 
 // Runs the suite. Planner construction errors, rows over kMaxBenchRowObstacles and
 // runs over the budget are reported before anything runs: the returned string is ""

@@ -22,6 +22,7 @@ inline constexpr int kRoomsDiscs[] = {4, 12};
 Scenario roomsScenario(std::shared_ptr<const StaticMap> map, const std::string& map_file, int discs,
                        std::uint64_t seed, int run);
 
-SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map_file, std::uint64_t seed);
+SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map_file,
+                    std::uint64_t seed);
 
 }  // namespace gaplan

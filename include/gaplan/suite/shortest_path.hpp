@@ -23,9 +23,9 @@ struct ShortestPathParams {
 
 struct ShortestPath {
   bool found = false;
-  double length = 0.0;        // world units; the pulled path's
-  double grid_length = 0.0;   // of the 8-connected grid path before pulling
-  std::vector<Vec2> points;   // start, corners, goal
+  double length = 0.0;       // world units; the pulled path's
+  double grid_length = 0.0;  // of the 8-connected grid path before pulling
+  std::vector<Vec2> points;  // start, corners, goal
 };
 
 // 8-connected Dijkstra over the grid (steps of one cell cost `cell`, diagonal ones

@@ -29,8 +29,8 @@ struct TrackerErrorRow {
 // Every track of `rec` sampled at its first time and every `step` s after (each
 // track's first sample is its birth, not scored), with Gaussian noise of `noise` on each
 // axis from a generator seeded by `seed`, filtered with `params`.
-TrackerErrorRow trackerError(const PedestrianRecording& rec, double step, double noise, std::uint64_t seed,
-                             const TrackerParams& params);
+TrackerErrorRow trackerError(const PedestrianRecording& rec, double step, double noise,
+                             std::uint64_t seed, const TrackerParams& params);
 
 // The tracker the crowds suite's runs use for position noise `noise` (sim's
 // trackerParamsOf on a crowd scenario).

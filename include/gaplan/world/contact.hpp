@@ -15,10 +15,10 @@
 namespace gaplan {
 
 struct StepContact {
-  bool exists = false;             // the obstacle exists during part of the step
-  bool any = false;                // the discs overlap somewhere in the step
-  int episodes = 0;                // contacts that begin in the step
-  bool at_end = false;             // still in contact at the step's end
+  bool exists = false;  // the obstacle exists during part of the step
+  bool any = false;     // the discs overlap somewhere in the step
+  int episodes = 0;     // contacts that begin in the step
+  bool at_end = false;  // still in contact at the step's end
   double min_gap = std::numeric_limits<double>::infinity();  // smallest edge gap (< 0: overlap)
 };
 
@@ -28,15 +28,16 @@ struct StepContact {
 // episode. `breaks` is scratch (no allocation once it has grown). With `gaps` false
 // the smallest gap is not computed (the oracle needs only contacts).
 StepContact stepContact(const Obstacle& o, const World& w, Vec2 from, Vec2 to, double t, double dt,
-                        double reach, bool in_contact_before, std::vector<double>& breaks, bool gaps = true);
+                        double reach, bool in_contact_before, std::vector<double>& breaks,
+                        bool gaps = true);
 
 // The same for a robot that follows a polyline: `points` at equal times from t to
 // t + dt (two points: the move above, bit for bit), each piece at constant speed, the
 // robot within `inflate` of it (a unicycle's arc cut into chords, world/robot.hpp).
 // Contacts are judged with reach + inflate, so none is missed (one within `inflate`
 // of touching counts), and min_gap is a lower bound within `inflate` of the exact one.
-StepContact stepContact(const Obstacle& o, const World& w, std::span<const Vec2> points, double inflate, double t,
-                        double dt, double reach, bool in_contact_before, std::vector<double>& breaks,
-                        bool gaps = true);
+StepContact stepContact(const Obstacle& o, const World& w, std::span<const Vec2> points,
+                        double inflate, double t, double dt, double reach, bool in_contact_before,
+                        std::vector<double>& breaks, bool gaps = true);
 
 }  // namespace gaplan

@@ -40,7 +40,9 @@ struct ObservedObstacle {
   AxisCovariance covariance{};
 
   // Known exactly: no uncertainty at all (exact sensing).
-  bool exact() const { return covariance.pp == 0.0 && covariance.pv == 0.0 && covariance.vv == 0.0; }
+  bool exact() const {
+    return covariance.pp == 0.0 && covariance.pv == 0.0 && covariance.vv == 0.0;
+  }
 };
 
 enum class GoalKnowledge {
@@ -56,17 +58,17 @@ struct GoalInfo {
   // The goal counts as reached within this distance of `position` (world units, >= 0;
   // 0: only at the position itself), as the simulator judges arrival.
   double tolerance = 0.0;
-  Vec2 bearing;   // unit vector, valid for kBearing
+  Vec2 bearing;  // unit vector, valid for kBearing
 };
 
 struct PlanningProblem {
-  double time = 0.0;        // s since the start of the run
-  Vec2 robot;               // robot centre, world units
-  double robot_radius = 0;  // >= 0
-  double max_speed = 1.0;   // world units per s, > 0
-  double time_step = 1.0;   // s per plan-and-move cycle, > 0
-  double sensor_range = 15; // world units, > 0
-  Bounds bounds;            // the robot may not leave them
+  double time = 0.0;         // s since the start of the run
+  Vec2 robot;                // robot centre, world units
+  double robot_radius = 0;   // >= 0
+  double max_speed = 1.0;    // world units per s, > 0
+  double time_step = 1.0;    // s per plan-and-move cycle, > 0
+  double sensor_range = 15;  // world units, > 0
+  Bounds bounds;             // the robot may not leave them
   GoalInfo goal;
   std::span<const ObservedObstacle> obstacles;
   // The static map, known beforehand (as a robot's map is); null when there is none.
@@ -83,7 +85,9 @@ struct PlanningProblem {
   bool hasStatics() const { return statics && !statics->empty(); }
   // A robot that can step any way at once (holonomic, no acceleration limit): its plan's
   // next point is its move. Any other is driven by its velocity command.
-  bool stepsAnyWay() const { return model == RobotModel::kHolonomic && !std::isfinite(limits.max_accel); }
+  bool stepsAnyWay() const {
+    return model == RobotModel::kHolonomic && !std::isfinite(limits.max_accel);
+  }
 };
 
 // Where to head for with what the planner is told: the unit direction and the

@@ -38,10 +38,10 @@ class ObstacleIndex {
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_;  // CSR offsets, nx_ * ny_ + 1
   std::vector<std::uint32_t> items_;
-  std::vector<std::uint32_t> everywhere_;  // obstacles too large to file per cell
+  std::vector<std::uint32_t> everywhere_;     // obstacles too large to file per cell
   mutable std::vector<std::uint32_t> stamp_;  // per obstacle: last query that returned it
   mutable std::uint32_t query_id_ = 0;
-  std::vector<std::uint32_t> cursor_;  // scratch for building
+  std::vector<std::uint32_t> cursor_;       // scratch for building
   std::vector<std::array<int, 4>> ranges_;  // per obstacle: x0, x1, y0, y1 cells
 };
 

@@ -18,7 +18,7 @@ enum class RobotModel { kHolonomic, kUnicycle };
 // no limit (the default: today's robot changes velocity at will).
 struct RobotLimits {
   double max_angular_speed = std::numeric_limits<double>::infinity();  // rad/s, |w|; unicycle
-  double max_accel = std::numeric_limits<double>::infinity();          // units/s^2, |dv|/dt; both models
+  double max_accel = std::numeric_limits<double>::infinity();  // units/s^2, |dv|/dt; both models
   double max_angular_accel = std::numeric_limits<double>::infinity();  // rad/s^2, |dw|/dt; unicycle
 };
 
@@ -42,7 +42,8 @@ struct RobotPose {
 // [-max_angular_speed, max_angular_speed] and previous.w +- max_angular_accel dt.
 // Non-finite parts of `wanted` read as 0.
 VelocityCommand clampCommand(RobotModel model, double max_speed, const RobotLimits& limits,
-                             const VelocityCommand& previous, const VelocityCommand& wanted, double dt);
+                             const VelocityCommand& previous, const VelocityCommand& wanted,
+                             double dt);
 
 // Where the command takes the robot after time s, in closed form: holonomic, a
 // straight line (the heading turns to the direction of travel when it moves);
@@ -71,7 +72,7 @@ struct RobotSweep {
 
 // Fills `out` with the sweep of `c` from `start` over dt, within `tolerance`: the
 // chords' ends on the arc (allocates nothing once out.points has grown).
-void sweepOf(RobotModel model, const RobotPose& start, const VelocityCommand& c, double dt, double tolerance,
-             RobotSweep& out);
+void sweepOf(RobotModel model, const RobotPose& start, const VelocityCommand& c, double dt,
+             double tolerance, RobotSweep& out);
 
 }  // namespace gaplan

@@ -20,12 +20,14 @@ struct OccupancyGrid {
   double resolution = 0.0;  // side of a cell, world units, > 0 when not empty
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> occupied;  // width x height, row-major; 1: occupied (or unknown), 0: free
+  std::vector<std::uint8_t>
+      occupied;  // width x height, row-major; 1: occupied (or unknown), 0: free
 
   bool empty() const { return width <= 0 || height <= 0; }
   bool at(int x, int y) const {
     return x >= 0 && y >= 0 && x < width && y < height &&
-           occupied[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] != 0;
+           occupied[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(x)] != 0;
   }
   Vec2 cellMin(int x, int y) const { return origin + Vec2{x * resolution, y * resolution}; }
   // Calls f(y, x0, x1) for every run of occupied cells x0 .. x1 - 1 of row y, rows

@@ -15,11 +15,15 @@ struct Bounds {
   Vec2 min{0.0, 0.0};
   Vec2 max{100.0, 100.0};
 
-  bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  bool contains(Vec2 p) const {
+    return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+  }
   Vec2 clamp(Vec2 p) const;
   Vec2 size() const { return max - min; }
   // How far p lies inside: its distance to the nearest wall (negative outside).
-  double inset(Vec2 p) const { return std::min({p.x - min.x, max.x - p.x, p.y - min.y, max.y - p.y}); }
+  double inset(Vec2 p) const {
+    return std::min({p.x - min.x, max.x - p.x, p.y - min.y, max.y - p.y});
+  }
 };
 
 struct World {

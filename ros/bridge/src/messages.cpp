@@ -14,35 +14,43 @@ double yawOf(const Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 
-Quaternion quaternionOfYaw(double yaw) { return {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)}; }
+Quaternion quaternionOfYaw(double yaw) {
+  return {0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)};
+}
 
 Converted<StaticMap> staticMapFromGrid(const GridMessage& grid, int occupied_threshold) {
   Converted<StaticMap> out;
   if (!std::isfinite(grid.resolution) || !(grid.resolution > 0)) {
-    out.error = fmt::format("map: info.resolution must be a positive number (got {})", grid.resolution);
+    out.error =
+        fmt::format("map: info.resolution must be a positive number (got {})", grid.resolution);
     return out;
   }
   const std::uint64_t cells = std::uint64_t{grid.width} * grid.height;
   if (cells == 0 || cells > kMaxMapCells) {
-    out.error = fmt::format("map: {} x {} cells; must be between 1 and {}", grid.width, grid.height, kMaxMapCells);
+    out.error = fmt::format("map: {} x {} cells; must be between 1 and {}", grid.width, grid.height,
+                            kMaxMapCells);
     return out;
   }
   if (grid.data.size() != cells) {
-    out.error = fmt::format("map: data holds {} cells; info says {} x {}", grid.data.size(), grid.width, grid.height);
+    out.error = fmt::format("map: data holds {} cells; info says {} x {}", grid.data.size(),
+                            grid.width, grid.height);
     return out;
   }
   // A rotated map would need every query rotated; map_server never rotates, so refuse it.
   const double yaw = yawOf(grid.orientation);
   if (!std::isfinite(yaw) || std::abs(yaw) > 1e-9) {
-    out.error = fmt::format("map: info.origin is rotated (yaw {}); only unrotated maps are supported", yaw);
+    out.error =
+        fmt::format("map: info.origin is rotated (yaw {}); only unrotated maps are supported", yaw);
     return out;
   }
   const Vec2 origin = vec(grid.origin);
   const Vec2 far = origin + Vec2{grid.width * grid.resolution, grid.height * grid.resolution};
-  if (!isFinite(origin) || std::max({std::abs(grid.origin.x), std::abs(grid.origin.y), std::abs(far.x),
-                                          std::abs(far.y)}) > ProblemLimits::kMaxCoordinate) {
-    out.error = fmt::format("map: its extent [{}, {}] to [{}, {}] passes |coordinate| <= {}", grid.origin.x,
-                            grid.origin.y, far.x, far.y, ProblemLimits::kMaxCoordinate);
+  if (!isFinite(origin) ||
+      std::max({std::abs(grid.origin.x), std::abs(grid.origin.y), std::abs(far.x),
+                std::abs(far.y)}) > ProblemLimits::kMaxCoordinate) {
+    out.error =
+        fmt::format("map: its extent [{}, {}] to [{}, {}] passes |coordinate| <= {}", grid.origin.x,
+                    grid.origin.y, far.x, far.y, ProblemLimits::kMaxCoordinate);
     return out;
   }
   StaticMap m;
@@ -79,11 +87,20 @@ enum : std::uint8_t { kInt8 = 1, kUint8, kInt16, kUint16, kInt32, kUint32, kFloa
 
 std::size_t sizeOf(std::uint8_t datatype) {
   switch (datatype) {
-    case kInt8: case kUint8: return 1;
-    case kInt16: case kUint16: return 2;
-    case kInt32: case kUint32: case kFloat32: return 4;
-    case kFloat64: return 8;
-    default: return 0;
+    case kInt8:
+    case kUint8:
+      return 1;
+    case kInt16:
+    case kUint16:
+      return 2;
+    case kInt32:
+    case kUint32:
+    case kFloat32:
+      return 4;
+    case kFloat64:
+      return 8;
+    default:
+      return 0;
   }
 }
 
@@ -96,14 +113,22 @@ double readAs(const std::uint8_t* p) {
 
 double readValue(const std::uint8_t* p, std::uint8_t datatype) {
   switch (datatype) {
-    case kInt8: return readAs<std::int8_t>(p);
-    case kUint8: return readAs<std::uint8_t>(p);
-    case kInt16: return readAs<std::int16_t>(p);
-    case kUint16: return readAs<std::uint16_t>(p);
-    case kInt32: return readAs<std::int32_t>(p);
-    case kUint32: return readAs<std::uint32_t>(p);
-    case kFloat32: return readAs<float>(p);
-    default: return readAs<double>(p);
+    case kInt8:
+      return readAs<std::int8_t>(p);
+    case kUint8:
+      return readAs<std::uint8_t>(p);
+    case kInt16:
+      return readAs<std::int16_t>(p);
+    case kUint16:
+      return readAs<std::uint16_t>(p);
+    case kInt32:
+      return readAs<std::int32_t>(p);
+    case kUint32:
+      return readAs<std::uint32_t>(p);
+    case kFloat32:
+      return readAs<float>(p);
+    default:
+      return readAs<double>(p);
   }
 }
 
@@ -121,45 +146,51 @@ Converted<std::vector<ObservedObstacle>> obstaclesFromCloud(const CloudMessage& 
   if (n > ProblemLimits::kMaxObstacles)
     return fail(fmt::format("{} points, more than the limit {}", n, ProblemLimits::kMaxObstacles));
   if (std::uint64_t{c.row_step} < std::uint64_t{c.point_step} * c.width)
-    return fail(fmt::format("row_step {} is less than point_step {} x width {}", c.row_step, c.point_step, c.width));
+    return fail(fmt::format("row_step {} is less than point_step {} x width {}", c.row_step,
+                            c.point_step, c.width));
   if (c.data.size() < std::uint64_t{c.row_step} * c.height)
-    return fail(fmt::format("data holds {} bytes; row_step {} x height {} needs more", c.data.size(), c.row_step,
-                            c.height));
+    return fail(fmt::format("data holds {} bytes; row_step {} x height {} needs more",
+                            c.data.size(), c.row_step, c.height));
   struct Slot {
     const char* name;
     bool required;
     bool floating;  // a position, velocity or radius must be float32 or float64
     const PointField* field = nullptr;
   };
-  Slot slots[] = {{"x", true, true}, {"y", true, true}, {"vx", true, true},
+  Slot slots[] = {{"x", true, true},  {"y", true, true},      {"vx", true, true},
                   {"vy", true, true}, {"radius", true, true}, {"id", false, false}};
   for (Slot& s : slots) {
     for (const PointField& f : c.fields)
       if (f.name == s.name) s.field = &f;
     if (!s.field) {
-      if (s.required) return fail(fmt::format("the cloud has no field \"{}\" (needs x, y, vx, vy, radius)", s.name));
+      if (s.required)
+        return fail(
+            fmt::format("the cloud has no field \"{}\" (needs x, y, vx, vy, radius)", s.name));
       continue;
     }
     const std::size_t size = sizeOf(s.field->datatype);
     if (size == 0 || (s.floating && s.field->datatype != kFloat32 && s.field->datatype != kFloat64))
-      return fail(fmt::format("field \"{}\" has datatype {}; must be {}", s.name, s.field->datatype,
-                              s.floating ? "FLOAT32 (7) or FLOAT64 (8)" : "a number type (1 to 8)"));
+      return fail(
+          fmt::format("field \"{}\" has datatype {}; must be {}", s.name, s.field->datatype,
+                      s.floating ? "FLOAT32 (7) or FLOAT64 (8)" : "a number type (1 to 8)"));
     if (s.field->count != 1 || std::uint64_t{s.field->offset} + size > c.point_step)
-      return fail(fmt::format("field \"{}\" (offset {}, count {}) does not fit a point of {} bytes", s.name,
-                              s.field->offset, s.field->count, c.point_step));
+      return fail(fmt::format("field \"{}\" (offset {}, count {}) does not fit a point of {} bytes",
+                              s.name, s.field->offset, s.field->count, c.point_step));
   }
   std::vector<ObservedObstacle> obs(static_cast<std::size_t>(n));
   std::size_t i = 0;
   for (std::uint32_t row = 0; row < c.height; ++row)
     for (std::uint32_t col = 0; col < c.width; ++col, ++i) {
-      const std::uint8_t* p = c.data.data() + std::size_t{row} * c.row_step + std::size_t{col} * c.point_step;
+      const std::uint8_t* p =
+          c.data.data() + std::size_t{row} * c.row_step + std::size_t{col} * c.point_step;
       auto get = [&](const Slot& s) { return readValue(p + s.field->offset, s.field->datatype); };
       ObservedObstacle& o = obs[i];
       o.position = {get(slots[0]), get(slots[1])};
       o.velocity = {get(slots[2]), get(slots[3])};
       o.radius = get(slots[4]);
       // Without ids the points are numbered: the planners use ids only to tell obstacles apart.
-      o.id = slots[5].field ? static_cast<std::int64_t>(get(slots[5])) : static_cast<std::int64_t>(i);
+      o.id =
+          slots[5].field ? static_cast<std::int64_t>(get(slots[5])) : static_cast<std::int64_t>(i);
     }
   // Every value by the rules a planner's problem has (finite, radius > 0, speed
   // limit): a broken tracker is refused here, not dropped as out of range later.
@@ -171,8 +202,8 @@ Converted<std::vector<ObservedObstacle>> obstaclesFromCloud(const CloudMessage& 
   return out;
 }
 
-CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles, const std::string& frame_id,
-                                double stamp) {
+CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles,
+                                const std::string& frame_id, double stamp) {
   CloudMessage c;
   c.frame_id = frame_id;
   c.stamp = stamp;
@@ -184,8 +215,8 @@ CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles, 
   c.data.resize(c.row_step);
   std::uint8_t* p = c.data.data();
   for (const ObservedObstacle& o : obstacles) {
-    const double v[] = {o.position.x, o.position.y, o.velocity.x, o.velocity.y, o.radius,
-                        static_cast<double>(o.id)};
+    const double v[] = {o.position.x, o.position.y, o.velocity.x,
+                        o.velocity.y, o.radius,     static_cast<double>(o.id)};
     std::memcpy(p, v, sizeof v);
     p += sizeof v;
   }
@@ -209,9 +240,11 @@ GridMessage gridFromLocalMap(const LocalMap& map, const std::string& frame_id) {
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const float c = map.cost(0, {x, y});
-      const double v = !std::isfinite(c) ? (c > 0 ? 100.0 : 0.0) : top > 0.0f ? 100.0 * std::max(0.0f, c) / top : 0.0;
-      g.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(n) + static_cast<std::size_t>(x)] =
-          static_cast<std::int8_t>(std::lround(v));
+      const double v = !std::isfinite(c) ? (c > 0 ? 100.0 : 0.0)
+                       : top > 0.0f      ? 100.0 * std::max(0.0f, c) / top
+                                         : 0.0;
+      g.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(n) +
+             static_cast<std::size_t>(x)] = static_cast<std::int8_t>(std::lround(v));
     }
   return g;
 }
@@ -223,8 +256,8 @@ Converted<Bounds> planningBounds(const StaticMap* map, Vec2 robot, Vec2 goal, do
     const Bounds b{g.origin, g.origin + Vec2{g.width * g.resolution, g.height * g.resolution}};
     for (auto [what, p] : {std::pair{"robot", robot}, std::pair{"goal", goal}})
       if (!b.contains(p)) {
-        out.error = fmt::format("{} at [{}, {}] is outside the map ([{}, {}] to [{}, {}])", what, p.x, p.y, b.min.x,
-                                b.min.y, b.max.x, b.max.y);
+        out.error = fmt::format("{} at [{}, {}] is outside the map ([{}, {}] to [{}, {}])", what,
+                                p.x, p.y, b.min.x, b.min.y, b.max.x, b.max.y);
         return out;
       }
     out.value = b;
@@ -247,7 +280,8 @@ std::string CycleProblem::build(const NodeSettings& s, const Inputs& in, double 
     // Seen as the simulator's sensor sees: the disc within range of the robot's centre.
     if (distance(o.position, *in.robot) - o.radius <= s.sensor_range) obstacles_.push_back(o);
   }
-  const Converted<Bounds> bounds = planningBounds(map_.get(), *in.robot, *in.goal, s.sensor_range + s.radius);
+  const Converted<Bounds> bounds =
+      planningBounds(map_.get(), *in.robot, *in.goal, s.sensor_range + s.radius);
   if (!bounds.value) return bounds.error;
   problem_ = PlanningProblem{};
   problem_.time = std::max(0.0, now);

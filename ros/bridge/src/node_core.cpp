@@ -19,8 +19,8 @@ struct NodeCore::Impl {
 NodeCore::NodeCore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 NodeCore::~NodeCore() = default;
 
-std::unique_ptr<NodeCore> NodeCore::create(const std::vector<NamedValue>& values, const std::string& ns,
-                                           std::string& error) {
+std::unique_ptr<NodeCore> NodeCore::create(const std::vector<NamedValue>& values,
+                                           const std::string& ns, std::string& error) {
   ReadSettings r = readSettings(values, ns);
   if (!r.error.empty()) {
     error = r.error;
@@ -38,7 +38,9 @@ std::unique_ptr<NodeCore> NodeCore::create(const std::vector<NamedValue>& values
 }
 
 double NodeCore::timeStep() const { return impl_->settings.time_step; }
-double NodeCore::cycleBudget() const { return impl_->settings.cycle_budget * impl_->settings.time_step; }
+double NodeCore::cycleBudget() const {
+  return impl_->settings.cycle_budget * impl_->settings.time_step;
+}
 std::string NodeCore::plannerName() const { return impl_->settings.planner; }
 
 std::string NodeCore::setMap(const GridMessage& map) {

@@ -81,8 +81,9 @@ ReadSettings readSettings(const std::vector<NamedValue>& values, std::string_vie
         names += fmt::format("{}, ", d.info.key);
       }
       if (!known) {
-        out.error = fmt::format("{}: unknown parameter (known: {}planner/name, planner/seed, planner/params/KEY)",
-                                v.origin, names);
+        out.error = fmt::format(
+            "{}: unknown parameter (known: {}planner/name, planner/seed, planner/params/KEY)",
+            v.origin, names);
         return out;
       }
       table_values.push_back({v.key, v.value, v.origin});
@@ -101,7 +102,8 @@ ReadSettings readSettings(const std::vector<NamedValue>& values, std::string_vie
   probe.sensor_range = s.sensor_range;
   probe.goal.position = probe.robot;
   if (auto e = validateProblem(probe); !e.empty()) {
-    out.error = fmt::format("{}robot/{}", ns, e);  // its fields are the robot's (sensor_range, max_speed)
+    out.error =
+        fmt::format("{}robot/{}", ns, e);  // its fields are the robot's (sensor_range, max_speed)
     return out;
   }
   // The planner is made once here, so its name and parameters are checked at start.

@@ -29,8 +29,9 @@ class BagWriter {
 
   // `stamp` is in s and must be > 0 (a bag cannot hold time 0).
   void writeStaticMap(double stamp, const GridMessage& map);
-  void writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan, const std::vector<DiscMarker>& obstacles,
-                 double marker_lifetime, const GridMessage* costmap);
+  void writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan,
+                 const std::vector<DiscMarker>& obstacles, double marker_lifetime,
+                 const GridMessage* costmap);
   // Closes the bag and renames it into place.
   void commit();
   // The temporary file being written (for a caller's signal cleanup).

@@ -48,8 +48,8 @@ GridMessage gridFromStaticMap(const OccupancyGrid& grid, const std::string& fram
 // checked later with the whole problem (validateProblem).
 Converted<std::vector<ObservedObstacle>> obstaclesFromCloud(const CloudMessage& cloud);
 // The inverse (float64 fields x, y, vx, vy, radius, id), for simulators and tests.
-CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles, const std::string& frame_id,
-                                double stamp);
+CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles,
+                                const std::string& frame_id, double stamp);
 
 // The local cost map (layer 0: now) as an OccupancyGrid for RViz: each cell's cost
 // scaled to 0..100 by the map's largest finite cost (0 everywhere when the map is flat; an
@@ -67,7 +67,7 @@ struct Inputs {
   double robot_yaw = 0.0;
   std::optional<Vec2> goal;
   std::vector<ObservedObstacle> obstacles;
-  double obstacles_stamp = 0.0;  // s: when the obstacles were where they are
+  double obstacles_stamp = 0.0;          // s: when the obstacles were where they are
   std::shared_ptr<const StaticMap> map;  // null: none received
 };
 

@@ -19,14 +19,14 @@ class NodeCore {
  public:
   // Reads and checks the settings (gaplan_ros/settings.hpp) and makes the planner.
   // Null, with `error` set to one line naming the parameter, when a value is bad.
-  static std::unique_ptr<NodeCore> create(const std::vector<NamedValue>& values, const std::string& ns,
-                                          std::string& error);
+  static std::unique_ptr<NodeCore> create(const std::vector<NamedValue>& values,
+                                          const std::string& ns, std::string& error);
   ~NodeCore();
   NodeCore(const NodeCore&) = delete;
   NodeCore& operator=(const NodeCore&) = delete;
 
-  double timeStep() const;    // s: the node's cycle
-  double cycleBudget() const; // s the planner may take in a cycle
+  double timeStep() const;     // s: the node's cycle
+  double cycleBudget() const;  // s the planner may take in a cycle
   std::string plannerName() const;
 
   // Each returns "" or why the message was refused (the previous input stays).
@@ -36,13 +36,13 @@ class NodeCore {
   void setGoal(Point2 goal);
 
   struct Cycle {
-    bool planned = false;       // false: nothing to plan (why says so) or the goal is reached
-    bool reached = false;       // within the goal tolerance: the command is zero
-    std::string why;            // when not planned: "no goal yet", a refused problem, ...
-    Point2 command;             // the velocity in the robot's frame (Twist linear x, y), m/s
-    std::vector<Point2> path;   // the plan: path[0] the robot, then one point a cycle
+    bool planned = false;      // false: nothing to plan (why says so) or the goal is reached
+    bool reached = false;      // within the goal tolerance: the command is zero
+    std::string why;           // when not planned: "no goal yet", a refused problem, ...
+    Point2 command;            // the velocity in the robot's frame (Twist linear x, y), m/s
+    std::vector<Point2> path;  // the plan: path[0] the robot, then one point a cycle
     bool has_costmap = false;
-    GridMessage costmap;        // the local cost map of this cycle (frame_id left empty)
+    GridMessage costmap;  // the local cost map of this cycle (frame_id left empty)
   };
   // Plans the cycle of time `now` (s, the inputs' clock) until `deadline`.
   Cycle cycle(double now, std::chrono::steady_clock::time_point deadline);

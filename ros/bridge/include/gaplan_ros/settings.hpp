@@ -19,11 +19,11 @@
 namespace gaplan::ros_bridge {
 
 struct NodeSettings {
-  double time_step = 1.0;       // s per cycle: the node plans at 1 / time_step Hz
-  double max_speed = 1.0;       // world units per s
-  double radius = 0.0;          // the robot's disc, world units
-  double sensor_range = 15.0;   // obstacles farther than this are not planned around
-  double goal_tolerance = -1;   // < 0: half a step (as in a scenario file)
+  double time_step = 1.0;      // s per cycle: the node plans at 1 / time_step Hz
+  double max_speed = 1.0;      // world units per s
+  double radius = 0.0;         // the robot's disc, world units
+  double sensor_range = 15.0;  // obstacles farther than this are not planned around
+  double goal_tolerance = -1;  // < 0: half a step (as in a scenario file)
   // The part of a cycle the planner may take (Deadline), in (0, 1]: the rest is
   // left for converting and publishing, so a cycle ends before the next starts.
   double cycle_budget = 0.5;
@@ -32,7 +32,7 @@ struct NodeSettings {
   int occupied_threshold = 65;  // map_server's occupied_thresh 0.65
   std::string planner = "ga";
   std::uint64_t seed = 1;
-  ParamSet planner_params;      // planner/params/KEY, checked by the registry
+  ParamSet planner_params;  // planner/params/KEY, checked by the registry
 
   double step() const { return max_speed * time_step; }
   double goalTolerance() const { return goal_tolerance >= 0 ? goal_tolerance : 0.5 * step(); }

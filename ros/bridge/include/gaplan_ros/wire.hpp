@@ -59,7 +59,7 @@ struct DiscMarker {
 // One value of the parameter server under the node's private namespace. The variant
 // is gaplan's ParamValue (planning/params.hpp); integers arrive as doubles.
 struct NamedValue {
-  std::string key;          // relative to the private namespace: "robot/max_speed"
+  std::string key;  // relative to the private namespace: "robot/max_speed"
   std::variant<double, bool, std::string> value;
   std::string origin;       // what messages start with: "/gaplan_node/robot/max_speed"
   bool is_integer = false;  // the server held an int (planner/seed must be one)
