@@ -7,11 +7,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "barn_data.hpp"
 #include "crowd_data.hpp"
 #include "gaplan/io/bench_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/render/charts.hpp"
 #include "gaplan/render/tables.hpp"
+#include "gaplan/suite/barn.hpp"
 #include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/rooms.hpp"
@@ -44,11 +46,12 @@ void addBench(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
-  sub->add_option("--suite", o->suite,
-                  "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, "
-                  "clutter-dynamic (BARN's "
-                  "cluttered corridors), rooms (a floor plan)")
-      ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms"}));
+  sub->add_option(
+         "--suite", o->suite,
+         "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, "
+         "clutter-dynamic (BARN's "
+         "cluttered corridors), rooms (a floor plan), barn (BARN's 200 worlds: rows tune, report)")
+      ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms", "barn"}));
   sub->add_option("--maps", o->maps,
                   "rooms: folder of rooms.yaml (default: data/maps found above)");
   sub->add_option("--data", o->data,
@@ -109,6 +112,8 @@ void addBench(CLI::App& app, Action& action) {
         suite = crowdsSuiteDef(std::move(crowds.recordings), o->seed);
       } else if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
         suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
+      } else if (o->suite == "barn") {
+        suite = barnSuite(loadBarn(o->data), o->seed);
       } else if (o->suite == "rooms") {
         RoomsMap rooms = loadRoomsMap(o->maps);
         suite = roomsSuite(std::move(rooms.map), rooms.path, o->seed);

@@ -7,10 +7,12 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "barn_data.hpp"
 #include "crowd_data.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/io/map_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
+#include "gaplan/suite/barn.hpp"
 #include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/harness.hpp"
@@ -87,8 +89,9 @@ void addGen(CLI::App& app, Action& action) {
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("gen", "Print the scenario that one run of a suite uses");
   sub->add_option("--suite", o->suite,
-                  "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms)")
-      ->check(CLI::IsMember({"table1", "crowds", "scale", "clutter", "clutter-dynamic", "rooms"}));
+                  "Suite name (table1, crowds, scale, clutter, clutter-dynamic, rooms, barn)")
+      ->check(CLI::IsMember(
+          {"table1", "crowds", "scale", "clutter", "clutter-dynamic", "rooms", "barn"}));
   auto* obstacles = sub->add_option("--obstacles", o->obstacles,
                                     "Number of obstacles (20, 80, 200 are the paper's rows)")
                         ->check(CLI::Range(0, 1000000));
@@ -103,6 +106,7 @@ void addGen(CLI::App& app, Action& action) {
   auto* row = sub->add_option(
       "--row", o->row,
       "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
+      "barn: tune, report (--run k: the row's k-th world by BARN index); "
       "default the first");
   auto* maps = sub->add_option("--maps", o->maps,
                                "rooms: folder of rooms.yaml (default: data/maps found above)");
@@ -125,11 +129,12 @@ void addGen(CLI::App& app, Action& action) {
       // An option another suite takes is refused, not ignored: `--suite table1 --row 200`
       // would print a scenario of 80 obstacles.
       const std::string& su = o->suite;
-      const bool grid = su == "clutter" || su == "clutter-dynamic" || su == "rooms";
+      const bool grid = su == "clutter" || su == "clutter-dynamic" || su == "rooms" || su == "barn";
       for (const auto& [opt, fits, which] :
            {std::tuple{obstacles, su == "table1" || su == "scale", "table1, scale"},
-            std::tuple{scene, su == "crowds", "crowds"}, std::tuple{data, su == "crowds", "crowds"},
-            std::tuple{row, grid, "clutter, clutter-dynamic, rooms"},
+            std::tuple{scene, su == "crowds", "crowds"},
+            std::tuple{data, su == "crowds" || su == "barn", "crowds, barn"},
+            std::tuple{row, grid, "clutter, clutter-dynamic, rooms, barn"},
             std::tuple{maps, su == "rooms", "rooms"}})
         if (opt->count() > 0 && !fits)
           throw InputError(
@@ -148,6 +153,9 @@ void addGen(CLI::App& app, Action& action) {
         suite = crowdsSuiteDef({std::move(*rec.recording)}, o->seed);
       } else if (o->suite == "clutter" || o->suite == "clutter-dynamic") {
         suite = clutterSuite(o->seed, o->suite == "clutter-dynamic");
+        row_index = rowIndex(suite, o->row);
+      } else if (o->suite == "barn") {
+        suite = barnSuite(loadBarn(o->data), o->seed);
         row_index = rowIndex(suite, o->row);
       } else if (o->suite == "rooms") {
         const RoomsMap rooms = loadRoomsMap(o->maps);
