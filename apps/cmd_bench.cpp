@@ -7,7 +7,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/bench_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/render/charts.hpp"
@@ -15,7 +15,6 @@
 #include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/rooms.hpp"
-#include "map_data.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "progress.hpp"
 
@@ -49,10 +48,13 @@ void addBench(CLI::App& app, Action& action) {
                   "clutter-dynamic (BARN's "
                   "cluttered corridors), rooms (a floor plan)")
       ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms"}));
-  sub->add_option("--maps", o->maps,
-                  "rooms: folder of rooms.yaml (default: data/maps found above)");
-  sub->add_option("--data", o->data,
-                  "Folder of the pedestrian recordings (default: shared/data found upwards)");
+  sub->add_option(
+      "--maps", o->maps,
+      "rooms: folder of rooms.yaml (default: the install's or the source tree's data/maps)");
+  sub->add_option(
+      "--data", o->data,
+      "Folder of the pedestrian recordings (default: the install's or the source tree's "
+      "data/pedestrians)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option(

@@ -7,7 +7,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/io/map_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
@@ -16,7 +16,6 @@
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/rooms.hpp"
 #include "gaplan/suite/table1.hpp"
-#include "map_data.hpp"
 
 namespace gaplan::cli {
 namespace {
@@ -96,8 +95,10 @@ void addGen(CLI::App& app, Action& action) {
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
   auto* scene = sub->add_option("--scene", o->scene,
                                 "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
-  auto* data = sub->add_option("--data", o->data,
-                               "crowds: folder of the pedestrian files (default: found above)");
+  auto* data =
+      sub->add_option("--data", o->data,
+                      "crowds: folder of the pedestrian files (default: the install's or the "
+                      "source tree's data/pedestrians)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
   auto* row = sub->add_option(
@@ -105,7 +106,8 @@ void addGen(CLI::App& app, Action& action) {
       "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
       "default the first");
   auto* maps = sub->add_option("--maps", o->maps,
-                               "rooms: folder of rooms.yaml (default: data/maps found above)");
+                               "rooms: folder of rooms.yaml (default: the install's or the source "
+                               "tree's data/maps)");
   sub->add_option("--robot", o->robot,
                   "Robot model: holonomic (the suite's) or unicycle with the suite's limits, as "
                   "bench --robot")

@@ -6,7 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/crowds.hpp"
@@ -67,7 +67,8 @@ void addImportTracks(CLI::App& app, Action& action) {
   sub->add_option("--robot", o->robot,
                   "Robot start and goal SX,SY,GX,GY (default: across the main flow, against it)");
   sub->add_option("--data", o->data,
-                  "Folder of the pedestrian files (default: shared/data/pedestrians found above)");
+                  "Folder of the pedestrian files (default: the install's or the source tree's "
+                  "data/pedestrians)");
   sub->add_option("-o,--out", o->out, "Write the scenario here instead of printing it");
   sub->callback([o, fs_opt, &action] {
     const bool fs_given = fs_opt->count() > 0;

@@ -5,7 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/suite/crowd_scenario.hpp"
 #include "gaplan/suite/tracker_error.hpp"
@@ -26,8 +26,10 @@ void addTrackerError(CLI::App& app, Action& action) {
       "tracker-error",
       "The Kalman tracker's velocity error on the recorded pedestrians, beside the last-sighting "
       "difference (RMS and median, m/s, per scene)");
-  sub->add_option("--data", o->data,
-                  "Folder of the pedestrian recordings (default: shared/data found upwards)");
+  sub->add_option(
+      "--data", o->data,
+      "Folder of the pedestrian recordings (default: the install's or the source tree's "
+      "data/pedestrians)");
   sub->add_option("--step", o->step, "Seconds between two sightings")
       ->check(numberRange(1e-3, 100.0));
   sub->add_option("--noise", o->noise, "Position noise sigmas to measure at, m a axis")

@@ -34,3 +34,9 @@ string(STRIP "${_pc_libs}" GAPLAN_PC_LIBS)
 file(RELATIVE_PATH GAPLAN_PC_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/gaplan.pc.in ${PROJECT_BINARY_DIR}/gaplan.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/gaplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# What gaplan reads beside its install (apps/data_lookup.hpp): the recordings and maps
+# under share/gaplan/data, and the examples, so that an installed gaplan runs every suite
+# from any folder.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gaplan/data)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gaplan/examples)

@@ -14,7 +14,7 @@
 
 namespace gaplan {
 
-// The five scenes of ../shared/data/pedestrians, in suite order, with their clocks.
+// The five scenes of data/pedestrians, in suite order, with their clocks.
 struct CrowdScene {
   std::string_view name;  // file name without ".txt"
   RecordingClock clock;
