@@ -35,3 +35,15 @@ message(STATUS "gaplan: the Python package installs into <prefix>/${GAPLAN_INSTA
 install(TARGETS gaplan_python LIBRARY DESTINATION ${GAPLAN_INSTALL_PYTHONDIR}/gaplan)
 list(TRANSFORM _gaplan_py_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/gaplan/)
 install(FILES ${_gaplan_py_files} DESTINATION ${GAPLAN_INSTALL_PYTHONDIR}/gaplan)
+
+# The installed package finds the data installed beside it (cmake/install.cmake:
+# <prefix>/share/gaplan) through _where.py, the path from its folder to share/gaplan;
+# relative, so a prefix that is moved still works. The build tree's package has no
+# _where.py and finds the source tree's data/ (python/gaplan/__init__.py, _data_dir).
+if(IS_ABSOLUTE "${GAPLAN_INSTALL_PYTHONDIR}")
+  set(GAPLAN_PY_SHARE "${CMAKE_INSTALL_FULL_DATADIR}/gaplan")
+else()
+  file(RELATIVE_PATH GAPLAN_PY_SHARE "/p/${GAPLAN_INSTALL_PYTHONDIR}/gaplan" "/p/${CMAKE_INSTALL_DATADIR}/gaplan")
+endif()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/gaplan/_where.py.in ${CMAKE_BINARY_DIR}/python-install/_where.py @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/python-install/_where.py DESTINATION ${GAPLAN_INSTALL_PYTHONDIR}/gaplan)

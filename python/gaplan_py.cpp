@@ -1,6 +1,7 @@
 // Python bindings: gaplan.run, gaplan.Planner (one planning cycle from arrays),
-// gaplan.load_scenario, gaplan.gen. Dicts go through Python's json module so they
-// are exactly what `gaplan run --json` and the scenario files hold.
+// gaplan.load_scenario, gaplan.gen, the crowd window behind gaplan.crowd_window. Dicts go
+// through Python's json module so they are exactly what `gaplan run --json` and the scenario
+// files hold.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -171,6 +172,38 @@ std::string inArgumentNames(std::string e) {
        {std::pair{"goal.position", "goal"}, {"bounds.min", "bounds"}, {"bounds.max", "bounds"}})
     if (e.rfind(field, 0) == 0) return arg + e.substr(std::string_view(field).size());
   return e;
+}
+
+// A window of a recorded pedestrian file as a scenario dict, as `gaplan import-tracks` writes
+// it. `path` is the file (python/gaplan/__init__.py finds a scene's file in the data folder);
+// robot: ((sx, sy), (gx, gy)) or None (crossing against the flow); frame_seconds: None for a
+// file of the ETH / UCY set, whose clock is known.
+py::object crowdWindow(const std::string& path, double from, double to, const py::object& robot,
+                       const py::object& frame_seconds) {
+  RecordingClock clock;
+  if (!frame_seconds.is_none()) {
+    clock.frame_seconds = numberAt(frame_seconds, "frame_seconds");
+  } else if (auto known = knownClock(path)) {
+    clock = *known;
+  } else {
+    throw py::value_error(path + ": unknown recording; give frame_seconds");
+  }
+  if (auto e = clock.validate(); !e.empty()) throw py::value_error("frame_seconds: " + e);
+  LoadedRecording loaded = loadRecording(path, clock);
+  if (!loaded.recording) throw py::value_error(loaded.error);
+  CrowdWindow w;
+  w.from = from;
+  w.to = to;
+  if (!robot.is_none()) {
+    if (!isSequence(robot) || py::len(robot) != 2)
+      throw py::value_error("robot: must be ((sx, sy), (gx, gy))");
+    const auto r = robot.cast<py::sequence>();
+    w.start = point(r[0], "robot start");
+    w.goal = point(r[1], "robot goal");
+  }
+  if (auto e = validateWindow(*loaded.recording, w); !e.empty())
+    throw py::value_error(path + ": " + e);
+  return jsonLoads(scenarioToJson(crowdScenario(*loaded.recording, w)));
 }
 
 // One planner behind a mutex: Python threads may share a Planner (plan() runs with
@@ -378,6 +411,11 @@ PYBIND11_MODULE(_gaplan, m) {
       "obstacles"_a = 80, "seed"_a = 1, "run"_a = 0,
       "The scenario `gaplan gen` prints, as a dict.");
   m.def("planners", &plannerNames, "The planner names gaplan knows.");
+  m.def("_crowd_window", &crowdWindow, "path"_a, "t0"_a, "t1"_a, "robot"_a = py::none(),
+        "frame_seconds"_a = py::none(),
+        "A window of the pedestrian file at path as a scenario dict (gaplan.crowd_window finds "
+        "the file).");
+
   py::class_<PyPlanner>(
       m, "Planner", "One planner, planning one cycle at a time from your own loop (no simulator).")
       .def(py::init<const std::string&, const py::object&, std::uint64_t, const py::object&>(),

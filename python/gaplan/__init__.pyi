@@ -1,4 +1,5 @@
-# Type stubs of the compiled module (python/gaplan_py.cpp); docs/python.md says what each returns.
+# Type stubs of the package (python/gaplan_py.cpp, python/gaplan/__init__.py); docs/python.md says
+# what each returns.
 import os
 from typing import Any, Sequence, TypedDict, Union
 
@@ -52,6 +53,10 @@ def run(scenario: Scenario, planner: str | None = None, seed: int | None = None,
 def load_scenario(scenario: Scenario) -> dict[str, Any]: ...
 def gen(obstacles: int = 80, seed: int = 1, run: int = 0) -> dict[str, Any]: ...
 def planners() -> list[str]: ...
+def crowd_window(recording: Union[str, bytes, os.PathLike[str]], t0: float, t1: float, *,
+                 robot: tuple[Point, Point] | Sequence[Point] | None = None,
+                 frame_seconds: float | None = None,
+                 data: Union[str, os.PathLike[str], None] = None) -> dict[str, Any]: ...
 
 class Planner:
     def __init__(self, name: str = "ga", params: Params | None = None, seed: int = 1,

@@ -103,3 +103,37 @@ def test_planner_rejects_mismatched_arrays():
         p.plan((0, 0), (5, 0), [1, 2, 3], [1, 2, 3], [1])
     with pytest.raises(ValueError, match="unknown"):
         gaplan.Planner("nosuch")
+
+
+def test_crowd_window_is_what_import_tracks_writes():
+    # The build tree's package finds the source tree's data/pedestrians, as the CLI does.
+    if not CLI:
+        pytest.skip("GAPLAN_CLI not set")
+    for args, kwargs in [(["--from", "100", "--to", "130"], {}),
+                         (["--from", "100", "--to", "130", "--robot", "1,2,3,4"], {"robot": ((1, 2), (3, 4))})]:
+        cli = subprocess.run([CLI, "import-tracks", "students003", *args], check=True, capture_output=True,
+                             text=True).stdout
+        assert gaplan.crowd_window("students003", 100, 130, **kwargs) == json.loads(cli)
+    s = gaplan.crowd_window("biwi_eth.txt", 100, 120)
+    assert s["obstacles"] and all("track" in o for o in s["obstacles"])
+    assert gaplan.run(s)["steps"] > 0
+
+
+def test_crowd_window_data_folder_and_bad_input(tmp_path):
+    src = gaplan._data_dir("pedestrians")
+    assert os.path.isfile(os.path.join(src, "students003.txt"))
+    (tmp_path / "pedestrians").mkdir()
+    (tmp_path / "pedestrians" / "mine.txt").write_text(open(os.path.join(src, "biwi_hotel.txt")).read())
+    # data= names the folder, or one holding pedestrians/; a file not of the ETH / UCY set needs its clock.
+    with pytest.raises(ValueError, match="mine.txt: unknown recording; give frame_seconds"):
+        gaplan.crowd_window("mine", 100, 120, data=tmp_path)
+    mine = gaplan.crowd_window("mine", 100, 120, data=tmp_path / "pedestrians", frame_seconds=0.4)
+    assert mine["obstacles"] == gaplan.crowd_window("biwi_hotel", 100, 120)["obstacles"]
+    with pytest.raises(ValueError, match=r"^students003: cannot read: no such file here or in .*pedestrians$"):
+        gaplan.crowd_window("students003", 100, 120, data=tmp_path)
+    with pytest.raises(ValueError, match="^data: .*nope: not a folder$"):
+        gaplan.crowd_window("students003", 100, 120, data=tmp_path / "nope")
+    with pytest.raises(ValueError, match="the window must end after it starts"):
+        gaplan.crowd_window("students003", 130, 100)
+    with pytest.raises(ValueError, match=r"^robot: must be \(\(sx, sy\), \(gx, gy\)\)$"):
+        gaplan.crowd_window("students003", 100, 130, robot=(1, 2, 3, 4))
