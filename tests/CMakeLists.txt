@@ -46,6 +46,11 @@ if(NOT GAPLAN_SANITIZED)
   add_test(NAME install_consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR}
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  # The installed prefix from an empty folder: every suite's gen and bench, the Python
+  # package's crowd window, the lookup's messages, a clone with nothing beside it (issue 24).
+  add_test(NAME install_data COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_data.sh ${PROJECT_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_data PROPERTIES TIMEOUT 120)
 endif()
 if(TARGET gaplan_python AND GAPLAN_SYSTEM_PYTHON)
   add_test(NAME python_tests COMMAND ${GAPLAN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
