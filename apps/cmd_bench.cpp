@@ -7,8 +7,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "barn_data.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/bench_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
 #include "gaplan/render/charts.hpp"
@@ -17,7 +16,6 @@
 #include "gaplan/suite/clutter.hpp"
 #include "gaplan/suite/crowds.hpp"
 #include "gaplan/suite/rooms.hpp"
-#include "map_data.hpp"
 #include "gaplan/suite/harness.hpp"
 #include "progress.hpp"
 
@@ -46,16 +44,18 @@ void addBench(CLI::App& app, Action& action) {
   };
   auto o = std::make_shared<Opts>();
   auto* sub = app.add_subcommand("bench", "Run planners on a suite and print the paper's table");
-  sub->add_option(
-         "--suite", o->suite,
-         "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, "
-         "clutter-dynamic (BARN's "
-         "cluttered corridors), rooms (a floor plan), barn (BARN's 200 worlds: rows tune, report)")
+  sub->add_option("--suite", o->suite,
+                  "Suite: table1 (the paper's), crowds (ETH/UCY recordings), clutter, "
+                  "clutter-dynamic (BARN's cellular automaton), rooms (a floor plan), barn "
+                  "(BARN's 200 worlds: rows tune, report)")
       ->check(CLI::IsMember({"table1", "crowds", "clutter", "clutter-dynamic", "rooms", "barn"}));
-  sub->add_option("--maps", o->maps,
-                  "rooms: folder of rooms.yaml (default: data/maps found above)");
-  sub->add_option("--data", o->data,
-                  "Folder of the pedestrian recordings (default: shared/data found upwards)");
+  sub->add_option(
+      "--maps", o->maps,
+      "rooms: folder of rooms.yaml (default: the install's or the source tree's data/maps)");
+  sub->add_option(
+      "--data", o->data,
+      "Folder of the pedestrian recordings or the BARN worlds (default: the install's or the "
+      "source tree's data/pedestrians, data/barn)");
   sub->add_option("--runs", o->runs, "Runs per row")->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Suite seed")->check(seedRange());
   sub->add_option(

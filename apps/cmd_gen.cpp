@@ -7,8 +7,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "barn_data.hpp"
-#include "crowd_data.hpp"
+#include "data_lookup.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/io/map_io.hpp"
 #include "gaplan/io/pedestrian_io.hpp"
@@ -18,7 +17,6 @@
 #include "gaplan/suite/harness.hpp"
 #include "gaplan/suite/rooms.hpp"
 #include "gaplan/suite/table1.hpp"
-#include "map_data.hpp"
 
 namespace gaplan::cli {
 namespace {
@@ -99,8 +97,10 @@ void addGen(CLI::App& app, Action& action) {
   sub->add_option("--run", o->run, "Run index within the row")->check(CLI::Range(0, 100000000));
   auto* scene = sub->add_option("--scene", o->scene,
                                 "crowds: the scene (biwi_eth, biwi_hotel, crowds_zara01, ...)");
-  auto* data = sub->add_option("--data", o->data,
-                               "crowds: folder of the pedestrian files (default: found above)");
+  auto* data =
+      sub->add_option("--data", o->data,
+                      "crowds, barn: folder of the pedestrian files or the BARN worlds (default: "
+                      "the install's or the source tree's data/pedestrians, data/barn)");
   sub->add_option("--goal-knowledge", o->goal_knowledge, "What the planner knows of the goal")
       ->check(CLI::IsMember({"position", "bearing", "none"}));
   auto* row = sub->add_option(
@@ -109,7 +109,8 @@ void addGen(CLI::App& app, Action& action) {
       "barn: tune, report (--run k: the row's k-th world by BARN index); "
       "default the first");
   auto* maps = sub->add_option("--maps", o->maps,
-                               "rooms: folder of rooms.yaml (default: data/maps found above)");
+                               "rooms: folder of rooms.yaml (default: the install's or the source "
+                               "tree's data/maps)");
   sub->add_option("--robot", o->robot,
                   "Robot model: holonomic (the suite's) or unicycle with the suite's limits, as "
                   "bench --robot")

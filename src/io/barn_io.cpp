@@ -66,25 +66,24 @@ LoadedBarn parseBarnWorlds(std::string_view text, std::string_view name) {
   for (const auto& [key, cells] : doc["worlds"].items()) {
     BarnWorld w;
     if (!parseIndex(key, w.index))
-      return fail(fmt::format("worlds: key \"{}\" is not a BARN index 0-{}", printable(key),
-                              kMaxIndex));
+      return fail(
+          fmt::format("worlds: key \"{}\" is not a BARN index 0-{}", printable(key), kMaxIndex));
     if (!cells.is_array()) return fail(fmt::format("worlds.{}: expected an array of cells", key));
     w.cells.reserve(cells.size());
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const auto& c = cells[i];
-      if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() ||
-          !c[1].is_number_integer())
+      if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
         return fail(fmt::format("worlds.{}[{}]: expected [col, row], two integers", key, i));
       const auto col = c[0].get<long long>(), row = c[1].get<long long>();
       if (col < 0 || col >= L::kCols || row < 0 || row >= L::kRows)
         return fail(fmt::format("worlds.{}[{}]: [{}, {}] is off the grid (col 0-{}, row 0-{})", key,
                                 i, col, row, L::kCols - 1, L::kRows - 1));
-      for (const auto& [x, y, what] : {std::tuple{L::kStartX, L::kStartY, "start"},
-                                      std::tuple{L::kGoalX, L::kGoalY, "goal"}})
+      for (const auto& [x, y, what] :
+           {std::tuple{L::kStartX, L::kStartY, "start"}, std::tuple{L::kGoalX, L::kGoalY, "goal"}})
         if (discTouchesCell(x, y, ClutterLayout::kRobotRadius, static_cast<int>(col),
                             static_cast<int>(row)))
-          return fail(fmt::format("worlds.{}[{}]: [{}, {}] covers the robot's {}", key, i, col,
-                                  row, what));
+          return fail(
+              fmt::format("worlds.{}[{}]: [{}, {}] covers the robot's {}", key, i, col, row, what));
       w.cells.emplace_back(static_cast<int>(col), static_cast<int>(row));
     }
     out.worlds.push_back(std::move(w));

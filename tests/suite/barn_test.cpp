@@ -19,16 +19,20 @@ TEST(BarnIo, RefusesWhatIsNotAWorldFile) {
   const auto err = [](const char* text) { return parseBarnWorlds(text, "w.json").error; };
   EXPECT_EQ(err("[1]"), "w.json: worlds: expected an object from BARN index to cells");
   EXPECT_EQ(err(R"({"worlds":{}})"), "w.json: worlds: no world");
-  EXPECT_EQ(err(R"({"worlds":{"300":[]}})"), "w.json: worlds: key \"300\" is not a BARN index 0-299");
+  EXPECT_EQ(err(R"({"worlds":{"300":[]}})"),
+            "w.json: worlds: key \"300\" is not a BARN index 0-299");
   EXPECT_EQ(err(R"({"worlds":{"07":[]}})"), "w.json: worlds: key \"07\" is not a BARN index 0-299");
-  EXPECT_EQ(err(R"({"worlds":{"7":[[1]]}})"), "w.json: worlds.7[0]: expected [col, row], two integers");
+  EXPECT_EQ(err(R"({"worlds":{"7":[[1]]}})"),
+            "w.json: worlds.7[0]: expected [col, row], two integers");
   EXPECT_EQ(err(R"({"worlds":{"7":[[1.5, 2]]}})"),
             "w.json: worlds.7[0]: expected [col, row], two integers");
   EXPECT_EQ(err(R"({"worlds":{"7":[[0,0],[30,2]]}})"),
             "w.json: worlds.7[1]: [30, 2] is off the grid (col 0-29, row 0-93)");
   // The start (-2.25, 3.0) lies on the corner of columns 14, 15 and rows 19, 20.
-  EXPECT_EQ(err(R"({"worlds":{"7":[[15,20]]}})"), "w.json: worlds.7[0]: [15, 20] covers the robot's start");
-  EXPECT_EQ(err(R"({"worlds":{"7":[[14,86]]}})"), "w.json: worlds.7[0]: [14, 86] covers the robot's goal");
+  EXPECT_EQ(err(R"({"worlds":{"7":[[15,20]]}})"),
+            "w.json: worlds.7[0]: [15, 20] covers the robot's start");
+  EXPECT_EQ(err(R"({"worlds":{"7":[[14,86]]}})"),
+            "w.json: worlds.7[0]: [14, 86] covers the robot's goal");
   // 0.2 m from the start's corner point: column 16 begins at x = -2.1, 0.15 m away.
   EXPECT_EQ(err(R"({"worlds":{"7":[[17,20]]}})"), "");
 }
