@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "command_arrows.hpp"
 #include "palette.hpp"
 #include "svg.hpp"
 
@@ -131,7 +132,7 @@ canvas { display: block; border: 1px solid #333; background: @C_world@; }
   <span><i class="sw" style="background:linear-gradient(to right, @VIRIDIS_STOPS@)"></i>robot and its path (colour: time)</span>
   <span><i class="sw" style="background:@C_plan@"></i>planned path</span>
   <span><i class="sw" style="background:@C_heading@"></i>heading</span>
-  <span><i class="sw" style="background:@C_command@"></i>commanded velocity (x 3 s)</span>
+  <span><i class="sw" style="background:@C_command@"></i>commanded velocity (x @ARROW_SECONDS@ s: now, and on the path every @ARROW_EVERY@ steps and where it changed sharply)</span>
   <span><i class="sw" style="background:@C_obstacleSeen@"></i>obstacle in sensor range</span>
   <span><i class="sw" style="background:@C_obstacle@"></i>other obstacle</span>
   <span><i class="sw" style="border:2px solid @C_contact@;box-sizing:border-box"></i>contact</span>
@@ -247,7 +248,29 @@ const DATA = @DATA@;
   }
 
   let cur = 0, timer = null;
+  const drawn = { arrows: 0 };  // what the last frame drew, for tests
   function circle(x, y, r) { ctx.beginPath(); ctx.arc(X(x), Y(y), r, 0, 2 * Math.PI); }
+  // Step k's commanded velocity in the world: (vx, vy), or a unicycle's v along its chord
+  // over the step (the heading turned by half the step's turn), as the SVG picture's.
+  function commandVelocity(k) {
+    const c = D.command[k];
+    if (D.model !== "unicycle") return [c[0], c[1]];
+    const a = D.heading[k] + 0.5 * c[1] * D.dt;
+    return [c[0] * Math.cos(a), c[0] * Math.sin(a)];
+  }
+  // An arrow from world point p along velocity v, one second of it (D.arrowSeconds).
+  function arrow(p, v, width) {
+    const x0 = X(p[0]), y0 = Y(p[1]), x1 = X(p[0] + D.arrowSeconds * v[0]), y1 = Y(p[1] + D.arrowSeconds * v[1]);
+    const len = Math.hypot(x1 - x0, y1 - y0);
+    if (len === 0) return;
+    const ux = (x1 - x0) / len, uy = (y1 - y0) / len, head = Math.min(len, 3 + 2.5 * width);
+    ctx.lineWidth = width; ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1 - ux * head * 0.5, y1 - uy * head * 0.5); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(x1, y1);
+    ctx.lineTo(x1 - ux * head - uy * head * 0.5, y1 - uy * head + ux * head * 0.5);
+    ctx.lineTo(x1 - ux * head + uy * head * 0.5, y1 - uy * head - ux * head * 0.5);
+    ctx.closePath(); ctx.fill();
+    drawn.arrows++;
+  }
   function draw() {
     ctx.clearRect(0, 0, canvas.width, canvas.height);
     drawStatics();
@@ -280,6 +303,10 @@ const DATA = @DATA@;
       ctx.moveTo(X(D.robot[k - 1][0]), Y(D.robot[k - 1][1])); ctx.lineTo(X(D.robot[k][0]), Y(D.robot[k][1]));
       ctx.stroke();
     }
+    // The commanded velocity along the path so far, at the SVG picture's steps.
+    drawn.arrows = 0;
+    ctx.strokeStyle = C.command; ctx.fillStyle = C.command;
+    for (const k of D.arrows) { if (k >= cur) break; arrow(D.robot[k], commandVelocity(k), 1.2); }
     ctx.strokeStyle = C.contact; ctx.lineWidth = 1.6;
     for (let k = 0; k < cur && k < n; k++) if (D.contact[k]) { circle(D.robot[k + 1][0], D.robot[k + 1][1], 6); ctx.stroke(); }
     const r = D.robot[cur];
@@ -298,7 +325,7 @@ const DATA = @DATA@;
     circle(D.goal[0], D.goal[1], Math.max(6, D.tol * scale)); ctx.fillStyle = C.goal; ctx.fill();
     circle(r[0], r[1], Math.max(4, D.robotRadius * scale)); ctx.fillStyle = timeColour(cur); ctx.fill();
     ctx.strokeStyle = "#000"; ctx.lineWidth = 1; ctx.stroke();
-    // The heading (a wedge) and this step's commanded velocity (an arrow over 3 s).
+    // The heading (a wedge) and this step's commanded velocity (an arrow over a second).
     const h = D.heading[cur], size = Math.max(9, 1.8 * D.robotRadius * scale);
     const ux = Math.cos(h), uy = -Math.sin(h);
     ctx.beginPath(); ctx.moveTo(X(r[0]) + ux * size, Y(r[1]) + uy * size);
@@ -308,10 +335,8 @@ const DATA = @DATA@;
     let command = "";
     if (cur < n) {
       const c = D.command[cur];
-      let vx = c[0], vy = c[1];
-      if (D.model === "unicycle") { const a = h + 0.5 * c[1] * D.dt; vx = c[0] * Math.cos(a); vy = c[0] * Math.sin(a); }
-      ctx.strokeStyle = C.command; ctx.lineWidth = 2; ctx.beginPath();
-      ctx.moveTo(X(r[0]), Y(r[1])); ctx.lineTo(X(r[0] + 3 * vx), Y(r[1] + 3 * vy)); ctx.stroke();
+      ctx.strokeStyle = C.command; ctx.fillStyle = C.command;
+      arrow(r, commandVelocity(cur), 2);
       command = D.model === "unicycle" ? ", command v " + c[0].toFixed(2) + " w " + c[1].toFixed(2)
                                        : ", command (" + c[0].toFixed(2) + ", " + c[1].toFixed(2) + ")";
     }
@@ -343,7 +368,7 @@ const DATA = @DATA@;
   });
   window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show,
                           heading: () => D.heading[cur], command: () => (cur < n ? D.command[cur].slice() : null),
-                          model: D.model,
+                          model: D.model, arrowSteps: () => D.arrows.slice(), drawn: () => ({ ...drawn }),
                           colours: C, hasStatics: D.statics !== null };
   draw();
 })();
@@ -386,6 +411,10 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     d += fmt::format("{}[{},{}]", k ? "," : "", num(unicycle ? c.v : c.velocity.x, 4),
                      num(unicycle ? c.w : c.velocity.y, 4));
   }
+  d += "],\n\"arrowSeconds\":" + num(arrows::kSeconds, 3) + ",\"arrows\":[";
+  const std::vector<int> arrow_steps = arrows::commandSteps(s, rec);
+  for (std::size_t i = 0; i < arrow_steps.size(); ++i)
+    d += fmt::format("{}{}", i ? "," : "", arrow_steps[i]);
   d += "],\n\"contact\":[";
   for (int k = 0; k < n; ++k) d += fmt::format("{}{}", k ? "," : "", rec.steps[k].contact ? 1 : 0);
   d += "],\n\"plan\":[";
@@ -462,6 +491,8 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   for (const auto& [name, colour] : palette::kNamed) put(fmt::format("@C_{}@", name), colour);
   put("@HEAT_STOPS@", gradientStops(svg::heat));
   put("@VIRIDIS_STOPS@", gradientStops(svg::viridis));
+  put("@ARROW_EVERY@", std::to_string(arrows::stride(s)));
+  put("@ARROW_SECONDS@", num(arrows::kSeconds, 3));
   put("@STATIC_LEGEND@",
       s.world.hasStatics() ? fmt::format("<span><i class=\"sw\" style=\"background:{}\"></i>wall / "
                                          "static map</span>",

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "command_arrows.hpp"
 #include "palette.hpp"
 #include "svg.hpp"
 
@@ -133,7 +134,8 @@ Approach closestApproach(const Canvas& c, const Obstacle& ob, int stride) {
   return best;
 }
 
-// Seconds of travel a velocity arrow shows: long enough to read at walking speeds.
+// Seconds of travel an obstacle's velocity arrow shows: long enough to read at walking
+// speeds (one arrow per obstacle; the robot's command arrows show arrows::kSeconds).
 constexpr double kArrowSeconds = 3.0;
 
 void drawTrails(const Canvas& canvas) {
@@ -224,15 +226,6 @@ void drawRobotPath(const Canvas& canvas) {
   o += "</g>\n";
 }
 
-// The commanded velocity's direction and speed (world/robot.hpp): a holonomic robot's
-// velocity; a unicycle's forward speed along its chord over the step (the heading
-// turned by half the step's turn).
-Vec2 commandVelocity(const Scenario& s, const RecordedStep& st) {
-  if (s.robot.model == RobotModel::kHolonomic) return st.command.velocity;
-  const double a = st.heading + 0.5 * st.command.w * s.time_step;
-  return Vec2{std::cos(a), std::sin(a)} * st.command.v;
-}
-
 // A wedge pointing along `heading` at p (pixels), `size` pixels long.
 std::string headingWedge(Vec2 p, double heading, double size) {
   // The picture's y axis points down: the angle is mirrored.
@@ -243,29 +236,30 @@ std::string headingWedge(Vec2 p, double heading, double size) {
                      svg::num(l.x), svg::num(l.y), svg::num(r.x), svg::num(r.y));
 }
 
-// The heading (a wedge) and the commanded velocity (an arrow, x kArrowSeconds) at about
-// 24 steps along the path.
+// The heading (a wedge) and, over it, the commanded velocity (an arrow of
+// arrows::kSeconds) at the steps arrows::commandSteps chooses: every arrows::stride(s)
+// steps and where the command changed sharply. A zero command has a wedge, no arrow.
 void drawHeadings(const Canvas& canvas) {
   using svg::num;
   const auto& [s, rec, r, opt, f, scale, n, t_end, map, map_max, o] = canvas;
   if (n == 0) return;
-  const int every = std::max(1, n / 24);
-  o += fmt::format("<g class=\"command\" stroke=\"{}\" stroke-width=\"1.4\">\n", palette::kCommand);
-  for (int k = 0; k < n; k += every) {
-    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
-    const Vec2 tip = st.robot + commandVelocity(s, st) * kArrowSeconds;
-    if (tip == st.robot) continue;
-    o += fmt::format(
-        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" marker-end=\"url(#command-head)\"/>\n",
-        num(f.px(st.robot.x)), num(f.py(st.robot.y)), num(f.px(tip.x)), num(f.py(tip.y)));
-  }
-  o += "</g>\n";
+  const std::vector<int> at = arrows::commandSteps(s, rec);
   o += fmt::format("<g class=\"heading\" fill=\"{}\" fill-opacity=\"0.85\">\n", palette::kHeading);
-  for (int k = 0; k < n; k += every) {
+  for (const int k : at) {
     const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
     o += headingWedge({f.px(st.robot.x), f.py(st.robot.y)}, st.heading,
                       std::max(7.0, 1.6 * s.robot.radius * scale)) +
          "\n";
+  }
+  o += "</g>\n";
+  o += fmt::format("<g class=\"command\" stroke=\"{}\" stroke-width=\"1.4\">\n", palette::kCommand);
+  for (const int k : at) {
+    const RecordedStep& st = rec.steps[static_cast<std::size_t>(k)];
+    const Vec2 tip = st.robot + arrows::commandVelocity(s, st) * arrows::kSeconds;
+    if (tip == st.robot) continue;
+    o += fmt::format(
+        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" marker-end=\"url(#command-head)\"/>\n",
+        num(f.px(st.robot.x)), num(f.py(st.robot.y)), num(f.px(tip.x)), num(f.py(tip.y)));
   }
   o += "</g>\n";
 }
@@ -394,7 +388,7 @@ void drawLegend(const Canvas& canvas) {
   entry(fmt::format("<line x1=\"0\" y1=\"0\" x2=\"17\" y2=\"0\" stroke=\"{}\" "
                     "marker-end=\"url(#command-head)\"/>",
                     palette::kCommand),
-        fmt::format("commanded velocity x {} s", num(kArrowSeconds, 1)));
+        fmt::format("commanded velocity x {} s", num(arrows::kSeconds, 1)));
   entry(fmt::format(
             "<circle cx=\"8\" cy=\"0\" r=\"6\" fill=\"{0}\" fill-opacity=\"0.12\" stroke=\"{0}\" "
             "stroke-opacity=\"0.35\"/>",

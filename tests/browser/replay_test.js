@@ -1,6 +1,7 @@
 // Opens a gaplan replay page (gaplan run --html) in headless chromium, clicks
-// play, and checks that the robot moves, the toggles work, nothing is fetched
-// and nothing logs an error. Usage: node replay_test.js PAGE.html
+// play, and checks that the robot moves, the toggles work, the command arrows are
+// the tenth steps', nothing is fetched and nothing logs an error.
+// Usage: node replay_test.js PAGE.html
 "use strict";
 const fs = require("fs");
 const os = require("os");
@@ -85,6 +86,18 @@ async function main() {
     if (!(await page.isVisible("#map-key"))) throw new Error("the cost-map key is hidden with the cost map on");
     const key = await page.textContent("#map-key");
     if (!/log scale/.test(key) || !/\(step \d+\)/.test(key)) throw new Error("cost-map key: " + key);
+    // The command arrows along the path: every
+    // tenth step (table1's steps are 1 s, so ten of them hold an arrow of a second) and where
+    // it changed sharply; at the last frame each one with a command drawn, and no live arrow.
+    const arrows = await page.evaluate(() => {
+      const g = window.gaplanReplay, steps = g.arrowSteps();
+      const moving = steps.filter((k) => { g.show(k); const c = g.command(); return c[0] !== 0 || c[1] !== 0; }).length;
+      g.show(g.frames - 1);
+      return { steps, moving, drawn: g.drawn().arrows, frames: g.frames };
+    });
+    const tenth = arrows.steps.filter((k) => k % 10 === 0).length;
+    if (tenth !== Math.ceil((arrows.frames - 1) / 10)) throw new Error("arrows not at every tenth step: " + JSON.stringify(arrows));
+    if (arrows.drawn !== arrows.moving) throw new Error("the last frame draws " + arrows.drawn + " arrows, not " + arrows.moving);
     await page.waitForTimeout(100);
     if (problems.length) throw new Error(problems.join("\n"));
     console.log("ok: replay page played " + paused + " of " + frames + " frames; robot moved from " +

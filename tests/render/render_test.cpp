@@ -1,11 +1,16 @@
 // The render module: well-formed SVG for edge cases (empty history, empty bench,
-// markup in titles), the recorder's choice of maps, and exact colour and tick values.
+// markup in titles), the recorder's choice of maps, the command arrows' steps and
+// scale, and exact colour and tick values.
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
+#include <numbers>
 #include <regex>
 #include <tuple>
 #include <string>
@@ -248,6 +253,96 @@ TEST(Render, ThePageAndThePictureShareTheirColours) {
   EXPECT_NE(html.find("\"viridis\":[\"#440154\""),
             std::string::npos);                  // viridis(0): (0.267, 0.005, 0.329) x 255
   EXPECT_EQ(html.find('@'), std::string::npos);  // every template key was filled
+}
+
+// A straight drive along y = 5 in the 20 x 20 world (38 px per m): step k starts at
+// x = 0.5 k and commands (0.5, 0) m/s for one second; `turn_at` and `speed_up_at` (when
+// >= 0) change the command from that step on.
+Recording straightDrive(int n, double time_step = 1.0) {
+  Recording rec;
+  for (int k = 0; k < n; ++k) {
+    RecordedStep st;
+    st.step = k;
+    st.time = k * time_step;
+    st.robot = {0.5 * k, 5};
+    st.next = {0.5 * (k + 1), 5};
+    st.command.velocity = {0.5, 0};
+    rec.steps.push_back(st);
+  }
+  return rec;
+}
+
+// The <line>s of the command layer, as "x1 y1 x2 y2".
+std::vector<std::string> commandArrows(const std::string& svg) {
+  const std::string g = group(svg, "command");
+  std::vector<std::string> out;
+  const std::regex line(R"re(<line x1="([^"]*)" y1="([^"]*)" x2="([^"]*)" y2="([^"]*)")re");
+  for (auto it = std::sregex_iterator(g.begin(), g.end(), line); it != std::sregex_iterator(); ++it)
+    out.push_back(
+        fmt::format("{} {} {} {}", (*it)[1].str(), (*it)[2].str(), (*it)[3].str(), (*it)[4].str()));
+  return out;
+}
+
+TEST(Render, CommandArrowsEveryTenthStepAtOneSecond) {
+  PassingRun run;
+  run.s.obstacles.clear();
+  run.rec = straightDrive(25);
+  run.r.steps = 25;
+  const std::vector<std::string> a = commandArrows(runSvg(run.s, run.rec, run.r));
+  // ceil(25 / 10) = 3, at steps 0, 10, 20: from x = 0, 5, 10 m (px 58, 248, 438) at y = 5
+  // (px 622), each 1 s x 0.5 m/s = 0.5 m = 19 px long.
+  EXPECT_EQ(a, (std::vector<std::string>{"58 622 77 622", "248 622 267 622", "438 622 457 622"}));
+  // The same steps on the replay page, which draws each arrow over arrowSeconds.
+  const std::string html = replayHtml(run.s, run.rec, run.r, "arrows");
+  EXPECT_NE(html.find("\"arrowSeconds\":1,\"arrows\":[0,10,20]"), std::string::npos);
+  EXPECT_NE(html.find("on the path every 10 steps"), std::string::npos);
+  EXPECT_EQ(html.find('@'), std::string::npos);
+}
+
+TEST(Render, ASharpChangeAddsAnArrowAtThatStep) {
+  PassingRun run;
+  run.s.obstacles.clear();
+  run.rec = straightDrive(25);
+  run.r.steps = 25;
+  // Step 13 turns 90 degrees (over 30): an arrow there. Step 16 turns a further 20 degrees
+  // (under 30) and step 17 keeps it: none. Step 18 doubles the speed, 0.5 -> 1 m/s (a
+  // change of 0.5, over a quarter of the top speed 1 m/s): an arrow. Step 19 goes from
+  // 1 to 0.8 m/s (0.2, under 0.25): none.
+  const double c20 = std::cos(std::numbers::pi / 9), s20 = std::sin(std::numbers::pi / 9);
+  for (int k = 13; k < 25; ++k) {
+    Vec2& v = run.rec.steps[static_cast<std::size_t>(k)].command.velocity;
+    const double speed = k < 18 ? 0.5 : (k < 19 ? 1.0 : 0.8);
+    v = k < 16 ? Vec2{0, speed} : Vec2{-s20 * speed, c20 * speed};
+  }
+  const std::vector<std::string> a = commandArrows(runSvg(run.s, run.rec, run.r));
+  ASSERT_EQ(a.size(), 5u) << fmt::format("{}", fmt::join(a, " | "));
+  // Step 13: from x = 6.5 m (px 305) up 0.5 m (19 px); step 18: from x = 9 m (px 400),
+  // 1 m/s at 110 degrees: (-0.342, 0.940) m -> (-13, -35.71) px.
+  EXPECT_EQ(a[2], "305 622 305 603");
+  EXPECT_EQ(a[3], "400 622 387 586.29");
+  EXPECT_EQ(a[4].substr(0, 8), "438 622 ");  // step 20, the tenth-step arrow
+  EXPECT_NE(replayHtml(run.s, run.rec, run.r, "sharp").find("\"arrows\":[0,10,13,18,20]"),
+            std::string::npos);
+}
+
+TEST(Render, ShortStepsSpaceTheArrowsBySeconds) {
+  PassingRun run;
+  run.s.obstacles.clear();
+  run.s.time_step = 0.05;  // ten steps are 0.5 s, shorter than an arrow: one every 20 steps
+  run.rec = straightDrive(45, 0.05);
+  run.r.steps = 45;
+  EXPECT_EQ(commandArrows(runSvg(run.s, run.rec, run.r)).size(), 3u);  // steps 0, 20, 40
+  EXPECT_NE(replayHtml(run.s, run.rec, run.r, "short").find("\"arrows\":[0,20,40]"),
+            std::string::npos);
+}
+
+TEST(Render, ARunAtRestDrawsNoCommandArrow) {
+  const PassingRun run;  // its commands are all zero
+  const std::string svg = runSvg(run.s, run.rec, run.r);
+  EXPECT_TRUE(commandArrows(svg).empty());
+  // The heading is drawn at the arrows' step all the same: step 0 only of 10.
+  const std::string h = group(svg, "heading");
+  EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), 2) << h;  // the opening tag's line and one wedge
 }
 
 TEST(Render, BenchBarsOfZeroSayZeroAndTheStepsAxisIsZoomed) {
