@@ -21,10 +21,12 @@ inline constexpr std::string_view kSensor = "#1f5fbf";   // the sensor range rin
 inline constexpr std::string_view kWorld = "#f7f7f4";    // the world's background
 inline constexpr std::string_view kHeading = "#111111";  // the robot's heading (a wedge)
 inline constexpr std::string_view kCommand = "#0b7a75";  // the commanded velocity (an arrow)
+inline constexpr std::string_view kBelief =
+    "#8c510a";  // an obstacle as the planner believed it (replay, dashed)
 // The robot's path is coloured by time with svg::viridis in both pictures.
 
 // For the replay page: name -> colour, each turned into a JavaScript constant.
-inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kNamed{{
+inline constexpr std::array<std::pair<std::string_view, std::string_view>, 13> kNamed{{
     {"start", kStart},
     {"goal", kGoal},
     {"plan", kPlan},
@@ -37,6 +39,7 @@ inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> k
     {"world", kWorld},
     {"heading", kHeading},
     {"command", kCommand},
+    {"belief", kBelief},
 }};
 
 }  // namespace gaplan::palette

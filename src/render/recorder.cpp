@@ -34,6 +34,9 @@ void Recorder::operator()(const StepRecord& r) {
   }
   s.visible.reserve(r.visible.size());
   for (const auto& o : r.visible) s.visible.push_back(o.id);
+  if (!std::all_of(r.visible.begin(), r.visible.end(),
+                   [](const ObservedObstacle& o) { return o.exact(); }))
+    s.believed.assign(r.visible.begin(), r.visible.end());
   rec_.steps.push_back(std::move(s));
 
   const LocalMap* map = planner_->localMap();

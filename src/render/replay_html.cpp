@@ -122,6 +122,7 @@ canvas { display: block; border: 1px solid #333; background: @C_world@; }
   <label><input id="show-plan" type="checkbox" checked> planned path</label>
   <label><input id="show-sensor" type="checkbox" checked> sensor range</label>
   <label><input id="show-map" type="checkbox"> cost map</label>
+  @BELIEF_TOGGLE@
   <span id="status"></span>
 </div>
 <div id="plot"><canvas id="view" width="720" height="720"></canvas><svg id="axes" xmlns="http://www.w3.org/2000/svg"></svg></div>
@@ -137,6 +138,7 @@ canvas { display: block; border: 1px solid #333; background: @C_world@; }
   <span><i class="sw" style="background:@C_obstacle@"></i>other obstacle</span>
   <span><i class="sw" style="border:2px solid @C_contact@;box-sizing:border-box"></i>contact</span>
   @STATIC_LEGEND@
+  @BELIEF_LEGEND@
 </div>
 <script>
 "use strict";
@@ -151,6 +153,7 @@ const DATA = @DATA@;
   const showPlan = document.getElementById("show-plan");
   const showSensor = document.getElementById("show-sensor");
   const showMap = document.getElementById("show-map");
+  const showBelief = document.getElementById("show-belief");  // null with exact sensing
   document.getElementById("title").textContent = D.title;
   document.getElementById("summary").textContent = D.summary;
   slider.max = String(n);
@@ -248,7 +251,7 @@ const DATA = @DATA@;
   }
 
   let cur = 0, timer = null;
-  const drawn = { arrows: 0 };  // what the last frame drew, for tests
+  const drawn = { arrows: 0, belief: 0 };  // what the last frame drew, for tests
   function circle(x, y, r) { ctx.beginPath(); ctx.arc(X(x), Y(y), r, 0, 2 * Math.PI); }
   // Step k's commanded velocity in the world: (vx, vy), or a unicycle's v along its chord
   // over the step (the heading turned by half the step's turn), as the SVG picture's.
@@ -307,6 +310,19 @@ const DATA = @DATA@;
     drawn.arrows = 0;
     ctx.strokeStyle = C.command; ctx.fillStyle = C.command;
     for (const k of D.arrows) { if (k >= cur) break; arrow(D.robot[k], commandVelocity(k), 1.2); }
+    // What the planner believed at this step (noisy sensing, tracks): each obstacle as it
+    // was told of it, dashed, with its estimated velocity over a second.
+    drawn.belief = 0;
+    if (showBelief && showBelief.checked && cur < n) {
+      const b = D.belief[cur];
+      ctx.strokeStyle = C.belief; ctx.fillStyle = C.belief;
+      for (let i = 0; i < b.length; i += 5) {
+        circle(b[i], b[i + 1], Math.max(1.5, b[i + 2] * scale));
+        ctx.lineWidth = 1.4; ctx.setLineDash([4, 3]); ctx.stroke(); ctx.setLineDash([]);
+        arrow([b[i], b[i + 1]], [b[i + 3], b[i + 4]], 1);
+        drawn.belief++;
+      }
+    }
     ctx.strokeStyle = C.contact; ctx.lineWidth = 1.6;
     for (let k = 0; k < cur && k < n; k++) if (D.contact[k]) { circle(D.robot[k + 1][0], D.robot[k + 1][1], 6); ctx.stroke(); }
     const r = D.robot[cur];
@@ -360,7 +376,7 @@ const DATA = @DATA@;
   document.getElementById("back").addEventListener("click", () => { pause(); show(cur - 1); });
   document.getElementById("speed").addEventListener("change", () => { if (timer !== null) play(); });
   slider.addEventListener("input", () => { pause(); show(Number(slider.value)); });
-  for (const c of [showPlan, showSensor, showMap]) c.addEventListener("change", draw);
+  for (const c of [showPlan, showSensor, showMap, showBelief]) if (c) c.addEventListener("change", draw);
   document.addEventListener("keydown", (e) => {
     if (e.key === " ") { e.preventDefault(); if (timer === null) play(); else pause(); }
     else if (e.key === "ArrowRight") { pause(); show(cur + 1); }
@@ -369,6 +385,7 @@ const DATA = @DATA@;
   window.gaplanReplay = { frames: n + 1, frame: () => cur, robot: () => D.robot[cur].slice(), show: show,
                           heading: () => D.heading[cur], command: () => (cur < n ? D.command[cur].slice() : null),
                           model: D.model, arrowSteps: () => D.arrows.slice(), drawn: () => ({ ...drawn }),
+                          hasBelief: showBelief !== null,
                           colours: C, hasStatics: D.statics !== null };
   draw();
 })();
@@ -437,6 +454,23 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     d += "]";
   }
   d += "],\n";
+  // What the planner believed, per step as [x, y, radius, vx, vy] per obstacle: only when
+  // the recorder kept it (some estimate was uncertain), so exact runs carry none.
+  const bool believed = std::any_of(rec.steps.begin(), rec.steps.end(),
+                                    [](const RecordedStep& st) { return !st.believed.empty(); });
+  if (believed) {
+    d += "\"belief\":[";
+    for (int k = 0; k < n; ++k) {
+      d += k ? ",[" : "[";
+      const auto& b = rec.steps[k].believed;
+      for (std::size_t i = 0; i < b.size(); ++i)
+        d += fmt::format("{}{},{},{},{},{}", i ? "," : "", num(b[i].position.x, 3),
+                         num(b[i].position.y, 3), num(b[i].radius, 3), num(b[i].velocity.x, 3),
+                         num(b[i].velocity.y, 3));
+      d += "]\n";
+    }
+    d += "],\n";
+  }
   std::vector<const Obstacle*> shown;
   const bool all = static_cast<long long>(s.obstacles.size()) * (n + 1) <= kMaxObstaclePositions;
   for (const auto& o : s.obstacles)
@@ -493,6 +527,16 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   put("@VIRIDIS_STOPS@", gradientStops(svg::viridis));
   put("@ARROW_EVERY@", std::to_string(arrows::stride(s)));
   put("@ARROW_SECONDS@", num(arrows::kSeconds, 3));
+  put("@BELIEF_TOGGLE@",
+      believed ? "<label><input id=\"show-belief\" type=\"checkbox\" checked> what the planner "
+                 "believed</label>"
+               : "");
+  put("@BELIEF_LEGEND@",
+      believed ? fmt::format("<span><i class=\"sw\" style=\"border:2px dashed {};box-sizing:"
+                             "border-box\"></i>obstacle as the planner believed it (its estimate, "
+                             "velocity x {} s)</span>",
+                             palette::kBelief, num(arrows::kSeconds, 3))
+               : std::string());
   put("@STATIC_LEGEND@",
       s.world.hasStatics() ? fmt::format("<span><i class=\"sw\" style=\"background:{}\"></i>wall / "
                                          "static map</span>",

@@ -1,12 +1,36 @@
 // Opens a gaplan replay page (gaplan run --html) in headless chromium, clicks
 // play, and checks that the robot moves, the toggles work, the command arrows are
-// the tenth steps', nothing is fetched and nothing logs an error.
-// Usage: node replay_test.js PAGE.html
+// the tenth steps', nothing is fetched and nothing logs an error. NOISY, a page of a
+// run with noisy sensing, is checked for its layer of what the planner believed.
+// Usage: node replay_test.js PAGE.html [NOISY.html]
 "use strict";
 const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { chromium } = require("playwright-core");
+
+// A noisy run's page: the toggle shows and hides the obstacles as the planner believed them.
+async function checkBelief(context, noisy_path, problems) {
+  const page = await context.newPage();
+  page.on("pageerror", (e) => problems.push("page error: " + e.message));
+  await page.goto("file://" + noisy_path);
+  await page.waitForFunction(() => window.gaplanReplay !== undefined, null, { timeout: 10000 });
+  if (!(await page.evaluate(() => window.gaplanReplay.hasBelief))) throw new Error("a noisy run's page has no belief layer");
+  if (!(await page.isChecked("#show-belief"))) throw new Error("the belief layer is off at first");
+  const frame = await page.evaluate(() => {
+    const g = window.gaplanReplay;
+    for (let k = 0; k < g.frames - 1; k++) { g.show(k); if (g.drawn().belief > 0) return k; }
+    return -1;
+  });
+  if (frame < 0) throw new Error("no frame of the noisy run draws a believed obstacle");
+  await page.click("#show-belief");
+  if ((await page.evaluate(() => window.gaplanReplay.drawn().belief)) !== 0) throw new Error("the belief toggle did not hide it");
+  await page.click("#show-belief");
+  if ((await page.evaluate(() => window.gaplanReplay.drawn().belief)) === 0) throw new Error("the belief toggle did not show it again");
+  if (problems.length) throw new Error(problems.join("\n"));
+  console.log("ok: noisy page shows the planner's beliefs from frame " + frame + ", toggled off and on");
+  await page.close();
+}
 
 async function main() {
   const page_path = path.resolve(process.argv[2] || "");
@@ -86,9 +110,11 @@ async function main() {
     if (!(await page.isVisible("#map-key"))) throw new Error("the cost-map key is hidden with the cost map on");
     const key = await page.textContent("#map-key");
     if (!/log scale/.test(key) || !/\(step \d+\)/.test(key)) throw new Error("cost-map key: " + key);
-    // The command arrows along the path: every
+    // Exact sensing: no layer of beliefs, no toggle. The command arrows along the path: every
     // tenth step (table1's steps are 1 s, so ten of them hold an arrow of a second) and where
     // it changed sharply; at the last frame each one with a command drawn, and no live arrow.
+    if (await page.evaluate(() => window.gaplanReplay.hasBelief) || (await page.$("#show-belief")) !== null)
+      throw new Error("an exact run's page has a belief layer");
     const arrows = await page.evaluate(() => {
       const g = window.gaplanReplay, steps = g.arrowSteps();
       const moving = steps.filter((k) => { g.show(k); const c = g.command(); return c[0] !== 0 || c[1] !== 0; }).length;
@@ -100,6 +126,7 @@ async function main() {
     if (arrows.drawn !== arrows.moving) throw new Error("the last frame draws " + arrows.drawn + " arrows, not " + arrows.moving);
     await page.waitForTimeout(100);
     if (problems.length) throw new Error(problems.join("\n"));
+    if (process.argv[3]) await checkBelief(context, path.resolve(process.argv[3]), problems);
     console.log("ok: replay page played " + paused + " of " + frames + " frames; robot moved from " +
                 JSON.stringify(before) + " to " + JSON.stringify(after));
   } finally {

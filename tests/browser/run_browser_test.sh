@@ -9,5 +9,7 @@ done
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$g" gen --obstacles 20 --seed 2 > "$tmp/s.json" || exit 1
 "$g" run "$tmp/s.json" --html "$tmp/replay.html" --quiet > /dev/null || exit 1
+"$g" gen --obstacles 20 --seed 2 --sensing noisy > "$tmp/noisy.json" || exit 1
+"$g" run "$tmp/noisy.json" --html "$tmp/noisy.html" --quiet > /dev/null || exit 1
 if grep -qiE '(src|href)="(https?:)?//' "$tmp/replay.html"; then echo "FAIL: the page links an external resource"; exit 1; fi
-timeout 120 node "$here/replay_test.js" "$tmp/replay.html"
+timeout 120 node "$here/replay_test.js" "$tmp/replay.html" "$tmp/noisy.html"

@@ -1,6 +1,6 @@
 // The render module: well-formed SVG for edge cases (empty history, empty bench,
-// markup in titles), the recorder's choice of maps, the command arrows' steps and
-// scale, and exact colour and tick values.
+// markup in titles), the recorder's choice of maps and of what the planner believed,
+// the command arrows' steps and scale, and exact colour and tick values.
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -22,6 +22,7 @@
 #include "gaplan/render/replay_html.hpp"
 #include "gaplan/render/run_svg.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "gaplan/world/sensing.hpp"
 #include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
@@ -343,6 +344,65 @@ TEST(Render, ARunAtRestDrawsNoCommandArrow) {
   // The heading is drawn at the arrows' step all the same: step 0 only of 10.
   const std::string h = group(svg, "heading");
   EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), 2) << h;  // the opening tag's line and one wedge
+}
+
+// The recorder keeps what the planner was told only when some of it was an estimate.
+Recording recordRun(const Scenario& s) {
+  GaPlanner planner(GaParams{}, 1);
+  RecorderOptions ro;
+  ro.plans = false;
+  Recorder rec(planner, ro);
+  RunOptions opts;
+  opts.on_step = std::ref(rec);
+  simulate(s, planner, opts);
+  return rec.recording();
+}
+
+TEST(Render, NoisySensingRecordsAndShowsWhatThePlannerBelieved) {
+  Scenario noisy = table1Scenario(80, 1, 0);
+  noisy.sensing = SensingSpec{};
+  noisy.sensing->position_noise = 0.3;
+  noisy.sensing->seed = 5;
+  const Recording rec = recordRun(noisy);
+  int with_belief = 0, off_truth = 0;
+  for (const RecordedStep& st : rec.steps) {
+    // Each step with something in view: an estimate per obstacle the planner was told of,
+    // in the same order as the ids, noisy (never exact) and, some, off the truth.
+    if (st.visible.empty()) continue;
+    ASSERT_EQ(st.believed.size(), st.visible.size()) << "step " << st.step;
+    ++with_belief;
+    for (std::size_t i = 0; i < st.visible.size(); ++i) {
+      const ObservedObstacle& b = st.believed[i];
+      EXPECT_EQ(b.id, st.visible[i]);
+      EXPECT_FALSE(b.exact());
+      const auto truth = std::find_if(noisy.obstacles.begin(), noisy.obstacles.end(),
+                                      [&](const Obstacle& o) { return o.id == b.id; });
+      ASSERT_NE(truth, noisy.obstacles.end());
+      EXPECT_EQ(b.radius, truth->radius);
+      const auto at = stateAt(*truth, noisy.world, st.time);
+      if (at && distance(at->p, b.position) > 1e-6) ++off_truth;
+    }
+  }
+  EXPECT_GT(with_belief, 10);
+  EXPECT_GT(off_truth, 10);
+  RunResult r;
+  r.steps = static_cast<int>(rec.steps.size());
+  const std::string html = replayHtml(noisy, rec, r, "noisy");
+  EXPECT_NE(html.find("\"belief\":["), std::string::npos);
+  EXPECT_NE(html.find("id=\"show-belief\" type=\"checkbox\" checked"), std::string::npos);
+  EXPECT_NE(html.find("obstacle as the planner believed it"), std::string::npos);
+  EXPECT_EQ(html.find('@'), std::string::npos);
+
+  // The same world seen exactly: nothing kept, no layer, no toggle.
+  Scenario exact = noisy;
+  exact.sensing.reset();
+  const Recording rec_exact = recordRun(exact);
+  for (const RecordedStep& st : rec_exact.steps) EXPECT_TRUE(st.believed.empty());
+  r.steps = static_cast<int>(rec_exact.steps.size());
+  const std::string page = replayHtml(exact, rec_exact, r, "exact");
+  EXPECT_EQ(page.find("\"belief\":["), std::string::npos);
+  EXPECT_EQ(page.find("id=\"show-belief\""), std::string::npos);
+  EXPECT_EQ(page.find("believed it"), std::string::npos);
 }
 
 TEST(Render, BenchBarsOfZeroSayZeroAndTheStepsAxisIsZoomed) {

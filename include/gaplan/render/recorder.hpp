@@ -8,6 +8,7 @@
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/sim/simulator.hpp"
+#include "gaplan/world/observation.hpp"
 
 namespace gaplan {
 
@@ -37,6 +38,10 @@ struct RecordedStep {
   double cost = 0.0;                  // the plan's own score
   std::vector<Vec2> plan;             // the planned path (empty unless RecorderOptions::plans)
   std::vector<std::int64_t> visible;  // ids of the obstacles in sensor range
+  // What the planner was told of them (the tracker's estimates, late detections predicted
+  // on), kept only when one of them was uncertain (ObservedObstacle::exact() false: noisy
+  // sensing, pedestrian tracks). Empty when all were exact: they were the truth.
+  std::vector<ObservedObstacle> believed;
 };
 
 struct Recording {

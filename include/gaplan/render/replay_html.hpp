@@ -1,7 +1,8 @@
 #pragma once
 // The replay page: one self-contained HTML file (inline script and data, nothing
 // fetched) that plays a run back with play, pause, step, a time slider and
-// toggles for the planned path, the sensor range and the cost map.
+// toggles for the planned path, the sensor range, the cost map and, when the planner
+// was told estimates (noisy sensing, tracks), the obstacles as it believed them.
 
 #include <string>
 #include <string_view>
