@@ -9,7 +9,30 @@ void KalmanTrack::start(double t, Vec2 z, const TrackerParams& p) {
   t_ = t;
   p_ = z;
   v_ = {};
+  first_ = z;
   c_ = {p.measurement_sigma * p.measurement_sigma, 0.0, p.birth_speed_sigma * p.birth_speed_sigma};
+  detections_ = 1;
+}
+
+void KalmanTrack::startFromTwo(double t, Vec2 z, const TrackerParams& p) {
+  const double dt = t - t_;
+  if (!(dt > 0.0)) {
+    update(z, p);
+    return;
+  }
+  const double r = p.measurement_sigma * p.measurement_sigma;
+  const double q = p.accel_sigma * p.accel_sigma;
+  const Vec2 v = (z - first_) * (1.0 / dt);
+  const AxisCovariance c{r, r / dt, 2.0 * r / (dt * dt) + q * dt / 3.0};
+  if (!isFinite(v) || !std::isfinite(c.vv)) {  // a gap too short for a double
+    update(z, p);
+    return;
+  }
+  t_ = t;
+  p_ = z;
+  v_ = v;
+  c_ = c;
+  detections_ = 2;
 }
 
 void KalmanTrack::predict(double t, const TrackerParams& p) {
@@ -37,6 +60,7 @@ void KalmanTrack::update(Vec2 z, const TrackerParams& p) {
   c_.pp = (1.0 - kp) * c.pp;
   c_.pv = (1.0 - kp) * c.pv;
   c_.vv = c.vv - kv * c.pv;
+  detections_ = 2;
   // A state that overflowed (a process noise near the double's range over a long
   // coast) says nothing: the track starts again from the detection.
   if (!isFinite(p_) || !isFinite(v_) || !std::isfinite(c_.pp) || !std::isfinite(c_.pv) ||
@@ -61,6 +85,8 @@ void Tracker::measure(std::size_t i, std::int64_t id, double t_meas, Vec2 z) {
     alive_[i] = 1;
     ids_[i] = id;
     live_.push_back(static_cast<std::uint32_t>(i));
+  } else if (tracks_[i].detections() == 1) {
+    tracks_[i].startFromTwo(t_meas, z, params_);
   } else {
     tracks_[i].predict(t_meas, params_);
     tracks_[i].update(z, params_);

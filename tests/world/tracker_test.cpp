@@ -71,6 +71,48 @@ TEST(Kalman, ConvergesToTheTrueVelocityOnNoiseFreeData) {
   EXPECT_LT(k.covariance().pp, 0.05 * 0.05);
 }
 
+TEST(Kalman, TheSecondDetectionGivesTheTwoPointStart) {
+  TrackerParams p = handParams();
+  p.measurement_sigma = 0.1;  // r = 0.01
+  p.accel_sigma = 0.3;        // q = 0.09
+  KalmanTrack k;
+  k.start(2.0, {1.0, 1.0}, p);
+  EXPECT_EQ(k.detections(), 1);
+  // Seen once: at rest, its disc growing at birth_speed_sigma: sigma(a) = sqrt(r + 4 a^2).
+  EXPECT_DOUBLE_EQ(predictedSigma(k.covariance(), 0.5), std::sqrt(0.01 + 4.0 * 0.25));
+  k.startFromTwo(2.5, {1.3, 0.9}, p);
+  EXPECT_EQ(k.detections(), 2);
+  // v = (0.3, -0.1) / 0.5; pp = r, pv = r / dt = 0.02, vv = 2 r / dt^2 + q dt / 3
+  // = 0.08 + 0.015.
+  EXPECT_DOUBLE_EQ(k.time(), 2.5);
+  EXPECT_EQ(k.position(), (Vec2{1.3, 0.9}));
+  EXPECT_NEAR(k.velocity().x, 0.6, 1e-14);
+  EXPECT_NEAR(k.velocity().y, -0.2, 1e-14);
+  EXPECT_DOUBLE_EQ(k.covariance().pp, 0.01);
+  EXPECT_DOUBLE_EQ(k.covariance().pv, 0.02);
+  EXPECT_NEAR(k.covariance().vv, 0.095, 1e-15);
+}
+
+TEST(Tracker, ANewTrackMovesFromItsSecondDetection) {
+  const TrackerParams p = handParams();
+  Tracker tr;
+  tr.reset(1, p);
+  tr.measure(0, 7, 0.0, {0.0, 0.0});
+  tr.endCycle();
+  EXPECT_EQ(tr.estimate(0, 0.0).velocity, (Vec2{}));
+  tr.endCycle();  // a dropout between the two: the gap is 2 s
+  tr.measure(0, 7, 2.0, {3.0, -1.0});
+  tr.endCycle();
+  const TrackEstimate e = tr.estimate(0, 2.0);
+  EXPECT_EQ(e.position, (Vec2{3.0, -1.0}));
+  EXPECT_EQ(e.velocity, (Vec2{1.5, -0.5}));
+  EXPECT_DOUBLE_EQ(e.covariance.vv, 2.0 / 4.0);  // 2 r / dt^2, q = 0
+  // The third is a Kalman update from there (predicted 1 s on: (4.5, -1.5)).
+  tr.measure(0, 7, 3.0, {4.5, -1.5});
+  tr.endCycle();
+  EXPECT_EQ(tr.estimate(0, 3.0).velocity, (Vec2{1.5, -0.5}));
+}
+
 TEST(Tracker, CoastsThroughDropoutsThenDeletes) {
   const TrackerParams p = handParams();  // max_coast 2
   Tracker tr;

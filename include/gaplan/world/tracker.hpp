@@ -22,7 +22,9 @@ struct TrackerParams {
   // Sigma of the white-noise acceleration, world units / s^2, >= 0 (the process noise
   // q = accel_sigma^2 per s). Larger follows turns sooner and smooths less.
   double accel_sigma = 1.0;
-  // Sigma of the velocity at a track's birth (it starts at rest), world units / s, > 0.
+  // Sigma of the velocity of a track seen once (at rest, of unknown heading: its
+  // predicted disc grows at about this speed, the reachable disc of an obstacle that may
+  // walk anywhere), world units / s, > 0. The second detection replaces it.
   double birth_speed_sigma = 2.0;
   // Cycles a track coasts on its prediction without a detection; one missed more is
   // deleted. >= 0.
@@ -36,6 +38,14 @@ class KalmanTrack {
   // Born on a first detection z at t: the position measured, at rest, its velocity
   // uncertain by birth_speed_sigma.
   void start(double t, Vec2 z, const TrackerParams& p);
+  // The second detection z at t > the first's time: the two-point start. Position z,
+  // velocity (z - z1) / dt, and that estimate's own covariance (r the measurement's
+  // variance, q the process noise): pp = r, pv = r / dt, vv = 2 r / dt^2 + q dt / 3
+  // (the velocity's error is the two detections' noise over dt, plus the acceleration
+  // between them weighted by how late in the gap it came). At dt <= 0 it is an update.
+  void startFromTwo(double t, Vec2 z, const TrackerParams& p);
+  // Detections since start(): 1 after it, 2 after startFromTwo or an update.
+  int detections() const { return detections_; }
   // The prediction to t >= time(): x += v dt, C = F C F' + Q with the white-noise
   // acceleration's Q = q [dt^3/3, dt^2/2; dt^2/2, dt].
   void predict(double t, const TrackerParams& p);
@@ -50,7 +60,9 @@ class KalmanTrack {
  private:
   double t_ = 0.0;
   Vec2 p_, v_;
+  Vec2 first_;  // the first detection, for startFromTwo
   AxisCovariance c_;
+  int detections_ = 0;
 };
 
 // What a tracker reports of one obstacle at a time.
@@ -69,7 +81,8 @@ class Tracker {
   void reset(std::size_t slots, const TrackerParams& params);
 
   // A detection of slot i (obstacle `id`) taken at t_meas (not before its last one):
-  // birth on the first, else predict to t_meas and update.
+  // birth on the first, the two-point start on the second, else predict to t_meas and
+  // update.
   void measure(std::size_t slot, std::int64_t id, double t_meas, Vec2 z);
   // Ends the cycle: every live track not measured since the last endCycle() has missed
   // one more; past max_coast misses it is deleted. live() is in slot order after it.
