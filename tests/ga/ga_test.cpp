@@ -87,6 +87,44 @@ TEST(Ga, EvolutionImprovesOnTheInitialPopulation) {
   EXPECT_GE(improved, 5);
 }
 
+// Evolution earns its cost only if its operators find what the initial population lacks.
+// On busy table1 cycles (200 obstacles, 10 GA seeds, all 25 generations), every time a
+// selection lowers the best cost it is put down to the operator that made the new best:
+// a mutation of A (step 5.3) or a crossover with its children's mutations (step 5.4).
+// Both must lower it somewhere: with crossover off every selection is a mutation, and
+// with mutation off (no mutant is ever made) step 5.3 never inserts a path.
+TEST(Ga, TheBestImprovesOnGenerationZeroByCrossoverAndByMutation) {
+  Busy b;
+  int improved_cycles = 0, by_mutation = 0, by_crossover = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    GaParams p;
+    p.stall_generations = 0;
+    GaPlanner ga(p, seed);
+    ga.initialise(b.pr);
+    const double best0 = ga.best().cost;
+    for (int g = 0; g < p.generations; ++g) {
+      ga.beginGeneration();
+      for (int it = 0; it < p.max_iter; ++it) {
+        const double before = ga.best().cost;
+        const GaPlanner::Step step = ga.select(it);
+        if (step.kind == GaPlanner::Step::kStop) break;
+        ASSERT_LE(ga.best().cost, before);  // the best is never lost
+        if (ga.best().cost < before) {
+          by_mutation += step.kind == GaPlanner::Step::kMutation;
+          by_crossover += step.kind == GaPlanner::Step::kCrossover;
+        }
+      }
+    }
+    improved_cycles += ga.best().cost < best0;
+  }
+  RecordProperty("improved_cycles", improved_cycles);
+  RecordProperty("by_mutation", by_mutation);
+  RecordProperty("by_crossover", by_crossover);
+  EXPECT_GE(improved_cycles, 5);
+  EXPECT_GT(by_mutation, 0);
+  EXPECT_GT(by_crossover, 0);
+}
+
 TEST(Ga, SameSeedSamePlan) {
   Busy b;
   GaPlanner a(GaParams{}, 9), c(GaParams{}, 9);
