@@ -105,7 +105,8 @@ void addGen(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"position", "bearing", "none"}));
   auto* row = sub->add_option(
       "--row", o->row,
-      "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs); "
+      "clutter, clutter-dynamic: fill15, fill20, fill25, fill30; rooms: 4, 12 (moving discs), "
+      "corridor (people walking towards the robot); "
       "barn: tune, report (--run k: the row's k-th world by BARN index); "
       "default the first");
   auto* maps = sub->add_option("--maps", o->maps,

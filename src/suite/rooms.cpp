@@ -1,5 +1,7 @@
 #include "gaplan/suite/rooms.hpp"
 
+#include <iterator>
+
 #include <fmt/format.h>
 
 #include "gaplan/geometry/random.hpp"
@@ -46,14 +48,40 @@ Scenario roomsScenario(std::shared_ptr<const StaticMap> map, const std::string& 
   return s;
 }
 
+Scenario roomsCorridorScenario(std::shared_ptr<const StaticMap> map, const std::string& map_file,
+                               std::uint64_t seed, int run) {
+  // The discs' scenario without discs: the same start, goal and robot.
+  Scenario s = roomsScenario(std::move(map), map_file, 0, seed, run);
+  s.name = fmt::format("rooms-corridor-seed{}-run{}", seed, run);
+  Rng rng(Rng::mix(seed, 0xc0441d04, static_cast<std::uint64_t>(run)));
+  constexpr double kLanes[] = {5.4, 6.0, 6.6};
+  constexpr double kEast = 19.6, kWest = 8.3;
+  double t0 = rng.uniform(0.0, 1.5);
+  for (int k = 0; k < kRoomsWalkers; ++k) {
+    Obstacle o;
+    o.id = k + 1;
+    o.radius = 0.3;
+    const double y = kLanes[rng.below(3)];
+    const double speed = rng.uniform(1.0, 1.4);
+    o.track.push_back({t0, {kEast, y}});
+    o.track.push_back({t0 + (kEast - kWest) / speed, {kWest, y}});
+    o.position = o.track.front().p;
+    s.obstacles.push_back(std::move(o));
+    t0 += rng.uniform(0.0, 3.0);
+  }
+  return s;
+}
+
 SuiteDef roomsSuite(std::shared_ptr<const StaticMap> map, const std::string& map_file,
                     std::uint64_t seed) {
   SuiteDef s;
   s.name = "rooms";
   s.seed = seed;
   for (const int n : kRoomsDiscs) s.rows.push_back({std::to_string(n), n, 0.0});
+  s.rows.push_back({"corridor", kRoomsWalkers, 0.0});
   s.noisy_position_noise = 0.05;  // m, as a lidar tracker among people
   s.make = [map = std::move(map), map_file, seed](std::size_t row, int run) {
+    if (row == std::size(kRoomsDiscs)) return roomsCorridorScenario(map, map_file, seed, run);
     return roomsScenario(map, map_file, kRoomsDiscs[row], seed, run);
   };
   s.unicycle = kJackalLimits;
