@@ -1,7 +1,7 @@
 #pragma once
-// Parameters of the paper's GA. Defaults were chosen by measurement on the
-// table1 suite (see BENCHMARKS.md); each line says what it costs. Ranges, units
-// and the keys of scenario files and --param are declared once, in gaParamTable().
+// Parameters of the paper's GA. Ranges, units and the keys of scenario files and
+// --param are declared once, in gaParamTable(); defaults were chosen by measurement
+// (BENCHMARKS.md for the current figures, docs/tuning-log.md for how they were chosen).
 
 #include <string>
 
@@ -11,133 +11,113 @@
 namespace gaplan {
 
 struct GaParams {
-  // The local map (S, resolution, the three terms, the border penalty). No inflation:
-  // the safety filter checks the executed step exactly and looks for a way on after it,
-  // so the map need not keep paths a tenth of a cell further off; with it (0.1) table1's
-  // high density took 92.05 / 91.97 avg steps against 91.33 / 91.51 (seeds 1 and 2026,
-  // 300 runs each), with 0 contacts either way. On the crowds: noisy sensing 116 contact
-  // episodes over three seeds against 134; exact sensing 12 against 8, and 57 against 53
-  // as a unicycle, within the crowds' noise (BENCHMARKS.md, "The way on").
+  // Each field: meaning; unit and range (the range is enforced by gaParamTable(), which
+  // also makes `gaplan planners` and docs/api.md); effect on plans and on run time. The
+  // measurements behind each default are in docs/tuning-log.md, by parameter name.
+
+  // The local map: size S, resolution, the three cost terms, the border penalty
+  // (costmap_params.hpp). Inflation 0: the safety filter checks the executed step
+  // exactly, so the map need not keep paths further off.
   CostMapParams map = [] {
     CostMapParams m;
     m.inflation = 0.0;
     return m;
   }();
-  // N, paths in the population. Cost O(N) per generation. 20: on table1's tuning seeds
-  // (1, 7; 200 obstacles) 20 paths planned as well as 40 (92.0 / 91.9 against 92.9 /
-  // 92.3 avg steps) in 0.8x the time, now that crossover makes new paths and the side
-  // seeds give the population both ways around the chord (BENCHMARKS.md).
+  // N, paths in the population; count, 4-1000. More finds rarer paths; each generation
+  // costs O(N).
   int population = 20;
-  // t, generations per planning cycle, at most. Cost linear. 0 turns evolution off
-  // (the initial population's best is returned).
+  // t, generations per planning cycle at most; count, 0-10000. 0 returns the initial
+  // population's best (no evolution). Cost linear.
   int generations = 25;
-  // Anytime: stop once the best path has not improved for this many generations in a
-  // row (0: never stop early). Deterministic, unlike a time budget.
+  // Stop once the best path has not improved for this many generations in a row;
+  // generations, 0-10000 (0: never early). Lower is faster and searches less;
+  // deterministic, unlike a time budget.
   int stall_generations = 3;
-  // Restarts: when the best path has stalled and costs more than the last cycle's best
-  // did (by the GA's own measure the step taken gained nothing: the world took away what
-  // the last plan promised), all but the restart_keep best paths are replaced by new
-  // random 3-point curves and evolution goes on, at most this many times a cycle, within
-  // `generations` (so only with stall_generations > 0). A stalled population of 20 has
-  // lost the paths it would need: on one table1 cycle 8 seeds of the GA found best costs
-  // from 72.7 to 94.5 where 71.9 exists (scripts/one_cycle.py). Open worlds only, and only
-  // where trust_uncertain allows: among static geometry 2 of 120 clutter runs livelocked
-  // (seed 2026). 1, without the wait repair: table1's high density 91.15 avg steps
-  // against 91.38 without on the 6 seeds it was chosen on (60 runs each), 91.31 against
-  // 91.56 on 8 it was not (30 runs each), 0 contacts; 2 gave 91.08 on the first 6, but a
-  // p99 cycle of 0.24 to 0.29 ms (BENCHMARKS.md, "Restarts and the wait repair"). 0: off.
+  // Restarts: when the best has stalled and still costs more than the last cycle's best
+  // (the world took away what the last plan promised), all but the restart_keep best
+  // paths are drawn anew and evolution goes on, within `generations`; times a cycle,
+  // 0-1000 (0: off). A stalled population of N has often lost the paths it needs; each
+  // restart costs at most the generations it adds.
   int restarts = 1;
-  // The best paths a restart keeps (so the best is never lost); fewer than population,
-  // else there is no restart. 3 planned as well (91.06 against 91.15 on the tuning seeds
-  // without the wait repair, 90.95 against 90.94 with it), 10 worse (91.23).
+  // The best paths a restart keeps (so the best is never lost); count, 1-1000, fewer than
+  // population (else no restart happens). Fewer: more new paths, less of the old search.
   int restart_keep = 5;
-  // Anytime: a time budget of its own per planning cycle, ms (0: none; the caller's
-  // Deadline still applies). A budget makes runs depend on the machine's speed.
+  // A time budget of the GA's own per planning cycle; ms, 0-1e6 (0: none, the caller's
+  // Deadline still applies). Bounds a cycle's time; makes runs depend on the machine.
   double budget_ms = 0.0;
-  // n, how many of the best paths may be chosen as A.
+  // n, how many of the best paths may be chosen as parent A; count, 1-1000, at most
+  // population. Lower exploits, higher explores.
   int elite = 10;
-  // MAX_ITER, selections (step 5.1) per generation. Cost linear.
+  // MAX_ITER, selections (the paper's step 5.1) per generation; count, 1-10000. Cost
+  // linear.
   int max_iter = 10;
-  // k, iterations a crossed parent stays taboo.
+  // k, iterations a crossed parent stays taboo; iterations, 0-10000. Higher spreads
+  // crossover over more parents.
   int taboo = 3;
-  // Mutation moves the middle gene by up to this many cells on each axis.
+  // A mutation moves the middle Bezier gene by up to this on each axis; cells, 1-1001.
+  // Larger jumps further, refines less.
   int mutation_radius = 4;
-  // Share of the initial paths aimed at the best end cell (the rest end at random
-  // border cells).
+  // Share of the initial random paths aimed at the best end cell (the rest end at random
+  // border cells); 0-1. Higher heads for the goal, lower explores the border.
   double goal_bias = 0.25;
   // Initial control points lie within this share of the half map around the chord's
-  // midpoint.
+  // midpoint; 0-1. Higher bends initial curves more.
   double control_spread = 0.6;
   // Whether the initial population holds the straight chord to the best end cell (the
-  // degenerate 3-point curve). The paper does not say; ga-paper measures both.
+  // degenerate 3-point curve; the paper does not say).
   bool seed_chord = true;
-  // Diversity: this many initial paths to the best end cell bend to alternating sides
-  // of the chord, by evenly spaced offsets up to control_spread of the half map, so
-  // the population holds both ways around what lies on the chord.
+  // Initial paths to the best end cell bent to alternating sides of the chord, by evenly
+  // spaced offsets up to control_spread; count, 0-1000. Gives the population both ways
+  // round what lies on the chord.
   int side_seeds = 8;
-  // Waiting: a path may start after up to this many steps of waiting in place.
-  // Only useful with the space-time fitness (a snapshot map gains nothing by waiting).
+  // A path may start after up to this many steps of waiting in place; steps, 0-20. Only
+  // the space-time fitness gains by waiting. Cost: a wider search.
   int max_wait = 3;
-  // A unicycle's turn to a path's first move counts as this many times the whole steps
-  // it takes at max_angular_speed, as waits in the space-time fitness (0: paths are
-  // scored as if the robot could go any way at once). Off by measurement: at 1 the GA as
-  // a unicycle arrives sooner on the crowds (31.47 against 32.67 steps, 149 against 145
-  // of 150 windows) but touches more pedestrians (61 contact episodes against 53; noisy
-  // sensing 106 and 103 against 88 and 91 on seeds 1 and 4242; BENCHMARKS.md, "Safety
-  // in time").
+  // Unicycle: the turn to a path's first move counts as this many times the whole steps
+  // it takes at max_angular_speed, as waits; factor, 0-100 (0: paths are scored as if
+  // the robot could go any way at once). Higher prefers paths along the heading.
   double turn_cost = 0.0;
-  // Chance that a mutation also changes the wait by one step.
+  // Chance that a mutation also changes the wait by one step; 0-1.
   double wait_mutation = 0.3;
-  // Smoothing of the returned path: shortcut the best path's cells along straight
-  // lines wherever that does not raise its map cost (8-connected cells zigzag; the
-  // robot need not). Up to this many cells ahead; 0 turns it off.
+  // Smoothing of the returned path: shortcut the best path's cells along straight lines
+  // wherever that does not raise its map cost, up to this far ahead; cells, 0-1000 (0:
+  // off). 8-connected cells zigzag; the robot need not. Cost: one line per shortcut tried.
   int smooth_lookahead = 8;
   // Safety filter: check the first step exactly (swept against the visible obstacles'
-  // constant-velocity prediction) and replace it by the nearest admissible step when it
-  // would touch one (include/gaplan/planning/safety.hpp). Off in GaParams::paper().
+  // prediction) and replace it by the nearest admissible step when it would touch one
+  // (planning/safety.hpp). Off in GaParams::paper().
   bool safety_filter = true;
-  // Clearance the filter demands, in robot steps.
+  // Clearance the filter demands; robot steps, 0-10. Larger keeps further off, passes
+  // fewer gaps.
   double safety_margin = 0.05;
-  // Sigmas of an uncertain obstacle's position the safety filter adds (planning/safety.hpp).
+  // Sigmas of an uncertain obstacle's predicted position the safety filter adds; sigmas,
+  // 0-100 (planning/safety.hpp). Larger trusts a tracker's estimate less.
   double safety_sigmas = kUncertaintySigmas;
-  // The same in the velocity command's check (SafetyParams::command_sigmas).
+  // The same in the velocity command's check (SafetyParams::command_sigmas); sigmas, 0-100.
   double command_sigmas = SafetyParams{}.command_sigmas;
-  // Cycles the safety filter looks past the cycle for a way on, after the velocity command
-  // or a holonomic first step (SafetyParams::escape_cycles).
+  // Cycles the safety filter looks past the cycle for a way on (SafetyParams::escape_cycles);
+  // cycles, 0-100. Longer refuses steps that lead into a trap; cost linear.
   int escape_cycles = kEscapeCycles;
-  // The final approach: once the goal is within this many steps, the fewest steps to
-  // it are searched exactly (planning/final_approach.hpp: waits, full steps in 16
-  // headings, the move straight at the goal, points of the arrival disc; each move
-  // checked as the safety filter checks the first) and replace the GA's plan when they
-  // arrive no later. 0: off. Holonomic robots without an acceleration limit only.
-  // 6: on table1's 200 obstacles (seeds 1, 2026, 4242) 91.63 / 91.30 / 91.03 avg steps
-  // against 92.03 / 92.30 / 91.37 off, and the crowds no worse (27 contact episodes
-  // against 28; noisy 52 against 56). Longer approaches gain a little more on table1
-  // but trust a pedestrian's constant velocity for longer: 8 gave 34 episodes on the
-  // crowds (BENCHMARKS.md, "Search matters").
+  // The final approach: once the goal is within this many steps, the fewest steps to it
+  // are searched exactly (planning/final_approach.hpp) and replace the GA's plan when
+  // they arrive no later; steps, 0-ApproachParams::kMaxSteps (0: off). Only for a robot
+  // that can step any way at once (holonomic, no acceleration limit): the search's moves
+  // model no other. Longer trusts the prediction for longer; cost exponential-ish in it,
+  // bounded by the search's node cap.
   int approach_steps = 6;
   // Wait repair: a plan that starts by waiting is replaced by the fewest safe steps to
   // where it is this many moves after its waits, when they get there sooner
-  // (shortenWaits; holonomic robots without an acceleration limit, no static map, and
-  // only where trust_uncertain allows). 0: off. 1: table1's high density 90.94 / 91.05
-  // avg steps against 91.15 / 91.31 with restarts alone (their tuning and fresh seeds;
-  // BENCHMARKS.md, "Restarts and the wait repair"); 2 and 3 gave 91.02 and 91.06 on the
-  // first.
+  // (shortenWaits); moves, 0-8 (0: off). For a robot that can step any way at once, as
+  // the final approach. Cost: one bounded search in a cycle that waits.
   int skip_waits = 1;
-  // Whether the two searches that lean on the constant-velocity prediction (restarts and
-  // the wait repair) also run with an uncertain obstacle in view: a tracker's or a noisy
-  // sensor's estimate, a nonzero covariance (pedestrian tracks always have one). Off by
-  // measurement: the paths they find thread gaps that an uncertain prediction does not
-  // keep open. With it, noisy table1 gains 1 to 1.7 avg steps but touches (1 contact
-  // episode in 30 runs on seed 4242: 0.033 a run), the unicycle on exact crowds has 67
-  // contact episodes against 56, and the crowds otherwise come out about even (noisy,
-  // seeds 1, 4242, 777: 362 contact-free arrivals of 450 against 365, 115 episodes against
-  // 116; BENCHMARKS.md, "Restarts and the wait repair").
+  // Whether restarts and the wait repair also run with an uncertain obstacle in view (a
+  // tracker's estimate: nonzero covariance). false: only where every obstacle in view is
+  // known exactly.
   bool trust_uncertain = false;
-  // Warm start: seed the population with the previous cycle's best path, shifted by
-  // the step taken, and mutants of it.
+  // Warm start: seed the population with the previous cycle's best path, shifted by the
+  // step taken, and mutants of it. Keeps plans consistent from cycle to cycle.
   bool warm_start = true;
-  // Warm start also seeds this many of the previous cycle's next best paths.
+  // Warm start also seeds this many of the previous cycle's next best paths; count, 0-10.
   int warm_start_paths = 2;
 
   // "" when every field is in its declared range, else "key: must be ... (got v)".
