@@ -117,12 +117,8 @@ TEST(Simulator, TrackVelocityIsTheTrackersEstimateOfWhatWasSeen) {
   simulate(s, spy);
   ASSERT_EQ(spy.seen.size(), 3u);
   EXPECT_EQ(spy.seen[0], (Vec2{0, 0}));  // first sighting: born at rest
-  // The second: the birth velocity sigma (the robot's speed, 1) dwarfs the detection's
-  // (0.02) and the process noise, so the filter all but takes the difference (1, 0):
-  // predicted pp = 0.0004 + 1 + q/3, pv = 1 + q/2 with q = 0.05^2; kv = pv / (pp + r).
-  const double q = 0.05 * 0.05, r = 0.02 * 0.02;
-  const double kv = (1.0 + q / 2) / (r + 1.0 + q / 3 + r);
-  EXPECT_NEAR(spy.seen[1].x, kv * 1.0, 1e-12);
+  // The second: the two-point start, exactly the difference of the two detections.
+  EXPECT_EQ(spy.seen[1].x, 1.0);
   EXPECT_EQ(spy.seen[1].y, 0.0);
   // The third follows the turn to (2, 1) most of the way.
   EXPECT_GT(spy.seen[2].x, 1.5);
