@@ -21,7 +21,7 @@ const ParamTable<GaParams> kTable{
               "stop once the best path has not improved for this many generations; 0: never early"),
   intParam<G>("restarts", [](G& p) -> int& { return p.restarts; }, 0, 1000, "",
               "when the best has stalled and costs more than last cycle's, replace all but the restart_keep "
-              "best paths by new random ones and go on, at most this many times a cycle (open worlds only); 0: off"),
+              "best paths by new random ones and go on, at most this many times a cycle; 0: off"),
   intParam<G>("restart_keep", [](G& p) -> int& { return p.restart_keep; }, 1, 1000, "",
               "the best paths a restart keeps"),
   numberParam<G>("budget_ms", [](G& p) -> double& { return p.budget_ms; }, 0, 1e6, "ms",
@@ -57,9 +57,6 @@ const ParamTable<GaParams> kTable{
   intParam<G>("skip_waits", [](G& p) -> int& { return p.skip_waits; }, 0, 8, "moves",
               "a plan that starts by waiting is replaced by the fewest safe steps to where it is this many "
               "moves after its waits, when they get there sooner; 0: off"),
-  boolParam<G>("trust_uncertain", [](G& p) -> bool& { return p.trust_uncertain; },
-               "restarts and the wait repair also with an uncertain obstacle (nonzero covariance: a tracker, "
-               "noisy sensing) in view"),
   boolParam<G>("warm_start", [](G& p) -> bool& { return p.warm_start; },
                "seed the population with the last cycle's best path, shifted by the step taken"),
   intParam<G>("warm_start_paths", [](G& p) -> int& { return p.warm_start_paths; }, 0, 10, "",

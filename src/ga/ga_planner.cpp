@@ -740,17 +740,8 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   out.history.push_back(statsOf(pop_));
   generations_run_ = 0;
   restarts_run_ = 0;
-  // Restarts and the wait repair lean on the prediction: unless asked for, only where
-  // every obstacle in view is known exactly.
-  const bool trusted =
-      params_.trust_uncertain || std::all_of(problem.obstacles.begin(), problem.obstacles.end(),
-                                             [](const ObservedObstacle& o) { return o.exact(); });
-  // A restart only in open worlds: among static geometry the new curves mostly end in
-  // walls, and one that beats the way down the static field can undo the last step
-  // (clutter, seed 2026, livelocked in 2 of 120 runs).
   // A restart that keeps the whole population would only add generations.
-  const bool may_restart = params_.restarts > 0 && params_.restart_keep < params_.population &&
-                           trusted && !problem.hasStatics();
+  const bool may_restart = params_.restarts > 0 && params_.restart_keep < params_.population;
   int stalled = 0;
   bool converged = false;
   for (int g = 0; g < params_.generations && !until.passed(); ++g) {
@@ -786,7 +777,7 @@ bool GaPlanner::plan(const PlanningProblem& problem, const Deadline& deadline, P
   for (int w = 0; w < b.delay; ++w) out.path.push_back(problem.robot);  // waits
   resampleAtSteps(polyline_, problem.step(), out.path, kMaxGaPlanPoints - out.path.size());
   const bool approached =
-      finalSteps(problem, until, out.path) || skipWaits(problem, trusted, until, out.path);
+      finalSteps(problem, until, out.path) || skipWaits(problem, until, out.path);
   const SafetyParams safety{params_.safety_margin, 24, params_.safety_sigmas,
                             params_.command_sigmas, params_.escape_cycles};
   // The filter answers to the caller's deadline, not the GA's own budget (a search
@@ -865,15 +856,11 @@ bool GaPlanner::finalSteps(const PlanningProblem& problem, const Deadline& until
   return finalApproach(problem, a, bound, path, until) > 0;
 }
 
-bool GaPlanner::skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until,
+bool GaPlanner::skipWaits(const PlanningProblem& problem, const Deadline& until,
                           std::vector<Vec2>& path) {
-  // As the final approach: a robot that can step any way at once. Only where the
-  // prediction is trusted (trust_uncertain). Not among static
-  // geometry: there a wait in a corridor is what lets a disc pass (clutter-dynamic, seed
-  // 2026: 4 contact episodes against 1), and a search that finds no way checks each of
-  // its moves against the map (a cycle's p99 went from 1.4 to 4 ms).
-  if (params_.skip_waits == 0 || !trusted || !problem.stepsAnyWay() || problem.hasStatics())
-    return false;
+  // As the final approach: a robot that can step any way at once (the search's moves
+  // model no other).
+  if (params_.skip_waits == 0 || !problem.stepsAnyWay()) return false;
   return shortenWaits(problem, approachParams(), params_.skip_waits, path, repair_, until);
 }
 

@@ -409,7 +409,7 @@ TEST(GaRestart, KeepsTheCheapestPathsAndDrawsTheRestAnew) {
   }
 }
 
-TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSeenIsUncertain) {
+TEST(GaRestart, WhenTheBestCostsMoreThanLastCyclesInEveryWorld) {
   // An empty world with the goal east beyond the map: the chord is the cheapest path
   // from the start, so the best never improves and every run of stall_generations
   // generations ends in a stall. A first cycle with the goal 5 cells away costs 5; the
@@ -437,19 +437,18 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     EXPECT_EQ(out.history.size(), static_cast<std::size_t>(p.generations) + 1);
   }
   // An obstacle in view whose estimate is uncertain (a tracker's covariance), off the
-  // path: no restart, unless trust_uncertain says so.
+  // path, and static geometry, however far off: restarts all the same (no behaviour is
+  // kept to the worlds it was tuned on).
   std::vector<ObservedObstacle> seen{{1, {50, 60}, {0, 0}, 0.5}};
   seen[0].covariance.pp = 0.01;
   PlanningProblem far_tracked = far;
   far_tracked.obstacles = seen;
-  for (const bool uncertain : {false, true}) {
-    p.trust_uncertain = uncertain;
+  {
     GaPlanner ga(p, 7);
     ga.plan(near, out);
     ga.plan(far_tracked, out);
-    EXPECT_EQ(ga.restartsRun(), uncertain ? 3 : 0);
+    EXPECT_EQ(ga.restartsRun(), 3);
   }
-  // Static geometry in the world, however far off: no restart.
   {
     StaticMap walls;
     walls.polygons.push_back({{{95, 95}, {99, 95}, {99, 99}}});
@@ -458,7 +457,7 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     GaPlanner ga(p, 7);
     ga.plan(near, out);
     ga.plan(far_walls, out);
-    EXPECT_EQ(ga.restartsRun(), 0);
+    EXPECT_EQ(ga.restartsRun(), 3);
   }
   // A restart that would keep every path is none.
   {
@@ -469,10 +468,8 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
     ga.plan(far, out);
     EXPECT_EQ(ga.restartsRun(), 0);
   }
-  // The same obstacle known exactly restarts; restarts = 0 never does.
-  seen[0].covariance = {};
+  // restarts = 0 (the default) never does.
   for (const int restarts : {0, 3}) {
-    p.trust_uncertain = false;
     p.restarts = restarts;
     GaPlanner ga(p, 7);
     ga.plan(near, out);
@@ -481,7 +478,7 @@ TEST(GaRestart, OnlyInAnOpenWorldWhenTheBestCostsMoreThanLastCyclesAndNothingSee
   }
 }
 
-TEST(GaWaitRepair, OnlyWhereEveryObstacleInViewIsKnownExactly) {
+TEST(GaWaitRepair, CutsTheOpeningWaitsAlsoWithAnUncertainObstacle) {
   // A first cycle (no restart) along table1's crossing whose plan the wait repair
   // changes: found by search, so that the test does not hang on one seed's numbers.
   GaParams off, on;
@@ -507,13 +504,10 @@ TEST(GaWaitRepair, OnlyWhereEveryObstacleInViewIsKnownExactly) {
       ASSERT_GE(a.path.size(), 2u);
       EXPECT_EQ(a.path[1], pr.robot);
       // One obstacle in view becomes a track with a covariance too small to move any
-      // cell of the map: the repair is left out, unless trust_uncertain says so.
+      // cell of the map: the repair runs all the same.
       seen.front().covariance.pp = 1e-18;
       pr.obstacles = seen;
       GaPlanner(off, 3).plan(pr, a);
-      GaPlanner(on, 3).plan(pr, b);
-      EXPECT_EQ(a.path, b.path);
-      on.trust_uncertain = true;
       GaPlanner(on, 3).plan(pr, b);
       EXPECT_NE(a.path, b.path);
       return;

@@ -37,8 +37,9 @@ struct GaParams {
   // (the world took away what the last plan promised), all but the restart_keep best
   // paths are drawn anew and evolution goes on, within `generations`; times a cycle,
   // 0-1000 (0: off). A stalled population of N has often lost the paths it needs; each
-  // restart costs at most the generations it adds.
-  int restarts = 1;
+  // restart costs at most the generations it adds. Off by default: it shortens table1's
+  // runs but adds contacts wherever the prediction is uncertain (BENCHMARKS.md).
+  int restarts = 0;
   // The best paths a restart keeps (so the best is never lost); count, 1-1000, fewer than
   // population (else no restart happens). Fewer: more new paths, less of the old search.
   int restart_keep = 5;
@@ -108,12 +109,9 @@ struct GaParams {
   // Wait repair: a plan that starts by waiting is replaced by the fewest safe steps to
   // where it is this many moves after its waits, when they get there sooner
   // (shortenWaits); moves, 0-8 (0: off). For a robot that can step any way at once, as
-  // the final approach. Cost: one bounded search in a cycle that waits.
-  int skip_waits = 1;
-  // Whether restarts and the wait repair also run with an uncertain obstacle in view (a
-  // tracker's estimate: nonzero covariance). false: only where every obstacle in view is
-  // known exactly.
-  bool trust_uncertain = false;
+  // the final approach. Cost: one bounded search in a cycle that waits. Off by default,
+  // as restarts (BENCHMARKS.md).
+  int skip_waits = 0;
   // Warm start: seed the population with the previous cycle's best path, shifted by the
   // step taken, and mutants of it. Keeps plans consistent from cycle to cycle.
   bool warm_start = true;

@@ -118,9 +118,7 @@ class GaPlanner final : public Planner {
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.
-  // `trusted`: the cycle may lean on the prediction (GaParams::trust_uncertain).
-  bool skipWaits(const PlanningProblem& problem, bool trusted, const Deadline& until,
-                 std::vector<Vec2>& path);
+  bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();
