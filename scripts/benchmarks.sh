@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Reproduces every number in BENCHMARKS.md into out/bench/ (tens of minutes on 2 cores).
+# Reproduces every number in docs/tuning-log.md (the log of how the defaults were chosen,
+# formerly BENCHMARKS.md) into out/bench/ (long: it runs every pass's variants; each
+# section's numbers are those of the build it names). BENCHMARKS.md's tables come from
+# scripts/benchmarks_user.sh.
 # Usage: scripts/benchmarks.sh [BUILD_DIR]   (default build/release; run `make build` first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -57,7 +60,7 @@ scripts/goal_knowledge.sh "$g" 20 > "$out/goal-knowledge.txt"
 
 # Static maps (issue 15): BARN's cluttered corridors, the same with crossing discs, a floor
 # plan with a dead end; 13 runs a row (52 and 26 worlds), every planner; the contact-free
-# summary per planner (scripts/contact_free.py) is what BENCHMARKS.md's tables show.
+# summary per planner (scripts/contact_free.py) is what the tuning log's tables show.
 # (dwa is left out of rooms: 8-11 ms a cycle over up to 1,500 steps a run.)
 for s in clutter clutter-dynamic rooms; do
   p=ga,astar,dwa,vo,straight,oracle

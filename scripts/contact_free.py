@@ -2,7 +2,7 @@
 """Per planner of a bench JSON file: contact-free arrivals, their average steps, and the
 shortest collision-free path's average steps where the suite has one (static worlds).
 
-Usage: scripts/contact_free.py BENCH.json   (the figures of BENCHMARKS.md's static-map tables)"""
+Usage: scripts/contact_free.py BENCH.json   (the figures of docs/tuning-log.md's static-map tables)"""
 import json
 import sys
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Contact episodes in all per planner (and per row), arrivals and mean steps, from a
-bench JSON (gaplan bench --json): the totals BENCHMARKS.md's sensing tables give, and the
+bench JSON (gaplan bench --json): the totals docs/tuning-log.md's sensing tables give, and the
 contact-free arrivals. With --from-run K only the runs numbered K and up count (the windows
 of a longer crowds bench that a shorter one does not hold).
 Usage: scripts/contact_totals.py BENCH.json [--from-run K]"""

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""One table1 cycle where the GA loses its way (BENCHMARKS.md, "Restarts and the wait
+"""One table1 cycle where the GA loses its way (docs/tuning-log.md, "Restarts and the wait
 repair"): table1 at 200 obstacles, seed 31337, run 29, driven by the GA as it was before
 restarts and the wait repair. The robot and the obstacles it sees at step 18 become a
 scenario of their own, and its first cycle is planned by 8 seeds of the default GA and of

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The robot-model table of BENCHMARKS.md: per planner and row, runs that reached the
+"""The robot-model table of docs/tuning-log.md: per planner and row, runs that reached the
 goal, mean steps and contact episodes (summed over the runs), for each bench JSON given
 (gaplan bench --json, e.g. --robot holonomic and --robot unicycle of one sweep), side by side.
 Usage: scripts/robot_table.py A.json [B.json ...]"""
