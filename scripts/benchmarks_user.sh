@@ -2,8 +2,8 @@
 # Reproduces every table of BENCHMARKS.md into out/bench-user/ (each table as a .md file
 # named after its section; about 15 minutes on 2 cores, one scenario at a time).
 # Usage: scripts/benchmarks_user.sh [BUILD_DIR]   (default build/release; run `make build` first)
-# GAPLAN_DATA=DIR passes --data DIR to the crowds runs (the ETH/UCY recordings; by default
-# gaplan finds them itself). scripts/benchmarks.sh reproduces the tuning log's numbers
+# GAPLAN_DATA=DIR passes --data DIR to the crowds and barn runs (DIR holding pedestrians/ and
+# barn/; by default gaplan finds them itself). scripts/benchmarks.sh reproduces the tuning log's numbers
 # (docs/tuning-log.md).
 #
 # Seeds: 4711 everywhere, a seed no parameter was ever tuned on (docs/tuning-log.md names
@@ -51,6 +51,16 @@ $t static "$out/clutter.json" "$out/clutter-dynamic.json" > "$out/clutter.md"
 $g bench --suite rooms --runs 13 --seed $seed --planner ga,astar,vo,straight,oracle --jobs 1 --quiet \
   --json "$out/rooms.json" > "$out/rooms.txt"
 $t static "$out/rooms.json" > "$out/rooms.md"
+$t static "$out/rooms.json" --row corridor > "$out/rooms-corridor.md"
+
+# BARN: the 200 worlds of data/barn as the challenge runs them, both robot models; the
+# row `report` (100 worlds, BARN index % 3 == 2) is the one BENCHMARKS.md gives (dwa left
+# out, as among the static suites: its clearance queries over up to 2,000 steps a run).
+for r in holonomic unicycle; do
+  $g bench --suite barn --runs 100 --seed $seed --robot $r --planner ga,astar,vo,straight --jobs 1 --quiet \
+    "${data[@]}" --json "$out/barn-$r.json" > "$out/barn-$r.txt"
+done
+$t static "$out/barn-holonomic.json" "$out/barn-unicycle.json" --row report > "$out/barn.md"
 
 # Robot models and sensing: table1's densest row and the crowds as a unicycle and with
 # noisy sensing, the static suites as a unicycle (holonomic exact: the tables above).
