@@ -105,5 +105,65 @@ TEST(StaticField, TheLocalMapsBorderPenaltyIsTheWayRound) {
   EXPECT_TRUE(map.staticLethal(map.toCell({4.5, 2.0})));
 }
 
+// A barrier across a 10 x 10 world at 1-unit cells, radius 0.3: row y = 4 blocked for
+// x < 5 ([0, 5] x [4, 5]), row y = 5 blocked for x >= 5 ([5, 10] x [5, 6]). The only
+// way over it would be the diagonal (5, 4) -> (4, 5) between the blocked cells (4, 4)
+// and (5, 5), through the point (5, 5) where the two touch: no way at all.
+TEST(StaticField, NoDiagonalBetweenTwoBlockedCells) {
+  StaticMap m;
+  m.polygons.push_back({{{0, 4}, {5, 4}, {5, 5}, {0, 5}}});
+  m.polygons.push_back({{{5, 5}, {10, 5}, {10, 6}, {5, 6}}});
+  StaticField f;
+  f.build(m, {{0, 0}, {10, 10}}, 0.3, 1.0, 2.0);
+  f.setGoal({4.5, 8.5});
+  // Cell centres 0.5 from the geometry are free (0.5 >= 0.3) on both sides.
+  EXPECT_TRUE(f.free({5.5, 4.5}));
+  EXPECT_TRUE(f.free({4.5, 5.5}));
+  EXPECT_FALSE(f.free({4.5, 4.5}));
+  EXPECT_FALSE(f.free({5.5, 5.5}));
+  // Above the barrier: 3 cells straight down from the goal.
+  EXPECT_FLOAT_EQ(f.toGoal({4.5, 5.5}), 3.0f);
+  // Below it: unreachable, the corner not cut.
+  EXPECT_FALSE(std::isfinite(f.toGoal({5.5, 4.5})));
+  EXPECT_FALSE(std::isfinite(f.toGoal({5.5, 1.5})));
+}
+
+// The local map's way down the navigation function does not step diagonally between
+// two lethal cells either. A unicycle-free robot of radius 1 at (5, 5), 1-unit cells
+// (a step is 1): lethal below clearance 1 - 0.7072. Thin walls 0.1 from (4, 5) (below
+// it, along y = 4.9 for x <= 4) and from (5, 6) (right of it, along y = 6 for
+// x >= 5.1): both cells lethal, (4, 6) and (5, 5) clear (1.1 and 1.005 away). The gap
+// between the walls' ends is sqrt(1.1^2 + 1.1^2) = 1.56 < 2 r: the goal side (4, 6) has
+// a way round, the robot's side none, and only the diagonal (5, 5) -> (4, 6) would
+// cross.
+TEST(LocalMap, TheWayDownTakesNoDiagonalBetweenTwoLethalCells) {
+  StaticMap m;
+  m.polygons.push_back({{{0, 4.85}, {4, 4.85}, {4, 4.9}, {0, 4.9}}});
+  m.polygons.push_back({{{5.1, 6}, {10, 6}, {10, 6.05}, {5.1, 6.05}}});
+  PlanningProblem pr;
+  pr.robot = {5.0, 5.0};
+  pr.robot_radius = 1.0;
+  pr.max_speed = 1.0;
+  pr.time_step = 1.0;
+  pr.sensor_range = 3.0;
+  pr.bounds = {{0, 0}, {10, 10}};
+  pr.goal.position = {2.0, 8.0};
+  pr.statics = &m;
+  StaticField f;
+  ASSERT_TRUE(updateStaticField(f, pr, 0.05, 2.0));
+  ASSERT_TRUE(std::isfinite(f.toGoal({4.0, 6.0})));
+  ASSERT_FALSE(std::isfinite(f.toGoal({5.0, 5.0})));
+  LocalMap map;
+  map.build(pr, CostMapParams{}, &f);
+  ASSERT_EQ(map.resolution(), 1.0);
+  const Cell c = map.centre();
+  EXPECT_TRUE(map.staticLethal({c.x - 1, c.y}));
+  EXPECT_TRUE(map.staticLethal({c.x, c.y + 1}));
+  EXPECT_FALSE(map.staticLethal({c.x - 1, c.y + 1}));
+  std::vector<Cell> path;
+  EXPECT_FALSE(map.descentPath(path));
+  EXPECT_EQ(path, (std::vector<Cell>{c}));  // no neighbour lower but across the corner
+}
+
 }  // namespace
 }  // namespace gaplan
