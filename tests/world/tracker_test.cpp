@@ -38,6 +38,23 @@ TEST(Kalman, OnePredictAndUpdateByHand) {
   EXPECT_NEAR(k.covariance().vv, 4.0 / 3.0, 1e-15);
 }
 
+TEST(Kalman, APredictFromACorrelatedStateCarriesTheCrossTerm) {
+  // From the state above after its update (x = (5/3, -5/6), v = (4/3, -2/3),
+  // C = [5/6 2/3; 2/3 4/3]), one more second with q = 0: pp = 5/6 + 2 (2/3) + 4/3 = 7/2,
+  // pv = 2/3 + 4/3 = 2, vv = 4/3; the position moves on by v to (3, -3/2).
+  const TrackerParams p = handParams();
+  KalmanTrack k;
+  k.start(0.0, {0.0, 0.0}, p);
+  k.predict(1.0, p);
+  k.update({2.0, -1.0}, p);
+  k.predict(2.0, p);
+  EXPECT_NEAR(k.covariance().pp, 3.5, 1e-14);
+  EXPECT_NEAR(k.covariance().pv, 2.0, 1e-14);
+  EXPECT_NEAR(k.covariance().vv, 4.0 / 3.0, 1e-15);
+  EXPECT_NEAR(k.position().x, 3.0, 1e-14);
+  EXPECT_NEAR(k.position().y, -1.5, 1e-14);
+}
+
 TEST(Kalman, ProcessNoiseByHand) {
   TrackerParams p = handParams();
   p.accel_sigma = 0.5;  // q = 0.25
