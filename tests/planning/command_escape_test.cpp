@@ -214,5 +214,30 @@ TEST(CommandEscape, AWayOnMustStopShortOfTheWall) {
   EXPECT_GT(gap, 0.0);
 }
 
+TEST(CommandEscape, ARobotChasedByASlowerDiscKeepsGoingOn) {
+  // A holonomic point robot at the origin going +x at full speed (1, accel 1: it stops
+  // in one cycle), a disc of radius 0.5 at (-2, 0) following at 0.9. Held a cycle and
+  // then braked, the robot stands at (1, 0), which the disc reaches by t = 2.72 < 4 (the
+  // command's cycle and 3 more): braking is no way out. Going on at 1 keeps the gap at
+  // 1.5 + 0.1 t: the command is safe as it is. Judged by braking alone it would be
+  // replaced by a swerve off the disc's line (to (0.29, 0.71) then standing).
+  PlanningProblem pr;
+  pr.robot = {0.0, 0.0};
+  pr.max_speed = 1.0;
+  pr.time_step = 1.0;
+  pr.bounds = {{-20, -20}, {20, 20}};
+  pr.limits.max_accel = 1.0;
+  pr.velocity.velocity = {1.0, 0.0};
+  std::vector<ObservedObstacle> seen(1);
+  seen[0].position = {-2.0, 0.0};
+  seen[0].velocity = {0.9, 0.0};
+  seen[0].radius = 0.5;
+  pr.obstacles = seen;
+  VelocityCommand on;
+  on.velocity = {1.0, 0.0};
+  ASSERT_EQ(SafetyParams{}.escape_cycles, 3);
+  EXPECT_EQ(shieldCommand(pr, SafetyParams{}, on).velocity, (Vec2{1.0, 0.0}));
+}
+
 }  // namespace
 }  // namespace gaplan
