@@ -4,6 +4,7 @@
 
 #include "crossing_fixture.hpp"
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -69,6 +70,31 @@ TEST(Dwa, ChosenRolloutClearsAHeadOnObstacle) {
               dwa.params().margin - 1e-9);
   }
   EXPECT_GT(norm(v), 0.0);
+}
+
+TEST(Dwa, ClearanceIsScoredOverTheRolloutNotAtItsStart) {
+  // A still disc of radius 0.5 at (53, 52), up and ahead of a robot at (50, 50) heading
+  // for (90, 50); reach 0.5 + margin 0.1. Straight on at 1 passes it (no contact within
+  // the 2 s horizon) but comes to (52, 50), sqrt 5 - 0.6 = 1.64 from touching, where it
+  // starts 3.6 - 0.6 = 3.0 away (the cap). Scored over the rollout, a turn down, away
+  // from it, keeps more room; scored at the start every candidate has the same
+  // clearance and straight on wins on heading and speed.
+  DwaPlanner dwa;
+  PlanningProblem pr = crossing({50, 50}, {90, 50});
+  const std::vector<ObservedObstacle> obs{{1, {53, 52}, {0, 0}, 0.5}};
+  pr.obstacles = obs;
+  Plan plan;
+  ASSERT_TRUE(dwa.plan(pr, plan));
+  const Vec2 v = dwa.chosen();
+  EXPECT_LT(v.y, 0.0);
+  auto rolloutGap = [&](Vec2 u) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 4000; ++i)
+      gap = std::min(gap, distance(pr.robot + u * (2.0 * i / 4000), obs[0].position) - 0.6);
+    return gap;
+  };
+  EXPECT_NEAR(rolloutGap({1, 0}), std::sqrt(5.0) - 0.6, 1e-12);
+  EXPECT_GT(rolloutGap(v), rolloutGap({1, 0}));
 }
 
 TEST(Dwa, AccelerationLimitKeepsTheWindow) {
