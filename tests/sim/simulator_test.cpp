@@ -94,6 +94,52 @@ TEST(Simulator, ReenteringContactIsANewEpisode) {
   EXPECT_EQ(r.final_position, s.robot.start);
 }
 
+TEST(Simulator, EachTrackIsItsOwnObstaclesEstimate) {
+  // Two recorded tracks in view of the robot at (5.5, 50): id 7 going +x from (10, 52),
+  // id 9 going +y from (12, 45), one unit a step. The planner sees each under its own id
+  // and radius (file order), at its own detection: born at rest, then the two-point
+  // start, exactly (1, 0) and (0, 1).
+  struct Spy final : Planner {
+    std::vector<ObservedObstacle> seen;
+    std::string_view name() const override { return "spy"; }
+    void reset(std::uint64_t) override {}
+    bool plan(const PlanningProblem& pr, const Deadline&, Plan& out) override {
+      out.clear();
+      out.path.push_back(pr.robot);
+      seen.insert(seen.end(), pr.obstacles.begin(), pr.obstacles.end());
+      return true;
+    }
+  };
+  Scenario s = empty();
+  s.max_steps = 2;
+  Obstacle a, b;
+  a.id = 7;
+  a.radius = 0.3;
+  a.track = {{0, {10, 52}}, {1, {11, 52}}, {2, {12, 52}}};
+  b.id = 9;
+  b.radius = 0.6;
+  b.track = {{0, {12, 45}}, {1, {12, 46}}, {2, {12, 47}}};
+  s.obstacles = {a, b};
+  Spy spy;
+  simulate(s, spy);
+  ASSERT_EQ(spy.seen.size(), 4u);
+  const struct {
+    std::int64_t id;
+    double radius;
+    Vec2 position, velocity;
+  } want[] = {{7, 0.3, {10, 52}, {0, 0}},
+              {9, 0.6, {12, 45}, {0, 0}},
+              {7, 0.3, {11, 52}, {1, 0}},
+              {9, 0.6, {12, 46}, {0, 1}}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(spy.seen[k].id, want[k].id);
+    EXPECT_EQ(spy.seen[k].radius, want[k].radius);
+    EXPECT_EQ(spy.seen[k].position, want[k].position);
+    EXPECT_EQ(spy.seen[k].velocity, want[k].velocity);
+  }
+}
+
 TEST(Simulator, TrackVelocityIsTheTrackersEstimateOfWhatWasSeen) {
   struct Spy final : Planner {
     std::vector<Vec2> seen;
