@@ -3,7 +3,7 @@
 BUILD := build
 JOBS ?= $(shell nproc)
 
-.PHONY: run test test-ros build setup clean check-sanitize fuzz-smoke soak-smoke install
+.PHONY: run test test-ros build setup clean check-sanitize fuzz-smoke soak-smoke install mutants
 PREFIX ?= /usr/local
 
 setup:
@@ -29,6 +29,13 @@ install: build
 # Builds and runs every test with ctest.
 test: build
 	@ctest --preset release -j $(JOBS)
+
+# The hand-picked mutants (scripts/mutants/mutants.txt), one at a time: rebuilds only
+# gaplan_tests, expects the named tests to fail on each, prints the kill rate; fails when
+# one survives. Not part of `make test`.
+mutants: setup
+	@cmake --preset release >/dev/null
+	@JOBS=$(JOBS) scripts/mutants.sh
 
 # Only the tests against real ROS processes and schedulers (also part of `make test`):
 # gaplan_node and a rosmaster, bags, a one-node Slurm and GNU parallel (docs/ros.md, docs/cluster.md).
