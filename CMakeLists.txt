@@ -17,6 +17,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# The One Definition Rule across every object of a program (scripts/check_odr.sh): link-time
+# optimisation lets GCC compare each type's definition in every object that uses it, and
+# -Werror=odr turns what it finds (a struct compiled to two layouts) into a failed link.
+option(GAPLAN_ODR_CHECK "Build with -flto and fail the link on an ODR violation (-Werror=odr)" OFF)
+if(GAPLAN_ODR_CHECK)
+  add_compile_options(-flto=auto -fno-fat-lto-objects)
+  add_link_options(-flto=auto -Wodr -Werror=odr -Wlto-type-mismatch -Werror=lto-type-mismatch)
+endif()
 
 # Modules, each its own target, each using only those before it:
 # geometry -> world -> costmap -> planning -> ga, baselines -> registry -> sim -> suite (scenario

@@ -3,7 +3,7 @@
 BUILD := build
 JOBS ?= $(shell nproc)
 
-.PHONY: run test test-ros build setup clean check-sanitize fuzz-smoke soak-smoke install
+.PHONY: run test test-ros build setup clean check-sanitize check-odr fuzz-smoke soak-smoke install
 PREFIX ?= /usr/local
 
 setup:
@@ -45,6 +45,11 @@ check-sanitize: setup
 	@cmake --build --preset tsan -j $(JOBS) --target gaplan_cli
 	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(BUILD)/tsan/apps/gaplan bench --runs 2 --rows 20 \
 	  --planner ga,straight --jobs 2 --quiet > /dev/null && echo "tsan: bench --jobs 2 clean"
+
+# The One Definition Rule across the programs that link ROS code (gaplan_node, gaplan with
+# --bag): an LTO build with -Werror=odr in build/odr (scripts/check_odr.sh).
+check-odr: setup
+	@scripts/check_odr.sh $(JOBS)
 
 # libFuzzer (clang 14): every fuzz/fuzz_*.cpp target (the loader, a whole short run), FUZZ_SECONDS each.
 FUZZ_SECONDS ?= 30

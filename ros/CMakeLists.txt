@@ -1,8 +1,10 @@
 # gaplan beside ROS 1 (docs/ros.md). The bridge (messages <-> PlanningProblem, the
-# node's logic, the bag adapter) is plain C++20 and always built and tested; what
-# includes ROS headers is C++17 (the ROS 1 message headers are not C++20) and built
-# only when Debian's ROS packages are found: gaplan_node (roscpp) and the bag
-# writer (rosbag_storage). Without them BagWriter refuses, and `gaplan run --bag` says so.
+# node's logic, the bag adapter) has no ROS in it and is always built and tested; what
+# includes ROS headers is built only when Debian's ROS packages are found: gaplan_node
+# (roscpp) and the bag writer (rosbag_storage). Without them BagWriter refuses, and
+# `gaplan run --bag` says so. Everything is C++20, as gaplan is: the few ROS headers that
+# are not C++20 are rewritten into the build tree (cmake/ros_cxx20_headers.cmake), so no
+# program mixes objects of two standards (scripts/check_odr.sh checks it).
 
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -42,6 +44,11 @@ if(GAPLAN_BUILD_ROS AND GAPLAN_ROSBAG_DIR AND GAPLAN_PLUGINLIB_DIR AND GAPLAN_CL
    AND GAPLAN_ROS_MSGS_DIR)
   set(GAPLAN_HAVE_ROSBAG ON)
 endif()
+if(GAPLAN_HAVE_ROS OR GAPLAN_HAVE_ROSBAG)
+  include(${PROJECT_SOURCE_DIR}/cmake/ros_cxx20_headers.cmake)
+  set(GAPLAN_ROS_CXX20_DIR ${CMAKE_CURRENT_BINARY_DIR}/cxx20_include)
+  gaplan_ros_cxx20_headers(${GAPLAN_ROS_MSGS_DIR} ${GAPLAN_ROS_CXX20_DIR})
+endif()
 set(GAPLAN_HAVE_ROS ${GAPLAN_HAVE_ROS} PARENT_SCOPE)
 set(GAPLAN_HAVE_ROSBAG ${GAPLAN_HAVE_ROSBAG} PARENT_SCOPE)
 message(STATUS "gaplan: ROS node ${GAPLAN_HAVE_ROS}, bag output ${GAPLAN_HAVE_ROSBAG}")
@@ -49,7 +56,8 @@ message(STATUS "gaplan: ROS node ${GAPLAN_HAVE_ROS}, bag output ${GAPLAN_HAVE_RO
 # The bag writer: the rosbag one, or the one that refuses.
 if(GAPLAN_HAVE_ROSBAG)
   add_library(gaplan_bag STATIC bag/bag_writer_rosbag.cpp)
-  set_target_properties(gaplan_bag PROPERTIES CXX_STANDARD 17)
+  target_compile_features(gaplan_bag PRIVATE cxx_std_20)
+  target_include_directories(gaplan_bag SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
   target_include_directories(gaplan_bag SYSTEM PRIVATE ${GAPLAN_ROSBAG_DIR} ${GAPLAN_ROS_MSGS_DIR}
     ${GAPLAN_PLUGINLIB_DIR} ${GAPLAN_CLASS_LOADER_DIR} ${GAPLAN_RCUTILS_DIR} ${GAPLAN_RCPPUTILS_DIR}
     ${GAPLAN_AMENT_INDEX_DIR})
@@ -66,14 +74,9 @@ target_include_directories(gaplan_ros_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(gaplan_ros_bridge PUBLIC gaplan::gaplan gaplan_bag fmt::fmt)
 
 if(GAPLAN_HAVE_ROS)
-  # Compiled apart, as C++17: linking the bridge would raise it to C++20 (gaplan's
-  # compile features), which the ROS headers do not compile in.
-  add_library(gaplan_node_ros OBJECT node/gaplan_node.cpp)
-  set_target_properties(gaplan_node_ros PROPERTIES CXX_STANDARD 17)
-  target_include_directories(gaplan_node_ros PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
-  target_include_directories(gaplan_node_ros SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
-  target_link_libraries(gaplan_node_ros PRIVATE PkgConfig::GAPLAN_ROSCPP)
-  add_executable(gaplan_node $<TARGET_OBJECTS:gaplan_node_ros>)
+  add_executable(gaplan_node node/gaplan_node.cpp)
+  target_include_directories(gaplan_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
+  target_include_directories(gaplan_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
   target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
 endif()
 

@@ -1,4 +1,4 @@
-// BagWriter with rosbag (C++17: the ROS 1 headers are not C++20).
+// BagWriter with rosbag (librosbag-storage).
 
 #include <fcntl.h>
 #include <geometry_msgs/PoseStamped.h>

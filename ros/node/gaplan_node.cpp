@@ -1,5 +1,5 @@
-// gaplan_node: gaplan as a ROS 1 local planner (docs/ros.md). C++17: it sees ROS
-// messages and NodeCore (wire.hpp types) only; everything it decides is NodeCore's.
+// gaplan_node: gaplan as a ROS 1 local planner (docs/ros.md). It sees ROS messages
+// and NodeCore (wire.hpp types) only; everything it decides is NodeCore's.
 //
 // Subscribes odom (nav_msgs/Odometry), move_base_simple/goal (geometry_msgs/
 // PoseStamped, RViz's goal tool), map (nav_msgs/OccupancyGrid, latched) and

@@ -1,6 +1,6 @@
 #pragma once
 // Writes a run into a ROS 1 bag with Debian's rosbag library (librosbag-storage),
-// in C++17 and wire.hpp types only (see wire.hpp for why). Topics, all in frame
+// in wire.hpp types only (see wire.hpp for why). Topics, all in frame
 // "map": /gaplan/robot (geometry_msgs/PoseStamped), /gaplan/plan (nav_msgs/Path),
 // /gaplan/obstacles (visualization_msgs/MarkerArray), /gaplan/costmap
 // (nav_msgs/OccupancyGrid, when the planner builds one) once per step, and /map

@@ -1,8 +1,7 @@
 #pragma once
 // Everything gaplan_node does but talk to ROS: it keeps the newest odometry, goal,
-// map and obstacles, and plans one cycle on demand. C++17 and only wire.hpp types
-// (the ROS side cannot include gaplan's C++20 headers); a ROS 2 node drives the
-// same class. Thread-safe: the set* calls (from subscription callbacks) take a
+// map and obstacles, and plans one cycle on demand. Only wire.hpp types, so a ROS 2
+// node drives the same class. Thread-safe: the set* calls (from subscription callbacks) take a
 // mutex only to copy their input in, and cycle() copies the inputs out under it and
 // plans without it, so planning never blocks a callback.
 

@@ -1,10 +1,8 @@
 #pragma once
 // Plain mirrors of the ROS messages gaplan_node and the bag writer read and write,
-// in C++17 and without any gaplan or ROS header: the ROS 1 message headers do not
-// compile as C++20 (they use std::allocator<void>::rebind, gone in C++20) while
-// gaplan is C++20, so the code that touches ROS types is C++17 and meets gaplan
-// only through these structs. ROS 2 defines the same messages with the same fields,
-// so its node copies into these too (docs/ros.md, "A ROS 2 port").
+// without any gaplan or ROS header: the code that decides (NodeCore, the bag's
+// content) sees no ROS type, so it is tested without ROS and a ROS 2 node, whose
+// messages have the same fields, copies into these too (docs/ros.md, "A ROS 2 port").
 
 #include <cstdint>
 #include <string>
