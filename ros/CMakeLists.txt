@@ -8,10 +8,11 @@
 
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(GAPLAN_ROSCPP QUIET IMPORTED_TARGET roscpp)
+  pkg_check_modules(GAPLAN_ROSCPP QUIET IMPORTED_TARGET roscpp tf2_ros tf2_geometry_msgs actionlib)
 endif()
 find_path(GAPLAN_ROS_MSGS_DIR NAMES nav_msgs/OccupancyGrid.h sensor_msgs/PointCloud2.h
           visualization_msgs/MarkerArray.h geometry_msgs/Twist.h)
+find_path(GAPLAN_MOVE_BASE_MSGS_DIR NAMES move_base_msgs/MoveBaseAction.h)
 # rosbag_storage.pc names a pluginlib.pc that Debian does not ship: found by hand.
 find_path(GAPLAN_ROSBAG_DIR NAMES rosbag/bag.h)
 find_path(GAPLAN_PLUGINLIB_DIR NAMES pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
@@ -35,7 +36,7 @@ set(GAPLAN_HAVE_ROSBAG OFF)
 if(GAPLAN_SANITIZED)
   set(GAPLAN_BUILD_ROS OFF)
 endif()
-if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR)
+if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR AND GAPLAN_MOVE_BASE_MSGS_DIR)
   set(GAPLAN_HAVE_ROS ON)
 endif()
 if(GAPLAN_BUILD_ROS AND GAPLAN_ROSBAG_DIR AND GAPLAN_PLUGINLIB_DIR AND GAPLAN_CLASS_LOADER_DIR AND GAPLAN_RCUTILS_DIR

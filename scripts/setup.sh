@@ -19,6 +19,11 @@ pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev lib
        python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs python3-std-msgs
        pluginlib-dev libclass-loader-dev librcutils-dev librcpputils-dev libament-index-cpp-dev
        pkg-config munge slurmctld slurmd slurm-client parallel)
+# gaplan_node as a navigation stack's local planner: tf2, the move_base action (actionlib,
+# move_base_msgs), and for its tests the same from Python, roslaunch and rospack.
+pkgs+=(libtf2-ros-dev libtf2-geometry-msgs-dev libactionlib-dev libmove-base-msgs-dev
+       python3-tf2-ros python3-actionlib python3-move-base-msgs python3-roslaunch
+       rospack-tools)
 browser=1
 for a in "$@"; do if [ "$a" = "--no-browser" ]; then browser=0; fi; done
 if [ "$browser" -eq 1 ]; then

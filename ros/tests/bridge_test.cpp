@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <cstdlib>
 
@@ -23,22 +24,39 @@ NamedValue named(std::string key, ParamValue v, bool is_integer = false) {
 TEST(RosSettings, DefaultsAreAScenarioFilesDefaults) {
   const ReadSettings r = readSettings({}, "/gaplan_node/");
   ASSERT_EQ(r.error, "");
-  EXPECT_EQ(r.settings.time_step, 1.0);
+  EXPECT_EQ(r.settings.controller_frequency, 10.0);
   EXPECT_EQ(r.settings.max_speed, 1.0);
   EXPECT_EQ(r.settings.sensor_range, 15.0);
-  EXPECT_EQ(r.settings.goalTolerance(), 0.5);  // half a step, as a file's default
+  EXPECT_DOUBLE_EQ(r.settings.goalTolerance(), 0.05);  // half a step, as a file's default
+  EXPECT_EQ(r.settings.model, RobotModel::kHolonomic);
+  EXPECT_EQ(r.settings.limits.max_accel, std::numeric_limits<double>::infinity());
   EXPECT_EQ(r.settings.planner, "ga");
+  EXPECT_EQ(r.settings.global_frame, "map");
+  EXPECT_EQ(r.settings.odom_frame, "odom");
+  EXPECT_EQ(r.settings.base_frame, "base_link");
 }
 
 TEST(RosSettings, ReadsScenarioNames) {
-  const ReadSettings r =
-      readSettings({named("time_step", 0.1), named("robot/max_speed", 2.0),
-                    named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
-                    named("planner/name", std::string("vo")), named("planner/seed", 7.0, true)},
-                   "/gaplan_node/");
+  const ReadSettings r = readSettings(
+      {named("controller_frequency", 10.0), named("robot/max_speed", 2.0),
+       named("robot/radius", 0.3), named("robot/sensor_range", 4.0),
+       named("robot/model", std::string("unicycle")), named("robot/max_angular_speed", 1.5),
+       named("robot/max_accel", 0.8), named("robot/max_angular_accel", 3.0),
+       named("input_timeout", 0.3), named("global_frame", std::string("world")),
+       named("base_frame", std::string("base_footprint")), named("planner/name", std::string("vo")),
+       named("planner/seed", 7.0, true)},
+      "/gaplan_node/");
   ASSERT_EQ(r.error, "");
   EXPECT_DOUBLE_EQ(r.settings.step(), 0.2);
   EXPECT_EQ(r.settings.radius, 0.3);
+  EXPECT_EQ(r.settings.model, RobotModel::kUnicycle);
+  EXPECT_EQ(r.settings.limits.max_angular_speed, 1.5);
+  EXPECT_EQ(r.settings.limits.max_accel, 0.8);
+  EXPECT_EQ(r.settings.limits.max_angular_accel, 3.0);
+  EXPECT_EQ(r.settings.input_timeout, 0.3);
+  EXPECT_EQ(r.settings.global_frame, "world");
+  EXPECT_EQ(r.settings.odom_frame, "odom");
+  EXPECT_EQ(r.settings.base_frame, "base_footprint");
   EXPECT_EQ(r.settings.planner, "vo");
   EXPECT_EQ(r.settings.seed, 7u);
 }
@@ -50,15 +68,34 @@ TEST(RosSettings, BadValuesNameTheParameter) {
             "/gaplan_node/robot/max_speed: must be a number");
   // A typo is an error, never a default.
   EXPECT_EQ(readSettings({named("robot/max_sped", 1.0)}, "/n/").error,
-            "/gaplan_node/robot/max_sped: unknown parameter (known: time_step, robot/max_speed, "
-            "robot/radius, "
-            "robot/sensor_range, robot/goal_tolerance, cycle_budget, map/occupied_threshold, "
-            "planner/name, "
-            "planner/seed, planner/params/KEY)");
+            "/gaplan_node/robot/max_sped: unknown parameter (known: controller_frequency, "
+            "robot/max_speed, robot/radius, robot/sensor_range, robot/goal_tolerance, "
+            "robot/model, robot/max_angular_speed, robot/max_accel, robot/max_angular_accel, "
+            "input_timeout, cycle_budget, map/occupied_threshold, global_frame, odom_frame, "
+            "base_frame, planner/name, planner/seed, planner/params/KEY)");
   // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
-  EXPECT_EQ(
-      readSettings({named("time_step", 0.01)}, "/n/").error.rfind("/n/robot/sensor_range: ", 0),
-      0u);
+  EXPECT_EQ(readSettings({named("controller_frequency", 100.0)}, "/n/")
+                .error.rfind("/n/robot/sensor_range: ", 0),
+            0u);
+  EXPECT_EQ(readSettings({named("controller_frequency", 0.0)}, "/n/").error,
+            "/gaplan_node/controller_frequency: must be in (0, 1000] (got 0)");
+  EXPECT_EQ(readSettings({named("robot/model", std::string("tank"))}, "/n/").error,
+            "/gaplan_node/robot/model: must be \"holonomic\" or \"unicycle\"");
+  // A turn limit means nothing to a holonomic robot: a mistake, as in a scenario file.
+  EXPECT_EQ(readSettings({named("robot/max_angular_speed", 1.0)}, "/n/").error,
+            "/gaplan_node/robot/max_angular_speed: applies to robot/model unicycle only");
+  EXPECT_EQ(readSettings({named("robot/max_accel", -2.0)}, "/n/").error,
+            "/gaplan_node/robot/max_accel: must be in (0, 1000000000] (got -2)");
+  EXPECT_EQ(readSettings({named("input_timeout", 0.0)}, "/n/").error,
+            "/gaplan_node/input_timeout: must be in (0, 1000000] (got 0)");
+  EXPECT_EQ(readSettings({named("global_frame", std::string("/map"))}, "/n/").error,
+            "/gaplan_node/global_frame: must not start with '/' (tf2 frame ids do not; got "
+            "\"/map\")");
+  EXPECT_EQ(readSettings({named("odom_frame", 3.0)}, "/n/").error,
+            "/gaplan_node/odom_frame: must be a string (a tf frame id)");
+  EXPECT_EQ(readSettings({named("base_frame", std::string("odom"))}, "/n/").error,
+            "/n/base_frame: \"odom\" must differ from odom_frame \"odom\" and global_frame "
+            "\"map\"");
   EXPECT_EQ(readSettings({named("planner/seed", -1.0, true)}, "/n/").error,
             "/gaplan_node/planner/seed: must be an integer in [0, 9223372036854775807]");
   EXPECT_EQ(readSettings({named("planner/seed", 1.5)}, "/n/").error,
@@ -191,7 +228,7 @@ TEST(RosCycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
   s.sensor_range = 5;
   Inputs in;
   CycleProblem cp;
-  EXPECT_EQ(cp.build(s, in, 0), "no odometry yet");
+  EXPECT_EQ(cp.build(s, in, 0), "no robot pose yet");
   in.robot = Vec2{0, 0};
   EXPECT_EQ(cp.build(s, in, 0), "no goal yet");
   in.goal = Vec2{10, 0};
@@ -208,19 +245,88 @@ TEST(RosCycleProblem, AgesObstaclesDropsFarOnesAndValidates) {
   EXPECT_EQ(cp.build(s, in, 3.0), "goal.position: must be finite (got [nan, 0])");
 }
 
-TEST(RosCommand, VelocityToTheNextPointInTheBaseFrame) {
+TEST(RosFrames, ComposeApplyAndObstaclesIntoTheGlobalFrame) {
+  // odom at (1.5, -0.7) turned by pi/2 in map: odom's +x is map's +y.
+  const double q = std::acos(0.0);
+  const Pose2 odom{1.5, -0.7, q};
+  const Vec2 p = apply(odom, {2, 0});
+  EXPECT_NEAR(p.x, 1.5, 1e-12);
+  EXPECT_NEAR(p.y, 1.3, 1e-12);
+  const Pose2 base = compose(odom, {2, 0, q});  // the robot at (2, 0) in odom, facing odom's +y
+  EXPECT_NEAR(base.x, 1.5, 1e-12);
+  EXPECT_NEAR(base.y, 1.3, 1e-12);
+  EXPECT_NEAR(base.yaw, 2 * q, 1e-12);                        // pi: facing map's -x
+  EXPECT_NEAR(compose(odom, {0, 0, 3 * q}).yaw, 0.0, 1e-12);  // wrapped into (-pi, pi]
+  std::vector<ObservedObstacle> obs{{1, {2, 0}, {1, 0}, 0.5}};
+  intoFrame(odom, obs);
+  EXPECT_NEAR(obs[0].position.x, 1.5, 1e-12);
+  EXPECT_NEAR(obs[0].position.y, 1.3, 1e-12);
+  EXPECT_NEAR(obs[0].velocity.x, 0.0, 1e-12);  // turned, not moved
+  EXPECT_NEAR(obs[0].velocity.y, 1.0, 1e-12);
+  // A map in a frame shifted by (1, 2): its origin moves; a turned one is refused.
+  const auto m = staticMapInFrame(grid3x2(), {1, 2, 0}, 65);
+  ASSERT_TRUE(m.value) << m.error;
+  EXPECT_EQ(m.value->grid.origin, (Vec2{11, 22}));
+  EXPECT_NE(staticMapInFrame(grid3x2(), {1, 2, 0.1}, 65).error.find("rotated by 0.1 rad"),
+            std::string::npos);
+}
+
+TEST(RosCommand, TwistsOfBothModels) {
+  // Holonomic: the world velocity in the robot's frame. Facing +y (yaw pi/2), world +x is
+  // the robot's right (-y in its frame); and back.
+  const double q = std::acos(0.0);
+  VelocityCommand c;
+  c.velocity = {1, 0};
+  const BodyTwist b = twistOf(RobotModel::kHolonomic, c, q);
+  EXPECT_NEAR(b.vx, 0.0, 1e-12);
+  EXPECT_NEAR(b.vy, -1.0, 1e-12);
+  EXPECT_EQ(b.w, 0.0);
+  const VelocityCommand back = velocityOf(RobotModel::kHolonomic, b, q);
+  EXPECT_NEAR(back.velocity.x, 1.0, 1e-12);
+  EXPECT_NEAR(back.velocity.y, 0.0, 1e-12);
+  // Unicycle: (v, 0, w) whatever the heading; the odometry's vy is dropped.
+  c = {};
+  c.v = 0.4;
+  c.w = -0.3;
+  const BodyTwist u = twistOf(RobotModel::kUnicycle, c, q);
+  EXPECT_EQ(u.vx, 0.4);
+  EXPECT_EQ(u.vy, 0.0);
+  EXPECT_EQ(u.w, -0.3);
+  const VelocityCommand uv = velocityOf(RobotModel::kUnicycle, {0.4, 0.2, -0.3}, q);
+  EXPECT_EQ(uv.v, 0.4);
+  EXPECT_EQ(uv.w, -0.3);
+  EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
+}
+
+TEST(RosCommand, ThePlansCommandWithinTheLimits) {
+  PlanningProblem pr;
+  pr.robot = {1, 1};
+  pr.time_step = 0.5;
+  pr.max_speed = 1.0;
   Plan p;
   p.path = {{1, 1}, {1.3, 1.4}};
-  const Vec2 v = commandVelocity(p, {1, 1}, 0.5);
-  EXPECT_NEAR(v.x, 0.6, 1e-12);
-  EXPECT_NEAR(v.y, 0.8, 1e-12);
-  // Facing +y (yaw pi/2), world +x is the robot's right (-y in its frame).
-  const Vec2 b = toBodyFrame({1, 0}, std::acos(0.0));
-  EXPECT_NEAR(b.x, 0.0, 1e-12);
-  EXPECT_NEAR(b.y, -1.0, 1e-12);
-  p.path.resize(1);
-  EXPECT_EQ(commandVelocity(p, {1, 1}, 0.5), (Vec2{}));
-  EXPECT_NEAR(yawOf(quaternionOfYaw(2.0)), 2.0, 1e-12);
+  // Holonomic, no limit: the velocity that reaches path[1] in one cycle, (0.3, 0.4) / 0.5.
+  VelocityCommand c = commandOf(pr, p);
+  EXPECT_NEAR(c.velocity.x, 0.6, 1e-12);
+  EXPECT_NEAR(c.velocity.y, 0.8, 1e-12);
+  p.path.resize(1);  // a plan that stays
+  EXPECT_EQ(commandOf(pr, p).velocity, (Vec2{}));
+  // A unicycle at rest with max_accel 0.2 m/s^2: at most 0.1 m/s after one 0.5 s cycle;
+  // a plan's own command is clamped the same way.
+  pr.model = RobotModel::kUnicycle;
+  pr.limits.max_accel = 0.2;
+  pr.limits.max_angular_speed = 0.5;
+  p.command = VelocityCommand{{}, 1.0, 2.0};
+  c = commandOf(pr, p);
+  EXPECT_DOUBLE_EQ(c.v, 0.1);
+  EXPECT_DOUBLE_EQ(c.w, 0.5);
+  // The plan as poses: the robot's heading first, then along each segment; a wait keeps it.
+  const auto poses = posesOf({{0, 0}, {1, 0}, {1, 0}, {1, 1}}, 0.3);
+  ASSERT_EQ(poses.size(), 4u);
+  EXPECT_EQ(poses[0].yaw, 0.3);
+  EXPECT_EQ(poses[1].yaw, 0.0);
+  EXPECT_EQ(poses[2].yaw, 0.0);
+  EXPECT_DOUBLE_EQ(poses[3].yaw, std::acos(0.0));
 }
 
 TEST(RosLocalMap, GridOfTheCostMap) {
@@ -249,30 +355,106 @@ TEST(RosNodeCore, OneCycleFromMessages) {
   std::string error;
   EXPECT_EQ(NodeCore::create({named("robot/radius", -1.0)}, "/n/", error), nullptr);
   EXPECT_EQ(error, "/gaplan_node/robot/radius: must be in [0, 1000000000] (got -1)");
-  auto core =
-      NodeCore::create({named("time_step", 0.5), named("robot/goal_tolerance", 0.2)}, "/n/", error);
+  auto core = NodeCore::create(
+      {named("controller_frequency", 2.0), named("robot/goal_tolerance", 0.2)}, "/n/", error);
   ASSERT_NE(core, nullptr) << error;
+  EXPECT_EQ(core->timeStep(), 0.5);
   EXPECT_EQ(core->cycleBudget(), 0.25);  // half the cycle by default
   const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  using St = NodeCore::Status;
+  // Nothing is sent while there is no goal: not even zeros.
+  NodeCore::Cycle c = core->cycle(0, far);
+  EXPECT_EQ(c.status, St::kIdle);
+  EXPECT_FALSE(c.send);
+  core->setGoal({10, 0}, 7);
+  c = core->cycle(0, far);
+  EXPECT_EQ(c.status, St::kWaiting);
+  EXPECT_EQ(c.why, "no robot pose yet (tf map -> odom -> base_link)");
+  EXPECT_FALSE(c.send);
+  core->setRobot({0, 0, 0}, 0.0);
   EXPECT_EQ(core->cycle(0, far).why, "no odometry yet");
-  core->setOdometry({0, 0}, 0.0);
-  EXPECT_EQ(core->cycle(0, far).why, "no goal yet");
-  core->setGoal({10, 0});
-  // A disc on the straight line, still: the plan goes round, one step (0.5) a cycle at most.
-  EXPECT_EQ(core->setObstacles(cloudFromObstacles({{1, {3, 0}, {0, 0}, 0.5}}, "odom", 0)), "");
-  EXPECT_NE(core->setObstacles(CloudMessage{}), "");  // no fields: refused, the disc stays
-  const NodeCore::Cycle c = core->cycle(0, far);
-  ASSERT_TRUE(c.planned) << c.why;
+  core->setOdometry({}, 0.0);
+  // A disc on the straight line, still (its cloud in a frame 1 m left of the global one):
+  // the plan goes round, one step (0.5) a cycle at most.
+  EXPECT_EQ(
+      core->setObstacles(cloudFromObstacles({{1, {4, 0}, {0, 0}, 0.5}}, "odom", 0), {-1, 0, 0}),
+      "");
+  EXPECT_NE(core->setObstacles(CloudMessage{}, {}), "");  // no fields: refused, the disc stays
+  c = core->cycle(0.1, far);
+  ASSERT_EQ(c.status, St::kPlanned) << c.why;
+  EXPECT_EQ(c.goal_id, 7u);
+  EXPECT_TRUE(c.send);
   ASSERT_GE(c.path.size(), 2u);
   EXPECT_EQ(c.path[0].x, 0.0);
-  EXPECT_LE(std::hypot(c.command.x, c.command.y), 1.0 + 1e-12);
-  for (const Point2& p : c.path) EXPECT_GT(std::hypot(p.x - 3, p.y), 0.5);
+  EXPECT_LE(std::hypot(c.command.vx, c.command.vy), 1.0 + 1e-12);
+  EXPECT_EQ(c.command.w, 0.0);  // holonomic
+  for (const Pose2& p : c.path) EXPECT_GT(std::hypot(p.x - 3, p.y), 0.5);
+  ASSERT_EQ(c.obstacles.size(), 1u);
+  EXPECT_EQ(c.obstacles[0].position.x, 3.0);
   ASSERT_TRUE(c.has_costmap);
   EXPECT_EQ(c.costmap.data.size(), std::size_t{c.costmap.width} * c.costmap.height);
-  core->setOdometry({9.9, 0}, 0.0);  // within the tolerance: stop
-  const NodeCore::Cycle done = core->cycle(0, far);
-  EXPECT_TRUE(done.reached);
-  EXPECT_EQ(done.command.x, 0.0);
+  // Odometry older than input_timeout (0.5 s): stopped; a zero command on the next
+  // kStopCycles cycles, then silence, while it lasts.
+  for (int k = 0; k < NodeCore::kStopCycles + 2; ++k) {
+    c = core->cycle(0.6 + k, far);
+    EXPECT_EQ(c.status, St::kStale);
+    EXPECT_EQ(c.send, k < NodeCore::kStopCycles) << k;
+    EXPECT_EQ(c.command.vx, 0.0);
+    EXPECT_EQ(c.command.vy, 0.0);
+  }
+  EXPECT_EQ(c.why.rfind("the robot's pose (tf) is 4.600 s old", 0), 0u) << c.why;
+  // Fresh again: planned; and once the obstacles' cloud is old, stopped for it.
+  core->setRobot({0, 0, 0}, 10.0);
+  core->setOdometry({}, 10.0);
+  EXPECT_EQ(core->cycle(10.0, far).why,
+            "the obstacles is 10.000 s old, more than input_timeout 0.5 s");
+  EXPECT_EQ(core->setObstacles(cloudFromObstacles({}, "map", 10.0), {}), "");
+  EXPECT_EQ(core->cycle(10.0, far).status, St::kPlanned);
+  // Within the tolerance: reached, the goal cleared, zeros then silence.
+  core->setRobot({9.9, 0, 0}, 10.0);
+  c = core->cycle(10.0, far);
+  EXPECT_EQ(c.status, St::kReached);
+  EXPECT_EQ(c.goal_id, 7u);
+  EXPECT_TRUE(c.send);
+  EXPECT_EQ(c.command.vx, 0.0);
+  c = core->cycle(10.0, far);
+  EXPECT_EQ(c.status, St::kIdle);
+  EXPECT_EQ(c.goal_id, 0u);
+  // A goal off the map: refused, and cleared (the action is aborted with the reason).
+  EXPECT_EQ(core->setMap(grid3x2(), {-10, -20, 0}), "");  // [0, 1.5] x [0, 1] in map
+  core->setRobot({0.25, 0.25, 0}, 10.0);
+  core->setGoal({5, 0.5}, 8);
+  c = core->cycle(10.0, far);
+  EXPECT_EQ(c.status, St::kRefused);
+  EXPECT_EQ(c.why, "goal at [5, 0.5] is outside the map ([0, 0] to [1.5, 1])");
+  EXPECT_EQ(core->cycle(10.0, far).status, St::kIdle);
+}
+
+TEST(RosNodeCore, AUnicycleTurnsWithinItsLimits) {
+  std::string error;
+  auto core = NodeCore::create(
+      {named("controller_frequency", 10.0), named("robot/model", std::string("unicycle")),
+       named("robot/max_angular_speed", 1.0), named("robot/max_angular_accel", 2.0),
+       named("robot/max_accel", 1.0), named("global_frame", std::string("odom")),
+       named("odom_frame", std::string("odom"))},
+      "/n/", error);
+  ASSERT_NE(core, nullptr) << error;
+  const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  // The goal behind the robot's left: it turns (w > 0) and creeps; linear.y is 0.
+  core->setRobot({0, 0, 0}, 0.0);
+  core->setOdometry({0.0, 0.0, 0.0}, 0.0);
+  core->setGoal({-3, 3}, 1);
+  NodeCore::Cycle c = core->cycle(0.0, far);
+  ASSERT_EQ(c.status, NodeCore::Status::kPlanned) << c.why;
+  EXPECT_EQ(c.command.vy, 0.0);
+  EXPECT_GT(c.command.w, 0.0);
+  EXPECT_LE(c.command.w, 0.2 + 1e-12);  // from rest: 2 rad/s^2 x 0.1 s
+  EXPECT_LE(std::abs(c.command.vx), 0.1 + 1e-12);
+  // Turning at 0.9 rad/s already: at most 1.0 (the speed limit), at least 0.7.
+  core->setOdometry({0.0, 0.0, 0.9}, 0.0);
+  c = core->cycle(0.0, far);
+  EXPECT_LE(c.command.w, 1.0 + 1e-12);
+  EXPECT_GE(c.command.w, 0.7 - 1e-12);
 }
 
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """gaplan_node against a real ROS master (issue 13.2). Starts rosmaster on a free
-port, checks that a bad parameter stops the node with one error line (exit 2), then
-starts the node and drives it as a robot would be: this script is the simulator
-(odometry at 50 Hz from the integrated cmd_vel, tracked obstacles as a PointCloud2,
-a latched static map, a goal). It checks that the robot reaches the goal without
+port, checks that a bad parameter or a topic of the wrong type stops the node with one
+error line (exit 2), then starts the node and drives it as a robot would be: this
+script is the simulator (odometry and tf odom -> base_link at 50 Hz from the integrated
+cmd_vel, tracked obstacles as a PointCloud2, a latched static map, a goal; everything
+in odom, the node's global_frame here). It checks that the robot reaches the goal without
 contact, that every message the node publishes is well-formed, and that nothing it
 started is left running, also on failure (process groups, and PR_SET_PDEATHSIG so
 the children die with this script even when it is killed).
@@ -21,7 +22,8 @@ SKIP = 77
 try:
     import rosgraph
     import rospy
-    from geometry_msgs.msg import PoseStamped, Twist
+    import tf2_ros
+    from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
     from nav_msgs.msg import OccupancyGrid, Odometry, Path
     from sensor_msgs.msg import PointCloud2, PointField
 except ImportError as e:
@@ -30,7 +32,8 @@ except ImportError as e:
 
 NODE = sys.argv[1]
 FRAME = "odom"
-TIME_STEP, MAX_SPEED, ROBOT_R, SENSOR, TOL = 0.1, 1.0, 0.2, 3.0, 0.15
+HZ, MAX_SPEED, ROBOT_R, SENSOR, TOL = 10.0, 1.0, 0.2, 3.0, 0.15
+TIME_STEP = 1.0 / HZ
 START, GOAL = (1.0, 4.0), (11.0, 4.0)
 YAW = 0.7  # the robot faces off its course: cmd_vel is in its own frame, rotated
 # Discs (x, y, vx, vy, r) at t = 0 (the first command): two cross the robot's line
@@ -55,20 +58,28 @@ def main():
     master.setParam("/gaplan_node/robot/max_speed", -1.0)
     bad = subprocess.run([NODE], env=env, capture_output=True, text=True, timeout=30, preexec_fn=die_with_parent)
     want = "error: /gaplan_node/robot/max_speed: must be in (0, 1000000] (got -1)"
-    if bad.returncode != 2 or bad.stderr.strip().splitlines()[-1:] != [want]:
+    if bad.returncode != 2 or bad.stderr.strip().splitlines() != [want]:
         fail(f"bad parameter: exit {bad.returncode}, stderr {bad.stderr!r}; wanted exit 2 and {want!r}")
     master.setParam("/gaplan_node/planner/params/population", 2)
     master.setParam("/gaplan_node/robot/max_speed", MAX_SPEED)
     bad = subprocess.run([NODE], env=env, capture_output=True, text=True, timeout=30, preexec_fn=die_with_parent)
     want = "error: /gaplan_node/planner/params/population: must be in [4, 1000] (got 2)"
-    if bad.returncode != 2 or bad.stderr.strip().splitlines()[-1:] != [want]:
+    if bad.returncode != 2 or bad.stderr.strip().splitlines() != [want]:
         fail(f"bad planner parameter: exit {bad.returncode}, stderr {bad.stderr!r}; wanted {want!r}")
     master.deleteParam("/gaplan_node/planner/params")
-    print("ok: bad parameters stop the node with one error line, exit 2")
+    # A topic of another type than the node's (odometry published as a pose): one line, exit 2.
+    fake = "http://127.0.0.1:9/"
+    master.registerPublisher("/odom", "geometry_msgs/PoseStamped", fake)
+    bad = subprocess.run([NODE], env=env, capture_output=True, text=True, timeout=30, preexec_fn=die_with_parent)
+    master.unregisterPublisher("/odom", fake)
+    want = "error: /odom: published as geometry_msgs/PoseStamped; gaplan_node uses nav_msgs/Odometry"
+    if bad.returncode != 2 or bad.stderr.strip().splitlines() != [want]:
+        fail(f"bad topic type: exit {bad.returncode}, stderr {bad.stderr!r}; wanted {want!r}")
+    print("ok: bad parameters and a topic of another type stop the node with one error line, exit 2")
 
     # The node plans with the footprint padded by what the loop lags (odometry every 20 ms,
     # a command applied until the next): 0.05 m at 1 m/s, as a real robot's would be.
-    for k, v in {"time_step": TIME_STEP, "robot/radius": ROBOT_R + 0.05, "robot/sensor_range": SENSOR,
+    for k, v in {"controller_frequency": HZ, "global_frame": FRAME, "robot/radius": ROBOT_R + 0.05, "robot/sensor_range": SENSOR,
                  "robot/goal_tolerance": TOL, "planner/name": "ga", "planner/seed": 3}.items():
         master.setParam("/gaplan_node/" + k, v)
 
@@ -80,6 +91,7 @@ def main():
     rospy.Subscriber("/plan", Path, lambda m: got["plan"].append(m))
     rospy.Subscriber("/local_costmap", OccupancyGrid, lambda m: got["costmap"].append(m))
     odom_pub = rospy.Publisher("/odom", Odometry, queue_size=10)
+    tf_pub = tf2_ros.TransformBroadcaster()
     obs_pub = rospy.Publisher("/obstacles", PointCloud2, queue_size=10)
     map_pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
     goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
@@ -107,6 +119,14 @@ def main():
         m.pose.pose.position.x, m.pose.pose.position.y = state["p"]
         sent.add(tuple(state["p"]))
         m.pose.pose.orientation.z, m.pose.pose.orientation.w = math.sin(YAW / 2), math.cos(YAW / 2)
+        m.twist.twist.linear.x, m.twist.twist.linear.y = state["v"]
+        # The pose the node plans from: tf odom -> base_link, the same as the odometry's.
+        t = TransformStamped()
+        t.header = m.header
+        t.child_frame_id = m.child_frame_id
+        t.transform.translation.x, t.transform.translation.y = state["p"]
+        t.transform.rotation = m.pose.pose.orientation
+        tf_pub.sendTransform(t)
         return m
 
     def discs_at(t):

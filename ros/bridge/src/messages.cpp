@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "gaplan/planning/problem_check.hpp"
+#include "gaplan/planning/pursuit.hpp"
 
 namespace gaplan::ros_bridge {
 
@@ -269,12 +270,63 @@ Converted<Bounds> planningBounds(const StaticMap* map, Vec2 robot, Vec2 goal, do
   return out;
 }
 
+Pose2 compose(const Pose2& a, const Pose2& b) {
+  const Vec2 p = apply(a, {b.x, b.y});
+  return {p.x, p.y, wrapAngle(a.yaw + b.yaw)};
+}
+
+Vec2 apply(const Pose2& frame, Vec2 p) {
+  const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
+  return {frame.x + c * p.x - s * p.y, frame.y + s * p.x + c * p.y};
+}
+
+void intoFrame(const Pose2& frame, std::vector<ObservedObstacle>& obstacles) {
+  const Pose2 turn{0.0, 0.0, frame.yaw};
+  for (ObservedObstacle& o : obstacles) {
+    o.position = apply(frame, o.position);
+    o.velocity = apply(turn, o.velocity);
+  }
+}
+
+Converted<StaticMap> staticMapInFrame(const GridMessage& grid, const Pose2& frame,
+                                      int occupied_threshold) {
+  // tf's quaternions carry rounding: a yaw of 1e-9 rad moves a cell 1 um at 1 km.
+  if (!(std::abs(frame.yaw) <= 1e-9)) {
+    Converted<StaticMap> out;
+    out.error = fmt::format(
+        "map: its frame is rotated by {} rad in the planning frame; only unrotated maps are "
+        "supported",
+        frame.yaw);
+    return out;
+  }
+  GridMessage moved = grid;
+  moved.origin = {grid.origin.x + frame.x, grid.origin.y + frame.y};
+  return staticMapFromGrid(moved, occupied_threshold);
+}
+
+VelocityCommand velocityOf(RobotModel model, const BodyTwist& t, double heading) {
+  VelocityCommand c;
+  if (model == RobotModel::kUnicycle) {
+    c.v = t.vx;
+    c.w = t.w;
+  } else {
+    c.velocity = apply({0.0, 0.0, heading}, {t.vx, t.vy});
+  }
+  return c;
+}
+
+BodyTwist twistOf(RobotModel model, const VelocityCommand& c, double heading) {
+  if (model == RobotModel::kUnicycle) return {c.v, 0.0, c.w};
+  const Vec2 b = toBodyFrame(c.velocity, heading);
+  return {b.x, b.y, 0.0};
+}
+
 std::string CycleProblem::build(const NodeSettings& s, const Inputs& in, double now) {
-  if (!in.robot) return "no odometry yet";
+  if (!in.robot) return "no robot pose yet";
   if (!in.goal) return "no goal yet";
   map_ = in.map;
   obstacles_.clear();
-  const double age = std::max(0.0, now - in.obstacles_stamp);
+  const double age = in.obstacles_stamp ? std::max(0.0, now - *in.obstacles_stamp) : 0.0;
   for (ObservedObstacle o : in.obstacles) {
     o.position += o.velocity * age;
     // Seen as the simulator's sensor sees: the disc within range of the robot's centre.
@@ -288,24 +340,43 @@ std::string CycleProblem::build(const NodeSettings& s, const Inputs& in, double 
   problem_.robot = *in.robot;
   problem_.robot_radius = s.radius;
   problem_.max_speed = s.max_speed;
-  problem_.time_step = s.time_step;
+  problem_.time_step = s.timeStep();
   problem_.sensor_range = s.sensor_range;
   problem_.bounds = *bounds.value;
   problem_.goal.knowledge = GoalKnowledge::kPosition;
   problem_.goal.position = *in.goal;
+  problem_.goal.tolerance = s.goalTolerance();
   problem_.obstacles = obstacles_;
   problem_.statics = map_ && !map_->empty() ? map_.get() : nullptr;
+  problem_.model = s.model;
+  problem_.limits = s.limits;
+  problem_.heading = in.robot_yaw;
+  if (in.twist) problem_.velocity = velocityOf(s.model, *in.twist, in.robot_yaw);
   return validateProblem(problem_);
 }
 
-Vec2 commandVelocity(const Plan& plan, Vec2 robot, double time_step) {
-  if (plan.path.size() < 2) return {};
-  return (plan.path[1] - robot) / time_step;
+VelocityCommand commandOf(const PlanningProblem& pr, const Plan& plan) {
+  const VelocityCommand wanted = plan.command ? *plan.command : trackPath(pr, plan.path);
+  return clampCommand(pr.model, pr.max_speed, pr.limits, pr.velocity, wanted, pr.time_step);
 }
 
 Vec2 toBodyFrame(Vec2 v, double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
   return {c * v.x + s * v.y, -s * v.x + c * v.y};
+}
+
+std::vector<Pose2> posesOf(const std::vector<Vec2>& path, double heading) {
+  std::vector<Pose2> out;
+  out.reserve(path.size());
+  double yaw = heading;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (k > 0 && path[k] != path[k - 1]) {
+      const Vec2 d = path[k] - path[k - 1];
+      yaw = std::atan2(d.y, d.x);
+    }
+    out.push_back({path[k].x, path[k].y, yaw});
+  }
+  return out;
 }
 
 }  // namespace gaplan::ros_bridge

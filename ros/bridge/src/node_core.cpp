@@ -1,5 +1,7 @@
 #include "gaplan_ros/node_core.hpp"
 
+#include <fmt/format.h>
+
 #include <mutex>
 
 #include "gaplan_ros/messages.hpp"
@@ -10,10 +12,18 @@ namespace gaplan::ros_bridge {
 struct NodeCore::Impl {
   NodeSettings settings;
   std::unique_ptr<Planner> planner;  // used by cycle() only (one planning thread)
-  std::mutex mutex;                  // guards inputs
+  std::mutex mutex;                  // guards inputs and goal_id
   Inputs inputs;
+  std::uint64_t goal_id = 0;
   CycleProblem problem;  // cycle()'s own, reused
   Plan plan;
+  int zeros_left = 0;  // cycle()'s: zero commands still to send before silence
+
+  // Clears the goal unless another has come since the cycle read it.
+  void clearGoalIf(std::uint64_t id) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (goal_id == id) inputs.goal.reset();
+  }
 };
 
 NodeCore::NodeCore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -37,14 +47,14 @@ std::unique_ptr<NodeCore> NodeCore::create(const std::vector<NamedValue>& values
   return std::unique_ptr<NodeCore>(new NodeCore(std::move(impl)));
 }
 
-double NodeCore::timeStep() const { return impl_->settings.time_step; }
+const NodeSettings& NodeCore::settings() const { return impl_->settings; }
+double NodeCore::timeStep() const { return impl_->settings.timeStep(); }
 double NodeCore::cycleBudget() const {
-  return impl_->settings.cycle_budget * impl_->settings.time_step;
+  return impl_->settings.cycle_budget * impl_->settings.timeStep();
 }
-std::string NodeCore::plannerName() const { return impl_->settings.planner; }
 
-std::string NodeCore::setMap(const GridMessage& map) {
-  Converted<StaticMap> m = staticMapFromGrid(map, impl_->settings.occupied_threshold);
+std::string NodeCore::setMap(const GridMessage& map, const Pose2& frame) {
+  Converted<StaticMap> m = staticMapInFrame(map, frame, impl_->settings.occupied_threshold);
   if (!m.value) return m.error;
   auto shared = std::make_shared<const StaticMap>(std::move(*m.value));
   const std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -52,52 +62,118 @@ std::string NodeCore::setMap(const GridMessage& map) {
   return {};
 }
 
-std::string NodeCore::setObstacles(const CloudMessage& cloud) {
+std::string NodeCore::setObstacles(const CloudMessage& cloud, const Pose2& frame) {
   Converted<std::vector<ObservedObstacle>> o = obstaclesFromCloud(cloud);
   if (!o.value) return o.error;
+  intoFrame(frame, *o.value);
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->inputs.obstacles = std::move(*o.value);
   impl_->inputs.obstacles_stamp = cloud.stamp;
   return {};
 }
 
-void NodeCore::setOdometry(Point2 position, double yaw) {
+void NodeCore::setRobot(const Pose2& pose, double stamp) {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->inputs.robot = vec(position);
-  impl_->inputs.robot_yaw = yaw;
+  impl_->inputs.robot = Vec2{pose.x, pose.y};
+  impl_->inputs.robot_yaw = pose.yaw;
+  impl_->inputs.robot_stamp = stamp;
 }
 
-void NodeCore::setGoal(Point2 goal) {
+void NodeCore::setOdometry(const BodyTwist& twist, double stamp) {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->inputs.twist = twist;
+  impl_->inputs.odom_stamp = stamp;
+}
+
+void NodeCore::setGoal(Point2 goal, std::uint64_t id) {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->inputs.goal = vec(goal);
+  impl_->goal_id = id;
+}
+
+void NodeCore::clearGoal() {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->inputs.goal.reset();
 }
 
 NodeCore::Cycle NodeCore::cycle(double now, std::chrono::steady_clock::time_point deadline) {
   Impl& m = *impl_;
+  const NodeSettings& s = m.settings;
   Cycle out;
   Inputs in;
   {
     const std::lock_guard<std::mutex> lock(m.mutex);
     in = m.inputs;  // the map is shared, not copied
+    out.goal_id = in.goal ? m.goal_id : 0;
   }
-  if (in.robot && in.goal && distance(*in.robot, *in.goal) <= m.settings.goalTolerance()) {
-    out.reached = true;
-    out.why = "goal reached";
+  // Not planned: a zero command while the stop lasts, then nothing.
+  auto stop = [&](Status status, std::string why) {
+    out.status = status;
+    out.why = std::move(why);
+    if (m.zeros_left > 0) {
+      out.send = true;
+      --m.zeros_left;
+    }
     return out;
+  };
+  if (!in.goal) return stop(Status::kIdle, "no goal");
+  if (!in.robot)
+    return stop(Status::kWaiting, fmt::format("no robot pose yet (tf {} -> {} -> {})",
+                                              s.global_frame, s.odom_frame, s.base_frame));
+  if (!in.twist) return stop(Status::kWaiting, "no odometry yet");
+  // The newest of each input, by its stamp; one from the future (a clock ahead) is fresh.
+  const struct {
+    const char* what;
+    bool present;
+    double stamp;
+  } ages[] = {{"the robot's pose (tf)", true, in.robot_stamp},
+              {"the odometry", true, in.odom_stamp},
+              {"the obstacles", in.obstacles_stamp.has_value(), in.obstacles_stamp.value_or(0)}};
+  for (const auto& a : ages)
+    if (a.present && now - a.stamp > s.input_timeout)
+      return stop(Status::kStale, fmt::format("{} is {:.3f} s old, more than input_timeout {} s",
+                                              a.what, now - a.stamp, s.input_timeout));
+  if (distance(*in.robot, *in.goal) <= s.goalTolerance()) {
+    m.clearGoalIf(out.goal_id);
+    return stop(Status::kReached, "goal reached");
   }
-  out.why = m.problem.build(m.settings, in, now);
-  if (!out.why.empty()) return out;
+  if (auto why = m.problem.build(s, in, now); !why.empty()) {
+    m.clearGoalIf(out.goal_id);
+    return stop(Status::kRefused, std::move(why));
+  }
   const PlanningProblem& pr = m.problem.problem();
   m.planner->plan(pr, Deadline::at(deadline), m.plan);
-  out.planned = true;
-  out.command = point(toBodyFrame(commandVelocity(m.plan, pr.robot, pr.time_step), in.robot_yaw));
-  out.path.reserve(m.plan.path.size());
-  for (const Vec2& p : m.plan.path) out.path.push_back(point(p));
+  out.status = Status::kPlanned;
+  out.send = true;
+  m.zeros_left = kStopCycles;
+  out.command = twistOf(pr.model, commandOf(pr, m.plan), pr.heading);
+  out.path = posesOf(m.plan.path, pr.heading);
+  out.obstacles.reserve(pr.obstacles.size());
+  for (const ObservedObstacle& o : pr.obstacles)
+    out.obstacles.push_back({o.id, point(o.position), o.radius, point(o.velocity)});
   if (const LocalMap* map = m.planner->localMap(); map && map->size() > 0) {
     out.has_costmap = true;
     out.costmap = gridFromLocalMap(*map, "");
   }
   return out;
+}
+
+const char* statusName(NodeCore::Status s) {
+  switch (s) {
+    case NodeCore::Status::kIdle:
+      return "idle";
+    case NodeCore::Status::kWaiting:
+      return "waiting";
+    case NodeCore::Status::kStale:
+      return "stale";
+    case NodeCore::Status::kPlanned:
+      return "planned";
+    case NodeCore::Status::kReached:
+      return "reached";
+    case NodeCore::Status::kRefused:
+      return "refused";
+  }
+  return "?";
 }
 
 }  // namespace gaplan::ros_bridge

@@ -20,7 +20,7 @@ void RunBag::operator()(const StepRecord& r, const LocalMap* map) {
     for (const Vec2& p : r.plan->path) plan_.push_back(point(p));
   markers_.clear();
   for (const ObservedObstacle& o : r.visible)
-    markers_.push_back({o.id, point(o.position), o.radius});
+    markers_.push_back({o.id, point(o.position), o.radius, point(o.velocity)});
   GridMessage grid;
   if (map && map->size() > 0) grid = gridFromLocalMap(*map, "map");
   writer_.writeStep(kEpoch + r.time, point(r.robot), plan_, markers_, time_step_,

@@ -12,6 +12,7 @@
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/world/observation.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan/world/static_map.hpp"
 #include "gaplan_ros/settings.hpp"
 #include "gaplan_ros/wire.hpp"
@@ -61,14 +62,38 @@ GridMessage gridFromLocalMap(const LocalMap& map, const std::string& frame_id);
 // grown by `margin` on every side. Refused: robot or goal outside the map.
 Converted<Bounds> planningBounds(const StaticMap* map, Vec2 robot, Vec2 goal, double margin);
 
-// What the callbacks have collected, in one fixed frame (the odometry's).
+// Frames and velocities. compose(a, b): the pose b (in a's frame) in the frame a is in;
+// apply: a point of the frame into the outer one.
+Pose2 compose(const Pose2& a, const Pose2& b);
+Vec2 apply(const Pose2& frame, Vec2 p);
+// Obstacles seen in a frame whose pose in the planning frame is `frame`: positions
+// moved, velocities turned (the frame taken at rest in the planning frame, as a
+// tracker's odom or map frame is).
+void intoFrame(const Pose2& frame, std::vector<ObservedObstacle>& obstacles);
+// The static map of a grid whose frame's pose in the planning frame is `frame`: moved
+// by its translation; refused when it is rotated (a StaticMap's cells are axis-aligned).
+Converted<StaticMap> staticMapInFrame(const GridMessage& grid, const Pose2& frame,
+                                      int occupied_threshold);
+
+// The odometry's twist (in the robot's frame) as the velocity the robot drove over the
+// last cycle (PlanningProblem::velocity): holonomic, (vx, vy) turned into the planning
+// frame by the heading; unicycle, v = vx and w.
+VelocityCommand velocityOf(RobotModel model, const BodyTwist& twist, double heading);
+// A command as geometry_msgs/Twist in the robot's frame: holonomic, the world velocity
+// turned by -heading (angular.z 0); unicycle, (v, 0, w).
+BodyTwist twistOf(RobotModel model, const VelocityCommand& command, double heading);
+
+// What the callbacks have collected, in the planning frame (settings' global_frame).
 struct Inputs {
   std::optional<Vec2> robot;
   double robot_yaw = 0.0;
+  double robot_stamp = 0.0;        // s: the stamp of the pose (tf odom -> base)
+  std::optional<BodyTwist> twist;  // the odometry's velocity, in the robot's frame
+  double odom_stamp = 0.0;
   std::optional<Vec2> goal;
   std::vector<ObservedObstacle> obstacles;
-  double obstacles_stamp = 0.0;          // s: when the obstacles were where they are
-  std::shared_ptr<const StaticMap> map;  // null: none received
+  std::optional<double> obstacles_stamp;  // s: when they were where they are; none: no cloud yet
+  std::shared_ptr<const StaticMap> map;   // null: none received
 };
 
 // One cycle's problem and the storage its spans point into (not copyable: the
@@ -81,10 +106,12 @@ class CycleProblem {
 
   const PlanningProblem& problem() const { return problem_; }
 
-  // Builds the problem of time `now` (s): obstacles moved on from their stamp along
-  // their velocity (the tracker saw them then; a stamp in the future moves none),
-  // those beyond the sensor range dropped, bounds from planningBounds with a margin
-  // of the sensor range (room to go round). "" or what is wrong (then not planned).
+  // Builds the problem of time `now` (s): the robot's model, limits, heading and
+  // velocity (from the odometry's twist; at rest without one), obstacles moved on from
+  // their stamp along their velocity (the tracker saw them then; a stamp in the
+  // future moves none), those beyond the sensor range dropped, bounds from
+  // planningBounds with a margin of the sensor range (room to go round). "" or what
+  // is wrong (then not planned).
   std::string build(const NodeSettings& s, const Inputs& in, double now);
 
  private:
@@ -93,10 +120,14 @@ class CycleProblem {
   std::shared_ptr<const StaticMap> map_;
 };
 
-// The velocity that takes the robot to the plan's next point in one cycle, in the
-// world frame (zero for a plan that stays), and the same in the robot's frame
-// (geometry_msgs/Twist on cmd_vel is in the base frame: rotated by -yaw).
-Vec2 commandVelocity(const Plan& plan, Vec2 robot, double time_step);
+// The command of a plan: its own (Plan::command) or the shared tracker's on its path
+// (planning/pursuit.hpp), clamped to the robot's limits from pr.velocity over one
+// cycle (clampCommand), as the simulator executes it.
+VelocityCommand commandOf(const PlanningProblem& pr, const Plan& plan);
 Vec2 toBodyFrame(Vec2 world_velocity, double yaw);
+
+// The plan as poses: path[0] with the robot's heading, each later point facing along
+// the segment that reaches it (a wait keeps the heading before it).
+std::vector<Pose2> posesOf(const std::vector<Vec2>& path, double heading);
 
 }  // namespace gaplan::ros_bridge

@@ -14,32 +14,50 @@
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/registry/registry.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan_ros/wire.hpp"
 
 namespace gaplan::ros_bridge {
 
 struct NodeSettings {
-  double time_step = 1.0;      // s per cycle: the node plans at 1 / time_step Hz
-  double max_speed = 1.0;      // world units per s
-  double radius = 0.0;         // the robot's disc, world units
-  double sensor_range = 15.0;  // obstacles farther than this are not planned around
-  double goal_tolerance = -1;  // < 0: half a step (as in a scenario file)
+  // The control loop's rate, Hz, on ROS time (use_sim_time honoured): the node plans,
+  // and sends one command, every 1 / controller_frequency s, which is the planning
+  // problem's time_step (move_base's name and meaning).
+  double controller_frequency = 10.0;
+  double max_speed = 1.0;      // m/s
+  double radius = 0.0;         // the robot's disc, m
+  double sensor_range = 15.0;  // m: obstacles farther than this are not planned around
+  double goal_tolerance = -1;  // m; < 0: half a step (as in a scenario file)
+  // The kinematics and limits of the robot (world/robot.hpp), as a scenario's robot has
+  // them: the command is clamped to them from the velocity the odometry reports.
+  RobotModel model = RobotModel::kHolonomic;
+  RobotLimits limits;  // infinite: no limit (max_angular_* apply to a unicycle only)
+  // An input (the robot's pose from tf, odometry, obstacles) older than this, s, stops
+  // the robot: zero commands, then silence, until it is fresh again.
+  double input_timeout = 0.5;
   // The part of a cycle the planner may take (Deadline), in (0, 1]: the rest is
   // left for converting and publishing, so a cycle ends before the next starts.
   double cycle_budget = 0.5;
   // nav_msgs/OccupancyGrid cells at or above this value are occupied; unknown
   // cells (-1) are occupied too (a robot does not plan through what it has not seen).
   int occupied_threshold = 65;  // map_server's occupied_thresh 0.65
+  // tf frames (REP 105): the node plans in global_frame, reads the robot's pose as
+  // global_frame -> odom_frame (localization, any age) then odom_frame -> base_frame
+  // (odometry, whose age counts), and commands in base_frame.
+  std::string global_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
   std::string planner = "ga";
   std::uint64_t seed = 1;
   ParamSet planner_params;  // planner/params/KEY, checked by the registry
 
-  double step() const { return max_speed * time_step; }
+  double timeStep() const { return 1.0 / controller_frequency; }
+  double step() const { return max_speed * timeStep(); }
   double goalTolerance() const { return goal_tolerance >= 0 ? goal_tolerance : 0.5 * step(); }
 };
 
-// The table of the numeric settings above (planner, seed and planner/params are
-// read separately: a string, a 63-bit integer, a free set of keys).
+// The table of the numeric and choice settings above (the frames, planner, seed and
+// planner/params are read separately: names, a 63-bit integer, a free set of keys).
 const ParamTable<NodeSettings>& nodeSettingsTable();
 
 struct ReadSettings {

@@ -20,6 +20,21 @@ struct Quaternion {
   double x = 0, y = 0, z = 0, w = 1;
 };
 
+// A planar pose: the robot's in the planning frame, or one frame's in another (a
+// transform from tf, its rotation about z only): a point p of the frame is at
+// (x, y) + R(yaw) p in the other.
+struct Pose2 {
+  double x = 0.0, y = 0.0;
+  double yaw = 0.0;  // rad
+};
+
+// geometry_msgs/Twist in the robot's frame, its planar part: linear.x, linear.y (m/s),
+// angular.z (rad/s). A unicycle's (v, w) is (vx, w) with vy = 0.
+struct BodyTwist {
+  double vx = 0.0, vy = 0.0;
+  double w = 0.0;
+};
+
 // nav_msgs/OccupancyGrid: row-major from cell (0, 0) at `origin`, rows going up.
 struct GridMessage {
   std::string frame_id;
@@ -47,11 +62,12 @@ struct CloudMessage {
   std::vector<std::uint8_t> data;
 };
 
-// One obstacle as a marker (the bag's visualization_msgs/MarkerArray): a disc.
+// One obstacle as a marker (visualization_msgs/MarkerArray): a disc, and its velocity.
 struct DiscMarker {
   std::int64_t id = 0;
   Point2 position;
   double radius = 0.0;
+  Point2 velocity;  // m/s
 };
 
 // One value of the parameter server under the node's private namespace. The variant
