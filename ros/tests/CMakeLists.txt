@@ -12,8 +12,8 @@ if(TARGET gaplan_node AND GAPLAN_ROS_PYTHON)
   # Serial: the simulator runs in wall time, and its margins should not depend on the load.
   set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
   # The node as a navigation stack uses it (issue 26, item 2), against a kinematic base:
-  # tf frames, the move_base action with a unicycle, stale odometry.
-  foreach(case IN ITEMS frames action stale)
+  # tf frames, the move_base action with a unicycle, stale odometry, simulated time.
+  foreach(case IN ITEMS frames action stale simtime)
     add_test(NAME ros_${case} COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_ros_nav_test.py ${case}
              $<TARGET_FILE:gaplan_node>)
     set_tests_properties(ros_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)

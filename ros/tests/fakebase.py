@@ -57,7 +57,7 @@ class FakeBase:
         with self.lock:
             return self.cmd if now - self.cmd_time <= self.watchdog else (0.0, 0.0, 0.0)
 
-    def step(self, h, now):
+    def step(self, h, now, stamp=None):
         vx, vy, w = self.velocity(now)
         if self.model == "unicycle":
             vy = 0.0  # a differential drive cannot move sideways
@@ -73,10 +73,10 @@ class FakeBase:
             self.x += (c * vx - s * vy) * h
             self.y += (s * vx + c * vy) * h
         if self.publishing:
-            self.publish((vx, vy, w))
+            self.publish((vx, vy, w), stamp)
 
-    def publish(self, v):
-        stamp = rospy.Time.now()
+    def publish(self, v, stamp=None):
+        stamp = stamp or rospy.Time.now()
         m = Odometry()
         m.header.stamp = stamp
         m.header.frame_id, m.child_frame_id = "odom", "base_link"

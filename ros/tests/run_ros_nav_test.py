@@ -15,11 +15,15 @@ Cases (one a ctest, each its own master):
   stale   nothing published without a goal; with odometry (and tf) stopped, cmd_vel
           goes to zero within input_timeout + one cycle, then falls silent; it drives
           again when odometry comes back.
+  simtime use_sim_time with this script's /clock at half the wall's pace: the loop runs
+          at controller_frequency of that clock (5 commands a wall second, not 10),
+          and not at all while the clock stands still.
 Usage: run_ros_nav_test.py CASE GAPLAN_NODE. Exit 77 (skip) without ROS."""
 import math
 import os
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from rosproc import run_test, start, start_master  # noqa: E402
@@ -59,8 +63,10 @@ def pose(frame, x, y):
     return p
 
 
-def setup(params, model, yaw=0.0):
+def setup(params, model, yaw=0.0, sim_time=False):
     env, master, tmp = start_master()
+    if sim_time:
+        master.setParam("/use_sim_time", True)
     base_params = {"controller_frequency": HZ, "input_timeout": TIMEOUT, "robot/radius": 0.2,
                    "robot/sensor_range": 3.0, "planner/name": "ga", "planner/seed": 3}
     for k, v in {**base_params, **params}.items():
@@ -71,11 +77,20 @@ def setup(params, model, yaw=0.0):
     rospy.Subscriber("/plan", Path, lambda m: plans.append((rospy.get_time(), m)))
     log = open(os.path.join(tmp, "node.log"), "w+")
     node = start([NODE], env, stdout=log, stderr=subprocess.STDOUT)
-    ok = base.run(15, until=lambda: base.odom_pub.get_num_connections() > 0 and
-                  base.cmd_sub.get_num_connections() > 0)
+    connected = lambda: base.odom_pub.get_num_connections() > 0 and base.cmd_sub.get_num_connections() > 0
+    ok = wait_wall(15, connected) if sim_time else base.run(15, until=connected)
     if not ok:
         fail("gaplan_node did not connect to /odom and /cmd_vel")
     return base, plans, log, node
+
+
+def wait_wall(seconds, until):
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        if until():
+            return True
+        time.sleep(0.05)
+    return False
 
 
 def node_log(log):
@@ -241,8 +256,55 @@ def case_stale():
     print("ok: it drives again when odometry is back")
 
 
+def case_simtime():
+    from rosgraph_msgs.msg import Clock
+    clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
+    sim = [100.0]  # s of simulated time
+
+    def tick():
+        clock_pub.publish(Clock(clock=rospy.Time.from_sec(sim[0])))
+
+    # The master's /use_sim_time is set before this process and the node start: both
+    # then read time from /clock, which this loop publishes (paced by the wall clock).
+    base, _, log, _ = setup({"robot/goal_tolerance": 0.1}, "holonomic", sim_time=True)
+
+    def drive(wall_seconds, pace):
+        end = time.monotonic() + wall_seconds
+        last = time.monotonic()
+        while time.monotonic() < end:
+            time.sleep(0.02)
+            now = time.monotonic()
+            h = (now - last) * pace
+            last = now
+            sim[0] += h
+            tick()
+            base.step(h, sim[0], stamp=rospy.Time.from_sec(sim[0]))
+
+    drive(1.0, 0.5)
+    goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+    goal = pose("map", 30.0, -0.7)
+    goal.header.stamp = rospy.Time.from_sec(sim[0])
+    goal_pub.publish(goal)
+    drive(1.0, 0.5)
+    if not base.cmds:
+        fail(f"no cmd_vel under simulated time\n{node_log(log)}")
+    n0, s0 = len(base.cmds), sim[0]
+    drive(4.0, 0.5)
+    n = len(base.cmds) - n0
+    print(f"{n} cmd_vel in 4 s of wall time, {sim[0] - s0:.2f} s of /clock (controller_frequency {HZ} Hz)")
+    if not 0.7 * HZ * (sim[0] - s0) <= n <= 1.3 * HZ * (sim[0] - s0):
+        fail(f"{n} commands: the loop does not follow /clock")
+    n0 = len(base.cmds)
+    drive(1.5, 0.0)  # the clock stands still (still published)
+    n = len(base.cmds) - n0
+    print(f"{n} cmd_vel in 1.5 s of wall time while /clock stood still")
+    if n > 1:
+        fail("the loop runs without the clock")
+    print("ok: the loop runs on ROS time: use_sim_time and /clock are followed")
+
+
 def main():
-    {"frames": case_frames, "action": case_action, "stale": case_stale}[CASE]()
+    {"frames": case_frames, "action": case_action, "stale": case_stale, "simtime": case_simtime}[CASE]()
 
 
 if __name__ == "__main__":
