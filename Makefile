@@ -22,7 +22,9 @@ run:
 
 # Builds Release (the command line, the library, the Python package) and installs it
 # under PREFIX (default /usr/local): PREFIX/bin/gaplan, headers, CMake and pkg-config
-# files, and the Python package in the interpreter's site directory under PREFIX.
+# files, and the Python package in the interpreter's site directory under PREFIX; with
+# ROS, PREFIX/bin/gaplan_node and the package gaplan_ros in PREFIX/share/gaplan_ros
+# (roslaunch gaplan_ros gaplan.launch with ROS_PACKAGE_PATH=PREFIX/share: docs/ros.md).
 install: build
 	@cmake --install $(BUILD)/release --prefix $(PREFIX)
 

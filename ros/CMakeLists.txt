@@ -81,3 +81,24 @@ if(GAPLAN_HAVE_ROS)
   target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
 endif()
 
+
+# The package gaplan_ros (ros/package.xml), for `make install`: the node in bin (beside
+# gaplan), and under share/gaplan_ros the package files and a link to the node, where
+# rospack, rosrun and roslaunch look for a package's nodes once ROS_PACKAGE_PATH names
+# PREFIX/share (roslaunch searches the package's folder; catkin's lib/<package> is
+# searched only in catkin workspaces). Component gaplan_ros: ros_install installs it alone.
+if(GAPLAN_HAVE_ROS)
+  include(GNUInstallDirs)
+  set(_share ${CMAKE_INSTALL_DATADIR}/gaplan_ros)
+  install(TARGETS gaplan_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gaplan_ros)
+  install(FILES package.xml DESTINATION ${_share} COMPONENT gaplan_ros)
+  install(DIRECTORY launch config DESTINATION ${_share} COMPONENT gaplan_ros)
+  # A relative link, so the install can move (cmake --install --prefix, DESTDIR).
+  file(RELATIVE_PATH _to_bin /p/${_share}/nodes /p/${CMAKE_INSTALL_BINDIR})
+  install(CODE "
+    set(_nodes \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${_share}/nodes\")
+    file(MAKE_DIRECTORY \"\${_nodes}\")
+    file(CREATE_LINK \"${_to_bin}/gaplan_node\" \"\${_nodes}/gaplan_node\" SYMBOLIC)
+    message(STATUS \"Installing: \${_nodes}/gaplan_node -> ${_to_bin}/gaplan_node\")"
+    COMPONENT gaplan_ros)
+endif()

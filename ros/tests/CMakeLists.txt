@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(gaplan_ros_tests bridge_test.cpp)
 target_link_libraries(gaplan_ros_tests PRIVATE gaplan_ros_bridge GTest::gtest GTest::gtest_main)
+target_compile_definitions(gaplan_ros_tests PRIVATE GAPLAN_ROS_PARAMS_YAML="${PROJECT_SOURCE_DIR}/ros/config/params.yaml")
 gtest_discover_tests(gaplan_ros_tests DISCOVERY_TIMEOUT 60)
 # gaplan_node against a real rosmaster, driven by a simulator script (issue 13.2).
 find_program(GAPLAN_ROS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -18,6 +19,10 @@ if(TARGET gaplan_node AND GAPLAN_ROS_PYTHON)
              $<TARGET_FILE:gaplan_node>)
     set_tests_properties(ros_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
   endforeach()
+  # The package gaplan_ros installed into a temporary prefix and launched (issue 26, item 4).
+  add_test(NAME ros_install COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.py
+           ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+  set_tests_properties(ros_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90)
 else()
   add_test(NAME ros_node COMMAND sh -c "echo 'SKIP: gaplan_node not built: no Debian ROS 1 packages (scripts/setup.sh installs them), or a sanitized build'; exit 77")
   set_tests_properties(ros_node PROPERTIES SKIP_RETURN_CODE 77)

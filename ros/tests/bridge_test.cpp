@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <regex>
 #include <limits>
 
 #include <cstdlib>
@@ -455,6 +457,63 @@ TEST(RosNodeCore, AUnicycleTurnsWithinItsLimits) {
   c = core->cycle(0.0, far);
   EXPECT_LE(c.command.w, 1.0 + 1e-12);
   EXPECT_GE(c.command.w, 0.7 - 1e-12);
+}
+
+// ros/config/params.yaml, as launch/gaplan.launch loads it: every parameter is there
+// (set, or commented out where its default is no number), and what it sets are the
+// defaults. Read by hand: a line is "key: value  # comment", a "key:" alone opens a
+// section for the lines indented under it, "# key: value" is a parameter left unset.
+TEST(RosParamsFile, ListsEveryParameterAtItsDefault) {
+  std::ifstream f(GAPLAN_ROS_PARAMS_YAML);
+  ASSERT_TRUE(f) << GAPLAN_ROS_PARAMS_YAML;
+  std::vector<NamedValue> set;
+  std::vector<std::string> listed;
+  std::vector<std::pair<std::size_t, std::string>> sections;  // (indent, name)
+  const std::regex line_re(R"(^( *)(# )?([a-z_]+):(?: +([^ #][^#]*?))? *(#.*)?$)");
+  std::string line;
+  while (std::getline(f, line)) {
+    std::smatch m;
+    if (line.empty() || !std::regex_match(line, m, line_re)) continue;  // prose, blank
+    const std::size_t indent = m[1].length();
+    while (!sections.empty() && sections.back().first >= indent) sections.pop_back();
+    std::string key;
+    for (const auto& sec : sections) key += sec.second + "/";
+    key += m[3].str();
+    const bool commented = m[2].matched;
+    if (!m[4].matched) {  // a section
+      if (!commented) sections.emplace_back(indent, m[3].str());
+      continue;
+    }
+    listed.push_back(key);
+    if (commented) continue;
+    const std::string text = m[4].str();
+    char* end = nullptr;
+    const double d = std::strtod(text.c_str(), &end);
+    NamedValue v = named(key, ParamValue(text));
+    if (end && *end == '\0') {
+      v.value = d;
+      v.is_integer = text.find('.') == std::string::npos;
+    }
+    set.push_back(v);
+  }
+  std::vector<std::string> want{"global_frame", "odom_frame", "base_frame", "planner/name",
+                                "planner/seed"};
+  for (const auto& d : nodeSettingsTable()) want.emplace_back(d.info.key);
+  for (const std::string& k : want)
+    EXPECT_NE(std::find(listed.begin(), listed.end(), k), listed.end()) << k << " is not listed";
+  for (const std::string& k : listed)
+    EXPECT_NE(std::find(want.begin(), want.end(), k), want.end()) << k << " is no parameter";
+  const ReadSettings r = readSettings(set, "/gaplan_node/");
+  ASSERT_EQ(r.error, "");
+  const NodeSettings defaults;
+  for (const auto& d : nodeSettingsTable())
+    EXPECT_EQ(valueText(d.get(r.settings)), valueText(d.get(defaults))) << d.info.key;
+  EXPECT_EQ(r.settings.global_frame, defaults.global_frame);
+  EXPECT_EQ(r.settings.odom_frame, defaults.odom_frame);
+  EXPECT_EQ(r.settings.base_frame, defaults.base_frame);
+  EXPECT_EQ(r.settings.planner, defaults.planner);
+  EXPECT_EQ(r.settings.seed, defaults.seed);
+  EXPECT_EQ(set.size(), want.size() - 4);  // all but the three limits and goal_tolerance
 }
 
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
