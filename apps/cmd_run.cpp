@@ -64,8 +64,10 @@ void addRun(CLI::App& app, Action& action) {
       "Write the GA's min and mean cost per generation, averaged over the cycles (SVG)");
   sub->add_option("--html", o->html,
                   "Write a self-contained replay page (HTML): play, pause, step, slider, toggles");
-  sub->add_option("--bag", o->bag,
-                  "Write the run as a ROS 1 bag: robot, plan, obstacles, cost map (docs/ros.md)");
+  sub->add_option(
+      "--bag", o->bag,
+      "Write the run as a ROS 1 bag: robot, plan, obstacles, cost map, cmd_vel, odom, tf "
+      "(docs/ros.md)");
   sub->add_flag("--quiet", o->quiet,
                 "No progress bar (it is drawn only when stderr is a terminal)");
   addBudgetOptions(*sub, o->budget);

@@ -21,7 +21,7 @@ pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev lib
        pkg-config munge slurmctld slurmd slurm-client parallel)
 # gaplan_node as a navigation stack's local planner: tf2, the move_base action (actionlib,
 # move_base_msgs), and for its tests the same from Python, roslaunch and rospack.
-pkgs+=(libtf2-ros-dev libtf2-geometry-msgs-dev libactionlib-dev libmove-base-msgs-dev
+pkgs+=(libtf2-ros-dev libtf2-msgs-dev libtf2-geometry-msgs-dev libactionlib-dev libmove-base-msgs-dev
        python3-tf2-ros python3-actionlib python3-move-base-msgs python3-roslaunch
        rospack-tools)
 browser=1

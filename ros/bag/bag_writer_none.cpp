@@ -20,8 +20,8 @@ BagWriter::BagWriter(const std::string&) {
 
 BagWriter::~BagWriter() = default;
 void BagWriter::writeStaticMap(double, const GridMessage&) {}
-void BagWriter::writeStep(double, Point2, const std::vector<Point2>&,
-                          const std::vector<DiscMarker>&, double, const GridMessage*) {}
+void BagWriter::writeStaticFrames(double) {}
+void BagWriter::writeStep(const Step&) {}
 void BagWriter::commit() {}
 const std::string& BagWriter::tempPath() const {
   throw std::logic_error("BagWriter: never constructed without rosbag");

@@ -2,12 +2,17 @@
 
 #include <fcntl.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
 #include <sys/stat.h>
+#include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
 
 #include <cerrno>
 #include <cstdio>
@@ -20,6 +25,46 @@ namespace gaplan::ros_bridge {
 namespace {
 
 const char* const kFrame = "map";
+const char* const kOdomFrame = "odom";
+const char* const kBaseFrame = "base_link";
+
+geometry_msgs::Quaternion quaternionOf(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+geometry_msgs::Twist twistOf(const BodyTwist& b) {
+  geometry_msgs::Twist t;
+  t.linear.x = b.vx;
+  t.linear.y = b.vy;
+  t.angular.z = b.w;
+  return t;
+}
+
+geometry_msgs::TransformStamped transformOf(const char* parent, const char* child, const Pose2& p,
+                                            const ros::Time& t) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = t;
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  m.transform.translation.x = p.x;
+  m.transform.translation.y = p.y;
+  m.transform.rotation = quaternionOf(p.yaw);
+  return m;
+}
+
+// A given connection header is the whole header: the type's fields go in too.
+template <class M>
+boost::shared_ptr<ros::M_string> latchedHeader() {
+  const auto header = boost::make_shared<ros::M_string>();
+  (*header)["type"] = ros::message_traits::datatype<M>();
+  (*header)["md5sum"] = ros::message_traits::md5sum<M>();
+  (*header)["message_definition"] = ros::message_traits::definition<M>();
+  (*header)["latching"] = "1";
+  return header;
+}
 
 nav_msgs::OccupancyGrid toMessage(const GridMessage& g, const ros::Time& t) {
   nav_msgs::OccupancyGrid m;
@@ -39,13 +84,13 @@ nav_msgs::OccupancyGrid toMessage(const GridMessage& g, const ros::Time& t) {
   return m;
 }
 
-geometry_msgs::PoseStamped poseAt(Point2 p, const ros::Time& t) {
+geometry_msgs::PoseStamped poseAt(const Pose2& p, const ros::Time& t) {
   geometry_msgs::PoseStamped m;
   m.header.stamp = t;
   m.header.frame_id = kFrame;
   m.pose.position.x = p.x;
   m.pose.position.y = p.y;
-  m.pose.orientation.w = 1.0;
+  m.pose.orientation = quaternionOf(p.yaw);
   return m;
 }
 
@@ -100,26 +145,24 @@ BagWriter::~BagWriter() {
 void BagWriter::writeStaticMap(double stamp, const GridMessage& map) {
   const ros::Time t(stamp);
   // Latched, as map_server publishes it: `rosbag play` latches it again.
-  // A given connection header is the whole header: the type's fields go in too.
-  using Grid = nav_msgs::OccupancyGrid;
-  const auto header = boost::make_shared<ros::M_string>();
-  (*header)["type"] = ros::message_traits::datatype<Grid>();
-  (*header)["md5sum"] = ros::message_traits::md5sum<Grid>();
-  (*header)["message_definition"] = ros::message_traits::definition<Grid>();
-  (*header)["latching"] = "1";
-  impl_->bag.write("/map", t, toMessage(map, t), header);
+  impl_->bag.write("/map", t, toMessage(map, t), latchedHeader<nav_msgs::OccupancyGrid>());
 }
 
-void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan,
-                          const std::vector<DiscMarker>& obstacles, double marker_lifetime,
-                          const GridMessage* costmap) {
+void BagWriter::writeStaticFrames(double stamp) {
   const ros::Time t(stamp);
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(transformOf(kFrame, kOdomFrame, Pose2{}, t));
+  impl_->bag.write("/tf_static", t, tf, latchedHeader<tf2_msgs::TFMessage>());
+}
+
+void BagWriter::writeStep(const Step& st) {
+  const ros::Time t(st.stamp);
   rosbag::Bag& bag = impl_->bag;
-  bag.write("/gaplan/robot", t, poseAt(robot, t));
+  bag.write("/gaplan/robot", t, poseAt(st.robot, t));
   nav_msgs::Path path;
   path.header.stamp = t;
   path.header.frame_id = kFrame;
-  for (const Point2& p : plan) path.poses.push_back(poseAt(p, t));
+  for (const Pose2& p : st.plan) path.poses.push_back(poseAt(p, t));
   bag.write("/gaplan/plan", t, path);
   visualization_msgs::MarkerArray markers;
   // DELETEALL first: a viewer drops the last step's discs, also of obstacles gone from view.
@@ -127,7 +170,7 @@ void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>&
   clear.header = path.header;
   clear.action = visualization_msgs::Marker::DELETEALL;
   markers.markers.push_back(clear);
-  for (const DiscMarker& o : obstacles) {
+  for (const DiscMarker& o : st.obstacles) {
     visualization_msgs::Marker m;
     m.header = path.header;
     m.ns = "obstacles";
@@ -144,11 +187,24 @@ void BagWriter::writeStep(double stamp, Point2 robot, const std::vector<Point2>&
     m.color.g = 0.3f;
     m.color.b = 0.2f;
     m.color.a = 0.8f;
-    m.lifetime = ros::Duration(marker_lifetime);
+    m.lifetime = ros::Duration(st.marker_lifetime);
     markers.markers.push_back(m);
   }
   bag.write("/gaplan/obstacles", t, markers);
-  if (costmap) bag.write("/gaplan/costmap", t, toMessage(*costmap, t));
+  if (st.costmap) bag.write("/gaplan/costmap", t, toMessage(*st.costmap, t));
+  // The robot as a base and its driver would show it: the command it is given, its
+  // odometry (map and odom coincide) and the transform odom -> base_link.
+  bag.write("/cmd_vel", t, twistOf(st.command));
+  nav_msgs::Odometry odom;
+  odom.header.stamp = t;
+  odom.header.frame_id = kOdomFrame;
+  odom.child_frame_id = kBaseFrame;
+  odom.pose.pose = poseAt(st.robot, t).pose;
+  odom.twist.twist = twistOf(st.velocity);
+  bag.write("/odom", t, odom);
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(transformOf(kOdomFrame, kBaseFrame, st.robot, t));
+  bag.write("/tf", t, tf);
 }
 
 const std::string& BagWriter::tempPath() const { return impl_->tmp; }

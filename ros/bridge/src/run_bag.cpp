@@ -10,21 +10,30 @@ constexpr double kEpoch = 1.0;  // s added to every stamp: ros::Time 0 is refuse
 
 RunBag::RunBag(const std::string& path, const Scenario& s)
     : writer_(path), time_step_(s.time_step) {
+  writer_.writeStaticFrames(kEpoch);
   if (s.world.statics && !s.world.statics->grid.empty())
     writer_.writeStaticMap(kEpoch, gridFromStaticMap(s.world.statics->grid, "map"));
 }
 
 void RunBag::operator()(const StepRecord& r, const LocalMap* map) {
-  plan_.clear();
-  if (r.plan)
-    for (const Vec2& p : r.plan->path) plan_.push_back(point(p));
-  markers_.clear();
+  BagWriter::Step& st = step_;
+  st.stamp = kEpoch + r.time;
+  st.robot = {r.robot.x, r.robot.y, r.heading};
+  st.velocity = twistOf(r.model, driven_, r.heading);
+  st.command = twistOf(r.model, r.command, r.heading);
+  st.plan.clear();
+  if (r.plan) st.plan = posesOf(r.plan->path, r.heading);
+  st.obstacles.clear();
   for (const ObservedObstacle& o : r.visible)
-    markers_.push_back({o.id, point(o.position), o.radius, point(o.velocity)});
-  GridMessage grid;
-  if (map && map->size() > 0) grid = gridFromLocalMap(*map, "map");
-  writer_.writeStep(kEpoch + r.time, point(r.robot), plan_, markers_, time_step_,
-                    map && map->size() > 0 ? &grid : nullptr);
+    st.obstacles.push_back({o.id, point(o.position), o.radius, point(o.velocity)});
+  st.marker_lifetime = time_step_;
+  st.costmap = nullptr;
+  if (map && map->size() > 0) {
+    grid_ = gridFromLocalMap(*map, "map");
+    st.costmap = &grid_;
+  }
+  writer_.writeStep(st);
+  driven_ = r.command;
 }
 
 }  // namespace gaplan::ros_bridge

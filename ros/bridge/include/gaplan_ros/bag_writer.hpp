@@ -1,11 +1,14 @@
 #pragma once
 // Writes a run into a ROS 1 bag with Debian's rosbag library (librosbag-storage),
-// in wire.hpp types only (see wire.hpp for why). Topics, all in frame
-// "map": /gaplan/robot (geometry_msgs/PoseStamped), /gaplan/plan (nav_msgs/Path),
-// /gaplan/obstacles (visualization_msgs/MarkerArray), /gaplan/costmap
-// (nav_msgs/OccupancyGrid, when the planner builds one) once per step, and /map
-// (nav_msgs/OccupancyGrid, latched, as map_server serves it) once when the run has
-// a static map. Built without rosbag, constructing one throws: the caller says so.
+// in wire.hpp types only (see wire.hpp for why). Once per step: /gaplan/robot
+// (geometry_msgs/PoseStamped, with the heading), /gaplan/plan (nav_msgs/Path, each pose
+// facing along the path), /gaplan/obstacles (visualization_msgs/MarkerArray),
+// /gaplan/costmap (nav_msgs/OccupancyGrid, when the planner builds one), /cmd_vel
+// (geometry_msgs/Twist: the command of the step), /odom (nav_msgs/Odometry, frame odom,
+// child base_link) and /tf (odom -> base_link); once: /tf_static (map -> odom, the
+// identity) and /map (nav_msgs/OccupancyGrid, as map_server serves it) when the run has
+// a static map, both latched. Built without rosbag, constructing one throws: the
+// caller says so.
 
 #include <memory>
 #include <string>
@@ -27,11 +30,22 @@ class BagWriter {
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;
 
-  // `stamp` is in s and must be > 0 (a bag cannot hold time 0).
+  // What one step writes. Stamps are in s and must be > 0 (a bag cannot hold time 0).
+  struct Step {
+    double stamp = 0.0;
+    Pose2 robot;         // where the robot was when it planned, in map (= odom)
+    BodyTwist velocity;  // the odometry's twist: what it drove over the step before
+    BodyTwist command;   // cmd_vel: what it drives over this step
+    std::vector<Pose2> plan;
+    std::vector<DiscMarker> obstacles;
+    double marker_lifetime = 0.0;          // s
+    const GridMessage* costmap = nullptr;  // null: none this step
+  };
+
   void writeStaticMap(double stamp, const GridMessage& map);
-  void writeStep(double stamp, Point2 robot, const std::vector<Point2>& plan,
-                 const std::vector<DiscMarker>& obstacles, double marker_lifetime,
-                 const GridMessage* costmap);
+  // /tf_static: map -> odom, the identity (a simulated robot's odometry does not drift).
+  void writeStaticFrames(double stamp);
+  void writeStep(const Step& step);
   // Closes the bag and renames it into place.
   void commit();
   // The temporary file being written (for a caller's signal cleanup).

@@ -1,7 +1,10 @@
 #pragma once
 // `gaplan run --bag`: a simulated run into a ROS 1 bag (bag_writer.hpp has the
 // topics). One message per topic per step, stamped 1 s + the step's time (a bag
-// cannot hold time 0), so `rosbag play` replays the run at its own pace.
+// cannot hold time 0), so `rosbag play` replays the run at its own pace. The robot's
+// pose carries its heading; /cmd_vel is the step's command as a base gets it
+// (unicycle: v, w; holonomic: vx, vy in the robot's frame), /odom the same robot with
+// the velocity it drove the step before.
 
 #include <string>
 #include <vector>
@@ -26,8 +29,9 @@ class RunBag {
  private:
   BagWriter writer_;
   double time_step_;
-  std::vector<Point2> plan_;
-  std::vector<DiscMarker> markers_;
+  BagWriter::Step step_;    // reused: its vectors keep their storage
+  VelocityCommand driven_;  // the command of the step before (at rest at the start)
+  GridMessage grid_;
 };
 
 }  // namespace gaplan::ros_bridge
