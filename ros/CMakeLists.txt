@@ -1,17 +1,21 @@
 # gaplan beside ROS 1 (docs/ros.md). The bridge (messages <-> PlanningProblem, the
-# node's logic, the bag adapter) is plain C++20 and always built and tested; what
-# includes ROS headers is C++17 (the ROS 1 message headers are not C++20) and built
-# only when Debian's ROS packages are found: gaplan_node (roscpp) and the bag
-# writer (rosbag_storage). Without them BagWriter refuses, and `gaplan run --bag` says so.
+# node's logic, the bag adapter) has no ROS in it and is always built and tested; what
+# includes ROS headers is built only when Debian's ROS packages are found: gaplan_node
+# (roscpp) and the bag writer (rosbag_storage). Without them BagWriter refuses, and
+# `gaplan run --bag` says so. Everything is C++20, as gaplan is: the few ROS headers that
+# are not C++20 are rewritten into the build tree (cmake/ros_cxx20_headers.cmake), so no
+# program mixes objects of two standards (scripts/check_odr.sh checks it).
 
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(GAPLAN_ROSCPP QUIET IMPORTED_TARGET roscpp)
+  pkg_check_modules(GAPLAN_ROSCPP QUIET IMPORTED_TARGET roscpp tf2_ros tf2_geometry_msgs actionlib)
 endif()
 find_path(GAPLAN_ROS_MSGS_DIR NAMES nav_msgs/OccupancyGrid.h sensor_msgs/PointCloud2.h
           visualization_msgs/MarkerArray.h geometry_msgs/Twist.h)
+find_path(GAPLAN_MOVE_BASE_MSGS_DIR NAMES move_base_msgs/MoveBaseAction.h)
 # rosbag_storage.pc names a pluginlib.pc that Debian does not ship: found by hand.
 find_path(GAPLAN_ROSBAG_DIR NAMES rosbag/bag.h)
+find_path(GAPLAN_TF2_MSGS_DIR NAMES tf2_msgs/TFMessage.h)
 find_path(GAPLAN_PLUGINLIB_DIR NAMES pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
 find_path(GAPLAN_CLASS_LOADER_DIR NAMES class_loader/class_loader.hpp PATH_SUFFIXES class_loader)
 find_path(GAPLAN_RCUTILS_DIR NAMES rcutils/logging_macros.h PATH_SUFFIXES rcutils)
@@ -33,14 +37,19 @@ set(GAPLAN_HAVE_ROSBAG OFF)
 if(GAPLAN_SANITIZED)
   set(GAPLAN_BUILD_ROS OFF)
 endif()
-if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR)
+if(GAPLAN_BUILD_ROS AND GAPLAN_ROSCPP_FOUND AND GAPLAN_ROS_MSGS_DIR AND GAPLAN_MOVE_BASE_MSGS_DIR)
   set(GAPLAN_HAVE_ROS ON)
 endif()
 if(GAPLAN_BUILD_ROS AND GAPLAN_ROSBAG_DIR AND GAPLAN_PLUGINLIB_DIR AND GAPLAN_CLASS_LOADER_DIR AND GAPLAN_RCUTILS_DIR
    AND GAPLAN_RCPPUTILS_DIR AND GAPLAN_AMENT_INDEX_DIR AND GAPLAN_ROSBAG_STORAGE_LIB AND GAPLAN_ROSLZ4_LIB
    AND GAPLAN_CONSOLE_BRIDGE_LIB AND GAPLAN_ROSTIME_LIB AND GAPLAN_ROS_SERIALIZATION_LIB AND GAPLAN_CPP_COMMON_LIB
-   AND GAPLAN_ROS_MSGS_DIR)
+   AND GAPLAN_ROS_MSGS_DIR AND GAPLAN_TF2_MSGS_DIR)
   set(GAPLAN_HAVE_ROSBAG ON)
+endif()
+if(GAPLAN_HAVE_ROS OR GAPLAN_HAVE_ROSBAG)
+  include(${PROJECT_SOURCE_DIR}/cmake/ros_cxx20_headers.cmake)
+  set(GAPLAN_ROS_CXX20_DIR ${CMAKE_CURRENT_BINARY_DIR}/cxx20_include)
+  gaplan_ros_cxx20_headers(${GAPLAN_ROS_MSGS_DIR} ${GAPLAN_ROS_CXX20_DIR})
 endif()
 set(GAPLAN_HAVE_ROS ${GAPLAN_HAVE_ROS} PARENT_SCOPE)
 set(GAPLAN_HAVE_ROSBAG ${GAPLAN_HAVE_ROSBAG} PARENT_SCOPE)
@@ -49,7 +58,8 @@ message(STATUS "gaplan: ROS node ${GAPLAN_HAVE_ROS}, bag output ${GAPLAN_HAVE_RO
 # The bag writer: the rosbag one, or the one that refuses.
 if(GAPLAN_HAVE_ROSBAG)
   add_library(gaplan_bag STATIC bag/bag_writer_rosbag.cpp)
-  set_target_properties(gaplan_bag PROPERTIES CXX_STANDARD 17)
+  target_compile_features(gaplan_bag PRIVATE cxx_std_20)
+  target_include_directories(gaplan_bag SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
   target_include_directories(gaplan_bag SYSTEM PRIVATE ${GAPLAN_ROSBAG_DIR} ${GAPLAN_ROS_MSGS_DIR}
     ${GAPLAN_PLUGINLIB_DIR} ${GAPLAN_CLASS_LOADER_DIR} ${GAPLAN_RCUTILS_DIR} ${GAPLAN_RCPPUTILS_DIR}
     ${GAPLAN_AMENT_INDEX_DIR})
@@ -66,14 +76,30 @@ target_include_directories(gaplan_ros_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(gaplan_ros_bridge PUBLIC gaplan::gaplan gaplan_bag fmt::fmt)
 
 if(GAPLAN_HAVE_ROS)
-  # Compiled apart, as C++17: linking the bridge would raise it to C++20 (gaplan's
-  # compile features), which the ROS headers do not compile in.
-  add_library(gaplan_node_ros OBJECT node/gaplan_node.cpp)
-  set_target_properties(gaplan_node_ros PROPERTIES CXX_STANDARD 17)
-  target_include_directories(gaplan_node_ros PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
-  target_include_directories(gaplan_node_ros SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
-  target_link_libraries(gaplan_node_ros PRIVATE PkgConfig::GAPLAN_ROSCPP)
-  add_executable(gaplan_node $<TARGET_OBJECTS:gaplan_node_ros>)
+  add_executable(gaplan_node node/gaplan_node.cpp)
+  target_include_directories(gaplan_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
+  target_include_directories(gaplan_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
   target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
 endif()
 
+
+# The package gaplan_ros (ros/package.xml), for `make install`: the node in bin (beside
+# gaplan), and under share/gaplan_ros the package files and a link to the node, where
+# rospack, rosrun and roslaunch look for a package's nodes once ROS_PACKAGE_PATH names
+# PREFIX/share (roslaunch searches the package's folder; catkin's lib/<package> is
+# searched only in catkin workspaces). Component gaplan_ros: ros_install installs it alone.
+if(GAPLAN_HAVE_ROS)
+  include(GNUInstallDirs)
+  set(_share ${CMAKE_INSTALL_DATADIR}/gaplan_ros)
+  install(TARGETS gaplan_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gaplan_ros)
+  install(FILES package.xml DESTINATION ${_share} COMPONENT gaplan_ros)
+  install(DIRECTORY launch config DESTINATION ${_share} COMPONENT gaplan_ros)
+  # A relative link, so the install can move (cmake --install --prefix, DESTDIR).
+  file(RELATIVE_PATH _to_bin /p/${_share}/nodes /p/${CMAKE_INSTALL_BINDIR})
+  install(CODE "
+    set(_nodes \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${_share}/nodes\")
+    file(MAKE_DIRECTORY \"\${_nodes}\")
+    file(CREATE_LINK \"${_to_bin}/gaplan_node\" \"\${_nodes}/gaplan_node\" SYMBOLIC)
+    message(STATUS \"Installing: \${_nodes}/gaplan_node -> ${_to_bin}/gaplan_node\")"
+    COMPONENT gaplan_ros)
+endif()

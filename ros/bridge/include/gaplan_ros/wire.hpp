@@ -1,10 +1,8 @@
 #pragma once
 // Plain mirrors of the ROS messages gaplan_node and the bag writer read and write,
-// in C++17 and without any gaplan or ROS header: the ROS 1 message headers do not
-// compile as C++20 (they use std::allocator<void>::rebind, gone in C++20) while
-// gaplan is C++20, so the code that touches ROS types is C++17 and meets gaplan
-// only through these structs. ROS 2 defines the same messages with the same fields,
-// so its node copies into these too (docs/ros.md, "A ROS 2 port").
+// without any gaplan or ROS header: the code that decides (NodeCore, the bag's
+// content) sees no ROS type, so it is tested without ROS and a ROS 2 node, whose
+// messages have the same fields, copies into these too (docs/ros.md, "A ROS 2 port").
 
 #include <cstdint>
 #include <string>
@@ -20,6 +18,21 @@ struct Point2 {
 
 struct Quaternion {
   double x = 0, y = 0, z = 0, w = 1;
+};
+
+// A planar pose: the robot's in the planning frame, or one frame's in another (a
+// transform from tf, its rotation about z only): a point p of the frame is at
+// (x, y) + R(yaw) p in the other.
+struct Pose2 {
+  double x = 0.0, y = 0.0;
+  double yaw = 0.0;  // rad
+};
+
+// geometry_msgs/Twist in the robot's frame, its planar part: linear.x, linear.y (m/s),
+// angular.z (rad/s). A unicycle's (v, w) is (vx, w) with vy = 0.
+struct BodyTwist {
+  double vx = 0.0, vy = 0.0;
+  double w = 0.0;
 };
 
 // nav_msgs/OccupancyGrid: row-major from cell (0, 0) at `origin`, rows going up.
@@ -49,11 +62,12 @@ struct CloudMessage {
   std::vector<std::uint8_t> data;
 };
 
-// One obstacle as a marker (the bag's visualization_msgs/MarkerArray): a disc.
+// One obstacle as a marker (visualization_msgs/MarkerArray): a disc, and its velocity.
 struct DiscMarker {
   std::int64_t id = 0;
   Point2 position;
   double radius = 0.0;
+  Point2 velocity;  // m/s
 };
 
 // One value of the parameter server under the node's private namespace. The variant
