@@ -3,7 +3,7 @@
 BUILD := build
 JOBS ?= $(shell nproc)
 
-.PHONY: run test test-ros build setup clean check-sanitize check-odr fuzz-smoke soak-smoke install mutants
+.PHONY: run test test-ros build setup clean check-sanitize check-odr check-tidy fuzz-smoke soak-smoke install mutants
 PREFIX ?= /usr/local
 
 setup:
@@ -68,6 +68,11 @@ fuzz-smoke: setup build
 # A 5,000-cycle run with flat memory, and a 5,000-obstacle world under 256 MiB.
 soak-smoke: build
 	@scripts/soak.sh $(BUILD)/release/apps/gaplan 5000
+
+# clang-tidy-14 (.clang-tidy: bugprone, performance, modernize) over src/ and apps/; any
+# finding fails (scripts/check_tidy.sh; about 5 minutes on 2 cores).
+check-tidy: build
+	@scripts/check_tidy.sh
 
 clean:
 	rm -rf $(BUILD) out

@@ -22,7 +22,9 @@ void errorLine(std::string_view message) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// Building the command line reads no input and throws only std::bad_alloc, which
+// std::terminate reports; every error of an input is caught below.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   CLI::App app{
       fmt::format("gaplan {}: plans a robot's path among moving obstacles with the genetic "
                   "algorithm of Koryakovskiy, Nguyen and Lee, and compares it with baselines.",

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -125,7 +126,7 @@ Need oracleNeed(const OracleParams& p, const ProblemShape& s) {
 }
 
 OraclePlanner::OraclePlanner(WorldTruth knowledge, OracleParams params)
-    : know_(knowledge), params_(params) {
+    : know_(std::move(knowledge)), params_(params) {
   for (std::size_t i = 0; i < know_.obstacles.size(); ++i) {
     const Obstacle& o = know_.obstacles[i];
     vmax_obstacles_ = std::max(vmax_obstacles_, maxSpeed(o));

@@ -106,7 +106,8 @@ Vec2 GaPlanner::clampToMap(Vec2 p) const {
 
 void GaPlanner::randomPath(Cell end, std::vector<Cell>& out) {
   const Cell start = map_.centre();
-  const double spread = params_.control_spread * (map_.size() / 2);
+  const int half = map_.size() / 2;  // cells, rounded down
+  const double spread = params_.control_spread * half;
   const Vec2 mid{(start.x + end.x) * 0.5, (start.y + end.y) * 0.5};
   curvePath(end, mid + Vec2{rng_.uniform(-spread, spread), rng_.uniform(-spread, spread)}, out);
 }
@@ -457,10 +458,12 @@ void GaPlanner::initialise(const PlanningProblem& problem) {
   const double chord_len = norm(chord);
   const Vec2 side =
       chord_len > 0 ? Vec2{-chord.y / chord_len, chord.x / chord_len} : Vec2{0.0, 1.0};
-  const double spread = params_.control_spread * (map_.size() / 2);
+  const int half = map_.size() / 2;  // cells, rounded down
+  const double spread = params_.control_spread * half;
   const int pairs = (params_.side_seeds + 1) / 2;
   for (int k = 0; k < params_.side_seeds && filled < n; ++k) {
-    const double offset = spread * (k / 2 + 1) / pairs * (k % 2 == 0 ? 1.0 : -1.0);
+    const int pair = k / 2 + 1;  // the k-th seed bends by the pair-th offset
+    const double offset = spread * pair / pairs * (k % 2 == 0 ? 1.0 : -1.0);
     curvePath(goal_end, mid + side * (2.0 * offset), pop_[filled].cells);
     admit(0);
   }

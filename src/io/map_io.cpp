@@ -344,7 +344,9 @@ std::string mapPicturePng(const LoadedMap& map, int scale) {
                             static_cast<int>(h), 1, &len),
       std::free);
   if (!png) throw std::bad_alloc();
-  return std::string(reinterpret_cast<const char*>(png.get()), static_cast<std::size_t>(len));
+  // Not braced: {ptr, len} could read as a list of chars.
+  return std::string(  // NOLINT(modernize-return-braced-init-list)
+      reinterpret_cast<const char*>(png.get()), static_cast<std::size_t>(len));
 }
 
 std::string occupancyPgm(const OccupancyGrid& g) {

@@ -91,7 +91,8 @@ void drawStatics(const Canvas& canvas) {
                    palette::kStatic);  // no seams between rows
   const OccupancyGrid& g = m.grid;
   int row = 0;  // a line per row of the grid
-  g.forEachRun([&](int y, int x, int x1) {
+  // Init-captures: clang 14 cannot capture a structured binding (a C++20 rule it lacks).
+  g.forEachRun([&, &o = o, &f = f, scale = scale](int y, int x, int x1) {
     for (; row < y; ++row) o += '\n';
     const Vec2 lo = g.cellMin(x, y), hi = g.cellMin(x1, y + 1);
     o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>", num(f.px(lo.x)),
@@ -354,7 +355,7 @@ void drawLegend(const Canvas& canvas) {
   // Legend.
   const double lx = f.left + f.width + 24;
   double ly = f.top + 6;
-  auto entry = [&](const std::string& mark, std::string_view text) {
+  auto entry = [&, &o = o](const std::string& mark, std::string_view text) {
     o += fmt::format("<g transform=\"translate({} {})\">{}<text x=\"24\" y=\"4\">{}</text></g>\n",
                      num(lx), num(ly), mark, svg::escape(text));
     ly += 22;

@@ -183,8 +183,8 @@ class Run {
       } else {
         // Given velocities: the late detection carried on at its true velocity.
         const AxisCovariance c{sigma * sigma, 0.0, 0.0};
-        exact_.push_back(
-            {i, ObservedObstacle{obs[i].id, z + s->v * (t - t_meas), s->v, obs[i].radius, c}});
+        exact_.emplace_back(
+            i, ObservedObstacle{obs[i].id, z + s->v * (t - t_meas), s->v, obs[i].radius, c});
       }
     }
   }

@@ -40,7 +40,8 @@ Scenario barnScenario(const BarnWorld& world, std::uint64_t seed) {
   return s;
 }
 
-SuiteDef barnSuite(std::shared_ptr<const std::vector<BarnWorld>> worlds, std::uint64_t seed) {
+SuiteDef barnSuite(const std::shared_ptr<const std::vector<BarnWorld>>& worlds,
+                   std::uint64_t seed) {
   std::vector<const BarnWorld*> split[2];
   for (const BarnWorld& w : *worlds)
     for (const BarnSplit b : {BarnSplit::kTune, BarnSplit::kReport})

@@ -210,7 +210,7 @@ Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size
   return s;
 }
 
-SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows) {
+SuiteDef table1Suite(std::uint64_t seed, const std::vector<int>& rows) {
   SuiteDef s;
   s.name = "table1";
   s.seed = seed;

@@ -229,7 +229,8 @@ Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
     // Lateral offsets 0, +1, -1, +2, ... steps: the first whose start is clear at t = 0
     // and whose goal nobody occupies for long.
     for (int k = 0; k <= 10 && !chosen; ++k) {
-      const double off = (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * step;
+      const int ring = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...
+      const double off = (k % 2 ? 1.0 : -1.0) * ring * step;
       const Vec2 ck = c + n * off;
       double s0 = 0.0, s1 = 0.0;
       if (!chord(rec.extent, ck, u, s0, s1)) continue;

@@ -52,6 +52,6 @@ Scenario barnScenario(const BarnWorld& world, std::uint64_t seed);
 
 // Rows `tune` and `report`; run k of a row is the row's k-th world by BARN index, so
 // `--runs 100` runs all 100 of each (with fewer worlds, run k wraps round).
-SuiteDef barnSuite(std::shared_ptr<const std::vector<BarnWorld>> worlds, std::uint64_t seed);
+SuiteDef barnSuite(const std::shared_ptr<const std::vector<BarnWorld>>& worlds, std::uint64_t seed);
 
 }  // namespace gaplan

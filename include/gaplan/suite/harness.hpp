@@ -88,7 +88,7 @@ Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size
 inline constexpr int kMaxBenchRowObstacles = 10000;
 
 // The table1 suite: rows of 20, 80 and 200 obstacles.
-SuiteDef table1Suite(std::uint64_t seed, std::vector<int> rows = {20, 80, 200});
+SuiteDef table1Suite(std::uint64_t seed, const std::vector<int>& rows = {20, 80, 200});
 // "" when every row is an obstacle count in [0, 1000000], else "--rows: ...".
 std::string checkTable1Rows(const std::vector<int>& rows);
 
