@@ -81,6 +81,29 @@ done
 $t models "$out"/models-table1-*.json "$out"/models-crowds-*.json \
   "$out"/models-{clutter,clutter-dynamic,rooms}-unicycle-exact.json --from-run 30 > "$out/models.md"
 
+# Defaults: restarts and the wait repair, which ran only in exact open worlds until they were
+# made to run everywhere, against the default (both off), on the windows they were judged on
+# (crowds seed 11, runs 0-29: 150 windows; the contact classes by scripts/contact_causes.py)
+# and on table1's densest row (seeds 4711, 9001, 5150).
+v=ga,ga:restarts=1:skip_waits=1,ga:skip_waits=1
+for rs in "holonomic exact" "holonomic noisy" "unicycle exact" "unicycle noisy"; do
+  set -- $rs
+  $g bench --suite crowds --runs 30 --seed 11 --robot $1 --sensing $2 --planner $v --jobs 1 --quiet "${data[@]}" \
+    --json "$out/defaults-crowds-$1-$2.json" > /dev/null
+  for p in ${v//,/ }; do
+    scripts/contact_causes.py $g "$out/defaults-crowds-$1-$2.json" "${data[@]}" --planner $p \
+      > "$out/defaults-crowds-$1-$2-$p.causes"
+  done
+done
+for s in 4711 9001 5150; do
+  $g bench --suite table1 --rows 200 --runs 30 --seed $s --planner $v --jobs 1 --quiet \
+    --json "$out/defaults-table1-$s.json" > "$out/defaults-table1-$s.txt"
+done
+# Evolution against the initial population's best, as a unicycle with noisy sensing.
+$g bench --suite crowds --runs 90 --seed $seed --robot unicycle --sensing noisy --planner ga,ga:generations=0 \
+  --jobs 1 --quiet "${data[@]}" --json "$out/evolution-crowds.json" > /dev/null
+$t totals "$out/evolution-crowds.json" --from-run 30 > "$out/evolution-crowds.md"
+
 # Speed: the median planning cycle in the runs above (one scenario at a time; --p99 adds
 # the p99, which other processes' time slices inflate on a shared machine), the cycle's CPU
 # time with its p99, and the crossing among 1,000 and 100,000 obstacles (micro-benchmarks,
