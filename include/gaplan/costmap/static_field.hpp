@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/costmap/grid_distance.hpp"
 #include "gaplan/geometry/vec2.hpp"
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/static_map.hpp"
@@ -35,7 +36,10 @@ class StaticField {
            robot_radius == radius_ && resolution == asked_res_ && limit == limit_;
   }
   // Rasterises the clearance of `map` over `bounds` at `resolution` (coarser when the
-  // world would need more than kMaxCells), up to `limit` (world units). Forgets the goal.
+  // world would need more than kMaxCells), up to `limit` (world units): the grid's by
+  // its exact distance transform (costmap/grid_distance.hpp, linear in cells), each
+  // polygon's by queries over the cells within the limit of its box. The values are
+  // StaticMap::distance's at the cell centres. Forgets the goal.
   void build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution,
              double limit);
 
@@ -67,6 +71,11 @@ class StaticField {
     rerouted_ = false;
   }
   double resolution() const { return res_; }
+  // The raster: width x height cells from the bounds' min corner, and per cell
+  // (row-major) the clearance at its centre, capped at the limit.
+  int width() const { return w_; }
+  int height() const { return h_; }
+  std::span<const float> clearances() const { return clear_; }
   // Clearance at p (nearest raster cell), at most the limit; 0 outside the world.
   double clearance(Vec2 p) const;
   // Geodesic distance from p (nearest raster cell) to the goal, world units; infinite
@@ -122,6 +131,13 @@ class StaticField {
     std::uint32_t i;
   };
   std::vector<Node> heap_;
+  // build(): the grid's distance transform, one row of clearance, the polygons' cells.
+  GridDistance grid_distance_;
+  std::vector<double> row_;
+  struct CellBox {
+    int x0, x1, y0, y1;
+  };
+  std::vector<CellBox> boxes_;
 };
 
 // Brings `field` up to date with the problem's static map (built when the map, bounds,
