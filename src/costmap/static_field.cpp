@@ -74,6 +74,30 @@ void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot
       free_[at(x, y)] = d >= robot_radius && inWorld(c) ? 1 : 0;
     }
   }
+  open_ = free_;
+  state_.assign(n, kUnknown);
+  static_parent_.resize(n);
+  shut_.clear();
+  changed_.clear();
+  const float r = static_cast<float>(res_);
+  const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
+  // In opposite pairs: move k ^ 1 undoes move k.
+  moves_ = {{{1, 0, d1},
+             {-1, 0, d1},
+             {0, 1, d1},
+             {0, -1, d1},
+             {1, 1, d2},
+             {-1, -1, d2},
+             {1, -1, d2},
+             {-1, 1, d2},
+             {2, 1, d5},
+             {-2, -1, d5},
+             {2, -1, d5},
+             {-2, 1, d5},
+             {1, 2, d5},
+             {-1, -2, d5},
+             {-1, 2, d5},
+             {1, -2, d5}}};
 }
 
 bool StaticField::cellOf(Vec2 p, int& x, int& y) const {
@@ -126,30 +150,45 @@ void StaticField::setGoal(Vec2 goal) {
   has_goal_ = true;
   goal_ = goal;
   rerouted_ = false;
-  navigate(free_);
+  changed_.clear();
+  navigate();
   static_dist_ = dist_;
   startWatch(kUnreachable);
 }
 
-void StaticField::navigate(const std::vector<std::uint8_t>& open) {
-  std::fill(dist_.begin(), dist_.end(), std::numeric_limits<float>::infinity());
+bool StaticField::canMove(int x, int y, const Move& m) const {
+  const int nx = x + m.dx, ny = y + m.dy;
+  if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !open_[at(nx, ny)]) return false;
+  if (m.dx == 0 || m.dy == 0) return true;
+  // Diagonal and knight moves cut through the cells beside them: those must be free too.
+  const int sx = m.dx > 0 ? 1 : -1, sy = m.dy > 0 ? 1 : -1;
+  if (std::abs(m.dx) == 1 && std::abs(m.dy) == 1)
+    return open_[at(x + sx, y)] && open_[at(x, y + sy)];
+  if (std::abs(m.dx) == 2) return open_[at(x + sx, y)] && open_[at(x + sx, y + sy)];
+  return open_[at(x, y + sy)] && open_[at(x + sx, y + sy)];
+}
+
+bool StaticField::goalCell(std::size_t& i) const {
   int gx = 0, gy = 0;
-  if (!cellOf(goal_, gx, gy)) return;  // the goal is outside the world: nothing reaches it
+  if (!cellOf(goal_, gx, gy)) return false;
+  i = at(gx, gy);
+  return true;
+}
+
+void StaticField::navigate() {
+  std::fill(dist_.begin(), dist_.end(), std::numeric_limits<float>::infinity());
+  std::size_t goal = 0;
+  if (!goalCell(goal)) return;  // the goal is outside the world: nothing reaches it
   heap_.clear();
-  auto cmp = [](const Node& a, const Node& b) { return a.d > b.d; };
-  dist_[at(gx, gy)] = 0.0f;
-  heap_.push_back({0.0f, static_cast<std::uint32_t>(at(gx, gy))});
-  struct Move {
-    int dx, dy;
-    float len;
-  };
-  const float r = static_cast<float>(res_);
-  const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
-  static constexpr int kMoves = 16;
-  const Move moves[kMoves] = {{1, 0, d1}, {-1, 0, d1}, {0, 1, d1},  {0, -1, d1},
-                              {1, 1, d2}, {1, -1, d2}, {-1, 1, d2}, {-1, -1, d2},
-                              {2, 1, d5}, {2, -1, d5}, {-2, 1, d5}, {-2, -1, d5},
-                              {1, 2, d5}, {-1, 2, d5}, {1, -2, d5}, {-1, -2, d5}};
+  dist_[goal] = 0.0f;
+  heap_.push_back({0.0f, static_cast<std::uint32_t>(goal)});
+  std::fill(static_parent_.begin(), static_parent_.end(), kNoParent);
+  search(static_parent_);
+}
+
+void StaticField::search(std::span<std::uint8_t> parent) {
+  const auto cmp = [](const Node& a, const Node& b) { return a.d > b.d; };
+  std::make_heap(heap_.begin(), heap_.end(), cmp);
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const Node n = heap_.back();
@@ -157,29 +196,85 @@ void StaticField::navigate(const std::vector<std::uint8_t>& open) {
     if (n.d > dist_[n.i]) continue;
     const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)),
               y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
-    for (const Move& m : moves) {
-      const int nx = x + m.dx, ny = y + m.dy;
-      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_ || !open[at(nx, ny)]) continue;
-      // Diagonal and knight moves cut through the cells beside them: those must be free too.
-      if (m.dx != 0 && m.dy != 0) {
-        const int sx = m.dx > 0 ? 1 : -1, sy = m.dy > 0 ? 1 : -1;
-        if (std::abs(m.dx) == 1 && std::abs(m.dy) == 1) {
-          if (!open[at(x + sx, y)] || !open[at(x, y + sy)]) continue;
-        } else if (std::abs(m.dx) == 2) {
-          if (!open[at(x + sx, y)] || !open[at(x + sx, y + sy)]) continue;
-        } else {
-          if (!open[at(x, y + sy)] || !open[at(x + sx, y + sy)]) continue;
-        }
-      }
+    for (std::size_t k = 0; k < moves_.size(); ++k) {
+      const Move& m = moves_[k];
+      if (!canMove(x, y, m)) continue;
+      // In a reroute this improves no kept cell: shutting cells makes no way shorter.
+      const std::size_t ni = at(x + m.dx, y + m.dy);
       const float nd = n.d + m.len;
-      const std::size_t ni = at(nx, ny);
       if (nd < dist_[ni]) {
         dist_[ni] = nd;
+        if (!parent.empty()) parent[ni] = static_cast<std::uint8_t>(k);
         heap_.push_back({nd, static_cast<std::uint32_t>(ni)});
         std::push_heap(heap_.begin(), heap_.end(), cmp);
       }
     }
   }
+}
+
+void StaticField::reroute() {
+  std::size_t goal = 0;
+  if (!goalCell(goal)) return;
+  // Which cells lose their way: those shut, those whose last move of the static way
+  // is no longer open (it cut past a shut cell: within two cells of one), and
+  // everything the static way reaches through them (the search tree's branches below).
+  const auto lose = [&](std::size_t i) {
+    state_[i] = kLost;
+    changed_.push_back(static_cast<std::uint32_t>(i));
+  };
+  const auto xOf = [&](std::size_t i) {
+    return static_cast<int>(i % static_cast<std::size_t>(w_));
+  };
+  const auto yOf = [&](std::size_t i) {
+    return static_cast<int>(i / static_cast<std::size_t>(w_));
+  };
+  for (const std::uint32_t i : shut_)
+    if (i != goal && state_[i] != kLost && std::isfinite(static_dist_[i])) lose(i);
+  for (const std::uint32_t i : shut_)
+    for (int y = std::max(0, yOf(i) - 2); y <= std::min(h_ - 1, yOf(i) + 2); ++y)
+      for (int x = std::max(0, xOf(i) - 2); x <= std::min(w_ - 1, xOf(i) + 2); ++x) {
+        const std::size_t j = at(x, y);
+        const std::uint8_t k = static_parent_[j];
+        if (k == kNoParent || state_[j] == kLost) continue;
+        if (!canMove(x - moves_[k].dx, y - moves_[k].dy, moves_[k])) lose(j);
+      }
+  for (std::size_t q = 0; q < changed_.size(); ++q) {
+    const std::size_t i = changed_[q];
+    for (std::size_t k = 0; k < moves_.size(); ++k) {
+      const int x = xOf(i) + moves_[k].dx, y = yOf(i) + moves_[k].dy;
+      if (x < 0 || y < 0 || x >= w_ || y >= h_) continue;
+      const std::size_t j = at(x, y);
+      if (static_parent_[j] == k && state_[j] != kLost) lose(j);
+    }
+  }
+  // Search them again, from the kept cells around them.
+  for (const std::uint32_t i : changed_) dist_[i] = std::numeric_limits<float>::infinity();
+  heap_.clear();
+  for (const std::uint32_t i : changed_) {
+    if (!open_[i]) continue;  // shut
+    const int x = xOf(i), y = yOf(i);
+    float best = std::numeric_limits<float>::infinity();
+    for (std::size_t k = 0; k < moves_.size(); ++k) {
+      const Move& m = moves_[k];  // to the neighbour; k ^ 1 leads back
+      const int ux = x + m.dx, uy = y + m.dy;
+      if (ux < 0 || uy < 0 || ux >= w_ || uy >= h_) continue;
+      const std::size_t u = at(ux, uy);
+      if (state_[u] == kLost || (!open_[u] && u != goal) || !canMove(ux, uy, moves_[k ^ 1]))
+        continue;
+      best = std::min(best, dist_[u] + m.len);
+    }
+    if (std::isfinite(best)) {
+      dist_[i] = best;
+      heap_.push_back({best, i});
+    }
+  }
+  search({});
+  for (const std::uint32_t i : changed_) state_[i] = kUnknown;
+}
+
+void StaticField::restoreStatic() {
+  for (const std::uint32_t i : changed_) dist_[i] = static_dist_[i];
+  changed_.clear();
 }
 
 void StaticField::startWatch(double distance) {
@@ -192,7 +287,7 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
   if (!has_goal_ || patience <= 0) return;
   if (rerouted_ && toGoalStatic(robot) < past_) {
     // Past where the discs were: the static way again (it no longer leads through them).
-    dist_ = static_dist_;
+    restoreStatic();
     rerouted_ = false;
     startWatch(toGoal(robot));
     return;
@@ -204,8 +299,10 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
   }
   if (++stalled_ < patience) return;
   // Stalled: shut the cells where the robot's centre would touch a seen disc as it is
-  // now, bar the robot's own neighbourhood (it stands there), and find the way round.
-  open_ = free_;
+  // now, bar the robot's own neighbourhood (it stands there), and find the way round
+  // from the static way.
+  restoreStatic();
+  shut_.clear();
   double past = kUnreachable;
   for (const ObservedObstacle& o : seen) {
     const double reach = radius_ + o.radius;
@@ -220,23 +317,23 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
       for (int x = x0; x <= x1; ++x) {
         const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
         if (distance(c, o.position) >= reach || distance(c, robot) <= radius_ + res_ ||
-            !free_[at(x, y)])
+            !open_[at(x, y)])
           continue;
         open_[at(x, y)] = 0;
+        shut_.push_back(static_cast<std::uint32_t>(at(x, y)));
         past = std::min(past, static_cast<double>(static_dist_[at(x, y)]));
       }
   }
-  if (std::isfinite(past)) {
-    navigate(open_);
-    if (std::isfinite(toGoal(robot))) {
-      rerouted_ = true;
-      past_ = past;
-      startWatch(toGoal(robot));
-      return;
-    }
+  if (std::isfinite(past)) reroute();
+  for (const std::uint32_t i : shut_) open_[i] = 1;  // free again for the next reroute
+  if (std::isfinite(past) && std::isfinite(toGoal(robot))) {
+    rerouted_ = true;
+    past_ = past;
+    startWatch(toGoal(robot));
+    return;
   }
   // Nothing in the way, or no way round it: the static way, and wait.
-  dist_ = static_dist_;
+  restoreStatic();
   rerouted_ = false;
   startWatch(toGoal(robot));
 }

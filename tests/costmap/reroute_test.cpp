@@ -2,10 +2,14 @@
 // the safety filter's escape from a wall the robot already touches.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "gaplan/costmap/static_field.hpp"
+#include "gaplan/geometry/random.hpp"
 #include "gaplan/planning/safety.hpp"
 #include "gaplan/world/robot.hpp"
 
@@ -90,6 +94,140 @@ TEST(Reroute, ZeroPatienceNeverReroutes) {
   const std::vector<ObservedObstacle> seen{{7, {5.0, 0.5}, {0, 0}, 0.3}};
   for (int k = 0; k < 50; ++k) f.follow(kStart, seen, 0, 0.1);
   EXPECT_FALSE(f.rerouted());
+}
+
+// Brute force: Bellman-Ford to its fixed point over `open` (the goal the source, open
+// or not), with the field's 16 moves and its float lengths (StaticField::build).
+std::vector<float> bellmanFord(const StaticField& f, const std::vector<std::uint8_t>& open,
+                               Vec2 goal) {
+  const int w = f.width(), h = f.height();
+  const float r = static_cast<float>(f.resolution());
+  const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
+  struct Move {
+    int dx, dy;
+    float len;
+  };
+  const Move moves[16] = {{1, 0, d1}, {-1, 0, d1},  {0, 1, d1},  {0, -1, d1},
+                          {1, 1, d2}, {-1, -1, d2}, {1, -1, d2}, {-1, 1, d2},
+                          {2, 1, d5}, {-2, -1, d5}, {2, -1, d5}, {-2, 1, d5},
+                          {1, 2, d5}, {-1, -2, d5}, {-1, 2, d5}, {1, -2, d5}};
+  const auto at = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
+  const auto isOpen = [&](int x, int y) { return open[at(x, y)] != 0; };
+  std::vector<float> d(open.size(), std::numeric_limits<float>::infinity());
+  const int gx = static_cast<int>(goal.x / f.resolution()),
+            gy = static_cast<int>(goal.y / f.resolution());
+  d[at(gx, gy)] = 0.0f;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!std::isfinite(d[at(x, y)]) || (!isOpen(x, y) && (x != gx || y != gy))) continue;
+        for (const Move& m : moves) {
+          const int nx = x + m.dx, ny = y + m.dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h || !isOpen(nx, ny)) continue;
+          const int sx = m.dx > 0 ? 1 : -1, sy = m.dy > 0 ? 1 : -1;
+          if (std::abs(m.dx) == 1 && std::abs(m.dy) == 1 &&
+              (!isOpen(x + sx, y) || !isOpen(x, y + sy)))
+            continue;
+          if (std::abs(m.dx) == 2 && (!isOpen(x + sx, y) || !isOpen(x + sx, y + sy))) continue;
+          if (std::abs(m.dy) == 2 && (!isOpen(x, y + sy) || !isOpen(x + sx, y + sy))) continue;
+          const float nd = d[at(x, y)] + m.len;
+          if (nd < d[at(nx, ny)]) {
+            d[at(nx, ny)] = nd;
+            changed = true;
+          }
+        }
+      }
+  }
+  return d;
+}
+
+TEST(Reroute, TheWayRoundIsTheFullSearchsAndOnlyItsCellsChange) {
+  // Random floors of walls (cells of 0.1 m, the field at 0.05 m), random discs around a
+  // robot that never moves, patience 1: every cycle after the first stalls and reroutes
+  // from the static way around what it sees then. The rerouted distances equal a
+  // brute-force search over the free cells less the shut ones, bit for bit; the static
+  // ones stay as they were; with no reroute the distances are the static ones.
+  Rng rng(31);
+  int rerouted = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    StaticMap m;
+    m.grid.resolution = 0.1;
+    m.grid.width = 50;
+    m.grid.height = 30;
+    m.grid.occupied.assign(50 * 30, 0);
+    for (int wall = 0; wall < 8; ++wall) {  // walls 1 to 2.5 m long, anywhere
+      const bool vertical = rng.uniform() < 0.5;
+      const int len = 10 + rng.belowInt(16);
+      const int x0 = rng.belowInt(vertical ? 50 : 50 - len),
+                y0 = rng.belowInt(vertical ? 30 - std::min(len, 29) : 30);
+      for (int k = 0; k < len; ++k) {
+        const int x = vertical ? x0 : x0 + k, y = vertical ? std::min(29, y0 + k) : y0;
+        m.grid.occupied[static_cast<std::size_t>(y) * 50 + x] = 1;
+      }
+    }
+    const Bounds world{{0, 0}, {5.0, 3.0}};
+    StaticField f;
+    f.build(m, world, 0.15, 0.05, 0.6);
+    Vec2 goal;
+    for (int k = 0; k < 100 && !f.freeCells()[static_cast<std::size_t>(goal.y / 0.05) * 100 +
+                                              static_cast<std::size_t>(goal.x / 0.05)];
+         ++k)
+      goal = {0.025 + 0.05 * rng.belowInt(100), 0.025 + 0.05 * rng.belowInt(60)};
+    f.setGoal(goal);
+    const std::vector<std::uint8_t> free(f.freeCells().begin(), f.freeCells().end());
+    const std::vector<float> statics(f.toGoalStaticCells().begin(), f.toGoalStaticCells().end());
+    ASSERT_EQ(statics, bellmanFord(f, free, goal));
+    // A robot the goal is reachable from (a goal inside a wall: the next floor).
+    Vec2 robot;
+    for (int k = 0; k < 100 && !(std::isfinite(f.toGoal(robot)) && distance(robot, goal) > 1.5);
+         ++k)
+      robot = {rng.uniform(0.2, 4.8), rng.uniform(0.2, 2.8)};
+    if (!std::isfinite(f.toGoal(robot))) continue;
+    f.follow(robot, {}, 1, 0.1);  // starts the watch
+    bool was_rerouted = false;
+    for (int cycle = 0; cycle < 6; ++cycle) {
+      std::vector<ObservedObstacle> seen;
+      // About the static way ahead (what shuts it; one behind the robot would end the
+      // reroute at the next cycle).
+      const Vec2 ahead = f.waypoint(robot, 1.2);
+      for (int k = 0; k < 3; ++k)
+        seen.push_back({k,
+                        ahead + Vec2{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)},
+                        {0, 0},
+                        rng.uniform(0.1, 0.3)});
+      f.follow(robot, seen, 1, 0.1);
+      const std::vector<float> now(f.toGoalCells().begin(), f.toGoalCells().end());
+      std::vector<std::uint8_t> open = free;
+      for (const std::uint32_t i : f.shutCells()) open[i] = 0;
+      const std::vector<float> full = bellmanFord(f, open, goal);
+      const bool stalled = !was_rerouted;  // else this cycle may have ended the reroute
+      was_rerouted = f.rerouted();
+      if (!f.rerouted()) {
+        EXPECT_EQ(now, statics) << "trial " << trial << ", cycle " << cycle;
+        // A stall that shut part of the way and did not reroute: there is none round.
+        const bool shut_way =
+            std::any_of(f.shutCells().begin(), f.shutCells().end(),
+                        [&](std::uint32_t i) { return std::isfinite(statics[i]); });
+        const std::size_t cell = static_cast<std::size_t>(robot.y / 0.05) * f.width() +
+                                 static_cast<std::size_t>(robot.x / 0.05);
+        if (stalled && shut_way) {
+          EXPECT_FALSE(std::isfinite(full[cell])) << "trial " << trial << ", cycle " << cycle;
+        }
+        continue;
+      }
+      ++rerouted;
+      EXPECT_EQ(now, full) << "trial " << trial << ", cycle " << cycle;
+      EXPECT_TRUE(std::equal(statics.begin(), statics.end(), f.toGoalStaticCells().begin()));
+    }
+    // Past where the discs were (and none seen): the static way, every cell.
+    if (f.rerouted()) {
+      f.follow(goal, {}, 1, 0.1);
+      EXPECT_FALSE(f.rerouted());
+      EXPECT_TRUE(std::equal(statics.begin(), statics.end(), f.toGoalCells().begin()));
+    }
+  }
+  EXPECT_GT(rerouted, 20) << "the comparison ran too seldom";
 }
 
 TEST(SafetyFilter, ARobotTouchingAWallMayLeaveIt) {

@@ -6,6 +6,7 @@
 // the border cell with the shortest way round, not the cell nearest in a straight
 // line, which leads into pockets.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -76,6 +77,13 @@ class StaticField {
   int width() const { return w_; }
   int height() const { return h_; }
   std::span<const float> clearances() const { return clear_; }
+  // Per cell: 1 where the robot's centre may be; the distance to the goal (around the
+  // seen discs while rerouted) and through the static geometry alone (toGoal,
+  // toGoalStatic); the cells the last stall shut (follow).
+  std::span<const std::uint8_t> freeCells() const { return free_; }
+  std::span<const float> toGoalCells() const { return dist_; }
+  std::span<const float> toGoalStaticCells() const { return static_dist_; }
+  std::span<const std::uint32_t> shutCells() const { return shut_; }
   // Clearance at p (nearest raster cell), at most the limit; 0 outside the world.
   double clearance(Vec2 p) const;
   // Geodesic distance from p (nearest raster cell) to the goal, world units; infinite
@@ -99,9 +107,28 @@ class StaticField {
   Vec2 waypoint(Vec2 p, double lookahead) const;
 
  private:
+  struct Move {
+    int dx, dy;
+    float len;
+  };
   bool cellOf(Vec2 p, int& x, int& y) const;
-  // The navigation function into dist_ through the cells `open` marks.
-  void navigate(const std::vector<std::uint8_t>& open);
+  bool goalCell(std::size_t& i) const;
+  // Whether the robot's centre may go from (x, y) by m through open_ cells.
+  bool canMove(int x, int y, const Move& m) const;
+  // The navigation function into dist_ through open_, from the goal.
+  void navigate();
+  // Dijkstra from the cells in heap_ (their distances in dist_); the move that last
+  // improved each cell into `parent` when it is not empty.
+  void search(std::span<std::uint8_t> parent);
+  // follow()'s way round the shut_ cells, from the static way: only the cells the
+  // static way reaches through a shut one (or by a move that cuts past one) lose their
+  // distance and are searched again, from the kept cells around them; changed_ lists
+  // them. The distances are those navigate() would give over open_ (the same fixed
+  // point: each cell the least, in float, of a neighbour's distance plus the move), at
+  // a cost in the lost cells, not the field's.
+  void reroute();
+  // dist_ back to static_dist_, in the changed_ cells only.
+  void restoreStatic();
   void startWatch(double distance);
   std::size_t at(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + x;
@@ -117,10 +144,19 @@ class StaticField {
   std::vector<float> static_dist_;  // per cell, to the goal through static geometry alone
   bool has_goal_ = false;
   Vec2 goal_;
-  // follow(): the free cells less the seen discs; the best distance to the goal of the
+  // follow(): the free cells, less the seen discs' (shut_) while a reroute searches;
+  // the cells whose distance the reroute changed; the best distance to the goal of the
   // way followed now and for how many cycles it has not improved; while rerouted, the
   // static distance the robot must get below (the least at the discs' cells).
   std::vector<std::uint8_t> open_;
+  std::vector<std::uint32_t> shut_, changed_;
+  // reroute()'s mark per cell: lost (in changed_) or not.
+  static constexpr std::uint8_t kUnknown = 0, kLost = 1;
+  std::vector<std::uint8_t> state_;
+  // Per cell, the move (index in moves_) by which the static way reaches it last.
+  static constexpr std::uint8_t kNoParent = 0xff;
+  std::vector<std::uint8_t> static_parent_;
+  std::array<Move, 16> moves_{};
   double best_ = 0.0;
   int stalled_ = 0;
   bool rerouted_ = false;
