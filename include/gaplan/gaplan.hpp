@@ -20,6 +20,7 @@
 #include "gaplan/world/truth.hpp"
 #include "gaplan/world/world.hpp"
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/costmap/grid_distance.hpp"
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/budget.hpp"
