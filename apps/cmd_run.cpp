@@ -184,7 +184,8 @@ void addRun(CLI::App& app, Action& action) {
         const Timing t = timingOf(r.plan_ms);
         const double clearance = reportedClearance(r);
         // The oracle searches once (or a few times) and replays: its time is per search.
-        std::string plan = fmt::format("plan {:.3f} ms median / {:.3f} p99", t.median, t.p99);
+        std::string plan =
+            fmt::format("plan {:.3f} ms median / {:.3f} p99 / {:.3f} max", t.median, t.p99, t.max);
         if (const auto* oracle = dynamic_cast<const OraclePlanner*>(made.planner.get())) {
           double total = 0;
           for (const double ms : r.plan_ms) total += ms;
@@ -194,13 +195,13 @@ void addRun(CLI::App& app, Action& action) {
         }
         fmt::print(
             "{}: planner {} seed {}: {} in {} steps, path {:.2f}, {} contact episodes ({} steps in "
-            "contact), min clearance {}, {}\n",
+            "contact), min clearance {}, {}, prepared in {:.3f} ms\n",
             escapeControl(s.name.empty() ? o->file : s.name), escapeControl(s.planner.name),
             s.planner.seed, r.reached ? "reached the goal" : "did not reach the goal", r.steps,
             r.path_length, r.collisions, r.collision_steps,
             std::isfinite(clearance) ? fmt::format("{:.3f}", clearance)
                                      : "none (no obstacle in range)",
-            plan);
+            plan, r.prepare_ms);
       }
       return 0;
     });

@@ -35,7 +35,7 @@ def test_run_matches_the_cli(scenario_file):
         cli = json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
         py = gaplan.run(str(scenario_file), planner=planner, seed=seed)
         assert without_timing(py) == without_timing(cli)
-        assert set(py["plan_ms"]) == {"median", "p99", "max"}
+        assert set(py["plan_ms"]) == {"median", "p99", "max", "prepare"}
 
 
 def test_run_accepts_a_dict_and_a_path(scenario_file):

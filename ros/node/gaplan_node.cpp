@@ -122,6 +122,7 @@ class GaplanNode {
     while (ros::ok()) {
       const gr::NodeCore::Cycle c = core_->cycle(ros::Time::now().toSec(), start + budget);
       publish(c);
+      if (c.prepared) ROS_INFO("gaplan_node: new map or goal prepared in %.1f ms", c.prepare_ms);
       if (!c.planned && c.why != last_why) ROS_INFO("gaplan_node: not planning: %s", c.why.c_str());
       last_why = c.planned ? "" : c.why;
       const auto end = Clock::now();

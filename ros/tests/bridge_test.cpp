@@ -275,6 +275,44 @@ TEST(RosNodeCore, OneCycleFromMessages) {
   EXPECT_EQ(done.command.x, 0.0);
 }
 
+TEST(RosNodeCore, AMapIsPreparedOnceAndAgainForANewGoalOrMap) {
+  // A 10 m x 4 m room at 0.1 m with a wall in its middle (x in [4.5, 5], y < 3).
+  GridMessage room;
+  room.resolution = 0.1;
+  room.width = 100;
+  room.height = 40;
+  room.data.assign(4000, 0);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 45; x < 50; ++x) room.data[static_cast<std::size_t>(y) * 100 + x] = 100;
+  std::string error;
+  auto core = NodeCore::create({named("time_step", 0.5)}, "/n/", error);
+  ASSERT_NE(core, nullptr) << error;
+  const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  core->setOdometry({2, 1}, 0.0);
+  core->setGoal({8, 1});
+  EXPECT_EQ(core->setMap(room), "");
+  const NodeCore::Cycle first = core->cycle(0, far);
+  ASSERT_TRUE(first.planned) << first.why;
+  EXPECT_TRUE(first.prepared);
+  const NodeCore::Cycle second = core->cycle(0, far);  // the same map and goal
+  EXPECT_TRUE(second.planned);
+  EXPECT_FALSE(second.prepared);
+  EXPECT_EQ(second.prepare_ms, 0.0);
+  core->setGoal({8, 3.5});
+  EXPECT_TRUE(core->cycle(0, far).prepared);
+  EXPECT_FALSE(core->cycle(0, far).prepared);
+  EXPECT_EQ(core->setMap(room), "");  // the same cells, a new map
+  EXPECT_TRUE(core->cycle(0, far).prepared);
+  // Without a map there is no field to prepare.
+  auto open = NodeCore::create({named("time_step", 0.5)}, "/n/", error);
+  ASSERT_NE(open, nullptr) << error;
+  open->setOdometry({2, 1}, 0.0);
+  open->setGoal({8, 1});
+  const NodeCore::Cycle plain = open->cycle(0, far);
+  EXPECT_TRUE(plain.planned);
+  EXPECT_FALSE(plain.prepared);
+}
+
 // Writes GAPLAN_BAG_DIR/static.bag for run_bag_test.py, which reads it back with the
 // rosbag API: a scenario with a static map, built in code so the cells are known, and
 // three hand-made steps. Skipped when run alone (no directory) or built without rosbag.

@@ -59,6 +59,15 @@ void AstarPlanner::reset(std::uint64_t) {
   expanded_ = 0;
 }
 
+StaticFieldSpec AstarPlanner::fieldSpec(const PlanningProblem& pr) const {
+  const double res = mapShape(params_, pr.step(), pr.sensor_range).resolution;
+  return {0.5 * res, pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res};
+}
+
+void AstarPlanner::prepare(const PlanningProblem& pr) {
+  prepareStaticField(field_, pr, fieldSpec(pr));
+}
+
 void AstarPlanner::ensureBuffers() {
   const int s = map_.size();
   if (buffer_size_ == s) return;
@@ -91,11 +100,7 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   out.path.push_back(pr.robot);
   cells_.clear();
   expanded_ = 0;
-  const double res = mapShape(params_, pr.step(), pr.sensor_range).resolution;
-  const bool statics = updateStaticField(
-      field_, pr, 0.5 * res,
-      pr.robot_radius + (params_.inflation + params_.static_inflation + 1.0) * res,
-      params_.reroute_patience);
+  const bool statics = updateStaticField(field_, pr, fieldSpec(pr), params_.reroute_patience);
   map_.build(pr, params_, statics ? &field_ : nullptr);
   ensureBuffers();
   if (pr.goal.knowledge == GoalKnowledge::kNone) return false;

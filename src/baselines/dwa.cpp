@@ -65,8 +65,7 @@ void DwaPlanner::reset(std::uint64_t) {
 bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
-  const bool statics =
-      updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const bool statics = updateStaticField(field_, pr, headingFieldSpec(pr));
   const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) {
     last_velocity_ = Vec2{};

@@ -377,6 +377,15 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   run_nodes_ += nodes_.size();
 }
 
+void OraclePlanner::prepare(const PlanningProblem& pr) {
+  if (!know_.world.hasStatics()) return;
+  const StaticFieldSpec s{0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step()};
+  if (!field_.matches(know_.world.statics.get(), know_.world.bounds, pr.robot_radius, s.resolution,
+                      s.limit))
+    field_.build(*know_.world.statics, know_.world.bounds, pr.robot_radius, s.resolution, s.limit);
+  field_.setGoal(know_.goal);
+}
+
 bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& out) {
   out.clear();
   out.path.push_back(pr.robot);
@@ -399,12 +408,7 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
       reaches_goal_ = false;
       return false;
     }
-    if (know_.world.hasStatics()) {
-      const double res = 0.5 * step, lim = pr.robot_radius + 2.0 * step;
-      if (!field_.matches(know_.world.statics.get(), know_.world.bounds, pr.robot_radius, res, lim))
-        field_.build(*know_.world.statics, know_.world.bounds, pr.robot_radius, res, lim);
-      field_.setGoal(know_.goal);
-    }
+    prepare(pr);
     search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline, limit);
     from = 0;
   }

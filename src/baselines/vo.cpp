@@ -61,8 +61,7 @@ bool VoPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan& 
   out.clear();
   out.path.push_back(pr.robot);
   chosen_ = preferred_ = Vec2{};
-  const bool statics =
-      updateStaticField(field_, pr, 0.5 * pr.step(), pr.robot_radius + 2.0 * pr.step());
+  const bool statics = updateStaticField(field_, pr, headingFieldSpec(pr));
   const auto heading = statics ? guidedHeading(pr, field_, pr.sensor_range) : goalHeading(pr);
   if (!heading) return false;  // nothing to head for
   const Vec2 dir = heading->dir;

@@ -338,18 +338,22 @@ void StaticField::follow(Vec2 robot, std::span<const ObservedObstacle> seen, int
   startWatch(toGoal(robot));
 }
 
-bool updateStaticField(StaticField& field, const PlanningProblem& pr, double resolution,
-                       double limit, int patience) {
+bool prepareStaticField(StaticField& field, const PlanningProblem& pr, StaticFieldSpec spec) {
   if (!pr.statics || pr.statics->empty()) {
     field.clear();
     return false;
   }
-  if (!field.matches(pr.statics, pr.bounds, pr.robot_radius, resolution, limit))
-    field.build(*pr.statics, pr.bounds, pr.robot_radius, resolution, limit);
-  if (pr.goal.knowledge == GoalKnowledge::kPosition) {
-    field.setGoal(pr.goal.position);
+  if (!field.matches(pr.statics, pr.bounds, pr.robot_radius, spec.resolution, spec.limit))
+    field.build(*pr.statics, pr.bounds, pr.robot_radius, spec.resolution, spec.limit);
+  if (pr.goal.knowledge == GoalKnowledge::kPosition) field.setGoal(pr.goal.position);
+  return true;
+}
+
+bool updateStaticField(StaticField& field, const PlanningProblem& pr, StaticFieldSpec spec,
+                       int patience) {
+  if (!prepareStaticField(field, pr, spec)) return false;
+  if (pr.goal.knowledge == GoalKnowledge::kPosition)
     field.follow(pr.robot, pr.obstacles, patience, pr.step());
-  }
   return true;
 }
 

@@ -399,13 +399,19 @@ bool GaPlanner::seedFrom(const std::vector<Vec2>& previous_, std::vector<Cell>& 
   return out.size() >= 2;
 }
 
-void GaPlanner::initialise(const PlanningProblem& problem) {
-  // The field at half the map's cells, its clearance known as far as the map's costs reach.
+StaticFieldSpec GaPlanner::fieldSpec(const PlanningProblem& problem) const {
   const double res = mapShape(params_.map, problem.step(), problem.sensor_range).resolution;
-  const bool statics = updateStaticField(
-      field_, problem, 0.5 * res,
-      problem.robot_radius + (params_.map.inflation + params_.map.static_inflation + 1.0) * res,
-      params_.map.reroute_patience);
+  return {0.5 * res, problem.robot_radius +
+                         (params_.map.inflation + params_.map.static_inflation + 1.0) * res};
+}
+
+void GaPlanner::prepare(const PlanningProblem& problem) {
+  prepareStaticField(field_, problem, fieldSpec(problem));
+}
+
+void GaPlanner::initialise(const PlanningProblem& problem) {
+  const bool statics =
+      updateStaticField(field_, problem, fieldSpec(problem), params_.map.reroute_patience);
   map_.build(problem, params_.map, statics ? &field_ : nullptr);
   heading_ = problem.heading;
   turn_per_step_ = problem.model == RobotModel::kUnicycle && params_.turn_cost > 0 &&

@@ -28,7 +28,7 @@ std::string runResultToJson(const Scenario& s, std::string_view planner, const R
   const double clearance = reportedClearance(r);
   j["min_clearance"] = std::isfinite(clearance) ? json(clearance) : json(nullptr);
   j["final_position"] = {r.final_position.x, r.final_position.y};
-  j["plan_ms"] = {{"median", t.median}, {"p99", t.p99}, {"max", t.max}};
+  j["plan_ms"] = {{"median", t.median}, {"p99", t.p99}, {"max", t.max}, {"prepare", r.prepare_ms}};
   return j.dump();
 }
 

@@ -77,6 +77,10 @@ class Run {
 
   RunResult operator()() {
     planner_.reset(sc_.planner.seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    planner_.prepare(problem(0.0));
+    res_.prepare_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double tol = sc_.goalTolerance();
     for (int k = 0; k < sc_.max_steps; ++k) {
       if (distance(robot_, sc_.robot.goal) <= tol) {

@@ -80,7 +80,7 @@ TEST(StaticField, TheLocalMapsBorderPenaltyIsTheWayRound) {
   pr.bounds = {{0, 0}, {10, 10}};
   pr.goal.position = {8.0, 2.0};
   pr.statics = &m;
-  ASSERT_TRUE(updateStaticField(f, pr, 0.25, 2.0));
+  ASSERT_TRUE(updateStaticField(f, pr, {0.25, 2.0}));
   CostMapParams p;
   LocalMap map;
   map.build(pr, p, &f);

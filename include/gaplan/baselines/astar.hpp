@@ -30,6 +30,7 @@ class AstarPlanner final : public Planner {
 
   std::string_view name() const override { return "astar"; }
   void reset(std::uint64_t seed) override;
+  void prepare(const PlanningProblem& problem) override;
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
   const LocalMap* localMap() const override { return &map_; }
@@ -46,6 +47,9 @@ class AstarPlanner final : public Planner {
   };
   void ensureBuffers();
   double heuristic(Cell c) const;
+  // The static field: at half the map's cells, its clearance known as far as the map's
+  // costs reach.
+  StaticFieldSpec fieldSpec(const PlanningProblem& problem) const;
 
   CostMapParams params_;
   LocalMap map_;

@@ -64,6 +64,9 @@ class DwaPlanner final : public Planner {
 
   std::string_view name() const override { return "dwa"; }
   void reset(std::uint64_t seed) override;
+  void prepare(const PlanningProblem& problem) override {
+    prepareStaticField(field_, problem, headingFieldSpec(problem));
+  }
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 

@@ -63,6 +63,8 @@ class OraclePlanner final : public Planner {
 
   std::string_view name() const override { return "oracle"; }
   void reset(std::uint64_t seed) override;
+  // Its field is over the world it knows (the truth), not the problem's map.
+  void prepare(const PlanningProblem& problem) override;
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 

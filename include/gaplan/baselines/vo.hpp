@@ -50,6 +50,9 @@ class VoPlanner final : public Planner {
 
   std::string_view name() const override { return "vo"; }
   void reset(std::uint64_t) override { field_.clear(); }
+  void prepare(const PlanningProblem& problem) override {
+    prepareStaticField(field_, problem, headingFieldSpec(problem));
+  }
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
 

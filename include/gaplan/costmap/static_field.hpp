@@ -176,12 +176,27 @@ class StaticField {
   std::vector<CellBox> boxes_;
 };
 
-// Brings `field` up to date with the problem's static map (built when the map, bounds,
-// radius, resolution or limit changed; the goal set when its position is known; then
-// follow() with `patience` and a step of progress). Returns whether there is a field to
-// use (false without static geometry).
-bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution,
-                       double limit, int patience = kReroutePatience);
+// What a planner asks of its field: the raster's resolution and the clearance it needs
+// to know, world units (StaticField::build).
+struct StaticFieldSpec {
+  double resolution = 0.0;
+  double limit = 0.0;
+};
+
+// Brings `field` up to the problem's static map: built when the map, bounds, radius,
+// resolution or limit changed, the goal set when its position is known (a planner's
+// prepare(), and the start of each cycle). Returns whether there is a field to use
+// (false without static geometry, and then clears it).
+bool prepareStaticField(StaticField& field, const PlanningProblem& problem, StaticFieldSpec spec);
+// prepareStaticField, then follow() with `patience` and a step of progress (a cycle).
+bool updateStaticField(StaticField& field, const PlanningProblem& problem, StaticFieldSpec spec,
+                       int patience = kReroutePatience);
+
+// The field of a planner that steers by a heading (dwa, vo): half a step's cells, the
+// clearance known to two steps beyond the robot's radius.
+inline StaticFieldSpec headingFieldSpec(const PlanningProblem& problem) {
+  return {0.5 * problem.step(), problem.robot_radius + 2.0 * problem.step()};
+}
 
 // Where a planner that steers by a heading (dwa, vo) should head: with a field that
 // knows the goal, towards its waypoint `lookahead` ahead, at the way round's

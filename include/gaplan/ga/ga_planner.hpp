@@ -32,6 +32,7 @@ class GaPlanner final : public Planner {
 
   std::string_view name() const override { return "ga"; }
   void reset(std::uint64_t seed) override;
+  void prepare(const PlanningProblem& problem) override;
   using Planner::plan;
   bool plan(const PlanningProblem& problem, const Deadline& deadline, Plan& out) override;
   const LocalMap* localMap() const override { return &map_; }
@@ -92,6 +93,9 @@ class GaPlanner final : public Planner {
   int restartsRun() const { return restarts_run_; }
 
  private:
+  // The static field it asks for: at half the map's cells, its clearance known as far
+  // as the map's costs reach.
+  StaticFieldSpec fieldSpec(const PlanningProblem& problem) const;
   void ensureBuffers();
   void setExplorationEnds(const PlanningProblem& problem);
   void buildPolyline(const Individual& best, const PlanningProblem& problem);

@@ -77,6 +77,13 @@ class Planner {
   virtual std::string_view name() const = 0;
   // Forget everything from an earlier run and reseed the planner's own generator.
   virtual void reset(std::uint64_t seed) = 0;
+  // Builds what the planner derives from the problem's static map before its first
+  // cycle (its static field: the clearance, the cells the robot's disc may stand on,
+  // the navigation function when the goal's position is known), so that no cycle pays
+  // for it. Call it after reset() with the first cycle's problem, and again when a new
+  // map is given. Optional: a planner not prepared builds the same in its first cycle,
+  // and the runs are the same either way. Planners without a static field do nothing.
+  virtual void prepare(const PlanningProblem& problem) { (void)problem; }
   // Plans one cycle into `out` (cleared first), stopping at `deadline` with the best
   // plan so far. Returns false when it has no path, in which case out.path holds
   // just the robot (stay).

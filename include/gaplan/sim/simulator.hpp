@@ -25,7 +25,8 @@ struct RunResult {
   // obstacles in sensor range (< 0: overlap; infinite when none was ever in range).
   double min_clearance = 0;
   bool any_obstacle_seen = false;
-  std::vector<double> plan_ms;               // wall-clock time of each planning cycle
+  std::vector<double> plan_ms;  // wall-clock time of each planning cycle
+  double prepare_ms = 0.0;  // wall-clock time of the planner's prepare(), before the first cycle
   std::vector<GenerationStats> convergence;  // per generation, averaged over the cycles
   Vec2 final_position;
 };
@@ -55,7 +56,9 @@ struct RunOptions {
   double plan_budget_ms = 0.0;
 };
 
-// Drives `scenario` with `planner` (reset with the scenario's seed first).
+// Drives `scenario` with `planner` (reset with the scenario's seed, then prepared with
+// the first cycle's problem: its static map's field is built before the first cycle,
+// and timed apart from the cycles).
 RunResult simulate(const Scenario& scenario, Planner& planner, const RunOptions& options = {});
 
 // The tracker the simulator runs for a scenario's estimated obstacles (world/tracker.hpp):

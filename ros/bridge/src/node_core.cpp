@@ -14,6 +14,9 @@ struct NodeCore::Impl {
   Inputs inputs;
   CycleProblem problem;  // cycle()'s own, reused
   Plan plan;
+  // What the planner was last prepared for (held, so a new map cannot reuse its address).
+  std::shared_ptr<const StaticMap> prepared_map;
+  Vec2 prepared_goal;
 };
 
 NodeCore::NodeCore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -88,6 +91,17 @@ NodeCore::Cycle NodeCore::cycle(double now, std::chrono::steady_clock::time_poin
   out.why = m.problem.build(m.settings, in, now);
   if (!out.why.empty()) return out;
   const PlanningProblem& pr = m.problem.problem();
+  if (in.map && (in.map != m.prepared_map || *in.goal != m.prepared_goal)) {
+    // The map's field (and the way to a new goal) is built once, outside the cycle's budget.
+    const auto t0 = std::chrono::steady_clock::now();
+    m.planner->prepare(pr);
+    const auto took = std::chrono::steady_clock::now() - t0;
+    deadline += took;
+    out.prepared = true;
+    out.prepare_ms = std::chrono::duration<double, std::milli>(took).count();
+    m.prepared_map = in.map;
+    m.prepared_goal = *in.goal;
+  }
   m.planner->plan(pr, Deadline::at(deadline), m.plan);
   out.planned = true;
   out.command = point(toBodyFrame(commandVelocity(m.plan, pr.robot, pr.time_step), in.robot_yaw));

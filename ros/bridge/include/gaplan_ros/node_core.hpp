@@ -43,8 +43,14 @@ class NodeCore {
     std::vector<Point2> path;  // the plan: path[0] the robot, then one point a cycle
     bool has_costmap = false;
     GridMessage costmap;  // the local cost map of this cycle (frame_id left empty)
+    // Whether the planner was prepared for a new map or goal before it planned
+    // (Planner::prepare), and how long that took, ms; it does not count against the
+    // cycle's deadline.
+    bool prepared = false;
+    double prepare_ms = 0.0;
   };
-  // Plans the cycle of time `now` (s, the inputs' clock) until `deadline`.
+  // Plans the cycle of time `now` (s, the inputs' clock) until `deadline` (later by
+  // the time prepare_ms took, when the map or the goal is new).
   Cycle cycle(double now, std::chrono::steady_clock::time_point deadline);
 
  private:
