@@ -19,7 +19,20 @@ void GridDistance::prepare(const OccupancyGrid& grid, const RasterShape& raster)
   env_col_.resize(static_cast<std::size_t>(w) + 1);
   env_at_.resize(static_cast<std::size_t>(w) + 1);
   env_from_.resize(static_cast<std::size_t>(w) + 1);
-  cand_.reserve(16);
+  // The squares' sides as StaticMap computes them: cellMin = origin + (i r, j r), the
+  // opposite corner cellMin + (r, r).
+  col_lo_.resize(static_cast<std::size_t>(w));
+  col_hi_.resize(static_cast<std::size_t>(w));
+  row_lo_.resize(static_cast<std::size_t>(h));
+  row_hi_.resize(static_cast<std::size_t>(h));
+  for (int i = 0; i < w; ++i) {
+    col_lo_[static_cast<std::size_t>(i)] = grid.origin.x + i * grid.resolution;
+    col_hi_[static_cast<std::size_t>(i)] = col_lo_[static_cast<std::size_t>(i)] + grid.resolution;
+  }
+  for (int j = 0; j < h; ++j) {
+    row_lo_[static_cast<std::size_t>(j)] = grid.origin.y + j * grid.resolution;
+    row_hi_[static_cast<std::size_t>(j)] = row_lo_[static_cast<std::size_t>(j)] + grid.resolution;
+  }
   const auto at = [w](int x, int y) {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
   };
@@ -31,17 +44,13 @@ void GridDistance::prepare(const OccupancyGrid& grid, const RasterShape& raster)
       up_[at(x, y)] = grid.at(x, y) ? y : (y + 1 < h ? up_[at(x, y + 1)] : h);
 }
 
-// As StaticMap::distance's box test: the square's corner cellMin = origin + (i r, j r),
-// the opposite one cellMin + (r, r).
-double GridDistance::gapX(double px, int i) const {
-  const double lo = grid_->origin.x + i * grid_->resolution, hi = lo + grid_->resolution;
-  return std::max({lo - px, 0.0, px - hi});
-}
+namespace {
 
-double GridDistance::gapY(double py, int j) const {
-  const double lo = grid_->origin.y + j * grid_->resolution, hi = lo + grid_->resolution;
-  return std::max({lo - py, 0.0, py - hi});
-}
+// The gap of coordinate p to the interval [lo, hi] (0 inside), as StaticMap::distance's
+// box test takes it.
+inline double gap(double p, double lo, double hi) { return std::max({lo - p, 0.0, p - hi}); }
+
+}  // namespace
 
 void GridDistance::row(int y, double cap, std::span<double> out) {
   const OccupancyGrid& g = *grid_;
@@ -66,9 +75,10 @@ void GridDistance::row(int y, double cap, std::span<double> out) {
     bool found = false;
     for (const std::int32_t j : cand) {
       if (j < 0 || j >= h) continue;
-      const double gap = gapY(py, j);
-      if (gap < best) {
-        best = gap;
+      const double gy =
+          gap(py, row_lo_[static_cast<std::size_t>(j)], row_hi_[static_cast<std::size_t>(j)]);
+      if (gy < best) {
+        best = gy;
         found = true;
       }
     }
@@ -86,7 +96,7 @@ void GridDistance::row(int y, double cap, std::span<double> out) {
     if (gl < 0 && gr < 0) continue;
     const bool right = gr >= 0 && (gl < 0 || gr <= gl);
     const int col = right ? e : e - 1;
-    const double gap = right ? gr : gl, f = gap * gap;
+    const double g_e = right ? gr : gl, f = g_e * g_e;
     const double at = g.origin.x + e * r;
     double from = -std::numeric_limits<double>::infinity();
     while (m > 0) {
@@ -137,25 +147,30 @@ void GridDistance::row(int y, double cap, std::span<double> out) {
     while (lo > 0 && env_from_[static_cast<std::size_t>(lo)] >= px - tol) --lo;
     while (hi + 1 < m && env_from_[static_cast<std::size_t>(hi + 1)] <= px + tol) ++hi;
     const int ic = cellIndex((px - g.origin.x) / r);
-    cand_.clear();
-    double best2 = std::numeric_limits<double>::infinity();
-    const auto consider = [&](int col) {
+    // Twice over the same few columns: the least squared distance, then the exact
+    // distance of those within rounding of it.
+    const auto measure = [&](int col, auto&& f) {
       if (col < 0 || col >= w) return;
       const double gy = col_gap_[static_cast<std::size_t>(col)];
       if (gy < 0) return;
-      const double gx = gapX(px, col), d2 = gx * gx + gy * gy;
-      best2 = std::min(best2, d2);
-      cand_.push_back({d2, gx, gy});
+      const double gx =
+          gap(px, col_lo_[static_cast<std::size_t>(col)], col_hi_[static_cast<std::size_t>(col)]);
+      f(gx, gy, gx * gx + gy * gy);
     };
-    for (int kk = lo; kk <= hi; ++kk) consider(env_col_[static_cast<std::size_t>(kk)]);
-    for (int col = ic - 1; col <= ic + 1; ++col) consider(col);
+    const auto each = [&](auto&& f) {
+      for (int kk = lo; kk <= hi; ++kk) measure(env_col_[static_cast<std::size_t>(kk)], f);
+      for (int col = ic - 1; col <= ic + 1; ++col) measure(col, f);
+    };
+    double best2 = std::numeric_limits<double>::infinity();
+    each([&](double, double, double d2) { best2 = std::min(best2, d2); });
     if (capped && best2 > cap2) {
       out[static_cast<std::size_t>(x)] = cap;
       continue;
     }
     double d = std::numeric_limits<double>::infinity();
-    for (const Candidate& c : cand_)
-      if (c.d2 <= best2 * (1.0 + 1e-12)) d = std::min(d, std::hypot(c.gx, c.gy));
+    each([&](double gx, double gy, double d2) {
+      if (d2 <= best2 * (1.0 + 1e-12)) d = std::min(d, std::hypot(gx, gy));
+    });
     out[static_cast<std::size_t>(x)] = d <= cap ? d : cap;
   }
 }

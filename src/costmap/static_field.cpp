@@ -79,6 +79,7 @@ void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot
   static_parent_.resize(n);
   shut_.clear();
   changed_.clear();
+  changed_.reserve(n);  // a reroute may lose every cell: no allocation in a cycle
   const float r = static_cast<float>(res_);
   const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
   // In opposite pairs: move k ^ 1 undoes move k.
@@ -179,37 +180,60 @@ void StaticField::navigate() {
   std::fill(dist_.begin(), dist_.end(), std::numeric_limits<float>::infinity());
   std::size_t goal = 0;
   if (!goalCell(goal)) return;  // the goal is outside the world: nothing reaches it
-  heap_.clear();
+  seeds_.clear();
   dist_[goal] = 0.0f;
-  heap_.push_back({0.0f, static_cast<std::uint32_t>(goal)});
+  seeds_.push_back({0.0f, static_cast<std::uint32_t>(goal)});
   std::fill(static_parent_.begin(), static_parent_.end(), kNoParent);
   search(static_parent_);
 }
 
 void StaticField::search(std::span<std::uint8_t> parent) {
-  const auto cmp = [](const Node& a, const Node& b) { return a.d > b.d; };
-  std::make_heap(heap_.begin(), heap_.end(), cmp);
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const Node n = heap_.back();
-    heap_.pop_back();
-    if (n.d > dist_[n.i]) continue;
-    const int x = static_cast<int>(n.i % static_cast<std::uint32_t>(w_)),
-              y = static_cast<int>(n.i / static_cast<std::uint32_t>(w_));
-    for (std::size_t k = 0; k < moves_.size(); ++k) {
-      const Move& m = moves_[k];
-      if (!canMove(x, y, m)) continue;
-      // In a reroute this improves no kept cell: shutting cells makes no way shorter.
-      const std::size_t ni = at(x + m.dx, y + m.dy);
-      const float nd = n.d + m.len;
-      if (nd < dist_[ni]) {
-        dist_[ni] = nd;
-        if (!parent.empty()) parent[ni] = static_cast<std::uint8_t>(k);
-        heap_.push_back({nd, static_cast<std::uint32_t>(ni)});
-        std::push_heap(heap_.begin(), heap_.end(), cmp);
+  // Dijkstra with a bucket queue (Dial's): buckets half a cell wide, so a move (at least
+  // a cell long) always lands in a later bucket than the cell it leaves, and every cell
+  // of a bucket is final when the bucket is reached; a move of at most 2.24 cells lands
+  // at most 6 buckets ahead, so a ring of kRing buckets holds all. The seeds join in
+  // order of distance. The distances are the fixed point whatever the order within a
+  // bucket: the same as a binary heap's.
+  std::sort(seeds_.begin(), seeds_.end(), [](const Node& a, const Node& b) { return a.d < b.d; });
+  const double per = 2.0 / res_;
+  const auto bucketOf = [per](float d) { return static_cast<std::int64_t>(d * per); };
+  std::size_t next = 0, queued = 0;
+  std::int64_t b = seeds_.empty() ? 0 : bucketOf(seeds_.front().d);
+  while (next < seeds_.size() || queued > 0) {
+    for (; next < seeds_.size() && bucketOf(seeds_[next].d) == b; ++next) {
+      ring_[static_cast<std::size_t>(b % kRing)].push_back(seeds_[next].i);
+      ++queued;
+    }
+    std::vector<std::uint32_t>& bucket = ring_[static_cast<std::size_t>(b % kRing)];
+    for (std::size_t q = 0; q < bucket.size(); ++q) {
+      const std::uint32_t i = bucket[q];
+      if (bucketOf(dist_[i]) != b) continue;  // since improved (into a later bucket's ring)
+      const float d = dist_[i];
+      const int x = static_cast<int>(i % static_cast<std::uint32_t>(w_)),
+                y = static_cast<int>(i / static_cast<std::uint32_t>(w_));
+      for (std::size_t k = 0; k < moves_.size(); ++k) {
+        const Move& m = moves_[k];
+        if (!canMove(x, y, m)) continue;
+        // In a reroute this improves no kept cell: shutting cells makes no way shorter.
+        const std::size_t ni = at(x + m.dx, y + m.dy);
+        const float nd = d + m.len;
+        if (nd < dist_[ni]) {
+          dist_[ni] = nd;
+          if (!parent.empty()) parent[ni] = static_cast<std::uint8_t>(k);
+          ring_[static_cast<std::size_t>(bucketOf(nd) % kRing)].push_back(
+              static_cast<std::uint32_t>(ni));
+          ++queued;
+        }
       }
     }
+    queued -= bucket.size();
+    bucket.clear();
+    if (queued > 0)
+      ++b;
+    else if (next < seeds_.size())
+      b = bucketOf(seeds_[next].d);
   }
+  seeds_.clear();
 }
 
 void StaticField::reroute() {
@@ -249,7 +273,7 @@ void StaticField::reroute() {
   }
   // Search them again, from the kept cells around them.
   for (const std::uint32_t i : changed_) dist_[i] = std::numeric_limits<float>::infinity();
-  heap_.clear();
+  seeds_.clear();
   for (const std::uint32_t i : changed_) {
     if (!open_[i]) continue;  // shut
     const int x = xOf(i), y = yOf(i);
@@ -265,7 +289,7 @@ void StaticField::reroute() {
     }
     if (std::isfinite(best)) {
       dist_[i] = best;
-      heap_.push_back({best, i});
+      seeds_.push_back({best, i});
     }
   }
   search({});

@@ -49,16 +49,13 @@ class GridDistance {
   void row(int y, double cap, std::span<double> out);
 
  private:
-  // The gaps of centre coordinate p to grid column / row k's interval, as
-  // StaticMap::distance computes them (0 inside).
-  double gapX(double px, int i) const;
-  double gapY(double py, int j) const;
-
   const OccupancyGrid* grid_ = nullptr;
   RasterShape raster_;
   // Per grid cell (row-major): the nearest occupied row at or above / at or below it in
   // its column; height / -1 when none.
   std::vector<std::int32_t> up_, down_;
+  // The grid columns' and rows' intervals, as StaticMap::distance computes them.
+  std::vector<double> col_lo_, col_hi_, row_lo_, row_hi_;
   // A row's column pass: per grid column the y gap to its nearest occupied square
   // (negative: the column has none).
   std::vector<double> col_gap_;
@@ -66,11 +63,6 @@ class GridDistance {
   // where it starts to win.
   std::vector<std::int32_t> env_col_;
   std::vector<double> env_at_, env_from_;
-  // A centre's squares to measure: squared distance and gaps.
-  struct Candidate {
-    double d2, gx, gy;
-  };
-  std::vector<Candidate> cand_;
 };
 
 }  // namespace gaplan

@@ -25,7 +25,8 @@ namespace gaplan {
 class StaticField {
  public:
   // The most raster cells (the resolution coarsens to stay within it): 4 Mi cells,
-  // 40 MiB of buffers.
+  // 80 MiB of buffers (20 bytes a cell: clearance, free and open cells, the two
+  // distances, a reroute's marks and list, the static way's moves).
   static constexpr std::int64_t kMaxCells = std::int64_t{1} << 22;
 
   // Whether build() would give the field it holds now (same map, bounds, radius,
@@ -117,7 +118,7 @@ class StaticField {
   bool canMove(int x, int y, const Move& m) const;
   // The navigation function into dist_ through open_, from the goal.
   void navigate();
-  // Dijkstra from the cells in heap_ (their distances in dist_); the move that last
+  // Dijkstra from the cells in seeds_ (their distances in dist_); the move that last
   // improved each cell into `parent` when it is not empty.
   void search(std::span<std::uint8_t> parent);
   // follow()'s way round the shut_ cells, from the static way: only the cells the
@@ -161,12 +162,14 @@ class StaticField {
   int stalled_ = 0;
   bool rerouted_ = false;
   double past_ = 0.0;
-  // Dijkstra's heap, kept between goals.
+  // Dijkstra's seeds and its ring of buckets (search()), kept between goals.
   struct Node {
     float d;
     std::uint32_t i;
   };
-  std::vector<Node> heap_;
+  std::vector<Node> seeds_;
+  static constexpr std::int64_t kRing = 8;
+  std::array<std::vector<std::uint32_t>, kRing> ring_;
   // build(): the grid's distance transform, one row of clearance, the polygons' cells.
   GridDistance grid_distance_;
   std::vector<double> row_;
