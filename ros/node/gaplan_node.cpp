@@ -170,6 +170,7 @@ class GaplanNode {
       const gr::NodeCore::Cycle c = core_->cycle(now.toSec(), start + budget);
       publish(c, now);
       reportGoal(c);
+      if (c.prepared) ROS_INFO("gaplan_node: new map or goal prepared in %.1f ms", c.prepare_ms);
       logStatus(c);
       if (!rate.sleep())
         ROS_WARN_THROTTLE(5.0, "gaplan_node: late cycle: %.1f ms for a %.1f ms cycle",

@@ -6,6 +6,7 @@
 // the border cell with the shortest way round, not the cell nearest in a straight
 // line, which leads into pockets.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
+#include "gaplan/costmap/grid_distance.hpp"
 #include "gaplan/geometry/vec2.hpp"
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/static_map.hpp"
@@ -23,7 +25,8 @@ namespace gaplan {
 class StaticField {
  public:
   // The most raster cells (the resolution coarsens to stay within it): 4 Mi cells,
-  // 40 MiB of buffers.
+  // 80 MiB of buffers (20 bytes a cell: clearance, free and open cells, the two
+  // distances, a reroute's marks and list, the static way's moves).
   static constexpr std::int64_t kMaxCells = std::int64_t{1} << 22;
 
   // Whether build() would give the field it holds now (same map, bounds, radius,
@@ -35,7 +38,10 @@ class StaticField {
            robot_radius == radius_ && resolution == asked_res_ && limit == limit_;
   }
   // Rasterises the clearance of `map` over `bounds` at `resolution` (coarser when the
-  // world would need more than kMaxCells), up to `limit` (world units). Forgets the goal.
+  // world would need more than kMaxCells), up to `limit` (world units): the grid's by
+  // its exact distance transform (costmap/grid_distance.hpp, linear in cells), each
+  // polygon's by queries over the cells within the limit of its box. The values are
+  // StaticMap::distance's at the cell centres. Forgets the goal.
   void build(const StaticMap& map, const Bounds& bounds, double robot_radius, double resolution,
              double limit);
 
@@ -67,6 +73,18 @@ class StaticField {
     rerouted_ = false;
   }
   double resolution() const { return res_; }
+  // The raster: width x height cells from the bounds' min corner, and per cell
+  // (row-major) the clearance at its centre, capped at the limit.
+  int width() const { return w_; }
+  int height() const { return h_; }
+  std::span<const float> clearances() const { return clear_; }
+  // Per cell: 1 where the robot's centre may be; the distance to the goal (around the
+  // seen discs while rerouted) and through the static geometry alone (toGoal,
+  // toGoalStatic); the cells the last stall shut (follow).
+  std::span<const std::uint8_t> freeCells() const { return free_; }
+  std::span<const float> toGoalCells() const { return dist_; }
+  std::span<const float> toGoalStaticCells() const { return static_dist_; }
+  std::span<const std::uint32_t> shutCells() const { return shut_; }
   // Clearance at p (nearest raster cell), at most the limit; 0 outside the world.
   double clearance(Vec2 p) const;
   // Geodesic distance from p (nearest raster cell) to the goal, world units; infinite
@@ -90,9 +108,28 @@ class StaticField {
   Vec2 waypoint(Vec2 p, double lookahead) const;
 
  private:
+  struct Move {
+    int dx, dy;
+    float len;
+  };
   bool cellOf(Vec2 p, int& x, int& y) const;
-  // The navigation function into dist_ through the cells `open` marks.
-  void navigate(const std::vector<std::uint8_t>& open);
+  bool goalCell(std::size_t& i) const;
+  // Whether the robot's centre may go from (x, y) by m through open_ cells.
+  bool canMove(int x, int y, const Move& m) const;
+  // The navigation function into dist_ through open_, from the goal.
+  void navigate();
+  // Dijkstra from the cells in seeds_ (their distances in dist_); the move that last
+  // improved each cell into `parent` when it is not empty.
+  void search(std::span<std::uint8_t> parent);
+  // follow()'s way round the shut_ cells, from the static way: only the cells the
+  // static way reaches through a shut one (or by a move that cuts past one) lose their
+  // distance and are searched again, from the kept cells around them; changed_ lists
+  // them. The distances are those navigate() would give over open_ (the same fixed
+  // point: each cell the least, in float, of a neighbour's distance plus the move), at
+  // a cost in the lost cells, not the field's.
+  void reroute();
+  // dist_ back to static_dist_, in the changed_ cells only.
+  void restoreStatic();
   void startWatch(double distance);
   std::size_t at(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + x;
@@ -108,28 +145,61 @@ class StaticField {
   std::vector<float> static_dist_;  // per cell, to the goal through static geometry alone
   bool has_goal_ = false;
   Vec2 goal_;
-  // follow(): the free cells less the seen discs; the best distance to the goal of the
+  // follow(): the free cells, less the seen discs' (shut_) while a reroute searches;
+  // the cells whose distance the reroute changed; the best distance to the goal of the
   // way followed now and for how many cycles it has not improved; while rerouted, the
   // static distance the robot must get below (the least at the discs' cells).
   std::vector<std::uint8_t> open_;
+  std::vector<std::uint32_t> shut_, changed_;
+  // reroute()'s mark per cell: lost (in changed_) or not.
+  static constexpr std::uint8_t kUnknown = 0, kLost = 1;
+  std::vector<std::uint8_t> state_;
+  // Per cell, the move (index in moves_) by which the static way reaches it last.
+  static constexpr std::uint8_t kNoParent = 0xff;
+  std::vector<std::uint8_t> static_parent_;
+  std::array<Move, 16> moves_{};
   double best_ = 0.0;
   int stalled_ = 0;
   bool rerouted_ = false;
   double past_ = 0.0;
-  // Dijkstra's heap, kept between goals.
+  // Dijkstra's seeds and its ring of buckets (search()), kept between goals.
   struct Node {
     float d;
     std::uint32_t i;
   };
-  std::vector<Node> heap_;
+  std::vector<Node> seeds_;
+  static constexpr std::int64_t kRing = 8;
+  std::array<std::vector<std::uint32_t>, kRing> ring_;
+  // build(): the grid's distance transform, one row of clearance, the polygons' cells.
+  GridDistance grid_distance_;
+  std::vector<double> row_;
+  struct CellBox {
+    int x0, x1, y0, y1;
+  };
+  std::vector<CellBox> boxes_;
 };
 
-// Brings `field` up to date with the problem's static map (built when the map, bounds,
-// radius, resolution or limit changed; the goal set when its position is known; then
-// follow() with `patience` and a step of progress). Returns whether there is a field to
-// use (false without static geometry).
-bool updateStaticField(StaticField& field, const PlanningProblem& problem, double resolution,
-                       double limit, int patience = kReroutePatience);
+// What a planner asks of its field: the raster's resolution and the clearance it needs
+// to know, world units (StaticField::build).
+struct StaticFieldSpec {
+  double resolution = 0.0;
+  double limit = 0.0;
+};
+
+// Brings `field` up to the problem's static map: built when the map, bounds, radius,
+// resolution or limit changed, the goal set when its position is known (a planner's
+// prepare(), and the start of each cycle). Returns whether there is a field to use
+// (false without static geometry, and then clears it).
+bool prepareStaticField(StaticField& field, const PlanningProblem& problem, StaticFieldSpec spec);
+// prepareStaticField, then follow() with `patience` and a step of progress (a cycle).
+bool updateStaticField(StaticField& field, const PlanningProblem& problem, StaticFieldSpec spec,
+                       int patience = kReroutePatience);
+
+// The field of a planner that steers by a heading (dwa, vo): half a step's cells, the
+// clearance known to two steps beyond the robot's radius.
+inline StaticFieldSpec headingFieldSpec(const PlanningProblem& problem) {
+  return {0.5 * problem.step(), problem.robot_radius + 2.0 * problem.step()};
+}
 
 // Where a planner that steers by a heading (dwa, vo) should head: with a field that
 // knows the goal, towards its waypoint `lookahead` ahead, at the way round's

@@ -24,6 +24,9 @@ struct NodeCore::Impl {
     const std::lock_guard<std::mutex> lock(mutex);
     if (goal_id == id) inputs.goal.reset();
   }
+  // What the planner was last prepared for (held, so a new map cannot reuse its address).
+  std::shared_ptr<const StaticMap> prepared_map;
+  Vec2 prepared_goal;
 };
 
 NodeCore::NodeCore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -142,6 +145,17 @@ NodeCore::Cycle NodeCore::cycle(double now, std::chrono::steady_clock::time_poin
     return stop(Status::kRefused, std::move(why));
   }
   const PlanningProblem& pr = m.problem.problem();
+  if (in.map && (in.map != m.prepared_map || *in.goal != m.prepared_goal)) {
+    // The map's field (and the way to a new goal) is built once, outside the cycle's budget.
+    const auto t0 = std::chrono::steady_clock::now();
+    m.planner->prepare(pr);
+    const auto took = std::chrono::steady_clock::now() - t0;
+    deadline += took;
+    out.prepared = true;
+    out.prepare_ms = std::chrono::duration<double, std::milli>(took).count();
+    m.prepared_map = in.map;
+    m.prepared_goal = *in.goal;
+  }
   m.planner->plan(pr, Deadline::at(deadline), m.plan);
   out.status = Status::kPlanned;
   out.send = true;
