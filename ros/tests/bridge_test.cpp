@@ -526,31 +526,34 @@ TEST(RosNodeCore, AMapIsPreparedOnceAndAgainForANewGoalOrMap) {
   for (int y = 0; y < 30; ++y)
     for (int x = 45; x < 50; ++x) room.data[static_cast<std::size_t>(y) * 100 + x] = 100;
   std::string error;
-  auto core = NodeCore::create({named("time_step", 0.5)}, "/n/", error);
+  auto core = NodeCore::create({named("controller_frequency", 2.0)}, "/n/", error);
   ASSERT_NE(core, nullptr) << error;
   const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
-  core->setOdometry({2, 1}, 0.0);
-  core->setGoal({8, 1});
-  EXPECT_EQ(core->setMap(room), "");
+  using St = NodeCore::Status;
+  core->setRobot({2, 1, 0}, 0.0);
+  core->setOdometry({}, 0.0);
+  core->setGoal({8, 1}, 1);
+  EXPECT_EQ(core->setMap(room, {}), "");
   const NodeCore::Cycle first = core->cycle(0, far);
-  ASSERT_TRUE(first.planned) << first.why;
+  ASSERT_EQ(first.status, St::kPlanned) << first.why;
   EXPECT_TRUE(first.prepared);
   const NodeCore::Cycle second = core->cycle(0, far);  // the same map and goal
-  EXPECT_TRUE(second.planned);
+  EXPECT_EQ(second.status, St::kPlanned);
   EXPECT_FALSE(second.prepared);
   EXPECT_EQ(second.prepare_ms, 0.0);
-  core->setGoal({8, 3.5});
+  core->setGoal({8, 3.5}, 2);
   EXPECT_TRUE(core->cycle(0, far).prepared);
   EXPECT_FALSE(core->cycle(0, far).prepared);
-  EXPECT_EQ(core->setMap(room), "");  // the same cells, a new map
+  EXPECT_EQ(core->setMap(room, {}), "");  // the same cells, a new map
   EXPECT_TRUE(core->cycle(0, far).prepared);
   // Without a map there is no field to prepare.
-  auto open = NodeCore::create({named("time_step", 0.5)}, "/n/", error);
+  auto open = NodeCore::create({named("controller_frequency", 2.0)}, "/n/", error);
   ASSERT_NE(open, nullptr) << error;
-  open->setOdometry({2, 1}, 0.0);
-  open->setGoal({8, 1});
+  open->setRobot({2, 1, 0}, 0.0);
+  open->setOdometry({}, 0.0);
+  open->setGoal({8, 1}, 1);
   const NodeCore::Cycle plain = open->cycle(0, far);
-  EXPECT_TRUE(plain.planned);
+  EXPECT_EQ(plain.status, St::kPlanned) << plain.why;
   EXPECT_FALSE(plain.prepared);
 }
 

@@ -150,7 +150,7 @@ TEST(LocalMap, TheWayDownTakesNoDiagonalBetweenTwoLethalCells) {
   pr.goal.position = {2.0, 8.0};
   pr.statics = &m;
   StaticField f;
-  ASSERT_TRUE(updateStaticField(f, pr, 0.05, 2.0));
+  ASSERT_TRUE(updateStaticField(f, pr, {0.05, 2.0}));
   ASSERT_TRUE(std::isfinite(f.toGoal({4.0, 6.0})));
   ASSERT_FALSE(std::isfinite(f.toGoal({5.0, 5.0})));
   LocalMap map;
