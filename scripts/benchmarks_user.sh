@@ -56,9 +56,8 @@ $t static "$out/rooms.json" --row corridor > "$out/rooms-corridor.md"
 # BARN: the 200 worlds of data/barn as the challenge runs them, both robot models; the
 # row `report` (100 worlds, BARN index % 3 == 2) is the one BENCHMARKS.md gives (dwa left
 # out, as among the static suites: its clearance queries over up to 2,000 steps a run).
-# Seed 1: the suite's seed only seeds the planners, the worlds are fixed.
 for r in holonomic unicycle; do
-  $g bench --suite barn --runs 100 --seed 1 --robot $r --planner ga,astar,vo,straight --jobs 1 --quiet \
+  $g bench --suite barn --runs 100 --seed $seed --robot $r --planner ga,astar,vo,straight --jobs 1 --quiet \
     "${data[@]}" --json "$out/barn-$r.json" > "$out/barn-$r.txt"
 done
 $t static "$out/barn-holonomic.json" "$out/barn-unicycle.json" --row report > "$out/barn.md"
