@@ -205,7 +205,8 @@ void StaticField::search(std::span<std::uint8_t> parent) {
       ++queued;
     }
     std::vector<std::uint32_t>& bucket = ring_[static_cast<std::size_t>(b % kRing)];
-    for (std::size_t q = 0; q < bucket.size(); ++q) {
+    // By index: the bucket may grow while it is walked (an iterator would not survive).
+    for (std::size_t q = 0; q < bucket.size(); ++q) {  // NOLINT(modernize-loop-convert)
       const std::uint32_t i = bucket[q];
       if (bucketOf(dist_[i]) != b) continue;  // since improved (into a later bucket's ring)
       const float d = dist_[i];
@@ -262,7 +263,8 @@ void StaticField::reroute() {
         if (k == kNoParent || state_[j] == kLost) continue;
         if (!canMove(x - moves_[k].dx, y - moves_[k].dy, moves_[k])) lose(j);
       }
-  for (std::size_t q = 0; q < changed_.size(); ++q) {
+  // By index: losing a cell appends to changed_ while it is walked.
+  for (std::size_t q = 0; q < changed_.size(); ++q) {  // NOLINT(modernize-loop-convert)
     const std::size_t i = changed_[q];
     for (std::size_t k = 0; k < moves_.size(); ++k) {
       const int x = xOf(i) + moves_[k].dx, y = yOf(i) + moves_[k].dy;
