@@ -26,13 +26,8 @@ Scenario barnScenario(const BarnWorld& world, std::uint64_t seed) {
   s.robot.sensor_range = C::kSensorRange;
   s.robot.goal_tolerance = 0.5 * s.step();
   s.planner.seed = Rng::mix(seed, 0xba7, static_cast<std::uint64_t>(world.index)) >> 16;
-  auto map = std::make_shared<StaticMap>();
+  auto map = freeGridMap(s.world.bounds.min, L::kCell, L::kCols, L::kRows);
   OccupancyGrid& g = map->grid;
-  g.origin = s.world.bounds.min;
-  g.resolution = L::kCell;
-  g.width = L::kCols;
-  g.height = L::kRows;
-  g.occupied.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
   for (const auto& [col, row] : world.cells)
     g.occupied[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width) +
                static_cast<std::size_t>(col)] = 1;

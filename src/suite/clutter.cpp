@@ -44,6 +44,17 @@ std::vector<std::uint8_t> clutterField(int cols, int rows, double fill, int smoo
   return f;
 }
 
+std::shared_ptr<StaticMap> freeGridMap(Vec2 origin, double cell, int cols, int rows) {
+  auto map = std::make_shared<StaticMap>();
+  OccupancyGrid& g = map->grid;
+  g.origin = origin;
+  g.resolution = cell;
+  g.width = cols;
+  g.height = rows;
+  g.occupied.assign(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0);
+  return map;
+}
+
 Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
   using L = ClutterLayout;
   constexpr int kLevels = static_cast<int>(std::size(kClutterFills));
@@ -69,13 +80,8 @@ Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving) {
                      static_cast<std::uint64_t>(level) << 32 | static_cast<std::uint64_t>(attempt),
                      static_cast<std::uint64_t>(run)));
     const auto field = clutterField(L::kCols, L::kFieldRows, fill, smoothing, rng);
-    auto map = std::make_shared<StaticMap>();
+    auto map = freeGridMap(s.world.bounds.min, L::kCell, L::kCols, L::kRows);
     OccupancyGrid& g = map->grid;
-    g.origin = s.world.bounds.min;
-    g.resolution = L::kCell;
-    g.width = L::kCols;
-    g.height = L::kRows;
-    g.occupied.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
     std::copy(field.begin(), field.end(),
               g.occupied.begin() + static_cast<std::ptrdiff_t>(L::kFieldRow * L::kCols));
     s.world.statics = map;

@@ -4,6 +4,7 @@
 // drawn by their cellular automaton, as a static occupancy grid the robot knows.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "gaplan/geometry/random.hpp"
@@ -53,6 +54,10 @@ inline constexpr int kClutterDynamicDiscs = 6;
 // across the corridor within 30 degrees. Deterministic in its arguments; the grid
 // kept only when the robot's disc has a path (shortestPath finds one).
 Scenario clutterScenario(int level, std::uint64_t seed, int run, int moving = 0);
+
+// An all-free occupancy grid of `cols` x `rows` cells of side `cell` from `origin` (the
+// static suites' known map, filled in by the caller).
+std::shared_ptr<StaticMap> freeGridMap(Vec2 origin, double cell, int cols, int rows);
 
 SuiteDef clutterSuite(std::uint64_t seed, bool dynamic);
 
