@@ -167,7 +167,8 @@ def main():
     # Killed mid-run (a slow GA: 10000 generations a cycle): neither the bag nor its temporary file stays.
     p = subprocess.Popen([GAPLAN, "run", s, "--bag", "killed.bag", "--param", "generations=10000", "--param", "stall_generations=0"], cwd=tmp,
                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    for _ in range(100):
+    # Up to 30 s for the bag to be opened: on a loaded machine the start took over 5 s.
+    for _ in range(600):
         if [f for f in os.listdir(tmp) if f.startswith(".killed.bag.tmp.")]:
             break
         time.sleep(0.05)
