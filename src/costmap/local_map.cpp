@@ -40,6 +40,10 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
   size_ = shape.size;
   half_ = size_ / 2;
   layers_ = shape.layers;
+  steps_per_layer_ = layers_ > 1 && params.horizon > 0
+                         ? std::max(1.0, params.horizon / (dt_ * (layers_ - 1)))
+                         : 1.0;
+  layers_per_cell_ = steps_per_cell_ / steps_per_layer_;
   origin_ = pr.robot - Vec2{half_ * res_, half_ * res_};
   const std::size_t plane = static_cast<std::size_t>(size_) * size_;
   base_.resize(plane);
@@ -151,7 +155,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
     // the last layer, which every cell further along the path reads.
     int h = half_;
     if (l > 0 && l < layers_ - 1)
-      h = clampToInt(std::ceil((l + 0.5) / steps_per_cell_) + 1, 0, half_);
+      h = clampToInt(std::ceil((l + 0.5) * steps_per_layer_ / steps_per_cell_) + 1, 0, half_);
     window_[l] = h;
     const std::size_t off = plane * static_cast<std::size_t>(l);
     for (int y = half_ - h; y <= half_ + h; ++y) {
@@ -160,11 +164,11 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
                 base_.begin() + static_cast<std::ptrdiff_t>(row + half_ + h + 1),
                 cost_.begin() + static_cast<std::ptrdiff_t>(off + row + half_ - h));
     }
-    const double ahead = l * dt_;  // seconds of prediction for this layer
+    const double ahead = l * dt_ * steps_per_layer_;  // seconds of prediction for this layer
     // Past the horizon (the last layer) obstacles are predicted too poorly to plan
     // around: only walls and Path(p) count there, unless asked otherwise.
     if (l == layers_ - 1 && layers_ > 1 && !params.beyond_horizon) continue;
-    const double fixed = params.prediction_growth * l;
+    const double fixed = params.prediction_growth * l * steps_per_layer_;
     for (const auto& o : pr.obstacles) {
       // The fixed rate is the floor; an uncertain estimate grows by its sigmas.
       const double sigma =

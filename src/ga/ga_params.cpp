@@ -49,6 +49,22 @@ const ParamTable<GaParams> kTable{
                  "as waits (0: off, the default by measurement)"),
   numberParam<G>("wait_mutation", [](G& p) -> double& { return p.wait_mutation; }, 0, 1, "",
                  "chance a mutation also changes the wait by one step"),
+  boolParam<G>("drive", [](G& p) -> bool& { return p.drive; },
+               "a robot that cannot step any way at once (unicycle, max_accel): choose the plan by rollouts of "
+               "the robot's model from its state at several speed profiles, and send the rollout's first command "
+               "(false: the best path's cells, driven by the pursuit tracker)"),
+  intParam<G>("drive_paths", [](G& p) -> int& { return p.drive_paths; }, 1, 1000, "",
+              "driven plans: the cheapest paths rolled out"),
+  intParam<G>("drive_profiles", [](G& p) -> int& { return p.drive_profiles; }, 1, 8, "",
+              "driven plans: the first this many speed profiles are tried"),
+  intParam<G>("rollout_steps", [](G& p) -> int& { return p.rollout_steps; }, 0, 256, "cycles",
+              "cycles a rollout drives before the rest of its path is scored as cells; 0: as far as the map "
+              "predicts"),
+  numberParam<G>("clearance_cost", [](G& p) -> double& { return p.clearance_cost; }, 0, 1e6, "",
+                 "a rollout's cost per cycle next to a moving obstacle's predicted disc, falling to 0 at "
+                 "`clearance` (0: off)"),
+  numberParam<G>("clearance", [](G& p) -> double& { return p.clearance; }, 0, 100, "steps",
+                 "how far from a moving obstacle's predicted disc clearance_cost reaches"),
   intParam<G>("smooth_lookahead", [](G& p) -> int& { return p.smooth_lookahead; }, 0, 1000, "cells",
               "shortcut the best path along straight lines up to this far ahead when that does not raise its cost; 0: off"),
   intParam<G>("approach_steps", [](G& p) -> int& { return p.approach_steps; }, 0, ApproachParams::kMaxSteps, "steps",
@@ -108,6 +124,9 @@ const ParamTable<GaParams> kTable{
                  "the most a predicted disc grows by uncertainty_sigmas"),
   intParam<G>("layers", [](G& p) -> int& { return p.map.layers; }, 0, 256, "",
               "space-time: time layers (cells further along use the last); 0: S / 2 + 2"),
+  numberParam<G>("horizon", [](G& p) -> double& { return p.map.horizon; }, 0, 1e6, "s",
+                 "space-time: the least time the layers span (a short cycle: a layer spans several cycles); "
+                 "0: a layer a cycle"),
   boolParam<G>("beyond_horizon", [](G& p) -> bool& { return p.map.beyond_horizon; },
                "space-time: whether cells past the last layer see the obstacles predicted there (false: only "
                "walls and Path)"),
@@ -155,6 +174,7 @@ GaParams GaParams::paper() {
   p.safety_filter = false;
   p.approach_steps = 0;
   p.skip_waits = 0;
+  p.drive = false;  // the paper's robot steps any way at once; its plan is its cells
   // The paper runs all t generations from a random 3-point population (N = 40, this
   // project's first reading: the paper gives no N).
   p.population = 40;

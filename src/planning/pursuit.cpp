@@ -30,7 +30,6 @@ VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> p
                               const PursuitParams& params) {
   const Vec2 p = pr.robot;
   const double dt = pr.time_step, step = pr.step();
-  VelocityCommand want;
   // The plan's speed this cycle, and the lookahead point (the first point at least
   // `lookahead` steps away, else the last one that moves at all).
   const double speed =
@@ -42,29 +41,8 @@ VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> p
     if (!(path[i] == p)) target = path[i];
     if (distance(path[i], p) >= look) break;
   }
-  if (!(target == p)) {
-    const Vec2 d = target - p;
-    const double alpha = wrapAngle(std::atan2(d.y, d.x) - pr.heading);
-    if (speed == 0.0 || std::abs(alpha) > params.rotate_angle) {
-      want.w = alpha / dt;  // turn on the spot towards it
-    } else {
-      want.v = speed;
-      want.w = speed * 2.0 * std::sin(alpha) / norm(d);  // pure pursuit: the arc through the target
-    }
-  }
-  // Along the arc (same curvature) to the limits, then to what one cycle can reach.
-  const RobotLimits& l = pr.limits;
-  const VelocityCommand& was = pr.velocity;
-  double s = largestScale(want.v, -pr.max_speed, pr.max_speed);
-  s = std::min(s, largestScale(want.w, -l.max_angular_speed, l.max_angular_speed));
-  s = std::min(s, largestScale(want.v, was.v - l.max_accel * dt, was.v + l.max_accel * dt));
-  s = std::min(
-      s, largestScale(want.w, was.w - l.max_angular_accel * dt, was.w + l.max_angular_accel * dt));
-  if (s >= 0.0) {
-    want.v *= s;
-    want.w *= s;
-  }
-  return clampCommand(RobotModel::kUnicycle, pr.max_speed, l, was, want, dt);
+  const Steering s{RobotModel::kUnicycle, pr.max_speed, pr.limits, dt, params.rotate_angle};
+  return steerTowards(s, {p, pr.heading}, pr.velocity, target, speed);
 }
 
 }  // namespace
@@ -72,6 +50,40 @@ VelocityCommand trackUnicycle(const PlanningProblem& pr, std::span<const Vec2> p
 double wrapAngle(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+}
+
+VelocityCommand steerTowards(const Steering& s, const RobotPose& pose, const VelocityCommand& was,
+                             Vec2 target, double speed) {
+  const double dt = s.dt;
+  const RobotLimits& l = s.limits;
+  VelocityCommand want;
+  const Vec2 d = target - pose.position;
+  const double dist = norm(d);
+  if (s.model == RobotModel::kHolonomic) {
+    // Straight at the target, no further than it in one cycle.
+    if (dist > 0.0) want.velocity = d * (std::min(speed, dist / dt) / dist);
+    return clampCommand(RobotModel::kHolonomic, s.max_speed, l, was, want, dt);
+  }
+  if (dist > 0.0) {
+    const double alpha = wrapAngle(std::atan2(d.y, d.x) - pose.heading);
+    if (speed == 0.0 || std::abs(alpha) > s.rotate_angle) {
+      want.w = alpha / dt;  // turn on the spot towards it
+    } else {
+      want.v = speed;
+      want.w = speed * 2.0 * std::sin(alpha) / dist;  // pure pursuit: the arc through the target
+    }
+  }
+  // Along the arc (same curvature) to the limits, then to what one cycle can reach.
+  double k = largestScale(want.v, -s.max_speed, s.max_speed);
+  k = std::min(k, largestScale(want.w, -l.max_angular_speed, l.max_angular_speed));
+  k = std::min(k, largestScale(want.v, was.v - l.max_accel * dt, was.v + l.max_accel * dt));
+  k = std::min(
+      k, largestScale(want.w, was.w - l.max_angular_accel * dt, was.w + l.max_angular_accel * dt));
+  if (k >= 0.0) {
+    want.v *= k;
+    want.w *= k;
+  }
+  return clampCommand(RobotModel::kUnicycle, s.max_speed, l, was, want, dt);
 }
 
 Vec2 stepTowards(Vec2 robot, std::span<const Vec2> path, double step) {

@@ -62,6 +62,12 @@ struct CostMapParams {
   // 10 by default: predictions further ahead are too unsure to plan around, and fewer
   // layers are faster (BENCHMARKS.md).
   int layers = 10;
+  // Space-time: the least time the layers span, seconds, >= 0. With a cycle so short
+  // that layers - 1 cycles would see less far (0.45 s at 0.05 s a cycle: a person 3 m
+  // off reaches the robot unseen by the map), each layer spans several cycles, so the
+  // last predicted layer is `horizon` ahead; the discs are then placed at the layers'
+  // times (a path cell's time rounds to the nearest layer's). 0: a layer a cycle.
+  double horizon = 3.0;
   // Space-time: whether path cells past the last layer see the obstacles predicted
   // there. false: only walls and Path(p), since a constant-velocity prediction that
   // far ahead misleads more than it helps (BENCHMARKS.md, ablation).

@@ -68,6 +68,8 @@ class LocalMap {
   float cost(int layer, Cell c) const {
     return cost_[(static_cast<std::size_t>(layer) * size_ + c.y) * size_ + c.x];
   }
+  // The part of map(p) that no time changes: walls, static geometry and Path(p).
+  float baseCost(Cell c) const { return base_[static_cast<std::size_t>(c.y) * size_ + c.x]; }
   // The border penalty of a path that ends in c.
   float endCost(Cell c) const {
     if (end_full_ || c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1 ||
@@ -88,6 +90,9 @@ class LocalMap {
   }
   void updateBestEnd();
 
+  // Cycles a layer spans (>= 1; more than 1 when CostMapParams::horizon asks the layers
+  // to see further than a layer a cycle would): layer l is l x this cycles ahead.
+  double stepsPerLayer() const { return steps_per_layer_; }
   // Layer l is filled within this Chebyshev distance of the centre.
   int layerWindow(int layer) const { return window_[static_cast<std::size_t>(layer)]; }
 
@@ -95,7 +100,7 @@ class LocalMap {
   // Inline: pathCost and the GA's smoothing call it for every path cell.
   int layerAt(double arc_cells) const {
     if (layers_ == 1) return 0;
-    const double steps = arc_cells * steps_per_cell_;
+    const double steps = arc_cells * layers_per_cell_;
     // A path's arc is never negative: there the cheaper rounding gives the same layer.
     if (steps >= 0.0 && steps < 1e9) return std::min(roundNonNegative(steps), layers_ - 1);
     return clampToInt(roundHalfAway(steps), 0, layers_ - 1);
@@ -120,6 +125,7 @@ class LocalMap {
   CostMapParams p_;
   int size_ = 0, half_ = 0, layers_ = 1;
   double res_ = 1.0, steps_per_cell_ = 1.0, dt_ = 1.0, robot_radius_ = 0.0;
+  double steps_per_layer_ = 1.0, layers_per_cell_ = 1.0;
   Vec2 origin_, goal_;
   Cell lo_, hi_;  // the map clipped to the world (inclusive), always holding the centre
   std::optional<Cell> goal_cell_;

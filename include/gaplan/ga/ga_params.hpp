@@ -80,6 +80,33 @@ struct GaParams {
   double turn_cost = 0.0;
   // Chance that a mutation also changes the wait by one step; 0-1.
   double wait_mutation = 0.3;
+  // Driven plans: for a robot that cannot step any way at once (a unicycle, or a
+  // holonomic robot with max_accel), the plan is chosen as the robot will drive it. The
+  // drive_paths cheapest paths, each smoothed as a plan is, are rolled out with the
+  // robot's model and limits from its present velocity and heading at each speed
+  // profile (full speed, slower, stopping anywhere, backing up: GaPlanner::profiles),
+  // scored in space-time on the map, and the cheapest rollout is the plan; the command
+  // sent is its first control. false: the best path's cells, driven after the fact by
+  // the pursuit tracker (before driven plans). No effect on a holonomic robot without
+  // max_accel (its plan is its move). Cost: drive_paths x profiles rollouts a cycle.
+  bool drive = true;
+  // Paths rolled out, the cheapest first; count, 1-1000. More finds a drivable path the
+  // cells' cost ranks lower; cost linear.
+  int drive_paths = 4;
+  // The first this many of GaPlanner::profiles() are tried; count, 1-8.
+  int drive_profiles = 8;
+  // Cycles a rollout drives before the rest of its path is scored as cells; cycles,
+  // 0-256 (0: as far as the map predicts, its layers - 1 times the cycles a layer
+  // spans: CostMapParams::horizon). A rollout ends early at its path's end. Longer models more of
+  // the drive; cost linear.
+  int rollout_steps = 0;
+  // A rollout keeps clear of moving obstacles, not only out of them: each cycle within
+  // `clearance` of an obstacle's predicted disc (grown as on the map) costs up to
+  // clearance_cost, falling with the square of the gap to 0 at `clearance`. Per cycle (a
+  // cycle of time costs about 1), 0-1e6 (0: off); robot steps, 0-100. Higher passes
+  // people wider and later; cost linear in the obstacles within a rollout's reach.
+  double clearance_cost = 0.0;
+  double clearance = 1.0;
   // Smoothing of the returned path: shortcut the best path's cells along straight lines
   // wherever that does not raise its map cost, up to this far ahead; cells, 0-1000 (0:
   // off). 8-connected cells zigzag; the robot need not. Cost: one line per shortcut tried.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
@@ -14,6 +15,8 @@
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/planner.hpp"
+#include "gaplan/planning/pursuit.hpp"
+#include "gaplan/planning/safety.hpp"
 
 namespace gaplan {
 
@@ -87,6 +90,33 @@ class GaPlanner final : public Planner {
                  std::vector<Cell>& c2);
   // Bezier mutation of a middle gene; false when the path is too short.
   bool mutate(const std::vector<Cell>& in, std::vector<Cell>& out);
+  // Driven plans (GaParams::drive; ga/drive.cpp). A speed profile: drive at `speed` of
+  // the top speed; from `slow_at` cycles after setting off (-1: never) at `slow` of it
+  // (0: stop there, turning towards the path). `reverse`: back straight up at `speed`
+  // instead (a unicycle).
+  struct Profile {
+    double speed = 1.0;
+    int slow_at = -1;
+    double slow = 0.0;
+    bool reverse = false;
+  };
+  // The profiles every driven path is rolled out with.
+  static std::span<const Profile> profiles();
+  // Whether this cycle's plan is driven (set by initialise).
+  bool driven() const { return drive_.on; }
+  int rolloutSteps() const;
+  // A rollout: the robot's model and limits from this cycle's state, steered as the
+  // pursuit tracker steers (steerTowards, at its lookahead) along `points` (points[0] the
+  // robot, one step apart), waiting `delay` cycles first, at the profile's speeds, for
+  // rolloutSteps() cycles. Each cycle costs its time (step_cost x a step's cells), the
+  // map's cost at its middle and end at its time layer, and the clearance cost; then the
+  // rest of `cells` (the path's, from the map centre) from the cell nearest to where the
+  // rollout ended, as pathCost scores cells past the horizon. Stops early in the goal's
+  // cell. `trace` (if given) gets the position after each cycle, `first` the first
+  // cycle's command.
+  double rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
+                 const Profile& profile, std::vector<Vec2>* trace = nullptr,
+                 VelocityCommand* first = nullptr) const;
   // Generations run by the last plan() (it stops early at the deadline or a stall).
   int generationsRun() const { return generations_run_; }
   // Restarts made by the last plan().
@@ -119,11 +149,40 @@ class GaPlanner final : public Planner {
                   std::vector<Vec2>& path) const;
   // The exact searches' settings (finalSteps, skipWaits): the safety filter's margin and sigmas.
   ApproachParams approachParams() const;
+  // The safety filter's settings, from the GA's.
+  SafetyParams safetyParams() const;
+  // Driven plans: this cycle's robot, and the moving obstacles a rollout may come near.
+  void setDriveState(const PlanningProblem& problem);
+  // The plan's choice among the cheapest paths and the profiles; fills out.path and
+  // out.command and leaves the chosen path in polyline_. Returns its population index.
+  std::size_t chooseDriven(const PlanningProblem& problem, Plan& out);
+  // The cost of being at p, k cycles ahead, among the moving obstacles: obstacle_cost
+  // inside each predicted disc (grown as on the map), and the clearance cost.
+  double movingCost(Vec2 p, double k) const;
+  // The map's static part at a world point (outside the map: obstacle_cost).
+  double staticAt(Vec2 p) const;
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.
   bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
+  // select()'s two ends: 5.3, A mutated (its mutant replaces it only when better), and
+  // 5.4, A and B crossed and the children mutated, the three best of four kept. `step`
+  // holds what select() found; `it` is the iteration (for taboo).
+  Step mutationStep(int a, Step step);
+  Step crossoverStep(int a, int b, int it, Step step);
+  // Evolution (steps 4 and 5, generation after generation) until the cap, a stall or
+  // `until`, with restarts; appends each generation's stats to `history`.
+  void evolve(const Deadline& until, std::vector<GenerationStats>& history);
+  // The initial population (step 2), path by path into pop_[filled..]: admit() keeps
+  // the path in pop_[filled] with this wait when it is new; seedWarmStart() the last
+  // cycle's best, its mutants and its runners-up; seedCurves() the chord, the way down
+  // the static field, bent seeds to both sides and random 3-point curves, until full.
+  bool admit(int& filled, int delay);
+  void seedWarmStart(int& filled);
+  void seedCurves(int& filled);
+  // The population's min and mean cost.
+  GenerationStats populationStats() const;
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();
   // Cut points against the last path marked: markPath(a), then findCuts(a, b) for each
@@ -190,6 +249,22 @@ class GaPlanner final : public Planner {
   std::vector<int> runners_up_delay_;
   int runners_up_count_ = 0;
   int buffer_size_ = -1;
+  // Driven plans: this cycle's robot.
+  struct DriveState {
+    bool on = false;
+    Steering steer;
+    RobotPose pose;
+    VelocityCommand velocity;
+    double step = 1.0;  // max_speed x dt, world units
+  } drive_;
+  // The moving obstacles a rollout may come near this cycle.
+  struct Near {
+    Vec2 position, velocity;
+    double radii = 0.0;  // the obstacle's radius and the robot's
+    AxisCovariance covariance;
+  };
+  std::vector<Near> near_;
+  std::vector<Vec2> drive_points_, trace_;
   ExplorationMemory explore_;
 };
 

@@ -31,6 +31,24 @@ struct PursuitParams {
   double rotate_angle = 0.7853981633974483;
 };
 
+// How a command is steered towards a point: the robot and one cycle.
+struct Steering {
+  RobotModel model = RobotModel::kHolonomic;
+  double max_speed = 1.0;  // units/s, > 0
+  RobotLimits limits;
+  double dt = 1.0;                                     // s, > 0
+  double rotate_angle = PursuitParams{}.rotate_angle;  // rad: past it a unicycle turns on the spot
+};
+
+// The command of one cycle from `pose` (having driven `was`) towards `target` at
+// `speed` (units/s, >= 0), within the limits: holonomic, straight at it and no further
+// than it; unicycle, the pure-pursuit arc through it, or a turn on the spot towards it
+// when it lies more than rotate_angle off the heading or the speed is 0, shortened
+// along its arc to the limits (each part clamped on its own when no point of the arc
+// is reachable). The tracker and the GA's rollouts steer with it.
+VelocityCommand steerTowards(const Steering& s, const RobotPose& pose, const VelocityCommand& was,
+                             Vec2 target, double speed);
+
 // The command for the next cycle (allocates nothing; reads path[0..] only as far as
 // the lookahead point).
 VelocityCommand trackPath(const PlanningProblem& pr, std::span<const Vec2> path,

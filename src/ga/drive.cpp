@@ -1,0 +1,233 @@
+// Driven plans: the plan's choice for a robot that cannot step any way at once. The
+// GA's paths are cells, scored as if the robot could follow any of them at full speed;
+// a unicycle turns, speeds up and brakes within its limits, so the cheapest cells need
+// not be the best drive. The cheapest paths are rolled out with the robot's own model
+// from its present state at a few speed profiles and the cheapest rollout is the plan,
+// its first control the command (GaParams::drive).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "gaplan/ga/ga_planner.hpp"
+
+namespace gaplan {
+namespace {
+
+// Full speed; slower throughout; stopping at once (turning towards the path); stopping
+// or halving the speed a few cycles on; backing up.
+constexpr std::array<GaPlanner::Profile, 8> kProfiles{{
+    {1.0, -1, 0.0, false},
+    {0.5, -1, 0.0, false},
+    {0.0, -1, 0.0, false},
+    {1.0, 2, 0.0, false},
+    {1.0, 4, 0.0, false},
+    {1.0, 2, 0.5, false},
+    {1.0, 5, 0.5, false},
+    {0.5, -1, 0.0, true},
+}};
+
+// The last of points[prog..] the robot has come to: on while the next one is no farther.
+std::size_t progressOn(std::span<const Vec2> points, Vec2 at, std::size_t prog) {
+  while (prog + 1 < points.size() && distance(at, points[prog + 1]) <= distance(at, points[prog]))
+    ++prog;
+  return prog;
+}
+
+// The pursuit's lookahead point: the first of points[prog + 1..] at least `look` away,
+// else the last.
+Vec2 aimPoint(std::span<const Vec2> points, Vec2 at, std::size_t prog, double look) {
+  for (std::size_t j = prog + 1; j < points.size(); ++j)
+    if (distance(at, points[j]) >= look) return points[j];
+  return points.back();
+}
+
+}  // namespace
+
+std::span<const GaPlanner::Profile> GaPlanner::profiles() { return kProfiles; }
+
+int GaPlanner::rolloutSteps() const {
+  if (params_.rollout_steps > 0) return params_.rollout_steps;
+  // As far as the map predicts: its last layer with obstacles.
+  const double cycles = std::round((map_.layers() - 1) * map_.stepsPerLayer());
+  return static_cast<int>(std::clamp(cycles, 1.0, 256.0));
+}
+
+SafetyParams GaPlanner::safetyParams() const {
+  SafetyParams s;
+  s.margin = params_.safety_margin;
+  s.uncertainty_sigmas = params_.safety_sigmas;
+  s.command_sigmas = params_.command_sigmas;
+  s.escape_cycles = params_.escape_cycles;
+  return s;
+}
+
+void GaPlanner::setDriveState(const PlanningProblem& problem) {
+  drive_.on = params_.drive && !problem.stepsAnyWay();
+  drive_.steer.model = problem.model;
+  drive_.steer.max_speed = problem.max_speed;
+  drive_.steer.limits = problem.limits;
+  drive_.steer.dt = problem.time_step;
+  drive_.pose = {problem.robot, problem.heading};
+  drive_.velocity = problem.velocity;
+  drive_.step = problem.step();
+  near_.clear();  // keeps its capacity: grows only with the most obstacles seen
+  if (!drive_.on) return;
+  const double horizon = rolloutSteps() * problem.time_step;
+  const double band =
+      params_.clearance * problem.step() + params_.map.uncertainty_cap * map_.resolution();
+  for (const auto& o : problem.obstacles) {
+    const double radii = o.radius + problem.robot_radius;
+    // Out of reach: even heading straight at each other, no rollout comes within the band.
+    const double gap = distance(o.position, problem.robot) - radii - band;
+    if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
+    near_.push_back({o.position, o.velocity, radii, o.covariance});
+  }
+}
+
+double GaPlanner::movingCost(Vec2 p, double k) const {
+  const CostMapParams& m = params_.map;
+  const double res = map_.resolution();
+  const double t = k * drive_.steer.dt;
+  const double band = params_.clearance * drive_.step;
+  const bool clear = params_.clearance_cost > 0.0 && band > 0.0;
+  double inside = 0.0, near = 0.0;
+  for (const Near& o : near_) {
+    // The disc as the map grows it: the fixed rate, or the estimate's sigmas up to the cap.
+    const double sigmas = m.uncertainty_sigmas * predictedSigma(o.covariance, t) / res;
+    const double grow = std::max(m.prediction_growth * k, std::min(m.uncertainty_cap, sigmas));
+    const double gap =
+        distance(p, o.position + o.velocity * t) - o.radii - (m.inflation + grow) * res;
+    if (gap < 0.0) inside += 1.0;
+    if (clear && gap < band) {
+      const double f = gap > 0.0 ? 1.0 - gap / band : 1.0;
+      near += f * f;
+    }
+  }
+  return m.obstacle_cost * inside + params_.clearance_cost * near;
+}
+
+double GaPlanner::staticAt(Vec2 p) const {
+  const Cell c = map_.toCell(p);
+  return map_.inside(c) ? map_.baseCost(c) : params_.map.obstacle_cost;
+}
+
+double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
+                          const Profile& profile, std::vector<Vec2>* trace,
+                          VelocityCommand* first) const {
+  const double res = map_.resolution();
+  const double dt = drive_.steer.dt, top = drive_.steer.max_speed;
+  const double look = PursuitParams{}.lookahead * drive_.step;
+  const std::optional<Cell> goal = map_.goalCell();
+  const int last = map_.layers() - 1;
+  // A cycle's time, as pathCost counts a cell of travel: a path driven at full speed
+  // scores about as its cells do.
+  const double tick = params_.map.step_cost * drive_.step / res;
+  RobotPose pose = drive_.pose;
+  VelocityCommand was = drive_.velocity;
+  std::size_t prog = 0;
+  double total = 0.0;
+  for (int k = 1, steps = rolloutSteps(); k <= steps; ++k) {
+    VelocityCommand c;
+    if (profile.reverse && drive_.steer.model == RobotModel::kUnicycle) {
+      VelocityCommand back;
+      back.v = -profile.speed * top;
+      c = clampCommand(RobotModel::kUnicycle, top, drive_.steer.limits, was, back, dt);
+    } else {
+      double speed = k <= delay ? 0.0 : profile.speed * top;
+      if (profile.slow_at >= 0 && k > delay + profile.slow_at) speed = profile.slow * top;
+      prog = progressOn(points, pose.position, prog);
+      // At the path's end (the map's border or the goal) the rest is its end cost.
+      if (prog + 1 == points.size() && distance(pose.position, points.back()) < 0.5 * drive_.step)
+        break;
+      const Vec2 aim = aimPoint(points, pose.position, prog, look);
+      c = steerTowards(drive_.steer, pose, was, aim, speed);
+    }
+    if (k == 1 && first) *first = c;
+    const Vec2 from = pose.position;
+    pose = poseAfter(drive_.steer.model, pose, c, dt);
+    was = c;
+    // The cycle's middle (its chord's, within chordError of the arc) and its end: the
+    // static part of the map there, and the moving obstacles exactly (the map's cells
+    // would see a move between two cells' centres as a touch of the disc beside them).
+    const Vec2 mid = 0.5 * (from + pose.position);
+    double here = 0.5 * (staticAt(mid) + staticAt(pose.position));
+    if (!near_.empty()) here += 0.5 * (movingCost(mid, k - 0.5) + movingCost(pose.position, k));
+    total += tick + here;
+    if (trace) trace->push_back(pose.position);
+    if (goal && map_.toCell(pose.position) == *goal) return total;
+  }
+  // The rest of the path from its cell nearest to where the rollout ended.
+  const std::size_t n = map_.effectiveLength(cells);
+  std::size_t j = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (distance(map_.toWorld(cells[i]), pose.position) <=
+        distance(map_.toWorld(cells[j]), pose.position))  // a tie: the cell further on
+      j = i;
+  total += params_.map.step_cost * distance(pose.position, map_.toWorld(cells[j])) / res;
+  for (std::size_t i = j + 1; i < n; ++i) {
+    const Cell a = cells[i - 1], c = cells[i];
+    const double d = (a.x != c.x && a.y != c.y) ? 1.4142135623730951 : 1.0;
+    total += params_.map.step_cost * d + map_.cost(last, c);
+    if (goal && c == *goal) return total;
+  }
+  return total + map_.endCost(cells[n - 1]);
+}
+
+std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
+  const int n = params_.population;
+  for (int i = 0; i < n; ++i) order_[i] = i;
+  const int paths = std::min(params_.drive_paths, n);
+  std::partial_sort(order_.begin(), order_.begin() + paths, order_.begin() + n, [&](int x, int y) {
+    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
+  });
+  // The cheapest path at full speed first: a tie keeps what the cells chose.
+  double best = INFINITY;
+  int best_path = order_[0];
+  std::size_t best_profile = 0;
+  for (int r = 0; r < paths; ++r) {
+    const Individual& ind = pop_[order_[r]];
+    buildPolyline(ind, problem);
+    drive_points_.clear();
+    resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
+    for (std::size_t q = 0; q < std::min<std::size_t>(kProfiles.size(), params_.drive_profiles);
+         ++q) {
+      const double c = rollout(drive_points_, ind.cells, ind.delay, kProfiles[q]);
+      if (c < best) {
+        best = c;
+        best_path = order_[r];
+        best_profile = q;
+      }
+    }
+  }
+  // The winner again, with its positions and first command.
+  const Individual& w = pop_[best_path];
+  buildPolyline(w, problem);
+  drive_points_.clear();
+  resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
+  trace_.clear();
+  VelocityCommand first;
+  rollout(drive_points_, w.cells, w.delay, kProfiles[best_profile], &trace_, &first);
+  out.path.push_back(problem.robot);
+  out.path.insert(out.path.end(), trace_.begin(), trace_.end());
+  out.command = first;
+  // Then the path on from its point nearest to where the rollout ended (one step apart).
+  if (trace_.empty()) return static_cast<std::size_t>(best_path);
+  std::size_t near = 0;
+  for (std::size_t i = 1; i < drive_points_.size(); ++i)
+    if (distance(drive_points_[i], trace_.back()) < distance(drive_points_[near], trace_.back()))
+      near = i;
+  // The rollout may end off the path (it cuts corners, backs up): the way to the path is
+  // filled in with points a step apart, as Plan's points are.
+  const double step = problem.step();
+  for (std::size_t i = near + 1; i < drive_points_.size() && out.path.size() < kMaxGaPlanPoints;
+       ++i) {
+    for (double gap = distance(out.path.back(), drive_points_[i]);
+         gap > step && out.path.size() < kMaxGaPlanPoints; gap -= step)
+      out.path.push_back(out.path.back() + (drive_points_[i] - out.path.back()) * (step / gap));
+    out.path.push_back(drive_points_[i]);
+  }
+  return static_cast<std::size_t>(best_path);
+}
+
+}  // namespace gaplan
