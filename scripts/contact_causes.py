@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """What the planner knew of each obstacle it touched, on the crowds suite.
 
-Usage: contact_causes.py GAPLAN BENCH.json [--data DIR] [--planner NAME]
+Usage: contact_causes.py GAPLAN BENCH.json [--data DIR] [--planner NAME] [--from-run K]
 
 For every run of BENCH.json (a `gaplan bench --suite crowds` result; its `robot` and
 `sensing` keys are honoured) in which the planner had a contact, the run is made
@@ -20,7 +20,8 @@ episode is put in one class by what the planner was told at the cycle it began:
 Contacts are found on the recorded positions at 20 instants a step against the
 robot's straight move (a unicycle's arc is short against a pedestrian's radius), so
 the totals can differ by an episode or two from the simulator's exact count.
-Prints one line per class: episodes, then the share of all classified.
+Prints one line per class: episodes, then the share of all classified. --from-run K
+counts only the runs numbered K and on (windows no choice was made on).
 """
 import collections
 import json
@@ -86,6 +87,7 @@ def main():
     if bench['suite'] != 'crowds':
         sys.exit('error: contact_causes.py reads a crowds bench')
     name = args[args.index('--planner') + 1] if '--planner' in args else next(iter(bench['planners']))
+    from_run = int(args[args.index('--from-run') + 1]) if '--from-run' in args else 0
     variant = name.split(':')
     flags = ['--robot', bench.get('robot', 'holonomic'), '--sensing', bench.get('sensing', 'exact')]
     counts = collections.Counter()
@@ -93,7 +95,7 @@ def main():
         sc, tr = os.path.join(tmp, 's.json'), os.path.join(tmp, 't.jsonl')
         for row in bench['planners'][name]['rows']:
             for r in row['per_run']:
-                if r['collisions'] == 0:
+                if r['collisions'] == 0 or r['run'] < from_run:
                     continue
                 gen = [gaplan, 'gen', '--suite', 'crowds', '--scene', row['label'], '--run', str(r['run']),
                        '--seed', str(bench['seed']), '--out', sc] + flags + (['--data', data] if data else [])
