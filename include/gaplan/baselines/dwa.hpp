@@ -18,28 +18,31 @@
 namespace gaplan {
 
 struct DwaParams {
-  // Rollout horizon, s. Longer sees collisions earlier but rejects more
-  // velocities: on table1 (seeds 1 and 4) 2 s took 99 / 98 steps in the 200 row,
-  // 4 s 105 / 107, all without contact. Cost unchanged (closed-form rollouts).
+  // Rollout horizon, s, (0, 100]: each candidate velocity is held this long against the
+  // obstacles' predicted motion. Longer sees collisions earlier but rejects more
+  // velocities, so the robot detours more. Run time unchanged (closed-form rollouts).
   double horizon = 2.0;
-  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still (a
-  // unicycle: speeds + 1 forward speeds across its window).
+  // Candidate speeds, 1-100, evenly spaced in (0, max_speed], plus standing still (a
+  // unicycle: speeds + 1 forward speeds across its window). Run time linear in it.
   int speeds = 6;
-  // Candidate headings, evenly spaced around the goal direction (a unicycle: turn
-  // rates across its window).
+  // Candidate headings, 4-1440, evenly spaced around the goal direction (a unicycle:
+  // turn rates across its window). Finer finds narrower gaps; run time linear in it.
   int headings = 48;
-  // Largest change of velocity per cycle, world units per s per s; 0: unlimited
-  // (the point robot of the suite). > 0 restricts the window around the last velocity.
+  // Largest change of velocity per cycle, world units/s^2, >= 0; 0: unlimited (a point
+  // robot). > 0 restricts the window around the last velocity.
   double max_accel = 0.0;
-  // Score weights, each >= 0: heading (1 towards the goal, 0 away), clearance
-  // (smallest gap over the horizon, capped at clearance_cap and divided by it) and
-  // speed (as a share of max_speed).
+  // Score weights, each >= 0 (no unit: each term is in [0, 1]): heading (1 towards the
+  // goal, 0 away), clearance (smallest gap over the horizon, capped at clearance_cap and
+  // divided by it) and speed (as a share of max_speed). Raising one trades the others:
+  // clearance keeps wider berths, speed and heading arrive sooner.
   double heading_weight = 1.0;
   double clearance_weight = 0.6;
   double speed_weight = 0.3;
-  // The clearance that scores full marks, world units.
+  // The clearance that scores full marks, world units, > 0: gaps beyond it count as
+  // equally good, so a smaller cap lets the robot pass closer.
   double clearance_cap = 3.0;
-  // Extra clearance added to every obstacle's radius, world units.
+  // Extra clearance added to every obstacle's radius, world units, 0-100: a velocity
+  // whose rollout comes within it is refused. Larger is safer and detours more.
   double margin = 0.1;
 
   std::string validate() const;

@@ -27,22 +27,23 @@
 namespace gaplan {
 
 struct OracleParams {
-  // Pitch of the closed-set grid as a share of one step. Two states in
-  // the same cell at the same cycle count as one. Finer keeps more distinct paths
-  // (fewer missed gaps) and costs more nodes.
+  // Pitch of the closed-set grid, steps, [0.01, 1]. Two states in the same cell at the
+  // same cycle count as one. Finer keeps more distinct paths (fewer missed gaps) and
+  // costs more nodes.
   double resolution = 0.25;
-  // Move directions, evenly spaced from +x. Cost linear per node. On the
-  // table1 200 row (seed 1) 16 directions at resolution 0.25 average 90.5 steps with
-  // at most 0.4 s per run; 32 at 0.1 average 90.1 at up to 2 s.
+  // Move directions, 4-256, evenly spaced from +x. More finds shorter paths through
+  // narrower gaps; run time linear per node (BENCHMARKS.md, "Where the defaults come
+  // from").
   int directions = 16;
-  // Clearance kept beyond contact, world units: covers the rounding between
+  // Clearance kept beyond contact, world units, [0, 10]: covers the rounding between
   // the planned points and where the simulator puts the robot.
   double margin = 1e-6;
-  // Search budget: the most states kept, over the whole run (a search that runs
-  // out of them returns its best path so far; once they are spent the robot stays).
-  // Memory at most 128 bytes each (oracleNeed).
+  // Search budget, 1000 to 5e7: the most states kept, over the whole run (a search that
+  // runs out of them returns its best path so far; once they are spent the robot
+  // stays). Memory at most 128 bytes each (oracleNeed).
   int max_nodes = 4000000;
-  // Cycles searched ahead; 0: up to the scenario's max_steps.
+  // Cycles searched ahead, 0-100000; 0: up to the scenario's max_steps. Fewer cycles
+  // cost less memory and time, and miss what happens after them.
   int horizon = 0;
 
   std::string validate() const;

@@ -17,23 +17,28 @@
 namespace gaplan {
 
 struct VoParams {
-  // Time horizon, s: a velocity is admissible when its first contact is
-  // further away than this. Longer is more cautious: it dodges earlier and wider.
+  // Time horizon, s, [0, 1000]: a velocity is admissible when its first contact with a
+  // moving obstacle is further away than this. Longer is more cautious: it dodges
+  // earlier and wider, and in a dense crowd may leave no admissible velocity but the
+  // least bad one. Run time unchanged.
   double time_horizon = 10.0;
-  // Candidate speeds, evenly spaced in (0, max_speed], plus standing still.
-  // Cost linear.
+  // Candidate speeds, 1-100, evenly spaced in (0, max_speed], plus standing still. Run
+  // time linear in it.
   int speeds = 8;
-  // Candidate headings, evenly spaced around the preferred one. Cost linear.
+  // Candidate headings, 4-1440, evenly spaced around the preferred one. Finer finds
+  // narrower gaps; run time linear in it.
   int headings = 72;
-  // Extra clearance added to every obstacle's radius, world units: covers
-  // the obstacles turning at walls, which the constant-velocity prediction misses.
+  // Extra clearance added to every obstacle's radius, world units, 0-100: covers the
+  // obstacles turning at walls, which the constant-velocity prediction misses. Larger
+  // is safer and detours more.
   double margin = 0.1;
-  // Static geometry's horizon, in cycles: walls do not move, so only a contact within
-  // this many cycles makes a velocity inadmissible (RVO2's timeHorizonObst). Over the
-  // moving obstacles' horizon every velocity into a pocket touches a wall, and the
+  // Static geometry's horizon, cycles, 1-1000: walls do not move, so only a contact
+  // within this many cycles makes a velocity inadmissible (RVO2's timeHorizonObst). Over
+  // the moving obstacles' horizon every velocity into a pocket touches a wall, and the
   // robot would stand still.
   int static_horizon = 1;
-  // Steps of the chosen velocity written into Plan::path.
+  // Steps of the chosen velocity written into Plan::path, 1-1000 (only the first is
+  // executed; the rest are for pictures and the unicycle's tracker).
   int path_steps = 10;
 
   std::string validate() const;

@@ -8,8 +8,8 @@
 
 namespace gaplan {
 
-// The default reroute patience, cycles (every planner that follows the static field):
-// on clutter-dynamic (seeds 2026, 31337) 10 beats 20 and never rerouting (BENCHMARKS.md).
+// The default reroute patience, cycles (every planner that follows the static field;
+// BENCHMARKS.md, "Where the defaults come from").
 inline constexpr int kReroutePatience = 10;
 
 enum class Fitness {
@@ -18,65 +18,70 @@ enum class Fitness {
 };
 
 struct CostMapParams {
-  // S, cells per side (odd). 0: just enough to cover the sensor range. Cost O(S^2).
+  // S, cells per side (odd), 0-1001. 0: just enough to cover the sensor range. Larger
+  // sees farther; map build and scoring cost O(S^2).
   int size = 0;
-  // World units per cell. 0: one robot step. Smaller is finer and slower.
+  // World units per cell, >= 0. 0: one robot step. Smaller is finer and slower.
   double resolution = 0.0;
   // Which fitness the map serves (see Fitness).
   Fitness fitness = Fitness::kSpaceTime;
-  // Obstacles(p): added to every cell whose centre is inside an obstacle disc grown by
-  // the robot radius and `inflation` cells. The paper's "prohibitive" cost.
+  // Obstacles(p), no unit, >= 0: added to every cell whose centre is inside an obstacle
+  // disc grown by the robot radius and `inflation` cells. The paper's "prohibitive"
+  // cost: it must dwarf a path's travel cost, or paths cut through obstacles.
   double obstacle_cost = 1000.0;
-  // Extra clearance, cells: covers the robot cutting corners between cell centres.
+  // Extra clearance, cells, >= 0: covers the robot cutting corners between cell
+  // centres. Larger keeps paths farther off and closes narrow gaps.
   double inflation = 0.1;
-  // ObstacleClear(p), the directed Gaussian: peak height at the disc's edge.
-  // 0 by default: with the space-time fitness the prediction already keeps paths off
-  // where obstacles go, and on table1 every height > 0 cost steps and no contacts
-  // (BENCHMARKS.md, ablation). The paper's snapshot fitness needs it (GaParams::paper()).
+  // ObstacleClear(p), the directed Gaussian: peak height at the disc's edge, >= 0.
+  // 0 (off) by default: with the space-time fitness the prediction already keeps paths
+  // off where obstacles go. The paper's snapshot fitness needs it (GaParams::paper()).
+  // Higher keeps paths wider of obstacles, at the cost of steps.
   double gauss_height = 0.0;
-  // its width across the obstacle's motion and behind it, cells,
+  // its width across the obstacle's motion and behind it, cells, >= 0,
   double gauss_sigma = 1.0;
-  // and its stretch ahead: sigma_ahead = gauss_sigma + gauss_lookahead x (obstacle
-  // speed in cells per step). Steps.
+  // and its stretch ahead, steps, >= 0: sigma_ahead = gauss_sigma + gauss_lookahead x
+  // (obstacle speed in cells per step).
   double gauss_lookahead = 2.0;
-  // Path(p): cost of one cell of travel (times the step length, so a diagonal costs sqrt 2).
+  // Path(p): cost of one cell of travel, >= 0 (times the step length, so a diagonal
+  // costs sqrt 2). Higher favours shorter paths over wider berths.
   double step_cost = 1.0;
-  // Path(p): weight of each cell's distance to the goal (the per-cell reading).
+  // Path(p): weight of each cell's distance to the goal (the per-cell reading), >= 0.
   double path_weight = 0.0;
-  // Border penalty: weight of the end cell's distance to the goal, in cells (the
+  // Border penalty: weight of the end cell's distance to the goal, in cells, >= 0 (the
   // end-cell reading). With step_cost 1 and this 1, a path's cost estimates its
   // total steps to the goal.
   double border_weight = 1.0;
-  // Space-time fitness: predicted discs grow by this many cells per step of lookahead
-  // (the prediction's uncertainty),
+  // Space-time fitness: predicted discs grow by this many cells per step of lookahead,
+  // >= 0 (the prediction's uncertainty),
   double prediction_growth = 0.02;
   // or, where the obstacle's estimate is uncertain (sensing, pedestrian tracks), by this
-  // many standard deviations of its predicted position (ObservedObstacle::covariance,
-  // predictedSigma) when that is more. 0: the fixed rate alone. Exact sensing has no
-  // covariance, so there only the fixed rate counts.
+  // many standard deviations of its predicted position, >= 0 (ObservedObstacle::
+  // covariance, predictedSigma) when that is more. 0: the fixed rate alone. Exact
+  // sensing has no covariance, so there only the fixed rate counts.
   double uncertainty_sigmas = 2.0;
-  // and by at most this many cells so (a newborn track's velocity is uncertain by the
+  // and by at most this many cells, >= 0 (a newborn track's velocity is uncertain by the
   // robot's speed, and a disc grown by all of it seconds ahead would close the map).
   double uncertainty_cap = 1.0;
-  // and the map holds this many time layers (cells beyond use the last). 0: S / 2 + 2.
-  // 10 by default: predictions further ahead are too unsure to plan around, and fewer
-  // layers are faster (BENCHMARKS.md).
+  // and the map holds this many time layers, 0-256 (cells beyond use the last). 0:
+  // S / 2 + 2. Fewer layers are faster and plan around less of the (unsure) prediction.
   int layers = 10;
   // Space-time: whether path cells past the last layer see the obstacles predicted
   // there. false: only walls and Path(p), since a constant-velocity prediction that
-  // far ahead misleads more than it helps (BENCHMARKS.md, ablation).
+  // far ahead misleads more than it helps.
   bool beyond_horizon = false;
   // Static geometry (a static map): cells whose centre is closer to it than the robot
   // radius plus `inflation` cells cost obstacle_cost (lethal); beyond, an inflation
-  // cost falls from `static_cost` to 0 over `static_inflation` cells (a costmap's
-  // inflation layer), so paths keep off walls where there is room.
+  // cost falls from `static_cost` (>= 0) to 0 over `static_inflation` cells (0-100; a
+  // costmap's inflation layer), so paths keep off walls where there is room.
   double static_cost = 1.0;
   double static_inflation = 2.0;
   // A tight cell: its centre is too close to static geometry, but a point of it may not
-  // be (a gap narrower than a cell). Its cost per cell.
+  // be (a gap narrower than a cell). Its cost per cell, >= 0: lower lets paths squeeze
+  // through such gaps sooner.
   double tight_cost = 30.0;
   // Cycles without progress down the static field before it reroutes around the discs
-  // the robot sees (StaticField::follow: a disc shutting a corridor); 0: never.
+  // the robot sees (StaticField::follow: a disc shutting a corridor), 0-1000000; 0:
+  // never. Shorter gives up on a blocked corridor sooner.
   int reroute_patience = kReroutePatience;
 };
 

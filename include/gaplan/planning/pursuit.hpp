@@ -22,12 +22,13 @@
 namespace gaplan {
 
 struct PursuitParams {
-  // Distance of the lookahead point, in steps (max_speed x time_step), > 0: longer
-  // cuts corners and smooths the turns, shorter follows the path closer. The GA's
-  // contacts on table1 as a unicycle (seeds 4242 and 2026, 30 runs a row, all rows):
-  // 1 and 4 at 2 steps, 2 and 5 at 1 step (BENCHMARKS.md, robot models).
+  // Distance of the lookahead point along the path, steps (max_speed x time_step), > 0:
+  // longer cuts corners and smooths the turns, shorter follows the path closer (and
+  // turns more sharply). Run time unchanged (BENCHMARKS.md, "Where the defaults come
+  // from").
   double lookahead = 2.0;
-  // Heading error (rad, in (0, pi]) beyond which a unicycle turns on the spot.
+  // Heading error, rad, in (0, pi], beyond which a unicycle turns on the spot instead of
+  // driving an arc: smaller turns on the spot more often and swings wide less.
   double rotate_angle = 0.7853981633974483;
 };
 

@@ -25,23 +25,30 @@ inline constexpr int kEscapeCycles = 3;
 // clamped to it).
 inline constexpr int kMaxFilterHeadings = 128;
 
+// The filter's settings. Fields in this order, so that a designated initializer
+// ({.margin = ..., .headings = ...}) can name any of them.
 struct SafetyParams {
-  // Extra clearance demanded of the first step, in robot steps (>= 0).
+  // Extra clearance demanded of every checked move, robot steps (max_speed x
+  // time_step), >= 0. Larger keeps the robot farther off and replaces more plans.
   double margin = 0.05;
-  // Candidate headings tried when the planned step is unsafe (>= 4, at most kMaxFilterHeadings).
+  // Candidate headings tried when the planned step is unsafe, and the directions of a
+  // step's ways on, 4 to kMaxFilterHeadings. More finds narrower ways out; the
+  // filter's run time is linear in it when it replaces a step.
   int headings = 24;
-  // Sigmas of an uncertain obstacle's predicted position added to its radius (>= 0),
+  // Standard deviations of an uncertain obstacle's predicted position added to its
+  // radius in the first step's check, >= 0 (at most a step is added). Larger keeps the
+  // step clear of where the obstacle may well be, not only where it is expected.
   double uncertainty_sigmas = kUncertaintySigmas;
-  // and in the velocity command's check (shieldCommand). 2 by measurement, once the
-  // check looks ahead (escape_cycles): the GA as a unicycle on the crowds has 53 contact
-  // episodes against 71 with 0 (exact sensing) and 88 against 162 (noisy, seed 1);
-  // before the look-ahead 2 was worse than 0 (BENCHMARKS.md, "Safety in time").
+  // The same in the velocity command's check (shieldCommand), >= 0 (BENCHMARKS.md,
+  // "Where the defaults come from").
   double command_sigmas = 2.0;
-  // Cycles after the command's own that its check looks ahead (>= 0; less reads as 0):
-  // the command is safe when braking and then standing, or speeding up straight on, to
-  // the left or to the right, keeps every gap over that horizon (0: the cycle and the
-  // stop only). The first step of a holonomic robot is looked past as far: standing,
-  // going on, or a step a cycle in one of `headings` directions must keep clear.
+  // Cycles after the command's own that its check looks ahead, >= 0 (less reads as 0,
+  // at most 1000 are looked at): the command is safe when braking and then standing,
+  // or speeding up straight on, to the left or to the right, keeps every gap over that
+  // horizon (0: the cycle and the stop only). The first step of a holonomic robot is
+  // looked past as far: standing, going on, or a step a cycle in one of `headings`
+  // directions must keep clear. Longer refuses more pockets that close; run time
+  // linear in it.
   int escape_cycles = kEscapeCycles;
 };
 
@@ -89,6 +96,7 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // (then: with the largest clearance).
 // Allocates nothing. Past `until` (the caller's deadline) a command is judged over its
 // cycle and the stop only (as with escape_cycles 0); every candidate is still tried.
+// One rollout of the check is rolloutEscape (escape_rollout.hpp).
 VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& params,
                               const VelocityCommand& wanted,
                               const Deadline& until = Deadline::none());

@@ -17,15 +17,19 @@ enum class VelocitySource {
 };
 
 struct SensingSpec {
-  // Sigma of the Gaussian noise on each axis of a detected position, world units, >= 0.
+  // Sigma of the Gaussian noise on each axis of a detected position, world units, >= 0:
+  // larger scatters the detections (and, estimated, the velocities) more.
   double position_noise = 0.0;
-  // Probability that an obstacle in range is missed in a cycle, in [0, 1).
+  // Probability that an obstacle in range is missed in a cycle, in [0, 1): a missed
+  // obstacle is not reported that cycle (a tracker predicts it on).
   double dropout = 0.0;
-  // Cycles a detection takes to reach the planner, >= 0: the planner at t gets what
-  // the sensor saw at t - latency x time_step (and predicts it to t).
+  // Cycles a detection takes to reach the planner, 0 to kMaxSensingLatency: the planner
+  // at t gets what the sensor saw at t - latency x time_step (and predicts it to t).
   int latency = 0;
+  // Where the reported velocities come from (VelocitySource).
   VelocitySource velocity = VelocitySource::kGiven;
-  // Seeds the sensor's own generator (the planner's seed is another).
+  // Seeds the sensor's own generator, any value (the planner's seed is another): the
+  // same seed gives the same noise and dropouts.
   std::uint64_t seed = 0;
 };
 
