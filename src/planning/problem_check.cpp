@@ -28,9 +28,9 @@ std::string checkPoint(const std::string& field, Vec2 p) {
   return {};
 }
 
-}  // namespace
-
-std::string validateProblem(const PlanningProblem& pr) {
+// The robot's own numbers, and the step they make: the local map's size and the
+// coordinates' precision both scale with it.
+std::string checkRobotScalars(const PlanningProblem& pr) {
   std::string e;
   if (!(e = checkNumber("time", pr.time, 0.0, L::kMaxTime, false)).empty()) return e;
   if (!(e = checkPoint("robot", pr.robot)).empty()) return e;
@@ -53,6 +53,11 @@ std::string validateProblem(const PlanningProblem& pr) {
         "max_speed: max_speed x time_step is {:.3g}; at least {:.3g} for a robot at [{}, {}] "
         "(smaller steps fall under the precision of its coordinates)",
         step, L::kMinStepFraction * scale, pr.robot.x, pr.robot.y);
+  return {};
+}
+
+std::string checkBounds(const PlanningProblem& pr) {
+  std::string e;
   if (!(e = checkPoint("bounds.min", pr.bounds.min)).empty()) return e;
   if (!(e = checkPoint("bounds.max", pr.bounds.max)).empty()) return e;
   if (!(pr.bounds.min.x < pr.bounds.max.x) || !(pr.bounds.min.y < pr.bounds.max.y))
@@ -60,30 +65,41 @@ std::string validateProblem(const PlanningProblem& pr) {
                        pr.bounds.min.x, pr.bounds.min.y, pr.bounds.max.x, pr.bounds.max.y);
   if (!pr.bounds.contains(pr.robot))
     return fmt::format("robot: must be inside the bounds (got [{}, {}])", pr.robot.x, pr.robot.y);
+  return {};
+}
+
+// The goal as far as it is known (a position, a bearing, or nothing).
+std::string checkGoal(const PlanningProblem& pr) {
   if (!(pr.goal.tolerance >= 0.0) || !std::isfinite(pr.goal.tolerance))
     return fmt::format("goal.tolerance: must be finite and >= 0 (got {})", pr.goal.tolerance);
   switch (pr.goal.knowledge) {
-    case GoalKnowledge::kPosition:
-      if (!(e = checkPoint("goal.position", pr.goal.position)).empty()) return e;
+    case GoalKnowledge::kPosition: {
+      std::string e = checkPoint("goal.position", pr.goal.position);
+      if (!e.empty()) return e;
       if (!pr.bounds.contains(pr.goal.position))
         return fmt::format("goal.position: must be inside the bounds (got [{}, {}])",
                            pr.goal.position.x, pr.goal.position.y);
-      break;
+      return {};
+    }
     case GoalKnowledge::kBearing:
       if (!isFinite(pr.goal.bearing) || !(std::abs(norm(pr.goal.bearing) - 1.0) <= 1e-6))
         return fmt::format("goal.bearing: must be a finite unit vector (got [{}, {}])",
                            pr.goal.bearing.x, pr.goal.bearing.y);
-      break;
+      return {};
     case GoalKnowledge::kNone:
-      break;
+      return {};
     default:
       return "goal.knowledge: must be position, bearing or none";
   }
-  // The robot model (world/robot.hpp): a finite heading and velocity, limits > 0
-  // (infinity: none).
+}
+
+// The robot model (world/robot.hpp): a finite heading and velocity, limits > 0
+// (infinity: none).
+std::string checkRobotModel(const PlanningProblem& pr) {
   if (pr.model != RobotModel::kHolonomic && pr.model != RobotModel::kUnicycle)
     return "model: must be holonomic or unicycle";
-  if (!(e = checkNumber("heading", pr.heading, -1e3, 1e3, false)).empty()) return e;
+  std::string e = checkNumber("heading", pr.heading, -1e3, 1e3, false);
+  if (!e.empty()) return e;
   if (!isFinite(pr.velocity.velocity) || !std::isfinite(pr.velocity.v) ||
       !std::isfinite(pr.velocity.w))
     return "velocity: must be finite";
@@ -92,6 +108,24 @@ std::string validateProblem(const PlanningProblem& pr) {
         std::pair{"limits.max_accel", pr.limits.max_accel},
         std::pair{"limits.max_angular_accel", pr.limits.max_angular_accel}})
     if (!(value > 0)) return fmt::format("{}: must be > 0 (got {})", name, value);
+  return {};
+}
+
+// The first bad field of obstacle i (one that failed the quick test).
+std::string obstacleError(const ObservedObstacle& o, std::size_t i) {
+  const std::string at = fmt::format("obstacles[{}]", i);
+  std::string e = checkPoint(at + ".position", o.position);
+  if (!e.empty()) return e;
+  if (!isFinite(o.velocity) || !(norm(o.velocity) <= L::kMaxSpeed))
+    return fmt::format("{}.velocity: must be finite with a speed <= {} (got [{}, {}])", at,
+                       L::kMaxSpeed, o.velocity.x, o.velocity.y);
+  if (!(e = checkNumber(at + ".radius", o.radius, 0.0, L::kMaxCoordinate, true)).empty()) return e;
+  const AxisCovariance& c = o.covariance;
+  return fmt::format("{}.covariance: must be finite with variances >= 0 (got pp {}, pv {}, vv {})",
+                     at, c.pp, c.pv, c.vv);
+}
+
+std::string checkObstacles(const PlanningProblem& pr) {
   if (pr.obstacles.size() > L::kMaxObstacles)
     return fmt::format("obstacles: {} of them, more than the limit {}", pr.obstacles.size(),
                        L::kMaxObstacles);
@@ -104,19 +138,17 @@ std::string validateProblem(const PlanningProblem& pr) {
                     o.radius <= L::kMaxCoordinate && o.covariance.pp >= 0 && o.covariance.vv >= 0 &&
                     std::isfinite(o.covariance.pp) && std::isfinite(o.covariance.pv) &&
                     std::isfinite(o.covariance.vv);
-    if (ok) continue;
-    const std::string at = fmt::format("obstacles[{}]", i);
-    if (!(e = checkPoint(at + ".position", o.position)).empty()) return e;
-    if (!isFinite(o.velocity) || !(norm(o.velocity) <= L::kMaxSpeed))
-      return fmt::format("{}.velocity: must be finite with a speed <= {} (got [{}, {}])", at,
-                         L::kMaxSpeed, o.velocity.x, o.velocity.y);
-    if (!(e = checkNumber(at + ".radius", o.radius, 0.0, L::kMaxCoordinate, true)).empty())
-      return e;
-    const AxisCovariance& c = o.covariance;
-    return fmt::format(
-        "{}.covariance: must be finite with variances >= 0 (got pp {}, pv {}, vv {})", at, c.pp,
-        c.pv, c.vv);
+    if (!ok) return obstacleError(o, i);
   }
+  return {};
+}
+
+}  // namespace
+
+std::string validateProblem(const PlanningProblem& pr) {
+  // In this order: a message names the first bad field as a reader of the struct meets it.
+  for (auto* check : {checkRobotScalars, checkBounds, checkGoal, checkRobotModel, checkObstacles})
+    if (std::string e = check(pr); !e.empty()) return e;
   return {};
 }
 
