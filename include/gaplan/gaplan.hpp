@@ -24,6 +24,7 @@
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/budget.hpp"
+#include "gaplan/planning/escape_rollout.hpp"
 #include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/params.hpp"
 #include "gaplan/planning/planner.hpp"
