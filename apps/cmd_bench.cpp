@@ -67,10 +67,12 @@ void addBench(CLI::App& app, Action& action) {
   sub->add_option("--shard", o->shard,
                   "K/M: run every M-th run starting at K (merge shards with gaplan merge)");
   sub->add_option("--sensing", o->sensing,
-                  "Sensor of every scenario: exact (as the suite makes it) or noisy (position "
+                  "Sensor of every scenario: exact (as the suite makes it), noisy (position "
                   "noise 0.05 m, or 0.05 "
-                  "of a step in table1; dropout 0.1; latency 1 cycle; estimated velocities)")
-      ->check(CLI::IsMember({"exact", "noisy"}));
+                  "of a step in table1; dropout 0.1; latency 1 cycle; estimated velocities) or "
+                  "laser (720 beams over 360 degrees, range noise 0.01, max range the sensor "
+                  "range; the planners see the tracks and static points made of the scan)")
+      ->check(CLI::IsMember({"exact", "noisy", "laser"}));
   sub->add_option("--rows", o->rows, "table1 rows (obstacle counts)")->delimiter(',');
   sub->add_option(
          "--robot", o->robot,
@@ -97,7 +99,7 @@ void addBench(CLI::App& app, Action& action) {
       opt.budget = o->budget;
       opt.runs = o->runs;
       opt.jobs = o->jobs;
-      opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
+      opt.sensing = sensingPresetOf(o->sensing);
       opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
       if (!o->shard.empty())
         if (auto e = parseShard(o->shard, opt.shard_index, opt.shard_count); !e.empty())

@@ -117,8 +117,8 @@ void addGen(CLI::App& app, Action& action) {
                   "bench --robot")
       ->check(CLI::IsMember({"holonomic", "unicycle"}));
   sub->add_option("--sensing", o->sensing,
-                  "Sensor: exact (the suite's) or noisy, as bench --sensing")
-      ->check(CLI::IsMember({"exact", "noisy"}));
+                  "Sensor: exact (the suite's), noisy or laser, as bench --sensing")
+      ->check(CLI::IsMember({"exact", "noisy", "laser"}));
   sub->add_option(
       "-o,--out", o->out,
       "Write the scenario here instead of printing it (clutter: needed; its map goes beside it as "
@@ -145,7 +145,7 @@ void addGen(CLI::App& app, Action& action) {
       // `--sensing noisy` give the file of one run of `bench` with those flags.
       BenchOptions opt;
       opt.robot = o->robot == "unicycle" ? RobotModel::kUnicycle : RobotModel::kHolonomic;
-      opt.sensing = o->sensing == "noisy" ? SensingPreset::kNoisy : SensingPreset::kExact;
+      opt.sensing = sensingPresetOf(o->sensing);
       SuiteDef suite;
       std::size_t row_index = 0;
       if (o->suite == "crowds") {

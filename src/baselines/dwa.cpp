@@ -109,6 +109,12 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
       clearance = std::min(clearance, sweepMinDistance(d0, d0 - w * H).distance - reach);
       first = std::min(first, timeToContact(d0, w, reach));
     }
+    for (const Vec2 p : pr.static_points) {  // a laser's static returns: obstacles of no size
+      const double reach = r + params_.margin;
+      const Vec2 d0 = p - pr.robot;
+      clearance = std::min(clearance, sweepMinDistance(d0, d0 - v * H).distance - reach);
+      first = std::min(first, timeToContact(d0, v, reach));
+    }
     if (statics) {
       // Static geometry as the simulator sees it: the rollout's gap, and when it touches, when.
       const double reach = r + params_.margin;
@@ -207,6 +213,12 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
       for (const auto& o : pr.obstacles) {
         const double reach = r + o.radius + params_.margin + inflate;
         const Vec2 d0 = o.position + o.velocity * ta - a, d1 = o.position + o.velocity * tb - b;
+        clearance = std::min(clearance, sweepMinDistance(d0, d1).distance - reach);
+        if (const auto iv = sweepContact(d0, d1, reach)) first = std::min(first, ta + iv->lo * ds);
+      }
+      for (const Vec2 p : pr.static_points) {  // a laser's static returns: obstacles of no size
+        const double reach = r + params_.margin + inflate;
+        const Vec2 d0 = p - a, d1 = p - b;
         clearance = std::min(clearance, sweepMinDistance(d0, d1).distance - reach);
         if (const auto iv = sweepContact(d0, d1, reach)) first = std::min(first, ta + iv->lo * ds);
       }

@@ -49,8 +49,12 @@ double VoPlanner::timeToFirstContact(const PlanningProblem& pr, Vec2 v) const {
   }
   // Static geometry: walls and clutter are obstacles that never move. Beyond its own
   // horizon a wall is no contact at all (the moving obstacles' horizon decides).
+  const double h = params_.static_horizon * pr.time_step;
+  for (const Vec2 p : pr.static_points) {  // a laser's static returns: walls of no size
+    const double t = timeToContact(p - pr.robot, v, pr.robot_radius + params_.margin);
+    if (t <= h) first = std::min(first, t);
+  }
   if (pr.hasStatics()) {
-    const double h = params_.static_horizon * pr.time_step;
     first = std::min(
         first, staticTimeToContact(*pr.statics, pr.robot, v, pr.robot_radius + params_.margin, h));
   }

@@ -142,6 +142,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
     static_.clear();
     nav_.clear();
   }
+  if (!pr.static_points.empty()) applyStaticPoints(pr.static_points);
   updateBestEnd();
 
   for (int l = 0; l < layers_; ++l) {
@@ -216,6 +217,32 @@ void LocalMap::applyStatic(const StaticField& field, bool nav) {
       end_[i] = static_cast<float>(p_.border_weight * nav_[i]);
     }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
+}
+
+void LocalMap::applyStaticPoints(std::span<const Vec2> points) {
+  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
+  if (static_.size() != plane) static_.assign(plane, 0);
+  const float wall = static_cast<float>(p_.obstacle_cost);
+  // A cell is lethal when its centre lies within rc of a point: addObstacle's disc for a
+  // radius of 0 (robot radius plus inflation, in cells).
+  const double rc = robot_radius_ / res_ + p_.inflation;
+  const double rc2 = rc * rc;
+  for (const Vec2 p : points) {
+    const Vec2 q = (p - origin_) / res_;
+    const int x0 = clampToInt(std::floor(q.x - rc), 0, size_);
+    const int x1 = clampToInt(std::ceil(q.x + rc), -1, size_ - 1);
+    const int y0 = clampToInt(std::floor(q.y - rc), 0, size_);
+    const int y1 = clampToInt(std::ceil(q.y + rc), -1, size_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const double dx = x - q.x, dy = y - q.y;
+        if (dx * dx + dy * dy >= rc2) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * size_ + x;
+        if (static_[i]) continue;
+        static_[i] = 1;
+        if (base_[i] < wall) base_[i] += wall;
+      }
+  }
 }
 
 bool LocalMap::descentPath(std::vector<Cell>& out) const {

@@ -480,9 +480,9 @@ void readBench(const json& root, BenchResult& b) {
   b.sensing = "exact";
   if (n.j.contains("sensing")) {
     b.sensing = n.at("sensing").string();
-    if (b.sensing != "exact" && b.sensing != "noisy")
-      fail("/sensing",
-           fmt::format("must be \"exact\" or \"noisy\", not \"{}\"", printable(b.sensing, 60)));
+    if (b.sensing != "exact" && b.sensing != "noisy" && b.sensing != "laser")
+      fail("/sensing", fmt::format("must be \"exact\", \"noisy\" or \"laser\", not \"{}\"",
+                                   printable(b.sensing, 60)));
   }
   if (n.j.contains("robot")) {
     const std::string robot = n.at("robot").string();

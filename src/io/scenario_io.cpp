@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
 #include <span>
 #include <stdexcept>
 #include <tuple>
@@ -33,14 +34,21 @@ using io_detail::typeName;
 // The robot's heading (rad) and rates (rad/s, units/s^2, rad/s^2) a file may give.
 constexpr double kMaxHeading = 1e3;
 constexpr double kMaxRate = 1e9;
+// A laser's field of view may exceed 2 pi by this much (rad) and is then the full circle.
+constexpr double kFovSlack = 1e-4;
 
 // The keys each object of the format may hold: the reader stores only these, and
 // readScenario refuses any other.
 constexpr std::array<std::string_view, 11> kRootKeys{
     "format",    "name",    "world",      "time_step",       "max_steps", "robot",
     "obstacles", "planner", "static_map", "static_polygons", "sensing"};
-constexpr std::array<std::string_view, 5> kSensingKeys{"position_noise", "dropout", "latency",
-                                                       "velocity", "seed"};
+constexpr std::array<std::string_view, 10> kSensingKeys{
+    "model", "position_noise", "dropout",     "latency",   "velocity",
+    "seed",  "beams",          "range_noise", "max_range", "fov"};
+// The keys of each sensing model ("seed" and "model" are both's).
+constexpr std::array<std::string_view, 4> kDetectionKeys{"position_noise", "dropout", "latency",
+                                                         "velocity"};
+constexpr std::array<std::string_view, 4> kLaserKeys{"beams", "range_noise", "max_range", "fov"};
 constexpr std::array<std::string_view, 3> kWorldKeys{"min", "max", "walls"};
 constexpr std::array<std::string_view, 12> kRobotKeys{"start",          "goal",
                                                       "max_speed",      "radius",
@@ -808,6 +816,33 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
     const Node sn = n.at("sensing");
     sn.object(kSensingKeys);
     SensingSpec sp;
+    if (sn.has("model")) {
+      const std::string m = sn.at("model").string();
+      if (m == "laser")
+        sp.model = SensingModel::kLaser;
+      else if (m != "detections")
+        fail("/sensing/model", "must be \"detections\" or \"laser\"");
+    }
+    const bool laser = sp.model == SensingModel::kLaser;
+    for (const auto k : laser ? Keys(kDetectionKeys) : Keys(kLaserKeys))
+      if (sn.has(k))
+        fail(sn.at(k).ptr,
+             laser ? "is not for model \"laser\" (its keys: beams, range_noise, max_range, fov, "
+                     "seed)"
+                   : "is for model \"laser\" only (give \"model\": \"laser\")");
+    if (laser) {
+      LaserSpec& l = sp.laser;
+      if (sn.has("beams")) l.beams = static_cast<int>(sn.at("beams").integer(1, kMaxLaserBeams));
+      if (sn.has("range_noise")) l.range_noise = sn.at("range_noise").number(0.0, L);
+      l.max_range = s.robot.sensor_range;
+      if (sn.has("max_range")) l.max_range = sn.at("max_range").number(0.0, L, true);
+      if (sn.has("fov")) {
+        // 2 pi as typed (6.2832) is the full circle.
+        constexpr double kTurn = 2.0 * std::numbers::pi;
+        const Node f = sn.at("fov");
+        l.fov = std::min(f.number(0.0, kTurn + kFovSlack, true), kTurn);
+      }
+    }
     if (sn.has("position_noise")) sp.position_noise = sn.at("position_noise").number(0.0, L);
     if (sn.has("dropout")) {
       const Node d = sn.at("dropout");
@@ -937,6 +972,8 @@ std::string validateScenario(const Scenario& s) {
             ptr, s.robot.radius, d);
     }
   }
+  if (s.sensing && s.sensing->model == SensingModel::kLaser)
+    if (auto e = s.sensing->laser.validate(); !e.empty()) return "/sensing/" + e;
   const double half_cells = s.robot.sensor_range / s.step();
   if (half_cells > ScenarioLimits::kMaxMapHalfCells)
     return fmt::format(
@@ -1046,7 +1083,15 @@ std::string scenarioToJson(const Scenario& s, int indent) {
   for (const auto& p : s.planner.params)
     std::visit([&](const auto& v) { params[p.key] = v; }, p.value);
   j["planner"] = {{"name", s.planner.name}, {"seed", s.planner.seed}, {"params", params}};
-  if (s.sensing) {
+  if (s.sensing && s.sensing->model == SensingModel::kLaser) {
+    const SensingSpec& sp = *s.sensing;
+    j["sensing"] = {{"model", "laser"},
+                    {"beams", sp.laser.beams},
+                    {"range_noise", sp.laser.range_noise},
+                    {"max_range", sp.laser.max_range},
+                    {"fov", sp.laser.fov},
+                    {"seed", sp.seed}};
+  } else if (s.sensing) {
     const SensingSpec& sp = *s.sensing;
     j["sensing"] = {{"position_noise", sp.position_noise},
                     {"dropout", sp.dropout},

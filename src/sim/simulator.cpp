@@ -9,6 +9,8 @@
 
 #include "gaplan/planning/pursuit.hpp"
 #include "gaplan/world/contact.hpp"
+#include "gaplan/world/laser.hpp"
+#include "gaplan/world/laser_perception.hpp"
 #include "gaplan/world/obstacle_index.hpp"
 #include "gaplan/world/tracker.hpp"
 
@@ -46,10 +48,18 @@ class Run {
       vmax = std::max(vmax, maxSpeed(o));
       any_tracked_ = any_tracked_ || o.tracked();
     }
-    noisy_ = sc.sensing.has_value();
+    laser_ = sc.sensing && sensing_.model == SensingModel::kLaser;
+    noisy_ = sc.sensing.has_value() && !laser_;
     estimate_all_ = noisy_ && sensing_.velocity == VelocitySource::kEstimated;
     latency_s_ = sensing_.latency * sc.time_step;
-    if (noisy_ || any_tracked_) {
+    if (laser_) {
+      scanner_.reset(sensing_.laser);
+      perception_.reset(static_cast<std::size_t>(sensing_.laser.beams),
+                        laserPerceptionParamsOf(sc));
+      noise_.reset(sensing_.seed);
+      scan_discs_.reserve(sc.obstacles.size());
+      visible_.reserve(static_cast<std::size_t>(perception_.params().tracks.capacity));
+    } else if (noisy_ || any_tracked_) {
       tracker_.reset(sc.obstacles.size(), trackerParamsOf(sc));
       noise_.reset(sensing_.seed);
       exact_.reserve(sc.obstacles.size());
@@ -59,6 +69,7 @@ class Run {
     cell_ = std::max(sc.robot.sensor_range, 2.0 * sc.step() + sc.robot.radius);
     window_ = indexWindow(sc, vmax, cell_);
     reach_ = std::max(sc.robot.sensor_range, sc.step() + sc.robot.radius);
+    if (laser_) reach_ = std::max(reach_, sensing_.laser.max_range);
     res_.plan_ms.reserve(static_cast<std::size_t>(sc.max_steps));
     res_.min_clearance = std::numeric_limits<double>::infinity();
     robot_ = sc.robot.start;
@@ -124,6 +135,10 @@ class Run {
     index_.query(robot_, reach_, candidates_);
     std::sort(candidates_.begin(), candidates_.end());  // file order: deterministic
     visible_.clear();
+    if (laser_) {
+      scanLaser(t);
+      return;
+    }
     if (!noisy_ && !any_tracked_) {
       // Exact sensing: what is in range now, as it is.
       for (const std::uint32_t i : candidates_) {
@@ -157,6 +172,27 @@ class Run {
       const TrackEstimate e = tracker_.estimate(i, t);
       visible_.push_back({e.id, e.position, e.velocity, obs[i].radius, e.covariance});
     }
+  }
+
+  // Laser sensing: the scan from the robot now among the obstacles where they are now,
+  // and what the perception makes of it (never the truth). The clearance's "in range"
+  // is the truth's, as with noisy sensing.
+  void scanLaser(double t) {
+    const auto& obs = sc_.obstacles;
+    scan_discs_.clear();
+    const double range = sensing_.laser.max_range;
+    for (const std::uint32_t i : candidates_) {
+      const auto s = stateAt(obs[i], sc_.world, t);
+      if (!s) continue;
+      const double d = distance(s->p, robot_);
+      if (d <= sc_.robot.sensor_range + obs[i].radius) res_.any_obstacle_seen = true;
+      if (d <= range + obs[i].radius) scan_discs_.push_back({s->p, obs[i].radius});
+    }
+    const StaticMap* statics = sc_.world.hasStatics() ? sc_.world.statics.get() : nullptr;
+    scanner_.scan(robot_, heading_, scan_discs_, statics, noise_, scan_);
+    perception_.update(scan_, t, statics);
+    const auto seen = perception_.obstacles();
+    visible_.assign(seen.begin(), seen.end());
   }
 
   // The detections that reach the planner at t, taken at t_meas from where the robot
@@ -205,6 +241,7 @@ class Run {
     pr.bounds = sc_.world.bounds;
     pr.obstacles = visible_;
     if (sc_.world.hasStatics()) pr.statics = sc_.world.statics.get();
+    if (laser_) pr.static_points = perception_.staticPoints();
     pr.model = sc_.robot.model;
     pr.limits = sc_.robot.limits;
     pr.heading = heading_;
@@ -378,6 +415,12 @@ class Run {
   std::vector<Vec2> robot_at_;
   std::vector<std::uint32_t> sensed_;
   std::vector<ObservedObstacle> visible_;
+  // Laser sensing: the scanner, its scan, the discs it can hit, what is made of it.
+  bool laser_ = false;
+  LaserScanner scanner_;
+  LaserScan scan_;
+  std::vector<ScanDisc> scan_discs_;
+  LaserPerception perception_;
   std::vector<double> breaks_;
   Plan plan_;
   Bounds inner_;  // where the robot's centre may be
@@ -403,6 +446,9 @@ namespace {
 // trackerParamsOf's constants (simulator.hpp says how they were chosen).
 constexpr double kTrackerNoiseFloor = 0.02, kTrackerAccel = 0.05;
 constexpr int kTrackerCoast = 3;
+// laserPerceptionParamsOf's constants (simulator.hpp).
+constexpr double kLaserGap = 0.02, kLaserFine = 0.01, kLaserWidest = 0.25, kLaserStaticSpeed = 0.1;
+constexpr int kLaserConfirmHits = 3, kLaserTracks = 256;
 }  // namespace
 
 TrackerParams trackerParamsOf(const Scenario& s) {
@@ -414,6 +460,26 @@ TrackerParams trackerParamsOf(const Scenario& s) {
   p.accel_sigma = std::min(kTrackerAccel * step / (s.time_step * s.time_step), 1e150);
   p.birth_speed_sigma = s.robot.max_speed;
   p.max_coast = kTrackerCoast;
+  return p;
+}
+
+LaserPerceptionParams laserPerceptionParamsOf(const Scenario& s) {
+  const LaserSpec laser = s.sensing ? s.sensing->laser : LaserSpec{};
+  const double range = laser.max_range, sigma = laser.range_noise;
+  LaserPerceptionParams p;
+  p.clusters.gap = std::max(3.0 * sigma, kLaserGap * range);
+  p.clusters.gap_beams = 3.0;
+  p.clusters.map_tolerance = std::max(3.0 * sigma, kLaserFine * range);
+  p.clusters.min_radius = kLaserFine * range;
+  p.clusters.max_radius = kLaserWidest * range;
+  p.tracks.filter = trackerParamsOf(s);
+  p.tracks.filter.measurement_sigma =
+      std::max({sigma, kLaserFine * range, p.tracks.filter.measurement_sigma});
+  p.tracks.min_gate = 0.5 * s.step();
+  p.tracks.confirm_hits = kLaserConfirmHits;
+  p.tracks.capacity = kLaserTracks;
+  p.static_speed = kLaserStaticSpeed * s.robot.max_speed;
+  p.point_spacing = kLaserFine * range;
   return p;
 }
 
@@ -453,7 +519,19 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
           ? n * (sizeof(KalmanTrack) + 8 + 4 + 2 + 4 + 4 + sizeof(ObservedObstacle) + 8) +
                 steps * sizeof(Vec2)
           : 0.0;
-  const double simulator = n * (1 + 4 + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8 + tracking;
+  // With a laser, per beam its direction twice, a range, a point, a cluster, a static point and
+  // a detection; per track its state, a flag, an estimate and its row of the cost matrix.
+  double laser = 0.0;
+  if (s.sensing && s.sensing->model == SensingModel::kLaser) {
+    const double beams = s.sensing->laser.beams, tracks = kLaserTracks;
+    laser = beams * (2 * sizeof(Vec2) + 2 * 8 + 2 * sizeof(Vec2) + sizeof(ScanCluster) +
+                     sizeof(LaserDetection) + 4 + 1) +
+            tracks *
+                (sizeof(LaserTrack) + 1 + sizeof(ObservedObstacle) + 3 * 4 + (beams + tracks) * 8) +
+            n * sizeof(ScanDisc);
+  }
+  const double simulator =
+      n * (1 + 4 + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8 + tracking + laser;
   const double cell = std::max(s.robot.sensor_range, 2.0 * s.step() + s.robot.radius);  // as Run's
   const Vec2 size = s.world.bounds.size();
   const double index = std::min(2048.0, std::ceil(size.x / cell) + 1) *

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numbers>
 #include <thread>
 
 #include "gaplan/baselines/oracle.hpp"
@@ -207,6 +208,7 @@ Scenario benchScenario(const SuiteDef& suite, const BenchOptions& opt, std::size
   }
   if (opt.sensing == SensingPreset::kNoisy)
     s.sensing = noisySensing(s, suite.noisy_position_noise, suite.seed);
+  if (opt.sensing == SensingPreset::kLaser) s.sensing = laserSensing(s, suite.seed);
   return s;
 }
 
@@ -223,7 +225,14 @@ SuiteDef table1Suite(std::uint64_t seed, const std::vector<int>& rows) {
 }
 
 const char* sensingPresetName(SensingPreset p) {
-  return p == SensingPreset::kNoisy ? "noisy" : "exact";
+  switch (p) {
+    case SensingPreset::kNoisy:
+      return "noisy";
+    case SensingPreset::kLaser:
+      return "laser";
+    default:
+      return "exact";
+  }
 }
 
 SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_seed) {
@@ -234,6 +243,23 @@ SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_se
   sp.velocity = VelocitySource::kEstimated;
   // Within a file's seed range (int64), like the suites' planner seeds.
   sp.seed = Rng::mix(suite_seed, s.planner.seed, 0x5e45196) >> 16;
+  return sp;
+}
+
+SensingPreset sensingPresetOf(std::string_view name) {
+  if (name == "noisy") return SensingPreset::kNoisy;
+  if (name == "laser") return SensingPreset::kLaser;
+  return SensingPreset::kExact;
+}
+
+SensingSpec laserSensing(const Scenario& s, std::uint64_t suite_seed) {
+  SensingSpec sp;
+  sp.model = SensingModel::kLaser;
+  sp.laser.beams = 720;
+  sp.laser.fov = 2.0 * std::numbers::pi;
+  sp.laser.range_noise = 0.01;
+  sp.laser.max_range = s.robot.sensor_range;
+  sp.seed = Rng::mix(suite_seed, s.planner.seed, 0x1a5e4) >> 16;
   return sp;
 }
 

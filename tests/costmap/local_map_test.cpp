@@ -270,3 +270,35 @@ TEST(LocalMap, APathThatReachesTheGoalStopsThere) {
 
 }  // namespace
 }  // namespace gaplan
+
+namespace gaplan {
+namespace {
+
+TEST(LocalMap, StaticPointsAreLethalWithinTheRobotsRadius) {
+  // One-unit cells centred on the robot at (5.5, 50); robot radius 1.2, inflation 0.1
+  // cells: cells whose centre lies within 1.3 of a point are lethal, in every layer.
+  const std::vector<Vec2> points{{10.5, 50.0}};
+  PlanningProblem pr = paperProblem();
+  pr.robot_radius = 1.2;
+  pr.static_points = points;
+  CostMapParams p;  // space-time: several layers
+  LocalMap m;
+  m.build(pr, p);
+  const Cell c = m.toCell(points[0]);
+  ASSERT_EQ(c, (Cell{20, 15}));
+  EXPECT_TRUE(m.staticLethal(c));
+  EXPECT_TRUE(m.staticLethal({21, 15}));   // 1.0 away
+  EXPECT_TRUE(m.staticLethal({20, 16}));   // 1.0 away
+  EXPECT_FALSE(m.staticLethal({21, 16}));  // 1.41 away
+  EXPECT_FALSE(m.staticLethal({22, 15}));  // 2.0 away
+  ASSERT_GT(m.layers(), 1);
+  for (const int l : {0, m.layers() - 1})
+    EXPECT_GE(m.cost(l, c), static_cast<float>(p.obstacle_cost)) << l;
+  // Without the points nothing is lethal there.
+  pr.static_points = {};
+  m.build(pr, p);
+  EXPECT_FALSE(m.staticLethal(c));
+}
+
+}  // namespace
+}  // namespace gaplan

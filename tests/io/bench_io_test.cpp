@@ -244,7 +244,7 @@ TEST(BenchSensing, TheNoisySweepNamesItsSensor) {
   BenchResult foggy = out;
   foggy.sensing = "foggy";  // written whole, so its checksum fits
   EXPECT_EQ(benchFromJson(benchToJson(foggy), "f.json").error,
-            "f.json: /sensing: must be \"exact\" or \"noisy\", not \"foggy\"");
+            "f.json: /sensing: must be \"exact\", \"noisy\" or \"laser\", not \"foggy\"");
   // The preset: 0.05 of a step in table1, dropout 0.1, one cycle late, estimated.
   const Scenario s = table1Scenario(20, 5, 0);
   const SensingSpec sp = noisySensing(s, -1.0, 5);

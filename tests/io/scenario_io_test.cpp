@@ -191,6 +191,78 @@ TEST(ScenarioIo, LoadAndWriteAgreeAtTheLimits) {
             "f: /planner/seed: must be in [0, 9223372036854775807]");
 }
 
+TEST(ScenarioIo, LaserSensingRoundTripsWithDefaults) {
+  const LoadedScenario d = parseScenario(
+      R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+          "robot": {"start": [1, 1], "goal": [9, 9], "sensor_range": 4},
+          "sensing": {"model": "laser"}})",
+      "laser");
+  ASSERT_TRUE(d.scenario) << d.error;
+  const SensingSpec& sp = *d.scenario->sensing;
+  EXPECT_EQ(sp.model, SensingModel::kLaser);
+  EXPECT_EQ(sp.laser.beams, 720);
+  EXPECT_EQ(sp.laser.range_noise, 0.01);
+  EXPECT_EQ(sp.laser.max_range, 4.0);  // the robot's sensor range
+  EXPECT_EQ(sp.laser.fov, 2.0 * std::numbers::pi);
+  Scenario s = *d.scenario;
+  s.sensing->laser.beams = 1081;
+  s.sensing->laser.fov = 4.71238898;
+  s.sensing->laser.range_noise = 0.03;
+  s.sensing->laser.max_range = 30.0;
+  s.sensing->seed = 77;
+  const std::string text = scenarioToJson(s);
+  const LoadedScenario l = parseScenario(text, "again");
+  ASSERT_TRUE(l.scenario) << l.error;
+  const SensingSpec& r = *l.scenario->sensing;
+  EXPECT_EQ(r.model, SensingModel::kLaser);
+  EXPECT_EQ(r.laser.beams, 1081);
+  EXPECT_EQ(r.laser.fov, 4.71238898);
+  EXPECT_EQ(r.laser.range_noise, 0.03);
+  EXPECT_EQ(r.laser.max_range, 30.0);
+  EXPECT_EQ(r.seed, 77u);
+  EXPECT_EQ(scenarioToJson(*l.scenario), text);
+  // 2 pi as typed is the full circle.
+  const LoadedScenario typed = parseScenario(
+      R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+          "robot": {"start": [1, 1], "goal": [9, 9]}, "sensing": {"model": "laser", "fov": 6.2832}})",
+      "typed");
+  ASSERT_TRUE(typed.scenario) << typed.error;
+  EXPECT_TRUE(typed.scenario->sensing->laser.fullCircle());
+}
+
+TEST(ScenarioIo, LaserSensingErrorsNameTheField) {
+  auto err = [](const std::string& sensing) {
+    return parseScenario(
+               R"({"format": "gaplan-scenario/1", "world": {"min": [0, 0], "max": [10, 10]},
+        "robot": {"start": [1, 1], "goal": [9, 9]}, "sensing": )" +
+                   sensing + "}",
+               "f.json")
+        .error;
+  };
+  EXPECT_EQ(err(R"({"model": "sonar"})"),
+            "f.json: /sensing/model: must be \"detections\" or \"laser\"");
+  EXPECT_EQ(err(R"({"model": "laser", "beams": 0})"),
+            "f.json: /sensing/beams: must be in [1, 36000]");
+  EXPECT_EQ(err(R"({"model": "laser", "beams": 2.5})"),
+            "f.json: /sensing/beams: must be an integer, not a fraction");
+  EXPECT_EQ(err(R"({"model": "laser", "beams": "many"})"),
+            "f.json: /sensing/beams: must be an integer, not a string");
+  EXPECT_EQ(err(R"({"model": "laser", "range_noise": -0.1})"),
+            "f.json: /sensing/range_noise: must be >= 0 and <= 1000000000 (got -0.1)");
+  EXPECT_EQ(err(R"({"model": "laser", "max_range": 0})"),
+            "f.json: /sensing/max_range: must be > 0 and <= 1000000000 (got 0)");
+  EXPECT_EQ(err(R"({"model": "laser", "fov": 7})"),
+            "f.json: /sensing/fov: must be > 0 and <= 6.283285307179586 (got 7)");
+  EXPECT_EQ(err(R"({"model": "laser", "position_noise": 0.1})"),
+            "f.json: /sensing/position_noise: is not for model \"laser\" (its keys: beams, "
+            "range_noise, max_range, fov, seed)");
+  EXPECT_EQ(err(R"({"beams": 360})"),
+            "f.json: /sensing/beams: is for model \"laser\" only (give \"model\": \"laser\")");
+  EXPECT_EQ(err(R"({"model": "laser", "angle": 1})"),
+            "f.json: /sensing/angle: unknown key (allowed here: model, position_noise, dropout, "
+            "latency, velocity, seed, beams, range_noise, max_range, fov)");
+}
+
 }  // namespace
 }  // namespace gaplan
 
@@ -203,7 +275,11 @@ TEST(ScenarioIo, SensingRoundTripsAndIsOptional) {
   const LoadedScenario none = parseScenario(scenarioToJson(s), "none");
   ASSERT_TRUE(none.scenario) << none.error;
   EXPECT_FALSE(none.scenario->sensing.has_value());
-  s.sensing = SensingSpec{0.05, 0.1, 1, VelocitySource::kEstimated, 9007199254740993ULL};
+  s.sensing = SensingSpec{.position_noise = 0.05,
+                          .dropout = 0.1,
+                          .latency = 1,
+                          .velocity = VelocitySource::kEstimated,
+                          .seed = 9007199254740993ULL};
   const std::string text = scenarioToJson(s);
   const LoadedScenario l = parseScenario(text, "sensing");
   ASSERT_TRUE(l.scenario) << l.error;

@@ -140,7 +140,11 @@ TEST(Sensing, NoisyRunsRepeatPerSeedAndContactsAreTheTruths) {
     seen(s, &r);
     return r;
   }();
-  s.sensing = SensingSpec{0.5, 0.2, 1, VelocitySource::kEstimated, 5};
+  s.sensing = SensingSpec{.position_noise = 0.5,
+                          .dropout = 0.2,
+                          .latency = 1,
+                          .velocity = VelocitySource::kEstimated,
+                          .seed = 5};
   RunResult a, b, c;
   const auto sa = seen(s, &a), sb = seen(s, &b);
   s.sensing->seed = 6;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
@@ -29,7 +30,9 @@ class LocalMap {
   // Fills the map for this cycle. Buffers grow only when S or the layer count does.
   // With a static field (built for problem.statics), static geometry is lethal and
   // inflated, and the border penalty is the navigation function's way round to the
-  // goal instead of the straight line.
+  // goal instead of the straight line. The problem's static points are lethal too: every
+  // cell within the robot's radius plus the inflation of one (as an obstacle of no size
+  // is), in every layer.
   void build(const PlanningProblem& problem, const CostMapParams& params,
              const StaticField* field = nullptr);
 
@@ -116,6 +119,7 @@ class LocalMap {
   float straightEndCost(Cell c) const;
   void fillEndCosts();
   void applyStatic(const StaticField& field, bool nav);
+  void applyStaticPoints(std::span<const Vec2> points);
 
   CostMapParams p_;
   int size_ = 0, half_ = 0, layers_ = 1;

@@ -9,6 +9,7 @@
 #include "gaplan/planning/budget.hpp"
 #include "gaplan/planning/planner.hpp"
 #include "gaplan/sim/scenario.hpp"
+#include "gaplan/world/laser_perception.hpp"
 #include "gaplan/world/tracker.hpp"
 
 namespace gaplan {
@@ -68,6 +69,16 @@ RunResult simulate(const Scenario& scenario, Planner& planner, const RunOptions&
 // coasting 3 cycles. Chosen on the ETH/UCY tracks with gaplan tracker-error
 // (BENCHMARKS.md, "Sensing (issue 11)").
 TrackerParams trackerParamsOf(const Scenario& s);
+
+// What the simulator's laser perception (world/laser_perception.hpp) is given for a
+// scenario with laser sensing, from the laser's max_range R and range noise sigma and the
+// robot (set by reasoning, not tuned): clusters break at gaps over max(3 sigma, 0.02 R)
+// (plus 3 beams' spacing at the range), returns within max(3 sigma, 0.01 R) of the map are
+// the map's, discs have radii in [0.01 R, 0.25 R]; the filter is trackerParamsOf's with a
+// centre error of at least 0.01 R, the gate's radius at least half a step; 3 hits confirm
+// a track; a track slower than 0.1 of the robot's speed is static; static points are
+// kept 0.01 R apart.
+LaserPerceptionParams laserPerceptionParamsOf(const Scenario& s);
 
 // The shape the planners' estimates read (planning/budget.hpp).
 ProblemShape shapeOf(const Scenario& s);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gaplan/planning/budget.hpp"
@@ -38,13 +39,19 @@ struct SuiteDef {
 enum class SensingPreset {
   kExact,  // as each scenario says (the suites' scenarios: exact)
   kNoisy,  // noisySensing
+  kLaser,  // laserSensing
 };
-// "exact" or "noisy" (the bench JSON's "sensing").
+// "exact", "noisy" or "laser" (the bench JSON's "sensing").
 const char* sensingPresetName(SensingPreset p);
+// The preset of a name sensingPresetName gives (anything else: kExact).
+SensingPreset sensingPresetOf(std::string_view name);
 // The noisy preset for a scenario of a suite: Gaussian position noise of `noise` world
 // units a axis (< 0: 0.05 of a step), dropout 0.1, latency 1 cycle, estimated
 // velocities, and a sensing seed from the suite's seed and the run's planner seed.
 SensingSpec noisySensing(const Scenario& s, double noise, std::uint64_t suite_seed);
+// The laser preset, a 2D lidar's: 720 beams over 360 degrees, range noise 0.01 world
+// units, max_range the robot's sensor range, and a sensing seed as noisySensing's.
+SensingSpec laserSensing(const Scenario& s, std::uint64_t suite_seed);
 
 // A planner as the bench names it: "ga", or a variant "ga:warm_start=false:population=20".
 struct PlannerVariant {

@@ -73,6 +73,10 @@ struct PlanningProblem {
   std::span<const ObservedObstacle> obstacles;
   // The static map, known beforehand (as a robot's map is); null when there is none.
   const StaticMap* statics = nullptr;
+  // Points a range sensor returned that are not on the static map and not on anything
+  // tracked as moving (laser sensing, world/laser_perception.hpp): lethal as the static
+  // map is, each a solid of no size. Empty with every other sensing.
+  std::span<const Vec2> static_points;
   // The robot's model and limits (world/robot.hpp), its heading (rad) and the velocity
   // it drove over the last cycle (at rest at the start): a plan's command is clamped
   // to what is reachable from it.

@@ -1,10 +1,14 @@
 #pragma once
 // How the robot's sensor lies: Gaussian noise on each detected position, detections
 // dropped at random, reports that arrive late, and velocities given or estimated (by
-// the tracker, world/tracker.hpp). A scenario without it sees exactly.
+// the tracker, world/tracker.hpp); or a laser scanner whose scan the planner's side
+// turns into tracks and static points (world/laser.hpp, world/laser_perception.hpp). A
+// scenario without it sees exactly.
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
+#include <string>
 
 #include "gaplan/geometry/random.hpp"
 #include "gaplan/geometry/vec2.hpp"
@@ -14,6 +18,39 @@ namespace gaplan {
 enum class VelocitySource {
   kGiven,      // the sensor reports each obstacle's true velocity (with its noisy position)
   kEstimated,  // a constant-velocity Kalman filter per obstacle estimates it from positions
+};
+
+// The most beams a scan may have (a 0.01 degree lidar over 360 degrees).
+inline constexpr int kMaxLaserBeams = 36000;
+
+struct LaserSpec {
+  // Beams per scan, [1, kMaxLaserBeams]. Casting costs about beams x (the discs and edges
+  // a beam's sector holds + the grid cells up to its hit).
+  int beams = 720;
+  // Field of view, rad, (0, 2 pi], centred on the heading. At 2 pi the beams are 2 pi /
+  // beams apart and none repeats; below it the first and last lie on its edges.
+  double fov = 2.0 * std::numbers::pi;
+  // Sigma of the Gaussian noise on each range, world units, >= 0.
+  double range_noise = 0.01;
+  // Longest range that returns, world units, > 0 (a scenario file's default: the robot's
+  // sensor range).
+  double max_range = 15.0;
+
+  // "" or "field: what is wrong" (the first bad field).
+  std::string validate() const;  // world/laser.cpp
+  bool fullCircle() const { return fov >= 2.0 * std::numbers::pi; }
+  // Angle between neighbouring beams, rad (0 for a single beam).
+  double increment() const {
+    if (fullCircle()) return fov / beams;
+    return beams > 1 ? fov / (beams - 1) : 0.0;
+  }
+  // The first beam's angle from the heading, rad.
+  double angleMin() const { return beams > 1 ? -0.5 * fov : 0.0; }
+};
+
+enum class SensingModel {
+  kDetections,  // the obstacles' positions, with noise, dropout and latency (below)
+  kLaser,       // a laser scan (`laser`); the detection fields do not apply
 };
 
 struct SensingSpec {
@@ -27,6 +64,8 @@ struct SensingSpec {
   VelocitySource velocity = VelocitySource::kGiven;
   // Seeds the sensor's own generator (the planner's seed is another).
   std::uint64_t seed = 0;
+  SensingModel model = SensingModel::kDetections;
+  LaserSpec laser;  // the laser's, with model kLaser
 };
 
 // The most cycles a detection may be late.
