@@ -1,4 +1,4 @@
-add_executable(gaplan_microbench micro_bench.cpp static_bench.cpp)
+add_executable(gaplan_microbench micro_bench.cpp static_bench.cpp laser_bench.cpp)
 target_link_libraries(gaplan_microbench PRIVATE gaplan::gaplan benchmark::benchmark)
 # The maps the map benchmarks prepare (bench/static_bench.cpp).
 target_compile_definitions(gaplan_microbench PRIVATE GAPLAN_MAPS_DIR="${PROJECT_SOURCE_DIR}/data/maps")

@@ -15,6 +15,10 @@
                        one line per file (world, robot, sensing), one cell per planner:
                        contact episodes, reached / runs, mean steps; --from-run applies to
                        the crowds' files only
+  cycle FILE... [--from-run K]
+                       as models, with the contact-free arrivals and the median planning ms
+                       (the oracle's: "-") in each cell: contact episodes, contact-free
+                       arrivals / runs, mean steps, median ms
   speed FILE... [--from-run K] [--p99]
                        per planner, each file's median (and p99) planning ms over every cycle
                        (the oracle left out: it searches a few times a run and replays)
@@ -27,7 +31,7 @@ import statistics
 PAPER = {"20": (91.2, 0.0), "80": (120.4, 0.2), "200": (211.3, 9.1)}
 
 ap = argparse.ArgumentParser()
-ap.add_argument("kind", choices=["table1", "totals", "static", "models", "speed"])
+ap.add_argument("kind", choices=["table1", "totals", "static", "models", "cycle", "speed"])
 ap.add_argument("files", nargs="+")
 ap.add_argument("--from-run", type=int, default=0)
 ap.add_argument("--p99", action="store_true", help="speed: the p99 beside the median")
@@ -110,6 +114,28 @@ elif a.kind == "static":
         cells.append(f"{sum(sh) / len(sh):.2f} steps over {len(sh)} worlds" if sh else "-")
     print("| shortest path | " + " | ".join(cells) + " |")
     print("\n" + "; ".join(f"{d['suite']} seed {d['seed']}, {d['runs']} runs a row" for d in docs))
+elif a.kind == "cycle":
+    names = []
+    for d in docs:
+        names += [n for n in d["planners"] if n not in names]
+    print("| world, robot, sensing | " + " | ".join(f"`{n}`" for n in names) + " |")
+    print("|---" * (len(names) + 1) + "|")
+    for d in docs:
+        cells = []
+        for n in names:
+            if n not in d["planners"]:
+                cells.append("-")
+                continue
+            first = a.from_run if d["suite"] == "crowds" else 0
+            runs = [r for row in d["planners"][n]["rows"] for r in row["per_run"] if r["run"] >= first]
+            t = totals(runs)
+            ms = [x for r in runs for x in r["plan_ms"]]
+            med = f"{statistics.median(ms):.3f}" if ms and n != "oracle" else "-"
+            cells.append(f"{t['contacts']}, {t['free']} / {t['n']}, {t['steps']:.1f}, {med}")
+        print(f"| {what(d)} | " + " | ".join(cells) + " |")
+    print("\n" + "; ".join(sorted({f"seed {d['seed']}, {d['runs']} runs a row" for d in docs})) +
+          (f"; the crowds' runs {a.from_run} and up" if a.from_run else "") +
+          "; cells: contact episodes, contact-free arrivals / runs, mean steps, median ms a cycle")
 elif a.kind == "models":
     names = []
     for d in docs:

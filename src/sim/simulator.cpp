@@ -524,11 +524,11 @@ RunNeed runNeed(const Scenario& s, const RunRecording& recording) {
   double laser = 0.0;
   if (s.sensing && s.sensing->model == SensingModel::kLaser) {
     const double beams = s.sensing->laser.beams, tracks = kLaserTracks;
-    laser = beams * (2 * sizeof(Vec2) + 2 * 8 + 2 * sizeof(Vec2) + sizeof(ScanCluster) +
-                     sizeof(LaserDetection) + 4 + 1) +
-            tracks *
-                (sizeof(LaserTrack) + 1 + sizeof(ObservedObstacle) + 3 * 4 + (beams + tracks) * 8) +
-            n * sizeof(ScanDisc);
+    const double per_beam =
+        4.0 * sizeof(Vec2) + 2 * 8 + sizeof(ScanCluster) + sizeof(LaserDetection) + 4 + 1;
+    const double per_track =
+        sizeof(LaserTrack) + 1 + sizeof(ObservedObstacle) + 12.0 + (beams + tracks) * 8;
+    laser = beams * per_beam + tracks * per_track + n * sizeof(ScanDisc);
   }
   const double simulator =
       n * (1 + 4 + 3 * 4 + sizeof(ObservedObstacle)) + steps * 8 + tracking + laser;

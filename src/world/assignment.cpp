@@ -5,6 +5,17 @@
 
 namespace gaplan {
 
+void Assignment::reserve(int rows, int cols) {
+  const auto n = static_cast<std::size_t>(std::max(rows, 0)) + 1;
+  const auto m = static_cast<std::size_t>(std::max(cols, 0)) + 1;
+  u_.reserve(n);
+  v_.reserve(m);
+  min_.reserve(m);
+  match_.reserve(m);
+  way_.reserve(m);
+  used_.reserve(m);
+}
+
 double Assignment::solve(std::span<const double> cost, int rows, int cols,
                          std::vector<int>& row_to_col) {
   row_to_col.assign(static_cast<std::size_t>(rows), -1);

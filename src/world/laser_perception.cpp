@@ -19,7 +19,7 @@ std::string LaserPerceptionParams::validate() const {
 void LaserPerception::reset(std::size_t beams, const LaserPerceptionParams& params) {
   params_ = params;
   clusterer_.reset(beams);
-  tracker_.reset(params.tracks);
+  tracker_.reset(params.tracks, beams);
   detections_.clear();
   detections_.reserve(beams);
   const auto cap = static_cast<std::size_t>(params.tracks.capacity);
@@ -47,10 +47,8 @@ void LaserPerception::update(const LaserScan& scan, double t, const StaticMap* s
   clusterer_.extract(scan, statics, params_.clusters);
   const auto clusters = clusterer_.clusters();
   detections_.clear();
-  for (std::uint32_t c = 0; c < clusters.size(); ++c) {
-    if (clusters[c].wide) continue;
-    detections_.push_back({clusters[c].centre, clusters[c].radius});
-  }
+  for (const ScanCluster& c : clusters)
+    if (!c.wide) detections_.push_back({c.centre, c.radius});
   tracker_.step(t, detections_);
 
   const auto tracks = tracker_.tracks();
@@ -65,12 +63,12 @@ void LaserPerception::update(const LaserScan& scan, double t, const StaticMap* s
   }
   static_points_.clear();
   std::size_t j = 0;  // detections follow the clusters' order
-  for (std::uint32_t c = 0; c < clusters.size(); ++c) {
-    if (!clusters[c].wide) {
+  for (const ScanCluster& c : clusters) {
+    if (!c.wide) {
       const int k = tracker_.trackOf(j++);
       if (k >= 0 && moving_[static_cast<std::size_t>(k)]) continue;
     }
-    addStatic(clusterer_.pointsOf(clusters[c]));
+    addStatic(clusterer_.pointsOf(c));
   }
 }
 

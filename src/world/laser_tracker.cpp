@@ -31,14 +31,16 @@ std::string LaserTrackerParams::validate() const {
   return {};
 }
 
-void LaserTracker::reset(const LaserTrackerParams& params) {
+void LaserTracker::reset(const LaserTrackerParams& params, std::size_t max_detections) {
   params_ = params;
   next_id_ = 1;
   const auto cap = static_cast<std::size_t>(params.capacity);
   tracks_.clear();
   tracks_.reserve(cap);
   detection_track_.clear();
-  detection_track_.reserve(cap);
+  detection_track_.reserve(std::max(cap, max_detections));
+  cost_.reserve(cap * (cap + max_detections));
+  solver_.reserve(params.capacity, static_cast<int>(cap + max_detections));
   row_to_col_.reserve(cap);
   remap_.reserve(cap);
   keep_.reserve(cap);

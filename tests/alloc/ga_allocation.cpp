@@ -13,6 +13,8 @@
 #include "gaplan/planning/final_approach.hpp"
 #include "gaplan/planning/safety.hpp"
 #include "gaplan/suite/table1.hpp"
+#include "gaplan/world/laser.hpp"
+#include "gaplan/world/laser_perception.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -163,6 +165,42 @@ TEST(GaAllocation, NoneInTheWaitRepairOrTheTrappedFilter) {
   g_counting = false;
   EXPECT_TRUE(repaired);
   EXPECT_EQ(g_allocations.load(), 0);
+}
+
+// The laser's scan, extraction and association: nothing after the first cycles (the cost
+// matrix grows to the largest track and detection count seen, then stays).
+TEST(LaserAllocation, NoneInSteadyStateCycles) {
+  LaserSpec spec;
+  spec.max_range = 6.0;
+  LaserScanner scanner;
+  scanner.reset(spec);
+  SensingNoise noise;
+  noise.reset(1);
+  LaserPerceptionParams p;
+  p.tracks.filter.measurement_sigma = 0.06;
+  p.tracks.min_gate = 0.3;
+  LaserPerception per;
+  per.reset(720, p);
+  StaticMap map;
+  map.polygons.push_back({{{4, -1}, {5, -1}, {5, 1}, {4, 1}}});
+  LaserScan scan;
+  std::vector<ScanDisc> discs(20);
+  auto cycle = [&](int k) {
+    const double t = 0.1 * k;
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+      const double a = 0.3 * static_cast<double>(i) + 0.2 * t;
+      discs[i] = {Vec2{std::cos(a), std::sin(a)} * (1.5 + 0.2 * static_cast<double>(i)), 0.3};
+    }
+    scanner.scan({0, 0}, 0.0, discs, &map, noise, scan);
+    per.update(scan, t, &map);
+  };
+  for (int k = 0; k < 20; ++k) cycle(k);
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 20; k < 120; ++k) cycle(k);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_FALSE(per.obstacles().empty());  // the scene has movers
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ class Assignment {
   // column into row_to_col (resized to rows) and returns the total cost (infinite, and
   // every row -1, when rows > cols).
   double solve(std::span<const double> cost, int rows, int cols, std::vector<int>& row_to_col);
+  // Sizes the buffers for problems up to rows x cols (solve() then allocates nothing).
+  void reserve(int rows, int cols);
 
  private:
   std::vector<double> u_, v_, min_;

@@ -56,10 +56,12 @@ struct LaserTrack {
   bool confirmed = false;
 };
 
-// reset() sizes every buffer by the capacity; step() allocates nothing after it.
+// reset() sizes every buffer by the capacity and the most detections a step gets (the
+// cost matrix: capacity x (capacity + detections) doubles); step() allocates nothing after
+// it while a step has at most that many.
 class LaserTracker {
  public:
-  void reset(const LaserTrackerParams& params);
+  void reset(const LaserTrackerParams& params, std::size_t max_detections = 0);
   // One cycle at time t (>= the last): the detections of one scan, in any order.
   void step(double t, std::span<const LaserDetection> detections);
 
