@@ -41,10 +41,10 @@ $g bench --suite crowds --runs 150 --seed $seed --planner oracle --jobs 2 --quie
 $t totals "$out/crowds-oracle.json" --from-run 90 > "$out/crowds-oracle.md"
 
 # Rooms (both disc rows and the corridor), clutter and clutter-dynamic as a unicycle (the
-# oracle as a unicycle among static geometry takes CPU-hours: its steps are in the rooms
-# and clutter sections, holonomic).
+# oracle and dwa as a unicycle among static geometry take CPU-hours: their numbers are in
+# the rooms and clutter sections, holonomic).
 $g bench --suite rooms --robot unicycle --sensing noisy --runs 20 --seed $seed \
-  --planner ga,ga:drive=false,dwa --jobs 2 --quiet --json "$out/rooms.json" > "$out/rooms.txt"
+  --planner ga,ga:drive=false --jobs 2 --quiet --json "$out/rooms.json" > "$out/rooms.txt"
 $g bench --suite rooms --robot unicycle --runs 20 --seed $seed \
   --planner ga,ga:drive=false --jobs 2 --quiet --json "$out/rooms-exact.json" > "$out/rooms-exact.txt"
 $g bench --suite clutter --robot unicycle --runs 30 --seed $seed \
