@@ -71,8 +71,11 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
   drive_.pose = {problem.robot, problem.heading};
   drive_.velocity = problem.velocity;
   drive_.step = problem.step();
-  near_.clear();  // keeps its capacity: grows only with the most obstacles seen
+  near_.clear();
   if (!drive_.on) return;
+  // Room for twice the most obstacles seen, so that a few more in view later do not
+  // allocate in the planning loop.
+  if (near_.capacity() < problem.obstacles.size()) near_.reserve(2 * problem.obstacles.size());
   const double horizon = rolloutSteps() * problem.time_step;
   const double band =
       params_.clearance * problem.step() + params_.map.uncertainty_cap * map_.resolution();
