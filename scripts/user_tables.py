@@ -45,6 +45,17 @@ def runs_of(p):
     return [r for row in rows for r in row["per_run"] if r["run"] >= a.from_run]
 
 
+def planner_header(docs):
+    """Every planner of the files, in order, printed as a table's header (its first column
+    the world, robot and sensing)."""
+    names = []
+    for d in docs:
+        names += [n for n in d["planners"] if n not in names]
+    print("| world, robot, sensing | " + " | ".join(f"`{n}`" for n in names) + " |")
+    print("|---" * (len(names) + 1) + "|")
+    return names
+
+
 def totals(runs):
     free = [r["steps"] for r in runs if r["reached"] and r["collisions"] == 0]
     return {
@@ -115,11 +126,7 @@ elif a.kind == "static":
     print("| shortest path | " + " | ".join(cells) + " |")
     print("\n" + "; ".join(f"{d['suite']} seed {d['seed']}, {d['runs']} runs a row" for d in docs))
 elif a.kind == "cycle":
-    names = []
-    for d in docs:
-        names += [n for n in d["planners"] if n not in names]
-    print("| world, robot, sensing | " + " | ".join(f"`{n}`" for n in names) + " |")
-    print("|---" * (len(names) + 1) + "|")
+    names = planner_header(docs)
     for d in docs:
         cells = []
         for n in names:
@@ -137,11 +144,7 @@ elif a.kind == "cycle":
           (f"; the crowds' runs {a.from_run} and up" if a.from_run else "") +
           "; cells: contact episodes, contact-free arrivals / runs, mean steps, median ms a cycle")
 elif a.kind == "models":
-    names = []
-    for d in docs:
-        names += [n for n in d["planners"] if n not in names]
-    print("| world, robot, sensing | " + " | ".join(f"`{n}`" for n in names) + " |")
-    print("|---" * (len(names) + 1) + "|")
+    names = planner_header(docs)
     for d in docs:
         cells = []
         for n in names:

@@ -163,11 +163,15 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
   // The rest of the path from its cell nearest to where the rollout ended.
   const std::size_t n = map_.effectiveLength(cells);
   std::size_t j = 0;
-  for (std::size_t i = 1; i < n; ++i)
-    if (distance(map_.toWorld(cells[i]), pose.position) <=
-        distance(map_.toWorld(cells[j]), pose.position))  // a tie: the cell further on
+  double near = distance(map_.toWorld(cells[0]), pose.position);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double d = distance(map_.toWorld(cells[i]), pose.position);
+    if (d <= near) {  // a tie: the cell further on
       j = i;
-  total += params_.map.step_cost * distance(pose.position, map_.toWorld(cells[j])) / res;
+      near = d;
+    }
+  }
+  total += params_.map.step_cost * near / res;
   for (std::size_t i = j + 1; i < n; ++i) {
     const Cell a = cells[i - 1], c = cells[i];
     const double d = (a.x != c.x && a.y != c.y) ? 1.4142135623730951 : 1.0;
@@ -195,6 +199,9 @@ std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
     resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
     for (std::size_t q = 0; q < std::min<std::size_t>(kProfiles.size(), params_.drive_profiles);
          ++q) {
+      // Backing up is a unicycle's: a holonomic robot's rollout of it would be the
+      // half-speed profile again.
+      if (kProfiles[q].reverse && problem.model != RobotModel::kUnicycle) continue;
       const double c = rollout(drive_points_, ind.cells, ind.delay, kProfiles[q]);
       if (c < best) {
         best = c;
