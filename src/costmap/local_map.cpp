@@ -84,6 +84,7 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
   // Tested per cell, this loop over S^2 cells was 9 % of a GA cycle's instructions.
   const float wall = static_cast<float>(params.obstacle_cost);
   const double x_lo = b.min.x + r, x_hi = b.max.x - r, y_lo = b.min.y + r, y_hi = b.max.y - r;
+  inner_ = {{x_lo, y_lo}, {x_hi, y_hi}};
   const float* inner = nullptr;  // the first row inside the bounds, once written
   for (int y = 0; y < size_; ++y) {
     const double wy = origin_.y + y * res_;
@@ -100,7 +101,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
       inner = row;
     }
   }
-  if (knows_goal && params.path_weight > 0) {  // after the walls: rows are copied above
+  path_term_ = knows_goal && params.path_weight > 0;
+  if (path_term_) {  // after the walls: rows are copied above
     for (int y = 0; y < size_; ++y)
       for (int x = 0; x < size_; ++x)
         base_[static_cast<std::size_t>(y) * size_ + x] +=
@@ -140,7 +142,8 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
   end_full_ = !knows_goal;
 
-  if (field && field->built())
+  field_ = field && field->built() ? field : nullptr;
+  if (field_)
     applyStatic(*field, knows_goal && field->hasGoal());
   else {
     static_.clear();
@@ -223,6 +226,32 @@ void LocalMap::applyStatic(const StaticField& field, bool nav) {
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
 }
 
+double LocalMap::staticCostAt(Vec2 p) const {
+  const Cell c = toCell(p);
+  const double wall = p_.obstacle_cost;
+  if (!inside(c) || !inner_.contains(p)) return wall;
+  const std::size_t i = static_cast<std::size_t>(c.y) * size_ + c.x;
+  if (!static_.empty() && static_[i] == 2) return wall;
+  double cost = path_term_ ? p_.path_weight * distance(p, goal_) / res_ : 0.0;
+  if (!field_) return cost;
+  // applyStatic's classes, at p itself.
+  const double clr = field_->clearance(p);
+  const double lethal = robot_radius_ + p_.inflation * res_;
+  const double soft = p_.static_inflation * res_;
+  // The field's clearance is interpolated between its raster's centres, within half a
+  // raster cell's diagonal of the truth: nearer than that to touching is contact for
+  // sure, and from there to the inflation band it may be (tight, as applyStatic's class
+  // of the same name), which the safety filter's exact check settles.
+  const double blocked = robot_radius_ - 0.7072 * 0.5 * field_->resolution();
+  if (clr < blocked || !field_->inWorld(p)) return cost + wall;
+  if (clr < lethal) return cost + p_.tight_cost;
+  if (soft > 0 && clr < lethal + soft) {
+    const double f = 1.0 - (clr - lethal) / soft;
+    cost += p_.static_cost * f * f;
+  }
+  return cost;
+}
+
 void LocalMap::applyStaticPoints(std::span<const Vec2> points) {
   const std::size_t plane = static_cast<std::size_t>(size_) * size_;
   if (static_.size() != plane) static_.assign(plane, 0);
@@ -243,7 +272,7 @@ void LocalMap::applyStaticPoints(std::span<const Vec2> points) {
         if (dx * dx + dy * dy >= rc2) continue;
         const std::size_t i = static_cast<std::size_t>(y) * size_ + x;
         if (static_[i]) continue;
-        static_[i] = 1;
+        static_[i] = 2;
         if (base_[i] < wall) base_[i] += wall;
       }
   }

@@ -72,6 +72,13 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
   drive_.velocity = problem.velocity;
   drive_.step = problem.step();
   near_.clear();
+  // Held in place: moving less than a hundredth of a step a cycle (turning on the spot
+  // counts as held: the tracker's turn is undone by the next driven plan's otherwise).
+  const double creep = 0.01 * problem.step() / problem.time_step;
+  const bool at_rest = problem.model == RobotModel::kUnicycle
+                           ? std::abs(problem.velocity.v) < creep
+                           : norm(problem.velocity.velocity) < creep;
+  drive_.resting = at_rest ? drive_.resting + 1 : 0;
   if (!drive_.on) return;
   // Room for twice the most obstacles seen, so that a few more in view later do not
   // allocate in the planning loop.
@@ -86,6 +93,9 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
     if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
     near_.push_back({o.position, o.velocity, radii, o.covariance});
   }
+  // Stalled among static things (GaParams::drive_patience): the tracker plans.
+  if (near_.empty() && params_.drive_patience > 0 && drive_.resting > params_.drive_patience)
+    drive_.on = false;
 }
 
 double GaPlanner::movingCost(Vec2 p, double k) const {
@@ -110,17 +120,14 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
   return m.obstacle_cost * inside + params_.clearance_cost * near;
 }
 
-double GaPlanner::staticAt(Vec2 p) const {
-  const Cell c = map_.toCell(p);
-  return map_.inside(c) ? map_.baseCost(c) : params_.map.obstacle_cost;
-}
+double GaPlanner::staticAt(Vec2 p) const { return map_.staticCostAt(p); }
 
 double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
                           const Profile& profile, std::vector<Vec2>* trace,
                           VelocityCommand* first) const {
   const double res = map_.resolution();
   const double dt = drive_.steer.dt, top = drive_.steer.max_speed;
-  const double look = PursuitParams{}.lookahead * drive_.step;
+  const double look = PursuitParams{}.lookahead;
   const std::optional<Cell> goal = map_.goalCell();
   const int last = map_.layers() - 1;
   // A cycle's time, as pathCost counts a cell of travel: a path driven at full speed
@@ -143,7 +150,13 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
       // At the path's end (the map's border or the goal) the rest is its end cost.
       if (prog + 1 == points.size() && distance(pose.position, points.back()) < 0.5 * drive_.step)
         break;
-      const Vec2 aim = aimPoint(points, pose.position, prog, look);
+      // The lookahead grows with the speed (regulated pure pursuit's): from rest the robot
+      // aims at the path's next step, so it turns onto the path before it cuts a corner,
+      // and at full speed `lookahead` steps on.
+      const double moving =
+          drive_.steer.model == RobotModel::kUnicycle ? std::abs(was.v) : norm(was.velocity);
+      const double ahead = std::max(1.0, look * std::min(1.0, moving / top)) * drive_.step;
+      const Vec2 aim = aimPoint(points, pose.position, prog, ahead);
       c = steerTowards(drive_.steer, pose, was, aim, speed);
     }
     if (k == 1 && first) *first = c;

@@ -53,6 +53,8 @@ const ParamTable<GaParams> kTable{
                "a robot that cannot step any way at once (unicycle, max_accel): choose the plan by rollouts of "
                "the robot's model from its state at several speed profiles, and send the rollout's first command "
                "(false: the best path's cells, driven by the pursuit tracker)"),
+  intParam<G>("drive_patience", [](G& p) -> int& { return p.drive_patience; }, 0, 1000, "cycles",
+              "driven plans: cycles at rest with nothing moving in reach before the tracker plans (0: never)"),
   intParam<G>("drive_paths", [](G& p) -> int& { return p.drive_paths; }, 1, 1000, "",
               "driven plans: the cheapest paths rolled out"),
   intParam<G>("drive_profiles", [](G& p) -> int& { return p.drive_profiles; }, 1, 8, "",

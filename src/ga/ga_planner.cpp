@@ -53,6 +53,7 @@ void GaPlanner::reset(std::uint64_t seed) {
   runners_up_count_ = 0;
   explore_.reset();
   field_.clear();
+  drive_.resting = 0;
 }
 
 void GaPlanner::setExplorationEnds(const PlanningProblem& problem) {

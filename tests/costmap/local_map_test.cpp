@@ -294,6 +294,11 @@ TEST(LocalMap, StaticPointsAreLethalWithinTheRobotsRadius) {
   ASSERT_GT(m.layers(), 1);
   for (const int l : {0, m.layers() - 1})
     EXPECT_GE(m.cost(l, c), static_cast<float>(p.obstacle_cost)) << l;
+  // A point reads the cell it falls in: lethal within a static point's cells, as the
+  // cell elsewhere (no field: no static geometry to measure exactly).
+  EXPECT_EQ(m.staticCostAt({10.7, 50.2}), p.obstacle_cost);
+  const Cell free{23, 15};
+  EXPECT_NEAR(m.staticCostAt(m.toWorld(free)), m.baseCost(free), 1e-4);
   // Without the points nothing is lethal there.
   pr.static_points = {};
   m.build(pr, p);

@@ -105,6 +105,45 @@ TEST(StaticField, TheLocalMapsBorderPenaltyIsTheWayRound) {
   EXPECT_TRUE(map.staticLethal(map.toCell({4.5, 2.0})));
 }
 
+TEST(StaticField, TheMapsCostAtAPointReadsTheFieldThere) {
+  // The wall's face x = 4, robot radius 0.5, the field at 0.25 units: along y = 2 the
+  // clearance is 4 - x, and interpolating it between raster centres is exact (it is
+  // linear there). The map's cells are 0.5 units, so the inflation band ends at 0.55
+  // (0.1 cells), the soft one at 1.55 (2 cells), and contact is certain below
+  // 0.5 - 0.7072 x 0.125 = 0.4116 (half the raster's diagonal).
+  const StaticMap m = wall();
+  StaticField f;
+  PlanningProblem pr;
+  pr.robot = {2.0, 2.0};
+  pr.robot_radius = 0.5;
+  pr.max_speed = 0.5;
+  pr.time_step = 1.0;
+  pr.sensor_range = 2.0;
+  pr.bounds = {{0, 0}, {10, 10}};
+  pr.goal.position = {8.0, 2.0};
+  pr.statics = &m;
+  ASSERT_TRUE(updateStaticField(f, pr, {0.25, 2.0}));
+  CostMapParams p;
+  LocalMap map;
+  map.build(pr, p, &f);
+  ASSERT_EQ(map.resolution(), 0.5);
+  ASSERT_EQ(f.resolution(), 0.25);
+  const auto path = [&](Vec2 q) { return p.path_weight * distance(q, pr.goal.position) / 0.5; };
+  for (const double x : {3.6, 3.55, 3.48, 3.2, 2.3}) ASSERT_TRUE(map.inside(map.toCell({x, 2.0})));
+  EXPECT_NEAR(map.staticCostAt({3.6, 2.0}), path({3.6, 2.0}) + p.obstacle_cost, 1e-6);  // 0.40
+  EXPECT_NEAR(map.staticCostAt({3.55, 2.0}), path({3.55, 2.0}) + p.tight_cost, 1e-6);   // 0.45
+  EXPECT_NEAR(map.staticCostAt({3.48, 2.0}), path({3.48, 2.0}) + p.tight_cost, 1e-6);   // 0.52
+  // 0.8: the soft band, (1 - 0.25 / 1)^2 of static_cost.
+  EXPECT_NEAR(map.staticCostAt({3.2, 2.0}), path({3.2, 2.0}) + 0.5625 * p.static_cost, 1e-5);
+  EXPECT_NEAR(map.staticCostAt({2.3, 2.0}), path({2.3, 2.0}), 1e-6);  // 1.7: free
+  // Outside the world (its border grown by the radius) and off the map: walls.
+  EXPECT_EQ(map.staticCostAt({0.3, 2.0}), p.obstacle_cost);
+  EXPECT_EQ(map.staticCostAt({40.0, 2.0}), p.obstacle_cost);
+  // Far from the wall, at a cell's centre, the point reads as its cell.
+  const Cell c = map.toCell({1.0, 1.5});
+  EXPECT_NEAR(map.staticCostAt(map.toWorld(c)), map.baseCost(c), 1e-4);
+}
+
 // A barrier across a 10 x 10 world at 1-unit cells, radius 0.3: row y = 4 blocked for
 // x < 5 ([0, 5] x [4, 5]), row y = 5 blocked for x >= 5 ([5, 10] x [5, 6]). The only
 // way over it would be the diagonal (5, 4) -> (4, 5) between the blocked cells (4, 4)

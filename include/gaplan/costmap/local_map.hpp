@@ -73,6 +73,14 @@ class LocalMap {
   }
   // The part of map(p) that no time changes: walls, static geometry and Path(p).
   float baseCost(Cell c) const { return base_[static_cast<std::size_t>(c.y) * size_ + c.x]; }
+  // baseCost at a point rather than a cell: what a robot's centre exactly at p pays.
+  // Walls, Path(p) and, with the field the map was built with, the static geometry
+  // from its clearance at p (contact, the inflation band as tight_cost, the soft
+  // inflation), so a point beside a tight cell is not charged for the cell's centre.
+  // Static points are read from their cells (no field holds them). Rollouts read it:
+  // a drive that hugs a cheap path would otherwise cross tight cells at its corners and
+  // pay tight_cost that no robot there pays. obstacle_cost off the map.
+  double staticCostAt(Vec2 p) const;
   // The border penalty of a path that ends in c.
   float endCost(Cell c) const {
     if (end_full_ || c.x == 0 || c.y == 0 || c.x == size_ - 1 || c.y == size_ - 1 ||
@@ -141,9 +149,13 @@ class LocalMap {
   // the map's border and the goal cell: the straight line's hypot for each of the other
   // S^2 - 4 S cells was 7.6 % of a GA cycle's instructions, and paths end on the border.
   bool end_full_ = true;
-  std::vector<int> window_;           // per layer: the half-width around the centre that is filled
-  std::vector<std::uint8_t> static_;  // S x S with a field: 1 where static geometry is lethal
-  std::vector<float> nav_;            // S x S with a field and a goal: the way round, cells
+  std::vector<int> window_;  // per layer: the half-width around the centre that is filled
+  // S x S: 1 where static geometry is lethal (with a field), 2 where only a static point is.
+  std::vector<std::uint8_t> static_;
+  const StaticField* field_ = nullptr;  // the field of the last build, if any
+  Bounds inner_;                        // the world shrunk by the robot's radius
+  bool path_term_ = false;              // whether base_ holds Path(p)
+  std::vector<float> nav_;              // S x S with a field and a goal: the way round, cells
 };
 
 }  // namespace gaplan

@@ -90,6 +90,14 @@ struct GaParams {
   // the pursuit tracker (before driven plans). No effect on a holonomic robot without
   // max_accel (its plan is its move). Cost: drive_paths x profiles rollouts a cycle.
   bool drive = true;
+  // Cycles at rest, with no moving obstacle within a rollout's reach, after which the
+  // cycle's plan is the tracker's (as drive=false) until the robot moves again; cycles,
+  // 0-1000 (0: never). At rest among static things only, a driven plan that chose to
+  // stay would choose it again every cycle: the rollouts follow the GA's cells, and in
+  // a gap about the robot's width they all touch where the safety filter's exact check
+  // refuses, while the tracker's command, which that filter steers, finds the way
+  // through. Lower hands over sooner; waiting for a person to pass is never cut short.
+  int drive_patience = 5;
   // Paths rolled out, the cheapest first; count, 1-1000. More finds a drivable path the
   // cells' cost ranks lower; cost linear.
   int drive_paths = 4;

@@ -256,6 +256,7 @@ class GaPlanner final : public Planner {
     RobotPose pose;
     VelocityCommand velocity;
     double step = 1.0;  // max_speed x dt, world units
+    int resting = 0;    // consecutive cycles it began at rest
   } drive_;
   // The moving obstacles a rollout may come near this cycle.
   struct Near {
