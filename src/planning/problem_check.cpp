@@ -28,18 +28,22 @@ std::string checkPoint(const std::string& field, Vec2 p) {
   return {};
 }
 
-// The robot's own numbers, and the step they make: the local map's size and the
-// coordinates' precision both scale with it.
-std::string checkRobotScalars(const PlanningProblem& pr) {
+// The robot's own numbers: where it is, its size, its speed and its sensor.
+std::string checkRobotBody(const PlanningProblem& pr) {
   std::string e;
-  if (!(e = checkNumber("time", pr.time, 0.0, L::kMaxTime, false)).empty()) return e;
   if (!(e = checkPoint("robot", pr.robot)).empty()) return e;
   if (!(e = checkNumber("robot_radius", pr.robot_radius, 0.0, L::kMaxCoordinate, false)).empty())
     return e;
   if (!(e = checkNumber("max_speed", pr.max_speed, 0.0, L::kMaxSpeed, true)).empty()) return e;
+  return checkNumber("sensor_range", pr.sensor_range, 0.0, L::kMaxCoordinate, true);
+}
+
+// The cycle's numbers, and the step they make with the robot's speed: the local map's
+// size and the coordinates' precision both scale with it.
+std::string checkCycle(const PlanningProblem& pr) {
+  std::string e;
+  if (!(e = checkNumber("time", pr.time, 0.0, L::kMaxTime, false)).empty()) return e;
   if (!(e = checkNumber("time_step", pr.time_step, 0.0, L::kMaxTimeStep, true)).empty()) return e;
-  if (!(e = checkNumber("sensor_range", pr.sensor_range, 0.0, L::kMaxCoordinate, true)).empty())
-    return e;
   const double step = pr.step();
   const double half_cells = pr.sensor_range / step;
   if (!(half_cells <= L::kMaxMapHalfCells))
@@ -70,8 +74,6 @@ std::string checkBounds(const PlanningProblem& pr) {
 
 // The goal as far as it is known (a position, a bearing, or nothing).
 std::string checkGoal(const PlanningProblem& pr) {
-  if (!(pr.goal.tolerance >= 0.0) || !std::isfinite(pr.goal.tolerance))
-    return fmt::format("goal.tolerance: must be finite and >= 0 (got {})", pr.goal.tolerance);
   switch (pr.goal.knowledge) {
     case GoalKnowledge::kPosition: {
       std::string e = checkPoint("goal.position", pr.goal.position);
@@ -91,6 +93,13 @@ std::string checkGoal(const PlanningProblem& pr) {
     default:
       return "goal.knowledge: must be position, bearing or none";
   }
+}
+
+// How close counts as arrived: the robot's own (a scenario's goal_tolerance).
+std::string checkGoalTolerance(const PlanningProblem& pr) {
+  if (!(pr.goal.tolerance >= 0.0) || !std::isfinite(pr.goal.tolerance))
+    return fmt::format("goal.tolerance: must be finite and >= 0 (got {})", pr.goal.tolerance);
+  return {};
 }
 
 // The robot model (world/robot.hpp): a finite heading and velocity, limits > 0
@@ -147,7 +156,14 @@ std::string checkObstacles(const PlanningProblem& pr) {
 
 std::string validateProblem(const PlanningProblem& pr) {
   // In this order: a message names the first bad field as a reader of the struct meets it.
-  for (auto* check : {checkRobotScalars, checkBounds, checkGoal, checkRobotModel, checkObstacles})
+  for (auto* check : {checkRobotBody, checkCycle, checkBounds, checkGoalTolerance, checkGoal,
+                      checkRobotModel, checkObstacles})
+    if (std::string e = check(pr); !e.empty()) return e;
+  return {};
+}
+
+std::string validateRobot(const PlanningProblem& pr) {
+  for (auto* check : {checkRobotBody, checkGoalTolerance, checkRobotModel})
     if (std::string e = check(pr); !e.empty()) return e;
   return {};
 }

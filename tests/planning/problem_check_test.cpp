@@ -240,6 +240,63 @@ TEST(ValidateProblem, MessageNamesTheValue) {
   EXPECT_EQ(validateProblem(f.pr), "obstacles[1].radius: must be finite (got nan)");
 }
 
+// validateRobot sees the robot's own fields only: a cycle's bad time, step, bounds, goal or
+// obstacle passes it (validateProblem refuses each), a bad robot field does not.
+TEST(ValidateRobot, ChecksTheRobotsOwnFieldsOnly) {
+  Fixture f;
+  EXPECT_EQ(validateRobot(f.pr), "");
+  f.pr.time = kNan;
+  f.pr.time_step = 0;
+  f.pr.bounds = {{100, 100}, {0, 0}};
+  f.pr.goal.position = {kNan, 0};
+  f.obstacles[0].radius = -1;
+  EXPECT_EQ(validateRobot(f.pr), "");
+  EXPECT_TRUE(refuses(f.pr, "time"));  // the first of them validateProblem meets
+  auto refusedBy = [](const PlanningProblem& pr, const std::string& field) {
+    return validateRobot(pr).rfind(field + ": ", 0) == 0;
+  };
+  {
+    Fixture g;
+    g.pr.robot = {kInf, 0};
+    EXPECT_TRUE(refusedBy(g.pr, "robot"));
+  }
+  {
+    Fixture g;
+    g.pr.robot_radius = -1;
+    EXPECT_TRUE(refusedBy(g.pr, "robot_radius"));
+  }
+  {
+    Fixture g;
+    g.pr.max_speed = 0;
+    EXPECT_TRUE(refusedBy(g.pr, "max_speed"));
+  }
+  {
+    Fixture g;
+    g.pr.sensor_range = kNan;
+    EXPECT_TRUE(refusedBy(g.pr, "sensor_range"));
+  }
+  {
+    Fixture g;
+    g.pr.goal.tolerance = -0.1;
+    EXPECT_TRUE(refusedBy(g.pr, "goal.tolerance"));
+  }
+  {
+    Fixture g;
+    g.pr.heading = kNan;
+    EXPECT_TRUE(refusedBy(g.pr, "heading"));
+  }
+  {
+    Fixture g;
+    g.pr.velocity.w = kInf;
+    EXPECT_TRUE(refusedBy(g.pr, "velocity"));
+  }
+  {
+    Fixture g;
+    g.pr.limits.max_angular_accel = 0;
+    EXPECT_EQ(validateRobot(g.pr), "limits.max_angular_accel: must be > 0 (got 0)");
+  }
+}
+
 TEST(ResampleAtSteps, PointsOneStepApartThenTheEnd) {
   std::vector<Vec2> out;
   resampleAtSteps({{0, 0}, {2.5, 0}}, 1.0, out);

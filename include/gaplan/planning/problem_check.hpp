@@ -31,4 +31,10 @@ struct ProblemLimits {
 // the first bad field as PlanningProblem spells it ("obstacles[3].radius").
 std::string validateProblem(const PlanningProblem& pr);
 
+// The part of validateProblem that is the robot's own and not the cycle's: robot,
+// robot_radius, max_speed, sensor_range, goal.tolerance, model, heading, velocity and
+// limits (not time, time_step and the step they make, the bounds, the goal's position or
+// the obstacles). A front end that keeps a robot between cycles checks it once with this.
+std::string validateRobot(const PlanningProblem& pr);
+
 }  // namespace gaplan
