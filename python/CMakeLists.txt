@@ -1,6 +1,6 @@
 # The Python package gaplan: <build>/python/gaplan/{__init__.py, __init__.pyi, py.typed,
 # _gaplan.*.so}, so `PYTHONPATH=<build>/python python3 -c 'import gaplan'` works.
-pybind11_add_module(gaplan_python MODULE gaplan_py.cpp)
+pybind11_add_module(gaplan_python MODULE gaplan_py.cpp robot_py.cpp)
 target_link_libraries(gaplan_python PRIVATE gaplan::gaplan)
 set_target_properties(gaplan_python PROPERTIES OUTPUT_NAME _gaplan
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/gaplan)

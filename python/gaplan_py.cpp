@@ -1,7 +1,7 @@
-// Python bindings: gaplan.run, gaplan.Planner (one planning cycle from arrays),
-// gaplan.load_scenario, gaplan.gen, the crowd window behind gaplan.crowd_window. Dicts go
-// through Python's json module so they are exactly what `gaplan run --json` and the scenario
-// files hold.
+// Python bindings: gaplan.run, gaplan.Planner (one planning cycle from your own loop),
+// gaplan.load_scenario, gaplan.gen, the crowd window behind gaplan.crowd_window; the robot,
+// its map and its laser in robot_py.cpp. Dicts go through Python's json module so they are
+// exactly what `gaplan run --json` and the scenario files hold.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -14,14 +14,20 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "gaplan/gaplan.hpp"
 #include "gaplan/planning/problem_check.hpp"
 #include "gaplan/render/recorder.hpp"
+#include "py_args.hpp"
+#include "robot_py.hpp"
 
 namespace py = pybind11;
 
 namespace gaplan {
 namespace {
+
+using namespace py_args;
 
 py::object jsonLoads(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
@@ -102,60 +108,6 @@ py::dict run(const py::object& src, const py::object& planner, const py::object&
   return jsonLoads(runResultToJson(s, s.planner.name, r));
 }
 
-// True when numpy can be imported. Lists and tuples are read, and results made, without
-// it: pybind11's array type throws ImportError on first use when numpy is missing.
-bool haveNumpy() {
-  try {
-    py::module_::import("numpy");
-    return true;
-  } catch (py::error_already_set& e) {
-    if (!e.matches(PyExc_ImportError)) throw;
-    return false;
-  }
-}
-
-bool isSequence(const py::object& o) {
-  return py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o);
-}
-
-double numberAt(const py::handle& v, const std::string& what) {
-  if (!py::isinstance<py::int_>(v) && !py::isinstance<py::float_>(v) && !PyNumber_Check(v.ptr()))
-    throw py::type_error(what + ": must be a number");
-  return py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
-}
-
-// Reads an (n, 2) array, a list of [x, y] rows, or an empty sequence of numbers.
-std::vector<Vec2> points(const py::object& o, const char* what) {
-  std::vector<Vec2> out;
-  if (o.is_none()) return out;
-  if (isSequence(o)) {
-    for (const auto& row : o) {
-      const auto at = std::string(what) + "[" + std::to_string(out.size()) + "]";
-      // A flat list or a row of another length: the same message as for an array.
-      if (!py::isinstance<py::sequence>(row) || py::isinstance<py::str>(row) ||
-          py::reinterpret_borrow<py::sequence>(row).size() != 2)
-        throw py::value_error(std::string(what) + ": must have shape (n, 2)");
-      const auto r = py::reinterpret_borrow<py::sequence>(row);
-      out.push_back({numberAt(r[0], at), numberAt(r[1], at)});
-    }
-    return out;
-  }
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
-  if (!a) throw py::type_error(std::string(what) + ": must be an array of [x, y] rows");
-  if (a.size() == 0) return out;
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    throw py::value_error(std::string(what) + ": must have shape (n, 2)");
-  const auto r = a.unchecked<2>();
-  for (py::ssize_t i = 0; i < r.shape(0); ++i) out.push_back({r(i, 0), r(i, 1)});
-  return out;
-}
-
-Vec2 point(const py::object& o, const char* what) {
-  const auto v = o.cast<std::vector<double>>();
-  if (v.size() != 2) throw py::value_error(std::string(what) + ": must be [x, y]");
-  return {v[0], v[1]};
-}
-
 // validateProblem's field names in the words of Planner.plan's arguments:
 // "obstacles[3].radius: ..." -> "radii[3]: ...".
 std::string inArgumentNames(std::string e) {
@@ -206,6 +158,51 @@ py::object crowdWindow(const std::string& path, double from, double to, const py
   return jsonLoads(scenarioToJson(crowdScenario(*loaded.recording, w)));
 }
 
+// The obstacles of Planner.plan's arrays: positions, velocities (n, 2), radii (n,) or
+// one for all, ids (n,) or None (0, 1, ...).
+std::vector<ObservedObstacle> obstaclesFrom(const py::object& positions,
+                                            const py::object& velocities, const py::object& radii,
+                                            const py::object& ids) {
+  const std::vector<Vec2> pos = points(positions, "positions"),
+                          vel = points(velocities, "velocities");
+  std::vector<double> rad;
+  if (!radii.is_none() && (isSequence(radii) || !haveNumpy())) {
+    if (isSequence(radii)) {
+      for (const auto& v : radii)
+        rad.push_back(numberAt(v, "radii[" + std::to_string(rad.size()) + "]"));
+    } else {
+      rad.push_back(numberAt(radii, "radii"));
+    }
+    if (rad.size() == 1 && pos.size() != 1) rad.assign(pos.size(), rad[0]);  // one radius for all
+  } else if (!radii.is_none()) {
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(radii);
+    if (!a) throw py::type_error("radii: must be an array of numbers");
+    if (a.size() == 1 && pos.size() != 1) {
+      rad.assign(pos.size(), *a.data());  // one radius for all
+    } else {
+      rad.assign(a.data(), a.data() + a.size());
+    }
+  }
+  if (vel.size() != pos.size())
+    throw py::value_error("velocities: must have as many rows as positions");
+  if (rad.size() != pos.size())
+    throw py::value_error("radii: must have one value per position (or one for all)");
+  std::vector<std::int64_t> id;
+  if (!ids.is_none()) {
+    try {
+      id = ids.cast<std::vector<std::int64_t>>();
+    } catch (const py::cast_error&) {
+      throw py::type_error("ids: must be a sequence of ints");
+    }
+  }
+  if (!id.empty() && id.size() != pos.size())
+    throw py::value_error("ids: must have one value per position");
+  std::vector<ObservedObstacle> obstacles(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    obstacles[i] = {id.empty() ? static_cast<std::int64_t>(i) : id[i], pos[i], vel[i], rad[i]};
+  return obstacles;
+}
+
 // One planner behind a mutex: Python threads may share a Planner (plan() runs with
 // the GIL released). The mutex is only ever taken, and held, with the GIL released,
 // so a thread waiting for it never holds the GIL another needs to finish.
@@ -236,58 +233,85 @@ class PyPlanner {
   }
 
   py::dict plan(const py::object& robot, const py::object& goal, const py::object& positions,
-                const py::object& velocities, const py::object& radii, double robot_radius,
-                double max_speed, double time_step, double sensor_range, const py::object& bounds,
-                double time, const py::object& ids) {
+                const py::object& velocities, const py::object& radii,
+                const py::object& robot_radius, const py::object& max_speed, double time_step,
+                const py::object& sensor_range, const py::object& bounds, const py::object& time,
+                const py::object& ids, const py::object& static_map, const py::object& perception) {
     // Everything is read into locals with the GIL held; nothing shared is touched.
-    const std::vector<Vec2> pos = points(positions, "positions"),
-                            vel = points(velocities, "velocities");
-    std::vector<double> rad;
-    if (!radii.is_none() && (isSequence(radii) || !haveNumpy())) {
-      if (isSequence(radii)) {
-        for (const auto& v : radii)
-          rad.push_back(numberAt(v, "radii[" + std::to_string(rad.size()) + "]"));
-      } else {
-        rad.push_back(numberAt(radii, "radii"));
-      }
-      if (rad.size() == 1 && pos.size() != 1) rad.assign(pos.size(), rad[0]);  // one radius for all
-    } else if (!radii.is_none()) {
-      auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(radii);
-      if (!a) throw py::type_error("radii: must be an array of numbers");
-      if (a.size() == 1 && pos.size() != 1) {
-        rad.assign(pos.size(), *a.data());  // one radius for all
-      } else {
-        rad.assign(a.data(), a.data() + a.size());
-      }
-    }
-    if (vel.size() != pos.size())
-      throw py::value_error("velocities: must have as many rows as positions");
-    if (rad.size() != pos.size())
-      throw py::value_error("radii: must have one value per position (or one for all)");
-    std::vector<std::int64_t> id;
-    if (!ids.is_none()) id = ids.cast<std::vector<std::int64_t>>();
-    if (!id.empty() && id.size() != pos.size())
-      throw py::value_error("ids: must have one value per position");
-
-    std::vector<ObservedObstacle> obstacles(pos.size());
-    for (std::size_t i = 0; i < pos.size(); ++i)
-      obstacles[i] = {id.empty() ? static_cast<std::int64_t>(i) : id[i], pos[i], vel[i], rad[i]};
     PlanningProblem pr;
-    pr.time = time;
-    pr.robot = point(robot, "robot");
-    pr.robot_radius = robot_radius;
-    pr.max_speed = max_speed;
+    const bool has_robot = py::isinstance<PyRobot>(robot);
+    if (has_robot) {
+      // The Robot says all of these; a second value could only disagree with it.
+      for (auto [arg, name] : {std::pair{&robot_radius, "robot_radius"},
+                               {&max_speed, "max_speed"},
+                               {&sensor_range, "sensor_range"}})
+        if (!arg->is_none())
+          throw py::value_error(std::string(name) + ": the Robot has it; leave " + name + " out");
+      pr = robot.cast<const PyRobot&>().problem();
+    } else {
+      pr.robot = point(robot, "robot");
+      pr.robot_radius = robot_radius.is_none() ? 0.0 : numberAt(robot_radius, "robot_radius");
+      pr.max_speed = max_speed.is_none() ? 1.0 : numberAt(max_speed, "max_speed");
+      pr.sensor_range = sensor_range.is_none() ? 15.0 : numberAt(sensor_range, "sensor_range");
+    }
     pr.time_step = time_step;
-    pr.sensor_range = sensor_range;
+
+    std::shared_ptr<const StaticMap> statics;
+    if (!static_map.is_none()) {
+      if (!py::isinstance<PyStaticMap>(static_map))
+        throw py::type_error("static_map: must be a gaplan.StaticMap or None");
+      statics = static_map.cast<const PyStaticMap&>().map;
+    }
+    const PyLaserPerception* laser = nullptr;
+    if (!perception.is_none()) {
+      if (!py::isinstance<PyLaserPerception>(perception))
+        throw py::type_error("perception: must be a gaplan.LaserPerception or None");
+      laser = &perception.cast<const PyLaserPerception&>();
+      if (!laser->time())
+        throw py::value_error("perception: it has no scan yet; call its update() first");
+      if (!positions.is_none() || !velocities.is_none() || !radii.is_none() || !ids.is_none())
+        throw py::value_error(
+            "positions: the perception gives the obstacles; leave positions, velocities, radii "
+            "and ids out");
+    }
+    pr.time = time.is_none() ? (laser ? *laser->time() : 0.0) : numberAt(time, "time");
+    if (laser && pr.time < *laser->time())
+      throw py::value_error(fmt::format(
+          "time: must not be before the perception's last scan (got {}, the scan is at {})",
+          pr.time, *laser->time()));
+
+    std::vector<ObservedObstacle> obstacles;
+    std::vector<Vec2> static_points;
+    if (laser) {
+      const auto seen = laser->perception().obstacles();
+      const auto pts = laser->perception().staticPoints();
+      obstacles.assign(seen.begin(), seen.end());
+      static_points.assign(pts.begin(), pts.end());
+    } else {
+      obstacles = obstaclesFrom(positions, velocities, radii, ids);
+    }
+
     if (!bounds.is_none()) {
-      const auto b = bounds.cast<std::vector<py::object>>();
-      if (b.size() != 2) throw py::value_error("bounds: must be ((xmin, ymin), (xmax, ymax))");
+      if (py::isinstance<py::str>(bounds) || !py::isinstance<py::sequence>(bounds) ||
+          py::len(bounds) != 2)
+        throw py::value_error("bounds: must be ((xmin, ymin), (xmax, ymax))");
+      const auto b = bounds.cast<py::sequence>();
       pr.bounds.min = point(b[0], "bounds");
       pr.bounds.max = point(b[1], "bounds");
+    } else if (statics) {
+      const OccupancyGrid& g = statics->grid;  // the map's extent
+      pr.bounds.min = g.origin;
+      pr.bounds.max = g.origin + Vec2{g.width * g.resolution, g.height * g.resolution};
     }
     pr.goal.knowledge = GoalKnowledge::kPosition;
     pr.goal.position = point(goal, "goal");
+    if (has_robot) {
+      const double tol = robot.cast<const PyRobot&>().spec.goal_tolerance;
+      pr.goal.tolerance = tol >= 0 ? tol : 0.5 * pr.step();  // as a scenario's default
+    }
     pr.obstacles = obstacles;
+    pr.static_points = static_points;
+    pr.statics = statics.get();
     if (std::string e = validateProblem(pr); !e.empty())
       throw py::value_error(inArgumentNames(std::move(e)));
 
@@ -295,6 +319,7 @@ class PyPlanner {
     std::vector<Vec2> path_points;
     std::vector<GenerationStats> stats;
     double cost = 0.0;
+    VelocityCommand command;
     {
       py::gil_scoped_release release;
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -302,29 +327,21 @@ class PyPlanner {
       path_points = plan_.path;  // copied out under the lock: the next call reuses plan_
       stats = plan_.history;
       cost = plan_.cost;
-    }
-    py::object path;
-    if (haveNumpy()) {
-      py::array_t<double> a(
-          {static_cast<py::ssize_t>(path_points.size()), static_cast<py::ssize_t>(2)});
-      auto w = a.mutable_unchecked<2>();
-      for (std::size_t i = 0; i < path_points.size(); ++i) {
-        w(static_cast<py::ssize_t>(i), 0) = path_points[i].x;
-        w(static_cast<py::ssize_t>(i), 1) = path_points[i].y;
-      }
-      path = std::move(a);
-    } else {
-      py::list l;
-      for (const auto& q : path_points) l.append(py::make_tuple(q.x, q.y));
-      path = std::move(l);
+      // As the simulator drives it: the plan's command (or the shared tracker's along the
+      // path), within the limits from the velocity the robot had.
+      const VelocityCommand wanted = plan_.command ? *plan_.command : trackPath(pr, plan_.path);
+      command = clampCommand(pr.model, pr.max_speed, pr.limits, pr.velocity, wanted, pr.time_step);
     }
     py::list history;
     for (const auto& g : stats) history.append(py::make_tuple(g.min, g.mean));
     const Vec2 next = path_points.size() > 1 ? path_points[1] : pr.robot;
     py::dict out;
     out["ok"] = ok;
-    out["path"] = path;
+    out["path"] = pointsOut(path_points);
     out["next"] = py::make_tuple(next.x, next.y);
+    out["command"] = pr.model == RobotModel::kUnicycle
+                         ? py::make_tuple(command.v, command.w)
+                         : py::make_tuple(command.velocity.x, command.velocity.y);
     out["cost"] = cost;
     out["history"] = history;
     return out;
@@ -411,6 +428,7 @@ PYBIND11_MODULE(_gaplan, m) {
       "obstacles"_a = 80, "seed"_a = 1, "run"_a = 0,
       "The scenario `gaplan gen` prints, as a dict.");
   m.def("planners", &plannerNames, "The planner names gaplan knows.");
+  bindRobot(m);
   m.def("_crowd_window", &crowdWindow, "path"_a, "t0"_a, "t1"_a, "robot"_a = py::none(),
         "frame_seconds"_a = py::none(),
         "A window of the pedestrian file at path as a scenario dict (gaplan.crowd_window finds "
@@ -424,13 +442,20 @@ PYBIND11_MODULE(_gaplan, m) {
       .def("reset", &PyPlanner::reset, "seed"_a, "Forgets earlier cycles and reseeds.")
       .def("plan", &PyPlanner::plan, "robot"_a, "goal"_a, "positions"_a = py::none(),
            "velocities"_a = py::none(), "radii"_a = py::none(), py::kw_only(),
-           "robot_radius"_a = 0.0, "max_speed"_a = 1.0, "time_step"_a = 1.0,
-           "sensor_range"_a = 15.0, "bounds"_a = py::none(), "time"_a = 0.0, "ids"_a = py::none(),
-           "Plans one cycle. positions, velocities: (n, 2); radii: (n,) or one value. Returns a "
-           "dict with ok,\n"
-           "path ((k, 2) array, path[0] is the robot), next (where to drive this cycle), cost and "
-           "history\n"
-           "(per-generation (min, mean) for the GA).")
+           "robot_radius"_a = py::none(), "max_speed"_a = py::none(), "time_step"_a = 1.0,
+           "sensor_range"_a = py::none(), "bounds"_a = py::none(), "time"_a = py::none(),
+           "ids"_a = py::none(), "static_map"_a = py::none(), "perception"_a = py::none(),
+           "Plans one cycle. robot: a gaplan.Robot (model, limits, pose, velocity), or [x, y] "
+           "of a holonomic\n"
+           "robot with robot_radius (0), max_speed (1) and sensor_range (15). Obstacles: "
+           "positions,\n"
+           "velocities (n, 2) and radii (n,) or one value, or perception (a "
+           "gaplan.LaserPerception).\n"
+           "static_map: a gaplan.StaticMap (bounds default to its extent). Returns a dict with "
+           "ok, command\n"
+           "((v, w) for a unicycle, (vx, vy) for a holonomic robot), path ((k, 2), path[0] is "
+           "the robot),\n"
+           "next (path[1]), cost and history (per-generation (min, mean) for the GA).")
       .def("local_map", &PyPlanner::localMap,
            "The last cycle's cost map (dict: cost [y, x], origin, resolution) or None.");
 }

@@ -5,11 +5,16 @@ stubs (__init__.pyi) and the py.typed marker install beside it (PEP 561).
 """
 import os
 
-from ._gaplan import Planner, __version__, gen, load_scenario, planners, run
+from ._gaplan import LaserPerception, Planner, Robot, StaticMap, __version__, gen, load_scenario
+from ._gaplan import planners, run
 from ._gaplan import _crowd_window
 
-__all__ = ["Planner", "crowd_window", "gen", "load_scenario", "planners", "run", "__version__"]
-Planner.__module__ = "gaplan"  # shown in reprs and errors as gaplan.Planner, where users find it
+__all__ = ["LaserPerception", "Planner", "Robot", "StaticMap", "crowd_window", "gen",
+           "load_scenario", "planners", "run", "__version__"]
+# Shown in reprs and errors as gaplan.Planner (and so on), where users find them.
+for _cls in (LaserPerception, Planner, Robot, StaticMap):
+    _cls.__module__ = "gaplan"
+del _cls
 
 
 def _data_dir(name, given=None):

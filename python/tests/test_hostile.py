@@ -1,6 +1,7 @@
 """Hostile input to the Python module (issue 14, item 5): threads, NaN/inf, huge and tiny
 numbers, NUL in paths. Each attack must raise ValueError or work, never crash or hang."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -246,3 +247,182 @@ def test_run_refuses_a_seed_a_file_refuses(seed, error):
 def test_gen_refuses_a_negative_count():
     with pytest.raises(ValueError, match="obstacles: must be >= 0"):
         gaplan.gen(obstacles=-1)
+
+
+# ---- The robot, its map and its laser (issue 26, item 7) ----
+
+def robot(**kw):
+    return gaplan.Robot("unicycle", radius=0.2, sensor_range=4.0, **kw)
+
+
+BAD_ROBOTS = [
+    (dict(model="tank"), 'model: must be "holonomic" or "unicycle" (got "tank")'),
+    (dict(radius=NAN), "radius: must be finite"),
+    (dict(radius=-1.0), "radius: must be >= 0"),
+    (dict(max_speed=0.0), "max_speed: must be > 0"),
+    (dict(max_speed=INF), "max_speed: must be finite"),
+    (dict(sensor_range=-1.0), "sensor_range: must be > 0"),
+    (dict(goal_tolerance=-1.0), "goal_tolerance: must be finite and >= 0, or None"),
+    (dict(goal_tolerance=NAN), "goal_tolerance: must be finite and >= 0, or None"),
+    (dict(max_angular_speed=0.0), "max_angular_speed: must be > 0"),
+    (dict(max_accel=NAN), "max_accel: must be > 0"),
+    (dict(max_angular_accel=-5.0), "max_angular_accel: must be > 0"),
+    (dict(position=(1e300, 0.0)), "position: |x| and |y| must be <= 1000000000"),
+    (dict(position=(1.0, 2.0, 3.0)), "position: must be [x, y]"),
+    (dict(heading=NAN), "heading: must be finite"),
+    (dict(heading=1e300), "heading: must be >= -1000 and <= 1000"),
+    (dict(velocity=(INF, 0.0)), "velocity: must be finite"),
+]
+
+
+@pytest.mark.parametrize("kw,message", BAD_ROBOTS, ids=[m for _, m in BAD_ROBOTS])
+def test_a_bad_robot_raises_value_error_naming_the_argument(kw, message):
+    args = dict(model="unicycle", radius=0.2)
+    args.update(kw)
+    with pytest.raises(ValueError) as e:
+        gaplan.Robot(args.pop("model"), **args)
+    assert str(e.value).startswith(message), str(e.value)
+    assert "\n" not in str(e.value)
+
+
+def test_wrong_types_for_the_robot_raise_type_error():
+    for kw in (dict(position="ab"), dict(position=None), dict(velocity=[1, "x"]), dict(goal_tolerance="0.1")):
+        with pytest.raises(TypeError):
+            gaplan.Robot("unicycle", **kw)
+
+
+BAD_MAPS = [
+    (dict(occupied=[[0, 1]], resolution=0.0), "resolution: must be finite, > 0"),
+    (dict(occupied=[[0, 1]], resolution=NAN), "resolution: must be finite, > 0"),
+    (dict(occupied=[[0, 1]], resolution=1.0, origin=(NAN, 0)), "origin: |x| and |y| must be finite"),
+    (dict(occupied=[[0, 1]], resolution=1e9), "resolution: the map's far corner lies beyond"),
+    (dict(occupied=[], resolution=1.0), "occupied: must have at least one cell"),
+    (dict(occupied=[[0, 1], [0]], resolution=1.0), "occupied: every row must have as many cells"),
+    (dict(occupied=[0, 1], resolution=1.0), "occupied: must be 2-D"),
+    (dict(occupied=np.zeros(4), resolution=1.0), "occupied: must be 2-D"),
+    (dict(occupied=np.zeros((2, 2, 2)), resolution=1.0), "occupied: must be 2-D"),
+    (dict(occupied=np.zeros((0, 5)), resolution=1.0), "occupied: must have at least one cell"),
+    (dict(occupied=np.array([[0.0, NAN]]), resolution=1.0), "occupied[0][1]: must be finite (got nan)"),
+    (dict(occupied=[[0, INF]], resolution=1.0), "occupied[0][1]: must be finite (got inf)"),
+]
+
+
+@pytest.mark.parametrize("kw,message", BAD_MAPS, ids=[m for _, m in BAD_MAPS])
+def test_a_bad_map_array_raises_value_error(kw, message):
+    with pytest.raises(ValueError) as e:
+        gaplan.StaticMap(**kw)
+    assert str(e.value).startswith(message), str(e.value)
+
+
+def test_a_huge_map_is_refused_before_it_is_read():
+    # 2^25 cells is the limit (as for files); a broadcast view of 2^26 takes no memory here.
+    huge = np.broadcast_to(np.zeros(1, dtype=np.uint8), (1 << 13, 1 << 13))
+    with pytest.raises(ValueError, match="occupied: 8192 x 8192 cells, more than the limit 33554432"):
+        gaplan.StaticMap(huge, 0.05)
+
+
+def test_bad_map_files_raise_value_error_naming_the_file(tmp_path):
+    with pytest.raises(ValueError, match="nosuch.yaml"):
+        gaplan.StaticMap.load(tmp_path / "nosuch.yaml")
+    (tmp_path / "bad.yaml").write_text("image: none.pgm\nresolution: -1\norigin: [0, 0, 0]\n")
+    with pytest.raises(ValueError, match=r"bad.yaml: resolution"):
+        gaplan.StaticMap.load(tmp_path / "bad.yaml")
+    with pytest.raises(ValueError, match="NUL"):
+        gaplan.StaticMap.load(str(tmp_path / "bad.yaml") + "\0x")
+    m = gaplan.StaticMap([[0, 1]], 1.0)
+    for call in (lambda: m.cell((NAN, 0)), lambda: m.occupied_at((0, INF)), lambda: m.distance((1e300, 0)),
+                 lambda: m.distance((0, 0), limit=0.0), lambda: m.distance((0, 0), limit=NAN)):
+        with pytest.raises(ValueError):
+            call()
+
+
+def laser(**kw):
+    args = dict(beams=8, angle_min=-math.pi, angle_increment=math.pi / 4, range_max=4.0)
+    args.update(kw)
+    return gaplan.LaserPerception(robot(), 0.25, **args)
+
+
+BAD_LASERS = [
+    (dict(beams=0), "beams: must be in [1, 36000]"),
+    (dict(beams=36001), "beams: must be in [1, 36000]"),
+    (dict(angle_min=NAN), "angle_min: must be finite"),
+    (dict(angle_min=100.0), "angle_min: must be finite and within [-2 pi, 2 pi]"),
+    (dict(angle_increment=0.0), "angle_increment: must be finite and non-zero"),
+    (dict(angle_increment=INF), "angle_increment: must be finite and non-zero"),
+    (dict(angle_increment=1.0), "angle_increment: must be finite and non-zero, the beams spanning at most 2 pi"),
+    (dict(range_max=NAN), "max_range: must be finite and > 0"),
+    (dict(range_max=0.0), "max_range: must be finite and > 0"),
+    (dict(range_min=-1.0), "range_min: must be finite and >= 0"),
+    (dict(range_min=5.0), "range_max: must be finite, > range_min"),
+    (dict(range_noise=-0.1), "range_noise: must be finite and >= 0"),
+]
+
+
+@pytest.mark.parametrize("kw,message", BAD_LASERS, ids=[m for _, m in BAD_LASERS])
+def test_a_bad_laser_raises_value_error(kw, message):
+    with pytest.raises(ValueError) as e:
+        laser(**kw)
+    assert str(e.value).startswith(message), str(e.value)
+
+
+def test_a_bad_time_step_for_the_laser_raises():
+    for dt in (0.0, -1.0, NAN, INF):
+        with pytest.raises(ValueError, match="^time_step: must be finite, > 0"):
+            gaplan.LaserPerception(robot(), dt, beams=8, angle_min=0.0, angle_increment=0.1, range_max=4.0)
+
+
+def test_bad_scans_raise_and_the_perception_stays_usable():
+    p, r = laser(), robot()
+    with pytest.raises(ValueError, match=r"^ranges: must have 8 values, one a beam \(got 3\)$"):
+        p.update([1.0, 2.0, 3.0], r, 0.0)
+    with pytest.raises(ValueError, match="^ranges: must be one-dimensional$"):
+        p.update(np.ones((2, 4)), r, 0.0)
+    with pytest.raises(TypeError, match="ranges"):
+        p.update("12345678", r, 0.0)
+    with pytest.raises(TypeError, match=r"ranges\[2\]: must be a number"):
+        p.update([1, 1, "x", 1, 1, 1, 1, 1], r, 0.0)
+    for t in (NAN, -1.0, INF):
+        with pytest.raises(ValueError, match="^time: must be finite"):
+            p.update(np.ones(8), r, t)
+    with pytest.raises(TypeError, match="static_map"):
+        p.update(np.ones(8), r, 0.0, static_map="map.yaml")
+    # NaN, inf, negative and out-of-range readings are no return (REP 117), not an error.
+    p.update([NAN, INF, -INF, -1.0, 1e300, 0.0, 4.0, 2.0], r, 1.0)
+    assert p.time == 1.0
+    with pytest.raises(ValueError, match=r"^time: must not go back \(got 0.5, the last scan was at 1\)$"):
+        p.update(np.ones(8), r, 0.5)
+    p.update(np.ones(8), r, 1.0)  # the same time again is fine
+
+
+def test_plan_with_a_perception_refuses_what_does_not_fit():
+    p, r = laser(), robot(position=(1.0, 1.0))
+    planner = gaplan.Planner("straight")
+    with pytest.raises(ValueError, match="^perception: it has no scan yet"):
+        planner.plan(r, (3, 3), perception=p)
+    p.update(np.full(8, INF), r, 2.0)
+    with pytest.raises(ValueError, match="^positions: the perception gives the obstacles"):
+        planner.plan(r, (3, 3), [[2, 2]], [[0, 0]], [1.0], perception=p)
+    with pytest.raises(ValueError, match="^time: must not be before the perception's last scan"):
+        planner.plan(r, (3, 3), perception=p, time=1.0)
+    with pytest.raises(TypeError, match="perception"):
+        planner.plan(r, (3, 3), perception="laser")
+    with pytest.raises(TypeError, match="static_map"):
+        planner.plan(r, (3, 3), static_map=np.zeros((4, 4)))
+    assert planner.plan(r, (3, 3), perception=p)["ok"]  # time defaults to the scan's, 2.0
+
+
+@pytest.mark.parametrize("planner", ["ga", "astar", "straight", "dwa", "vo"])
+def test_every_planner_gives_a_finite_command_within_the_limits(planner):
+    # A unicycle beside a wall of the map, a walker coming, from a moving start.
+    cells = np.zeros((20, 20), dtype=np.uint8)
+    cells[:, 12] = 1
+    m = gaplan.StaticMap(cells, 0.5)
+    r = gaplan.Robot("unicycle", radius=0.2, max_speed=1.0, sensor_range=4.0, max_angular_speed=1.5,
+                     max_accel=1.0, max_angular_accel=3.0, position=(2.0, 5.0), heading=0.3, velocity=(0.5, 0.2))
+    out = gaplan.Planner(planner).plan(r, (5.0, 8.0), [[4.0, 6.0]], [[-0.5, 0.0]], 0.3, time_step=0.25,
+                                       static_map=m)
+    v, w = out["command"]
+    assert math.isfinite(v) and math.isfinite(w)
+    # From (0.5, 0.2): v within 0.5 +- 1 x 0.25 and [-1, 1]; w within 0.2 +- 3 x 0.25 and [-1.5, 1.5].
+    assert 0.25 - 1e-12 <= v <= 0.75 + 1e-12 and -0.55 - 1e-12 <= w <= 0.95 + 1e-12
+    check_path(out, (2.0, 5.0), step=0.25 + 1e-9)
