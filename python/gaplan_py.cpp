@@ -324,6 +324,10 @@ class PyPlanner {
       py::gil_scoped_release release;
       const std::lock_guard<std::mutex> lock(mutex_);
       ok = planner_->plan(pr, plan_);
+      // Planners know a map by its address (StaticField::matches) and keep its field
+      // through cycles without a map: kept alive until the next map, no later map can
+      // take the address of this one and be mistaken for it.
+      if (statics) last_map_ = statics;
       path_points = plan_.path;  // copied out under the lock: the next call reuses plan_
       stats = plan_.history;
       cost = plan_.cost;
@@ -380,8 +384,9 @@ class PyPlanner {
  private:
   Scenario scenario_;  // outlives planner_ (the oracle reads it)
   std::unique_ptr<Planner> planner_;
-  std::mutex mutex_;  // guards planner_'s state and plan_
+  std::mutex mutex_;  // guards planner_'s state, plan_ and last_map_
   Plan plan_;
+  std::shared_ptr<const StaticMap> last_map_;  // the last cycle's map
 };
 
 }  // namespace

@@ -84,24 +84,31 @@ PyStaticMap mapFromCells(const py::object& cells, double resolution, const py::o
   std::int64_t h = 0, w = 0;
   if (isSequence(cells)) {
     h = static_cast<std::int64_t>(py::len(cells));
+    std::int64_t y = 0;
     for (const auto& row : cells) {
-      if (!isSequence(row)) throw py::value_error("occupied: must be 2-D (rows of cells, [y][x])");
+      if (py::isinstance<py::str>(row) || !py::isinstance<py::sequence>(row))
+        throw py::value_error("occupied: must be 2-D (rows of cells, [y][x])");
       const auto n = static_cast<std::int64_t>(py::len(row));
-      if (v.empty() && w == 0) w = n;
+      if (y == 0) w = n;
       if (n != w) throw py::value_error("occupied: every row must have as many cells");
       if (h * w > MapLimits::kMaxCells) break;  // refused below, before reading it all
-      const auto y = static_cast<std::int64_t>(v.size()) / std::max<std::int64_t>(w, 1);
-      for (const auto& c : row)
-        v.push_back(numberAt(c, fmt::format("occupied[{}][{}]", y, v.size() - y * w)));
+      std::int64_t x = 0;
+      for (const auto& c : row) v.push_back(numberAt(c, fmt::format("occupied[{}][{}]", y, x++)));
+      ++y;
     }
   } else {
     if (!haveNumpy()) throw py::type_error("occupied: must be a 2-D array or a list of rows");
-    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(cells);
-    if (!a) throw py::type_error("occupied: must be a 2-D array of numbers");
-    if (a.ndim() != 2) throw py::value_error("occupied: must be 2-D ([y, x])");
-    h = a.shape(0);
-    w = a.shape(1);
-    if (h * w <= MapLimits::kMaxCells) v.assign(a.data(), a.data() + a.size());
+    // The shape first: a view of a huge map is refused before it is converted.
+    const auto any = py::array::ensure(cells);
+    if (!any) throw py::type_error("occupied: must be a 2-D array of numbers");
+    if (any.ndim() != 2) throw py::value_error("occupied: must be 2-D ([y, x])");
+    h = any.shape(0);
+    w = any.shape(1);
+    if (h * w <= MapLimits::kMaxCells) {
+      auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(any);
+      if (!a) throw py::type_error("occupied: must be a 2-D array of numbers");
+      v.assign(a.data(), a.data() + a.size());
+    }
   }
   if (h < 1 || w < 1) throw py::value_error("occupied: must have at least one cell");
   if (h * w > MapLimits::kMaxCells)

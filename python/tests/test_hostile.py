@@ -298,12 +298,16 @@ BAD_MAPS = [
     (dict(occupied=[[0, 1]], resolution=1e9), "resolution: the map's far corner lies beyond"),
     (dict(occupied=[], resolution=1.0), "occupied: must have at least one cell"),
     (dict(occupied=[[0, 1], [0]], resolution=1.0), "occupied: every row must have as many cells"),
+    (dict(occupied=[[], [0, 1, 2]], resolution=1.0), "occupied: every row must have as many cells"),
+    (dict(occupied=[[], []], resolution=1.0), "occupied: must have at least one cell"),
+    (dict(occupied=[[0, 1], "ab"], resolution=1.0), "occupied: must be 2-D"),
     (dict(occupied=[0, 1], resolution=1.0), "occupied: must be 2-D"),
     (dict(occupied=np.zeros(4), resolution=1.0), "occupied: must be 2-D"),
     (dict(occupied=np.zeros((2, 2, 2)), resolution=1.0), "occupied: must be 2-D"),
     (dict(occupied=np.zeros((0, 5)), resolution=1.0), "occupied: must have at least one cell"),
     (dict(occupied=np.array([[0.0, NAN]]), resolution=1.0), "occupied[0][1]: must be finite (got nan)"),
     (dict(occupied=[[0, INF]], resolution=1.0), "occupied[0][1]: must be finite (got inf)"),
+    (dict(occupied=[[0, 0], [0, NAN]], resolution=1.0), "occupied[1][1]: must be finite (got nan)"),
 ]
 
 
@@ -312,6 +316,15 @@ def test_a_bad_map_array_raises_value_error(kw, message):
     with pytest.raises(ValueError) as e:
         gaplan.StaticMap(**kw)
     assert str(e.value).startswith(message), str(e.value)
+
+
+def test_a_map_of_other_things_than_numbers_raises_type_error():
+    for cells in (np.array([["a", "b"]]), [[0, "x"]], [[0, None]]):
+        with pytest.raises(TypeError, match="occupied"):
+            gaplan.StaticMap(cells, 1.0)
+    for cells in ("0101", 3):  # numpy reads them as 0-D arrays
+        with pytest.raises(ValueError, match="occupied: must be 2-D"):
+            gaplan.StaticMap(cells, 1.0)
 
 
 def test_a_huge_map_is_refused_before_it_is_read():
@@ -426,3 +439,28 @@ def test_every_planner_gives_a_finite_command_within_the_limits(planner):
     # From (0.5, 0.2): v within 0.5 +- 1 x 0.25 and [-1, 1]; w within 0.2 +- 3 x 0.25 and [-1.5, 1.5].
     assert 0.25 - 1e-12 <= v <= 0.75 + 1e-12 and -0.55 - 1e-12 <= w <= 0.95 + 1e-12
     check_path(out, (2.0, 5.0), step=0.25 + 1e-9)
+
+
+def test_threads_planning_from_one_perception_while_it_is_updated_do_not_crash():
+    # plan() copies the perception's tracks and points before it releases the GIL, and
+    # update() runs with the GIL held, so one never reads what the other is rewriting.
+    cells = np.zeros((20, 20), dtype=np.uint8)
+    cells[:, 15] = 1
+    m = gaplan.StaticMap(cells, 0.5)
+    r = gaplan.Robot("unicycle", radius=0.2, sensor_range=4.0, max_angular_speed=2.0, position=(2.0, 5.0))
+    p = gaplan.LaserPerception(r, 0.25, beams=90, angle_min=-math.pi, angle_increment=2 * math.pi / 90,
+                               range_max=4.0)
+    rng = np.random.default_rng(3)
+    p.update(rng.uniform(0.5, 4.5, 90), r, 0.0, static_map=m)
+
+    def work(t):
+        if t == 0:
+            for k in range(1, 200):
+                p.update(rng.uniform(0.5, 4.5, 90), r, 0.01 * k, static_map=m)
+            return
+        planner = gaplan.Planner("ga", params={"generations": 3}, seed=t)
+        for _ in range(60):
+            out = planner.plan(r, (6.0, 8.0), time_step=0.25, static_map=m, perception=p, time=10.0)
+            assert all(math.isfinite(c) for c in out["command"])
+
+    run_threads(4, work)
