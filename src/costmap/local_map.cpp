@@ -11,6 +11,16 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
+double discGrowth(const CostMapParams& params, const AxisCovariance& c, double ahead, double fixed,
+                  double resolution) {
+  // The fixed rate is the floor; an uncertain estimate grows by its sigmas, up to the cap.
+  const double sigmas = params.uncertainty_sigmas * predictedSigma(c, ahead) / resolution;
+  double grow = std::max(fixed, std::min(params.uncertainty_cap, sigmas));
+  if (params.reach_time > 0.0 && c.vv > 0.0)
+    grow = std::max(grow, std::sqrt(c.vv) * std::min(ahead, params.reach_time) / resolution);
+  return grow;
+}
+
 MapShape mapShape(const CostMapParams& params, double step, double sensor_range) {
   MapShape m;
   m.resolution = params.resolution > 0 ? params.resolution : step;
@@ -173,13 +183,9 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
     // around: only walls and Path(p) count there, unless asked otherwise.
     if (l == layers_ - 1 && layers_ > 1 && !params.beyond_horizon) continue;
     const double fixed = params.prediction_growth * l * steps_per_layer_;
-    for (const auto& o : pr.obstacles) {
-      // The fixed rate is the floor; an uncertain estimate grows by its sigmas.
-      const double sigma =
-          std::min(params.uncertainty_cap,
-                   params.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
-      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius, std::max(fixed, sigma));
-    }
+    for (const auto& o : pr.obstacles)
+      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
+                  discGrowth(params, o.covariance, ahead, fixed, res_));
   }
 }
 

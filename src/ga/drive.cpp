@@ -88,8 +88,10 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
       params_.clearance * problem.step() + params_.map.uncertainty_cap * map_.resolution();
   for (const auto& o : problem.obstacles) {
     const double radii = o.radius + problem.robot_radius;
-    // Out of reach: even heading straight at each other, no rollout comes within the band.
-    const double gap = distance(o.position, problem.robot) - radii - band;
+    // Out of reach: even heading straight at each other, no rollout comes within the band
+    // (and the obstacle's reachable disc, when it has one).
+    const double reach = params_.map.reach_time * std::sqrt(std::max(0.0, o.covariance.vv));
+    const double gap = distance(o.position, problem.robot) - radii - band - reach;
     if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
     near_.push_back({o.position, o.velocity, radii, o.covariance});
   }
@@ -106,9 +108,8 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
   const bool clear = params_.clearance_cost > 0.0 && band > 0.0;
   double inside = 0.0, near = 0.0;
   for (const Near& o : near_) {
-    // The disc as the map grows it: the fixed rate, or the estimate's sigmas up to the cap.
-    const double sigmas = m.uncertainty_sigmas * predictedSigma(o.covariance, t) / res;
-    const double grow = std::max(m.prediction_growth * k, std::min(m.uncertainty_cap, sigmas));
+    // The disc as the map grows it.
+    const double grow = discGrowth(m, o.covariance, t, m.prediction_growth * k, res);
     const double gap =
         distance(p, o.position + o.velocity * t) - o.radii - (m.inflation + grow) * res;
     if (gap < 0.0) inside += 1.0;

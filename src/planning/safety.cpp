@@ -57,6 +57,21 @@ double staticGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double limit, do
   return pr.statics->segmentDistance(from, to, limit);
 }
 
+// The least distance from the straight move from -> to to the problem's static points
+// (a laser's clusters that are not moving: LaserPerception), which are static geometry
+// of no size. With `need`, the leaving rule of staticGap: a point the robot is already
+// within `need` of is judged by the move's second half.
+double pointsGap(const PlanningProblem& pr, Vec2 from, Vec2 to, double need = -1.0) {
+  const double near = pr.robot_radius + need;
+  const Vec2 mid = 0.5 * (from + to);
+  double best = kInf;
+  for (const Vec2 q : pr.static_points) {
+    const Vec2 start = need >= 0.0 && distance(q, from) < near ? mid : from;
+    best = std::min(best, sweepMinDistance(q - start, q - to).distance);
+  }
+  return best;
+}
+
 // How much an uncertain obstacle's radius grows `ahead` seconds from now: `sigmas` of
 // its predicted position's sigma, at most a step.
 double growth(const PlanningProblem& pr, const ObservedObstacle& o, double sigmas, double ahead) {
@@ -175,6 +190,7 @@ double withFixedGapsLeaving(const PlanningProblem& pr, Vec2 from, Vec2 to, doubl
   }
   if (pr.hasStatics())
     best = std::min(best, staticGap(pr, from, to, staticLimit(pr, best), need) - r);
+  if (!pr.static_points.empty()) best = std::min(best, pointsGap(pr, from, to, need) - r);
   return best;
 }
 
@@ -313,7 +329,8 @@ Vec2 chooseStep(const PlanningProblem& pr, const SafetyParams& params, std::span
 
 bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std::vector<Vec2>& path,
                      const Deadline& until) {
-  if (path.size() < 2 || (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0))
+  if (path.size() < 2 ||
+      (pr.obstacles.empty() && !pr.statics && pr.static_points.empty() && pr.robot_radius <= 0))
     return false;
   const Vec2 planned = path[1];
   const GapRule rule{params.uncertainty_sigmas, params.margin * pr.step()};
@@ -403,6 +420,9 @@ class EscapeRoller {
                                 : pr_.statics->segmentDistance(prev_, p, limit);
       best = std::min(best, gap - r);
     }
+    if (!pr_.static_points.empty())
+      best = std::min(
+          best, (first_ ? pointsGap(pr_, prev_, p, params_.need) : pointsGap(pr_, prev_, p)) - r);
     return best;
   }
 
@@ -463,7 +483,7 @@ class EscapeRoller {
   // braking from 2 m/s). The discs are left out past the horizon: where they will be by
   // then is a guess, and standing is no escape from them.
   void brakeShortOfTheWalls() {
-    if (!pr_.statics && pr_.robot_radius <= 0) return;
+    if (!pr_.statics && pr_.static_points.empty() && pr_.robot_radius <= 0) return;
     fixed_only_ = true;
     if (brake(kMaxBrakeCycles) == Braked::kStillMoving && !std::isfinite(out_.touch))
       out_.touch = pr_.time_step * cycle_;
@@ -614,7 +634,8 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
   const double need = params.margin * pr.step();
   const VelocityCommand c0 =
       clampCommand(pr.model, pr.max_speed, pr.limits, pr.velocity, wanted, pr.time_step);
-  if (pr.obstacles.empty() && !pr.statics && pr.robot_radius <= 0) return c0;
+  if (pr.obstacles.empty() && !pr.statics && pr.static_points.empty() && pr.robot_radius <= 0)
+    return c0;
   const EscapeRollout c0_seen = commandRollout(pr, c0, params, need, until);
   if (!std::isfinite(c0_seen.touch)) return c0;
   CandidateCommands candidates;

@@ -52,6 +52,36 @@ TEST(EscapeRollout, BrakingAtTheWallIsSafeWhileItStopsShortOfTheMargin) {
   EXPECT_DOUBLE_EQ(unsafe.clearance, 0.0);
 }
 
+TEST(EscapeRollout, AStaticPointIsAWallOfNoSize) {
+  // The braking above with the wall replaced by a laser's static point at (5, 5): the
+  // robot stops 1.5 on, its edge at x + 2. From x = 2.75 it stops 0.25 short of the
+  // point; from x = 3 its edge ends on it, the braking cycle's last chord ending at t = 2.
+  // Without the point both are clear by the world's far wall (x = 10).
+  const std::vector<Vec2> point{{5.0, 5.0}};
+  const RolloutParams three{.cycles = 3, .sigmas = 0.0, .need = kNeed};
+  PlanningProblem pr = atTheWall(2.75);
+  pr.static_points = point;
+  const EscapeRollout safe = rolloutEscape(pr, going({1.0, 0.0}), Escape::kStop, three);
+  EXPECT_FALSE(std::isfinite(safe.touch));
+  EXPECT_DOUBLE_EQ(safe.clearance, 0.25);
+  pr = atTheWall(3.0);
+  pr.static_points = point;
+  const EscapeRollout unsafe = rolloutEscape(pr, going({1.0, 0.0}), Escape::kStop, three);
+  EXPECT_DOUBLE_EQ(unsafe.touch, 2.0);
+  EXPECT_DOUBLE_EQ(unsafe.clearance, 0.0);
+  pr.static_points = {};
+  EXPECT_FALSE(std::isfinite(rolloutEscape(pr, going({1.0, 0.0}), Escape::kStop, three).touch));
+  // The first-step filter: from (4, 5) a step to (4.4, 5) keeps 0.1 from the point
+  // (> the margin's 0.05), one to (4.5, 5) none.
+  pr.robot = {4.0, 5.0};
+  pr.static_points = point;
+  pr.velocity = {};
+  EXPECT_TRUE(stepIsSafe(pr, {4.4, 5.0}, 0.05, 0.0));
+  EXPECT_FALSE(stepIsSafe(pr, {4.5, 5.0}, 0.05, 0.0));
+  pr.static_points = {};
+  EXPECT_TRUE(stepIsSafe(pr, {4.5, 5.0}, 0.05, 0.0));
+}
+
 TEST(EscapeRollout, AWayOnPastTheHorizonStillBrakesShortOfTheWall) {
   // Straight on for one cycle past the command's (cycles = 1), then braking to rest
   // against the fixed geometry: 1 + 1 + 0.5 = 2.5 on. From x = 6.75 the edge stops at

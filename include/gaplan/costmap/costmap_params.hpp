@@ -6,6 +6,8 @@
 // says otherwise, so the same numbers fit a 1 m/s point robot and a 1.5 m/s
 // robot among pedestrians.
 
+#include "gaplan/world/observation.hpp"
+
 namespace gaplan {
 
 // The default reroute patience, cycles (every planner that follows the static field;
@@ -62,6 +64,15 @@ struct CostMapParams {
   // and by at most this many cells, >= 0 (a newborn track's velocity is uncertain by the
   // robot's speed, and a disc grown by all of it seconds ahead would close the map).
   double uncertainty_cap = 1.0;
+  // An obstacle that cannot be predicted well (a track just born, whose velocity is
+  // unknown, or one coasting on a lost detection) may walk anywhere within its reachable
+  // disc: for the first `reach_time` seconds of prediction its disc grows, past the cap,
+  // by the distance one sigma of its velocity's uncertainty covers (a newborn track's
+  // sigma is TrackerParams::birth_speed_sigma, its reachable speed), and keeps that
+  // growth after. Seconds, 0-60; 0: off. A well-tracked obstacle's velocity sigma is a
+  // fraction of its speed, so this grows it little; longer keeps clear of a newborn
+  // track for longer, at the price of a map closed around it.
+  double reach_time = 0.0;
   // and the map holds this many time layers, 0-256 (cells beyond use the last). 0:
   // S / 2 + 2. Fewer layers are faster and plan around less of the (unsure) prediction.
   int layers = 10;
@@ -90,5 +101,13 @@ struct CostMapParams {
   // never. Shorter gives up on a blocked corridor sooner.
   int reroute_patience = kReroutePatience;
 };
+
+// How far, in cells, a predicted disc grows `ahead` seconds on: `fixed` (the fixed rate's
+// growth by then, prediction_growth x the steps ahead), or the estimate's sigmas up to
+// the cap, or its reachable disc within reach_time, whichever is most. The map's layers
+// and the drive's rollouts both use it, so a rollout sees the discs the GA's paths were
+// scored against.
+double discGrowth(const CostMapParams& params, const AxisCovariance& c, double ahead, double fixed,
+                  double resolution);
 
 }  // namespace gaplan
