@@ -69,6 +69,9 @@ RunResult simulate(const Scenario& scenario, Planner& planner, const RunOptions&
 // coasting 3 cycles. Chosen on the ETH/UCY tracks with gaplan tracker-error
 // (BENCHMARKS.md, "Sensing (issue 11)").
 TrackerParams trackerParamsOf(const Scenario& s);
+// The same for a robot of that speed and cycle whose detections have that noise, without
+// a scenario (a ROS node's).
+TrackerParams trackerParamsFor(double max_speed, double time_step, double position_noise);
 
 // What the simulator's laser perception (world/laser_perception.hpp) is given for a
 // scenario with laser sensing, from the laser's max_range R and range noise sigma and the
@@ -79,6 +82,10 @@ TrackerParams trackerParamsOf(const Scenario& s);
 // a track; a track slower than 0.1 of the robot's speed is static; static points are
 // kept 0.01 R apart.
 LaserPerceptionParams laserPerceptionParamsOf(const Scenario& s);
+// The same from the laser, the robot's speed and its cycle, without a scenario (gaplan_node
+// reads a scan's max_range from each message).
+LaserPerceptionParams laserPerceptionParamsFor(const LaserSpec& laser, double max_speed,
+                                               double time_step, double position_noise = 0.0);
 
 // The shape the planners' estimates read (planning/budget.hpp).
 ProblemShape shapeOf(const Scenario& s);
