@@ -23,6 +23,9 @@ robot:                       # named as in a scenario file's "robot" (docs/scena
   sensor_range: 15.0         # m, (0, 1e9], sensor_range x controller_frequency / max_speed <= 500
   # goal_tolerance: 0.05     # m, [0, 1e9]: SUCCEEDED within this distance; default half a step
 
+scan:                        # the laser (topic scan), when one is used
+  range_noise: 0.01          # m, [0, 1e9]: sigma of its range noise; clusters and tracks allow for it
+
 map:
   occupied_threshold: 65     # [0, 100]: OccupancyGrid cells at or above are occupied (unknown always)
 

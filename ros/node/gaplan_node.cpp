@@ -5,10 +5,11 @@
 // Goals: the move_base action (move_base_msgs/MoveBaseAction) and move_base_simple/goal
 // (geometry_msgs/PoseStamped, RViz's goal tool, sent on to the action as move_base
 // does), in any tf frame. Inputs: odom (nav_msgs/Odometry: its twist), the robot's pose
-// from tf, map (nav_msgs/OccupancyGrid, latched) and obstacles (sensor_msgs/PointCloud2
-// with fields x, y, vx, vy, radius). Outputs: cmd_vel (geometry_msgs/Twist), plan
-// (nav_msgs/Path), obstacle_markers (visualization_msgs/MarkerArray), local_costmap
-// (nav_msgs/OccupancyGrid). Callbacks run on their own spinner thread and only copy
+// from tf, map (nav_msgs/OccupancyGrid, latched), scan (sensor_msgs/LaserScan: tracked
+// discs and static points by the library's laser perception) and obstacles
+// (sensor_msgs/PointCloud2 with fields x, y, vx, vy, radius). Outputs: cmd_vel
+// (geometry_msgs/Twist), plan (nav_msgs/Path), obstacle_markers (visualization_msgs/MarkerArray),
+// local_costmap (nav_msgs/OccupancyGrid). Callbacks run on their own spinner thread and only copy
 // their message in; the main thread runs the loop at controller_frequency on ROS time,
 // and it alone talks to the action server.
 
@@ -21,6 +22,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2/exceptions.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -107,6 +109,21 @@ gr::GridMessage toWire(const nav_msgs::OccupancyGrid& m) {
   return g;
 }
 
+gr::ScanMessage toWire(const sensor_msgs::LaserScan& m) {
+  gr::ScanMessage s;
+  s.frame_id = m.header.frame_id;
+  s.stamp = m.header.stamp.toSec();
+  s.angle_min = m.angle_min;
+  s.angle_max = m.angle_max;
+  s.angle_increment = m.angle_increment;
+  s.time_increment = m.time_increment;
+  s.scan_time = m.scan_time;
+  s.range_min = m.range_min;
+  s.range_max = m.range_max;
+  s.ranges = m.ranges;
+  return s;
+}
+
 gr::CloudMessage toWire(const sensor_msgs::PointCloud2& m) {
   gr::CloudMessage c;
   c.frame_id = m.header.frame_id;
@@ -146,6 +163,7 @@ class GaplanNode {
     goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &GaplanNode::onSimpleGoal, this);
     map_sub_ = nh.subscribe("map", 1, &GaplanNode::onMap, this);
     obstacles_sub_ = nh.subscribe("obstacles", 10, &GaplanNode::onObstacles, this);
+    scan_sub_ = nh.subscribe("scan", 5, &GaplanNode::onScan, this);
     server_.start();
     ROS_INFO("gaplan_node: planner %s, %s robot, %g Hz; frames %s -> %s -> %s", s_.planner.c_str(),
              s_.model == gaplan::RobotModel::kUnicycle ? "unicycle" : "holonomic",
@@ -339,6 +357,24 @@ class GaplanNode {
       ROS_ERROR_THROTTLE(5.0, "gaplan_node: refused: %s", e.c_str());
   }
 
+  // A scan is placed by its frame's pose at its stamp (the robot moved while it came):
+  // the transform may come a little after the scan, so it is waited for briefly.
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
+    gr::Pose2 frame;
+    if (!m->header.frame_id.empty() && m->header.frame_id != s_.global_frame) {
+      try {
+        frame = pose2Of(tf_.lookupTransform(s_.global_frame, m->header.frame_id, m->header.stamp,
+                                            ros::Duration(kScanTfWait))
+                            .transform);
+      } catch (const tf2::TransformException& e) {
+        ROS_WARN_THROTTLE(5.0, "gaplan_node: scan dropped: %s", e.what());
+        return;
+      }
+    }
+    if (auto e = core_->setScan(toWire(*m), frame); !e.empty())
+      ROS_ERROR_THROTTLE(5.0, "gaplan_node: refused: %s", e.c_str());
+  }
+
   // --- outputs ---
 
   void publish(const gr::NodeCore::Cycle& c, const ros::Time& now) {
@@ -366,7 +402,8 @@ class GaplanNode {
       path.poses.push_back(ps);
     }
     path_.publish(path);
-    if (markers_.getNumSubscribers() > 0) markers_.publish(markersOf(c.obstacles, header));
+    if (markers_.getNumSubscribers() > 0)
+      markers_.publish(markersOf(c.obstacles, c.static_points, header));
     if (!c.has_costmap) return;
     nav_msgs::OccupancyGrid g;
     g.header = header;
@@ -383,13 +420,33 @@ class GaplanNode {
 
   // A DELETEALL (the last cycle's discs go, also of obstacles gone from view), then a
   // cylinder per obstacle and an arrow of its velocity over one second.
+  // The scan's static points are one POINTS marker (ns static_points).
   visualization_msgs::MarkerArray markersOf(const std::vector<gr::DiscMarker>& obstacles,
+                                            const std::vector<gr::Point2>& static_points,
                                             const std_msgs::Header& header) {
     visualization_msgs::MarkerArray a;
     visualization_msgs::Marker clear;
     clear.header = header;
     clear.action = visualization_msgs::Marker::DELETEALL;
     a.markers.push_back(clear);
+    if (!static_points.empty()) {
+      visualization_msgs::Marker pts;
+      pts.header = header;
+      pts.ns = "static_points";
+      pts.type = visualization_msgs::Marker::POINTS;
+      pts.action = visualization_msgs::Marker::ADD;
+      pts.pose.orientation.w = 1.0;
+      pts.scale.x = pts.scale.y = 0.05;
+      pts.color.r = pts.color.g = pts.color.b = 0.2f;
+      pts.color.a = 1.0f;
+      for (const gr::Point2& p : static_points) {
+        geometry_msgs::Point q;
+        q.x = p.x;
+        q.y = p.y;
+        pts.points.push_back(q);
+      }
+      a.markers.push_back(pts);
+    }
     for (const gr::DiscMarker& o : obstacles) {
       visualization_msgs::Marker m;
       m.header = header;
@@ -448,6 +505,8 @@ class GaplanNode {
   }
 
   static constexpr double kTfWait = 0.2;  // s a goal's transform is waited for
+  // s a scan's transform at its stamp is waited for (a base's tf at 50 Hz is 0.02 s apart)
+  static constexpr double kScanTfWait = 0.1;
 
   std::unique_ptr<gr::NodeCore> core_;
   const gr::NodeSettings& s_;
@@ -462,7 +521,7 @@ class GaplanNode {
   Status last_status_ = Status::kIdle;
   std::string last_why_;
   ros::Publisher cmd_, path_, markers_, costmap_, action_goal_;
-  ros::Subscriber odom_sub_, goal_sub_, map_sub_, obstacles_sub_;
+  ros::Subscriber odom_sub_, goal_sub_, map_sub_, obstacles_sub_, scan_sub_;
 };
 
 // "" or one line naming a topic of this node that the master knows with another type.
@@ -472,6 +531,7 @@ std::string checkTopicTypes(const ros::NodeHandle& nh) {
       {"move_base_simple/goal", ros::message_traits::datatype<geometry_msgs::PoseStamped>()},
       {"map", ros::message_traits::datatype<nav_msgs::OccupancyGrid>()},
       {"obstacles", ros::message_traits::datatype<sensor_msgs::PointCloud2>()},
+      {"scan", ros::message_traits::datatype<sensor_msgs::LaserScan>()},
       {"cmd_vel", ros::message_traits::datatype<geometry_msgs::Twist>()},
       {"plan", ros::message_traits::datatype<nav_msgs::Path>()},
       {"obstacle_markers", ros::message_traits::datatype<visualization_msgs::MarkerArray>()},

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <regex>
 #include <limits>
+#include <numbers>
 
 #include <cstdlib>
 
@@ -73,7 +74,8 @@ TEST(RosSettings, BadValuesNameTheParameter) {
             "/gaplan_node/robot/max_sped: unknown parameter (known: controller_frequency, "
             "robot/max_speed, robot/radius, robot/sensor_range, robot/goal_tolerance, "
             "robot/model, robot/max_angular_speed, robot/max_accel, robot/max_angular_accel, "
-            "input_timeout, cycle_budget, map/occupied_threshold, global_frame, odom_frame, "
+            "input_timeout, cycle_budget, scan/range_noise, map/occupied_threshold, global_frame, "
+            "odom_frame, "
             "base_frame, planner/name, planner/seed, planner/params/KEY)");
   // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
   EXPECT_EQ(readSettings({named("controller_frequency", 100.0)}, "/n/")
@@ -430,6 +432,140 @@ TEST(RosNodeCore, OneCycleFromMessages) {
   EXPECT_EQ(c.status, St::kRefused);
   EXPECT_EQ(c.why, "goal at [5, 0.5] is outside the map ([0, 0] to [1.5, 1])");
   EXPECT_EQ(core->cycle(10.0, far).status, St::kIdle);
+}
+
+TEST(RosScan, IntoThePlanningFrame) {
+  // Four beams a quarter turn apart from the sensor's frame at (1, 2), turned by pi/2.
+  ScanMessage m;
+  m.angle_min = 0.0;
+  m.angle_increment = static_cast<float>(std::numbers::pi / 2);  // a float, as in the message
+  m.range_min = 0.1;
+  m.range_max = 2.0;
+  m.ranges = {1.0f, std::numeric_limits<float>::quiet_NaN(), 0.05f, 2.0f};
+  LaserScan s;
+  ASSERT_EQ(scanInFrame(m, {1, 2, std::numbers::pi / 2}, s), "");
+  EXPECT_TRUE(s.full_circle);  // 4 x (pi / 2 as a float) is 2 pi within half a beam
+  EXPECT_EQ(s.max_range, 2.0);
+  // Beam 0 points along the frame's x, which is the planning frame's y: (1, 2 + 1).
+  EXPECT_NEAR(s.points[0].x, 1.0, 1e-7);
+  EXPECT_NEAR(s.points[0].y, 3.0, 1e-7);
+  EXPECT_EQ(s.ranges[0], 1.0);
+  EXPECT_FALSE(s.hit(1));  // NaN: no return
+  EXPECT_FALSE(s.hit(2));  // below range_min
+  // Beam 3 at 3 pi / 2 + pi / 2 = 2 pi, at range_max exactly (a return): (1 + 2, 2).
+  ASSERT_TRUE(s.hit(3));
+  EXPECT_NEAR(s.points[3].x, 3.0, 1e-6);
+  EXPECT_NEAR(s.points[3].y, 2.0, 1e-6);
+  // Three beams of a half turn's span are not a circle.
+  m.ranges.resize(3);
+  ASSERT_EQ(scanInFrame(m, {}, s), "");
+  EXPECT_FALSE(s.full_circle);
+  ScanMessage bad = m;
+  bad.angle_increment = 0.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s),
+            "scan: angle_min 0 and angle_increment 0 must be finite, the increment not 0");
+  bad = m;
+  bad.range_max = 0.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: range_max must be a positive number (got 0)");
+  bad = m;
+  bad.range_min = 3.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: range_min 3 must be in [0, range_max 2]");
+  bad.ranges.clear();
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: 0 ranges; must be between 1 and 36000");
+}
+
+TEST(RosScan, MessageOfACastScanReadsBack) {
+  LaserSpec spec;
+  spec.beams = 8;
+  spec.range_noise = 0.0;
+  spec.max_range = 5.0;
+  LaserScanner scanner;
+  scanner.reset(spec);
+  SensingNoise noise;
+  LaserScan cast;
+  const ScanDisc disc{{2.0, 0.0}, 0.5};
+  scanner.scan({0, 0}, 0.0, {&disc, 1}, nullptr, noise, cast);
+  const ScanMessage m = scanMessageOf(cast, "base_link", 3.0, 0.1);
+  EXPECT_EQ(m.frame_id, "base_link");
+  EXPECT_EQ(m.stamp, 3.0);
+  EXPECT_EQ(m.angle_min, -std::numbers::pi);
+  EXPECT_DOUBLE_EQ(m.angle_max, -std::numbers::pi + 7 * std::numbers::pi / 4);
+  EXPECT_EQ(m.range_max, 5.0);
+  // Beam 4 (angle 0) meets the disc's near side at 2 - 0.5; the others see nothing.
+  ASSERT_EQ(m.ranges.size(), 8u);
+  EXPECT_EQ(m.ranges[4], 1.5f);
+  for (int k : {0, 1, 2, 3, 5, 6, 7})
+    EXPECT_TRUE(std::isinf(m.ranges[static_cast<std::size_t>(k)]));
+  LaserScan back;
+  ASSERT_EQ(scanInFrame(m, {}, back), "");
+  EXPECT_TRUE(back.full_circle);
+  EXPECT_NEAR(back.points[4].x, 1.5, 1e-12);
+}
+
+// A person crossing in front of a wall, as a laser sees them: the wall's returns become
+// static points, the person a tracked disc once three scans confirm it.
+TEST(RosNodeCore, AScanBecomesTracksAndStaticPoints) {
+  std::string error;
+  auto core = NodeCore::create({named("robot/sensor_range", 6.0)}, "/n/", error);
+  ASSERT_NE(core, nullptr) << error;
+  LaserSpec spec;
+  spec.beams = 360;
+  spec.range_noise = 0.0;
+  spec.max_range = 6.0;
+  LaserScanner scanner;
+  scanner.reset(spec);
+  SensingNoise noise;
+  // The wall: y in [2, 2.2], x in [-2, 6]; the person: radius 0.3 from (2, -1) at 1 m/s in x.
+  StaticMap wall;
+  wall.polygons.push_back({{{-2, 2}, {6, 2}, {6, 2.2}, {-2, 2.2}}});
+  const Pose2 sensor{0, 0, 0.3};  // the scan's frame, turned in the planning frame
+  auto scanAt = [&](double t) {
+    const ScanDisc person{{2.0 + t, -1.0}, 0.3};
+    LaserScan cast;
+    scanner.scan({0, 0}, sensor.yaw, {&person, 1}, &wall, noise, cast);
+    return scanMessageOf(cast, "laser", t, 0.1);
+  };
+  const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  core->setGoal({-5, 0}, 1);
+  core->setRobot({0, 0, 0}, 0.0);
+  core->setOdometry({}, 0.0);
+  ASSERT_EQ(core->setScan(scanAt(0.0), sensor), "");
+  NodeCore::Cycle c = core->cycle(0.0, far);
+  ASSERT_EQ(c.status, NodeCore::Status::kPlanned) << c.why;
+  // One scan: the person's track is tentative, so their returns are static too.
+  EXPECT_TRUE(c.obstacles.empty());
+  int on_person = 0;
+  for (const Point2 p : c.static_points)
+    if (std::hypot(p.x - 2.0, p.y + 1.0) <= 0.3 + 1e-9) ++on_person;
+  EXPECT_GT(on_person, 0);
+  for (int k = 1; k <= 4; ++k) ASSERT_EQ(core->setScan(scanAt(0.1 * k), sensor), "");
+  core->setRobot({0, 0, 0}, 0.4);
+  core->setOdometry({}, 0.4);
+  c = core->cycle(0.4, far);
+  ASSERT_EQ(c.status, NodeCore::Status::kPlanned) << c.why;
+  // Confirmed and faster than static_speed (0.1 of max_speed 1): a disc where the person
+  // is at 0.4 s, (2.4, -1), moving about (1, 0).
+  ASSERT_EQ(c.obstacles.size(), 1u);
+  EXPECT_NEAR(c.obstacles[0].position.x, 2.4, 0.05);
+  EXPECT_NEAR(c.obstacles[0].position.y, -1.0, 0.05);
+  EXPECT_NEAR(c.obstacles[0].velocity.x, 1.0, 0.25);
+  EXPECT_NEAR(c.obstacles[0].velocity.y, 0.0, 0.25);
+  // Every static point is on the wall's face y = 2 now. Of the 360 one-degree beams, those
+  // from atan2(2, sqrt(6^2 - 2^2)) = 19.5 to atan2(2, -2) = 135 degrees hit it (115); the
+  // returns are 2 / sin^2(a) x 1 degree apart along it, 0.035 m or more, and those closer
+  // than point_spacing 0.06 (0.01 of the range) to the last one kept are left out: at least
+  // half are kept.
+  EXPECT_GE(c.static_points.size(), 58u);
+  EXPECT_LE(c.static_points.size(), 116u);
+  // (the message's ranges are floats: a return is off by 6e-8 of its range at most).
+  for (const Point2 p : c.static_points) EXPECT_NEAR(p.y, 2.0, 6e-8 * 6.0) << p.x;
+  // The scan's age counts once one has come.
+  core->setRobot({0, 0, 0}, 1.0);
+  core->setOdometry({}, 1.0);
+  c = core->cycle(1.0, far);
+  EXPECT_EQ(c.status, NodeCore::Status::kStale);
+  EXPECT_EQ(c.why, "the scan is 0.600 s old, more than input_timeout 0.5 s");
+  EXPECT_NE(core->setScan(ScanMessage{}, sensor), "");  // no beams: refused, the last stays
 }
 
 TEST(RosNodeCore, AUnicycleTurnsWithinItsLimits) {

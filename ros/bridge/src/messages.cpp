@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <numbers>
 
 #include "gaplan/planning/problem_check.hpp"
 #include "gaplan/planning/pursuit.hpp"
@@ -224,6 +226,56 @@ CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles,
   return c;
 }
 
+std::string scanInFrame(const ScanMessage& m, const Pose2& frame, LaserScan& out) {
+  const std::size_t n = m.ranges.size();
+  if (n == 0 || n > static_cast<std::size_t>(kMaxLaserBeams))
+    return fmt::format("scan: {} ranges; must be between 1 and {}", n, kMaxLaserBeams);
+  if (!std::isfinite(m.angle_increment) || m.angle_increment == 0.0 || !std::isfinite(m.angle_min))
+    return fmt::format(
+        "scan: angle_min {} and angle_increment {} must be finite, the increment not 0",
+        m.angle_min, m.angle_increment);
+  if (!std::isfinite(m.range_max) || !(m.range_max > 0.0))
+    return fmt::format("scan: range_max must be a positive number (got {})", m.range_max);
+  if (!(m.range_min >= 0.0 && m.range_min <= m.range_max))
+    return fmt::format("scan: range_min {} must be in [0, range_max {}]", m.range_min, m.range_max);
+  out.origin = {frame.x, frame.y};
+  out.heading = frame.yaw;
+  out.angle_min = m.angle_min;
+  out.increment = m.angle_increment;
+  out.max_range = m.range_max;
+  // The message's increment is a float: a full circle's beams miss 2 pi by rounding.
+  const double span = static_cast<double>(n) * std::abs(m.angle_increment);
+  out.full_circle = n > 1 && span >= 2.0 * std::numbers::pi - 0.5 * std::abs(m.angle_increment);
+  out.ranges.resize(n);
+  out.points.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = m.ranges[k];
+    const bool hit = std::isfinite(r) && r >= m.range_min && r <= m.range_max;
+    out.ranges[k] = hit ? r : std::numeric_limits<double>::infinity();
+    out.points[k] = hit ? out.origin + out.direction(k) * r : out.origin;
+  }
+  return {};
+}
+
+ScanMessage scanMessageOf(const LaserScan& scan, const std::string& frame_id, double stamp,
+                          double scan_time) {
+  ScanMessage m;
+  m.frame_id = frame_id;
+  m.stamp = stamp;
+  m.angle_min = scan.angle_min;
+  m.angle_increment = scan.increment;
+  m.angle_max =
+      scan.angle_min +
+      static_cast<double>(std::max<std::size_t>(scan.ranges.size(), 1) - 1) * scan.increment;
+  m.scan_time = scan_time;
+  m.range_min = 0.0;
+  m.range_max = scan.max_range;
+  m.ranges.resize(scan.ranges.size());
+  std::transform(scan.ranges.begin(), scan.ranges.end(), m.ranges.begin(),
+                 [](double r) { return static_cast<float>(r); });
+  return m;
+}
+
 GridMessage gridFromLocalMap(const LocalMap& map, const std::string& frame_id) {
   GridMessage g;
   g.frame_id = frame_id;
@@ -326,12 +378,17 @@ std::string CycleProblem::build(const NodeSettings& s, const Inputs& in, double 
   if (!in.goal) return "no goal yet";
   map_ = in.map;
   obstacles_.clear();
-  const double age = in.obstacles_stamp ? std::max(0.0, now - *in.obstacles_stamp) : 0.0;
-  for (ObservedObstacle o : in.obstacles) {
-    o.position += o.velocity * age;
-    // Seen as the simulator's sensor sees: the disc within range of the robot's centre.
-    if (distance(o.position, *in.robot) - o.radius <= s.sensor_range) obstacles_.push_back(o);
-  }
+  auto add = [&](const std::vector<ObservedObstacle>& from, std::optional<double> stamp) {
+    const double age = stamp ? std::max(0.0, now - *stamp) : 0.0;
+    for (ObservedObstacle o : from) {
+      o.position += o.velocity * age;
+      // Seen as the simulator's sensor sees: the disc within range of the robot's centre.
+      if (distance(o.position, *in.robot) - o.radius <= s.sensor_range) obstacles_.push_back(o);
+    }
+  };
+  add(in.obstacles, in.obstacles_stamp);
+  add(in.scan_obstacles, in.scan_stamp);
+  static_points_.assign(in.static_points.begin(), in.static_points.end());
   const Converted<Bounds> bounds =
       planningBounds(map_.get(), *in.robot, *in.goal, s.sensor_range + s.radius);
   if (!bounds.value) return bounds.error;
@@ -347,6 +404,7 @@ std::string CycleProblem::build(const NodeSettings& s, const Inputs& in, double 
   problem_.goal.position = *in.goal;
   problem_.goal.tolerance = s.goalTolerance();
   problem_.obstacles = obstacles_;
+  problem_.static_points = static_points_;
   problem_.statics = map_ && !map_->empty() ? map_.get() : nullptr;
   problem_.model = s.model;
   problem_.limits = s.limits;

@@ -4,6 +4,8 @@
 
 #include <mutex>
 
+#include "gaplan/sim/simulator.hpp"
+#include "gaplan/world/laser_perception.hpp"
 #include "gaplan_ros/messages.hpp"
 #include "gaplan_ros/settings.hpp"
 
@@ -24,6 +26,13 @@ struct NodeCore::Impl {
     const std::lock_guard<std::mutex> lock(mutex);
     if (goal_id == id) inputs.goal.reset();
   }
+  // setScan's own (one subscription thread): the scan in the planning frame and what the
+  // perception makes of it; sized for beams_ beams of range_max_.
+  std::mutex scan_mutex;
+  LaserScan scan;
+  LaserPerception perception;
+  std::size_t beams = 0;
+  double range_max = 0.0, last_scan = 0.0;
   // What the planner was last prepared for (held, so a new map cannot reuse its address).
   std::shared_ptr<const StaticMap> prepared_map;
   Vec2 prepared_goal;
@@ -72,6 +81,37 @@ std::string NodeCore::setObstacles(const CloudMessage& cloud, const Pose2& frame
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->inputs.obstacles = std::move(*o.value);
   impl_->inputs.obstacles_stamp = cloud.stamp;
+  return {};
+}
+
+std::string NodeCore::setScan(const ScanMessage& msg, const Pose2& frame) {
+  Impl& m = *impl_;
+  const std::lock_guard<std::mutex> scan_lock(m.scan_mutex);
+  if (auto e = scanInFrame(msg, frame, m.scan); !e.empty()) return e;
+  const NodeSettings& s = m.settings;
+  if (msg.ranges.size() != m.beams || msg.range_max != m.range_max || msg.stamp < m.last_scan) {
+    LaserSpec spec;
+    spec.beams = static_cast<int>(msg.ranges.size());
+    spec.range_noise = s.scan_range_noise;
+    spec.max_range = msg.range_max;
+    m.perception.reset(msg.ranges.size(),
+                       laserPerceptionParamsFor(spec, s.max_speed, s.timeStep()));
+    m.beams = msg.ranges.size();
+    m.range_max = msg.range_max;
+  }
+  m.last_scan = msg.stamp;
+  std::shared_ptr<const StaticMap> map;
+  {
+    const std::lock_guard<std::mutex> lock(m.mutex);
+    map = m.inputs.map;
+  }
+  m.perception.update(m.scan, msg.stamp, map && !map->empty() ? map.get() : nullptr);
+  const auto tracks = m.perception.obstacles();
+  const auto points = m.perception.staticPoints();
+  const std::lock_guard<std::mutex> lock(m.mutex);
+  m.inputs.scan_obstacles.assign(tracks.begin(), tracks.end());
+  m.inputs.static_points.assign(points.begin(), points.end());
+  m.inputs.scan_stamp = msg.stamp;
   return {};
 }
 
@@ -131,7 +171,8 @@ NodeCore::Cycle NodeCore::cycle(double now, std::chrono::steady_clock::time_poin
     double stamp;
   } ages[] = {{"the robot's pose (tf)", true, in.robot_stamp},
               {"the odometry", true, in.odom_stamp},
-              {"the obstacles", in.obstacles_stamp.has_value(), in.obstacles_stamp.value_or(0)}};
+              {"the obstacles", in.obstacles_stamp.has_value(), in.obstacles_stamp.value_or(0)},
+              {"the scan", in.scan_stamp.has_value(), in.scan_stamp.value_or(0)}};
   for (const auto& a : ages)
     if (a.present && now - a.stamp > s.input_timeout)
       return stop(Status::kStale, fmt::format("{} is {:.3f} s old, more than input_timeout {} s",
@@ -165,6 +206,8 @@ NodeCore::Cycle NodeCore::cycle(double now, std::chrono::steady_clock::time_poin
   out.obstacles.reserve(pr.obstacles.size());
   for (const ObservedObstacle& o : pr.obstacles)
     out.obstacles.push_back({o.id, point(o.position), o.radius, point(o.velocity)});
+  out.static_points.reserve(pr.static_points.size());
+  for (const Vec2 p : pr.static_points) out.static_points.push_back(point(p));
   if (const LocalMap* map = m.planner->localMap(); map && map->size() > 0) {
     out.has_costmap = true;
     out.costmap = gridFromLocalMap(*map, "");

@@ -49,6 +49,8 @@ const ParamTable<NodeSettings> kTable{
                  "an input older than this (pose, odometry, obstacles) stops the robot", true),
   numberParam<S>("cycle_budget", [](S& s) -> double& { return s.cycle_budget; }, 0, 1, "",
                  "share of a cycle the planner may take before it returns its best plan so far", true),
+  numberParam<S>("scan/range_noise", [](S& s) -> double& { return s.scan_range_noise; }, 0, L::kMaxCoordinate,
+                 "m", "sigma of the laser's range noise: how far apart returns of one object may lie"),
   intParam<S>("map/occupied_threshold", [](S& s) -> int& { return s.occupied_threshold; }, 0, 100, "",
               "OccupancyGrid cells at or above this are occupied (unknown ones always are)"),
 };

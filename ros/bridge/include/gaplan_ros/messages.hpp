@@ -11,6 +11,7 @@
 
 #include "gaplan/costmap/local_map.hpp"
 #include "gaplan/planning/planner.hpp"
+#include "gaplan/world/laser.hpp"
 #include "gaplan/world/observation.hpp"
 #include "gaplan/world/robot.hpp"
 #include "gaplan/world/static_map.hpp"
@@ -51,6 +52,21 @@ Converted<std::vector<ObservedObstacle>> obstaclesFromCloud(const CloudMessage& 
 // The inverse (float64 fields x, y, vx, vy, radius, id), for simulators and tests.
 CloudMessage cloudFromObstacles(const std::vector<ObservedObstacle>& obstacles,
                                 const std::string& frame_id, double stamp);
+
+// A scan into gaplan's LaserScan in the planning frame, its frame's pose there at the
+// scan's stamp being `frame` (the sensor's origin and heading): each return's point, and
+// no return (an infinite range) where the message's range is not finite or outside
+// [range_min, range_max]. A scan whose beams cover the circle to within half a beam is a
+// full circle (its last beam neighbours its first). "" or what is wrong (then `out` is
+// unspecified): no beams or more than kMaxLaserBeams, an angle_increment of 0 or not
+// finite, a range_max that is not positive and finite, a range_min that is not in [0,
+// range_max]. Allocates nothing once `out` has held a scan of as many beams.
+std::string scanInFrame(const ScanMessage& scan, const Pose2& frame, LaserScan& out);
+// The inverse, for simulators: a scan cast in frame `frame_id` (its ranges from the
+// scan's origin, angles from its heading), no return as +inf; range_min 0, range_max
+// the scan's max_range, time_increment 0 (every beam at once, as the simulator casts).
+ScanMessage scanMessageOf(const LaserScan& scan, const std::string& frame_id, double stamp,
+                          double scan_time);
 
 // The local cost map (layer 0: now) as an OccupancyGrid for RViz: each cell's cost
 // scaled to 0..100 by the map's largest finite cost (0 everywhere when the map is flat; an
@@ -93,7 +109,12 @@ struct Inputs {
   std::optional<Vec2> goal;
   std::vector<ObservedObstacle> obstacles;
   std::optional<double> obstacles_stamp;  // s: when they were where they are; none: no cloud yet
-  std::shared_ptr<const StaticMap> map;   // null: none received
+  // From the scan (laser perception, world/laser_perception.hpp): the moving tracks, at the
+  // scan's stamp, and the static returns (lethal points).
+  std::vector<ObservedObstacle> scan_obstacles;
+  std::vector<Vec2> static_points;
+  std::optional<double> scan_stamp;      // s; none: no scan yet
+  std::shared_ptr<const StaticMap> map;  // null: none received
 };
 
 // One cycle's problem and the storage its spans point into (not copyable: the
@@ -107,9 +128,10 @@ class CycleProblem {
   const PlanningProblem& problem() const { return problem_; }
 
   // Builds the problem of time `now` (s): the robot's model, limits, heading and
-  // velocity (from the odometry's twist; at rest without one), obstacles moved on from
-  // their stamp along their velocity (the tracker saw them then; a stamp in the
-  // future moves none), those beyond the sensor range dropped, bounds from
+  // velocity (from the odometry's twist; at rest without one), obstacles (the cloud's and
+  // the scan's tracks) moved on from their stamp along their velocity (the tracker saw
+  // them then; a stamp in the future moves none), those beyond the sensor range dropped,
+  // the scan's static points as they are, bounds from
   // planningBounds with a margin of the sensor range (room to go round). "" or what
   // is wrong (then not planned).
   std::string build(const NodeSettings& s, const Inputs& in, double now);
@@ -117,6 +139,7 @@ class CycleProblem {
  private:
   PlanningProblem problem_;
   std::vector<ObservedObstacle> obstacles_;
+  std::vector<Vec2> static_points_;
   std::shared_ptr<const StaticMap> map_;
 };
 

@@ -43,6 +43,14 @@ class NodeCore {
   // is the pose of the message's frame in the planning frame.
   std::string setMap(const GridMessage& map, const Pose2& frame);
   std::string setObstacles(const CloudMessage& cloud, const Pose2& frame);
+  // A laser scan; `frame` is the pose of its frame in the planning frame at the scan's
+  // stamp. Its returns go through the laser perception (world/laser_perception.hpp:
+  // clusters, the tracker with birth and death, static or moving): the moving tracks
+  // are planned around as obstacles, the static returns (not on the map) as lethal
+  // points; its stamp's age counts from the first scan on. A scan of another beam count
+  // or range_max, or older than the last, starts the tracks afresh. Called from one
+  // thread at a time (one subscription); the perception runs without the inputs' lock.
+  std::string setScan(const ScanMessage& scan, const Pose2& frame);
   // The robot's pose in the planning frame and the stamp (s) of what it was made from.
   void setRobot(const Pose2& pose, double stamp);
   // The odometry's twist (in the robot's frame) and its stamp.
@@ -68,6 +76,7 @@ class NodeCore {
     // kPlanned: the plan, pose k where the robot means to be k cycles from now.
     std::vector<Pose2> path;
     std::vector<DiscMarker> obstacles;  // what was planned around, at this cycle's time
+    std::vector<Point2> static_points;  // the scan's static returns planned around (lethal)
     bool has_costmap = false;
     GridMessage costmap;  // the local cost map of this cycle (frame_id left empty)
     // Whether the planner was prepared for a new map or goal before it planned

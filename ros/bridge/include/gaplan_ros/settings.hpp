@@ -41,6 +41,10 @@ struct NodeSettings {
   // nav_msgs/OccupancyGrid cells at or above this value are occupied; unknown
   // cells (-1) are occupied too (a robot does not plan through what it has not seen).
   int occupied_threshold = 65;  // map_server's occupied_thresh 0.65
+  // Sigma of the laser's range noise, m (a LaserScan does not say it): what the scan's
+  // clustering and tracker allow for (sim/simulator.hpp, laserPerceptionParamsFor), with
+  // the scan's range_max.
+  double scan_range_noise = 0.01;
   // tf frames (REP 105): the node plans in global_frame, reads the robot's pose as
   // global_frame -> odom_frame (localization, any age) then odom_frame -> base_frame
   // (odometry, whose age counts), and commands in base_frame.

@@ -62,6 +62,27 @@ struct CloudMessage {
   std::vector<std::uint8_t> data;
 };
 
+// sensor_msgs/LaserScan: ranges[k] (m) along angle_min + k angle_increment (rad) from the
+// origin of frame_id, taken at stamp (the first beam's time; time_increment apart).
+// A range outside [range_min, range_max], or not finite, is no return (REP 117).
+struct ScanMessage {
+  std::string frame_id;
+  double stamp = 0.0;  // s
+  double angle_min = 0.0, angle_max = 0.0, angle_increment = 0.0;
+  double time_increment = 0.0, scan_time = 0.0;
+  double range_min = 0.0, range_max = 0.0;
+  std::vector<float> ranges;
+};
+
+// nav_msgs/Odometry, its planar part: the pose of child_frame_id in frame_id, the twist in
+// child_frame_id.
+struct OdomMessage {
+  std::string frame_id, child_frame_id;
+  double stamp = 0.0;
+  Pose2 pose;
+  BodyTwist twist;
+};
+
 // One obstacle as a marker (visualization_msgs/MarkerArray): a disc, and its velocity.
 struct DiscMarker {
   std::int64_t id = 0;
