@@ -71,7 +71,7 @@ endif()
 target_include_directories(gaplan_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
 
 add_library(gaplan_ros_bridge STATIC bridge/src/settings.cpp bridge/src/messages.cpp bridge/src/node_core.cpp
-            bridge/src/run_bag.cpp)
+            bridge/src/run_bag.cpp bridge/src/sim_core.cpp)
 target_include_directories(gaplan_ros_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge/include)
 target_link_libraries(gaplan_ros_bridge PUBLIC gaplan::gaplan gaplan_bag fmt::fmt)
 
@@ -80,6 +80,11 @@ if(GAPLAN_HAVE_ROS)
   target_include_directories(gaplan_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
   target_include_directories(gaplan_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
   target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
+  # The scenario player (SimCore): /clock, tf, odom, scan and map out, cmd_vel in.
+  add_executable(gaplan_sim_node node/gaplan_sim_node.cpp)
+  target_include_directories(gaplan_sim_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
+  target_include_directories(gaplan_sim_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
+  target_link_libraries(gaplan_sim_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
 endif()
 
 
@@ -91,7 +96,7 @@ endif()
 if(GAPLAN_HAVE_ROS)
   include(GNUInstallDirs)
   set(_share ${CMAKE_INSTALL_DATADIR}/gaplan_ros)
-  install(TARGETS gaplan_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gaplan_ros)
+  install(TARGETS gaplan_node gaplan_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gaplan_ros)
   install(FILES package.xml DESTINATION ${_share} COMPONENT gaplan_ros)
   install(DIRECTORY launch config DESTINATION ${_share} COMPONENT gaplan_ros)
   # A relative link, so the install can move (cmake --install --prefix, DESTDIR).
@@ -99,7 +104,9 @@ if(GAPLAN_HAVE_ROS)
   install(CODE "
     set(_nodes \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${_share}/nodes\")
     file(MAKE_DIRECTORY \"\${_nodes}\")
-    file(CREATE_LINK \"${_to_bin}/gaplan_node\" \"\${_nodes}/gaplan_node\" SYMBOLIC)
-    message(STATUS \"Installing: \${_nodes}/gaplan_node -> ${_to_bin}/gaplan_node\")"
+    foreach(_n gaplan_node gaplan_sim_node)
+      file(CREATE_LINK \"${_to_bin}/\${_n}\" \"\${_nodes}/\${_n}\" SYMBOLIC)
+      message(STATUS \"Installing: \${_nodes}/\${_n} -> ${_to_bin}/\${_n}\")
+    endforeach()"
     COMPONENT gaplan_ros)
 endif()

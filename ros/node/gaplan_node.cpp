@@ -43,43 +43,13 @@
 #include "gaplan_ros/messages.hpp"
 #include "gaplan_ros/node_core.hpp"
 #include "gaplan_ros/settings.hpp"
+#include "ros_params.hpp"
 
 namespace gr = gaplan::ros_bridge;
 
 namespace {
 
 using Status = gr::NodeCore::Status;
-
-// Every value under the private namespace, flattened to "robot/max_speed" keys.
-void collect(const XmlRpc::XmlRpcValue& v, const std::string& key, const std::string& ns,
-             std::vector<gr::NamedValue>& out) {
-  gr::NamedValue n;
-  n.key = key;
-  n.origin = ns + key;
-  switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeStruct:
-      for (auto it = v.begin(); it != v.end(); ++it)
-        collect(it->second, key.empty() ? it->first : key + "/" + it->first, ns, out);
-      return;
-    case XmlRpc::XmlRpcValue::TypeInt:
-      n.value = static_cast<double>(static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v)));
-      n.is_integer = true;
-      break;
-    case XmlRpc::XmlRpcValue::TypeDouble:
-      n.value = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v));
-      break;
-    case XmlRpc::XmlRpcValue::TypeBoolean:
-      n.value = static_cast<bool>(const_cast<XmlRpc::XmlRpcValue&>(v));
-      break;
-    case XmlRpc::XmlRpcValue::TypeString:
-      n.value = static_cast<std::string>(const_cast<XmlRpc::XmlRpcValue&>(v));
-      break;
-    default:
-      n.value = std::string("<a list or binary value>");
-      break;  // refused by the checks as a mistyped value
-  }
-  out.push_back(std::move(n));
-}
 
 gr::Pose2 pose2Of(const geometry_msgs::Transform& t) {
   return {t.translation.x, t.translation.y,
@@ -555,12 +525,9 @@ std::string checkTopicTypes(const ros::NodeHandle& nh) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gaplan_node");
   ros::NodeHandle nh, pnh("~");
-  std::vector<gr::NamedValue> values;
-  XmlRpc::XmlRpcValue all;
   const std::string ns = pnh.getNamespace() + "/";
-  if (pnh.getParam(pnh.getNamespace(), all)) collect(all, "", ns, values);
   std::string error;
-  std::unique_ptr<gr::NodeCore> core = gr::NodeCore::create(values, ns, error);
+  std::unique_ptr<gr::NodeCore> core = gr::NodeCore::create(gr::privateParams(pnh), ns, error);
   if (core) error = checkTopicTypes(nh);
   if (!error.empty()) {
     std::fprintf(stderr, "error: %s\n", error.c_str());

@@ -19,6 +19,13 @@ if(TARGET gaplan_node AND GAPLAN_ROS_PYTHON)
              $<TARGET_FILE:gaplan_node>)
     set_tests_properties(ros_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 RUN_SERIAL TRUE)
   endforeach()
+  # gaplan_sim_node playing suite scenarios, gaplan_node driving them with only a laser
+  # (issue 26, items 1 and 3), under simulated time faster than the wall's.
+  foreach(case IN ITEMS clutter crowd rooms frames)
+    add_test(NAME ros_sim_${case} COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_ros_sim_test.py ${case}
+             $<TARGET_FILE:gaplan_sim_node> $<TARGET_FILE:gaplan_node> $<TARGET_FILE:gaplan_cli>)
+    set_tests_properties(ros_sim_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+  endforeach()
   # The package gaplan_ros installed into a temporary prefix and launched (issue 26, item 4).
   add_test(NAME ros_install COMMAND ${GAPLAN_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.py
            ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})

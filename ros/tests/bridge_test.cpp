@@ -16,6 +16,7 @@
 #include "gaplan_ros/node_core.hpp"
 #include "gaplan_ros/run_bag.hpp"
 #include "gaplan_ros/settings.hpp"
+#include "gaplan_ros/sim_core.hpp"
 
 namespace gaplan::ros_bridge {
 namespace {
@@ -566,6 +567,140 @@ TEST(RosNodeCore, AScanBecomesTracksAndStaticPoints) {
   EXPECT_EQ(c.status, NodeCore::Status::kStale);
   EXPECT_EQ(c.why, "the scan is 0.600 s old, more than input_timeout 0.5 s");
   EXPECT_NE(core->setScan(ScanMessage{}, sensor), "");  // no beams: refused, the last stays
+}
+
+// A unicycle in an open world with one still disc ahead: time_step 0.1 s, ticks of 0.01 s.
+Scenario simScenario() {
+  Scenario s;
+  s.name = "sim";
+  s.world.bounds = {{-10, -10}, {10, 10}};
+  s.time_step = 0.1;
+  s.max_steps = 100;
+  s.robot.start = {0, 0};
+  s.robot.goal = {3, 0};
+  s.robot.max_speed = 1.0;
+  s.robot.radius = 0.2;
+  s.robot.goal_tolerance = 0.05;
+  s.robot.model = RobotModel::kUnicycle;
+  Obstacle o;
+  o.id = 1;
+  o.radius = 0.1;
+  o.position = {1.0, 0.0};
+  s.obstacles.push_back(o);
+  SensingSpec laser;
+  laser.model = SensingModel::kLaser;
+  laser.laser.beams = 8;
+  laser.laser.range_noise = 0.0;
+  laser.laser.max_range = 5.0;
+  s.sensing = laser;
+  return s;
+}
+
+TEST(RosSimCore, DrivesTheNewestCommandAndCountsContacts) {
+  SimSettings set;
+  set.map_to_odom_x = 1.5;
+  set.map_to_odom_y = -0.7;
+  set.map_to_odom_yaw = 0.4;
+  SimCore sim(set, simScenario());
+  EXPECT_EQ(sim.ticksPerStep(), 10);
+  EXPECT_DOUBLE_EQ(sim.tick(), 0.01);
+  // Before the first command the world stands; the clock runs from kClockStart.
+  for (int k = 0; k < 5; ++k) sim.advance();
+  EXPECT_FALSE(sim.started());
+  EXPECT_DOUBLE_EQ(sim.now(), 1.05);
+  EXPECT_EQ(sim.robotInMap().x, 0.0);
+  // The scan at the clock's step: beam 4 (angle 0) meets the disc at 1 - 0.1.
+  for (int k = 0; k < 5; ++k) sim.advance();
+  ASSERT_TRUE(sim.scanDue());
+  const ScanMessage scan = sim.scan();
+  EXPECT_EQ(scan.frame_id, "base_link");
+  EXPECT_DOUBLE_EQ(scan.stamp, 1.1);
+  EXPECT_FLOAT_EQ(scan.ranges[4], 0.9f);
+  // 0.5 m/s straight on: after 40 ticks (0.4 s) the robot is at 0.2, with no limits.
+  sim.setCommand({0.5, 0.0, 0.0});
+  for (int k = 0; k < 40; ++k) sim.advance();
+  EXPECT_TRUE(sim.started());
+  EXPECT_NEAR(sim.robotInMap().x, 0.2, 1e-12);
+  // In odom, through map -> odom (1.5, -0.7, 0.4): R(-0.4) ((0.2, 0) - (1.5, -0.7)) =
+  // (cos 0.4 (-1.3) + sin 0.4 (0.7), sin 0.4 (1.3) + cos 0.4 (0.7)) = (-0.924786, 1.150987),
+  // heading -0.4; its twist (v, 0, w) in base_link.
+  const OdomMessage o = sim.odom();
+  EXPECT_EQ(o.frame_id, "odom");
+  EXPECT_EQ(o.child_frame_id, "base_link");
+  EXPECT_NEAR(o.pose.x, -0.924786, 1e-6);
+  EXPECT_NEAR(o.pose.y, 1.150987, 1e-6);
+  EXPECT_NEAR(o.pose.yaw, -0.4, 1e-12);
+  EXPECT_EQ(o.twist.vx, 0.5);
+  EXPECT_EQ(o.twist.vy, 0.0);
+  // The command is not renewed: after cmd_timeout (0.5 s) the watchdog stops the robot.
+  // Its stamp is 1.10; ticks up to ROS time 1.60 drive it: 50 ticks of 0.005 m from 0
+  // (51 when 1.60 - 1.10 rounds to 0.5 or below).
+  for (int k = 0; k < 60; ++k) sim.advance();
+  const double stopped = sim.robotInMap().x;
+  EXPECT_NEAR(stopped, 0.25, 0.005 + 1e-9);
+  EXPECT_EQ(sim.odom().twist.vx, 0.0);
+  // On towards the disc: the discs touch when the robot's centre passes 1 - 0.3 = 0.7,
+  // one contact episode that lasts while they overlap.
+  sim.setCommand({1.0, 0.0, 0.0});
+  for (int k = 0; k < 50; ++k) sim.advance();  // to x = 0.75 (or 0.755)
+  RunResult r = sim.result();
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_EQ(r.collisions_moving, 1);
+  EXPECT_FALSE(sim.finished());
+  EXPECT_FALSE(r.reached);
+  // Ticks since the start: 40 + 60 + 50 = 150, 15 steps; in contact over x in (0.7, 0.75],
+  // ticks 146 to 150: step 15 only.
+  EXPECT_EQ(r.steps, 15);
+  EXPECT_EQ(r.collision_steps, 1);
+  // The gap at the end: 1 - 0.3 - x, overlapping by 0.05 (0.055).
+  EXPECT_NEAR(r.min_clearance, 0.7 - (stopped + 0.5), 1e-9);
+}
+
+TEST(RosSimCore, EndsAtTheGoalAndHolds) {
+  Scenario s = simScenario();
+  s.obstacles.clear();
+  s.robot.goal = {0.5, 0};
+  SimSettings set;
+  set.hold = 0.2;
+  SimCore sim(set, std::move(s));
+  sim.setCommand({1.0, 0.0, 0.0});
+  // At 1 m/s the robot is within 0.05 of 0.5 after 45 ticks (0.45 m).
+  int ticks = 0;
+  while (!sim.finished() && ticks < 1000) {
+    sim.advance();
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 45);
+  const RunResult r = sim.result();
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, 5);  // 4.5 steps, the last one begun
+  EXPECT_NEAR(r.final_position.x, 0.45, 1e-12);
+  EXPECT_NEAR(r.path_length, 0.45, 1e-12);
+  // The last state stays (the command still comes) for hold = 0.2 s: 20 ticks.
+  for (int k = 0; k < 19; ++k) sim.advance();
+  EXPECT_FALSE(sim.holdOver());
+  sim.advance();
+  EXPECT_TRUE(sim.holdOver());
+  EXPECT_NEAR(sim.robotInMap().x, 0.45, 1e-12);
+  EXPECT_NE(sim.resultJson().find("\"reached\":true"), std::string::npos);
+}
+
+TEST(RosSimCore, BadParametersNameTheParameter) {
+  std::string error;
+  EXPECT_EQ(SimCore::create({}, "/sim/", error), nullptr);
+  EXPECT_EQ(error,
+            "/sim/scenario: not set; give a scenario file (gaplan gen -o FILE.json makes one)");
+  EXPECT_EQ(SimCore::create({{"rate", -1.0, "/sim/rate", false}}, "/sim/", error), nullptr);
+  EXPECT_EQ(error, "/sim/rate: must be in (0, 100] (got -1)");
+  EXPECT_EQ(
+      SimCore::create({{"scenario", std::string("/nonexistent.json"), "/sim/scenario", false}},
+                      "/sim/", error),
+      nullptr);
+  EXPECT_EQ(error.rfind("/sim/scenario: /nonexistent.json", 0), 0u) << error;
+  EXPECT_EQ(SimCore::create({{"base_frame", std::string("/base"), "/sim/base_frame", false}},
+                            "/sim/", error),
+            nullptr);
+  EXPECT_EQ(error, "/sim/base_frame: must be a tf frame id (a string, not empty, no leading '/')");
 }
 
 TEST(RosNodeCore, AUnicycleTurnsWithinItsLimits) {
