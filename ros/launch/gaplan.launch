@@ -10,6 +10,7 @@
   <arg name="odom" default="odom"/>
   <arg name="map" default="map"/>
   <arg name="obstacles" default="obstacles"/>
+  <arg name="scan" default="scan"/>
   <!-- required: a node that stops (a bad parameter exits 2) ends the launch, with its one error line. -->
   <node pkg="gaplan_ros" type="gaplan_node" name="gaplan_node" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
@@ -17,5 +18,6 @@
     <remap from="odom" to="$(arg odom)"/>
     <remap from="map" to="$(arg map)"/>
     <remap from="obstacles" to="$(arg obstacles)"/>
+    <remap from="scan" to="$(arg scan)"/>
   </node>
 </launch>

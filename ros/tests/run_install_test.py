@@ -33,13 +33,16 @@ def main():
     if r.returncode != 0:
         fail(f"cmake --install: {r.stdout}{r.stderr}")
     share = os.path.join(prefix, "share", "gaplan_ros")
-    for f in ["package.xml", "launch/gaplan.launch", "config/params.yaml", "nodes/gaplan_node"]:
+    for f in ["package.xml", "launch/gaplan.launch", "launch/sim.launch", "config/params.yaml",
+              "nodes/gaplan_node", "nodes/gaplan_sim_node"]:
         if not os.path.isfile(os.path.join(share, f)):
             fail(f"not installed: share/gaplan_ros/{f}")
     node_bin = os.path.realpath(os.path.join(prefix, "bin", "gaplan_node"))
-    if os.path.realpath(os.path.join(share, "nodes", "gaplan_node")) != node_bin:
-        fail("share/gaplan_ros/nodes/gaplan_node is not a link to bin/gaplan_node")
-    print(f"ok: installed into {prefix}: bin/gaplan_node, share/gaplan_ros/{{package.xml, launch, config, nodes}}")
+    for n in ("gaplan_node", "gaplan_sim_node"):
+        if os.path.realpath(os.path.join(share, "nodes", n)) != os.path.realpath(os.path.join(prefix, "bin", n)):
+            fail(f"share/gaplan_ros/nodes/{n} is not a link to bin/{n}")
+    print(f"ok: installed into {prefix}: bin/gaplan_node, bin/gaplan_sim_node, "
+          f"share/gaplan_ros/{{package.xml, launch, config, nodes}}")
 
     env, master, tmp = start_master()
     env = dict(env, ROS_PACKAGE_PATH=os.path.join(prefix, "share"))
@@ -54,7 +57,11 @@ def main():
                           capture_output=True, text=True)
     if os.path.join(share, "nodes", "gaplan_node") not in args.stdout:
         fail(f"roslaunch --args: {args.stdout!r} {args.stderr!r}")
-    print(f"ok: rospack find gaplan_ros -> {share}; roslaunch finds the launch file and the node")
+    args = subprocess.run(["roslaunch", "--args", "gaplan_sim_node", "gaplan_ros", "sim.launch", "scenario:=s.json"],
+                          env=env, capture_output=True, text=True)
+    if os.path.join(share, "nodes", "gaplan_sim_node") not in args.stdout:
+        fail(f"roslaunch --args gaplan_sim_node (sim.launch): {args.stdout!r} {args.stderr!r}")
+    print(f"ok: rospack find gaplan_ros -> {share}; roslaunch finds the launch files and the nodes")
 
     log = open(os.path.join(tmp, "launch.log"), "w+")
     launch = start(["roslaunch", "gaplan_ros", "gaplan.launch"], env, stdout=log, stderr=subprocess.STDOUT)
