@@ -24,6 +24,8 @@ pkgs+=(libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev lib
 pkgs+=(libtf2-ros-dev libtf2-msgs-dev libtf2-geometry-msgs-dev libactionlib-dev libmove-base-msgs-dev
        python3-tf2-ros python3-actionlib python3-move-base-msgs python3-roslaunch
        rospack-tools)
+# gaplan_sim_node publishes /clock (rosgraph_msgs; roscpp's dependency, named for the node).
+pkgs+=(libros-rosgraph-msgs-dev)
 browser=1
 for a in "$@"; do if [ "$a" = "--no-browser" ]; then browser=0; fi; done
 if [ "$browser" -eq 1 ]; then
