@@ -46,6 +46,7 @@
 #include "gaplan/baselines/time_to_contact.hpp"
 #include "gaplan/baselines/vo.hpp"
 #include "gaplan/registry/registry.hpp"
+#include "gaplan/sim/episode.hpp"
 #include "gaplan/sim/scenario.hpp"
 #include "gaplan/sim/simulator.hpp"
 #include "gaplan/suite/barn.hpp"
