@@ -7,6 +7,7 @@
 #include <fstream>
 #include <regex>
 #include <limits>
+#include <numbers>
 
 #include <cstdlib>
 
@@ -15,6 +16,7 @@
 #include "gaplan_ros/node_core.hpp"
 #include "gaplan_ros/run_bag.hpp"
 #include "gaplan_ros/settings.hpp"
+#include "gaplan_ros/sim_core.hpp"
 
 namespace gaplan::ros_bridge {
 namespace {
@@ -73,7 +75,8 @@ TEST(RosSettings, BadValuesNameTheParameter) {
             "/gaplan_node/robot/max_sped: unknown parameter (known: controller_frequency, "
             "robot/max_speed, robot/radius, robot/sensor_range, robot/goal_tolerance, "
             "robot/model, robot/max_angular_speed, robot/max_accel, robot/max_angular_accel, "
-            "input_timeout, cycle_budget, map/occupied_threshold, global_frame, odom_frame, "
+            "input_timeout, cycle_budget, scan/range_noise, map/occupied_threshold, global_frame, "
+            "odom_frame, "
             "base_frame, planner/name, planner/seed, planner/params/KEY)");
   // The local map's size: 15 / 0.01 = 1500 half-cells, more than 500.
   EXPECT_EQ(readSettings({named("controller_frequency", 100.0)}, "/n/")
@@ -430,6 +433,274 @@ TEST(RosNodeCore, OneCycleFromMessages) {
   EXPECT_EQ(c.status, St::kRefused);
   EXPECT_EQ(c.why, "goal at [5, 0.5] is outside the map ([0, 0] to [1.5, 1])");
   EXPECT_EQ(core->cycle(10.0, far).status, St::kIdle);
+}
+
+TEST(RosScan, IntoThePlanningFrame) {
+  // Four beams a quarter turn apart from the sensor's frame at (1, 2), turned by pi/2.
+  ScanMessage m;
+  m.angle_min = 0.0;
+  m.angle_increment = static_cast<float>(std::numbers::pi / 2);  // a float, as in the message
+  m.range_min = 0.1;
+  m.range_max = 2.0;
+  m.ranges = {1.0f, std::numeric_limits<float>::quiet_NaN(), 0.05f, 2.0f};
+  LaserScan s;
+  ASSERT_EQ(scanInFrame(m, {1, 2, std::numbers::pi / 2}, s), "");
+  EXPECT_TRUE(s.full_circle);  // 4 x (pi / 2 as a float) is 2 pi within half a beam
+  EXPECT_EQ(s.max_range, 2.0);
+  // Beam 0 points along the frame's x, which is the planning frame's y: (1, 2 + 1).
+  EXPECT_NEAR(s.points[0].x, 1.0, 1e-7);
+  EXPECT_NEAR(s.points[0].y, 3.0, 1e-7);
+  EXPECT_EQ(s.ranges[0], 1.0);
+  EXPECT_FALSE(s.hit(1));  // NaN: no return
+  EXPECT_FALSE(s.hit(2));  // below range_min
+  // Beam 3 at 3 pi / 2 + pi / 2 = 2 pi, at range_max exactly (a return): (1 + 2, 2).
+  ASSERT_TRUE(s.hit(3));
+  EXPECT_NEAR(s.points[3].x, 3.0, 1e-6);
+  EXPECT_NEAR(s.points[3].y, 2.0, 1e-6);
+  // Three beams of a half turn's span are not a circle.
+  m.ranges.resize(3);
+  ASSERT_EQ(scanInFrame(m, {}, s), "");
+  EXPECT_FALSE(s.full_circle);
+  ScanMessage bad = m;
+  bad.angle_increment = 0.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s),
+            "scan: angle_min 0 and angle_increment 0 must be finite, the increment not 0");
+  bad = m;
+  bad.range_max = 0.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: range_max must be a positive number (got 0)");
+  bad = m;
+  bad.range_min = 3.0;
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: range_min 3 must be in [0, range_max 2]");
+  bad.ranges.clear();
+  EXPECT_EQ(scanInFrame(bad, {}, s), "scan: 0 ranges; must be between 1 and 36000");
+}
+
+TEST(RosScan, MessageOfACastScanReadsBack) {
+  LaserSpec spec;
+  spec.beams = 8;
+  spec.range_noise = 0.0;
+  spec.max_range = 5.0;
+  LaserScanner scanner;
+  scanner.reset(spec);
+  SensingNoise noise;
+  LaserScan cast;
+  const ScanDisc disc{{2.0, 0.0}, 0.5};
+  scanner.scan({0, 0}, 0.0, {&disc, 1}, nullptr, noise, cast);
+  const ScanMessage m = scanMessageOf(cast, "base_link", 3.0, 0.1);
+  EXPECT_EQ(m.frame_id, "base_link");
+  EXPECT_EQ(m.stamp, 3.0);
+  EXPECT_EQ(m.angle_min, -std::numbers::pi);
+  EXPECT_DOUBLE_EQ(m.angle_max, -std::numbers::pi + 7 * std::numbers::pi / 4);
+  EXPECT_EQ(m.range_max, 5.0);
+  // Beam 4 (angle 0) meets the disc's near side at 2 - 0.5; the others see nothing.
+  ASSERT_EQ(m.ranges.size(), 8u);
+  EXPECT_EQ(m.ranges[4], 1.5f);
+  for (int k : {0, 1, 2, 3, 5, 6, 7})
+    EXPECT_TRUE(std::isinf(m.ranges[static_cast<std::size_t>(k)]));
+  LaserScan back;
+  ASSERT_EQ(scanInFrame(m, {}, back), "");
+  EXPECT_TRUE(back.full_circle);
+  EXPECT_NEAR(back.points[4].x, 1.5, 1e-12);
+}
+
+// A person crossing in front of a wall, as a laser sees them: the wall's returns become
+// static points, the person a tracked disc once three scans confirm it.
+TEST(RosNodeCore, AScanBecomesTracksAndStaticPoints) {
+  std::string error;
+  auto core = NodeCore::create({named("robot/sensor_range", 6.0)}, "/n/", error);
+  ASSERT_NE(core, nullptr) << error;
+  LaserSpec spec;
+  spec.beams = 360;
+  spec.range_noise = 0.0;
+  spec.max_range = 6.0;
+  LaserScanner scanner;
+  scanner.reset(spec);
+  SensingNoise noise;
+  // The wall: y in [2, 2.2], x in [-2, 6]; the person: radius 0.3 from (2, -1) at 1 m/s in x.
+  StaticMap wall;
+  wall.polygons.push_back({{{-2, 2}, {6, 2}, {6, 2.2}, {-2, 2.2}}});
+  const Pose2 sensor{0, 0, 0.3};  // the scan's frame, turned in the planning frame
+  auto scanAt = [&](double t) {
+    const ScanDisc person{{2.0 + t, -1.0}, 0.3};
+    LaserScan cast;
+    scanner.scan({0, 0}, sensor.yaw, {&person, 1}, &wall, noise, cast);
+    return scanMessageOf(cast, "laser", t, 0.1);
+  };
+  const auto far = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  core->setGoal({-5, 0}, 1);
+  core->setRobot({0, 0, 0}, 0.0);
+  core->setOdometry({}, 0.0);
+  ASSERT_EQ(core->setScan(scanAt(0.0), sensor), "");
+  NodeCore::Cycle c = core->cycle(0.0, far);
+  ASSERT_EQ(c.status, NodeCore::Status::kPlanned) << c.why;
+  // One scan: the person's track is tentative, so their returns are static too.
+  EXPECT_TRUE(c.obstacles.empty());
+  int on_person = 0;
+  for (const Point2 p : c.static_points)
+    if (std::hypot(p.x - 2.0, p.y + 1.0) <= 0.3 + 1e-9) ++on_person;
+  EXPECT_GT(on_person, 0);
+  for (int k = 1; k <= 4; ++k) ASSERT_EQ(core->setScan(scanAt(0.1 * k), sensor), "");
+  core->setRobot({0, 0, 0}, 0.4);
+  core->setOdometry({}, 0.4);
+  c = core->cycle(0.4, far);
+  ASSERT_EQ(c.status, NodeCore::Status::kPlanned) << c.why;
+  // Confirmed and faster than static_speed (0.1 of max_speed 1): a disc where the person
+  // is at 0.4 s, (2.4, -1), moving about (1, 0).
+  ASSERT_EQ(c.obstacles.size(), 1u);
+  EXPECT_NEAR(c.obstacles[0].position.x, 2.4, 0.05);
+  EXPECT_NEAR(c.obstacles[0].position.y, -1.0, 0.05);
+  EXPECT_NEAR(c.obstacles[0].velocity.x, 1.0, 0.25);
+  EXPECT_NEAR(c.obstacles[0].velocity.y, 0.0, 0.25);
+  // Every static point is on the wall's face y = 2 now. Of the 360 one-degree beams, those
+  // from atan2(2, sqrt(6^2 - 2^2)) = 19.5 to atan2(2, -2) = 135 degrees hit it (115); the
+  // returns are 2 / sin^2(a) x 1 degree apart along it, 0.035 m or more, and those closer
+  // than point_spacing 0.06 (0.01 of the range) to the last one kept are left out: at least
+  // half are kept.
+  EXPECT_GE(c.static_points.size(), 58u);
+  EXPECT_LE(c.static_points.size(), 116u);
+  // (the message's ranges are floats: a return is off by 6e-8 of its range at most).
+  for (const Point2 p : c.static_points) EXPECT_NEAR(p.y, 2.0, 6e-8 * 6.0) << p.x;
+  // The scan's age counts once one has come.
+  core->setRobot({0, 0, 0}, 1.0);
+  core->setOdometry({}, 1.0);
+  c = core->cycle(1.0, far);
+  EXPECT_EQ(c.status, NodeCore::Status::kStale);
+  EXPECT_EQ(c.why, "the scan is 0.600 s old, more than input_timeout 0.5 s");
+  EXPECT_NE(core->setScan(ScanMessage{}, sensor), "");  // no beams: refused, the last stays
+}
+
+// A unicycle in an open world with one still disc ahead: time_step 0.1 s, ticks of 0.01 s.
+Scenario simScenario() {
+  Scenario s;
+  s.name = "sim";
+  s.world.bounds = {{-10, -10}, {10, 10}};
+  s.time_step = 0.1;
+  s.max_steps = 100;
+  s.robot.start = {0, 0};
+  s.robot.goal = {3, 0};
+  s.robot.max_speed = 1.0;
+  s.robot.radius = 0.2;
+  s.robot.goal_tolerance = 0.05;
+  s.robot.model = RobotModel::kUnicycle;
+  Obstacle o;
+  o.id = 1;
+  o.radius = 0.1;
+  o.position = {1.0, 0.0};
+  s.obstacles.push_back(o);
+  SensingSpec laser;
+  laser.model = SensingModel::kLaser;
+  laser.laser.beams = 8;
+  laser.laser.range_noise = 0.0;
+  laser.laser.max_range = 5.0;
+  s.sensing = laser;
+  return s;
+}
+
+TEST(RosSimCore, DrivesTheNewestCommandAndCountsContacts) {
+  SimSettings set;
+  set.map_to_odom_x = 1.5;
+  set.map_to_odom_y = -0.7;
+  set.map_to_odom_yaw = 0.4;
+  SimCore sim(set, simScenario());
+  EXPECT_EQ(sim.ticksPerStep(), 10);
+  EXPECT_DOUBLE_EQ(sim.tick(), 0.01);
+  // Before the first command the world stands; the clock runs from kClockStart.
+  for (int k = 0; k < 5; ++k) sim.advance();
+  EXPECT_FALSE(sim.started());
+  EXPECT_DOUBLE_EQ(sim.now(), 1.05);
+  EXPECT_EQ(sim.robotInMap().x, 0.0);
+  // The scan at the clock's step: beam 4 (angle 0) meets the disc at 1 - 0.1.
+  for (int k = 0; k < 5; ++k) sim.advance();
+  ASSERT_TRUE(sim.scanDue());
+  const ScanMessage scan = sim.scan();
+  EXPECT_EQ(scan.frame_id, "base_link");
+  EXPECT_DOUBLE_EQ(scan.stamp, 1.1);
+  EXPECT_FLOAT_EQ(scan.ranges[4], 0.9f);
+  // 0.5 m/s straight on: after 40 ticks (0.4 s) the robot is at 0.2, with no limits.
+  sim.setCommand({0.5, 0.0, 0.0});
+  for (int k = 0; k < 40; ++k) sim.advance();
+  EXPECT_TRUE(sim.started());
+  EXPECT_NEAR(sim.robotInMap().x, 0.2, 1e-12);
+  // In odom, through map -> odom (1.5, -0.7, 0.4): R(-0.4) ((0.2, 0) - (1.5, -0.7)) =
+  // (cos 0.4 (-1.3) + sin 0.4 (0.7), sin 0.4 (1.3) + cos 0.4 (0.7)) = (-0.924786, 1.150987),
+  // heading -0.4; its twist (v, 0, w) in base_link.
+  const OdomMessage o = sim.odom();
+  EXPECT_EQ(o.frame_id, "odom");
+  EXPECT_EQ(o.child_frame_id, "base_link");
+  EXPECT_NEAR(o.pose.x, -0.924786, 1e-6);
+  EXPECT_NEAR(o.pose.y, 1.150987, 1e-6);
+  EXPECT_NEAR(o.pose.yaw, -0.4, 1e-12);
+  EXPECT_EQ(o.twist.vx, 0.5);
+  EXPECT_EQ(o.twist.vy, 0.0);
+  // The command is not renewed: after cmd_timeout (0.5 s) the watchdog stops the robot.
+  // Its stamp is 1.10; ticks up to ROS time 1.60 drive it: 50 ticks of 0.005 m from 0
+  // (51 when 1.60 - 1.10 rounds to 0.5 or below).
+  for (int k = 0; k < 60; ++k) sim.advance();
+  const double stopped = sim.robotInMap().x;
+  EXPECT_NEAR(stopped, 0.25, 0.005 + 1e-9);
+  EXPECT_EQ(sim.odom().twist.vx, 0.0);
+  // On towards the disc: the discs touch when the robot's centre passes 1 - 0.3 = 0.7,
+  // one contact episode that lasts while they overlap.
+  sim.setCommand({1.0, 0.0, 0.0});
+  for (int k = 0; k < 50; ++k) sim.advance();  // to x = 0.75 (or 0.755)
+  RunResult r = sim.result();
+  EXPECT_EQ(r.collisions, 1);
+  EXPECT_EQ(r.collisions_moving, 1);
+  EXPECT_FALSE(sim.finished());
+  EXPECT_FALSE(r.reached);
+  // Ticks since the start: 40 + 60 + 50 = 150, 15 steps; in contact over x in (0.7, 0.75],
+  // ticks 146 to 150: step 15 only.
+  EXPECT_EQ(r.steps, 15);
+  EXPECT_EQ(r.collision_steps, 1);
+  // The gap at the end: 1 - 0.3 - x, overlapping by 0.05 (0.055).
+  EXPECT_NEAR(r.min_clearance, 0.7 - (stopped + 0.5), 1e-9);
+}
+
+TEST(RosSimCore, EndsAtTheGoalAndHolds) {
+  Scenario s = simScenario();
+  s.obstacles.clear();
+  s.robot.goal = {0.5, 0};
+  SimSettings set;
+  set.hold = 0.2;
+  SimCore sim(set, std::move(s));
+  sim.setCommand({1.0, 0.0, 0.0});
+  // At 1 m/s the robot is within 0.05 of 0.5 after 45 ticks (0.45 m).
+  int ticks = 0;
+  while (!sim.finished() && ticks < 1000) {
+    sim.advance();
+    ++ticks;
+  }
+  EXPECT_EQ(ticks, 45);
+  const RunResult r = sim.result();
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, 5);  // 4.5 steps, the last one begun
+  EXPECT_NEAR(r.final_position.x, 0.45, 1e-12);
+  EXPECT_NEAR(r.path_length, 0.45, 1e-12);
+  // The last state stays (the command still comes) for hold = 0.2 s: 20 ticks.
+  for (int k = 0; k < 19; ++k) sim.advance();
+  EXPECT_FALSE(sim.holdOver());
+  sim.advance();
+  EXPECT_TRUE(sim.holdOver());
+  EXPECT_NEAR(sim.robotInMap().x, 0.45, 1e-12);
+  EXPECT_NE(sim.resultJson().find("\"reached\":true"), std::string::npos);
+}
+
+TEST(RosSimCore, BadParametersNameTheParameter) {
+  std::string error;
+  EXPECT_EQ(SimCore::create({}, "/sim/", error), nullptr);
+  EXPECT_EQ(error,
+            "/sim/scenario: not set; give a scenario file (gaplan gen -o FILE.json makes one)");
+  EXPECT_EQ(SimCore::create({{"rate", -1.0, "/sim/rate", false}}, "/sim/", error), nullptr);
+  EXPECT_EQ(error, "/sim/rate: must be in (0, 100] (got -1)");
+  EXPECT_EQ(
+      SimCore::create({{"scenario", std::string("/nonexistent.json"), "/sim/scenario", false}},
+                      "/sim/", error),
+      nullptr);
+  EXPECT_EQ(error.rfind("/sim/scenario: /nonexistent.json", 0), 0u) << error;
+  EXPECT_EQ(SimCore::create({{"base_frame", std::string("/base"), "/sim/base_frame", false}},
+                            "/sim/", error),
+            nullptr);
+  EXPECT_EQ(error, "/sim/base_frame: must be a tf frame id (a string, not empty, no leading '/')");
 }
 
 TEST(RosNodeCore, AUnicycleTurnsWithinItsLimits) {
