@@ -7,6 +7,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sys/stat.h>
 #include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
@@ -205,6 +206,21 @@ void BagWriter::writeStep(const Step& st) {
   tf2_msgs::TFMessage tf;
   tf.transforms.push_back(transformOf(kOdomFrame, kBaseFrame, st.robot, t));
   bag.write("/tf", t, tf);
+  if (st.scan) {
+    const ScanMessage& s = *st.scan;
+    sensor_msgs::LaserScan scan;
+    scan.header.stamp = t;
+    scan.header.frame_id = s.frame_id;
+    scan.angle_min = static_cast<float>(s.angle_min);
+    scan.angle_max = static_cast<float>(s.angle_max);
+    scan.angle_increment = static_cast<float>(s.angle_increment);
+    scan.time_increment = static_cast<float>(s.time_increment);
+    scan.scan_time = static_cast<float>(s.scan_time);
+    scan.range_min = static_cast<float>(s.range_min);
+    scan.range_max = static_cast<float>(s.range_max);
+    scan.ranges = s.ranges;
+    bag.write("/scan", t, scan);
+  }
 }
 
 const std::string& BagWriter::tempPath() const { return impl_->tmp; }

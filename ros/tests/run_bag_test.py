@@ -159,6 +159,22 @@ def main():
     check_robot_topics(umsgs, utrace)
     check("the unicycle turns: angular.z used, linear.y 0",
           max(abs(m.angular.z) for m, _ in umsgs["/cmd_vel"]) > 0.5 and all(m.linear.y == 0 for m, _ in umsgs["/cmd_vel"]))
+    # A laser (90 beams): /scan each step, in base_link, the scan the planner's perception read.
+    scenario["sensing"] = {"model": "laser", "beams": 90, "max_range": scenario["robot"]["sensor_range"]}
+    with open(os.path.join(tmp, "l.json"), "w") as f:
+        json.dump(scenario, f)
+    r = run("run", "l.json", "--bag", "l.bag", "--json")
+    check("gaplan run --bag with a laser: exit 0", r.returncode == 0)
+    lsteps = json.loads(r.stdout)["steps"]
+    lbag = rosbag.Bag(os.path.join(tmp, "l.bag"))
+    linfo = lbag.get_type_and_topic_info().topics
+    scans = [m for _, m, _ in lbag.read_messages(topics=["/scan"])]
+    lbag.close()
+    check(f"/scan: sensor_msgs/LaserScan, one per step ({lsteps}), 90 beams in base_link to the sensor range",
+          linfo["/scan"].msg_type == "sensor_msgs/LaserScan" and len(scans) == lsteps
+          and all(len(m.ranges) == 90 and m.header.frame_id == "base_link"
+                  and abs(m.range_max - scenario["robot"]["sensor_range"]) < 1e-6 for m in scans)
+          and any(math.isfinite(x) for m in scans for x in m.ranges))
     for path in ["/dev/null", os.path.join(tmp, "missing", "x.bag"), tmp]:
         r = run("run", s, "--bag", path)
         check(f"--bag {path}: exit 2, one error line", r.returncode == 2 and r.stderr.count("\n") == 1

@@ -233,6 +233,7 @@ class Run {
     rec.command = world_.command();
     rec.plan = &plan_;
     rec.visible = visible_;
+    if (laser_) rec.scan = &scan_;
     rec.contact = contact;
     options_.on_step(rec);
   }

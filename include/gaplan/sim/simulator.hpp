@@ -45,6 +45,7 @@ struct StepRecord {
       command;  // what the robot drove over the step (the plan's, clamped to its limits)
   const Plan* plan = nullptr;
   std::span<const ObservedObstacle> visible;
+  const LaserScan* scan = nullptr;  // the cycle's scan, with laser sensing (else null)
   bool contact = false;
 };
 

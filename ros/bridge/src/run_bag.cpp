@@ -32,6 +32,11 @@ void RunBag::operator()(const StepRecord& r, const LocalMap* map) {
     grid_ = gridFromLocalMap(*map, "map");
     st.costmap = &grid_;
   }
+  st.scan = nullptr;
+  if (r.scan) {
+    scan_ = scanMessageOf(*r.scan, "base_link", st.stamp, time_step_);
+    st.scan = &scan_;
+  }
   writer_.writeStep(st);
   driven_ = r.command;
 }

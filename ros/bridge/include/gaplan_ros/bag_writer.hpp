@@ -40,6 +40,7 @@ class BagWriter {
     std::vector<DiscMarker> obstacles;
     double marker_lifetime = 0.0;          // s
     const GridMessage* costmap = nullptr;  // null: none this step
+    const ScanMessage* scan = nullptr;     // /scan, in base_link; null: no laser
   };
 
   void writeStaticMap(double stamp, const GridMessage& map);

@@ -4,7 +4,8 @@
 // cannot hold time 0), so `rosbag play` replays the run at its own pace. The robot's
 // pose carries its heading; /cmd_vel is the step's command as a base gets it
 // (unicycle: v, w; holonomic: vx, vy in the robot's frame), /odom the same robot with
-// the velocity it drove the step before.
+// the velocity it drove the step before; /scan the step's laser scan, in base_link, with
+// laser sensing.
 
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ class RunBag {
   BagWriter::Step step_;    // reused: its vectors keep their storage
   VelocityCommand driven_;  // the command of the step before (at rest at the start)
   GridMessage grid_;
+  ScanMessage scan_;
 };
 
 }  // namespace gaplan::ros_bridge
