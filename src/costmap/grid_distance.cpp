@@ -54,12 +54,28 @@ inline double gap(double p, double lo, double hi) { return std::max({lo - p, 0.0
 
 void GridDistance::row(int y, double cap, std::span<double> out) {
   const OccupancyGrid& g = *grid_;
-  const int w = g.width, h = g.height;
+  const int w = g.width;
   const int n_out = std::min(raster_.w, static_cast<int>(out.size()));
   if (g.empty()) {
     std::fill(out.begin(), out.begin() + n_out, cap);
     return;
   }
+  const double r = g.resolution;
+  columnGaps(y);
+  // Rounding in the boundaries, far above their error (about 1e-16 of the squared
+  // distances over the edges' spacing) and far below a raster cell.
+  const double tol = 1e-9 * (std::fabs(g.origin.x) + w * r + r);
+  const int m = lowerEnvelope(tol);
+  if (m == 0) {  // nothing occupied
+    std::fill(out.begin(), out.begin() + n_out, cap);
+    return;
+  }
+  measureRow(m, tol, cap, out);
+}
+
+void GridDistance::columnGaps(int y) {
+  const OccupancyGrid& g = *grid_;
+  const int w = g.width, h = g.height;
   const double r = g.resolution;
   // Column pass: the nearest occupied row of each column from the centre's y. The
   // nearest at or below and at or above the row holding it, and those of the rows
@@ -84,12 +100,15 @@ void GridDistance::row(int y, double cap, std::span<double> out) {
     }
     col_gap_[static_cast<std::size_t>(i)] = found ? best : -1.0;
   }
+}
+
+int GridDistance::lowerEnvelope(double tol) {
+  const OccupancyGrid& g = *grid_;
+  const int w = g.width;
+  const double r = g.resolution;
   // The lower envelope of the parabolas (x - e)^2 + gap^2, one per vertical edge e (the
   // left edge of column e, the right one of column e - 1), with the smaller gap beside it.
   int m = 0;  // sites on the envelope
-  // Rounding in the boundaries, far above their error (about 1e-16 of the squared
-  // distances over the edges' spacing) and far below a raster cell.
-  const double tol = 1e-9 * (std::fabs(g.origin.x) + w * r + r);
   for (int e = 0; e <= w; ++e) {
     const double gl = e > 0 ? col_gap_[static_cast<std::size_t>(e - 1)] : -1.0;
     const double gr = e < w ? col_gap_[static_cast<std::size_t>(e)] : -1.0;
@@ -128,10 +147,14 @@ void GridDistance::row(int y, double cap, std::span<double> out) {
     env_from_[static_cast<std::size_t>(m)] = from;
     ++m;
   }
-  if (m == 0) {  // nothing occupied
-    std::fill(out.begin(), out.begin() + n_out, cap);
-    return;
-  }
+  return m;
+}
+
+void GridDistance::measureRow(int m, double tol, double cap, std::span<double> out) {
+  const OccupancyGrid& g = *grid_;
+  const int w = g.width;
+  const double r = g.resolution;
+  const int n_out = std::min(raster_.w, static_cast<int>(out.size()));
   // Row pass: the centres left to right. Measured exactly: the envelope's site, every
   // site whose interval ends within rounding of the centre (ties), and the column
   // holding the centre (and those beside it): there dx is 0, not the edge parabola's

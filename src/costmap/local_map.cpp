@@ -31,26 +31,7 @@ Cell LocalMap::toCell(Vec2 p) const {
 void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
                      const StaticField* field) {
   p_ = params;
-  const double step = pr.step();
-  const MapShape shape = mapShape(params, step, pr.sensor_range);
-  res_ = shape.resolution;
-  steps_per_cell_ = res_ / step;
-  dt_ = pr.time_step;
-  robot_radius_ = pr.robot_radius;
-  size_ = shape.size;
-  half_ = size_ / 2;
-  layers_ = shape.layers;
-  steps_per_layer_ = layers_ > 1 && params.horizon > 0
-                         ? std::max(1.0, params.horizon / (dt_ * (layers_ - 1)))
-                         : 1.0;
-  layers_per_cell_ = steps_per_cell_ / steps_per_layer_;
-  origin_ = pr.robot - Vec2{half_ * res_, half_ * res_};
-  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
-  base_.resize(plane);
-  end_.resize(plane);
-  cost_.resize(plane * layers_);
-  window_.resize(static_cast<std::size_t>(layers_));
-
+  setShape(pr);
   const bool knows_goal = pr.goal.knowledge == GoalKnowledge::kPosition;
   goal_ = pr.goal.position;
   goal_cell_.reset();
@@ -58,31 +39,71 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
     const Cell g = toCell(goal_);
     if (inside(g)) goal_cell_ = g;
   }
+  clipDestinations(pr.bounds, pr.robot_radius, knows_goal);
+  writeWalls(pr.bounds, pr.robot_radius);
+  path_term_ = knows_goal && params.path_weight > 0;
+  if (path_term_) addPathTerm();  // after the walls: writeWalls copies rows
+  writeEndCosts(pr.goal);
 
-  // Walls: cells where the robot's centre may not be. The rest is a rectangle.
-  const Bounds& b = pr.bounds;
-  const double r = pr.robot_radius;
-  auto first = [&](double lo, double o) { return cellIndex(std::ceil((lo - o) / res_ - 1e-9)); };
-  auto last = [&](double hi, double o) { return cellIndex(std::floor((hi - o) / res_ + 1e-9)); };
+  field_ = field && field->built() ? field : nullptr;
+  if (field_)
+    applyStatic(*field, knows_goal && field->hasGoal());
+  else {
+    static_.clear();
+    nav_.clear();
+  }
+  if (!pr.static_points.empty()) applyStaticPoints(pr.static_points);
+  updateBestEnd();
+  fillLayers(pr.obstacles);
+}
+
+void LocalMap::setShape(const PlanningProblem& pr) {
+  const double step = pr.step();
+  const MapShape shape = mapShape(p_, step, pr.sensor_range);
+  res_ = shape.resolution;
+  steps_per_cell_ = res_ / step;
+  dt_ = pr.time_step;
+  robot_radius_ = pr.robot_radius;
+  size_ = shape.size;
+  half_ = size_ / 2;
+  layers_ = shape.layers;
+  steps_per_layer_ =
+      layers_ > 1 && p_.horizon > 0 ? std::max(1.0, p_.horizon / (dt_ * (layers_ - 1))) : 1.0;
+  layers_per_cell_ = steps_per_cell_ / steps_per_layer_;
+  origin_ = pr.robot - Vec2{half_ * res_, half_ * res_};
+  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
+  base_.resize(plane);
+  end_.resize(plane);
+  cost_.resize(plane * layers_);
+  window_.resize(static_cast<std::size_t>(layers_));
+}
+
+void LocalMap::clipDestinations(const Bounds& b, double r, bool knows_goal) {
   if (knows_goal) {
     // The paper's destinations: the map's own border (cells past a wall cost as walls).
     // Clipping here measurably hurt the snapshot planners: ends next to a wall are
     // short paths whose straight-line remainder skips every obstacle on the way.
     lo_ = {0, 0};
     hi_ = {size_ - 1, size_ - 1};
-  } else {
-    // Bearing or nothing known: the stand-in target may lie past a wall (a goal in a
-    // corner), so the destinations are the border of the part inside the world.
-    lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_),
-           std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
-    hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
-           std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
+    return;
   }
+  // Bearing or nothing known: the stand-in target may lie past a wall (a goal in a
+  // corner), so the destinations are the border of the part inside the world.
+  auto first = [&](double lo, double o) { return cellIndex(std::ceil((lo - o) / res_ - 1e-9)); };
+  auto last = [&](double hi, double o) { return cellIndex(std::floor((hi - o) / res_ + 1e-9)); };
+  lo_ = {std::clamp(first(b.min.x + r, origin_.x), 0, half_),
+         std::clamp(first(b.min.y + r, origin_.y), 0, half_)};
+  hi_ = {std::clamp(last(b.max.x - r, origin_.x), half_, size_ - 1),
+         std::clamp(last(b.max.y - r, origin_.y), half_, size_ - 1)};
+}
+
+void LocalMap::writeWalls(const Bounds& b, double r) {
+  // Walls: cells where the robot's centre may not be. The rest is a rectangle.
   // Whether a cell is a wall depends on its row's and its column's world coordinate
   // (toWorld's origin + index * resolution) alone: every row inside the bounds is the
   // first such row again, copied, and the end costs are written where they are stored.
   // Tested per cell, this loop over S^2 cells was 9 % of a GA cycle's instructions.
-  const float wall = static_cast<float>(params.obstacle_cost);
+  const float wall = static_cast<float>(p_.obstacle_cost);
   const double x_lo = b.min.x + r, x_hi = b.max.x - r, y_lo = b.min.y + r, y_hi = b.max.y - r;
   inner_ = {{x_lo, y_lo}, {x_hi, y_hi}};
   const float* inner = nullptr;  // the first row inside the bounds, once written
@@ -101,15 +122,18 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
       inner = row;
     }
   }
-  path_term_ = knows_goal && params.path_weight > 0;
-  if (path_term_) {  // after the walls: rows are copied above
-    for (int y = 0; y < size_; ++y)
-      for (int x = 0; x < size_; ++x)
-        base_[static_cast<std::size_t>(y) * size_ + x] +=
-            static_cast<float>(params.path_weight * distance(toWorld({x, y}), goal_) / res_);
-  }
+}
+
+void LocalMap::addPathTerm() {
+  for (int y = 0; y < size_; ++y)
+    for (int x = 0; x < size_; ++x)
+      base_[static_cast<std::size_t>(y) * size_ + x] +=
+          static_cast<float>(p_.path_weight * distance(toWorld({x, y}), goal_) / res_);
+}
+
+void LocalMap::writeEndCosts(const GoalInfo& goal) {
   std::fill(end_.begin(), end_.end(), 0.0f);
-  if (!knows_goal && pr.goal.knowledge == GoalKnowledge::kBearing) {
+  if (goal.knowledge == GoalKnowledge::kBearing) {
     // Only the direction is known: reward progress along it, measured as the distance
     // to a stand-in goal twice the map's reach ahead (not the real distance, which is
     // unknown). Straight ahead this is half - progress; unlike the progress alone it
@@ -120,15 +144,16 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
       for (int x = 0; x < size_; ++x) {
         const Vec2 d = Vec2{double(x - half_), double(y - half_)};
         end_[static_cast<std::size_t>(y) * size_ + x] = static_cast<float>(
-            params.border_weight * (half_ - ahead + distance(d, pr.goal.bearing * ahead)));
+            p_.border_weight * (half_ - ahead + distance(d, goal.bearing * ahead)));
       }
   }
+  const bool knows_goal = goal.knowledge == GoalKnowledge::kPosition;
   if (knows_goal) {
     // The border's straight-line end costs; the interior's are computed when read
     // (endCost).
     auto border = [&](int x, int y) {
       end_[static_cast<std::size_t>(y) * size_ + x] =
-          static_cast<float>(params.border_weight * distance(toWorld({x, y}), goal_) / res_);
+          static_cast<float>(p_.border_weight * distance(toWorld({x, y}), goal_) / res_);
     };
     for (int x = 0; x < size_; ++x) {
       border(x, 0);
@@ -141,17 +166,10 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
   }
   if (goal_cell_) end_[static_cast<std::size_t>(goal_cell_->y) * size_ + goal_cell_->x] = 0.0f;
   end_full_ = !knows_goal;
+}
 
-  field_ = field && field->built() ? field : nullptr;
-  if (field_)
-    applyStatic(*field, knows_goal && field->hasGoal());
-  else {
-    static_.clear();
-    nav_.clear();
-  }
-  if (!pr.static_points.empty()) applyStaticPoints(pr.static_points);
-  updateBestEnd();
-
+void LocalMap::fillLayers(std::span<const ObservedObstacle> obstacles) {
+  const std::size_t plane = static_cast<std::size_t>(size_) * size_;
   for (int l = 0; l < layers_; ++l) {
     // A path reaches layer l only l steps out, so the cells of layer l > 0 lie within
     // Chebyshev distance l (in steps) of the centre: only those are filled. Layer 0,
@@ -171,13 +189,12 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
     const double ahead = l * dt_ * steps_per_layer_;  // seconds of prediction for this layer
     // Past the horizon (the last layer) obstacles are predicted too poorly to plan
     // around: only walls and Path(p) count there, unless asked otherwise.
-    if (l == layers_ - 1 && layers_ > 1 && !params.beyond_horizon) continue;
-    const double fixed = params.prediction_growth * l * steps_per_layer_;
-    for (const auto& o : pr.obstacles) {
+    if (l == layers_ - 1 && layers_ > 1 && !p_.beyond_horizon) continue;
+    const double fixed = p_.prediction_growth * l * steps_per_layer_;
+    for (const auto& o : obstacles) {
       // The fixed rate is the floor; an uncertain estimate grows by its sigmas.
-      const double sigma =
-          std::min(params.uncertainty_cap,
-                   params.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
+      const double sigma = std::min(
+          p_.uncertainty_cap, p_.uncertainty_sigmas * predictedSigma(o.covariance, ahead) / res_);
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius, std::max(fixed, sigma));
     }
   }

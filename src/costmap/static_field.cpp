@@ -34,71 +34,76 @@ void StaticField::build(const StaticMap& map, const Bounds& bounds, double robot
   row_.resize(static_cast<std::size_t>(w_));
   const double reach = std::max(limit, 0.0);
   boxes_.clear();
-  for (const Polygon& poly : map.polygons) {
-    CellBox b{1, 0, 1, 0};  // empty
-    if (poly.vertices.size() >= 3) {
-      Vec2 lo = poly.vertices.front(), hi = lo;
-      for (const Vec2 v : poly.vertices) {
-        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
-        hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-      }
-      // A cell to spare each way: the distance query itself rejects what is too far.
-      const auto first = [&](double v, double o) { return cellIndex((v - reach - o) / res_) - 1; };
-      const auto last = [&](double v, double o) { return cellIndex((v + reach - o) / res_) + 1; };
-      b = {std::max(0, first(lo.x, bounds.min.x)), std::min(w_ - 1, last(hi.x, bounds.min.x)),
-           std::max(0, first(lo.y, bounds.min.y)), std::min(h_ - 1, last(hi.y, bounds.min.y))};
-    }
-    boxes_.push_back(b);
-  }
-  for (int y = 0; y < h_; ++y) {
-    if (map.grid.empty())
-      std::fill(row_.begin(), row_.end(), reach);
-    else
-      grid_distance_.row(y, limit, row_);
-    for (double& d : row_) d = std::max(d, 0.0);
-    for (std::size_t k = 0; k < boxes_.size(); ++k) {
-      const CellBox& b = boxes_[k];
-      if (y < b.y0 || y > b.y1) continue;
-      for (int x = b.x0; x <= b.x1; ++x) {
-        double& d = row_[static_cast<std::size_t>(x)];
-        const Vec2 c = bounds.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
-        if (d > 0) d = map.polygonSegmentDistance(k, c, c, d);
-      }
-    }
-    for (int x = 0; x < w_; ++x) {
-      const double d = row_[static_cast<std::size_t>(x)];
-      const Vec2 c = bounds.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
-      clear_[at(x, y)] = static_cast<float>(d);
-      // As the simulator judges: a disc touching the boundary is in contact; one whose
-      // gap to geometry is smaller than its radius too.
-      free_[at(x, y)] = d >= robot_radius && inWorld(c) ? 1 : 0;
-    }
-  }
+  for (const Polygon& poly : map.polygons) boxes_.push_back(polygonBox(poly, reach));
+  for (int y = 0; y < h_; ++y) writeClearanceRow(y, reach);
   open_ = free_;
   state_.assign(n, kUnknown);
   static_parent_.resize(n);
   shut_.clear();
   changed_.clear();
   changed_.reserve(n);  // a reroute may lose every cell: no allocation in a cycle
-  const float r = static_cast<float>(res_);
+  moves_ = movesFor(static_cast<float>(res_));
+}
+
+StaticField::CellBox StaticField::polygonBox(const Polygon& poly, double reach) const {
+  if (poly.vertices.size() < 3) return {1, 0, 1, 0};  // empty
+  Vec2 lo = poly.vertices.front(), hi = lo;
+  for (const Vec2 v : poly.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  // A cell to spare each way: the distance query itself rejects what is too far.
+  const auto first = [&](double v, double o) { return cellIndex((v - reach - o) / res_) - 1; };
+  const auto last = [&](double v, double o) { return cellIndex((v + reach - o) / res_) + 1; };
+  return {std::max(0, first(lo.x, bounds_.min.x)), std::min(w_ - 1, last(hi.x, bounds_.min.x)),
+          std::max(0, first(lo.y, bounds_.min.y)), std::min(h_ - 1, last(hi.y, bounds_.min.y))};
+}
+
+void StaticField::writeClearanceRow(int y, double reach) {
+  const StaticMap& map = *map_;
+  if (map.grid.empty())
+    std::fill(row_.begin(), row_.end(), reach);
+  else
+    grid_distance_.row(y, limit_, row_);
+  for (double& d : row_) d = std::max(d, 0.0);
+  for (std::size_t k = 0; k < boxes_.size(); ++k) {
+    const CellBox& b = boxes_[k];
+    if (y < b.y0 || y > b.y1) continue;
+    for (int x = b.x0; x <= b.x1; ++x) {
+      double& d = row_[static_cast<std::size_t>(x)];
+      const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
+      if (d > 0) d = map.polygonSegmentDistance(k, c, c, d);
+    }
+  }
+  for (int x = 0; x < w_; ++x) {
+    const double d = row_[static_cast<std::size_t>(x)];
+    const Vec2 c = bounds_.min + Vec2{(x + 0.5) * res_, (y + 0.5) * res_};
+    clear_[at(x, y)] = static_cast<float>(d);
+    // As the simulator judges: a disc touching the boundary is in contact; one whose
+    // gap to geometry is smaller than its radius too.
+    free_[at(x, y)] = d >= radius_ && inWorld(c) ? 1 : 0;
+  }
+}
+
+std::array<StaticField::Move, 16> StaticField::movesFor(float r) {
   const float d1 = r, d2 = r * 1.41421356f, d5 = r * 2.23606798f;
   // In opposite pairs: move k ^ 1 undoes move k.
-  moves_ = {{{1, 0, d1},
-             {-1, 0, d1},
-             {0, 1, d1},
-             {0, -1, d1},
-             {1, 1, d2},
-             {-1, -1, d2},
-             {1, -1, d2},
-             {-1, 1, d2},
-             {2, 1, d5},
-             {-2, -1, d5},
-             {2, -1, d5},
-             {-2, 1, d5},
-             {1, 2, d5},
-             {-1, -2, d5},
-             {-1, 2, d5},
-             {1, -2, d5}}};
+  return {{{1, 0, d1},
+           {-1, 0, d1},
+           {0, 1, d1},
+           {0, -1, d1},
+           {1, 1, d2},
+           {-1, -1, d2},
+           {1, -1, d2},
+           {-1, 1, d2},
+           {2, 1, d5},
+           {-2, -1, d5},
+           {2, -1, d5},
+           {-2, 1, d5},
+           {1, 2, d5},
+           {-1, -2, d5},
+           {-1, 2, d5},
+           {1, -2, d5}}};
 }
 
 bool StaticField::cellOf(Vec2 p, int& x, int& y) const {

@@ -49,6 +49,15 @@ class GridDistance {
   void row(int y, double cap, std::span<double> out);
 
  private:
+  // row()'s three passes, each once per row (the cells' loops are inside them): the gap
+  // in y from row y's centres to each column's nearest occupied square, into col_gap_;
+  // the lower envelope of the edges' parabolas over those gaps, into env_*, returning
+  // its site count (`tol`: rounding in its boundaries); each centre's exact distance
+  // from the sites around it, into out.
+  void columnGaps(int y);
+  int lowerEnvelope(double tol);
+  void measureRow(int m, double tol, double cap, std::span<double> out);
+
   const OccupancyGrid* grid_ = nullptr;
   RasterShape raster_;
   // Per grid cell (row-major): the nearest occupied row at or above / at or below it in

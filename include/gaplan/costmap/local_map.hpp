@@ -127,6 +127,15 @@ class LocalMap {
   std::size_t effectiveLength(const std::vector<Cell>& path) const;
 
  private:
+  // build()'s steps, in this order: the grid's size and resolution and the buffers
+  // sized to them; the destinations (lo_, hi_); the walls, then Path(p), into base_; the
+  // end costs; after the static geometry, every layer from base_ and the obstacles.
+  void setShape(const PlanningProblem& problem);
+  void clipDestinations(const Bounds& bounds, double robot_radius, bool knows_goal);
+  void writeWalls(const Bounds& bounds, double robot_radius);
+  void addPathTerm();
+  void writeEndCosts(const GoalInfo& goal);
+  void fillLayers(std::span<const ObservedObstacle> obstacles);
   void addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth);
   // The straight-line border penalty of c, as build() writes it on the border.
   float straightEndCost(Cell c) const;

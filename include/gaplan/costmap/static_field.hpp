@@ -177,6 +177,12 @@ class StaticField {
     int x0, x1, y0, y1;
   };
   std::vector<CellBox> boxes_;
+  // build()'s pieces: the cells within `reach` of a polygon's box (empty for fewer than
+  // three vertices); row y of clear_ and free_, from the grid's distance and the
+  // polygons'; the 16 moves for a raster of resolution r.
+  CellBox polygonBox(const Polygon& poly, double reach) const;
+  void writeClearanceRow(int y, double reach);
+  static std::array<Move, 16> movesFor(float r);
 };
 
 // What a planner asks of its field: the raster's resolution and the clearance it needs
