@@ -263,22 +263,16 @@ SensingSpec laserSensing(const Scenario& s, std::uint64_t suite_seed) {
   return sp;
 }
 
-std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
-                     const BenchOptions& opt, BenchResult& out) {
-  out = {};
-  out.suite = suite.name;
-  out.runs = opt.runs;
-  out.seed = suite.seed;
-  out.shard_index = opt.shard_index;
-  out.shard_count = opt.shard_count;
-  out.version = std::string(version());
-  out.sensing = sensingPresetName(opt.sensing);
-  out.robot = opt.robot;
+namespace {
+
+// Every row within the obstacle limit, every planner made once and every row's first run
+// within the budget, before anything runs: the error, or empty.
+std::string checkBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
+                       const BenchOptions& opt) {
   for (const auto& row : suite.rows)
     if (row.obstacles > kMaxBenchRowObstacles)
       return fmt::format("row {}: {} obstacles, more than the limit of {} a bench row may have",
                          row.label, row.obstacles, kMaxBenchRowObstacles);
-  // Check every planner once before anything runs.
   if (!suite.rows.empty()) {
     const Scenario probe = benchScenario(suite, opt, 0, 0);
     for (const auto& p : planners) {
@@ -289,7 +283,6 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
                    : fmt::format("--planner {}: {}", p.label, m.error);
     }
   }
-  // And every row against the budget, with its first run.
   for (std::size_t r = 0; r < suite.rows.size() && opt.runs > 0; ++r) {
     Scenario probe = benchScenario(suite, opt, r, 0);
     for (const auto& p : planners) {
@@ -299,15 +292,26 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
         return fmt::format("--planner {}: row {}: {}", p.label, suite.rows[r].label, e);
     }
   }
-  struct Task {
-    std::size_t planner, row;
-    int run;
-  };
-  std::vector<Task> tasks;
-  // Scenario-major order: with several jobs the slow planners spread out.
-  for (std::size_t r = 0; r < suite.rows.size(); ++r)
-    for (int run = opt.shard_index; run < opt.runs; run += opt.shard_count)
-      for (std::size_t p = 0; p < planners.size(); ++p) tasks.push_back({p, r, run});
+  return {};
+}
+
+// The result's header: what ran, before any run.
+BenchResult resultHeader(const SuiteDef& suite, const BenchOptions& opt) {
+  BenchResult out;
+  out.suite = suite.name;
+  out.runs = opt.runs;
+  out.seed = suite.seed;
+  out.shard_index = opt.shard_index;
+  out.shard_count = opt.shard_count;
+  out.version = std::string(version());
+  out.sensing = sensingPresetName(opt.sensing);
+  out.robot = opt.robot;
+  return out;
+}
+
+// Per planner, the suite's rows without runs.
+void addEmptyRows(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
+                  BenchResult& out) {
   out.planners.resize(planners.size());
   for (std::size_t p = 0; p < planners.size(); ++p) {
     out.planners[p].name = planners[p].label;
@@ -319,6 +323,56 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
       out.planners[p].rows.push_back(rr);
     }
   }
+}
+
+struct BenchTask {
+  std::size_t planner, row;
+  int run;
+};
+
+// Scenario-major order: with several jobs the slow planners spread out.
+std::vector<BenchTask> benchTasks(const SuiteDef& suite, std::size_t planners,
+                                  const BenchOptions& opt) {
+  std::vector<BenchTask> tasks;
+  for (std::size_t r = 0; r < suite.rows.size(); ++r)
+    for (int run = opt.shard_index; run < opt.runs; run += opt.shard_count)
+      for (std::size_t p = 0; p < planners; ++p) tasks.push_back({p, r, run});
+  return tasks;
+}
+
+// One run's record from its result; the static suites' shortest path beside it.
+RunRecord recordOf(const Scenario& s, const RunResult& res, const Planner& planner, int run) {
+  RunRecord rec;
+  rec.run = run;
+  rec.reached = res.reached;
+  rec.steps = res.steps;
+  rec.collisions = res.collisions;
+  rec.collision_steps = res.collision_steps;
+  rec.path_length = res.path_length;
+  rec.min_clearance = reportedClearance(res);
+  rec.plan_ms = res.plan_ms;
+  rec.convergence = res.convergence;
+  if (s.world.hasStatics()) {
+    // The reference the static suites are measured by; the same for every planner.
+    const ShortestPath sp = shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
+    if (sp.found) {
+      rec.shortest_length = sp.length;
+      rec.shortest_steps = stepsAlong(sp.length, s.step(), s.goalTolerance());
+    }
+  }
+  if (const auto* o = dynamic_cast<const OraclePlanner*>(&planner))
+    rec.searches = static_cast<int>(o->searches());
+  return rec;
+}
+
+}  // namespace
+
+std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& planners,
+                     const BenchOptions& opt, BenchResult& out) {
+  out = resultHeader(suite, opt);
+  if (std::string e = checkBench(suite, planners, opt); !e.empty()) return e;
+  const std::vector<BenchTask> tasks = benchTasks(suite, planners.size(), opt);
+  addEmptyRows(suite, planners, out);
   std::vector<RunRecord> records(tasks.size());
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
@@ -327,7 +381,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks.size()) return;
-      const Task& t = tasks[i];
+      const BenchTask& t = tasks[i];
       try {
         const Scenario s = benchScenario(suite, opt, t.row, t.run);
         MadePlanner m = makePlanner(planners[t.planner].name, planners[t.planner].params, s);
@@ -336,28 +390,7 @@ std::string runBench(const SuiteDef& suite, const std::vector<PlannerVariant>& p
           error = m.error;
           continue;
         }
-        const RunResult res = simulate(s, *m.planner);
-        RunRecord& rec = records[i];
-        rec.run = t.run;
-        rec.reached = res.reached;
-        rec.steps = res.steps;
-        rec.collisions = res.collisions;
-        rec.collision_steps = res.collision_steps;
-        rec.path_length = res.path_length;
-        rec.min_clearance = reportedClearance(res);
-        rec.plan_ms = res.plan_ms;
-        rec.convergence = res.convergence;
-        if (s.world.hasStatics()) {
-          // The reference the static suites are measured by; the same for every planner.
-          const ShortestPath sp =
-              shortestPath(s.world, s.robot.start, s.robot.goal, s.robot.radius);
-          if (sp.found) {
-            rec.shortest_length = sp.length;
-            rec.shortest_steps = stepsAlong(sp.length, s.step(), s.goalTolerance());
-          }
-        }
-        if (const auto* o = dynamic_cast<const OraclePlanner*>(m.planner.get()))
-          rec.searches = static_cast<int>(o->searches());
+        records[i] = recordOf(s, simulate(s, *m.planner), *m.planner, t.run);
         if (opt.on_run_done) opt.on_run_done();
       } catch (const std::exception& e) {
         // An exception must not escape a thread (that terminates the process).

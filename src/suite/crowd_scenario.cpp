@@ -182,6 +182,86 @@ FlowDirection flowDirection(const PedestrianRecording& rec, double from, double 
   return f;
 }
 
+namespace {
+
+struct StartGoal {
+  Vec2 start, goal;
+};
+
+// The robot's way when the window names none: across the busy middle against the main
+// flow, at the first lateral offset 0, +1, -1, +2, ... steps whose start is clear at
+// t = 0 and whose goal nobody occupies for long (else the first offset that fits).
+StartGoal chooseStartGoal(const PedestrianRecording& rec, const CrowdWindow& w,
+                          const WindowTracks& wt, double step) {
+  using P = CrowdParams;
+  const double duration = w.to - w.from;
+  const FlowDirection flow = flowDirection(rec, w.from, w.to);
+  const Vec2 u = flow.axis * -1.0;  // against the majority
+  const Vec2 n{-u.y, u.x};
+  // The busy middle: medians of where pedestrians are, along and across the axis.
+  std::vector<double> along, across;
+  for (const auto& tr : wt.tracks)
+    for (const auto& q : tr) {
+      along.push_back(dot(q.p, u));
+      across.push_back(dot(q.p, n));
+    }
+  Vec2 c = u * median(along) + n * median(across);
+  if (wt.tracks.empty()) c = (rec.extent.min + rec.extent.max) * 0.5;
+  const double reach = P::kPedestrianRadius + P::kRobotRadius + step;
+  bool chosen = false;
+  Vec2 best_start, best_goal;
+  bool have_fallback = false;
+  for (int k = 0; k <= 10 && !chosen; ++k) {
+    const int ring = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...
+    const double off = (k % 2 ? 1.0 : -1.0) * ring * step;
+    const Vec2 ck = c + n * off;
+    double s0 = 0.0, s1 = 0.0;
+    if (!chord(rec.extent, ck, u, s0, s1)) continue;
+    const double lo = s0 + P::kEndMargin, hi = s1 - P::kEndMargin;
+    if (hi - lo < 2.0 * step) continue;
+    const double len = std::min(hi - lo, P::kMaxSpeed * duration / P::kTimeSlack);
+    const double mid = std::clamp(0.0, lo + 0.5 * len, hi - 0.5 * len);
+    const Vec2 st = ck + u * (mid - 0.5 * len), gl = ck + u * (mid + 0.5 * len);
+    if (!have_fallback) {
+      best_start = st;
+      best_goal = gl;
+      have_fallback = true;
+    }
+    const bool start_clear =
+        occupiedFor(wt, st, reach, 0.0, 2.0 * P::kTimeStep, P::kTimeStep) == 0.0;
+    const bool goal_free = occupiedFor(wt, gl, reach, 0.0, duration, P::kTimeStep) < 5.0;
+    if (start_clear && goal_free) {
+      best_start = st;
+      best_goal = gl;
+      chosen = true;
+    }
+  }
+  if (!have_fallback) {  // a degenerate scene: cross its extent's middle along u
+    const Vec2 mid = (rec.extent.min + rec.extent.max) * 0.5;
+    best_start = mid - u * step;
+    best_goal = mid + u * step;
+  }
+  return {best_start, best_goal};
+}
+
+// The recording's extent grown to hold the start and the goal, plus the world margin.
+Bounds crowdWorld(const Bounds& extent, Vec2 start, Vec2 goal) {
+  using P = CrowdParams;
+  Bounds b = extent;
+  for (const Vec2 p : {start, goal}) {
+    b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y)};
+    b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
+  }
+  // The margin stops at the coordinate limit, as a scenario file's world must.
+  const Vec2 lo{std::max(b.min.x - P::kWorldMargin, -kMaxCoordinate),
+                std::max(b.min.y - P::kWorldMargin, -kMaxCoordinate)};
+  const Vec2 hi{std::min(b.max.x + P::kWorldMargin, kMaxCoordinate),
+                std::min(b.max.y + P::kWorldMargin, kMaxCoordinate)};
+  return {lo, hi};
+}
+
+}  // namespace
+
 Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
   using P = CrowdParams;
   Scenario s;
@@ -204,74 +284,16 @@ Scenario crowdScenario(const PedestrianRecording& rec, const CrowdWindow& w) {
     s.obstacles.push_back(std::move(o));
   }
 
-  const double duration = w.to - w.from;
   const double step = s.step();
   if (w.start && w.goal) {
     s.robot.start = *w.start;
     s.robot.goal = *w.goal;
   } else {
-    const FlowDirection flow = flowDirection(rec, w.from, w.to);
-    const Vec2 u = flow.axis * -1.0;  // against the majority
-    const Vec2 n{-u.y, u.x};
-    // The busy middle: medians of where pedestrians are, along and across the axis.
-    std::vector<double> along, across;
-    for (const auto& tr : wt.tracks)
-      for (const auto& q : tr) {
-        along.push_back(dot(q.p, u));
-        across.push_back(dot(q.p, n));
-      }
-    Vec2 c = u * median(along) + n * median(across);
-    if (wt.tracks.empty()) c = (rec.extent.min + rec.extent.max) * 0.5;
-    const double reach = P::kPedestrianRadius + P::kRobotRadius + step;
-    bool chosen = false;
-    Vec2 best_start, best_goal;
-    bool have_fallback = false;
-    // Lateral offsets 0, +1, -1, +2, ... steps: the first whose start is clear at t = 0
-    // and whose goal nobody occupies for long.
-    for (int k = 0; k <= 10 && !chosen; ++k) {
-      const int ring = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...
-      const double off = (k % 2 ? 1.0 : -1.0) * ring * step;
-      const Vec2 ck = c + n * off;
-      double s0 = 0.0, s1 = 0.0;
-      if (!chord(rec.extent, ck, u, s0, s1)) continue;
-      const double lo = s0 + P::kEndMargin, hi = s1 - P::kEndMargin;
-      if (hi - lo < 2.0 * step) continue;
-      const double len = std::min(hi - lo, P::kMaxSpeed * duration / P::kTimeSlack);
-      const double mid = std::clamp(0.0, lo + 0.5 * len, hi - 0.5 * len);
-      const Vec2 st = ck + u * (mid - 0.5 * len), gl = ck + u * (mid + 0.5 * len);
-      if (!have_fallback) {
-        best_start = st;
-        best_goal = gl;
-        have_fallback = true;
-      }
-      const bool start_clear =
-          occupiedFor(wt, st, reach, 0.0, 2.0 * P::kTimeStep, P::kTimeStep) == 0.0;
-      const bool goal_free = occupiedFor(wt, gl, reach, 0.0, duration, P::kTimeStep) < 5.0;
-      if (start_clear && goal_free) {
-        best_start = st;
-        best_goal = gl;
-        chosen = true;
-      }
-    }
-    if (!have_fallback) {  // a degenerate scene: cross its extent's middle along u
-      const Vec2 mid = (rec.extent.min + rec.extent.max) * 0.5;
-      best_start = mid - u * step;
-      best_goal = mid + u * step;
-    }
-    s.robot.start = best_start;
-    s.robot.goal = best_goal;
+    const StartGoal sg = chooseStartGoal(rec, w, wt, step);
+    s.robot.start = sg.start;
+    s.robot.goal = sg.goal;
   }
-  Bounds b = rec.extent;
-  for (const Vec2 p : {s.robot.start, s.robot.goal}) {
-    b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y)};
-    b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y)};
-  }
-  // The margin stops at the coordinate limit, as a scenario file's world must.
-  const Vec2 lo{std::max(b.min.x - P::kWorldMargin, -kMaxCoordinate),
-                std::max(b.min.y - P::kWorldMargin, -kMaxCoordinate)};
-  const Vec2 hi{std::min(b.max.x + P::kWorldMargin, kMaxCoordinate),
-                std::min(b.max.y + P::kWorldMargin, kMaxCoordinate)};
-  s.world.bounds = {lo, hi};
+  s.world.bounds = crowdWorld(rec.extent, s.robot.start, s.robot.goal);
   // In double before the cast (validateWindow keeps it within the limit).
   const double straight_steps = distance(s.robot.start, s.robot.goal) / step;
   s.max_steps = static_cast<int>(std::clamp(std::ceil(P::kTimeSlack * straight_steps), 10.0,

@@ -45,6 +45,53 @@ bool segmentClear(const World& world, Vec2 a, Vec2 b, double r) {
   return d >= r && d > 0;
 }
 
+// The grid of cell centres the robot's disc may stand on, at params.cell or coarser, so
+// that it holds at most params.max_cells cells.
+Grid freeGrid(const World& world, double radius, const ShortestPathParams& params) {
+  Grid g;
+  g.origin = world.bounds.min;
+  const Vec2 size = world.bounds.size();
+  g.cell = params.cell;
+  const double cells = (size.x / g.cell) * (size.y / g.cell);
+  if (cells > static_cast<double>(params.max_cells))
+    g.cell *= std::sqrt(cells / static_cast<double>(params.max_cells));
+  g.w = std::max(1, static_cast<int>(std::floor(size.x / g.cell)));
+  g.h = std::max(1, static_cast<int>(std::floor(size.y / g.cell)));
+  g.free.resize(static_cast<std::size_t>(g.w) * static_cast<std::size_t>(g.h));
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x)
+      g.free[g.index(x, y)] = pointClear(world, g.centre(x, y), radius) ? 1 : 0;
+  return g;
+}
+
+// start, the cells from the start's neighbour to `last` (by parent), goal.
+std::vector<Vec2> cellPath(const Grid& g, const std::vector<std::int64_t>& parent, std::size_t last,
+                           Vec2 start, Vec2 goal) {
+  std::vector<Vec2> pts{goal};
+  for (std::int64_t c = static_cast<std::int64_t>(last); c >= 0;
+       c = parent[static_cast<std::size_t>(c)]) {
+    const auto ci = static_cast<std::size_t>(c);
+    pts.push_back(g.centre(static_cast<int>(ci % static_cast<std::size_t>(g.w)),
+                           static_cast<int>(ci / static_cast<std::size_t>(g.w))));
+  }
+  pts.push_back(start);
+  std::reverse(pts.begin(), pts.end());
+  return pts;
+}
+
+// From each kept point on to the last of the points after it that it sees in a row.
+std::vector<Vec2> pullTaut(const World& world, const std::vector<Vec2>& in, double radius) {
+  std::vector<Vec2> kept{in.front()};
+  std::size_t at = 0;
+  while (at + 1 < in.size()) {
+    std::size_t next = at + 1;
+    while (next + 1 < in.size() && segmentClear(world, in[at], in[next + 1], radius)) ++next;
+    kept.push_back(in[next]);
+    at = next;
+  }
+  return kept;
+}
+
 }  // namespace
 
 int stepsAlong(double length, double step, double tolerance) {
@@ -60,19 +107,7 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
     out = {true, distance(start, goal), distance(start, goal), {start, goal}};
     return out;
   }
-  Grid g;
-  g.origin = world.bounds.min;
-  const Vec2 size = world.bounds.size();
-  g.cell = params.cell;
-  const double cells = (size.x / g.cell) * (size.y / g.cell);
-  if (cells > static_cast<double>(params.max_cells))
-    g.cell *= std::sqrt(cells / static_cast<double>(params.max_cells));
-  g.w = std::max(1, static_cast<int>(std::floor(size.x / g.cell)));
-  g.h = std::max(1, static_cast<int>(std::floor(size.y / g.cell)));
-  g.free.resize(static_cast<std::size_t>(g.w) * static_cast<std::size_t>(g.h));
-  for (int y = 0; y < g.h; ++y)
-    for (int x = 0; x < g.w; ++x)
-      g.free[g.index(x, y)] = pointClear(world, g.centre(x, y), radius) ? 1 : 0;
+  const Grid g = freeGrid(world, radius, params);
 
   const std::size_t n = g.free.size();
   std::vector<double> dist(n, kInf);
@@ -132,32 +167,11 @@ ShortestPath shortestPath(const World& world, Vec2 start, Vec2 goal, double radi
     }
   }
   if (best_cell == n) return out;
-  // start, the cells, goal
-  std::vector<Vec2> pts{goal};
-  for (std::int64_t c = static_cast<std::int64_t>(best_cell); c >= 0;
-       c = parent[static_cast<std::size_t>(c)]) {
-    const auto ci = static_cast<std::size_t>(c);
-    pts.push_back(g.centre(static_cast<int>(ci % static_cast<std::size_t>(g.w)),
-                           static_cast<int>(ci / static_cast<std::size_t>(g.w))));
-  }
-  pts.push_back(start);
-  std::reverse(pts.begin(), pts.end());
+  const std::vector<Vec2> pts = cellPath(g, parent, best_cell, start, goal);
   out.found = true;
   out.grid_length = best;
-  // Pulled taut, twice: from each kept point on to the last of the points after it
-  // that it sees in a row (a staircase of grid steps bends only at corners).
-  const auto pull = [&](const std::vector<Vec2>& in) {
-    std::vector<Vec2> kept{in.front()};
-    std::size_t at = 0;
-    while (at + 1 < in.size()) {
-      std::size_t next = at + 1;
-      while (next + 1 < in.size() && segmentClear(world, in[at], in[next + 1], radius)) ++next;
-      kept.push_back(in[next]);
-      at = next;
-    }
-    return kept;
-  };
-  out.points = pull(pull(pts));
+  // Pulled taut, twice (a staircase of grid steps bends only at corners).
+  out.points = pullTaut(world, pullTaut(world, pts, radius), radius);
   for (std::size_t k = 1; k < out.points.size(); ++k)
     out.length += distance(out.points[k - 1], out.points[k]);
   return out;
