@@ -104,8 +104,24 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   map_.build(pr, params_, statics ? &field_ : nullptr);
   ensureBuffers();
   if (pr.goal.knowledge == GoalKnowledge::kNone) return false;
-  const bool use_h = pr.goal.knowledge == GoalKnowledge::kPosition;
+  const int end = search(deadline, pr.goal.knowledge == GoalKnowledge::kPosition);
+  if (end < 0) return false;
+  writePlan(pr, end, out);
+  return true;
+}
 
+double AstarPlanner::endShift() const {
+  // Every path ends exactly once, so shifting all end costs by their minimum keeps
+  // the order of paths and makes the last edge non-negative (the bearing penalty
+  // can be negative at the corners), as Dijkstra and A* need.
+  const auto goal_cell = map_.goalCell();
+  float min_end = goal_cell ? map_.endCost(*goal_cell) : std::numeric_limits<float>::infinity();
+  for (int k = 0, n = map_.borderCount(); k < n; ++k)
+    min_end = std::min(min_end, map_.endCost(map_.borderCell(k)));
+  return min_end;
+}
+
+int AstarPlanner::search(const Deadline& deadline, bool use_h) {
   const int s = map_.size();
   const int sink = s * s;
   if (++cycle_ == 0) {
@@ -124,36 +140,23 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
     heap_.push_back({g + h, node});
     std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
   };
-
-  // Every path ends exactly once, so shifting all end costs by their minimum keeps
-  // the order of paths and makes the last edge non-negative (the bearing penalty
-  // can be negative at the corners), as Dijkstra and A* need.
-  float min_end = goal_cell ? map_.endCost(*goal_cell) : std::numeric_limits<float>::infinity();
-  for (int k = 0, n = map_.borderCount(); k < n; ++k)
-    min_end = std::min(min_end, map_.endCost(map_.borderCell(k)));
-  const double shift = min_end;
+  const double shift = endShift();
   auto h = [&](Cell c) { return use_h ? std::max(0.0, heuristic(c) - shift) : 0.0; };
 
   heap_.clear();
   const Cell start = map_.centre();
   relax(index(start), -1, 0.0, h(start));
-  bool found = false, stopped = false;
   int last = -1;  // the last cell expanded: A*'s most promising so far
   while (!heap_.empty()) {
-    if ((expanded_ & 255) == 255 && deadline.passed()) {
-      stopped = true;
-      break;
-    }
+    // Out of time: the path to the last cell expanded, scored without its end penalty.
+    if ((expanded_ & 255) == 255 && deadline.passed()) return last;
     std::pop_heap(heap_.begin(), heap_.end(), HeapLess{});
     const int node = heap_.back().node;
     heap_.pop_back();
     if (closed_[node] == cycle_) continue;
     closed_[node] = cycle_;
     ++expanded_;
-    if (node == sink) {
-      found = true;
-      break;
-    }
+    if (node == sink) return parent_[sink];
     last = node;
     const Cell c{node % s, node / s};
     const double g = g_[node];
@@ -172,10 +175,12 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
       }
     }
   }
-  if (!found && !(stopped && last >= 0)) return false;
+  return -1;
+}
 
-  // Out of time: the path to the last cell expanded, scored without its end penalty.
-  const int end = found ? parent_[sink] : last;
+void AstarPlanner::writePlan(const PlanningProblem& pr, int end, Plan& out) {
+  const int s = map_.size();
+  const auto goal_cell = map_.goalCell();
   for (int node = end; node >= 0; node = parent_[node]) cells_.push_back({node % s, node / s});
   std::reverse(cells_.begin(), cells_.end());
   // The same sum as LocalMap::pathCost: the path's cells, then its end penalty.
@@ -192,7 +197,6 @@ bool AstarPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pla
   out.path.clear();
   resampleAtSteps(polyline_, pr.step(), out.path, kMaxAstarPlanPoints);
   out.command = trackPath(pr, out.path);
-  return true;
 }
 
 }  // namespace gaplan

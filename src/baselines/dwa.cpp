@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include "gaplan/baselines/time_to_contact.hpp"
 #include "gaplan/geometry/sweep.hpp"
@@ -55,6 +56,125 @@ Need dwaNeed(const DwaParams& p, const ProblemShape& s) {
   return need;
 }
 
+namespace {
+
+constexpr double kNoScore = -std::numeric_limits<double>::infinity();
+
+// Of the candidates offered, the best scored that stays clear over the horizon, and
+// failing that the one whose first contact comes latest (ties: the better score).
+template <class Command>
+struct BestOf {
+  struct Best {
+    Command c;
+    double score = kNoScore;
+  } ok, any;
+  double any_t = -1.0;
+
+  void offer(Command c, double s, double first, double horizon) {
+    if (first > horizon) {
+      if (s > ok.score) ok = {c, s};
+    } else if (first > any_t || (first == any_t && s > any.score)) {
+      any = {c, s};
+      any_t = first;
+    }
+  }
+  bool clear() const { return ok.score > kNoScore; }
+  Command choice() const { return clear() ? ok.c : any.c; }
+  double score() const { return clear() ? ok.score : any.score; }
+};
+
+// A rollout's least clearance to everything seen and the time of its first contact
+// (infinite when none).
+struct RolloutClearance {
+  double clearance = std::numeric_limits<double>::infinity();
+  double first = std::numeric_limits<double>::infinity();
+};
+
+// The score of a candidate: heading to the goal (0 .. 1), clearance up to the cap and
+// speed up to the one that arrives this cycle, weighted.
+double dwaScore(const DwaParams& p, double heading, double clearance, double speed, double arrive,
+                double vmax) {
+  return p.heading_weight * heading +
+         p.clearance_weight * std::min(clearance, p.clearance_cap) / p.clearance_cap +
+         p.speed_weight * std::min(speed, arrive) / vmax;
+}
+
+// Clearance and first contact over the straight rollout at v for the horizon, in closed
+// form: relative motion is linear.
+RolloutClearance straightClearance(const PlanningProblem& pr, Vec2 v, const DwaParams& p,
+                                   bool statics) {
+  const double H = p.horizon, r = pr.robot_radius;
+  RolloutClearance out;
+  for (const auto& o : pr.obstacles) {
+    const double reach = r + o.radius + p.margin;
+    const Vec2 d0 = o.position - pr.robot, w = v - o.velocity;
+    out.clearance = std::min(out.clearance, sweepMinDistance(d0, d0 - w * H).distance - reach);
+    out.first = std::min(out.first, timeToContact(d0, w, reach));
+  }
+  for (const Vec2 q : pr.static_points) {  // a laser's static returns: obstacles of no size
+    const double reach = r + p.margin;
+    const Vec2 d0 = q - pr.robot;
+    out.clearance = std::min(out.clearance, sweepMinDistance(d0, d0 - v * H).distance - reach);
+    out.first = std::min(out.first, timeToContact(d0, v, reach));
+  }
+  if (statics) {
+    // Static geometry as the simulator sees it: the rollout's gap, and when it touches, when.
+    const double reach = r + p.margin;
+    const double gap =
+        pr.statics->segmentDistance(pr.robot, pr.robot + v * H, reach + p.clearance_cap) - reach;
+    out.clearance = std::min(out.clearance, gap);
+    if (gap <= 0)
+      out.first = std::min(out.first, staticTimeToContact(*pr.statics, pr.robot, v, reach, H));
+  }
+  return out;
+}
+
+// Clearance and first contact along a unicycle's rollout (points ds apart in time), each
+// chord swept against every obstacle's motion over it and widened by `inflate` (the
+// chords' distance from the arc); contact after the first found is not looked for.
+RolloutClearance arcClearance(const PlanningProblem& pr, std::span<const Vec2> rollout, double ds,
+                              double inflate, const DwaParams& p) {
+  const double r = pr.robot_radius;
+  const bool statics = pr.hasStatics();
+  const int chords = static_cast<int>(rollout.size()) - 1;
+  RolloutClearance out;
+  for (int k = 0; k < chords && out.first > k * ds; ++k) {
+    const Vec2 a = rollout[static_cast<std::size_t>(k)],
+               b = rollout[static_cast<std::size_t>(k) + 1];
+    const double ta = k * ds, tb = ta + ds;
+    for (const auto& o : pr.obstacles) {
+      const double reach = r + o.radius + p.margin + inflate;
+      const Vec2 d0 = o.position + o.velocity * ta - a, d1 = o.position + o.velocity * tb - b;
+      out.clearance = std::min(out.clearance, sweepMinDistance(d0, d1).distance - reach);
+      if (const auto iv = sweepContact(d0, d1, reach))
+        out.first = std::min(out.first, ta + iv->lo * ds);
+    }
+    for (const Vec2 q : pr.static_points) {  // a laser's static returns: obstacles of no size
+      const double reach = r + p.margin + inflate;
+      const Vec2 d0 = q - a, d1 = q - b;
+      out.clearance = std::min(out.clearance, sweepMinDistance(d0, d1).distance - reach);
+      if (const auto iv = sweepContact(d0, d1, reach))
+        out.first = std::min(out.first, ta + iv->lo * ds);
+    }
+    if (statics) {
+      const double reach = r + p.margin + inflate;
+      const double gap = pr.statics->segmentDistance(a, b, reach + p.clearance_cap) - reach;
+      out.clearance = std::min(out.clearance, gap);
+      if (gap <= 0) out.first = std::min(out.first, ta);
+    }
+  }
+  return out;
+}
+
+// The plan's points: one a cycle over the horizon, at least one, at most kMaxDwaPathPoints.
+int pathSteps(double horizon, double dt) {
+  return std::clamp(
+      static_cast<int>(std::min(std::ceil(horizon / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
+      kMaxDwaPathPoints);
+}
+
+}  // namespace
+
 DwaPlanner::DwaPlanner(DwaParams params) : params_(params) {}
 
 void DwaPlanner::reset(std::uint64_t) {
@@ -88,11 +208,7 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
   const double r = pr.robot_radius;
   const double arrive = dist / dt;  // the speed that stops on the goal this cycle
 
-  struct Best {
-    Vec2 v;
-    double score = -std::numeric_limits<double>::infinity();
-  } ok, any;
-  double any_t = -1.0;
+  BestOf<Vec2> best;
   auto score = [&](Vec2 v) {
     if (norm(v - last_velocity_) > dv + 1e-12) return;  // outside the dynamic window
     const Vec2 next = pr.robot + v * dt;
@@ -100,42 +216,9 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
                            next.y > b.max.y - r))
       return;
     const double speed = norm(v);
-    // Clearance and first contact over the rollout, in closed form: relative motion is linear.
-    double clearance = std::numeric_limits<double>::infinity();
-    double first = std::numeric_limits<double>::infinity();
-    for (const auto& o : pr.obstacles) {
-      const double reach = r + o.radius + params_.margin;
-      const Vec2 d0 = o.position - pr.robot, w = v - o.velocity;
-      clearance = std::min(clearance, sweepMinDistance(d0, d0 - w * H).distance - reach);
-      first = std::min(first, timeToContact(d0, w, reach));
-    }
-    for (const Vec2 p : pr.static_points) {  // a laser's static returns: obstacles of no size
-      const double reach = r + params_.margin;
-      const Vec2 d0 = p - pr.robot;
-      clearance = std::min(clearance, sweepMinDistance(d0, d0 - v * H).distance - reach);
-      first = std::min(first, timeToContact(d0, v, reach));
-    }
-    if (statics) {
-      // Static geometry as the simulator sees it: the rollout's gap, and when it touches, when.
-      const double reach = r + params_.margin;
-      const double gap =
-          pr.statics->segmentDistance(pr.robot, pr.robot + v * H, reach + params_.clearance_cap) -
-          reach;
-      clearance = std::min(clearance, gap);
-      if (gap <= 0)
-        first = std::min(first, staticTimeToContact(*pr.statics, pr.robot, v, reach, H));
-    }
+    const RolloutClearance rc = straightClearance(pr, v, params_, statics);
     const double heading = speed > 0 ? 0.5 * (1.0 + dot(v / speed, dir)) : 0.0;
-    const double s = params_.heading_weight * heading +
-                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) /
-                         params_.clearance_cap +
-                     params_.speed_weight * std::min(speed, arrive) / vmax;
-    if (first > H) {
-      if (s > ok.score) ok = {v, s};
-    } else if (first > any_t || (first == any_t && s > any.score)) {
-      any = {v, s};
-      any_t = first;
-    }
+    best.offer(v, dwaScore(params_, heading, rc.clearance, speed, arrive, vmax), rc.first, H);
   };
   score(Vec2{});
   const int ns = params_.speeds, nh = params_.headings;
@@ -148,20 +231,18 @@ bool DwaPlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Plan&
     }
     if (speed == arrive) break;  // the faster rings would repeat this one
   }
-  const Vec2 v = ok.score > -std::numeric_limits<double>::infinity() ? ok.v : any.v;
+  const Vec2 v = best.choice();
   last_velocity_ = v;
 
-  // The rollout, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
+  // The rollout, one point per cycle, stopping at the goal.
   const double speed = norm(v);
-  const int steps =
-      std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
-                 kMaxDwaPathPoints);
+  const int steps = pathSteps(H, dt);
   for (int k = 1; k <= steps; ++k) {
     const Vec2 p = pr.robot + v * (k * dt);
     out.path.push_back(b.clamp(p));
     if (speed == 0.0 || k * dt * speed >= dist) break;
   }
-  out.cost = -(ok.score > -std::numeric_limits<double>::infinity() ? ok.score : any.score);
+  out.cost = -best.score();
   return true;
 }
 
@@ -179,7 +260,6 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
   const double w_hi = std::min(wmax, std::max(-wmax, was.w + l.max_angular_accel * dt));
   const double goal_angle = std::atan2(dir.y, dir.x);
   const double arrive = dist / dt;
-  const bool statics = pr.hasStatics();
   const double r = pr.robot_radius;
   // Chords: at least two a cycle, at most 64 over the horizon.
   const int chords = static_cast<int>(std::clamp(2.0 * std::ceil(H / dt - 1e-9), 4.0, 64.0));
@@ -190,11 +270,7 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
   inner.min = inner.min + Vec2{r, r};
   inner.max = inner.max - Vec2{r, r};
 
-  struct Best {
-    VelocityCommand c;
-    double score = -std::numeric_limits<double>::infinity();
-  } ok, any;
-  double any_t = -1.0;
+  BestOf<VelocityCommand> best;
   auto score = [&](double v, double w) {
     VelocityCommand c;
     c.v = v;
@@ -203,43 +279,9 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
       rollout_[static_cast<std::size_t>(k)] =
           poseAfter(RobotModel::kUnicycle, start, c, k * ds).position;
     if (v > 0 && !inner.contains(poseAfter(RobotModel::kUnicycle, start, c, dt).position)) return;
-    const double inflate = chordError(c, ds);
-    double clearance = std::numeric_limits<double>::infinity();
-    double first = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < chords && first > k * ds; ++k) {
-      const Vec2 a = rollout_[static_cast<std::size_t>(k)],
-                 b = rollout_[static_cast<std::size_t>(k) + 1];
-      const double ta = k * ds, tb = ta + ds;
-      for (const auto& o : pr.obstacles) {
-        const double reach = r + o.radius + params_.margin + inflate;
-        const Vec2 d0 = o.position + o.velocity * ta - a, d1 = o.position + o.velocity * tb - b;
-        clearance = std::min(clearance, sweepMinDistance(d0, d1).distance - reach);
-        if (const auto iv = sweepContact(d0, d1, reach)) first = std::min(first, ta + iv->lo * ds);
-      }
-      for (const Vec2 p : pr.static_points) {  // a laser's static returns: obstacles of no size
-        const double reach = r + params_.margin + inflate;
-        const Vec2 d0 = p - a, d1 = p - b;
-        clearance = std::min(clearance, sweepMinDistance(d0, d1).distance - reach);
-        if (const auto iv = sweepContact(d0, d1, reach)) first = std::min(first, ta + iv->lo * ds);
-      }
-      if (statics) {
-        const double reach = r + params_.margin + inflate;
-        const double gap = pr.statics->segmentDistance(a, b, reach + params_.clearance_cap) - reach;
-        clearance = std::min(clearance, gap);
-        if (gap <= 0) first = std::min(first, ta);
-      }
-    }
+    const RolloutClearance rc = arcClearance(pr, rollout_, ds, chordError(c, ds), params_);
     const double heading = 0.5 * (1.0 + std::cos(wrapAngle(pr.heading + w * dt - goal_angle)));
-    const double s = params_.heading_weight * heading +
-                     params_.clearance_weight * std::min(clearance, params_.clearance_cap) /
-                         params_.clearance_cap +
-                     params_.speed_weight * std::min(v, arrive) / vmax;
-    if (first > H) {
-      if (s > ok.score) ok = {c, s};
-    } else if (first > any_t || (first == any_t && s > any.score)) {
-      any = {c, s};
-      any_t = first;
-    }
+    best.offer(c, dwaScore(params_, heading, rc.clearance, v, arrive, vmax), rc.first, H);
   };
   const int nv = params_.speeds, nw = params_.headings;
   for (int i = nv; i >= 0 && (i == nv || !deadline.passed());
@@ -248,19 +290,16 @@ bool DwaPlanner::planUnicycle(const PlanningProblem& pr, Vec2 dir, double dist,
     for (int j = 0; j < nw; ++j)
       score(v, nw > 1 ? w_lo + (w_hi - w_lo) * j / (nw - 1) : 0.5 * (w_lo + w_hi));
   }
-  const bool found = ok.score > -std::numeric_limits<double>::infinity();
-  const VelocityCommand c = found ? ok.c : any.c;
+  const VelocityCommand c = best.choice();
   out.command = c;
-  // The arc, one point per cycle, stopping at the goal (at most kMaxDwaPathPoints).
-  const int steps =
-      std::clamp(static_cast<int>(std::min(std::ceil(H / dt - 1e-9), double{kMaxDwaPathPoints})), 1,
-                 kMaxDwaPathPoints);
+  // The arc, one point per cycle, stopping at the goal.
+  const int steps = pathSteps(H, dt);
   for (int k = 1; k <= steps; ++k) {
     out.path.push_back(
         pr.bounds.clamp(poseAfter(RobotModel::kUnicycle, start, c, k * dt).position));
     if (c.v == 0.0 || k * dt * c.v >= dist) break;
   }
-  out.cost = -(found ? ok.score : any.score);
+  out.cost = -best.score();
   return true;
 }
 

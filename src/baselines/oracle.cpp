@@ -66,6 +66,28 @@ double moveReach(double step, double robot_radius, double rmax, double margin, d
 }
 
 // Closed-set slots at most: the table doubles when half full, from 2^16.
+// The search's closed set: a grid of `pitch` over the world, per cycle from k0; a key
+// is never 0 (the hash table's empty slot).
+struct ClosedGrid {
+  ClosedGrid(const Bounds& bounds, double cell_pitch, int first_cycle)
+      : b(bounds),
+        pitch(cell_pitch),
+        k0(first_cycle),
+        nx(static_cast<std::uint64_t>(std::ceil(bounds.size().x / cell_pitch)) + 2),
+        ny(static_cast<std::uint64_t>(std::ceil(bounds.size().y / cell_pitch)) + 2) {}
+  std::uint64_t key(Vec2 p, int k) const {
+    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - b.min.x) / pitch)));
+    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - b.min.y) / pitch)));
+    return ((static_cast<std::uint64_t>(k - k0) * ny + std::min(iy, ny - 1)) * nx +
+            std::min(ix, nx - 1)) +
+           1;
+  }
+  Bounds b;
+  double pitch;
+  int k0;
+  std::uint64_t nx, ny;
+};
+
 double tableSlots(int max_nodes) {
   return static_cast<double>(std::max<std::uint64_t>(
       1 << 16, std::bit_ceil(2 * (static_cast<std::uint64_t>(max_nodes) + 1))));
@@ -288,17 +310,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   const int k1 = std::max(k0, k_end);
   prepareLayers(k0, k1, step, robot_radius);
 
-  // Closed set: a grid of `resolution` steps over the world, per cycle.
-  const double pitch = params_.resolution * step;
-  const auto nx = static_cast<std::uint64_t>(std::ceil(b.size().x / pitch)) + 2;
-  const auto ny = static_cast<std::uint64_t>(std::ceil(b.size().y / pitch)) + 2;
-  auto keyOf = [&](Vec2 p, int k) {
-    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - b.min.x) / pitch)));
-    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - b.min.y) / pitch)));
-    return ((static_cast<std::uint64_t>(k - k0) * ny + std::min(iy, ny - 1)) * nx +
-            std::min(ix, nx - 1)) +
-           1;
-  };
+  const ClosedGrid closed{b, params_.resolution * step, k0};
   auto inside = [&](Vec2 p) {
     return p.x >= b.min.x + robot_radius && p.x <= b.max.x - robot_radius &&
            p.y >= b.min.y + robot_radius && p.y <= b.max.y - robot_radius;
@@ -310,15 +322,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
     return touches(statics->segmentDistance(p, q, static_reach + 1.0)) &&
            !touches(statics->distance(p, static_reach + 1.0));
   };
-  std::fill(table_keys_.begin(), table_keys_.end(), 0);
-  table_used_ = 0;
-  nodes_.clear();
-  open_.clear();
-  static_assert(sizeof(Node) == 32 && sizeof(OpenItem) == 24, "oracleNeed counts these sizes");
-  // Reserved whole (pages are touched only as nodes come), so no doubling overshoots
-  // the estimate.
-  nodes_.reserve(node_limit);
-  open_.reserve(node_limit);
+  clearSearch(node_limit);
 
   auto push = [&](Vec2 p, int k, int parent, int contacts) {
     const int idx = static_cast<int>(nodes_.size());
@@ -326,7 +330,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
     open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
     std::push_heap(open_.begin(), open_.end(), OpenGreater{});
   };
-  visit(keyOf(start, k0), 0);
+  visit(closed.key(start, k0), 0);
   push(start, k0, -1, 0);
 
   const int nd = params_.directions;
@@ -357,7 +361,7 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
       // Static geometry is never worth touching: such moves are not searched (unless
       // the robot already touches it, so that it can get out).
       if (statics && blocked(node.p, q)) return;
-      const std::uint64_t key = keyOf(q, node.k + 1);
+      const std::uint64_t key = closed.key(q, node.k + 1);
       const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
       if (visit(key, c)) push(q, node.k + 1, item.node, c);
     };
@@ -368,8 +372,23 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
       expand(node.p + Vec2{std::cos(a), std::sin(a)} * step);
     }
   }
-  const int end = found >= 0 ? found : best;
-  reaches_goal_ = found >= 0;
+  keepPath(found >= 0 ? found : best, found >= 0, k0);
+}
+
+void OraclePlanner::clearSearch(std::size_t node_limit) {
+  std::fill(table_keys_.begin(), table_keys_.end(), 0);
+  table_used_ = 0;
+  nodes_.clear();
+  open_.clear();
+  static_assert(sizeof(Node) == 32 && sizeof(OpenItem) == 24, "oracleNeed counts these sizes");
+  // Reserved whole (pages are touched only as nodes come), so no doubling overshoots
+  // the estimate.
+  nodes_.reserve(node_limit);
+  open_.reserve(node_limit);
+}
+
+void OraclePlanner::keepPath(int end, bool reaches_goal, int k0) {
+  reaches_goal_ = reaches_goal;
   plan_contacts_ = nodes_[end].contacts;
   path_.clear();
   for (int i = end; i >= 0; i = nodes_[i].parent) path_.push_back(nodes_[i].p);

@@ -47,6 +47,14 @@ class AstarPlanner final : public Planner {
   };
   void ensureBuffers();
   double heuristic(Cell c) const;
+  // The least end cost over the end cells, which every end cost is shifted by.
+  double endShift() const;
+  // The search over map_ (use_h: with the heuristic; without it, Dijkstra): the last
+  // cell of the best path found, the last cell expanded when the deadline stopped it
+  // (scored without its end penalty), or -1 when no end was reached.
+  int search(const Deadline& deadline, bool use_h);
+  // The plan along the cells from the centre to `end`: its cost, path and command.
+  void writePlan(const PlanningProblem& problem, int end, Plan& out);
   // The static field: at half the map's cells, its clearance known as far as the map's
   // costs reach.
   StaticFieldSpec fieldSpec(const PlanningProblem& problem) const;

@@ -96,6 +96,10 @@ class OraclePlanner final : public Planner {
   };
   void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds,
               const Deadline& deadline, std::size_t node_limit);
+  // search()'s start: the closed set and the nodes emptied, the nodes reserved whole.
+  void clearSearch(std::size_t node_limit);
+  // search()'s end: the path from the start to node `end`, kept as the plan to follow.
+  void keepPath(int end, bool reaches_goal, int k0);
   void prepareLayers(int k0, int k1, double step, double robot_radius);
   int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
   int lowerBound(Vec2 p, double step) const;
