@@ -456,6 +456,23 @@ RowResult readRow(const Node& n, const BenchResult& b) {
   return r;
 }
 
+// Every planner of a sweep runs the same rows: pr's (at `ptr`) must be first's.
+void checkSameRows(const PlannerResult& pr, const PlannerResult& first, const std::string& ptr) {
+  const std::string where = "/planners/" + segment(first.name) + "/rows";
+  if (pr.rows.size() != first.rows.size())
+    fail(ptr, fmt::format("has {} rows, but {} has {}", pr.rows.size(), where, first.rows.size()));
+  for (std::size_t i = 0; i < pr.rows.size(); ++i) {
+    const RowResult &a = pr.rows[i], &f = first.rows[i];
+    if (a.label != f.label || a.obstacles != f.obstacles || a.density != f.density)
+      fail(ptr + "/" + std::to_string(i),
+           fmt::format("is row \"{}\" ({} obstacles), but {}/{} is \"{}\" ({} obstacles): "
+                       "every planner runs "
+                       "the same rows",
+                       printable(a.label, 60), a.obstacles, where, i, printable(f.label, 60),
+                       f.obstacles));
+  }
+}
+
 void readBench(const json& root, BenchResult& b) {
   const Node n{root, ""};
   // "sensing" and "robot" are optional: files from before bench --sensing and --robot
@@ -511,23 +528,7 @@ void readBench(const json& root, BenchResult& b) {
     pr.name = label;
     for (std::size_t i = 0; i < rows.j.size(); ++i) pr.rows.push_back(readRow(rows.at(i), b));
     // Every planner of a sweep runs the same rows.
-    if (!b.planners.empty()) {
-      const PlannerResult& first = b.planners.front();
-      const std::string where = "/planners/" + segment(first.name) + "/rows";
-      if (pr.rows.size() != first.rows.size())
-        fail(rows.ptr,
-             fmt::format("has {} rows, but {} has {}", pr.rows.size(), where, first.rows.size()));
-      for (std::size_t i = 0; i < pr.rows.size(); ++i) {
-        const RowResult &a = pr.rows[i], &f = first.rows[i];
-        if (a.label != f.label || a.obstacles != f.obstacles || a.density != f.density)
-          fail(rows.ptr + "/" + std::to_string(i),
-               fmt::format("is row \"{}\" ({} obstacles), but {}/{} is \"{}\" ({} obstacles): "
-                           "every planner runs "
-                           "the same rows",
-                           printable(a.label, 60), a.obstacles, where, i, printable(f.label, 60),
-                           f.obstacles));
-      }
-    }
+    if (!b.planners.empty()) checkSameRows(pr, b.planners.front(), rows.ptr);
     b.planners.push_back(std::move(pr));
   }
   // Last, so that a summary that disagrees with per_run is named as such first.
@@ -634,83 +635,70 @@ LoadedBench loadBench(const std::string& path) {
   return loadBenchWithin(path, budget);
 }
 
-std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<std::string>& names,
-                       BenchResult& out) {
-  out = {};
-  if (parts.empty()) return "nothing to merge";
-  const auto name = [&](std::size_t k) {
-    return printable(k < names.size() ? names[k] : fmt::format("part {}", k + 1), 4096);
-  };
-  const BenchResult& ref = parts.front();
-  if (ref.shard_count < 1 || ref.shard_count > BenchLimits::kMaxRuns)
-    return fmt::format("{}: /shard/count: must be in [1, {}]", name(0), BenchLimits::kMaxRuns);
-  std::vector<int> shard_part(static_cast<std::size_t>(ref.shard_count),
-                              -1);  // part holding shard k
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    const BenchResult& b = parts[k];
-    const std::string at = name(k) + ": ";
-    const std::string of = " (" + name(0) + " has ";
-    if (b.suite != ref.suite)
-      return fmt::format("{}/suite: \"{}\" is another sweep{}\"{}\")", at, printable(b.suite, 60),
-                         of, printable(ref.suite, 60));
-    if (b.seed != ref.seed)
-      return fmt::format("{}/seed: {} is another sweep{}{})", at, b.seed, of, ref.seed);
-    if (b.sensing != ref.sensing)
-      return fmt::format("{}/sensing: \"{}\" is another sweep{}\"{}\")", at,
-                         printable(b.sensing, 60), of, printable(ref.sensing, 60));
-    if (b.runs != ref.runs)
-      return fmt::format("{}/runs: {} is another sweep{}{})", at, b.runs, of, ref.runs);
-    if (b.version != ref.version)
-      return fmt::format(
-          "{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
-          printable(b.version, 60), of, printable(ref.version, 60));
-    if (b.robot != ref.robot)
-      return fmt::format("{}/robot: \"{}\" is another sweep{}\"{}\")", at,
-                         b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic", of,
-                         ref.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic");
-    if (b.shard_count != ref.shard_count)
-      return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count,
-                         name(0), ref.shard_index, ref.shard_count);
-    if (b.shard_index < 0 || b.shard_index >= b.shard_count)
-      return fmt::format("{}/shard/index: must be in [0, {}]", at, b.shard_count - 1);
-    int& holder = shard_part[static_cast<std::size_t>(b.shard_index)];
-    if (holder >= 0)
-      return fmt::format("{}/shard/index: shard {}/{} is given twice (also {})", at, b.shard_index,
-                         b.shard_count, name(static_cast<std::size_t>(holder)));
-    holder = static_cast<int>(k);
-    std::string labels, ref_labels;
-    for (const auto& p : b.planners) labels += (labels.empty() ? "" : ", ") + p.name;
-    for (const auto& p : ref.planners) ref_labels += (ref_labels.empty() ? "" : ", ") + p.name;
-    if (labels != ref_labels || b.planners.size() != ref.planners.size())
-      return fmt::format("{}/planners: planners {} are another sweep{}{})", at, printable(labels),
-                         of, printable(ref_labels));
-    for (std::size_t p = 0; p < b.planners.size(); ++p) {
-      const auto& rows = b.planners[p].rows;
-      const auto& ref_rows = ref.planners[p].rows;
-      const std::string where = at + "/planners/" + segment(b.planners[p].name) + "/rows";
-      if (rows.size() != ref_rows.size())
-        return fmt::format("{}: {} rows is another sweep{}{})", where, rows.size(), of,
-                           ref_rows.size());
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        const RowResult &a = rows[r], &f = ref_rows[r];
-        if (a.label != f.label)
-          return fmt::format("{}/{}/label: \"{}\" is another sweep{}\"{}\")", where, r,
-                             printable(a.label, 60), of, printable(f.label, 60));
-        if (a.obstacles != f.obstacles)
-          return fmt::format("{}/{}/obstacles: {} is another sweep{}{})", where, r, a.obstacles, of,
-                             f.obstacles);
-        if (a.density != f.density)
-          return fmt::format("{}/{}/density: {} is another sweep{}{})", where, r, a.density, of,
-                             f.density);
-      }
+namespace {
+
+// mergeBench's checks of part b against the first part, ref (`at` names b, `of` opens
+// the note of what ref has): the same suite, seed, sensing, runs, version and robot.
+std::string sameSweep(const BenchResult& b, const BenchResult& ref, const std::string& at,
+                      const std::string& of) {
+  if (b.suite != ref.suite)
+    return fmt::format("{}/suite: \"{}\" is another sweep{}\"{}\")", at, printable(b.suite, 60), of,
+                       printable(ref.suite, 60));
+  if (b.seed != ref.seed)
+    return fmt::format("{}/seed: {} is another sweep{}{})", at, b.seed, of, ref.seed);
+  if (b.sensing != ref.sensing)
+    return fmt::format("{}/sensing: \"{}\" is another sweep{}\"{}\")", at, printable(b.sensing, 60),
+                       of, printable(ref.sensing, 60));
+  if (b.runs != ref.runs)
+    return fmt::format("{}/runs: {} is another sweep{}{})", at, b.runs, of, ref.runs);
+  if (b.version != ref.version)
+    return fmt::format(
+        "{}/version: \"{}\" is another gaplan, whose planner defaults may differ{}\"{}\")", at,
+        printable(b.version, 60), of, printable(ref.version, 60));
+  if (b.robot != ref.robot)
+    return fmt::format("{}/robot: \"{}\" is another sweep{}\"{}\")", at,
+                       b.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic", of,
+                       ref.robot == RobotModel::kUnicycle ? "unicycle" : "holonomic");
+  return {};
+}
+
+// The same planners (labels, in order) and, for each, the same rows.
+std::string samePlannersAndRows(const BenchResult& b, const BenchResult& ref, const std::string& at,
+                                const std::string& of) {
+  std::string labels, ref_labels;
+  for (const auto& p : b.planners) labels += (labels.empty() ? "" : ", ") + p.name;
+  for (const auto& p : ref.planners) ref_labels += (ref_labels.empty() ? "" : ", ") + p.name;
+  if (labels != ref_labels || b.planners.size() != ref.planners.size())
+    return fmt::format("{}/planners: planners {} are another sweep{}{})", at, printable(labels), of,
+                       printable(ref_labels));
+  for (std::size_t p = 0; p < b.planners.size(); ++p) {
+    const auto& rows = b.planners[p].rows;
+    const auto& ref_rows = ref.planners[p].rows;
+    const std::string where = at + "/planners/" + segment(b.planners[p].name) + "/rows";
+    if (rows.size() != ref_rows.size())
+      return fmt::format("{}: {} rows is another sweep{}{})", where, rows.size(), of,
+                         ref_rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const RowResult &a = rows[r], &f = ref_rows[r];
+      if (a.label != f.label)
+        return fmt::format("{}/{}/label: \"{}\" is another sweep{}\"{}\")", where, r,
+                           printable(a.label, 60), of, printable(f.label, 60));
+      if (a.obstacles != f.obstacles)
+        return fmt::format("{}/{}/obstacles: {} is another sweep{}{})", where, r, a.obstacles, of,
+                           f.obstacles);
+      if (a.density != f.density)
+        return fmt::format("{}/{}/density: {} is another sweep{}{})", where, r, a.density, of,
+                           f.density);
     }
   }
-  for (std::size_t s = 0; s < shard_part.size(); ++s)
-    if (shard_part[s] < 0)
-      return fmt::format(
-          "{}: /shard: shard {}/{} is missing (every shard of the sweep must be given)", name(0), s,
-          ref.shard_count);
-  out = ref;
+  return {};
+}
+
+// The first part with every other part's runs, each row's runs sorted by run: "" when
+// every run is there exactly once, else what is wrong (named after the first part).
+std::string joinRuns(const std::vector<BenchResult>& parts, const std::string& name0,
+                     BenchResult& out) {
+  out = parts.front();
   out.shard_index = 0;
   out.shard_count = 1;
   for (std::size_t k = 1; k < parts.size(); ++k)
@@ -728,13 +716,52 @@ std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<
       for (std::size_t i = 0; i < r.runs.size(); ++i)
         if (r.runs[i].run != static_cast<int>(i))
           return fmt::format("{}: /planners/{}/rows: run {} is not exactly once in the shards",
-                             name(0), segment(p.name), i);
+                             name0, segment(p.name), i);
       if (r.runs.size() != static_cast<std::size_t>(out.runs))
-        return fmt::format("{}: /planners/{}/rows: the shards hold {} runs, not {}", name(0),
+        return fmt::format("{}: /planners/{}/rows: the shards hold {} runs, not {}", name0,
                            segment(p.name), r.runs.size(), out.runs);
     }
   }
   return {};
+}
+
+}  // namespace
+
+std::string mergeBench(const std::vector<BenchResult>& parts, const std::vector<std::string>& names,
+                       BenchResult& out) {
+  out = {};
+  if (parts.empty()) return "nothing to merge";
+  const auto name = [&](std::size_t k) {
+    return printable(k < names.size() ? names[k] : fmt::format("part {}", k + 1), 4096);
+  };
+  const BenchResult& ref = parts.front();
+  if (ref.shard_count < 1 || ref.shard_count > BenchLimits::kMaxRuns)
+    return fmt::format("{}: /shard/count: must be in [1, {}]", name(0), BenchLimits::kMaxRuns);
+  std::vector<int> shard_part(static_cast<std::size_t>(ref.shard_count),
+                              -1);  // part holding shard k
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const BenchResult& b = parts[k];
+    const std::string at = name(k) + ": ";
+    const std::string of = " (" + name(0) + " has ";
+    if (auto e = sameSweep(b, ref, at, of); !e.empty()) return e;
+    if (b.shard_count != ref.shard_count)
+      return fmt::format("{}/shard/count: {} shards, but {} is shard {}/{}", at, b.shard_count,
+                         name(0), ref.shard_index, ref.shard_count);
+    if (b.shard_index < 0 || b.shard_index >= b.shard_count)
+      return fmt::format("{}/shard/index: must be in [0, {}]", at, b.shard_count - 1);
+    int& holder = shard_part[static_cast<std::size_t>(b.shard_index)];
+    if (holder >= 0)
+      return fmt::format("{}/shard/index: shard {}/{} is given twice (also {})", at, b.shard_index,
+                         b.shard_count, name(static_cast<std::size_t>(holder)));
+    holder = static_cast<int>(k);
+    if (auto e = samePlannersAndRows(b, ref, at, of); !e.empty()) return e;
+  }
+  for (std::size_t s = 0; s < shard_part.size(); ++s)
+    if (shard_part[s] < 0)
+      return fmt::format(
+          "{}: /shard: shard {}/{} is missing (every shard of the sweep must be given)", name(0), s,
+          ref.shard_count);
+  return joinRuns(parts, name(0), out);
 }
 
 LoadedBench mergeBenchFiles(const std::vector<std::string>& paths) {

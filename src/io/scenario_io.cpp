@@ -664,6 +664,204 @@ std::vector<Polygon> readPolygons(const Node& ps) {
   return out;
 }
 
+// /world: its bounds and walls.
+void readWorld(const Node& w, Scenario& s) {
+  w.object(kWorldKeys);
+  if (!w.has("min")) fail("/world/min", "missing");
+  if (!w.has("max")) fail("/world/max", "missing");
+  s.world.bounds.min = w.at("min").point(L);
+  s.world.bounds.max = w.at("max").point(L);
+  if (!(s.world.bounds.min.x < s.world.bounds.max.x) ||
+      !(s.world.bounds.min.y < s.world.bounds.max.y))
+    fail("/world", "min must be below max on both axes");
+  if (w.has("walls")) {
+    const std::string walls = w.at("walls").string();
+    if (walls == "bounce")
+      s.world.walls = Walls::kBounce;
+    else if (walls == "open")
+      s.world.walls = Walls::kOpen;
+    else
+      fail("/world/walls", "must be \"bounce\" or \"open\"");
+  }
+}
+
+// /robot: start and goal (inside the world), size, speed, sensing, goal knowledge, model
+// and limits.
+void readRobot(const Node& r, Scenario& s) {
+  r.object(kRobotKeys);
+  if (!r.has("start")) fail("/robot/start", "missing");
+  if (!r.has("goal")) fail("/robot/goal", "missing");
+  s.robot.start = r.at("start").point(L);
+  s.robot.goal = r.at("goal").point(L);
+  if (!s.world.bounds.contains(s.robot.start)) fail("/robot/start", "must be inside the world");
+  if (!s.world.bounds.contains(s.robot.goal)) fail("/robot/goal", "must be inside the world");
+  if (r.has("max_speed"))
+    s.robot.max_speed = r.at("max_speed").number(0.0, ScenarioLimits::kMaxSpeed, true);
+  if (r.has("radius")) s.robot.radius = r.at("radius").number(0.0, L);
+  if (r.has("sensor_range")) s.robot.sensor_range = r.at("sensor_range").number(0.0, L, true);
+  if (r.has("goal_tolerance")) s.robot.goal_tolerance = r.at("goal_tolerance").number(0.0, L);
+  if (r.has("goal_knowledge")) {
+    const std::string k = r.at("goal_knowledge").string();
+    if (k == "position")
+      s.robot.goal_knowledge = GoalKnowledge::kPosition;
+    else if (k == "bearing")
+      s.robot.goal_knowledge = GoalKnowledge::kBearing;
+    else if (k == "none")
+      s.robot.goal_knowledge = GoalKnowledge::kNone;
+    else
+      fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
+  }
+  if (r.has("model")) {
+    const std::string m = r.at("model").string();
+    if (m == "holonomic")
+      s.robot.model = RobotModel::kHolonomic;
+    else if (m == "unicycle")
+      s.robot.model = RobotModel::kUnicycle;
+    else
+      fail("/robot/model", "must be \"holonomic\" or \"unicycle\"");
+  }
+  // Absent limits are no limits; a unicycle's turn limits mean nothing to a holonomic robot.
+  const bool unicycle = s.robot.model == RobotModel::kUnicycle;
+  if (r.has("heading")) s.robot.heading = r.at("heading").number(-kMaxHeading, kMaxHeading);
+  RobotLimits& lim = s.robot.limits;
+  for (const auto& [key, field, turn] :
+       {std::tuple{"max_angular_speed", &RobotLimits::max_angular_speed, true},
+        std::tuple{"max_accel", &RobotLimits::max_accel, false},
+        std::tuple{"max_angular_accel", &RobotLimits::max_angular_accel, true}}) {
+    if (!r.has(key)) continue;
+    if (turn && !unicycle)
+      fail(std::string("/robot/") + key, "applies to \"model\": \"unicycle\" only");
+    lim.*field = r.at(key).number(0.0, kMaxRate, true);
+  }
+}
+
+// /obstacles, read already by the streaming reader: the wall check, which needs the
+// world; duplicate ids; ids for those without one.
+void readObstacles(const Node& os, Reader& rd, Scenario& s) {
+  if (!os.j.is_array()) fail(os.ptr, "must be an array, not " + typeName(os.j));
+  if (rd.obstacle_count > ScenarioLimits::kMaxObstacles)
+    fail(os.ptr, fmt::format("has {} obstacles, more than the limit {}", rd.obstacle_count,
+                             ScenarioLimits::kMaxObstacles));
+  // The first obstacle whose id an earlier one has: ids sorted with their index.
+  std::vector<std::pair<std::int64_t, std::size_t>> given;
+  for (std::size_t i = 0; i < rd.obstacles.size(); ++i)
+    if (rd.id_given[i]) given.emplace_back(rd.obstacles[i].id, i);
+  std::sort(given.begin(), given.end());
+  std::size_t dup = rd.obstacle_count;
+  for (std::size_t k = 1; k < given.size(); ++k)
+    if (given[k].first == given[k - 1].first) dup = std::min(dup, given[k].second);
+  for (std::size_t i = 0; i < rd.obstacle_count; ++i) {
+    if (rd.obstacle_error && rd.obstacle_error_index == i) throw *rd.obstacle_error;
+    const Obstacle& o = rd.obstacles[i];
+    const std::string ptr = "/obstacles/" + std::to_string(i);
+    if (!o.tracked() && s.world.walls == Walls::kBounce && !s.world.bounds.contains(o.position))
+      fail(ptr + "/position", "must be inside the world when its walls bounce");
+    if (i == dup) fail(ptr + "/id", fmt::format("duplicate id {}", o.id));
+  }
+  s.obstacles = std::move(rd.obstacles);
+  // Obstacles without an id are numbered after the largest given one; the numbers
+  // must stay within the id limit, or the scenario could not be written back.
+  std::int64_t next = given.empty() ? 1 : std::max<std::int64_t>(1, given.back().first + 1);
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (rd.id_given[i]) continue;
+    if (next > ScenarioLimits::kMaxId)
+      fail(fmt::format("/obstacles/{}", i),
+           fmt::format("has no id, and the ids after the largest given one ({}) pass the limit "
+                       "{}; give it an id",
+                       given.back().first, ScenarioLimits::kMaxId));
+    s.obstacles[i].id = next++;
+  }
+}
+
+// /static_map (a map_server YAML file beside the scenario `name`) and /static_polygons.
+std::shared_ptr<StaticMap> readStatics(const Node& n, Scenario& s, std::string_view name) {
+  auto statics = std::make_shared<StaticMap>();
+  if (n.has("static_map")) {
+    const Node m = n.at("static_map");
+    s.static_map = m.string();
+    if (s.static_map.empty()) fail(m.ptr, "must name a map_server YAML file");
+    const std::filesystem::path mp(s.static_map);
+    const std::string path =
+        mp.is_absolute() ? mp.string()
+                         : (std::filesystem::path(std::string(name)).parent_path() / mp).string();
+    LoadedMap map = loadRosMap(path);
+    if (!map.grid) fail(m.ptr, map.error);
+    statics->grid = std::move(*map.grid);
+  }
+  if (n.has("static_polygons")) statics->polygons = readPolygons(n.at("static_polygons"));
+  return statics;
+}
+
+// /planner: its name, seed and parameters.
+void readPlanner(const Node& p, Scenario& s) {
+  p.object(kPlannerKeys);
+  if (p.has("name")) s.planner.name = p.at("name").string();
+  if (p.has("seed"))
+    s.planner.seed = static_cast<std::uint64_t>(
+        p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+  if (p.has("params")) {
+    const Node ps = p.at("params");
+    if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
+    for (const auto& [k, v] : ps.j.items())
+      s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
+  }
+}
+
+// /sensing: detections or a laser, noise, dropout, latency, velocities, seed.
+SensingSpec readSensing(const Node& sn, const Scenario& s) {
+  sn.object(kSensingKeys);
+  SensingSpec sp;
+  if (sn.has("model")) {
+    const std::string m = sn.at("model").string();
+    if (m == "laser")
+      sp.model = SensingModel::kLaser;
+    else if (m != "detections")
+      fail("/sensing/model", "must be \"detections\" or \"laser\"");
+  }
+  const bool laser = sp.model == SensingModel::kLaser;
+  for (const auto k : laser ? Keys(kDetectionKeys) : Keys(kLaserKeys))
+    if (sn.has(k))
+      fail(sn.at(k).ptr,
+           laser ? "is not for model \"laser\" (its keys: beams, range_noise, max_range, fov, "
+                   "seed)"
+                 : "is for model \"laser\" only (give \"model\": \"laser\")");
+  if (laser) {
+    LaserSpec& l = sp.laser;
+    if (sn.has("beams")) l.beams = static_cast<int>(sn.at("beams").integer(1, kMaxLaserBeams));
+    if (sn.has("range_noise")) l.range_noise = sn.at("range_noise").number(0.0, L);
+    l.max_range = s.robot.sensor_range;
+    if (sn.has("max_range")) l.max_range = sn.at("max_range").number(0.0, L, true);
+    if (sn.has("fov")) {
+      // 2 pi as typed (6.2832) is the full circle.
+      constexpr double kTurn = 2.0 * std::numbers::pi;
+      const Node f = sn.at("fov");
+      l.fov = std::min(f.number(0.0, kTurn + kFovSlack, true), kTurn);
+    }
+  }
+  if (sn.has("position_noise")) sp.position_noise = sn.at("position_noise").number(0.0, L);
+  if (sn.has("dropout")) {
+    const Node d = sn.at("dropout");
+    sp.dropout = d.number(0.0, 1.0);
+    if (sp.dropout == 1.0)
+      fail(d.ptr, "must be below 1 (an obstacle missed in every cycle is never seen)");
+  }
+  if (sn.has("latency"))
+    sp.latency = static_cast<int>(sn.at("latency").integer(0, kMaxSensingLatency));
+  if (sn.has("velocity")) {
+    const std::string v = sn.at("velocity").string();
+    if (v == "given")
+      sp.velocity = VelocitySource::kGiven;
+    else if (v == "estimated")
+      sp.velocity = VelocitySource::kEstimated;
+    else
+      fail("/sensing/velocity", "must be \"given\" or \"estimated\"");
+  }
+  if (sn.has("seed"))
+    sp.seed = static_cast<std::uint64_t>(
+        sn.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
+  return sp;
+}
+
 Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
   const Node n{root, ""};
   n.object(kRootKeys);
@@ -673,199 +871,16 @@ Scenario readScenario(const json& root, Reader& rd, std::string_view name) {
   Scenario s;
   if (n.has("name")) s.name = n.at("name").string();
   if (!n.has("world")) fail("/world", "missing");
-  {
-    const Node w = n.at("world");
-    w.object(kWorldKeys);
-    if (!w.has("min")) fail("/world/min", "missing");
-    if (!w.has("max")) fail("/world/max", "missing");
-    s.world.bounds.min = w.at("min").point(L);
-    s.world.bounds.max = w.at("max").point(L);
-    if (!(s.world.bounds.min.x < s.world.bounds.max.x) ||
-        !(s.world.bounds.min.y < s.world.bounds.max.y))
-      fail("/world", "min must be below max on both axes");
-    if (w.has("walls")) {
-      const std::string walls = w.at("walls").string();
-      if (walls == "bounce")
-        s.world.walls = Walls::kBounce;
-      else if (walls == "open")
-        s.world.walls = Walls::kOpen;
-      else
-        fail("/world/walls", "must be \"bounce\" or \"open\"");
-    }
-  }
+  readWorld(n.at("world"), s);
   if (n.has("time_step")) s.time_step = n.at("time_step").number(0.0, 1e6, true);
   if (n.has("max_steps"))
     s.max_steps = static_cast<int>(n.at("max_steps").integer(1, ScenarioLimits::kMaxSteps));
   if (!n.has("robot")) fail("/robot", "missing");
-  {
-    const Node r = n.at("robot");
-    r.object(kRobotKeys);
-    if (!r.has("start")) fail("/robot/start", "missing");
-    if (!r.has("goal")) fail("/robot/goal", "missing");
-    s.robot.start = r.at("start").point(L);
-    s.robot.goal = r.at("goal").point(L);
-    if (!s.world.bounds.contains(s.robot.start)) fail("/robot/start", "must be inside the world");
-    if (!s.world.bounds.contains(s.robot.goal)) fail("/robot/goal", "must be inside the world");
-    if (r.has("max_speed"))
-      s.robot.max_speed = r.at("max_speed").number(0.0, ScenarioLimits::kMaxSpeed, true);
-    if (r.has("radius")) s.robot.radius = r.at("radius").number(0.0, L);
-    if (r.has("sensor_range")) s.robot.sensor_range = r.at("sensor_range").number(0.0, L, true);
-    if (r.has("goal_tolerance")) s.robot.goal_tolerance = r.at("goal_tolerance").number(0.0, L);
-    if (r.has("goal_knowledge")) {
-      const std::string k = r.at("goal_knowledge").string();
-      if (k == "position")
-        s.robot.goal_knowledge = GoalKnowledge::kPosition;
-      else if (k == "bearing")
-        s.robot.goal_knowledge = GoalKnowledge::kBearing;
-      else if (k == "none")
-        s.robot.goal_knowledge = GoalKnowledge::kNone;
-      else
-        fail("/robot/goal_knowledge", "must be \"position\", \"bearing\" or \"none\"");
-    }
-    if (r.has("model")) {
-      const std::string m = r.at("model").string();
-      if (m == "holonomic")
-        s.robot.model = RobotModel::kHolonomic;
-      else if (m == "unicycle")
-        s.robot.model = RobotModel::kUnicycle;
-      else
-        fail("/robot/model", "must be \"holonomic\" or \"unicycle\"");
-    }
-    // Absent limits are no limits; a unicycle's turn limits mean nothing to a holonomic robot.
-    const bool unicycle = s.robot.model == RobotModel::kUnicycle;
-    if (r.has("heading")) s.robot.heading = r.at("heading").number(-kMaxHeading, kMaxHeading);
-    RobotLimits& lim = s.robot.limits;
-    for (const auto& [key, field, turn] :
-         {std::tuple{"max_angular_speed", &RobotLimits::max_angular_speed, true},
-          std::tuple{"max_accel", &RobotLimits::max_accel, false},
-          std::tuple{"max_angular_accel", &RobotLimits::max_angular_accel, true}}) {
-      if (!r.has(key)) continue;
-      if (turn && !unicycle)
-        fail(std::string("/robot/") + key, "applies to \"model\": \"unicycle\" only");
-      lim.*field = r.at(key).number(0.0, kMaxRate, true);
-    }
-  }
-  if (n.has("obstacles")) {
-    const Node os = n.at("obstacles");
-    if (!os.j.is_array()) fail(os.ptr, "must be an array, not " + typeName(os.j));
-    if (rd.obstacle_count > ScenarioLimits::kMaxObstacles)
-      fail(os.ptr, fmt::format("has {} obstacles, more than the limit {}", rd.obstacle_count,
-                               ScenarioLimits::kMaxObstacles));
-    // The first obstacle whose id an earlier one has: ids sorted with their index.
-    std::vector<std::pair<std::int64_t, std::size_t>> given;
-    for (std::size_t i = 0; i < rd.obstacles.size(); ++i)
-      if (rd.id_given[i]) given.emplace_back(rd.obstacles[i].id, i);
-    std::sort(given.begin(), given.end());
-    std::size_t dup = rd.obstacle_count;
-    for (std::size_t k = 1; k < given.size(); ++k)
-      if (given[k].first == given[k - 1].first) dup = std::min(dup, given[k].second);
-    for (std::size_t i = 0; i < rd.obstacle_count; ++i) {
-      if (rd.obstacle_error && rd.obstacle_error_index == i) throw *rd.obstacle_error;
-      const Obstacle& o = rd.obstacles[i];
-      const std::string ptr = "/obstacles/" + std::to_string(i);
-      if (!o.tracked() && s.world.walls == Walls::kBounce && !s.world.bounds.contains(o.position))
-        fail(ptr + "/position", "must be inside the world when its walls bounce");
-      if (i == dup) fail(ptr + "/id", fmt::format("duplicate id {}", o.id));
-    }
-    s.obstacles = std::move(rd.obstacles);
-    // Obstacles without an id are numbered after the largest given one; the numbers
-    // must stay within the id limit, or the scenario could not be written back.
-    std::int64_t next = given.empty() ? 1 : std::max<std::int64_t>(1, given.back().first + 1);
-    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-      if (rd.id_given[i]) continue;
-      if (next > ScenarioLimits::kMaxId)
-        fail(fmt::format("/obstacles/{}", i),
-             fmt::format("has no id, and the ids after the largest given one ({}) pass the limit "
-                         "{}; give it an id",
-                         given.back().first, ScenarioLimits::kMaxId));
-      s.obstacles[i].id = next++;
-    }
-  }
-  if (n.has("static_map") || n.has("static_polygons")) {
-    auto statics = std::make_shared<StaticMap>();
-    if (n.has("static_map")) {
-      const Node m = n.at("static_map");
-      s.static_map = m.string();
-      if (s.static_map.empty()) fail(m.ptr, "must name a map_server YAML file");
-      const std::filesystem::path mp(s.static_map);
-      const std::string path =
-          mp.is_absolute() ? mp.string()
-                           : (std::filesystem::path(std::string(name)).parent_path() / mp).string();
-      LoadedMap map = loadRosMap(path);
-      if (!map.grid) fail(m.ptr, map.error);
-      statics->grid = std::move(*map.grid);
-    }
-    if (n.has("static_polygons")) statics->polygons = readPolygons(n.at("static_polygons"));
-    s.world.statics = std::move(statics);
-  }
-  if (n.has("planner")) {
-    const Node p = n.at("planner");
-    p.object(kPlannerKeys);
-    if (p.has("name")) s.planner.name = p.at("name").string();
-    if (p.has("seed"))
-      s.planner.seed = static_cast<std::uint64_t>(
-          p.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
-    if (p.has("params")) {
-      const Node ps = p.at("params");
-      if (!ps.j.is_object()) fail(ps.ptr, "must be an object, not " + typeName(ps.j));
-      for (const auto& [k, v] : ps.j.items())
-        s.planner.params.push_back({k, readParam(ps.at(k)), ps.at(k).ptr});
-    }
-  }
-  if (n.has("sensing")) {
-    const Node sn = n.at("sensing");
-    sn.object(kSensingKeys);
-    SensingSpec sp;
-    if (sn.has("model")) {
-      const std::string m = sn.at("model").string();
-      if (m == "laser")
-        sp.model = SensingModel::kLaser;
-      else if (m != "detections")
-        fail("/sensing/model", "must be \"detections\" or \"laser\"");
-    }
-    const bool laser = sp.model == SensingModel::kLaser;
-    for (const auto k : laser ? Keys(kDetectionKeys) : Keys(kLaserKeys))
-      if (sn.has(k))
-        fail(sn.at(k).ptr,
-             laser ? "is not for model \"laser\" (its keys: beams, range_noise, max_range, fov, "
-                     "seed)"
-                   : "is for model \"laser\" only (give \"model\": \"laser\")");
-    if (laser) {
-      LaserSpec& l = sp.laser;
-      if (sn.has("beams")) l.beams = static_cast<int>(sn.at("beams").integer(1, kMaxLaserBeams));
-      if (sn.has("range_noise")) l.range_noise = sn.at("range_noise").number(0.0, L);
-      l.max_range = s.robot.sensor_range;
-      if (sn.has("max_range")) l.max_range = sn.at("max_range").number(0.0, L, true);
-      if (sn.has("fov")) {
-        // 2 pi as typed (6.2832) is the full circle.
-        constexpr double kTurn = 2.0 * std::numbers::pi;
-        const Node f = sn.at("fov");
-        l.fov = std::min(f.number(0.0, kTurn + kFovSlack, true), kTurn);
-      }
-    }
-    if (sn.has("position_noise")) sp.position_noise = sn.at("position_noise").number(0.0, L);
-    if (sn.has("dropout")) {
-      const Node d = sn.at("dropout");
-      sp.dropout = d.number(0.0, 1.0);
-      if (sp.dropout == 1.0)
-        fail(d.ptr, "must be below 1 (an obstacle missed in every cycle is never seen)");
-    }
-    if (sn.has("latency"))
-      sp.latency = static_cast<int>(sn.at("latency").integer(0, kMaxSensingLatency));
-    if (sn.has("velocity")) {
-      const std::string v = sn.at("velocity").string();
-      if (v == "given")
-        sp.velocity = VelocitySource::kGiven;
-      else if (v == "estimated")
-        sp.velocity = VelocitySource::kEstimated;
-      else
-        fail("/sensing/velocity", "must be \"given\" or \"estimated\"");
-    }
-    if (sn.has("seed"))
-      sp.seed = static_cast<std::uint64_t>(
-          sn.at("seed").integer(0, std::numeric_limits<std::int64_t>::max()));
-    s.sensing = sp;
-  }
+  readRobot(n.at("robot"), s);
+  if (n.has("obstacles")) readObstacles(n.at("obstacles"), rd, s);
+  if (n.has("static_map") || n.has("static_polygons")) s.world.statics = readStatics(n, s, name);
+  if (n.has("planner")) readPlanner(n.at("planner"), s);
+  if (n.has("sensing")) s.sensing = readSensing(n.at("sensing"), s);
   if (auto e = validateScenario(s); !e.empty()) {
     const auto colon = e.find(": ");
     fail(e.substr(0, colon), e.substr(colon + 2));
