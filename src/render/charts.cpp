@@ -121,17 +121,25 @@ std::string convergenceSvg(const std::vector<GenerationStats>& history, std::str
   return o + svg::footer();
 }
 
-std::string benchSvg(const BenchResult& result) {
-  // Rows in the order of the first planner that has them, then any others.
+namespace {
+
+// bars[metric][planner][row]; a panel's are bars[metric].
+using PanelBars = std::vector<std::vector<Bar>>;
+
+// Rows in the order of the first planner that has them, then any others.
+std::vector<std::string> rowLabels(const BenchResult& result) {
   std::vector<std::string> rows;
   for (const auto& p : result.planners)
     for (const auto& r : p.rows)
       if (std::find(rows.begin(), rows.end(), r.label) == rows.end()) rows.push_back(r.label);
-  const int np = static_cast<int>(result.planners.size()), nr = static_cast<int>(rows.size());
+  return rows;
+}
 
-  // bars[metric][planner][row]
-  std::vector<std::vector<std::vector<Bar>>> bars(
-      3, std::vector<std::vector<Bar>>(np, std::vector<Bar>(nr)));
+// The three metrics' bars: average steps and contact episodes (whiskers: + one sample
+// std), median planning time.
+std::vector<PanelBars> benchBars(const BenchResult& result, const std::vector<std::string>& rows) {
+  const int np = static_cast<int>(result.planners.size()), nr = static_cast<int>(rows.size());
+  std::vector<PanelBars> bars(3, PanelBars(np, std::vector<Bar>(nr)));
   for (int p = 0; p < np; ++p) {
     for (const RowResult& row : result.planners[p].rows) {
       const int ri =
@@ -151,25 +159,155 @@ std::string benchSvg(const BenchResult& result) {
                         true};  // p99 would dwarf it
     }
   }
+  return bars;
+}
 
-  const char* titles[3] = {"average steps", "average contact episodes",
-                           "planning time, median (ms)"};
+// Where the three panels go, px.
+struct BenchLayout {
+  bool slanted = false;   // row labels at a slant
+  double label_room = 0;  // below the panels, for slanted labels
+  double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
+};
 
+BenchLayout benchLayout(const std::vector<std::string>& rows) {
   // Long row names (the crowds' scenes) are set at a slant so that they do not overlap.
   std::size_t longest = 0;
   for (const auto& r : rows) longest = std::max(longest, r.size());
-  const bool slanted = longest * 7.0 > 300.0 / std::max<std::size_t>(1, rows.size()) - 4;
-  const double label_room =
-      slanted ? 7.0 * static_cast<double>(std::min<std::size_t>(longest, 24)) * 0.6 + 10 : 0;
-  const double panel_w = 300, panel_h = 250, gap = 90, left = 70, top = 92;
-  const double W = left + 3 * panel_w + 2 * gap + 30, H = top + panel_h + 70 + label_room;
+  BenchLayout l;
+  l.slanted = longest * 7.0 > 300.0 / std::max<std::size_t>(1, rows.size()) - 4;
+  l.label_room =
+      l.slanted ? 7.0 * static_cast<double>(std::min<std::size_t>(longest, 24)) * 0.6 + 10 : 0;
+  return l;
+}
+
+// A panel's y axis, from `base` to `top` (data units).
+struct PanelAxis {
+  double base = 0, top = 0;
+};
+
+PanelAxis panelAxis(const PanelBars& bars, bool steps) {
+  double hi = 0, lo = std::numeric_limits<double>::infinity();
+  for (const auto& planner : bars)
+    for (const Bar& b : planner) {
+      if (!b.present) continue;
+      hi = std::max(hi, b.value);
+      lo = std::min(lo, b.value);
+      if (std::isfinite(b.whisker)) hi = std::max(hi, b.whisker);
+    }
+  if (hi <= 0) hi = 1;
+  // (1.15: room above the tallest bar for its value and the panel's note.)
+  // Steps never fall below the straight line's count, so from 0 every bar looks the
+  // same (89 against 93): that axis starts at a round number under the shortest bar.
+  double base = 0;
+  if (steps && std::isfinite(lo) && lo > 0) {
+    const auto t = svg::ticks(0, hi - lo > 0 ? hi - lo : hi, 5);
+    const double step = t.size() > 1 ? t[1] - t[0] : 1.0;
+    base = std::max(0.0, std::floor((lo - step) / step) * step);
+  }
+  return {base, hi + 0.15 * (hi - base)};
+}
+
+// Row r's label under the panel and its bars, each with its value and whisker.
+std::string rowBarsSvg(const BenchResult& result, const PanelBars& bars, const svg::Frame& f,
+                       double base, const std::string& row, int r, bool slanted) {
+  const int np = static_cast<int>(bars.size());
+  const int nr = static_cast<int>(bars.front().size());
+  const double group = f.width / nr, bw = group * 0.8 / np;
+  std::string o;
+  const double lx = f.left + group * (r + 0.5), ly = f.top + f.height + 16;
+  if (slanted)
+    o += fmt::format(
+        "<text class=\"row-label\" x=\"{0}\" y=\"{1}\" text-anchor=\"end\" "
+        "transform=\"rotate(-35 {0} {1})\">{2}</text>\n",
+        num(lx), num(ly), svg::escape(row));
+  else
+    o += fmt::format(
+        "<text class=\"row-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", num(lx),
+        num(ly), svg::escape(row));
+  for (int p = 0; p < np; ++p) {
+    const Bar& b = bars[p][r];
+    if (!b.present) continue;
+    const double x = f.left + group * r + group * 0.1 + bw * p;
+    const double v = std::max(base, b.value);
+    o += fmt::format(
+        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: "
+        "{}</title></rect>\n",
+        num(x), num(f.py(v)), num(std::max(1.0, bw - 2)), num(f.py(base) - f.py(v)), svg::series(p),
+        svg::escape(result.planners[p].name), svg::escape(row), svg::tickLabel(b.value));
+    // Every bar's value written over it: a 0 reads as 0, not as a planner that was not run.
+    if (bw >= 9)
+      o += fmt::format(
+          "<text class=\"bar-value\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" "
+          "font-size=\"{}\">{}</text>\n",
+          num(x + (bw - 2) / 2),
+          num(f.py(std::isfinite(b.whisker) ? std::max(v, b.whisker) : v) - 3), bw >= 22 ? 10 : 8,
+          svg::num(b.value, b.value >= 100  ? 0
+                            : b.value >= 10 ? 1
+                                            : 2));
+    if (std::isfinite(b.whisker) && b.whisker > b.value) {
+      const double cx = x + (bw - 2) / 2;
+      o += fmt::format(
+          "<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n", num(cx),
+          num(f.py(b.value)), num(f.py(b.whisker)), num(cx - 3), num(cx + 3));
+    }
+  }
+  return o;
+}
+
+constexpr const char* kPanelTitles[3] = {"average steps", "average contact episodes",
+                                         "planning time, median (ms)"};
+
+// Panel m: its title, axes, note and every row's bars.
+std::string benchPanel(const BenchResult& result, const std::vector<std::string>& rows,
+                       const PanelBars& bars, int m, const BenchLayout& l, bool replayed) {
+  const int nr = static_cast<int>(rows.size());
+  const PanelAxis axis = panelAxis(bars, m == 0);
+  const double base = axis.base, y_top = axis.top;
+  const auto yt = svg::ticks(base, y_top);
+  svg::Frame f{l.left + m * (l.panel_w + l.gap),
+               l.top,
+               l.panel_w,
+               l.panel_h,
+               0,
+               static_cast<double>(nr),
+               base,
+               std::max(y_top, yt.back())};
+  std::string o;
+  o +=
+      fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
+                  num(f.left + f.width / 2), num(l.top - 10), kPanelTitles[m]);
+  o += f.axes("", kPanelTitles[m], false);
+  o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
+                   num(f.left + f.width / 2), num(f.top + f.height + 40 + l.label_room),
+                   result.suite == "crowds" ? "scene" : "row (obstacles)");
+  // Notes at the panel's top left, above the bars' usual reach.
+  std::string note;
+  if (base > 0) note = fmt::format("axis from {}", svg::tickLabel(base));
+  if (m == 2 && replayed) note = "a planner that replays (the oracle): per search";
+  if (!note.empty())
+    o += fmt::format(
+        "<text class=\"axis-note\" x=\"{}\" y=\"{}\" fill=\"#555\" font-size=\"11\">{}</text>\n",
+        num(f.left + 4), num(f.top + 13), note);
+  for (int r = 0; r < nr; ++r) o += rowBarsSvg(result, bars, f, base, rows[r], r, l.slanted);
+  return o;
+}
+
+}  // namespace
+
+std::string benchSvg(const BenchResult& result) {
+  const std::vector<std::string> rows = rowLabels(result);
+  const int np = static_cast<int>(result.planners.size()), nr = static_cast<int>(rows.size());
+  const std::vector<PanelBars> bars = benchBars(result, rows);
+  const BenchLayout l = benchLayout(rows);
+  const double W = l.left + 3 * l.panel_w + 2 * l.gap + 30,
+               H = l.top + l.panel_h + 70 + l.label_room;
   const std::string title =
       fmt::format("suite {}: {} runs per row, seed {}", result.suite, result.runs, result.seed);
   std::string o = svg::header(W, H, title);
   o += fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
-                   num(left), svg::escape(title));
+                   num(l.left), svg::escape(title));
   // Planner legend along the top.
-  double lx = left;
+  double lx = l.left;
   for (int p = 0; p < np; ++p) {
     o += fmt::format(
         "<rect x=\"{}\" y=\"38\" width=\"16\" height=\"12\" fill=\"{}\"/><text x=\"{}\" "
@@ -181,96 +319,14 @@ std::string benchSvg(const BenchResult& result) {
       "<text x=\"{}\" y=\"49\" fill=\"#555\">whiskers: +1 sample std over the runs</text>\n",
       num(lx + 10));
   if (np == 0 || nr == 0) {
-    o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(left),
-                     num(top + 40));
+    o += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">no results</text>\n", num(l.left),
+                     num(l.top + 40));
     return o + svg::footer();
   }
   bool replayed = false;
   for (const auto& p : result.planners)
     for (const auto& r : p.rows) replayed = replayed || r.replays();
-  for (int m = 0; m < 3; ++m) {
-    double hi = 0, lo = std::numeric_limits<double>::infinity();
-    for (int p = 0; p < np; ++p)
-      for (int r = 0; r < nr; ++r) {
-        const Bar& b = bars[m][p][r];
-        if (!b.present) continue;
-        hi = std::max(hi, b.value);
-        lo = std::min(lo, b.value);
-        if (std::isfinite(b.whisker)) hi = std::max(hi, b.whisker);
-      }
-    if (hi <= 0) hi = 1;
-    // (1.15: room above the tallest bar for its value and the panel's note.)
-    // Steps never fall below the straight line's count, so from 0 every bar looks the
-    // same (89 against 93): that axis starts at a round number under the shortest bar.
-    double base = 0;
-    if (m == 0 && std::isfinite(lo) && lo > 0) {
-      const auto t = svg::ticks(0, hi - lo > 0 ? hi - lo : hi, 5);
-      const double step = t.size() > 1 ? t[1] - t[0] : 1.0;
-      base = std::max(0.0, std::floor((lo - step) / step) * step);
-    }
-    const double y_top = hi + 0.15 * (hi - base);
-    const auto yt = svg::ticks(base, y_top);
-    svg::Frame f{
-        left + m * (panel_w + gap), top, panel_w, panel_h, 0, static_cast<double>(nr), base,
-        std::max(y_top, yt.back())};
-    o += fmt::format(
-        "<text x=\"{}\" y=\"{}\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>\n",
-        num(f.left + f.width / 2), num(top - 10), titles[m]);
-    o += f.axes("", titles[m], false);
-    o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                     num(f.left + f.width / 2), num(f.top + f.height + 40 + label_room),
-                     result.suite == "crowds" ? "scene" : "row (obstacles)");
-    // Notes at the panel's top left, above the bars' usual reach.
-    std::string note;
-    if (base > 0) note = fmt::format("axis from {}", svg::tickLabel(base));
-    if (m == 2 && replayed) note = "a planner that replays (the oracle): per search";
-    if (!note.empty())
-      o += fmt::format(
-          "<text class=\"axis-note\" x=\"{}\" y=\"{}\" fill=\"#555\" font-size=\"11\">{}</text>\n",
-          num(f.left + 4), num(f.top + 13), note);
-    const double group = f.width / nr, bw = group * 0.8 / np;
-    for (int r = 0; r < nr; ++r) {
-      const double lx = f.left + group * (r + 0.5), ly = f.top + f.height + 16;
-      if (slanted)
-        o += fmt::format(
-            "<text class=\"row-label\" x=\"{0}\" y=\"{1}\" text-anchor=\"end\" "
-            "transform=\"rotate(-35 {0} {1})\">{2}</text>\n",
-            num(lx), num(ly), svg::escape(rows[r]));
-      else
-        o += fmt::format(
-            "<text class=\"row-label\" x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-            num(lx), num(ly), svg::escape(rows[r]));
-      for (int p = 0; p < np; ++p) {
-        const Bar& b = bars[m][p][r];
-        if (!b.present) continue;
-        const double x = f.left + group * r + group * 0.1 + bw * p;
-        const double v = std::max(base, b.value);
-        o += fmt::format(
-            "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: "
-            "{}</title></rect>\n",
-            num(x), num(f.py(v)), num(std::max(1.0, bw - 2)), num(f.py(base) - f.py(v)),
-            svg::series(p), svg::escape(result.planners[p].name), svg::escape(rows[r]),
-            svg::tickLabel(b.value));
-        // Every bar's value written over it: a 0 reads as 0, not as a planner that was not run.
-        if (bw >= 9)
-          o += fmt::format(
-              "<text class=\"bar-value\" x=\"{}\" y=\"{}\" text-anchor=\"middle\" "
-              "font-size=\"{}\">{}</text>\n",
-              num(x + (bw - 2) / 2),
-              num(f.py(std::isfinite(b.whisker) ? std::max(v, b.whisker) : v) - 3),
-              bw >= 22 ? 10 : 8,
-              svg::num(b.value, b.value >= 100  ? 0
-                                : b.value >= 10 ? 1
-                                                : 2));
-        if (std::isfinite(b.whisker) && b.whisker > b.value) {
-          const double cx = x + (bw - 2) / 2;
-          o += fmt::format(
-              "<path d=\"M{0} {1} V{2} M{3} {2} H{4}\" stroke=\"#222\" stroke-width=\"1\"/>\n",
-              num(cx), num(f.py(b.value)), num(f.py(b.whisker)), num(cx - 3), num(cx + 3));
-        }
-      }
-    }
-  }
+  for (int m = 0; m < 3; ++m) o += benchPanel(result, rows, bars[m], m, l, replayed);
   return o + svg::footer();
 }
 

@@ -396,10 +396,15 @@ const DATA = @DATA@;
 
 }  // namespace
 
-std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult& r,
-                       std::string_view title) {
+namespace {
+
+// The run's page data, a JS object in pieces: each appends its keys to d.
+
+// The title and summary, the world, the robot's frames (position, heading), its command
+// per step, the steps that draw a command arrow, and the steps in contact.
+void appendRun(std::string& d, const Scenario& s, const Recording& rec, const RunResult& r,
+               std::string_view title) {
   const int n = static_cast<int>(rec.steps.size());
-  std::string d = "{";
   d += fmt::format("\"title\":{},", jsString(title));
   d += fmt::format(
       "\"summary\":{},",
@@ -434,7 +439,14 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     d += fmt::format("{}{}", i ? "," : "", arrow_steps[i]);
   d += "],\n\"contact\":[";
   for (int k = 0; k < n; ++k) d += fmt::format("{}{}", k ? "," : "", rec.steps[k].contact ? 1 : 0);
-  d += "],\n\"plan\":[";
+  d += "],\n";
+}
+
+// Per step, the plan's points and the ids of the obstacles visible (into ever_seen too).
+void appendPlansAndVisible(std::string& d, const Recording& rec,
+                           std::unordered_set<std::int64_t>& ever_seen) {
+  const int n = static_cast<int>(rec.steps.size());
+  d += "\"plan\":[";
   for (int k = 0; k < n; ++k) {
     d += k ? ",[" : "[";
     const auto& p = rec.steps[k].plan;
@@ -443,7 +455,6 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     d += "]";
   }
   d += "],\n\"visible\":[";
-  std::unordered_set<std::int64_t> ever_seen;
   for (int k = 0; k < n; ++k) {
     d += k ? ",[" : "[";
     const auto& v = rec.steps[k].visible;
@@ -454,6 +465,11 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     d += "]";
   }
   d += "],\n";
+}
+
+// Whether the recorder kept what the planner believed; if so, appended per step.
+bool appendBelief(std::string& d, const Recording& rec) {
+  const int n = static_cast<int>(rec.steps.size());
   // What the planner believed, per step as [x, y, radius, vx, vy] per obstacle: only when
   // the recorder kept it (some estimate was uncertain), so exact runs carry none.
   const bool believed = std::any_of(rec.steps.begin(), rec.steps.end(),
@@ -471,6 +487,13 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     }
     d += "],\n";
   }
+  return believed;
+}
+
+// The obstacles shown (every one, or those ever seen when all would be too many): ids,
+// radii and each frame's positions.
+void appendObstacles(std::string& d, const Scenario& s, int n,
+                     const std::unordered_set<std::int64_t>& ever_seen) {
   std::vector<const Obstacle*> shown;
   const bool all = static_cast<long long>(s.obstacles.size()) * (n + 1) <= kMaxObstaclePositions;
   for (const auto& o : s.obstacles)
@@ -491,7 +514,12 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
     }
     d += "]\n";
   }
-  d += "]},\n\"maps\":[";
+  d += "]},\n";
+}
+
+// The recorded cost maps, each as log-scaled bytes in base64.
+void appendMaps(std::string& d, const Recording& rec) {
+  d += "\"maps\":[";
   bool first = true;
   for (const MapSnapshot& m : rec.maps) {
     float hi = 0;
@@ -507,7 +535,12 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
         base64(bytes));
     first = false;
   }
-  d += "],\n\"colours\":{";
+  d += "],\n";
+}
+
+// The named colours, the time scale and the static geometry; closes the object.
+void appendColoursAndStatics(std::string& d, const Scenario& s) {
+  d += "\"colours\":{";
   for (std::size_t i = 0; i < palette::kNamed.size(); ++i)
     d += fmt::format("{}\"{}\":\"{}\"", i ? "," : "", palette::kNamed[i].first,
                      palette::kNamed[i].second);
@@ -516,7 +549,11 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   for (int i = 0; i < kTimeColours; ++i)
     d += fmt::format("{}\"{}\"", i ? "," : "", svg::viridis(i / (kTimeColours - 1.0)));
   d += "],\n\"statics\":" + staticsJson(s.world) + "}";
+}
 
+// The page with its keys filled in, the data last.
+std::string fillPage(const std::string& d, const Scenario& s, bool believed,
+                     std::string_view title) {
   std::string page = kPage;
   const auto put = [&page](std::string_view key, std::string_view value) {
     for (auto at = page.find(key); at != std::string::npos; at = page.find(key, at + value.size()))
@@ -547,6 +584,21 @@ std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult&
   page.replace(p, 6, d);
   page.replace(t, 7, svg::escape(title));
   return page;
+}
+
+}  // namespace
+
+std::string replayHtml(const Scenario& s, const Recording& rec, const RunResult& r,
+                       std::string_view title) {
+  std::string d = "{";
+  appendRun(d, s, rec, r, title);
+  std::unordered_set<std::int64_t> ever_seen;
+  appendPlansAndVisible(d, rec, ever_seen);
+  const bool believed = appendBelief(d, rec);
+  appendObstacles(d, s, static_cast<int>(rec.steps.size()), ever_seen);
+  appendMaps(d, rec);
+  appendColoursAndStatics(d, s);
+  return fillPage(d, s, believed, title);
 }
 
 }  // namespace gaplan
