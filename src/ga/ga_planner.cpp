@@ -95,7 +95,6 @@ void GaPlanner::ensureBuffers() {
   stamp_.assign(plane, CellStamp{});
   diag_.assign(plane, DiagStamp{});
   stamp_id_ = 0;
-  scan_ = {};
 }
 
 StaticFieldSpec GaPlanner::fieldSpec(const PlanningProblem& problem) const {

@@ -52,7 +52,6 @@ int GaPlanner::nextStamp() {
     std::fill(stamp_.begin(), stamp_.end(), CellStamp{});
     std::fill(diag_.begin(), diag_.end(), DiagStamp{});
     stamp_id_ = 0;
-    scan_ = {};
   }
   return ++stamp_id_;
 }
@@ -116,7 +115,6 @@ void GaPlanner::markPath(const std::vector<Cell>& a) {
   // Stamps a's cells (with their index) and its diagonal moves (with their block's
   // diagonal), so that each partner is checked in one pass over its own cells.
   marked_ = nextStamp();
-  scan_.b = nullptr;
   const int id = marked_;
   const int s = map_.size();
   const std::size_t la = a.size();
@@ -132,33 +130,49 @@ void GaPlanner::markPath(const std::vector<Cell>& a) {
   }
 }
 
-bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, bool first_only) {
+bool GaPlanner::findFirstCut(const std::vector<Cell>& a, const std::vector<Cell>& b,
+                             CutScan& stopped) {
+  return startCutScan(a, b, stopped) && scanCuts(a, b, 0, false, CutsWanted::kFirst, stopped);
+}
+
+void GaPlanner::findAllCuts(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+  CutScan scan;
+  if (startCutScan(a, b, scan)) scanCuts(a, b, 0, false, CutsWanted::kAll, scan);
+}
+
+void GaPlanner::findAllCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
+                            const CutScan& stopped) {
+  // Every cut before the one found was refused and that one is in cuts_, so the scan
+  // goes on after it: at the same j's move when the cut was the cell's, else at j + 1.
+  CutScan scan = stopped;
+  if (stopped.diagonal_done)
+    scanCuts(a, b, stopped.j + 1, false, CutsWanted::kAll, scan);
+  else
+    scanCuts(a, b, stopped.j, true, CutsWanted::kAll, scan);
+}
+
+bool GaPlanner::startCutScan(const std::vector<Cell>& a, const std::vector<Cell>& b,
+                             CutScan& scan) {
   const std::size_t la = a.size(), lb = b.size();
+  cuts_.clear();
+  if (la < 2 || lb < 2) return false;
+  // The shared prefix (p cells) and suffix (q cells): cutting at index i == j < p gives
+  // back the parents (a[0..i] == b[0..j]); so does cutting where the remainders agree
+  // (la - i == lb - j and i >= la - q). Every other cut gives two new paths.
+  std::size_t p = 0, q = 0;
+  while (p < la && p < lb && a[p] == b[p]) ++p;
+  if (p == la && p == lb) return false;  // the same path
+  while (q < la && q < lb && a[la - 1 - q] == b[lb - 1 - q]) ++q;
+  scan = {0, p, q, false};
+  return true;
+}
+
+bool GaPlanner::scanCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::size_t j0,
+                         bool skip_cell, CutsWanted wanted, CutScan& scan) {
+  const std::size_t la = a.size(), lb = b.size();
+  const std::size_t p = scan.p, q = scan.q;
+  const bool first_only = wanted == CutsWanted::kFirst;
   const int id = marked_;
-  std::size_t j0 = 0, p = 0, q = 0;
-  bool skip_cell = false;  // the cell check at j0 is done
-  if (!first_only && scan_.b == &b && scan_.a == &a && scan_.id == id) {
-    // The partner select() just found with first_only: every cut before the one found
-    // was refused and that one is in cuts_, so the full scan goes on after it.
-    j0 = scan_.j;
-    p = scan_.p;
-    q = scan_.q;
-    skip_cell = true;
-    if (scan_.diagonal_done) {
-      ++j0;
-      skip_cell = false;
-    }
-  } else {
-    cuts_.clear();
-    if (la < 2 || lb < 2) return false;
-    // The shared prefix (p cells) and suffix (q cells): cutting at index i == j < p gives
-    // back the parents (a[0..i] == b[0..j]); so does cutting where the remainders agree
-    // (la - i == lb - j and i >= la - q). Every other cut gives two new paths.
-    while (p < la && p < lb && a[p] == b[p]) ++p;
-    if (p == la && p == lb) return false;  // the same path
-    while (q < la && q < lb && a[la - 1 - q] == b[lb - 1 - q]) ++q;
-  }
-  scan_.b = nullptr;
   const int s = map_.size();
   const std::size_t cap = maxLength();
   auto consider = [&](std::size_t i, std::size_t j) {
@@ -170,7 +184,8 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
     return true;
   };
   auto found = [&](std::size_t j, bool diagonal) {
-    scan_ = {&a, &b, id, j, p, q, diagonal};
+    scan.j = j;
+    scan.diagonal_done = diagonal;
     return true;
   };
   // A cut where b's cell j lies on a (stamped) or where b's move j -> j + 1 crosses a
@@ -209,7 +224,7 @@ bool GaPlanner::findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b,
 const std::vector<GaPlanner::Cut>& GaPlanner::cutPoints(const std::vector<Cell>& a,
                                                         const std::vector<Cell>& b) {
   markPath(a);
-  findCuts(a, b, false);
+  findAllCuts(a, b);
   return cuts_;
 }
 
@@ -475,15 +490,16 @@ GaPlanner::Step GaPlanner::select(int it) {
   if (a < 0) return step;
   Individual& A = pop_[a];
   int b = -1;
+  CutScan found;  // where the scan of b stopped at its first cut
   markPath(A.cells);
   for (int r = 0; r < n && b < 0; ++r) {
     const int c = order_[r];
-    if (c != a && available(pop_[c]) && findCuts(A.cells, pop_[c].cells, true)) b = c;
+    if (c != a && available(pop_[c]) && findFirstCut(A.cells, pop_[c].cells, found)) b = c;
   }
   A.used = true;
   step.a = a;
   if (b < 0) return mutationStep(a, step);
-  return crossoverStep(a, b, it, step);
+  return crossoverStep(a, b, found, it, step);
 }
 
 GaPlanner::Step GaPlanner::mutationStep(int a, Step step) {
@@ -508,7 +524,7 @@ GaPlanner::Step GaPlanner::mutationStep(int a, Step step) {
   return step;
 }
 
-GaPlanner::Step GaPlanner::crossoverStep(int a, int b, int it, Step step) {
+GaPlanner::Step GaPlanner::crossoverStep(int a, int b, const CutScan& found, int it, Step step) {
   const int n = params_.population;
   Individual& A = pop_[a];
   const double* cost = sort_cost_.data();
@@ -522,7 +538,7 @@ GaPlanner::Step GaPlanner::crossoverStep(int a, int b, int it, Step step) {
     p.used = false;
     p.taboo_until = it + 1 + params_.taboo;
   };
-  findCuts(A.cells, B.cells, false);  // A is still marked: every cut, to draw one
+  findAllCuts(A.cells, B.cells, found);  // A is still marked: every cut, to draw one
   if (!crossAtCuts(A.cells, B.cells, child_[0], child_[1])) {
     // Every cut gave back a parent after removing loops: both are free again.
     step.kind = Step::kNoCut;

@@ -166,11 +166,19 @@ class GaPlanner final : public Planner {
   // changed.
   bool skipWaits(const PlanningProblem& problem, const Deadline& until, std::vector<Vec2>& path);
   void rememberRunnersUp(std::size_t best_index);
+  // Where findFirstCut stopped on a partner (the cut it found is in cuts_), so that
+  // findAllCuts on the same pair, with no markPath between, goes on from there instead
+  // of scanning the partner again.
+  struct CutScan {
+    std::size_t j = 0, p = 0, q = 0;  // where it stopped; the shared prefix and suffix
+    bool diagonal_done = false;       // the cut found was the move's, not the cell's
+  };
   // select()'s two ends: 5.3, A mutated (its mutant replaces it only when better), and
   // 5.4, A and B crossed and the children mutated, the three best of four kept. `step`
-  // holds what select() found; `it` is the iteration (for taboo).
+  // holds what select() found, `found` where its scan found B's first cut; `it` is the
+  // iteration (for taboo).
   Step mutationStep(int a, Step step);
-  Step crossoverStep(int a, int b, int it, Step step);
+  Step crossoverStep(int a, int b, const CutScan& found, int it, Step step);
   // Evolution (steps 4 and 5, generation after generation) until the cap, a stall or
   // `until`, with restarts; appends each generation's stats to `history`.
   void evolve(const Deadline& until, std::vector<GenerationStats>& history);
@@ -185,10 +193,20 @@ class GaPlanner final : public Planner {
   GenerationStats populationStats() const;
   void removeLoops(std::vector<Cell>& path);
   int nextStamp();
-  // Cut points against the last path marked: markPath(a), then findCuts(a, b) for each
-  // partner b (first_only: stop at the first, to know that one exists).
+  // Cut points against the last path marked: markPath(a), then for each partner b
+  // findFirstCut (to know that one exists: it alone in cuts_, true) or findAllCuts (every
+  // cut into cuts_: from the start, or on from where findFirstCut stopped on this b).
   void markPath(const std::vector<Cell>& a);
-  bool findCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, bool first_only);
+  bool findFirstCut(const std::vector<Cell>& a, const std::vector<Cell>& b, CutScan& stopped);
+  void findAllCuts(const std::vector<Cell>& a, const std::vector<Cell>& b);
+  void findAllCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, const CutScan& stopped);
+  // The three's parts: cuts_ emptied and b's shared prefix and suffix with a into scan
+  // (false when no cut can give two new paths: too short, or the same path); the scan of
+  // b from j0 (its cell check skipped when skip_cell), to the first cut or to every one.
+  enum class CutsWanted { kFirst, kAll };
+  bool startCutScan(const std::vector<Cell>& a, const std::vector<Cell>& b, CutScan& scan);
+  bool scanCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::size_t j0,
+                bool skip_cell, CutsWanted wanted, CutScan& scan);
   bool crossAtCuts(const std::vector<Cell>& a, const std::vector<Cell>& b, std::vector<Cell>& c1,
                    std::vector<Cell>& c2);
   // True when (cells, delay) with this hash is already path of the population other
@@ -222,16 +240,7 @@ class GaPlanner final : public Planner {
   std::vector<CellStamp> stamp_;
   std::vector<DiagStamp> diag_;
   int stamp_id_ = 0;
-  int marked_ = 0;  // the stamp of the path markPath marked last
-  // Where findCuts(first_only) stopped on the partner it found, so the
-  // full scan of that partner goes on from there instead of starting again.
-  struct CutScan {
-    const std::vector<Cell>* a = nullptr;
-    const std::vector<Cell>* b = nullptr;  // nullptr: no scan to go on with
-    int id = 0;                            // the stamp a was marked with
-    std::size_t j = 0, p = 0, q = 0;       // where it stopped; the shared prefix and suffix
-    bool diagonal_done = false;            // the cut found was the move's, not the cell's
-  } scan_;
+  int marked_ = 0;                 // the stamp of the path markPath marked last
   std::vector<double> sort_cost_;  // pop_[i].cost, dense, for the insertion sort
   int generations_run_ = 0;
   // Warm start: the previous best path, in world coordinates.
