@@ -128,7 +128,7 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
                           VelocityCommand* first) const {
   const double res = map_.resolution();
   const double dt = drive_.steer.dt, top = drive_.steer.max_speed;
-  const double look = PursuitParams{}.lookahead;
+  const double look = PursuitParams{}.lookahead * drive_.step;
   const std::optional<Cell> goal = map_.goalCell();
   const int last = map_.layers() - 1;
   // A cycle's time, as pathCost counts a cell of travel: a path driven at full speed
@@ -151,13 +151,7 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
       // At the path's end (the map's border or the goal) the rest is its end cost.
       if (prog + 1 == points.size() && distance(pose.position, points.back()) < 0.5 * drive_.step)
         break;
-      // The lookahead grows with the speed (regulated pure pursuit's): from rest the robot
-      // aims at the path's next step, so it turns onto the path before it cuts a corner,
-      // and at full speed `lookahead` steps on.
-      const double moving =
-          drive_.steer.model == RobotModel::kUnicycle ? std::abs(was.v) : norm(was.velocity);
-      const double ahead = std::max(1.0, look * std::min(1.0, moving / top)) * drive_.step;
-      const Vec2 aim = aimPoint(points, pose.position, prog, ahead);
+      const Vec2 aim = aimPoint(points, pose.position, prog, look);
       c = steerTowards(drive_.steer, pose, was, aim, speed);
     }
     if (k == 1 && first) *first = c;

@@ -154,36 +154,6 @@ TEST(Rollout, ThePlansFirstPointIsWhereItsCommandTakesTheRobot) {
     EXPECT_LE(distance(out.path[k - 1], out.path[k]), pr.step() + 1e-9) << k;
 }
 
-TEST(Rollout, FromRestAUnicycleAimsAtThePathsNextStep) {
-  // The path a step east, then north: (50, 50), (51, 50), (51, 51), ... (51, 59). At
-  // rest the lookahead is one step, so the aim is (51, 50), dead ahead: the first
-  // control drives straight (w = 0) at what the acceleration reaches in a cycle, 0.5.
-  // A lookahead of two steps would aim at (51, 52), 63 degrees off, and turn on the
-  // spot; at full speed it is two steps again.
-  RobotLimits l;
-  l.max_angular_speed = 1.0;
-  l.max_accel = 0.5;
-  PlanningProblem pr = open(RobotModel::kUnicycle, l);
-  std::vector<Vec2> points{{50, 50}};
-  std::vector<Cell> cells{{15, 15}, {16, 15}};
-  for (int y = 50; y < 60; ++y) points.push_back({51.0, double(y)});
-  for (int y = 16; y <= 24; ++y) cells.push_back({16, y});
-  GaPlanner ga;
-  ga.initialise(pr);
-  VelocityCommand first;
-  ga.rollout(points, cells, 0, full(), nullptr, &first);
-  EXPECT_EQ(first.v, 0.5);
-  EXPECT_EQ(first.w, 0.0);
-  // Moving at full speed, the aim is two steps on: (51, 51) is 1.41 away, so (51, 52),
-  // 63 degrees off, past the rotate angle: a turn on the spot, braking at the limit.
-  pr.velocity.v = 1.0;
-  GaPlanner moving;
-  moving.initialise(pr);
-  moving.rollout(points, cells, 0, full(), nullptr, &first);
-  EXPECT_EQ(first.v, 0.5);
-  EXPECT_NEAR(first.w, 1.0, 1e-12);
-}
-
 TEST(Rollout, HeldInPlaceAmongStaticThingsTheTrackerPlans) {
   // drive_patience 2: the third cycle at rest with nothing moving in reach is the
   // tracker's (driven() false), and the drive is back once the robot moves. A disc in
