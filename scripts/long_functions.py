@@ -4,9 +4,9 @@ named helpers). Functions: clang-tidy-14's readability-function-size with LineTh
 (lines of the body, blank and comment lines included), from build/release's
 compile_commands.json (run `make build` first). Lambdas, which that check counts only as
 part of the function around them: a scan of the text for `](...) {` and its matching brace.
-src/ga/ is left out (another piece of work rewrites it) unless --all is given.
+(--all, once needed for src/ga/ while it was rewritten, is accepted and changes nothing.)
 
-Usage: scripts/long_functions.py [--all] [--lines N] [FILE...]   (default: src/ and apps/)
+Usage: scripts/long_functions.py [--lines N] [FILE...]   (default: src/ and apps/)
 Prints `file:line: name: N lines`, longest first; exits 1 when any is listed."""
 import os
 import re
@@ -18,7 +18,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DB = os.path.join(ROOT, "build", "release")
 
 args = sys.argv[1:]
-everything = "--all" in args
 args = [a for a in args if a != "--all"]
 limit = 80
 if "--lines" in args:
@@ -30,7 +29,7 @@ if args:
 else:
     listed = subprocess.run(["git", "ls-files", "src/*.cpp", "apps/*.cpp"], cwd=ROOT,
                             capture_output=True, text=True, check=True).stdout.split()
-    files = [f for f in listed if everything or not f.startswith("src/ga/")]
+    files = listed
 if not os.path.exists(os.path.join(DB, "compile_commands.json")):
     sys.exit("long_functions: no build/release/compile_commands.json: run make build")
 
