@@ -93,11 +93,26 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
     const double reach = params_.map.reach_time * std::sqrt(std::max(0.0, o.covariance.vv));
     const double gap = distance(o.position, problem.robot) - radii - band - reach;
     if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
-    near_.push_back({o.position, o.velocity, radii, o.covariance});
+    near_.push_back(
+        {o.position, o.velocity, radii, o.covariance, reachSquared(radii, o.covariance, horizon)});
   }
   // Stalled among static things (GaParams::drive_patience): the tracker plans.
   if (near_.empty() && params_.drive_patience > 0 && drive_.resting > params_.drive_patience)
     drive_.on = false;
+}
+
+double GaPlanner::reachSquared(double radii, const AxisCovariance& c, double horizon) const {
+  // discGrowth is at most the largest of its terms over the horizon: the fixed rate at
+  // the last cycle, the cap, and the reachable disc's.
+  const CostMapParams& m = params_.map;
+  const double res = map_.resolution();
+  double grow =
+      std::max({0.0, m.prediction_growth * (horizon / drive_.steer.dt + 1.0), m.uncertainty_cap});
+  if (m.reach_time > 0.0 && c.vv > 0.0) grow = std::max(grow, std::sqrt(c.vv) * m.reach_time / res);
+  const bool clear = params_.clearance_cost > 0.0 && params_.clearance * drive_.step > 0.0;
+  const double band = clear ? params_.clearance * drive_.step : 0.0;
+  const double reach = (radii + (m.inflation + grow) * res + band) * (1.0 + 1e-9) + 1e-9;
+  return reach * reach;
 }
 
 double GaPlanner::movingCost(Vec2 p, double k) const {
@@ -108,10 +123,12 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
   const bool clear = params_.clearance_cost > 0.0 && band > 0.0;
   double inside = 0.0, near = 0.0;
   for (const Near& o : near_) {
+    const Vec2 at = o.position + o.velocity * t;
+    const Vec2 d = p - at;
+    if (d.x * d.x + d.y * d.y > o.reach2) continue;  // it pays nothing here
     // The disc as the map grows it.
     const double grow = discGrowth(m, o.covariance, t, m.prediction_growth * k, res);
-    const double gap =
-        distance(p, o.position + o.velocity * t) - o.radii - (m.inflation + grow) * res;
+    const double gap = distance(p, at) - o.radii - (m.inflation + grow) * res;
     if (gap < 0.0) inside += 1.0;
     if (clear && gap < band) {
       const double f = gap > 0.0 ? 1.0 - gap / band : 1.0;

@@ -133,6 +133,25 @@ TEST(Rollout, ACrossingObstacleMakesFullSpeedLethalAndStoppingCheap) {
   EXPECT_DOUBLE_EQ(ga.rollout(eastPoints(), eastCells(), 0, {0.0, -1, 0.0, false}), 9 + 30);
 }
 
+TEST(Rollout, OnlyTheSampleWithinTheClearanceBandPaysForIt) {
+  // A disc (radius 0.5) at rest at (55, 51.55), clearance_cost 400 over 1 unit. At full
+  // speed the rollout's samples are at x = 50 + k (k in half-cycles), y = 50; the GA's
+  // disc has no inflation and grows by 0.02 a cycle. The end of cycle 5, (55, 50), is
+  // 1.55 - 0.5 - 0.1 = 0.95 from it: (1 - 0.95)^2 x 400, half of it for an end sample,
+  // is 0.5. Its neighbours (54.5, 50) and (55.5, 50) are 1.039 and 1.019 away (outside).
+  PlanningProblem pr = open(RobotModel::kHolonomic, accel(1e9));
+  GaParams p;
+  p.clearance_cost = 400.0;
+  GaPlanner bare(p);
+  bare.initialise(pr);
+  const double without = bare.rollout(eastPoints(), eastCells(), 0, full());
+  const ObservedObstacle o{1, {55, 51.55}, {0, 0}, 0.5};
+  pr.obstacles = {&o, 1};
+  GaPlanner ga(p);
+  ga.initialise(pr);
+  EXPECT_NEAR(ga.rollout(eastPoints(), eastCells(), 0, full()) - without, 0.5, 1e-9);
+}
+
 TEST(Rollout, ThePlansFirstPointIsWhereItsCommandTakesTheRobot) {
   RobotLimits l;
   l.max_angular_speed = 1.0;

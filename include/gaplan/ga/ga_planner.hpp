@@ -159,6 +159,7 @@ class GaPlanner final : public Planner {
   // The cost of being at p, k cycles ahead, among the moving obstacles: obstacle_cost
   // inside each predicted disc (grown as on the map), and the clearance cost.
   double movingCost(Vec2 p, double k) const;
+  double reachSquared(double radii, const AxisCovariance& c, double horizon) const;
   // The map's static part at a world point (outside the map: obstacle_cost).
   double staticAt(Vec2 p) const;
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
@@ -272,6 +273,10 @@ class GaPlanner final : public Planner {
     Vec2 position, velocity;
     double radii = 0.0;  // the obstacle's radius and the robot's
     AxisCovariance covariance;
+    // The square of a distance from its predicted centre beyond which no rollout point
+    // pays for it at any time of the horizon (its disc grown the most, and the clearance
+    // band; with a relative slack of 1e-9, so the skip never differs from the exact test).
+    double reach2 = 0.0;
   };
   std::vector<Near> near_;
   std::vector<Vec2> drive_points_, trace_;
