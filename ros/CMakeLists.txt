@@ -63,6 +63,7 @@ if(GAPLAN_HAVE_ROSBAG)
   target_include_directories(gaplan_bag SYSTEM PRIVATE ${GAPLAN_ROSBAG_DIR} ${GAPLAN_ROS_MSGS_DIR}
     ${GAPLAN_PLUGINLIB_DIR} ${GAPLAN_CLASS_LOADER_DIR} ${GAPLAN_RCUTILS_DIR} ${GAPLAN_RCPPUTILS_DIR}
     ${GAPLAN_AMENT_INDEX_DIR})
+  target_include_directories(gaplan_bag PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
   target_link_libraries(gaplan_bag PRIVATE ${GAPLAN_ROSBAG_STORAGE_LIB} ${GAPLAN_ROSLZ4_LIB}
     ${GAPLAN_CONSOLE_BRIDGE_LIB} ${GAPLAN_ROS_SERIALIZATION_LIB} ${GAPLAN_ROSTIME_LIB} ${GAPLAN_CPP_COMMON_LIB})
 else()
@@ -84,6 +85,7 @@ if(GAPLAN_HAVE_ROS)
   add_executable(gaplan_sim_node node/gaplan_sim_node.cpp)
   target_include_directories(gaplan_sim_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
   target_include_directories(gaplan_sim_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
+  target_include_directories(gaplan_sim_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
   target_link_libraries(gaplan_sim_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
 endif()
 

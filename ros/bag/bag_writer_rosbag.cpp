@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "gaplan_ros/bag_writer.hpp"
+#include "gaplan_ros/ros_msgs.hpp"
 
 namespace gaplan::ros_bridge {
 namespace {
@@ -28,33 +29,6 @@ namespace {
 const char* const kFrame = "map";
 const char* const kOdomFrame = "odom";
 const char* const kBaseFrame = "base_link";
-
-geometry_msgs::Quaternion quaternionOf(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
-geometry_msgs::Twist twistOf(const BodyTwist& b) {
-  geometry_msgs::Twist t;
-  t.linear.x = b.vx;
-  t.linear.y = b.vy;
-  t.angular.z = b.w;
-  return t;
-}
-
-geometry_msgs::TransformStamped transformOf(const char* parent, const char* child, const Pose2& p,
-                                            const ros::Time& t) {
-  geometry_msgs::TransformStamped m;
-  m.header.stamp = t;
-  m.header.frame_id = parent;
-  m.child_frame_id = child;
-  m.transform.translation.x = p.x;
-  m.transform.translation.y = p.y;
-  m.transform.rotation = quaternionOf(p.yaw);
-  return m;
-}
 
 // A given connection header is the whole header: the type's fields go in too.
 template <class M>
@@ -68,20 +42,8 @@ boost::shared_ptr<ros::M_string> latchedHeader() {
 }
 
 nav_msgs::OccupancyGrid toMessage(const GridMessage& g, const ros::Time& t) {
-  nav_msgs::OccupancyGrid m;
-  m.header.stamp = t;
-  m.header.frame_id = g.frame_id.empty() ? kFrame : g.frame_id;
-  m.info.map_load_time = t;
-  m.info.resolution = static_cast<float>(g.resolution);
-  m.info.width = g.width;
-  m.info.height = g.height;
-  m.info.origin.position.x = g.origin.x;
-  m.info.origin.position.y = g.origin.y;
-  m.info.origin.orientation.x = g.orientation.x;
-  m.info.origin.orientation.y = g.orientation.y;
-  m.info.origin.orientation.z = g.orientation.z;
-  m.info.origin.orientation.w = g.orientation.w;
-  m.data = g.data;
+  nav_msgs::OccupancyGrid m = gridMsg(g, t);
+  if (g.frame_id.empty()) m.header.frame_id = kFrame;
   return m;
 }
 
@@ -91,7 +53,7 @@ geometry_msgs::PoseStamped poseAt(const Pose2& p, const ros::Time& t) {
   m.header.frame_id = kFrame;
   m.pose.position.x = p.x;
   m.pose.position.y = p.y;
-  m.pose.orientation = quaternionOf(p.yaw);
+  m.pose.orientation = quaternionMsg(p.yaw);
   return m;
 }
 
@@ -152,7 +114,7 @@ void BagWriter::writeStaticMap(double stamp, const GridMessage& map) {
 void BagWriter::writeStaticFrames(double stamp) {
   const ros::Time t(stamp);
   tf2_msgs::TFMessage tf;
-  tf.transforms.push_back(transformOf(kFrame, kOdomFrame, Pose2{}, t));
+  tf.transforms.push_back(transformMsg(Pose2{}, kFrame, kOdomFrame, t));
   impl_->bag.write("/tf_static", t, tf, latchedHeader<tf2_msgs::TFMessage>());
 }
 
@@ -195,32 +157,12 @@ void BagWriter::writeStep(const Step& st) {
   if (st.costmap) bag.write("/gaplan/costmap", t, toMessage(*st.costmap, t));
   // The robot as a base and its driver would show it: the command it is given, its
   // odometry (map and odom coincide) and the transform odom -> base_link.
-  bag.write("/cmd_vel", t, twistOf(st.command));
-  nav_msgs::Odometry odom;
-  odom.header.stamp = t;
-  odom.header.frame_id = kOdomFrame;
-  odom.child_frame_id = kBaseFrame;
-  odom.pose.pose = poseAt(st.robot, t).pose;
-  odom.twist.twist = twistOf(st.velocity);
-  bag.write("/odom", t, odom);
+  bag.write("/cmd_vel", t, twistMsg(st.command));
+  bag.write("/odom", t, odomMsg(st.robot, st.velocity, kOdomFrame, kBaseFrame, t));
   tf2_msgs::TFMessage tf;
-  tf.transforms.push_back(transformOf(kOdomFrame, kBaseFrame, st.robot, t));
+  tf.transforms.push_back(transformMsg(st.robot, kOdomFrame, kBaseFrame, t));
   bag.write("/tf", t, tf);
-  if (st.scan) {
-    const ScanMessage& s = *st.scan;
-    sensor_msgs::LaserScan scan;
-    scan.header.stamp = t;
-    scan.header.frame_id = s.frame_id;
-    scan.angle_min = static_cast<float>(s.angle_min);
-    scan.angle_max = static_cast<float>(s.angle_max);
-    scan.angle_increment = static_cast<float>(s.angle_increment);
-    scan.time_increment = static_cast<float>(s.time_increment);
-    scan.scan_time = static_cast<float>(s.scan_time);
-    scan.range_min = static_cast<float>(s.range_min);
-    scan.range_max = static_cast<float>(s.range_max);
-    scan.ranges = s.ranges;
-    bag.write("/scan", t, scan);
-  }
+  if (st.scan) bag.write("/scan", t, scanMsg(*st.scan, t));
 }
 
 const std::string& BagWriter::tempPath() const { return impl_->tmp; }

@@ -26,76 +26,13 @@
 #include <thread>
 
 #include "gaplan_ros/messages.hpp"
+#include "gaplan_ros/ros_msgs.hpp"
 #include "gaplan_ros/sim_core.hpp"
 #include "ros_params.hpp"
 
 namespace gr = gaplan::ros_bridge;
 
 namespace {
-
-geometry_msgs::TransformStamped transformOf(const gr::Pose2& p, const std::string& parent,
-                                            const std::string& child, const ros::Time& stamp) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform.translation.x = p.x;
-  t.transform.translation.y = p.y;
-  const gr::Quaternion q = gr::quaternionOfYaw(p.yaw);
-  t.transform.rotation.x = q.x;
-  t.transform.rotation.y = q.y;
-  t.transform.rotation.z = q.z;
-  t.transform.rotation.w = q.w;
-  return t;
-}
-
-sensor_msgs::LaserScan toRos(const gr::ScanMessage& s) {
-  sensor_msgs::LaserScan m;
-  m.header.stamp = ros::Time(s.stamp);
-  m.header.frame_id = s.frame_id;
-  m.angle_min = static_cast<float>(s.angle_min);
-  m.angle_max = static_cast<float>(s.angle_max);
-  m.angle_increment = static_cast<float>(s.angle_increment);
-  m.time_increment = static_cast<float>(s.time_increment);
-  m.scan_time = static_cast<float>(s.scan_time);
-  m.range_min = static_cast<float>(s.range_min);
-  m.range_max = static_cast<float>(s.range_max);
-  m.ranges = s.ranges;
-  return m;
-}
-
-nav_msgs::Odometry toRos(const gr::OdomMessage& o) {
-  nav_msgs::Odometry m;
-  m.header.stamp = ros::Time(o.stamp);
-  m.header.frame_id = o.frame_id;
-  m.child_frame_id = o.child_frame_id;
-  m.pose.pose.position.x = o.pose.x;
-  m.pose.pose.position.y = o.pose.y;
-  const gr::Quaternion q = gr::quaternionOfYaw(o.pose.yaw);
-  m.pose.pose.orientation.x = q.x;
-  m.pose.pose.orientation.y = q.y;
-  m.pose.pose.orientation.z = q.z;
-  m.pose.pose.orientation.w = q.w;
-  m.twist.twist.linear.x = o.twist.vx;
-  m.twist.twist.linear.y = o.twist.vy;
-  m.twist.twist.angular.z = o.twist.w;
-  return m;
-}
-
-nav_msgs::OccupancyGrid toRos(const gr::GridMessage& g, const ros::Time& stamp) {
-  nav_msgs::OccupancyGrid m;
-  m.header.stamp = stamp;
-  m.header.frame_id = g.frame_id;
-  m.info.map_load_time = stamp;
-  m.info.resolution = static_cast<float>(g.resolution);
-  m.info.width = g.width;
-  m.info.height = g.height;
-  m.info.origin.position.x = g.origin.x;
-  m.info.origin.position.y = g.origin.y;
-  m.info.origin.orientation.w = 1.0;
-  m.data = g.data;
-  return m;
-}
 
 // The result beside its target, then renamed: a reader never sees half of it.
 std::string writeResult(const std::string& path, const std::string& text) {
@@ -134,8 +71,8 @@ int main(int argc, char** argv) {
         core->setCommand({m->linear.x, m->linear.y, m->angular.z});
       });
   const ros::Time start(core->now());
-  tf_static.sendTransform(transformOf(core->mapToOdom(), s.global_frame, s.odom_frame, start));
-  if (const auto g = core->map()) map.publish(toRos(*g, start));
+  tf_static.sendTransform(gr::transformMsg(core->mapToOdom(), s.global_frame, s.odom_frame, start));
+  if (const auto g = core->map()) map.publish(gr::gridMsg(*g, start));
   ROS_INFO("gaplan_sim_node: %s, %s robot, ticks of %.1f ms, laser %d beams to %g m, %gx real time",
            core->scenario().name.c_str(),
            core->scenario().robot.model == gaplan::RobotModel::kUnicycle ? "unicycle" : "holonomic",
@@ -152,9 +89,12 @@ int main(int argc, char** argv) {
     // The state of `now` goes out before the clock reaches it, so a node woken by the
     // clock finds it.
     const gr::OdomMessage o = core->odom();
-    tf.sendTransform(transformOf(o.pose, s.odom_frame, s.base_frame, now));
-    odom.publish(toRos(o));
-    if (core->scanDue()) scan.publish(toRos(core->scan()));
+    tf.sendTransform(gr::transformMsg(o.pose, s.odom_frame, s.base_frame, now));
+    odom.publish(gr::odomMsg(o.pose, o.twist, o.frame_id, o.child_frame_id, ros::Time(o.stamp)));
+    if (core->scanDue()) {
+      const gr::ScanMessage m = core->scan();
+      scan.publish(gr::scanMsg(m, ros::Time(m.stamp)));
+    }
     rosgraph_msgs::Clock c;
     c.clock = now;
     clock.publish(c);
