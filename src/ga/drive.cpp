@@ -138,8 +138,6 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
   return m.obstacle_cost * inside + params_.clearance_cost * near;
 }
 
-double GaPlanner::staticAt(Vec2 p) const { return map_.staticCostAt(p); }
-
 double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
                           const Profile& profile, std::vector<Vec2>* trace,
                           VelocityCommand* first) const {
@@ -179,7 +177,7 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
     // static part of the map there, and the moving obstacles exactly (the map's cells
     // would see a move between two cells' centres as a touch of the disc beside them).
     const Vec2 mid = 0.5 * (from + pose.position);
-    double here = 0.5 * (staticAt(mid) + staticAt(pose.position));
+    double here = 0.5 * (map_.staticCostAt(mid) + map_.staticCostAt(pose.position));
     if (!near_.empty()) here += 0.5 * (movingCost(mid, k - 0.5) + movingCost(pose.position, k));
     total += tick + here;
     if (trace) trace->push_back(pose.position);

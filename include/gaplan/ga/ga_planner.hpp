@@ -159,9 +159,9 @@ class GaPlanner final : public Planner {
   // The cost of being at p, k cycles ahead, among the moving obstacles: obstacle_cost
   // inside each predicted disc (grown as on the map), and the clearance cost.
   double movingCost(Vec2 p, double k) const;
+  // The square of the distance from an obstacle's predicted centre beyond which
+  // movingCost charges nothing for it over a horizon of `horizon` seconds (Near::reach2).
   double reachSquared(double radii, const AxisCovariance& c, double horizon) const;
-  // The map's static part at a world point (outside the map: obstacle_cost).
-  double staticAt(Vec2 p) const;
   // A plan that starts by waiting: the fewest safe steps (shortenWaits) to where it is
   // params_.skip_waits moves after its waits, when they get there sooner; true if `path`
   // changed.
