@@ -139,8 +139,8 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
 }
 
 double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
-                          const Profile& profile, std::vector<Vec2>* trace,
-                          VelocityCommand* first) const {
+                          const Profile& profile, std::vector<Vec2>* trace, VelocityCommand* first,
+                          double bound) const {
   const double res = map_.resolution();
   const double dt = drive_.steer.dt, top = drive_.steer.max_speed;
   const double look = PursuitParams{}.lookahead * drive_.step;
@@ -180,6 +180,8 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
     double here = 0.5 * (map_.staticCostAt(mid) + map_.staticCostAt(pose.position));
     if (!near_.empty()) here += 0.5 * (movingCost(mid, k - 0.5) + movingCost(pose.position, k));
     total += tick + here;
+    // Every term is >= 0: a rollout already at the bound cannot end below it.
+    if (total >= bound) return total;
     if (trace) trace->push_back(pose.position);
     if (goal && map_.toCell(pose.position) == *goal) return total;
   }
@@ -204,17 +206,31 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
   return total + map_.endCost(cells[n - 1]);
 }
 
-std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
-  const int n = params_.population;
-  for (int i = 0; i < n; ++i) order_[i] = i;
-  const int paths = std::min(params_.drive_paths, n);
-  std::partial_sort(order_.begin(), order_.begin() + paths, order_.begin() + n, [&](int x, int y) {
-    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
-  });
-  // The cheapest path at full speed first: a tie keeps what the cells chose.
-  double best = INFINITY;
-  int best_path = order_[0];
-  std::size_t best_profile = 0;
+namespace {
+// The escape arcs' turns over a rollout (GaParams::drive_arcs takes the first n).
+constexpr double kPi = 3.141592653589793;
+constexpr std::array<double, 8> kArcTurns{0.25 * kPi,  -0.25 * kPi,  0.5 * kPi, -0.5 * kPi,
+                                          0.125 * kPi, -0.125 * kPi, kPi,       -kPi};
+}  // namespace
+
+void GaPlanner::arcPoints(const PlanningProblem& problem, std::size_t arc) {
+  // From the way the robot faces (a holonomic robot: its cheapest path's first move),
+  // turning steadily, a step apart, a few points past the rollout's reach.
+  double h = problem.heading;
+  if (problem.model != RobotModel::kUnicycle && drive_points_.size() > 1)
+    h = std::atan2(drive_points_[1].y - problem.robot.y, drive_points_[1].x - problem.robot.x);
+  const int steps = rolloutSteps();
+  const double turn = kArcTurns[arc] / steps;
+  const double step = problem.step();
+  arc_points_.clear();
+  arc_points_.push_back(problem.robot);
+  for (int i = 0; i < steps + 3; ++i) {
+    h += turn;
+    arc_points_.push_back(arc_points_.back() + Vec2{std::cos(h), std::sin(h)} * step);
+  }
+}
+
+void GaPlanner::rollPaths(const PlanningProblem& problem, int paths, DriveChoice& best) {
   for (int r = 0; r < paths; ++r) {
     const Individual& ind = pop_[order_[r]];
     buildPolyline(ind, problem);
@@ -225,27 +241,62 @@ std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
       // Backing up is a unicycle's: a holonomic robot's rollout of it would be the
       // half-speed profile again.
       if (kProfiles[q].reverse && problem.model != RobotModel::kUnicycle) continue;
-      const double c = rollout(drive_points_, ind.cells, ind.delay, kProfiles[q]);
-      if (c < best) {
-        best = c;
-        best_path = order_[r];
-        best_profile = q;
-      }
+      const double c =
+          rollout(drive_points_, ind.cells, ind.delay, kProfiles[q], nullptr, nullptr, best.cost);
+      if (c < best.cost) best = {c, order_[r], q, -1};
     }
   }
-  // The winner again, with its positions and first command.
-  const Individual& w = pop_[best_path];
+}
+
+void GaPlanner::rollArcs(const PlanningProblem& problem, DriveChoice& best) {
+  // The rest of an arc is scored along the cheapest path, from its cell nearest to
+  // where the arc's rollout ended. drive_points_ still holds the last path rolled out;
+  // the cheapest path's first move is wanted (a holonomic robot's arcs start along it).
+  const Individual& ind = pop_[order_[0]];
+  buildPolyline(ind, problem);
+  drive_points_.clear();
+  resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
+  const std::size_t arcs = std::min<std::size_t>(kArcTurns.size(), params_.drive_arcs);
+  for (std::size_t a = 0; a < arcs; ++a) {
+    arcPoints(problem, a);
+    for (std::size_t q = 0; q < 2; ++q) {  // full and half speed
+      const double c =
+          rollout(arc_points_, ind.cells, 0, kProfiles[q], nullptr, nullptr, best.cost);
+      if (c < best.cost) best = {c, order_[0], q, static_cast<int>(a)};
+    }
+  }
+}
+
+std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
+  const int n = params_.population;
+  for (int i = 0; i < n; ++i) order_[i] = i;
+  const int paths = std::min(params_.drive_paths, n);
+  std::partial_sort(order_.begin(), order_.begin() + paths, order_.begin() + n, [&](int x, int y) {
+    return pop_[x].cost < pop_[y].cost || (pop_[x].cost == pop_[y].cost && x < y);
+  });
+  // The cheapest path at full speed first: a tie keeps what the cells chose.
+  DriveChoice best{INFINITY, order_[0], 0, -1};
+  rollPaths(problem, paths, best);
+  if (params_.drive_arcs > 0) rollArcs(problem, best);
+  // The winner again, with its positions and first command; then drive_points_ holds
+  // the winner's path (an arc's too: the plan goes on along the path it was scored by).
+  const Individual& w = pop_[best.path];
   buildPolyline(w, problem);
   drive_points_.clear();
   resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
   trace_.clear();
   VelocityCommand first;
-  rollout(drive_points_, w.cells, w.delay, kProfiles[best_profile], &trace_, &first);
+  if (best.arc >= 0) {
+    arcPoints(problem, static_cast<std::size_t>(best.arc));
+    rollout(arc_points_, w.cells, 0, kProfiles[best.profile], &trace_, &first);
+  } else {
+    rollout(drive_points_, w.cells, w.delay, kProfiles[best.profile], &trace_, &first);
+  }
   out.path.push_back(problem.robot);
   out.path.insert(out.path.end(), trace_.begin(), trace_.end());
   out.command = first;
   // Then the path on from its point nearest to where the rollout ended (one step apart).
-  if (trace_.empty()) return static_cast<std::size_t>(best_path);
+  if (trace_.empty()) return static_cast<std::size_t>(best.path);
   std::size_t near = 0;
   for (std::size_t i = 1; i < drive_points_.size(); ++i)
     if (distance(drive_points_[i], trace_.back()) < distance(drive_points_[near], trace_.back()))
@@ -260,7 +311,7 @@ std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
       out.path.push_back(out.path.back() + (drive_points_[i] - out.path.back()) * (step / gap));
     out.path.push_back(drive_points_[i]);
   }
-  return static_cast<std::size_t>(best_path);
+  return static_cast<std::size_t>(best.path);
 }
 
 }  // namespace gaplan

@@ -59,6 +59,8 @@ const ParamTable<GaParams> kTable{
               "driven plans: the cheapest paths rolled out"),
   intParam<G>("drive_profiles", [](G& p) -> int& { return p.drive_profiles; }, 1, 8, "",
               "driven plans: the first this many speed profiles are tried"),
+  intParam<G>("drive_arcs", [](G& p) -> int& { return p.drive_arcs; }, 0, 8, "",
+              "driven plans: escape arcs rolled out beside the paths (turning steadily, at full and half speed)"),
   intParam<G>("rollout_steps", [](G& p) -> int& { return p.rollout_steps; }, 0, 256, "cycles",
               "cycles a rollout drives before the rest of its path is scored as cells; 0: as far as the map "
               "predicts"),

@@ -152,6 +152,36 @@ TEST(Rollout, OnlyTheSampleWithinTheClearanceBandPaysForIt) {
   EXPECT_NEAR(ga.rollout(eastPoints(), eastCells(), 0, full()) - without, 0.5, 1e-9);
 }
 
+TEST(Rollout, AnEscapeArcLeavesAPathThatEveryProfileOfItMeetsADiscOn) {
+  // A unicycle at rest at (50, 50) facing east, every path of the population the line
+  // east, and a disc (radius 0.5) coming down that line at 2 units/s from (58, 50).
+  // Along the line it meets the robot whatever the speed: within 2.7 s at full speed,
+  // 4 s standing, 5.3 s backing up at half speed, all within the 9 cycles rolled out.
+  // An arc turning 90 degrees over the rollout is about a unit off the line when the
+  // disc passes (3 s): it wins, and the command turns.
+  PlanningProblem pr = open(RobotModel::kUnicycle, RobotLimits{});
+  const ObservedObstacle o{1, {58, 50}, {-2, 0}, 0.5};
+  pr.obstacles = {&o, 1};
+  for (const int arcs : {0, 8}) {
+    GaParams p;
+    p.drive_arcs = arcs;
+    GaPlanner ga(p);
+    ga.initialise(pr);
+    for (int i = 0; i < p.population; ++i) ga.setPath(i, eastCells());
+    Plan plan;
+    ga.chooseDriven(pr, plan);
+    ASSERT_TRUE(plan.command.has_value());
+    ASSERT_GE(plan.path.size(), 2u);
+    if (arcs == 0) {
+      EXPECT_EQ(plan.command->w, 0.0);
+      EXPECT_EQ(plan.path[1].y, 50.0);
+    } else {
+      EXPECT_NE(plan.command->w, 0.0);
+      EXPECT_GT(std::abs(plan.path[1].y - 50.0), 1e-3);
+    }
+  }
+}
+
 TEST(Rollout, ThePlansFirstPointIsWhereItsCommandTakesTheRobot) {
   RobotLimits l;
   l.max_angular_speed = 1.0;

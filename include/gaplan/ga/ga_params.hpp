@@ -103,6 +103,12 @@ struct GaParams {
   int drive_paths = 4;
   // The first this many of GaPlanner::profiles() are tried; count, 1-8.
   int drive_profiles = 8;
+  // Escape arcs rolled out beside the paths: the robot's heading turning steadily by
+  // +-45, +-90, +-22.5 or +-180 degrees over the rollout (the first n of these), at
+  // full and half speed, the rest scored along the cheapest path; count, 0-8 (0: off).
+  // They let the drive leave the evolved paths, to step aside from a person coming at
+  // it; each costs two rollouts a cycle. BENCHMARKS.md, "Driven plans".
+  int drive_arcs = 8;
   // Cycles a rollout drives before the rest of its path is scored as cells; cycles,
   // 0-256 (0: as far as the map predicts, its layers - 1 times the cycles a layer
   // spans: CostMapParams::horizon). A rollout ends early at its path's end. Longer models more of

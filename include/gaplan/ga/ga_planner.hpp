@@ -116,7 +116,11 @@ class GaPlanner final : public Planner {
   // cycle's command.
   double rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
                  const Profile& profile, std::vector<Vec2>* trace = nullptr,
-                 VelocityCommand* first = nullptr) const;
+                 VelocityCommand* first = nullptr, double bound = INFINITY) const;
+  // The plan's choice among the cheapest paths and the profiles, and the escape arcs;
+  // fills out.path and out.command and leaves the chosen path in polyline_. Returns its
+  // population index (an arc's: the path its rest follows).
+  std::size_t chooseDriven(const PlanningProblem& problem, Plan& out);
   // Generations run by the last plan() (it stops early at the deadline or a stall).
   int generationsRun() const { return generations_run_; }
   // Restarts made by the last plan().
@@ -153,12 +157,21 @@ class GaPlanner final : public Planner {
   SafetyParams safetyParams() const;
   // Driven plans: this cycle's robot, and the moving obstacles a rollout may come near.
   void setDriveState(const PlanningProblem& problem);
-  // The plan's choice among the cheapest paths and the profiles; fills out.path and
-  // out.command and leaves the chosen path in polyline_. Returns its population index.
-  std::size_t chooseDriven(const PlanningProblem& problem, Plan& out);
   // The cost of being at p, k cycles ahead, among the moving obstacles: obstacle_cost
   // inside each predicted disc (grown as on the map), and the clearance cost.
   double movingCost(Vec2 p, double k) const;
+  // Driven plans' candidates: the cheapest paths at every profile, then the escape arcs
+  // (GaParams::drive_arcs) at full and half speed; `best` keeps the cheapest rollout.
+  struct DriveChoice {
+    double cost = INFINITY;
+    int path = 0;             // population index: the path, or the one an arc's rest follows
+    std::size_t profile = 0;  // into profiles()
+    int arc = -1;             // -1: the path itself
+  };
+  void rollPaths(const PlanningProblem& problem, int paths, DriveChoice& best);
+  void rollArcs(const PlanningProblem& problem, DriveChoice& best);
+  // Escape arc `arc` into arc_points_, from the robot a step apart.
+  void arcPoints(const PlanningProblem& problem, std::size_t arc);
   // The square of the distance from an obstacle's predicted centre beyond which
   // movingCost charges nothing for it over a horizon of `horizon` seconds (Near::reach2).
   double reachSquared(double radii, const AxisCovariance& c, double horizon) const;
@@ -279,7 +292,7 @@ class GaPlanner final : public Planner {
     double reach2 = 0.0;
   };
   std::vector<Near> near_;
-  std::vector<Vec2> drive_points_, trace_;
+  std::vector<Vec2> drive_points_, arc_points_, trace_;
   ExplorationMemory explore_;
 };
 
