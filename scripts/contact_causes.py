@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """What the planner knew of each obstacle it touched, on the crowds suite.
 
-Usage: contact_causes.py GAPLAN BENCH.json [--data DIR] [--planner NAME] [--from-run K]
+Usage: contact_causes.py GAPLAN BENCH.json [--data DIR] [--planner NAME] [--from-run K] [--closing]
 
 For every run of BENCH.json (a `gaplan bench --suite crowds` result; its `robot` and
 `sensing` keys are honoured) in which the planner had a contact, the run is made
@@ -21,7 +21,10 @@ Contacts are found on the recorded positions at 20 instants a step against the
 robot's straight move (a unicycle's arc is short against a pedestrian's radius), so
 the totals can differ by an episode or two from the simulator's exact count.
 Prints one line per class: episodes, then the share of all classified. --from-run K
-counts only the runs numbered K and on (windows no choice was made on).
+counts only the runs numbered K and on (windows no choice was made on). --closing also
+splits the seen and unknown-v episodes by who closed the gap faster over the step the
+contact began in: the pedestrian (its recorded velocity along the line to the robot)
+or the robot (its move along that line); a replayed pedestrian does not make way.
 """
 import collections
 import json
@@ -74,6 +77,12 @@ def classify(scenario, trace, counts):
                 walking = p1 is not None and math.hypot(p1[0] - p0[0], p1[1] - p0[1]) / dt > 0.2
                 at_rest = seen[i]['v'][0] == 0 and seen[i]['v'][1] == 0
                 counts['unknown-v' if walking and at_rest else 'seen'] += 1
+                # Who closed the gap: both moves over the step, along the line robot -> pedestrian.
+                d = math.hypot(p0[0] - here[0], p0[1] - here[1]) or 1e-12
+                ux, uy = (p0[0] - here[0]) / d, (p0[1] - here[1]) / d
+                ped = -((p1[0] - p0[0]) * ux + (p1[1] - p0[1]) * uy) if p1 else 0.0
+                robot = (there[0] - here[0]) * ux + (there[1] - here[1]) * uy
+                counts['closing:pedestrian' if ped > robot else 'closing:robot'] += 1
         touching = now
 
 
@@ -105,10 +114,15 @@ def main():
                     run += ['--param', kv]
                 subprocess.run(run, check=True, stdout=subprocess.DEVNULL)
                 classify(json.load(open(sc)), [json.loads(line) for line in open(tr)], counts)
-    total = sum(counts.values())
+    total = sum(v for k, v in counts.items() if not k.startswith('closing:'))
     print(f'{name}: {total} contact episodes classified')
     for c in ('appeared', 'unreported', 'unknown-v', 'seen'):
         print(f'  {c:10s} {counts[c]:4d}  {100.0 * counts[c] / total if total else 0:5.1f} %')
+    if '--closing' in args:
+        acted = counts['seen'] + counts['unknown-v']
+        for c in ('pedestrian', 'robot'):
+            n = counts['closing:' + c]
+            print(f'  of seen and unknown-v, closed faster by the {c}: {n} ({100.0 * n / acted if acted else 0:.1f} %)')
 
 
 if __name__ == '__main__':
