@@ -11,12 +11,14 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 }
 
-double discGrowth(const CostMapParams& params, const AxisCovariance& c, double ahead, double fixed,
-                  double resolution) {
+double discGrowth(const CostMapParams& params, const AxisCovariance& c, double speed, double ahead,
+                  double fixed, double resolution) {
   // The fixed rate is the floor; an uncertain estimate grows by its sigmas, up to the cap.
   const double sigmas = params.uncertainty_sigmas * predictedSigma(c, ahead) / resolution;
   double grow = std::max(fixed, std::min(params.uncertainty_cap, sigmas));
-  if (params.reach_time > 0.0 && c.vv > 0.0)
+  // A velocity not known (its sigma beyond its estimate: a track just born, or lost):
+  // the disc it can reach.
+  if (params.reach_time > 0.0 && c.vv > 0.0 && c.vv > speed * speed)
     grow = std::max(grow, std::sqrt(c.vv) * std::min(ahead, params.reach_time) / resolution);
   return grow;
 }
@@ -203,7 +205,7 @@ void LocalMap::fillLayers(std::span<const ObservedObstacle> obstacles) {
     const double fixed = p_.prediction_growth * l * steps_per_layer_;
     for (const auto& o : obstacles)
       addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
-                  discGrowth(p_, o.covariance, ahead, fixed, res_));
+                  discGrowth(p_, o.covariance, norm(o.velocity), ahead, fixed, res_));
   }
 }
 

@@ -93,8 +93,8 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
     const double reach = params_.map.reach_time * std::sqrt(std::max(0.0, o.covariance.vv));
     const double gap = distance(o.position, problem.robot) - radii - band - reach;
     if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
-    near_.push_back(
-        {o.position, o.velocity, radii, o.covariance, reachSquared(radii, o.covariance, horizon)});
+    near_.push_back({o.position, o.velocity, norm(o.velocity), radii, o.covariance,
+                     reachSquared(radii, o.covariance, horizon)});
   }
   // Stalled among static things (GaParams::drive_patience): the tracker plans.
   if (near_.empty() && params_.drive_patience > 0 && drive_.resting > params_.drive_patience)
@@ -127,7 +127,7 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
     const Vec2 d = p - at;
     if (d.x * d.x + d.y * d.y > o.reach2) continue;  // it pays nothing here
     // The disc as the map grows it.
-    const double grow = discGrowth(m, o.covariance, t, m.prediction_growth * k, res);
+    const double grow = discGrowth(m, o.covariance, o.speed, t, m.prediction_growth * k, res);
     const double gap = distance(p, at) - o.radii - (m.inflation + grow) * res;
     if (gap < 0.0) inside += 1.0;
     if (clear && gap < band) {

@@ -284,6 +284,7 @@ class GaPlanner final : public Planner {
   // The moving obstacles a rollout may come near this cycle.
   struct Near {
     Vec2 position, velocity;
+    double speed = 0.0;  // |velocity|
     double radii = 0.0;  // the obstacle's radius and the robot's
     AxisCovariance covariance;
     // The square of a distance from its predicted centre beyond which no rollout point
