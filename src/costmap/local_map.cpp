@@ -16,9 +16,9 @@ double discGrowth(const CostMapParams& params, const AxisCovariance& c, double s
   // The fixed rate is the floor; an uncertain estimate grows by its sigmas, up to the cap.
   const double sigmas = params.uncertainty_sigmas * predictedSigma(c, ahead) / resolution;
   double grow = std::max(fixed, std::min(params.uncertainty_cap, sigmas));
-  // A velocity not known (its sigma beyond its estimate: a track just born, or lost):
-  // the disc it can reach.
-  if (params.reach_time > 0.0 && c.vv > 0.0 && c.vv > speed * speed)
+  // A velocity not known (its sigma over twice its estimate: a track just born, or
+  // lost): the disc it can reach.
+  if (params.reach_time > 0.0 && c.vv > 0.0 && c.vv > 4.0 * speed * speed)
     grow = std::max(grow, std::sqrt(c.vv) * std::min(ahead, params.reach_time) / resolution);
   return grow;
 }

@@ -127,7 +127,7 @@ const ParamTable<GaParams> kTable{
   numberParam<G>("uncertainty_cap", [](G& p) -> double& { return p.map.uncertainty_cap; }, 0, 1e6, "cells",
                  "the most a predicted disc grows by uncertainty_sigmas"),
   numberParam<G>("reach_time", [](G& p) -> double& { return p.map.reach_time; }, 0, 60, "s",
-                 "for this long a predicted disc whose velocity is not known (its sigma beyond its estimate: "
+                 "for this long a predicted disc whose velocity is not known (its sigma over twice its estimate: "
                  "a newborn or lost track) grows past the cap by one sigma a second, its reachable disc; 0: off"),
   intParam<G>("layers", [](G& p) -> int& { return p.map.layers; }, 0, 256, "",
               "space-time: time layers (cells further along use the last); 0: S / 2 + 2"),

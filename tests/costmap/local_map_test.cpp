@@ -30,11 +30,11 @@ CostMapParams paperMap() {
 }
 
 TEST(DiscGrowth, AVelocityNotKnownGrowsToItsReachableDisc) {
-  // A track whose velocity sigma (2 units/s) is beyond its estimate may walk anywhere it
-  // can reach: within reach_time (0.35 s), 2 x ahead units, in cells of 0.1. Past it the
-  // growth stays at 2 x 0.35. With the speed at or above the sigma, or reach_time 0, it
-  // is the sigmas' growth under the cap (2 sigmas of 0.2 units at 0.1 s is 4 cells,
-  // capped at 1).
+  // A track whose velocity sigma (2 units/s) is over twice its estimate may walk anywhere
+  // it can reach: within reach_time (0.35 s), 2 x ahead units, in cells of 0.1. Past it
+  // the growth stays at 2 x 0.35. With the speed at or above half the sigma, or
+  // reach_time 0, it is the sigmas' growth under the cap (2 sigmas of 0.2 units at 0.1 s
+  // is 4 cells, capped at 1).
   CostMapParams p;
   p.uncertainty_sigmas = 2.0;
   p.uncertainty_cap = 1.0;
@@ -42,8 +42,8 @@ TEST(DiscGrowth, AVelocityNotKnownGrowsToItsReachableDisc) {
   AxisCovariance c;
   c.vv = 4.0;
   EXPECT_DOUBLE_EQ(discGrowth(p, c, 0.0, 0.1, 0.0, 0.1), 2.0);
-  EXPECT_NEAR(discGrowth(p, c, 1.9, 0.5, 0.0, 0.1), 7.0, 1e-12);
-  EXPECT_DOUBLE_EQ(discGrowth(p, c, 2.0, 0.1, 0.0, 0.1), 1.0);
+  EXPECT_NEAR(discGrowth(p, c, 0.9, 0.5, 0.0, 0.1), 7.0, 1e-12);
+  EXPECT_DOUBLE_EQ(discGrowth(p, c, 1.0, 0.1, 0.0, 0.1), 1.0);
   EXPECT_DOUBLE_EQ(discGrowth(p, c, 2.5, 0.1, 0.0, 0.1), 1.0);
   EXPECT_DOUBLE_EQ(discGrowth(p, c, 0.0, 0.1, 3.0, 0.1), 3.0);  // the fixed rate, when more
   p.reach_time = 0.0;
