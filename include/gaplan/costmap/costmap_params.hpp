@@ -64,18 +64,19 @@ struct CostMapParams {
   // and by at most this many cells, >= 0 (a newborn track's velocity is uncertain by the
   // robot's speed, and a disc grown by all of it seconds ahead would close the map).
   double uncertainty_cap = 1.0;
-  // An obstacle whose velocity is not known (its sigma over twice its estimate: a track just
-  // born, whose velocity starts at rest uncertain by TrackerParams::birth_speed_sigma, or
-  // one coasting on lost detections) may walk anywhere within its reachable disc: for the
-  // first `reach_time` seconds of prediction its disc grows, past the cap, by the
-  // distance one sigma of its velocity covers, and keeps that growth after. Seconds,
-  // 0-60; 0: off. A track whose velocity is known better than that is left to the sigmas
-  // and the cap (with the laser's tracks, confirmed over 3 scans, a reachable disc for
-  // every track whose sigma is beyond its speed cost contacts in the rooms). Longer keeps clear of
-  // a newborn track for longer, at the price of a map closed around it. 0.35 s: as a noisy unicycle
-  // at 0.05 s a cycle it cut the contacts by about a quarter (rooms, clutter-dynamic), with the
-  // laser and in the crowds (0.4 s a cycle) it changed little or nothing (docs/tuning-log.md,
-  // "Escape arcs").
+  // An obstacle whose velocity is not known (its sigma over twice its estimate: a track
+  // just born, whose velocity starts at rest uncertain by
+  // TrackerParams::birth_speed_sigma, or one coasting on lost detections) may walk
+  // anywhere within its reachable disc: for the first `reach_time` seconds of prediction
+  // its disc grows, past the cap, by the distance one sigma of its velocity covers, and
+  // keeps that growth after. Seconds, 0-60; 0: off. A track whose velocity is known
+  // better is left to the sigmas and the cap (a reachable disc for every track whose
+  // sigma is beyond its speed cost contacts with the laser's tracks in the rooms).
+  // Longer keeps clear of a newborn track for longer, at the price of a map closed
+  // around it. 0.35 s: as a noisy unicycle at 0.05 s a cycle it cut the contacts in
+  // clutter-dynamic by about a quarter and the rooms' a little on the tune seeds; the
+  // laser's and the crowds' (0.4 s a cycle) changed little or not at all
+  // (docs/tuning-log.md, "Escape arcs"; BENCHMARKS.md, "Driven plans").
   double reach_time = 0.35;
   // and the map holds this many time layers, 0-256 (cells beyond use the last). 0:
   // S / 2 + 2. Fewer layers are faster and plan around less of the (unsure) prediction.
