@@ -80,6 +80,7 @@ if(GAPLAN_HAVE_ROS)
   add_executable(gaplan_node node/gaplan_node.cpp)
   target_include_directories(gaplan_node SYSTEM BEFORE PRIVATE ${GAPLAN_ROS_CXX20_DIR})
   target_include_directories(gaplan_node SYSTEM PRIVATE ${GAPLAN_ROS_MSGS_DIR})
+  target_include_directories(gaplan_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/msgs/include)
   target_link_libraries(gaplan_node PRIVATE gaplan_ros_bridge PkgConfig::GAPLAN_ROSCPP)
   # The scenario player (SimCore): /clock, tf, odom, scan and map out, cmd_vel in.
   add_executable(gaplan_sim_node node/gaplan_sim_node.cpp)

@@ -42,6 +42,7 @@
 
 #include "gaplan_ros/messages.hpp"
 #include "gaplan_ros/node_core.hpp"
+#include "gaplan_ros/ros_msgs.hpp"
 #include "gaplan_ros/settings.hpp"
 #include "ros_params.hpp"
 
@@ -54,16 +55,6 @@ using Status = gr::NodeCore::Status;
 gr::Pose2 pose2Of(const geometry_msgs::Transform& t) {
   return {t.translation.x, t.translation.y,
           gr::yawOf({t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w})};
-}
-
-geometry_msgs::Quaternion quaternionOf(double yaw) {
-  const gr::Quaternion q = gr::quaternionOfYaw(yaw);
-  geometry_msgs::Quaternion m;
-  m.x = q.x;
-  m.y = q.y;
-  m.z = q.z;
-  m.w = q.w;
-  return m;
 }
 
 gr::GridMessage toWire(const nav_msgs::OccupancyGrid& m) {
@@ -219,7 +210,7 @@ class GaplanNode {
         f.base_position.header.frame_id = s_.global_frame;
         f.base_position.pose.position.x = robot_.x;
         f.base_position.pose.position.y = robot_.y;
-        f.base_position.pose.orientation = quaternionOf(robot_.yaw);
+        f.base_position.pose.orientation = gr::quaternionMsg(robot_.yaw);
         server_.publishFeedback(f);
         break;
       }
@@ -349,11 +340,7 @@ class GaplanNode {
 
   void publish(const gr::NodeCore::Cycle& c, const ros::Time& now) {
     if (c.send) {
-      geometry_msgs::Twist t;  // zero unless planned
-      t.linear.x = c.command.vx;
-      t.linear.y = c.command.vy;
-      t.angular.z = c.command.w;
-      cmd_.publish(t);
+      cmd_.publish(gr::twistMsg(c.command));  // zero unless planned
     }
     if (c.status != Status::kPlanned) return;
     std_msgs::Header header;
@@ -368,23 +355,15 @@ class GaplanNode {
       ps.header.stamp = now + dt * static_cast<double>(k);  // when the robot means to be there
       ps.pose.position.x = c.path[k].x;
       ps.pose.position.y = c.path[k].y;
-      ps.pose.orientation = quaternionOf(c.path[k].yaw);
+      ps.pose.orientation = gr::quaternionMsg(c.path[k].yaw);
       path.poses.push_back(ps);
     }
     path_.publish(path);
     if (markers_.getNumSubscribers() > 0)
       markers_.publish(markersOf(c.obstacles, c.static_points, header));
     if (!c.has_costmap) return;
-    nav_msgs::OccupancyGrid g;
+    nav_msgs::OccupancyGrid g = gr::gridMsg(c.costmap, now);
     g.header = header;
-    g.info.map_load_time = now;
-    g.info.resolution = static_cast<float>(c.costmap.resolution);
-    g.info.width = c.costmap.width;
-    g.info.height = c.costmap.height;
-    g.info.origin.position.x = c.costmap.origin.x;
-    g.info.origin.position.y = c.costmap.origin.y;
-    g.info.origin.orientation.w = 1.0;
-    g.data = c.costmap.data;
     costmap_.publish(g);
   }
 

@@ -213,12 +213,16 @@ constexpr std::array<double, 8> kArcTurns{0.25 * kPi,  -0.25 * kPi,  0.5 * kPi, 
                                           0.125 * kPi, -0.125 * kPi, kPi,       -kPi};
 }  // namespace
 
-void GaPlanner::arcPoints(const PlanningProblem& problem, std::size_t arc) {
-  // From the way the robot faces (a holonomic robot: its cheapest path's first move),
-  // turning steadily, a step apart, a few points past the rollout's reach.
-  double h = problem.heading;
+double GaPlanner::arcHeading(const PlanningProblem& problem) const {
+  // The way the robot faces; a holonomic robot: its cheapest path's first move
+  // (drive_points_ holding that path's points).
   if (problem.model != RobotModel::kUnicycle && drive_points_.size() > 1)
-    h = std::atan2(drive_points_[1].y - problem.robot.y, drive_points_[1].x - problem.robot.x);
+    return std::atan2(drive_points_[1].y - problem.robot.y, drive_points_[1].x - problem.robot.x);
+  return problem.heading;
+}
+
+void GaPlanner::arcPoints(const PlanningProblem& problem, std::size_t arc, double h) {
+  // Turning steadily from heading h, a step apart, a few points past the rollout's reach.
   const int steps = rolloutSteps();
   const double turn = kArcTurns[arc] / steps;
   const double step = problem.step();
@@ -236,6 +240,7 @@ void GaPlanner::rollPaths(const PlanningProblem& problem, int paths, DriveChoice
     buildPolyline(ind, problem);
     drive_points_.clear();
     resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
+    if (r == 0) best.arc_heading = arcHeading(problem);
     for (std::size_t q = 0; q < std::min<std::size_t>(kProfiles.size(), params_.drive_profiles);
          ++q) {
       // Backing up is a unicycle's: a holonomic robot's rollout of it would be the
@@ -243,26 +248,22 @@ void GaPlanner::rollPaths(const PlanningProblem& problem, int paths, DriveChoice
       if (kProfiles[q].reverse && problem.model != RobotModel::kUnicycle) continue;
       const double c =
           rollout(drive_points_, ind.cells, ind.delay, kProfiles[q], nullptr, nullptr, best.cost);
-      if (c < best.cost) best = {c, order_[r], q, -1};
+      if (c < best.cost) best = {c, order_[r], q, -1, best.arc_heading};
     }
   }
 }
 
 void GaPlanner::rollArcs(const PlanningProblem& problem, DriveChoice& best) {
   // The rest of an arc is scored along the cheapest path, from its cell nearest to
-  // where the arc's rollout ended. drive_points_ still holds the last path rolled out;
-  // the cheapest path's first move is wanted (a holonomic robot's arcs start along it).
+  // where the arc's rollout ended; the arcs start at rollPaths' arc_heading.
   const Individual& ind = pop_[order_[0]];
-  buildPolyline(ind, problem);
-  drive_points_.clear();
-  resampleAtSteps(polyline_, problem.step(), drive_points_, kMaxGaPlanPoints);
   const std::size_t arcs = std::min<std::size_t>(kArcTurns.size(), params_.drive_arcs);
   for (std::size_t a = 0; a < arcs; ++a) {
-    arcPoints(problem, a);
+    arcPoints(problem, a, best.arc_heading);
     for (std::size_t q = 0; q < 2; ++q) {  // full and half speed
       const double c =
           rollout(arc_points_, ind.cells, 0, kProfiles[q], nullptr, nullptr, best.cost);
-      if (c < best.cost) best = {c, order_[0], q, static_cast<int>(a)};
+      if (c < best.cost) best = {c, order_[0], q, static_cast<int>(a), best.arc_heading};
     }
   }
 }
@@ -287,7 +288,7 @@ std::size_t GaPlanner::chooseDriven(const PlanningProblem& problem, Plan& out) {
   trace_.clear();
   VelocityCommand first;
   if (best.arc >= 0) {
-    arcPoints(problem, static_cast<std::size_t>(best.arc));
+    arcPoints(problem, static_cast<std::size_t>(best.arc), best.arc_heading);
     rollout(arc_points_, w.cells, 0, kProfiles[best.profile], &trace_, &first);
   } else {
     rollout(drive_points_, w.cells, w.delay, kProfiles[best.profile], &trace_, &first);

@@ -164,14 +164,16 @@ class GaPlanner final : public Planner {
   // (GaParams::drive_arcs) at full and half speed; `best` keeps the cheapest rollout.
   struct DriveChoice {
     double cost = INFINITY;
-    int path = 0;             // population index: the path, or the one an arc's rest follows
-    std::size_t profile = 0;  // into profiles()
-    int arc = -1;             // -1: the path itself
+    int path = 0;              // population index: the path, or the one an arc's rest follows
+    std::size_t profile = 0;   // into profiles()
+    int arc = -1;              // -1: the path itself
+    double arc_heading = 0.0;  // where the arcs start (arcHeading of the cheapest path)
   };
   void rollPaths(const PlanningProblem& problem, int paths, DriveChoice& best);
   void rollArcs(const PlanningProblem& problem, DriveChoice& best);
-  // Escape arc `arc` into arc_points_, from the robot a step apart.
-  void arcPoints(const PlanningProblem& problem, std::size_t arc);
+  // Escape arc `arc` into arc_points_, from the robot a step apart, starting at heading h.
+  void arcPoints(const PlanningProblem& problem, std::size_t arc, double h);
+  double arcHeading(const PlanningProblem& problem) const;
   // The square of the distance from an obstacle's predicted centre beyond which
   // movingCost charges nothing for it over a horizon of `horizon` seconds (Near::reach2).
   double reachSquared(double radii, const AxisCovariance& c, double horizon) const;

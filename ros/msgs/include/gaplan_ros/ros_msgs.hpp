@@ -1,6 +1,6 @@
 // The bridge's wire types as ROS 1 messages, for the targets built with ROS's message
 // headers (the nodes and the rosbag writer); the bridge itself has no ROS in it. One
-// conversion a message, so the simulator node and the bag publish the same fields.
+// conversion a message, so the nodes and the bag publish the same fields.
 #pragma once
 
 #include <geometry_msgs/Quaternion.h>
