@@ -41,8 +41,9 @@ OFFSET = (1.5, -0.7, 0.4)  # map -> odom
 # Simulated seconds per wall second: the 2 shared cores keep up with the planner's cycle
 # budget (wall time) at this pace. The rooms' GA replans take up to 400 ms in gaplan run
 # (no deadline); cut to 0.3 of a 50 ms cycle at 1.5x, 1 run in 5 touched a disc and 1 in 5
-# got stuck, so there it gets 0.8 of the cycle at the wall's pace.
-RATE = {"clutter": 1.5, "crowd": 3.0, "rooms": 1.0, "frames": 2.0}[CASE]
+# got stuck, so there it gets 0.8 of the cycle; at the wall's pace it then failed in one
+# of three full ctest runs (4 of 4 alone passed), so it runs at 0.7x.
+RATE = {"clutter": 1.5, "crowd": 3.0, "rooms": 0.7, "frames": 2.0}[CASE]
 
 
 def fail(msg):
