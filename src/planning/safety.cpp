@@ -386,7 +386,11 @@ VelocityCommand escapeTarget(const PlanningProblem& pr, const VelocityCommand& c
 class EscapeRoller {
  public:
   EscapeRoller(const PlanningProblem& pr, const RolloutParams& params)
-      : pr_(pr), params_(params), prev_(pr.robot), pose_{pr.robot, pr.heading} {}
+      : pr_(pr),
+        params_(params),
+        relief_(fixedRelief(pr, params.need)),
+        prev_(pr.robot),
+        pose_{pr.robot, pr.heading} {}
 
   EscapeRollout run(const VelocityCommand& c, Escape escape) {
     if (!drive(c)) return out_;
@@ -409,21 +413,35 @@ class EscapeRoller {
   double chordGap(Vec2 p, double t) const {
     const Move m{prev_, p, t_prev_, t};
     const double r = pr_.robot_radius;
-    double best = kInf;
+    double discs = kInf, fixed = kInf;
     if (!fixed_only_)
-      best = first_ ? discsGapLeaving(pr_, m, {params_.sigmas, params_.need})
-                    : discsGap(pr_, m, params_.sigmas);
-    if (r > 0) best = std::min(best, pr_.bounds.inset(p) - r);
+      discs = first_ ? discsGapLeaving(pr_, m, {params_.sigmas, params_.need})
+                     : discsGap(pr_, m, params_.sigmas);
+    if (r > 0) fixed = pr_.bounds.inset(p) - r;
     if (pr_.hasStatics()) {
-      const double limit = staticLimit(pr_, best);
+      const double limit = staticLimit(pr_, std::min(discs - relief_, fixed));
       const double gap = first_ ? staticGap(pr_, prev_, p, limit, params_.need)
                                 : pr_.statics->segmentDistance(prev_, p, limit);
-      best = std::min(best, gap - r);
+      fixed = std::min(fixed, gap - r);
     }
     if (!pr_.static_points.empty())
-      best = std::min(
-          best, (first_ ? pointsGap(pr_, prev_, p, params_.need) : pointsGap(pr_, prev_, p)) - r);
-    return best;
+      fixed = std::min(
+          fixed, (first_ ? pointsGap(pr_, prev_, p, params_.need) : pointsGap(pr_, prev_, p)) - r);
+    return std::min(discs, fixed + relief_);
+  }
+
+  // A robot that starts in contact with the fixed geometry (the boundary, the static
+  // map and points: a disc pushed it there) is held to the gap it has, not to `need`:
+  // a way out may take many cycles at the acceleration limit, and judged by `need` every
+  // command, the way out too, would touch at once (the first chord's leaving rule looks
+  // a quarter cycle on), all would tie, and the robot would turn on the spot in
+  // contact. Going deeper still touches. The relief is that shortfall (and a millionth
+  // of a step, for the rounding of standing still). A robot within `need` but clear is
+  // held to `need`: one of its moves regains it (the leaving rule).
+  static double fixedRelief(const PlanningProblem& pr, double need) {
+    if (!pr.hasStatics() && pr.static_points.empty() && pr.robot_radius <= 0) return 0.0;
+    const double here = withFixedGapsLeaving(pr, pr.robot, pr.robot, need, kInf);
+    return here < 0.0 ? need - here + 1e-6 * pr.step() : 0.0;
   }
 
   // One chord to `p` at time t whose arc bows `bow` off it; false once touched.
@@ -491,6 +509,7 @@ class EscapeRoller {
 
   const PlanningProblem& pr_;
   const RolloutParams params_;
+  const double relief_;  // added to the fixed geometry's gaps (fixedRelief)
   EscapeRollout out_;
   Vec2 prev_;            // the last chord's end
   double t_prev_ = 0.0;  // and its time

@@ -97,6 +97,24 @@ TEST(EscapeRollout, AWayOnPastTheHorizonStillBrakesShortOfTheWall) {
   EXPECT_DOUBLE_EQ(unsafe.clearance, 0.0);
 }
 
+TEST(EscapeRollout, ARobotPushedIntoTheWallMayLeaveOrSlideButNotGoDeeper) {
+  // At rest at x = 9.6 its edge is 0.1 into the wall (a disc pushed it there). Held to
+  // the 0.05 of the margin every way would touch at its first chord (the robot reaches
+  // at most 0.5 a cycle, 0.125 a chord) and all would tie; held to its gap of -0.1
+  // instead, standing and sliding along the wall keep it, backing away widens it, and
+  // only going on into the wall touches: its first chord ends at 9.725, 0.125 deeper.
+  PlanningProblem pr = atTheWall(9.6);
+  pr.velocity = {};
+  const RolloutParams three{.cycles = 3, .sigmas = 0.0, .need = kNeed};
+  EXPECT_FALSE(std::isfinite(rolloutEscape(pr, going({0.0, 0.0}), Escape::kStop, three).touch));
+  EXPECT_FALSE(std::isfinite(rolloutEscape(pr, going({0.0, 0.5}), Escape::kStop, three).touch));
+  EXPECT_FALSE(std::isfinite(rolloutEscape(pr, going({-0.5, 0.0}), Escape::kStop, three).touch));
+  EXPECT_DOUBLE_EQ(rolloutEscape(pr, going({0.5, 0.0}), Escape::kStop, three).touch, 0.25);
+  // So the command check lets it back away as asked.
+  const VelocityCommand away = shieldCommand(pr, SafetyParams{}, going({-0.5, 0.0}));
+  EXPECT_EQ(away.velocity, (Vec2{-0.5, 0.0}));
+}
+
 // A holonomic point robot at rest at the origin facing +x, no acceleration limit, a disc
 // of radius 0.5 at (3, 0) coming down the x axis at 1 a cycle; the command is to wait.
 struct Oncoming {

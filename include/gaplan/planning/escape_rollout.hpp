@@ -38,7 +38,9 @@ struct EscapeRollout {
   // Seconds after the planning time at which that piece ends (infinity: none touched).
   double touch = std::numeric_limits<double>::infinity();
   // The smallest gap (world units, radii and the arc's bow off the chord taken off) of
-  // the pieces looked at; negative: overlap.
+  // the pieces looked at; negative: overlap. For a robot that starts in contact with the
+  // fixed geometry, that geometry's gaps count with the relief that makes its present
+  // gap just over `need` (rolloutEscape).
   double clearance = std::numeric_limits<double>::infinity();
 };
 
@@ -50,7 +52,11 @@ struct EscapeRollout {
 // geometry only (a way on must stop short of a wall; not at rest after 64 cycles of
 // braking counts as touching). The first chord is judged by its second half when the
 // robot already starts within `need` (of a disc or the static geometry): a way out of
-// contact must count as one. Stops at the first chord within `need`. Allocates nothing.
+// contact must count as one. A robot that starts in contact with the fixed geometry (the
+// boundary, the static map or points) is held there to the gap it has instead of `need`:
+// staying, sliding along it and backing away are clear, going deeper touches (a way out
+// at the acceleration limit takes more than a quarter cycle). Stops at the first chord
+// within `need`. Allocates nothing.
 EscapeRollout rolloutEscape(const PlanningProblem& pr, const VelocityCommand& c, Escape escape,
                             const RolloutParams& params);
 

@@ -90,7 +90,8 @@ bool shieldFirstStep(const PlanningProblem& pr, const SafetyParams& params, std:
 // ways that keep moving then brake to rest, kept clear of the boundary (for a robot
 // with a radius) and the static geometry, not of the discs: a way on must be able to
 // stop before a wall, whose place is known. And a robot already within the margin of
-// static geometry is judged by where it goes (as shieldFirstStep judges it). An unsafe command is
+// static geometry is judged by where it goes (as shieldFirstStep judges it); one already
+// in contact with it, by not going deeper (rolloutEscape). An unsafe command is
 // replaced by the safe one of a grid of reachable commands (5 speeds x 9 turn rates; holonomic: 5
 // speeds x 16 headings) nearest to it; when none is safe, the one whose best way on touches last
 // (then: with the largest clearance).
