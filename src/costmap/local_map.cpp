@@ -66,7 +66,27 @@ void LocalMap::build(const PlanningProblem& pr, const CostMapParams& params,
   }
   if (!pr.static_points.empty()) applyStaticPoints(pr.static_points);
   updateBestEnd();
+  predictBounces(pr);
   fillLayers(pr.obstacles);
+}
+
+void LocalMap::predictBounces(const PlanningProblem& pr) {
+  bounce_corners_.clear();
+  bounce_spans_.clear();
+  if (!p_.bounce_prediction || !pr.hasStatics() || layers_ < 2) return;
+  // As far as the layers see, and a layer more (a rollout's last cycles).
+  const double horizon = layers_ * dt_ * steps_per_layer_;
+  for (const auto& o : pr.obstacles) {
+    const std::size_t first = bounce_corners_.size();
+    // One bounce (three corners: the start, the bounce, the end), then straight on, in a
+    // few hundred substeps (a fifth of the disc each) at most. A second reflection of an
+    // estimated velocity is mostly wrong: on the tune seeds of clutter-dynamic as a noisy
+    // unicycle up to six bounces had 136 contact episodes and one 109 (straight, 123),
+    // and with exact sensing 16 and 13 (straight, 80) (docs/tuning-log.md).
+    bouncePath(o.position, o.velocity, o.radius, *pr.statics, nullptr, horizon, 512, 3,
+               bounce_corners_);
+    bounce_spans_.emplace_back(first, bounce_corners_.size());
+  }
 }
 
 void LocalMap::setShape(const PlanningProblem& pr) {
@@ -203,9 +223,13 @@ void LocalMap::fillLayers(std::span<const ObservedObstacle> obstacles) {
     // around: only walls and Path(p) count there, unless asked otherwise.
     if (l == layers_ - 1 && layers_ > 1 && !p_.beyond_horizon) continue;
     const double fixed = p_.prediction_growth * l * steps_per_layer_;
-    for (const auto& o : obstacles)
-      addObstacle(l, o.position + o.velocity * ahead, o.velocity, o.radius,
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const ObservedObstacle& o = obstacles[i];
+      Vec2 v;
+      const Vec2 at = predictedAt(i, o.position, o.velocity, ahead, &v);
+      addObstacle(l, at, v, o.radius,
                   discGrowth(p_, o.covariance, norm(o.velocity), ahead, fixed, res_));
+    }
   }
 }
 

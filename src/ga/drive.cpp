@@ -86,14 +86,15 @@ void GaPlanner::setDriveState(const PlanningProblem& problem) {
   const double horizon = rolloutSteps() * problem.time_step;
   const double band =
       params_.clearance * problem.step() + params_.map.uncertainty_cap * map_.resolution();
-  for (const auto& o : problem.obstacles) {
+  for (std::size_t i = 0; i < problem.obstacles.size(); ++i) {
+    const ObservedObstacle& o = problem.obstacles[i];
     const double radii = o.radius + problem.robot_radius;
     // Out of reach: even heading straight at each other, no rollout comes within the band
     // (and the obstacle's reachable disc, when it has one).
     const double reach = params_.map.reach_time * std::sqrt(std::max(0.0, o.covariance.vv));
     const double gap = distance(o.position, problem.robot) - radii - band - reach;
     if (gap > (problem.max_speed + norm(o.velocity)) * horizon) continue;
-    near_.push_back({o.position, o.velocity, norm(o.velocity), radii, o.covariance,
+    near_.push_back({i, o.position, o.velocity, norm(o.velocity), radii, o.covariance,
                      reachSquared(radii, o.covariance, horizon)});
   }
   // Stalled among static things (GaParams::drive_patience): the tracker plans.
@@ -123,7 +124,7 @@ double GaPlanner::movingCost(Vec2 p, double k) const {
   const bool clear = params_.clearance_cost > 0.0 && band > 0.0;
   double inside = 0.0, near = 0.0;
   for (const Near& o : near_) {
-    const Vec2 at = o.position + o.velocity * t;
+    const Vec2 at = map_.predictedAt(o.index, o.position, o.velocity, t);
     const Vec2 d = p - at;
     if (d.x * d.x + d.y * d.y > o.reach2) continue;  // it pays nothing here
     // The disc as the map grows it.

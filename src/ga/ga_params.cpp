@@ -134,6 +134,8 @@ const ParamTable<GaParams> kTable{
   numberParam<G>("horizon", [](G& p) -> double& { return p.map.horizon; }, 0, 1e6, "s",
                  "space-time: the least time the layers span (a short cycle: a layer spans several cycles); "
                  "0: a layer a cycle"),
+  boolParam<G>("bounce_prediction", [](G& p) -> bool& { return p.map.bounce_prediction; },
+               "space-time: predicted discs bounce off the static geometry instead of passing through it"),
   boolParam<G>("beyond_horizon", [](G& p) -> bool& { return p.map.beyond_horizon; },
                "space-time: whether cells past the last layer see the obstacles predicted there (false: only "
                "walls and Path)"),

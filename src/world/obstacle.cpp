@@ -17,10 +17,7 @@ double foldCoordinate(double x, double lo, double hi, int& dir) {
   return lo + 2.0 * len - m;
 }
 
-namespace {
-
-// The bounced path at t: linear between corners, on at the last velocity after them.
-ObstacleState bouncedAt(const std::vector<TrackPoint>& c, double t) {
+ObstacleState bouncedAt(std::span<const TrackPoint> c, double t) {
   auto it = std::upper_bound(c.begin(), c.end(), t,
                              [](double v, const TrackPoint& q) { return v < q.t; });
   if (it == c.begin()) it = c.begin() + 1;
@@ -35,8 +32,6 @@ ObstacleState bouncedAt(const std::vector<TrackPoint>& c, double t) {
   const Vec2 v = (b.p - a.p) / (b.t - a.t);
   return {a.p + v * (t - a.t), v};
 }
-
-}  // namespace
 
 std::optional<ObstacleState> stateAt(const Obstacle& o, const World& w, double t) {
   if (!o.tracked() && o.bounced.size() >= 2) return bouncedAt(o.bounced, t);
@@ -122,6 +117,73 @@ Vec2 staticNormal(const StaticMap& m, Vec2 p, double h, double limit) {
 
 }  // namespace
 
+void bouncePath(Vec2 p, Vec2 v, double rho, const StaticMap& m, const Bounds* walls, double t_end,
+                std::size_t max_steps, std::size_t max_corners, std::vector<TrackPoint>& out) {
+  const std::size_t first = out.size();
+  const double speed = norm(v);
+  if (!(speed > 0) || !(t_end > 0)) return;
+  // Substeps of a fifth of the disc (or of a grid cell), so no wall is jumped over.
+  const double cell = m.grid.empty() ? rho : std::min(rho, m.grid.resolution);
+  const double len = std::max(1e-3, 0.2 * std::max(cell, 1e-3));
+  const double h = len / speed;
+  auto touches = [&](Vec2 q) {
+    return m.distance(q, rho + len) < rho || (rho == 0 && m.distance(q, len) == 0);
+  };
+  if (touches(p)) return;  // starts in a wall: the closed form, as before
+  double t = 0.0;
+  out.push_back({0.0, p});
+  for (std::size_t k = 0; t < t_end && k < max_steps && out.size() - first < max_corners; ++k) {
+    double dt = std::min(h, t_end - t);
+    Vec2 q = p + v * dt;
+    // The world's walls, as the closed form: the centre reflects at the bounds.
+    bool wall = false;
+    if (walls) {
+      for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
+        const double lo = walls->min.*axis, hi = walls->max.*axis;
+        const double vel = v.*axis;
+        if (vel > 0 && q.*axis > hi) dt = std::min(dt, (hi - p.*axis) / vel), wall = true;
+        if (vel < 0 && q.*axis < lo) dt = std::min(dt, (lo - p.*axis) / vel), wall = true;
+      }
+      if (wall) q = p + v * dt;
+    }
+    if (touches(q)) {
+      // The first touch, by bisection within the substep; reflect there.
+      double lo = 0.0, hi = dt;
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (touches(p + v * mid))
+          hi = mid;
+        else
+          lo = mid;
+      }
+      t += lo;
+      p = p + v * lo;
+      const Vec2 n = staticNormal(m, p, 0.25 * len, rho + 2 * len);
+      if (dot(v, n) < 0)
+        v = v - n * (2.0 * dot(v, n));
+      else
+        v = v * -1.0;  // no usable normal (a corner): back the way it came
+      out.push_back({t, p});
+      continue;
+    }
+    t += dt;
+    p = q;
+    if (wall) {
+      for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
+        if ((v.*axis > 0 && p.*axis >= walls->max.*axis) ||
+            (v.*axis < 0 && p.*axis <= walls->min.*axis))
+          v.*axis = -(v.*axis);
+      }
+      out.push_back({t, p});
+    }
+  }
+  // The last corner and where it heads: the path goes on straight after it.
+  if (t > out.back().t)
+    out.push_back({t, p});
+  else
+    out.push_back({t + h, p + v * h});
+}
+
 void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t_end) {
   std::size_t moving = 0;
   for (const Obstacle& o : obstacles) moving += !o.tracked() && !(o.velocity == Vec2{});
@@ -131,70 +193,9 @@ void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t
   for (Obstacle& o : obstacles) {
     o.bounced.clear();
     if (o.tracked() || !w.hasStatics() || o.velocity == Vec2{} || !(t_end > 0)) continue;
-    const StaticMap& m = *w.statics;
-    const double rho = o.radius;
-    const double speed = norm(o.velocity);
-    // Substeps of a fifth of the disc (or of a grid cell), so no wall is jumped over.
-    const double cell = m.grid.empty() ? rho : std::min(rho, m.grid.resolution);
-    const double len = std::max(1e-3, 0.2 * std::max(cell, 1e-3));
-    const double h = len / speed;
-    auto touches = [&](Vec2 p) {
-      return m.distance(p, rho + len) < rho || (rho == 0 && m.distance(p, len) == 0);
-    };
-    if (touches(o.position)) continue;  // starts in a wall: the closed form, as before
-    Vec2 p = o.position, v = o.velocity;
-    double t = 0.0;
-    o.bounced.push_back({0.0, p});
-    const Bounds& b = w.bounds;
-    for (std::size_t k = 0; t < t_end && k < max_steps && o.bounced.size() < max_corners; ++k) {
-      double dt = std::min(h, t_end - t);
-      Vec2 q = p + v * dt;
-      // The world's walls, as the closed form: the centre reflects at the bounds.
-      bool wall = false;
-      if (w.walls == Walls::kBounce) {
-        for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
-          const double lo = b.min.*axis, hi = b.max.*axis;
-          const double vel = v.*axis;
-          if (vel > 0 && q.*axis > hi) dt = std::min(dt, (hi - p.*axis) / vel), wall = true;
-          if (vel < 0 && q.*axis < lo) dt = std::min(dt, (lo - p.*axis) / vel), wall = true;
-        }
-        if (wall) q = p + v * dt;
-      }
-      if (touches(q)) {
-        // The first touch, by bisection within the substep; reflect there.
-        double lo = 0.0, hi = dt;
-        for (int i = 0; i < 30; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          if (touches(p + v * mid))
-            hi = mid;
-          else
-            lo = mid;
-        }
-        t += lo;
-        p = p + v * lo;
-        const Vec2 n = staticNormal(m, p, 0.25 * len, rho + 2 * len);
-        if (dot(v, n) < 0)
-          v = v - n * (2.0 * dot(v, n));
-        else
-          v = v * -1.0;  // no usable normal (a corner): back the way it came
-        o.bounced.push_back({t, p});
-        continue;
-      }
-      t += dt;
-      p = q;
-      if (wall) {
-        for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
-          if ((v.*axis > 0 && p.*axis >= b.max.*axis) || (v.*axis < 0 && p.*axis <= b.min.*axis))
-            v.*axis = -(v.*axis);
-        }
-        o.bounced.push_back({t, p});
-      }
-    }
-    // The last corner and where it heads: the path goes on straight after it.
-    if (t > o.bounced.back().t)
-      o.bounced.push_back({t, p});
-    else
-      o.bounced.push_back({t + h, p + v * h});
+    bouncePath(o.position, o.velocity, o.radius, *w.statics,
+               w.walls == Walls::kBounce ? &w.bounds : nullptr, t_end, max_steps, max_corners,
+               o.bounced);
   }
 }
 

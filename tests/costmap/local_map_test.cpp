@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gaplan/costmap/local_map.hpp"
+#include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
 namespace {
@@ -149,6 +150,40 @@ TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   EXPECT_EQ(m.layerAt(0.4), 0);
   EXPECT_EQ(m.layerAt(2.6), 3);
   EXPECT_EQ(m.layerAt(40.0), 9);
+}
+
+TEST(LocalMap, APredictedDiscBouncesOffTheStaticGeometry) {
+  // A disc of radius 0.5 two cells ahead, going +x at a cell a step towards a wall
+  // whose face is x = 10: its disc touches at x = 9.5 at t = 2 and comes back, at 7.5
+  // again at t = 4 (straight on it would be inside the wall, at 11.5).
+  const ObservedObstacle o{1, {7.5, 50}, {1.0, 0}, 0.5};
+  StaticMap wall;
+  wall.polygons.push_back({{{10, 40}, {11, 40}, {11, 60}, {10, 60}}});
+  PlanningProblem pr = paperProblem({&o, 1});
+  pr.statics = &wall;
+  CostMapParams p = paperMap();
+  p.fitness = Fitness::kSpaceTime;
+  p.gauss_height = 0.0;
+  p.prediction_growth = 0.0;
+  p.inflation = 0.0;
+  p.layers = 10;
+  LocalMap m;
+  m.build(pr, p);  // no field: the wall itself costs nothing here, only the disc
+  Vec2 v;
+  const Vec2 at = m.predictedAt(0, o.position, o.velocity, 4.0, &v);
+  EXPECT_NEAR(at.x, 7.5, 1e-6);
+  EXPECT_NEAR(at.y, 50.0, 1e-12);
+  EXPECT_NEAR(v.x, -1.0, 1e-6);
+  EXPECT_NEAR(m.predictedAt(0, o.position, o.velocity, 1.0).x, 8.5, 1e-12);  // before it
+  // The map's layer 4 has the disc back at offset 2 (cell 17), not at offset 6.
+  EXPECT_FLOAT_EQ(m.cost(4, {17, 15}), 1000.0f);
+  EXPECT_FLOAT_EQ(m.cost(4, {21, 15}), 0.0f);
+  // Asked not to, the map predicts it straight on.
+  p.bounce_prediction = false;
+  m.build(pr, p);
+  EXPECT_NEAR(m.predictedAt(0, o.position, o.velocity, 4.0).x, 11.5, 1e-12);
+  EXPECT_FLOAT_EQ(m.cost(4, {21, 15}), 1000.0f);
+  EXPECT_FLOAT_EQ(m.cost(4, {17, 15}), 0.0f);
 }
 
 TEST(LocalMap, DestinationsAreTheBorderClippedToTheWorldWithoutTheGoalsPosition) {

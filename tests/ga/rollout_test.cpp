@@ -10,6 +10,7 @@
 
 #include "gaplan/ga/ga_planner.hpp"
 #include "gaplan/geometry/bezier.hpp"
+#include "gaplan/world/static_map.hpp"
 
 namespace gaplan {
 namespace {
@@ -131,6 +132,31 @@ TEST(Rollout, ACrossingObstacleMakesFullSpeedLethalAndStoppingCheap) {
   ga.initialise(pr);
   EXPECT_GT(ga.rollout(eastPoints(), eastCells(), 0, full()), 500.0);
   EXPECT_DOUBLE_EQ(ga.rollout(eastPoints(), eastCells(), 0, {0.0, -1, 0.0, false}), 9 + 30);
+}
+
+TEST(Rollout, ADiscThatBouncesOffAWallIsMetWhereItComesBack) {
+  // A disc (radius 0.5) at (53, 51) going north at 1 unit/s under a wall whose face is
+  // y = 52.5: it touches at t = 1 and comes back south, through (53, 50) at t = 3, just
+  // when the full-speed rollout east is there: that cycle's end is inside (half of
+  // obstacle_cost), its middles at t = 2.5 and 3.5 are 0.71 off (outside). Straight on
+  // it would be 3 units north by then, and the rollout would pay nothing for it.
+  StaticMap wall;
+  wall.polygons.push_back({{{40, 52.5}, {70, 52.5}, {70, 53.5}, {40, 53.5}}});
+  PlanningProblem pr = open(RobotModel::kHolonomic, accel(1e9));
+  pr.statics = &wall;
+  GaPlanner bare;
+  bare.initialise(pr);
+  const double without = bare.rollout(eastPoints(), eastCells(), 0, full());
+  const ObservedObstacle o{1, {53, 51}, {0, 1}, 0.5};
+  pr.obstacles = {&o, 1};
+  GaPlanner ga;
+  ga.initialise(pr);
+  EXPECT_NEAR(ga.rollout(eastPoints(), eastCells(), 0, full()) - without, 500.0, 1e-9);
+  GaParams straight;
+  straight.map.bounce_prediction = false;
+  GaPlanner on(straight);
+  on.initialise(pr);
+  EXPECT_DOUBLE_EQ(on.rollout(eastPoints(), eastCells(), 0, full()), without);
 }
 
 TEST(Rollout, OnlyTheSampleWithinTheClearanceBandPaysForIt) {

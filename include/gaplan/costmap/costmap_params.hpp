@@ -87,6 +87,15 @@ struct CostMapParams {
   // last predicted layer is `horizon` ahead; the discs are then placed at the layers'
   // times (a path cell's time rounds to the nearest layer's). 0: a layer a cycle.
   double horizon = 3.0;
+  // Space-time: whether a predicted disc bounces off the static geometry once (a mirror
+  // reflection about the normal where its disc first touches it, bouncePath) instead of
+  // passing through it, in the map's layers and the driven plans' rollouts. Moving
+  // things do not walk through walls, and among clutter a disc's straight-line
+  // prediction is wrong most near the robot: on the tune seeds of clutter-dynamic 33 of
+  // 40 contacts came within a second of the disc's bounce. Without static geometry (the
+  // crowds, table1) nothing changes. The safety filter's checks, a few cycles long,
+  // keep the straight line. Numbers: BENCHMARKS.md, "Driven plans".
+  bool bounce_prediction = true;
   // Space-time: whether path cells past the last layer see the obstacles predicted
   // there. false: only walls and Path(p), since a constant-velocity prediction that
   // far ahead misleads more than it helps.

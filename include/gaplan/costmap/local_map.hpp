@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "gaplan/costmap/costmap_params.hpp"
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/geometry/numeric.hpp"
 #include "gaplan/geometry/vec2.hpp"
+#include "gaplan/world/obstacle.hpp"
 #include "gaplan/world/observation.hpp"
 
 namespace gaplan {
@@ -126,6 +128,23 @@ class LocalMap {
   // Number of path cells that count (up to and including the goal cell).
   std::size_t effectiveLength(const std::vector<Cell>& path) const;
 
+  // Where the map predicts obstacle i of the problem it was built for (at `position`,
+  // moving at `velocity`: the problem's) t seconds on: bounced off the static geometry
+  // (CostMapParams::bounce_prediction) over the map's layers and one more, else, and
+  // past that, straight on. Its velocity there in *velocity_at, when given.
+  Vec2 predictedAt(std::size_t i, Vec2 position, Vec2 velocity, double t,
+                   Vec2* velocity_at = nullptr) const {
+    if (i < bounce_spans_.size() && bounce_spans_[i].second > bounce_spans_[i].first) {
+      const auto& [a, b] = bounce_spans_[i];
+      const ObstacleState s =
+          bouncedAt(std::span<const TrackPoint>(bounce_corners_).subspan(a, b - a), t);
+      if (velocity_at) *velocity_at = s.v;
+      return s.p;
+    }
+    if (velocity_at) *velocity_at = velocity;
+    return position + velocity * t;
+  }
+
  private:
   // build()'s steps, in this order: the grid's size and resolution and the buffers
   // sized to them; the destinations (lo_, hi_); the walls, then Path(p), into base_; the
@@ -136,6 +155,9 @@ class LocalMap {
   void addPathTerm();
   void writeEndCosts(const GoalInfo& goal);
   void fillLayers(std::span<const ObservedObstacle> obstacles);
+  // Each obstacle's bounced path over the layers (predictedAt), when asked and there is
+  // static geometry; else none.
+  void predictBounces(const PlanningProblem& problem);
   void addObstacle(int layer, Vec2 centre, Vec2 velocity, double radius, double growth);
   // The straight-line border penalty of c, as build() writes it on the border.
   float straightEndCost(Cell c) const;
@@ -159,6 +181,10 @@ class LocalMap {
   // S^2 - 4 S cells was 7.6 % of a GA cycle's instructions, and paths end on the border.
   bool end_full_ = true;
   std::vector<int> window_;  // per layer: the half-width around the centre that is filled
+  // predictBounces: the corners of every obstacle's bounced path, and obstacle i's range
+  // [first, second) of them (empty: straight on).
+  std::vector<TrackPoint> bounce_corners_;
+  std::vector<std::pair<std::size_t, std::size_t>> bounce_spans_;
   // S x S: 1 where static geometry is lethal (with a field), 2 where only a static point is.
   std::vector<std::uint8_t> static_;
   const StaticField* field_ = nullptr;  // the field of the last build, if any

@@ -285,6 +285,7 @@ class GaPlanner final : public Planner {
   } drive_;
   // The moving obstacles a rollout may come near this cycle.
   struct Near {
+    std::size_t index = 0;  // into the problem's obstacles (LocalMap::predictedAt)
     Vec2 position, velocity;
     double speed = 0.0;  // |velocity|
     double radii = 0.0;  // the obstacle's radius and the robot's

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "gaplan/geometry/vec2.hpp"
@@ -59,6 +60,19 @@ void appendBreakpoints(const Obstacle& o, const World& w, double t0, double t1,
 // obstacles, shared equally; an obstacle past its share goes on straight.
 inline constexpr double kMaxBounceWork = 2e7;
 void bounceOffStatics(std::vector<Obstacle>& obstacles, const World& w, double t_end);
+
+// One disc's bounced path (bounceOffStatics' for each obstacle): of radius `radius` from
+// p at velocity v, off the static geometry m and, when given, the walls at `walls`, up to
+// t_end, in at most max_steps substeps and max_corners corners (then on straight).
+// Appends its corners to `out` (the first at t = 0, at least two); appends nothing when
+// the disc does not move or starts touching m. Allocates only when `out` grows.
+void bouncePath(Vec2 p, Vec2 v, double radius, const StaticMap& m, const Bounds* walls,
+                double t_end, std::size_t max_steps, std::size_t max_corners,
+                std::vector<TrackPoint>& out);
+
+// Where a bounced path (at least two corners) is at t: linear between its corners, on at
+// the last velocity after them (before the first: along the first).
+ObstacleState bouncedAt(std::span<const TrackPoint> corners, double t);
 
 // Reflects x into [lo, hi] as a ball bouncing between the walls would be; `dir`
 // becomes -1 while it travels backwards. Exposed for tests.
