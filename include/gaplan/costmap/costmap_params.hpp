@@ -92,7 +92,8 @@ struct CostMapParams {
   // passing through it, in the map's layers and the driven plans' rollouts. Moving
   // things do not walk through walls, and among clutter a disc's straight-line
   // prediction is wrong most near the robot: on the tune seeds of clutter-dynamic 33 of
-  // 40 contacts came within a second of the disc's bounce. Without static geometry (the
+  // 40 spells in contact began within a second of the disc's bounce
+  // (scripts/contact_bounces.py). Without static geometry (the
   // crowds, table1) nothing changes. The safety filter's checks, a few cycles long,
   // keep the straight line. Numbers: BENCHMARKS.md, "Driven plans".
   bool bounce_prediction = true;
