@@ -2,7 +2,7 @@
 # BENCHMARKS.md's "Bounced predictions" table, into out/bench-bounce/ (about 5 minutes on
 # 2 cores): ga beside ga:bounce_prediction=false (discs predicted straight on through the
 # static geometry, as before commit b6624f5) on the held-out seeds, as a unicycle:
-# clutter-dynamic (exact and noisy sensing, seed 4711; exact on 27182 too), the rooms
+# clutter-dynamic (exact and noisy sensing, seeds 4711 and 27182), the rooms
 # (exact and noisy), and the laser rows of clutter-dynamic and the rooms (13 runs a row,
 # as the laser table's). Without static geometry (the crowds, table1) the two are the
 # same bit for bit, so they are not run.
@@ -20,8 +20,10 @@ for sensing in exact noisy; do
   $g bench --suite rooms --robot unicycle --sensing $sensing --runs 20 --seed 4711 \
     --planner $p --jobs 2 --quiet --json "$out/rooms-$sensing.json" > /dev/null
 done
-$g bench --suite clutter-dynamic --robot unicycle --runs 30 --seed 27182 \
-  --planner $p --jobs 2 --quiet --json "$out/clutter-dynamic-exact-27182.json" > /dev/null
+for sensing in exact noisy; do
+  $g bench --suite clutter-dynamic --robot unicycle --sensing $sensing --runs 30 --seed 27182 \
+    --planner $p --jobs 2 --quiet --json "$out/clutter-dynamic-$sensing-27182.json" > /dev/null
+done
 for s in clutter-dynamic rooms; do
   for r in unicycle holonomic; do
     $g bench --suite $s --robot $r --sensing laser --runs 13 --seed 4711 \
