@@ -381,16 +381,27 @@ VelocityCommand escapeTarget(const PlanningProblem& pr, const VelocityCommand& c
   return target;
 }
 
+// A robot that starts in contact with the fixed geometry (the boundary, the static
+// map and points: a disc pushed it there) is held to the gap it has, not to `need`:
+// a way out may take many cycles at the acceleration limit, and judged by `need` every
+// command, the way out too, would touch at once (the first chord's leaving rule looks
+// a quarter cycle on), all would tie, and the robot would turn on the spot in
+// contact. Going deeper still touches. The relief is that shortfall (and a millionth
+// of a step, for the rounding of standing still). A robot within `need` but clear is
+// held to `need`: one of its moves regains it (the leaving rule). The same for every
+// rollout of one check, so shieldCommand works it out once.
+double fixedRelief(const PlanningProblem& pr, double need) {
+  if (!pr.hasStatics() && pr.static_points.empty() && pr.robot_radius <= 0) return 0.0;
+  const double here = withFixedGapsLeaving(pr, pr.robot, pr.robot, need, kInf);
+  return here < 0.0 ? need - here + 1e-6 * pr.step() : 0.0;
+}
+
 // One rollout (rolloutEscape) as it goes: the robot's pose and command, the chord it is
 // at, and what it has seen so far. Each step returns false once a chord touched.
 class EscapeRoller {
  public:
-  EscapeRoller(const PlanningProblem& pr, const RolloutParams& params)
-      : pr_(pr),
-        params_(params),
-        relief_(fixedRelief(pr, params.need)),
-        prev_(pr.robot),
-        pose_{pr.robot, pr.heading} {}
+  EscapeRoller(const PlanningProblem& pr, const RolloutParams& params, double relief)
+      : pr_(pr), params_(params), relief_(relief), prev_(pr.robot), pose_{pr.robot, pr.heading} {}
 
   EscapeRollout run(const VelocityCommand& c, Escape escape) {
     if (!drive(c)) return out_;
@@ -428,20 +439,6 @@ class EscapeRoller {
       fixed = std::min(
           fixed, (first_ ? pointsGap(pr_, prev_, p, params_.need) : pointsGap(pr_, prev_, p)) - r);
     return std::min(discs, fixed + relief_);
-  }
-
-  // A robot that starts in contact with the fixed geometry (the boundary, the static
-  // map and points: a disc pushed it there) is held to the gap it has, not to `need`:
-  // a way out may take many cycles at the acceleration limit, and judged by `need` every
-  // command, the way out too, would touch at once (the first chord's leaving rule looks
-  // a quarter cycle on), all would tie, and the robot would turn on the spot in
-  // contact. Going deeper still touches. The relief is that shortfall (and a millionth
-  // of a step, for the rounding of standing still). A robot within `need` but clear is
-  // held to `need`: one of its moves regains it (the leaving rule).
-  static double fixedRelief(const PlanningProblem& pr, double need) {
-    if (!pr.hasStatics() && pr.static_points.empty() && pr.robot_radius <= 0) return 0.0;
-    const double here = withFixedGapsLeaving(pr, pr.robot, pr.robot, need, kInf);
-    return here < 0.0 ? need - here + 1e-6 * pr.step() : 0.0;
   }
 
   // One chord to `p` at time t whose arc bows `bow` off it; false once touched.
@@ -524,7 +521,7 @@ class EscapeRoller {
 
 EscapeRollout rolloutEscape(const PlanningProblem& pr, const VelocityCommand& c, Escape escape,
                             const RolloutParams& params) {
-  return EscapeRoller(pr, params).run(c, escape);
+  return EscapeRoller(pr, params, fixedRelief(pr, params.need)).run(c, escape);
 }
 
 namespace {
@@ -539,9 +536,11 @@ bool touchesLater(const EscapeRollout& a, const EscapeRollout& b) {
 // The command judged by its best way of going on: admissible when one of them keeps
 // more than `need` over the whole horizon; otherwise the latest first touch, then the
 // largest gap, ranks it.
-// Past the caller's deadline only the cycle and the stop are looked at.
+// Past the caller's deadline only the cycle and the stop are looked at. `relief`:
+// fixedRelief(pr, need).
 EscapeRollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c,
-                             const SafetyParams& params, double need, const Deadline& until) {
+                             const SafetyParams& params, double need, double relief,
+                             const Deadline& until) {
   EscapeRollout best;
   best.touch = -1.0;
   best.clearance = -kInf;
@@ -549,7 +548,8 @@ EscapeRollout commandRollout(const PlanningProblem& pr, const VelocityCommand& c
   const int cycles = until.passed() ? 0 : std::clamp(params.escape_cycles, 0, 1000);
   for (const Escape e : kEscapes) {
     if (e != Escape::kStop && cycles == 0) break;
-    const EscapeRollout r = rolloutEscape(pr, c, e, {cycles, params.command_sigmas, need});
+    const EscapeRollout r =
+        EscapeRoller(pr, {cycles, params.command_sigmas, need}, relief).run(c, e);
     if (!std::isfinite(r.touch)) return r;  // admissible: no need to look further
     if (touchesLater(r, best)) best = r;
   }
@@ -606,10 +606,12 @@ int holonomicCandidates(const PlanningProblem& pr, CandidateCommands& out) {
 // only when it touches later, or as late with more room.
 class CommandChoice {
  public:
-  CommandChoice(const PlanningProblem& pr, const SafetyParams& params, const Deadline& until,
-                const VelocityCommand& c0, const EscapeRollout& c0_seen)
+  CommandChoice(const PlanningProblem& pr, const SafetyParams& params, double need, double relief,
+                const Deadline& until, const VelocityCommand& c0, const EscapeRollout& c0_seen)
       : pr_(pr),
         params_(params),
+        need_(need),
+        relief_(relief),
         until_(until),
         c0_(c0),
         best_ok_(c0),
@@ -620,7 +622,7 @@ class CommandChoice {
     const double dt = pr_.time_step;
     const VelocityCommand c =
         clampCommand(pr_.model, pr_.max_speed, pr_.limits, pr_.velocity, want, dt);
-    const EscapeRollout seen = commandRollout(pr_, c, params_, params_.margin * pr_.step(), until_);
+    const EscapeRollout seen = commandRollout(pr_, c, params_, need_, relief_, until_);
     if (!std::isfinite(seen.touch)) {
       // Nearest in the robot's own units: speed over max_speed, turn over the window.
       const double d = pr_.model == RobotModel::kUnicycle
@@ -640,6 +642,7 @@ class CommandChoice {
  private:
   const PlanningProblem& pr_;
   const SafetyParams& params_;
+  const double need_, relief_;  // the margin, and fixedRelief of it
   const Deadline& until_;
   VelocityCommand c0_, best_ok_, fallback_;
   EscapeRollout fallback_seen_;
@@ -655,12 +658,14 @@ VelocityCommand shieldCommand(const PlanningProblem& pr, const SafetyParams& par
       clampCommand(pr.model, pr.max_speed, pr.limits, pr.velocity, wanted, pr.time_step);
   if (pr.obstacles.empty() && !pr.statics && pr.static_points.empty() && pr.robot_radius <= 0)
     return c0;
-  const EscapeRollout c0_seen = commandRollout(pr, c0, params, need, until);
+  // Where the robot is now does not change between the candidates' rollouts.
+  const double relief = fixedRelief(pr, need);
+  const EscapeRollout c0_seen = commandRollout(pr, c0, params, need, relief, until);
   if (!std::isfinite(c0_seen.touch)) return c0;
   CandidateCommands candidates;
   const int n = pr.model == RobotModel::kUnicycle ? unicycleCandidates(pr, candidates)
                                                   : holonomicCandidates(pr, candidates);
-  CommandChoice choice(pr, params, until, c0, c0_seen);
+  CommandChoice choice(pr, params, need, relief, until, c0, c0_seen);
   for (int i = 0; i < n; ++i) choice.consider(candidates[static_cast<std::size_t>(i)]);
   return choice.chosen();
 }

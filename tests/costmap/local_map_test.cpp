@@ -30,6 +30,16 @@ CostMapParams paperMap() {
   return p;
 }
 
+// The same map with space-time layers (10), no Gaussian and no growth of the discs.
+CostMapParams spaceTimeMap() {
+  CostMapParams p = paperMap();
+  p.fitness = Fitness::kSpaceTime;
+  p.gauss_height = 0.0;
+  p.prediction_growth = 0.0;
+  p.layers = 10;
+  return p;
+}
+
 TEST(DiscGrowth, AVelocityNotKnownGrowsToItsReachableDisc) {
   // A track whose velocity sigma (2 units/s) is over twice its estimate may walk anywhere
   // it can reach: within reach_time (0.35 s), 2 x ahead units, in cells of 0.1. Past it
@@ -124,11 +134,7 @@ TEST(LocalMap, GaussianIsStretchedAlongTheVelocity) {
 TEST(LocalMap, SpaceTimeLayersMoveThePredictedDisc) {
   // Ten cells ahead, coming at one cell per step.
   const ObservedObstacle o{1, {15.5, 50}, {-1.0, 0}, 0.5};
-  CostMapParams p = paperMap();
-  p.fitness = Fitness::kSpaceTime;
-  p.gauss_height = 0.0;
-  p.prediction_growth = 0.0;
-  p.layers = 10;
+  CostMapParams p = spaceTimeMap();
   LocalMap m;
   m.build(paperProblem({&o, 1}), p);
   EXPECT_EQ(m.layers(), 10);
@@ -161,12 +167,8 @@ TEST(LocalMap, APredictedDiscBouncesOffTheStaticGeometry) {
   wall.polygons.push_back({{{10, 40}, {11, 40}, {11, 60}, {10, 60}}});
   PlanningProblem pr = paperProblem({&o, 1});
   pr.statics = &wall;
-  CostMapParams p = paperMap();
-  p.fitness = Fitness::kSpaceTime;
-  p.gauss_height = 0.0;
-  p.prediction_growth = 0.0;
+  CostMapParams p = spaceTimeMap();
   p.inflation = 0.0;
-  p.layers = 10;
   LocalMap m;
   m.build(pr, p);  // no field: the wall itself costs nothing here, only the disc
   Vec2 v;
