@@ -9,6 +9,8 @@
 
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/ga/ga_planner.hpp"
+#include "gaplan/geometry/random.hpp"
+#include "gaplan/io/map_io.hpp"
 #include "gaplan/io/scenario_io.hpp"
 #include "gaplan/suite/clutter.hpp"
 
@@ -140,6 +142,31 @@ void BM_MapWay(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MapWay)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+
+// The static geometry query of the command check (planning/safety.cpp: a rollout's chord
+// against the map, looked at up to the robot's radius, a step and a metre), in the rooms
+// floor plan's 2 m corridor, where the walls are about a metre off: one chord a step
+// long at a random place and heading between x 9 and 19, y 5.2 and 6.8.
+void BM_StaticSegmentDistance(benchmark::State& state) {
+  const LoadedMap l = loadRosMap(std::string(GAPLAN_MAPS_DIR) + "/rooms.yaml");
+  if (!l.grid) return state.SkipWithError("no rooms map");
+  StaticMap m;
+  m.grid = *l.grid;
+  Rng rng(1);
+  std::vector<std::pair<Vec2, Vec2>> chords(1024);
+  for (auto& [a, b] : chords) {
+    a = {rng.uniform(9.0, 19.0), rng.uniform(5.2, 6.8)};
+    const double h = rng.uniform(-3.14159, 3.14159);
+    b = a + Vec2{std::cos(h), std::sin(h)} * 0.1;
+  }
+  const double limit = 0.2 + 0.1 + 1.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = chords[k++ % chords.size()];
+    benchmark::DoNotOptimize(m.segmentDistance(a, b, limit));
+  }
+}
+BENCHMARK(BM_StaticSegmentDistance)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gaplan

@@ -115,14 +115,43 @@ double StaticMap::gridSegmentDistance(Vec2 a, Vec2 b, double limit) const {
   const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)};
   const Vec2 hi{std::max(a.x, b.x), std::max(a.y, b.y)};
   const CellRange c = cellRange(grid, lo, hi, limit);
+  if (c.x0 > c.x1 || c.y0 > c.y1) return std::max(best, 0.0);
   const double r = grid.resolution;
-  for (int y = c.y0; y <= c.y1 && best > 0; ++y)
-    for (int x = c.x0; x <= c.x1; ++x) {
+  // The segment lies in its box [lo, hi], so a cell is no nearer to it than to that box.
+  // A cell further from the box than the best so far cannot lower it and is not measured
+  // (the measure takes six square roots). The rows nearest the box come first, so the
+  // best falls soon and the rest of the rows and columns drop out. The slack is far above
+  // the rounding of either distance, so the answer is the one of measuring every cell.
+  constexpr double kSlack = 1e-9;
+  const auto gapOf = [r](double lo1, double hi1, double cell) {
+    return std::max({cell - hi1, 0.0, lo1 - (cell + r)});
+  };
+  // Scans row y; false when the whole row is beyond the best (so is every row past it).
+  const auto row = [&](int y) {
+    const double gy = gapOf(lo.y, hi.y, grid.cellMin(0, y).y);
+    if (gy > best + kSlack) return false;
+    const double reach = best + kSlack;
+    const int x0 = std::max(c.x0, cellIndex((lo.x - reach - grid.origin.x) / r) - 1);
+    const int x1 = std::min(c.x1, cellIndex((hi.x + reach - grid.origin.x) / r) + 1);
+    for (int x = x0; x <= x1 && best > 0; ++x) {
       if (!grid.at(x, y)) continue;
       const Vec2 cmin = grid.cellMin(x, y);
+      const double gx = gapOf(lo.x, hi.x, cmin.x);
+      const double near = best + kSlack;
+      if (gx > near || gx * gx + gy * gy > near * near) continue;
       best = std::min(best, segmentBox(a, b, cmin, cmin + Vec2{r, r}));
-      if (best <= 0) break;
     }
+    return true;
+  };
+  const int ya = std::clamp(cellIndex((lo.y - grid.origin.y) / r), c.y0, c.y1);
+  const int yb = std::clamp(cellIndex((hi.y - grid.origin.y) / r), c.y0, c.y1);
+  for (int y = ya; y <= yb && best > 0; ++y) row(y);
+  // A side ends at the grid's edge or at a row beyond the best (rows past it are further).
+  bool down = true, up = true;
+  for (int d = 1; best > 0 && (down || up); ++d) {
+    if (down) down = ya - d >= c.y0 && row(ya - d);
+    if (up) up = yb + d <= c.y1 && row(yb + d);
+  }
   return std::max(best, 0.0);
 }
 

@@ -67,6 +67,62 @@ TEST(StaticMap, SegmentDistanceEqualsDenseSampling) {
   }
 }
 
+// The distance from a segment to a square, worked out another way than the map's: 0
+// when an end is inside or the segment crosses an edge, else the least of the ends'
+// distances to the edges and the corners' to the segment.
+double pointToSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double s = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + ab * s);
+}
+
+bool crosses(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const auto side = [](Vec2 o, Vec2 u, Vec2 v) { return cross(u - o, v - o); };
+  const double d1 = side(a, b, c), d2 = side(a, b, d), d3 = side(c, d, a), d4 = side(c, d, b);
+  return d1 * d2 <= 0 && d3 * d4 <= 0 && !(d1 == 0 && d2 == 0 && d3 == 0 && d4 == 0);
+}
+
+double segmentToSquare(Vec2 a, Vec2 b, Vec2 lo, double side) {
+  const Vec2 hi = lo + Vec2{side, side};
+  const auto inside = [&](Vec2 p) {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+  };
+  if (inside(a) || inside(b)) return 0.0;
+  const Vec2 k[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  double d = 1e300;
+  for (int e = 0; e < 4; ++e) {
+    const Vec2 u = k[e], v = k[(e + 1) % 4];
+    if (crosses(a, b, u, v)) return 0.0;
+    d = std::min({d, pointToSegment(a, u, v), pointToSegment(b, u, v), pointToSegment(u, a, b)});
+  }
+  return d;
+}
+
+// The search that skips cells beyond the best so far (nearest rows first) against every
+// occupied cell measured on its own, with any limit, on and off the grid.
+TEST(StaticMap, SegmentDistanceIsTheLeastOverEveryCell) {
+  StaticMap m;
+  m.grid.origin = {-1.0, 2.0};
+  m.grid.resolution = 0.25;
+  m.grid.width = 24;
+  m.grid.height = 20;
+  Rng rng(11);
+  m.grid.occupied.resize(24 * 20);
+  for (auto& c : m.grid.occupied) c = rng.uniform(0, 1) < 0.15 ? 1 : 0;
+  for (int k = 0; k < 1000; ++k) {
+    const Vec2 a{rng.uniform(-3, 7), rng.uniform(0, 9)};
+    const Vec2 b = k % 5 == 0 ? a : Vec2{rng.uniform(-3, 7), rng.uniform(0, 9)};
+    const double limit = rng.uniform(0.05, 4.0);
+    double each = limit;
+    for (int y = 0; y < m.grid.height; ++y)
+      for (int x = 0; x < m.grid.width; ++x)
+        if (m.grid.at(x, y))
+          each = std::min(each, segmentToSquare(a, b, m.grid.cellMin(x, y), m.grid.resolution));
+    EXPECT_NEAR(m.segmentDistance(a, b, limit), each, 1e-12) << "segment " << k;
+  }
+}
+
 }  // namespace
 }  // namespace gaplan
 
