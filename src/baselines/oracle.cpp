@@ -159,6 +159,7 @@ OraclePlanner::OraclePlanner(WorldTruth knowledge, OracleParams params)
 
 void OraclePlanner::reset(std::uint64_t) {
   path_.clear();
+  commands_.clear();
   path_start_ = -1;
   reaches_goal_ = false;
   plan_contacts_ = 0;
@@ -271,6 +272,32 @@ int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_r
   return contacts;
 }
 
+int OraclePlanner::sweepContacts(std::span<const Vec2> points, double inflate, int k, int layer,
+                                 double robot_radius) {
+  const double t = k * dt_;
+  // The simulator's own test of a swept drive (world/contact.hpp).
+  auto touches = [&](const Obstacle& o) {
+    return stepContact(o, know_.world, points, inflate, t, dt_,
+                       robot_radius + o.radius + params_.margin, false, breaks_, false)
+        .any;
+  };
+  int contacts = 0;
+  const Vec2 p = points.front();
+  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
+  const int cx =
+      std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+  const int cy =
+      std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+  for (int y = std::max(0, cy - 1); y <= std::min(gy_ - 1, cy + 1); ++y)
+    for (int x = std::max(0, cx - 1); x <= std::min(gx_ - 1, cx + 1); ++x) {
+      const std::size_t c = plane * layer + static_cast<std::size_t>(y) * gx_ + x;
+      for (std::uint32_t j = grid_start_[c]; j < grid_start_[c + 1]; ++j)
+        contacts += touches(know_.obstacles[grid_items_[j]]) ? 1 : 0;
+    }
+  for (const std::uint32_t i : tracked_) contacts += touches(know_.obstacles[i]) ? 1 : 0;
+  return contacts;
+}
+
 void OraclePlanner::growTable() {
   std::vector<std::uint64_t> keys;
   std::vector<int> contacts;
@@ -375,11 +402,117 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   keepPath(found >= 0 ? found : best, found >= 0, k0);
 }
 
+void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Deadline& deadline,
+                                   std::size_t node_limit) {
+  ++searches_;
+  const double step = pr.step(), rr = pr.robot_radius, dt = pr.time_step;
+  const Bounds& b = know_.world.bounds;
+  const int k_end =
+      params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
+  const int k1 = std::max(k0, k_end);
+  prepareLayers(k0, k1, step, rr);
+  const ClosedGrid closed{b, params_.resolution * step, k0};
+  const RobotLimits& lim = pr.limits;
+  const double vmax = pr.max_speed;
+  const double wmax = std::isfinite(lim.max_angular_speed) ? lim.max_angular_speed : 0.0;
+  // A cycle's change of speed and of turn rate; without a limit, the whole range.
+  const double dv = std::isfinite(lim.max_accel) && lim.max_accel * dt > 0.0
+                        ? std::min(lim.max_accel * dt, 2.0 * vmax)
+                        : 2.0 * vmax;
+  const double dw = std::isfinite(lim.max_angular_accel) ? lim.max_angular_accel * dt : 2.0 * wmax;
+  // The closed set's drive: 16 heading sectors, speed at half of dv, turn rate in 5 bands.
+  const int v_off = static_cast<int>(std::ceil(2.0 * vmax / dv));
+  const std::uint64_t nv = 2 * static_cast<std::uint64_t>(v_off) + 1;
+  auto driveKey = [&](Vec2 q, int k, double h, double v, double w) {
+    double a = std::fmod(h, 2.0 * std::numbers::pi);
+    if (a < 0) a += 2.0 * std::numbers::pi;
+    const auto hb =
+        static_cast<std::uint64_t>(std::min(15.0, std::floor(a / (2.0 * std::numbers::pi) * 16)));
+    const auto vb = static_cast<std::uint64_t>(
+        std::clamp(static_cast<int>(std::lround(v / (0.5 * dv))) + v_off, 0, 2 * v_off));
+    const auto wb = static_cast<std::uint64_t>(
+        wmax > 0 ? std::clamp(static_cast<int>(std::lround((w / wmax + 1.0) * 2.0)), 0, 4) : 2);
+    return ((closed.key(q, k) * 16 + hb) * nv + vb) * 5 + wb;
+  };
+  auto inside = [&](Vec2 p) {
+    return p.x >= b.min.x + rr && p.x <= b.max.x - rr && p.y >= b.min.y + rr && p.y <= b.max.y - rr;
+  };
+  const StaticMap* statics = know_.world.hasStatics() ? know_.world.statics.get() : nullptr;
+  const double static_reach = rr + params_.margin;
+  auto touches = [&](double gap) { return gap < static_reach || (static_reach == 0 && gap == 0); };
+  clearSearch(node_limit);
+  drives_.clear();
+  drives_.reserve(node_limit);
+  auto push = [&](Vec2 p, int k, int parent, int contacts, const Drive& d) {
+    const int idx = static_cast<int>(nodes_.size());
+    nodes_.push_back({p, k, parent, contacts});
+    drives_.push_back(d);
+    open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
+    std::push_heap(open_.begin(), open_.end(), OpenGreater{});
+  };
+  const Drive d0{pr.heading, pr.velocity.v, pr.velocity.w};
+  visit(driveKey(pr.robot, k0, d0.heading, d0.v, d0.w), 0);
+  push(pr.robot, k0, -1, 0, d0);
+
+  int found = -1, best = 0;
+  double best_left = std::numeric_limits<double>::infinity();
+  std::size_t pops = 0;
+  constexpr int kTurns = 5;
+  while (!open_.empty()) {
+    if ((++pops & 1023) == 0 && deadline.passed()) break;
+    std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
+    const OpenItem item = open_.back();
+    open_.pop_back();
+    const Node node = nodes_[item.node];
+    const Drive from = drives_[item.node];
+    if (item.left <= know_.goal_tolerance) {
+      found = item.node;
+      break;
+    }
+    const Node& bn = nodes_[best];
+    if (node.contacts < bn.contacts || (node.contacts == bn.contacts && item.left < best_left)) {
+      best = item.node;
+      best_left = item.left;
+    }
+    if (node.k >= k1) continue;
+    if (nodes_.size() + 3 * kTurns + 2 > node_limit) break;  // budget spent
+    const int layer = node.k - layer_k0_;
+    const RobotPose at{node.p, from.heading};
+    VelocityCommand was;
+    was.v = from.v;
+    was.w = from.w;
+    const double w_lo = std::max(-wmax, from.w - dw), w_hi = std::min(wmax, from.w + dw);
+    for (int i = -1; i <= 1; ++i)
+      for (int j = 0; j < kTurns; ++j) {
+        VelocityCommand want;
+        want.v = from.v + i * dv;
+        want.w = w_lo + (w_hi - w_lo) * j / (kTurns - 1.0);
+        const VelocityCommand c = clampCommand(RobotModel::kUnicycle, vmax, lim, was, want, dt);
+        sweepOf(RobotModel::kUnicycle, at, c, dt, kSweepTolerance * step, sweep_);
+        const std::vector<Vec2>& pts = sweep_.points;
+        if (!std::all_of(pts.begin(), pts.end(), inside)) continue;
+        if (statics && !touches(statics->distance(node.p, static_reach + 1.0))) {
+          bool hit = false;
+          for (std::size_t m = 0; m + 1 < pts.size() && !hit; ++m)
+            hit = touches(statics->segmentDistance(pts[m], pts[m + 1], static_reach + 1.0));
+          if (hit) continue;  // never worth touching (unless already touching: to get out)
+        }
+        const Vec2 q = pts.back();
+        const double h = poseAfter(RobotModel::kUnicycle, at, c, dt).heading;
+        const std::uint64_t key = driveKey(q, node.k + 1, h, c.v, c.w);
+        const int n = node.contacts + sweepContacts(pts, sweep_.inflate, node.k, layer, rr);
+        if (visit(key, n)) push(q, node.k + 1, item.node, n, {h, c.v, c.w});
+      }
+  }
+  keepPath(found >= 0 ? found : best, found >= 0, k0);
+}
+
 void OraclePlanner::clearSearch(std::size_t node_limit) {
   std::fill(table_keys_.begin(), table_keys_.end(), 0);
   table_used_ = 0;
   nodes_.clear();
   open_.clear();
+  drives_.clear();
   static_assert(sizeof(Node) == 32 && sizeof(OpenItem) == 24, "oracleNeed counts these sizes");
   // Reserved whole (pages are touched only as nodes come), so no doubling overshoots
   // the estimate.
@@ -391,8 +524,18 @@ void OraclePlanner::keepPath(int end, bool reaches_goal, int k0) {
   reaches_goal_ = reaches_goal;
   plan_contacts_ = nodes_[end].contacts;
   path_.clear();
-  for (int i = end; i >= 0; i = nodes_[i].parent) path_.push_back(nodes_[i].p);
+  commands_.clear();
+  for (int i = end; i >= 0; i = nodes_[i].parent) {
+    path_.push_back(nodes_[i].p);
+    if (!drives_.empty() && nodes_[i].parent >= 0) {
+      VelocityCommand c;
+      c.v = drives_[static_cast<std::size_t>(i)].v;
+      c.w = drives_[static_cast<std::size_t>(i)].w;
+      commands_.push_back(c);
+    }
+  }
   std::reverse(path_.begin(), path_.end());
+  std::reverse(commands_.begin(), commands_.end());
   path_start_ = k0;
   run_nodes_ += nodes_.size();
 }
@@ -424,17 +567,25 @@ bool OraclePlanner::plan(const PlanningProblem& pr, const Deadline& deadline, Pl
                               std::min<std::size_t>(run_nodes_, params_.max_nodes);
     if (limit < static_cast<std::size_t>(params_.directions) + 3) {
       path_.assign(1, pr.robot);  // spent: stay
+      commands_.clear();
       path_start_ = k;
       reaches_goal_ = false;
       return false;
     }
     prepare(pr);
-    search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline, limit);
+    if (pr.model == RobotModel::kUnicycle)  // its drive held too: 80 bytes a state, not 56
+      searchUnicycle(pr, k, deadline, limit * 7 / 10);
+    else
+      search(pr.robot, k, step, pr.robot_radius, know_.world.bounds, deadline, limit);
     from = 0;
   }
   for (std::size_t j = from + 1; j < path_.size(); ++j) out.path.push_back(path_[j]);
   out.cost = static_cast<double>(path_.size() - 1 - from);
-  out.command = trackPath(pr, out.path);
+  // A unicycle's plan is its commands, swept as the simulator sweeps them.
+  if (from < commands_.size())
+    out.command = commands_[from];
+  else
+    out.command = trackPath(pr, out.path);
   return out.path.size() > 1;
 }
 

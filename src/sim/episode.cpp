@@ -10,11 +10,6 @@
 namespace gaplan {
 namespace {
 
-// How closely the chords follow a unicycle's arc, in steps (max_speed x time_step):
-// contacts within it of touching count (world/contact.hpp); 12 chords a step at table1's
-// limits (1 rad/s at 1 unit/s), a sweep test each per obstacle in range.
-constexpr double kArcTolerance = 1e-3;
-
 // Picks how long one index build serves: obstacles should not move more than half
 // a grid cell in that time, so queries stay tight; at most 50 cycles.
 double indexWindow(const Scenario& s, double vmax, double cell) {
@@ -39,7 +34,7 @@ Episode::Episode(const Scenario& sc, double laser_range)
   robot_ = sc.robot.start;
   heading_ = sc.robot.startHeading();
   sweep_.points = {robot_, robot_};
-  arc_tolerance_ = kArcTolerance * sc.step();
+  arc_tolerance_ = kSweepTolerance * sc.step();
   const Bounds& b = sc.world.bounds;
   const double r = sc.robot.radius;
   for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {

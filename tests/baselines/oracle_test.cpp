@@ -158,5 +158,57 @@ TEST(Oracle, ParamsNameTheBadField) {
   EXPECT_NE(applyOracleParams({{"what", 1.0}}, p).find("what"), std::string::npos);
 }
 
+// A unicycle at 1 unit/s with 1 unit/s^2 and 0.5 s cycles, facing +x: an empty world,
+// or one disc coming head on down its line.
+Scenario unicycleLine() {
+  Scenario s;
+  s.world.bounds = {{0, 0}, {20, 10}};
+  s.time_step = 0.5;
+  s.max_steps = 100;
+  s.robot.start = {2, 5};
+  s.robot.heading = 0.0;
+  s.robot.radius = 0.2;
+  s.robot.model = RobotModel::kUnicycle;
+  s.robot.limits.max_accel = 1.0;
+  s.robot.limits.max_angular_speed = 1.0;
+  s.robot.limits.max_angular_accel = 2.0;
+  return s;
+}
+
+TEST(Oracle, AUnicycleFromRestTakesTheFewestStepsItsAccelerationAllows) {
+  // Each cycle the speed changes by at most 0.5, a cycle's move is 0.5 x the speed: six
+  // cycles reach at most 0.25 + 5 x 0.5 = 2.75, and 0.25 + 5 x 0.5 + 0.25 (slowing for
+  // the last) is 3: seven cycles to the goal 3 ahead (within 0.05). Holonomic, as fast
+  // as it likes, six do.
+  Scenario s = unicycleLine();
+  s.robot.goal = {5, 5};
+  s.robot.goal_tolerance = 0.05;
+  OraclePlanner oracle(knowledgeOf(s));
+  const RunResult r = simulate(s, oracle);
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, 7);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(oracle.searches(), 1u);  // the simulator drove its commands where it planned
+  s.robot.model = RobotModel::kHolonomic;
+  s.robot.limits = {};
+  OraclePlanner free(knowledgeOf(s));
+  EXPECT_EQ(simulate(s, free).steps, 6);
+}
+
+TEST(Oracle, AUnicycleTurnsOutOfTheWayOfADiscComingHeadOn) {
+  Scenario s = unicycleLine();
+  s.robot.goal = {18, 5};
+  s.obstacles = {disc(1, {12, 5}, {-0.5, 0}, 0.5)};
+  StraightPlanner straight;
+  ASSERT_GT(simulate(s, straight).collisions, 0);  // it is in the way
+  OraclePlanner oracle(knowledgeOf(s));
+  const RunResult r = simulate(s, oracle);
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.collisions, 0);  // the simulator's own count, over the swept arcs
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_EQ(oracle.searches(), 1u);
+  EXPECT_LE(r.steps, 40);  // 16 ahead at 0.5 a cycle: 33 without the disc
+}
+
 }  // namespace
 }  // namespace gaplan

@@ -12,6 +12,16 @@
 // the way the simulator counts contacts. The cost is (contacts, steps) in that
 // order, so when no contact-free path exists within the budget it still returns
 // the path with the fewest contacts, and failing that the state closest to the goal.
+//
+// A unicycle (the problem's model) is searched over what it can drive: a state is
+// also its heading and the command it drove last, and from each the robot may keep,
+// raise or lower its speed by a cycle's acceleration (backwards too) at five turn
+// rates across what the angular acceleration reaches, clamped and swept as the
+// simulator drives it (world/robot.hpp), so the robot lands where the plan says and
+// the plan's commands are sent as they are. Its states are closed on the same grid x
+// cycle, and by heading (16 sectors), speed (half a cycle's change) and turn rate (5
+// bands). It is the bound of what a unicycle that knew the future could do, at the
+// search's resolution: a finer one could find more.
 
 #include <cstdint>
 #include <span>
@@ -22,6 +32,7 @@
 #include "gaplan/planning/params.hpp"
 #include "gaplan/costmap/static_field.hpp"
 #include "gaplan/planning/planner.hpp"
+#include "gaplan/world/robot.hpp"
 #include "gaplan/world/truth.hpp"
 
 namespace gaplan {
@@ -40,7 +51,8 @@ struct OracleParams {
   double margin = 1e-6;
   // Search budget, 1000 to 5e7: the most states kept, over the whole run (a search that
   // runs out of them returns its best path so far; once they are spent the robot
-  // stays). Memory at most 128 bytes each (oracleNeed).
+  // stays). Memory at most 128 bytes each (oracleNeed); a unicycle's state holds its
+  // drive too, so it keeps 0.7 of them in the same memory.
   int max_nodes = 4000000;
   // Cycles searched ahead, 0-100000; 0: up to the scenario's max_steps. Fewer cycles
   // cost less memory and time, and miss what happens after them.
@@ -94,8 +106,19 @@ class OraclePlanner final : public Planner {
     double left;  // distance left to the goal: the tie-break
     int node;
   };
+  // A unicycle node's heading and the command it drove to get there (parallel to nodes_).
+  struct Drive {
+    double heading;
+    double v;
+    double w;
+  };
   void search(Vec2 start, int k0, double step, double robot_radius, const Bounds& bounds,
               const Deadline& deadline, std::size_t node_limit);
+  void searchUnicycle(const PlanningProblem& pr, int k0, const Deadline& deadline,
+                      std::size_t node_limit);
+  // Contacts of a swept drive (points at equal times over cycle k) with the obstacles.
+  int sweepContacts(std::span<const Vec2> points, double inflate, int k, int layer,
+                    double robot_radius);
   // search()'s start: the closed set and the nodes emptied, the nodes reserved whole.
   void clearSearch(std::size_t node_limit);
   // search()'s end: the path from the start to node `end`, kept as the plan to follow.
@@ -131,7 +154,11 @@ class OraclePlanner final : public Planner {
   std::vector<int> table_contacts_;
   std::size_t table_used_ = 0;
 
-  std::vector<Vec2> path_;  // planned positions at cycles path_start_, path_start_ + 1, ...
+  std::vector<Drive> drives_;  // a unicycle search's, per node
+  RobotSweep sweep_;           // scratch: one drive's sweep
+  std::vector<Vec2> path_;     // planned positions at cycles path_start_, path_start_ + 1, ...
+  // A unicycle's plan: the command from cycle path_start_ + j to the next (else empty).
+  std::vector<VelocityCommand> commands_;
   int path_start_ = -1;
   bool reaches_goal_ = false;
   int plan_contacts_ = 0;

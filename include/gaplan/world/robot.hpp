@@ -70,6 +70,12 @@ struct RobotSweep {
   double inflate = 0.0;
 };
 
+// How closely the simulator's chords follow a unicycle's arc, in steps (max_speed x
+// time_step): contacts within it of touching count (world/contact.hpp); 12 chords a step
+// at table1's limits (1 rad/s at 1 unit/s), a sweep test each per obstacle in range. A
+// planner that sweeps its drives the same way lands where the simulator puts the robot.
+inline constexpr double kSweepTolerance = 1e-3;
+
 // Fills `out` with the sweep of `c` from `start` over dt, within `tolerance`: the
 // chords' ends on the arc (allocates nothing once out.points has grown).
 void sweepOf(RobotModel model, const RobotPose& start, const VelocityCommand& c, double dt,
