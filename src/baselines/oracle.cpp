@@ -475,7 +475,7 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
       best_left = item.left;
     }
     if (node.k >= k1) continue;
-    if (nodes_.size() + 3 * kTurns + 2 > node_limit) break;  // budget spent
+    if (nodes_.size() + std::size_t{3 * kTurns + 2} > node_limit) break;  // budget spent
     const int layer = node.k - layer_k0_;
     const RobotPose at{node.p, from.heading};
     VelocityCommand was;
