@@ -93,7 +93,7 @@ const PlannerEntry kEntries[] = {
    [](const ParamSet& ps, const ProblemShape&) {
      return pathOnly(applied(ps, VoParams{}, applyVoParams).path_steps + 1.0);
    }},
-  {"oracle", "space-time A* that knows every obstacle's future: the limit, slow by design", true,
+  {"oracle", "space-time A* that knows every obstacle's future (a unicycle's over the commands it can drive): the limit, slow by design", true,
    [] { return paramRows(oracleParamTable(), OracleParams{}); },
    [](const ParamSet& ps, const PlannerContext& c) {
      MadePlanner m;
