@@ -329,6 +329,39 @@ bool OraclePlanner::visit(std::uint64_t key, int contacts) {
   }
 }
 
+// The loop both searches share: the fewest contacts first, then the A* order; the
+// fallback is the state with the fewest contacts, then closest to the goal, then the
+// earliest. It stops at the goal, or when the deadline passes or the budget would not
+// hold `successors` more states, and hands every other state before the horizon to
+// `expand`, which pushes what follows it; then keeps the path.
+template <class Expand>
+void OraclePlanner::runSearch(int k0, int k1, const Deadline& deadline, std::size_t node_limit,
+                              std::size_t successors, Expand&& expand) {
+  int found = -1, best = 0;
+  double best_left = std::numeric_limits<double>::infinity();
+  std::size_t pops = 0;
+  while (!open_.empty()) {
+    if ((++pops & 1023) == 0 && deadline.passed()) break;  // out of time: the fallback below
+    std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
+    const OpenItem item = open_.back();
+    open_.pop_back();
+    const Node node = nodes_[item.node];
+    if (item.left <= know_.goal_tolerance) {
+      found = item.node;
+      break;
+    }
+    const Node& bn = nodes_[best];
+    if (node.contacts < bn.contacts || (node.contacts == bn.contacts && item.left < best_left)) {
+      best = item.node;
+      best_left = item.left;
+    }
+    if (node.k >= k1) continue;
+    if (nodes_.size() + successors > node_limit) break;  // budget spent
+    expand(item, node);
+  }
+  keepPath(found >= 0 ? found : best, found >= 0, k0);
+}
+
 void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b,
                            const Deadline& deadline, std::size_t node_limit) {
   ++searches_;
@@ -361,45 +394,25 @@ void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius,
   push(start, k0, -1, 0);
 
   const int nd = params_.directions;
-  int found = -1, best = 0;
-  double best_left = std::numeric_limits<double>::infinity();
-  std::size_t pops = 0;
-  while (!open_.empty()) {
-    if ((++pops & 1023) == 0 && deadline.passed()) break;  // out of time: the fallback below
-    std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
-    const OpenItem item = open_.back();
-    open_.pop_back();
-    const Node node = nodes_[item.node];
-    if (item.left <= know_.goal_tolerance) {
-      found = item.node;
-      break;
-    }
-    // The fallback: fewest contacts, then closest to the goal, then earliest.
-    const Node& bn = nodes_[best];
-    if (node.contacts < bn.contacts || (node.contacts == bn.contacts && item.left < best_left)) {
-      best = item.node;
-      best_left = item.left;
-    }
-    if (node.k >= k1) continue;
-    if (nodes_.size() + nd + 2 > node_limit) break;  // budget spent
-    const int layer = node.k - layer_k0_;
-    auto expand = [&](Vec2 q) {
-      if (!inside(q)) return;
-      // Static geometry is never worth touching: such moves are not searched (unless
-      // the robot already touches it, so that it can get out).
-      if (statics && blocked(node.p, q)) return;
-      const std::uint64_t key = closed.key(q, node.k + 1);
-      const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
-      if (visit(key, c)) push(q, node.k + 1, item.node, c);
-    };
-    expand(node.p);  // wait
-    if (item.left <= step) expand(know_.goal);
-    for (int d = 0; d < nd; ++d) {
-      const double a = 2.0 * std::numbers::pi * d / nd;
-      expand(node.p + Vec2{std::cos(a), std::sin(a)} * step);
-    }
-  }
-  keepPath(found >= 0 ? found : best, found >= 0, k0);
+  runSearch(k0, k1, deadline, node_limit, static_cast<std::size_t>(nd) + 2,
+            [&](const OpenItem& item, const Node& node) {
+              const int layer = node.k - layer_k0_;
+              auto expand = [&](Vec2 q) {
+                if (!inside(q)) return;
+                // Static geometry is never worth touching: such moves are not searched
+                // (unless the robot already touches it, so that it can get out).
+                if (statics && blocked(node.p, q)) return;
+                const std::uint64_t key = closed.key(q, node.k + 1);
+                const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
+                if (visit(key, c)) push(q, node.k + 1, item.node, c);
+              };
+              expand(node.p);  // wait
+              if (item.left <= step) expand(know_.goal);
+              for (int d = 0; d < nd; ++d) {
+                const double ang = 2.0 * std::numbers::pi * d / nd;
+                expand(node.p + Vec2{std::cos(ang), std::sin(ang)} * step);
+              }
+            });
 }
 
 void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Deadline& deadline,
@@ -454,57 +467,39 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
   visit(driveKey(pr.robot, k0, d0.heading, d0.v, d0.w), 0);
   push(pr.robot, k0, -1, 0, d0);
 
-  int found = -1, best = 0;
-  double best_left = std::numeric_limits<double>::infinity();
-  std::size_t pops = 0;
   constexpr int kTurns = 5;
-  while (!open_.empty()) {
-    if ((++pops & 1023) == 0 && deadline.passed()) break;
-    std::pop_heap(open_.begin(), open_.end(), OpenGreater{});
-    const OpenItem item = open_.back();
-    open_.pop_back();
-    const Node node = nodes_[item.node];
-    const Drive from = drives_[item.node];
-    if (item.left <= know_.goal_tolerance) {
-      found = item.node;
-      break;
-    }
-    const Node& bn = nodes_[best];
-    if (node.contacts < bn.contacts || (node.contacts == bn.contacts && item.left < best_left)) {
-      best = item.node;
-      best_left = item.left;
-    }
-    if (node.k >= k1) continue;
-    if (nodes_.size() + std::size_t{3 * kTurns + 2} > node_limit) break;  // budget spent
-    const int layer = node.k - layer_k0_;
-    const RobotPose at{node.p, from.heading};
-    VelocityCommand was;
-    was.v = from.v;
-    was.w = from.w;
-    const double w_lo = std::max(-wmax, from.w - dw), w_hi = std::min(wmax, from.w + dw);
-    for (int i = -1; i <= 1; ++i)
-      for (int j = 0; j < kTurns; ++j) {
-        VelocityCommand want;
-        want.v = from.v + i * dv;
-        want.w = w_lo + (w_hi - w_lo) * j / (kTurns - 1.0);
-        const VelocityCommand c = clampCommand(RobotModel::kUnicycle, vmax, lim, was, want, dt);
-        sweepOf(RobotModel::kUnicycle, at, c, dt, kSweepTolerance * step, sweep_);
-        const std::vector<Vec2>& pts = sweep_.points;
-        if (!std::all_of(pts.begin(), pts.end(), inside)) continue;
-        if (statics && !touches(statics->distance(node.p, static_reach + 1.0))) {
-          bool hit = false;
-          for (std::size_t m = 0; m + 1 < pts.size() && !hit; ++m)
-            hit = touches(statics->segmentDistance(pts[m], pts[m + 1], static_reach + 1.0));
-          if (hit) continue;  // never worth touching (unless already touching: to get out)
-        }
-        const Vec2 q = pts.back();
-        const double h = poseAfter(RobotModel::kUnicycle, at, c, dt).heading;
-        const std::uint64_t key = driveKey(q, node.k + 1, h, c.v, c.w);
-        const int n = node.contacts + sweepContacts(pts, sweep_.inflate, node.k, layer, rr);
-        if (visit(key, n)) push(q, node.k + 1, item.node, n, {h, c.v, c.w});
-      }
-  }
-  keepPath(found >= 0 ? found : best, found >= 0, k0);
+  runSearch(
+      k0, k1, deadline, node_limit, std::size_t{3 * kTurns + 2},
+      [&](const OpenItem& item, const Node& node) {
+        const Drive from = drives_[static_cast<std::size_t>(item.node)];
+        const int layer = node.k - layer_k0_;
+        const RobotPose at{node.p, from.heading};
+        VelocityCommand was;
+        was.v = from.v;
+        was.w = from.w;
+        const double w_lo = std::max(-wmax, from.w - dw), w_hi = std::min(wmax, from.w + dw);
+        for (int i = -1; i <= 1; ++i)
+          for (int j = 0; j < kTurns; ++j) {
+            VelocityCommand want;
+            want.v = from.v + i * dv;
+            want.w = w_lo + (w_hi - w_lo) * j / (kTurns - 1.0);
+            const VelocityCommand c = clampCommand(RobotModel::kUnicycle, vmax, lim, was, want, dt);
+            sweepOf(RobotModel::kUnicycle, at, c, dt, kSweepTolerance * step, sweep_);
+            const std::vector<Vec2>& pts = sweep_.points;
+            if (!std::all_of(pts.begin(), pts.end(), inside)) continue;
+            if (statics && !touches(statics->distance(node.p, static_reach + 1.0))) {
+              bool hit = false;
+              for (std::size_t m = 0; m + 1 < pts.size() && !hit; ++m)
+                hit = touches(statics->segmentDistance(pts[m], pts[m + 1], static_reach + 1.0));
+              if (hit) continue;  // never worth touching (unless already touching: to get out)
+            }
+            const Vec2 q = pts.back();
+            const double h = poseAfter(RobotModel::kUnicycle, at, c, dt).heading;
+            const std::uint64_t key = driveKey(q, node.k + 1, h, c.v, c.w);
+            const int n = node.contacts + sweepContacts(pts, sweep_.inflate, node.k, layer, rr);
+            if (visit(key, n)) push(q, node.k + 1, item.node, n, {h, c.v, c.w});
+          }
+      });
 }
 
 void OraclePlanner::clearSearch(std::size_t node_limit) {

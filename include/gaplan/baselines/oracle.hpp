@@ -116,6 +116,9 @@ class OraclePlanner final : public Planner {
               const Deadline& deadline, std::size_t node_limit);
   void searchUnicycle(const PlanningProblem& pr, int k0, const Deadline& deadline,
                       std::size_t node_limit);
+  template <class Expand>
+  void runSearch(int k0, int k1, const Deadline& deadline, std::size_t node_limit,
+                 std::size_t successors, Expand&& expand);
   // Contacts of a swept drive (points at equal times over cycle k) with the obstacles.
   int sweepContacts(std::span<const Vec2> points, double inflate, int k, int layer,
                     double robot_radius);
