@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "gaplan/ga/ga_planner.hpp"
+#include "gaplan/geometry/numeric.hpp"
 
 namespace gaplan {
 namespace {
@@ -198,6 +199,20 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
     }
   }
   total += params_.map.step_cost * near / res;
+  // The way there is a straight run, and the cells it crosses are paid as the path's
+  // are: an escape arc that ends behind a wall from the path (in a hall beside the
+  // goal's room, the room's path cells nearest across the wall) is not scored as if it
+  // stepped through the wall. A rollout ending beside its path crosses none.
+  const Cell from = map_.toCell(pose.position), to = cells[j];
+  const int dx = to.x - from.x, dy = to.y - from.y;
+  const int m = std::max(std::abs(dx), std::abs(dy));
+  for (int i = 1; i < m; ++i) {  // appendLine's cells, bar the two ends
+    const double s = static_cast<double>(i) / m;
+    const Cell c{from.x + static_cast<int>(roundHalfAway(dx * s)),
+                 from.y + static_cast<int>(roundHalfAway(dy * s))};
+    total += map_.inside(c) ? map_.cost(last, c) : params_.map.obstacle_cost;
+    if (total >= bound) return total;
+  }
   for (std::size_t i = j + 1; i < n; ++i) {
     const Cell a = cells[i - 1], c = cells[i];
     const double d = (a.x != c.x && a.y != c.y) ? 1.4142135623730951 : 1.0;

@@ -208,6 +208,40 @@ TEST(Rollout, AnEscapeArcLeavesAPathThatEveryProfileOfItMeetsADiscOn) {
   }
 }
 
+TEST(Rollout, TheWayFromItsEndToThePathPaysForTheWallBetween) {
+  // A robot of radius 1 drives north 9 cycles to (50, 59); the path goes east to
+  // (58, 50), then north to the border at (58, 65). Its cell nearest the rollout's end
+  // is (58, 59), 8 away, and the straight run there crosses the cells at x = 51..57,
+  // y = 59. A wall x 53.5-54.5, y 55-62 stands across it: the cell at x = 54 is inside
+  // it (lethal, obstacle_cost 1000), those at 53 and 55 are 0.5 off it, within the
+  // robot's radius but not for sure in contact (tight, 30 each); 52 and 56 are 1.5 off,
+  // free (no inflation, no soft cost). The same wall out of the way (y 80-87) changes
+  // nothing else the rollout reads: the difference is 1000 + 2 x 30.
+  std::vector<Vec2> north;
+  for (int y = 50; y <= 62; ++y) north.push_back({50.0, double(y)});
+  std::vector<Cell> cells{{15, 15}};
+  appendLine({15, 15}, {23, 15}, cells);
+  appendLine({23, 15}, {23, 30}, cells);
+  GaParams p;
+  p.map.inflation = 0.0;
+  p.map.static_cost = 0.0;
+  const auto cost = [&](double y0) {
+    StaticMap wall;
+    wall.polygons.push_back({{{53.5, y0}, {54.5, y0}, {54.5, y0 + 7}, {53.5, y0 + 7}}});
+    PlanningProblem pr = open(RobotModel::kHolonomic, accel(1e9));
+    pr.robot_radius = 1.0;
+    pr.statics = &wall;
+    GaPlanner ga(p);
+    ga.initialise(pr);
+    std::vector<Vec2> trace;
+    const double c = ga.rollout(north, cells, 0, full(), &trace);
+    EXPECT_EQ(trace.size(), 9u);
+    if (!trace.empty()) EXPECT_EQ(trace.back(), (Vec2{50, 59}));
+    return c;
+  };
+  EXPECT_NEAR(cost(55.0) - cost(80.0), 1060.0, 1e-6);
+}
+
 TEST(Rollout, ThePlansFirstPointIsWhereItsCommandTakesTheRobot) {
   RobotLimits l;
   l.max_angular_speed = 1.0;
