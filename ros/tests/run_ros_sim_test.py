@@ -42,7 +42,9 @@ OFFSET = (1.5, -0.7, 0.4)  # map -> odom
 # budget (wall time) at this pace. The rooms' GA replans take up to 400 ms in gaplan run
 # (no deadline); cut to 0.3 of a 50 ms cycle at 1.5x, 1 run in 5 touched a disc and 1 in 5
 # got stuck, so there it gets 0.8 of the cycle; at the wall's pace it then failed in one
-# of three full ctest runs (4 of 4 alone passed), so it runs at 0.7x.
+# of three full ctest runs (4 of 4 alone passed), so it runs at 0.7x. Since 0945f29 (an escape
+# arc no longer scored through a wall) gaplan run arrives there in 326 steps, its replans
+# under 20 ms; the pace and budget are kept.
 RATE = {"clutter": 1.5, "crowd": 3.0, "rooms": 0.7, "frames": 2.0}[CASE]
 
 
