@@ -111,7 +111,8 @@ class GaPlanner final : public Planner {
   // rolloutSteps() cycles. Each cycle costs its time (step_cost x a step's cells), the
   // map's cost at its middle and end at its time layer, and the clearance cost; then the
   // rest of `cells` (the path's, from the map centre) from the cell nearest to where the
-  // rollout ended, as pathCost scores cells past the horizon. Stops early in the goal's
+  // rollout ended, reached by a straight run whose cells are paid too, as pathCost scores
+  // cells past the horizon. Stops early in the goal's
   // cell. `trace` (if given) gets the position after each cycle, `first` the first
   // cycle's command.
   double rollout(std::span<const Vec2> points, const std::vector<Cell>& cells, int delay,
