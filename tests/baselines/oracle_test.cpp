@@ -39,6 +39,17 @@ double bruteMinGap(const Scenario& s, const std::vector<Vec2>& path, int k0) {
   return best;
 }
 
+// The oracle's run where a disc is in the straight line's way (the straight planner
+// touches it: checked), and how many searches the oracle made.
+RunResult oracleAround(const Scenario& s, std::size_t& searches) {
+  StraightPlanner straight;
+  EXPECT_GT(simulate(s, straight).collisions, 0) << "the disc is not in the way";
+  OraclePlanner oracle(knowledgeOf(s));
+  const RunResult r = simulate(s, oracle);
+  searches = oracle.searches();
+  return r;
+}
+
 TEST(Oracle, EmptyPaperSetupTakes89Steps) {
   Scenario s = table1Scenario(20, 1, 0);
   s.obstacles.clear();
@@ -53,10 +64,8 @@ TEST(Oracle, EmptyPaperSetupTakes89Steps) {
 TEST(Oracle, HeadOnObstacleHasNoContact) {
   Scenario s = table1Scenario(20, 1, 0);
   s.obstacles = {disc(1, {50, 50}, {-0.5, 0}, 1.5)};
-  StraightPlanner straight;
-  ASSERT_GT(simulate(s, straight).collisions, 0);  // it is in the way
-  OraclePlanner oracle(knowledgeOf(s));
-  const RunResult r = simulate(s, oracle);
+  std::size_t searches = 0;
+  const RunResult r = oracleAround(s, searches);
   EXPECT_TRUE(r.reached);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_EQ(r.collision_steps, 0);
@@ -199,14 +208,12 @@ TEST(Oracle, AUnicycleTurnsOutOfTheWayOfADiscComingHeadOn) {
   Scenario s = unicycleLine();
   s.robot.goal = {18, 5};
   s.obstacles = {disc(1, {12, 5}, {-0.5, 0}, 0.5)};
-  StraightPlanner straight;
-  ASSERT_GT(simulate(s, straight).collisions, 0);  // it is in the way
-  OraclePlanner oracle(knowledgeOf(s));
-  const RunResult r = simulate(s, oracle);
+  std::size_t searches = 0;
+  const RunResult r = oracleAround(s, searches);
   EXPECT_TRUE(r.reached);
   EXPECT_EQ(r.collisions, 0);  // the simulator's own count, over the swept arcs
   EXPECT_GT(r.min_clearance, 0.0);
-  EXPECT_EQ(oracle.searches(), 1u);
+  EXPECT_EQ(searches, 1u);
   EXPECT_LE(r.steps, 40);  // 16 ahead at 0.5 a cycle: 33 without the disc
 }
 
