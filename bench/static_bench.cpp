@@ -168,5 +168,33 @@ void BM_StaticSegmentDistance(benchmark::State& state) {
 }
 BENCHMARK(BM_StaticSegmentDistance)->Unit(benchmark::kMicrosecond);
 
+void BM_StaticSegmentAnywhere(benchmark::State& state) {
+  const LoadedMap l = loadRosMap(std::string(GAPLAN_MAPS_DIR) + "/rooms.yaml");
+  if (!l.grid) return state.SkipWithError("no rooms map");
+  StaticMap m;
+  m.grid = *l.grid;
+  Rng rng(2);
+  std::vector<std::pair<Vec2, Vec2>> chords(4096);
+  const double len = state.range(0) / 100.0;
+  for (auto& [a, b] : chords) {
+    a = {rng.uniform(0.5, 19.5), rng.uniform(0.5, 11.5)};
+    const double h = rng.uniform(-3.14159, 3.14159);
+    b = a + Vec2{std::cos(h), std::sin(h)} * len;
+  }
+  const double limit = 0.2 + 0.1 + 1.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = chords[k++ % chords.size()];
+    benchmark::DoNotOptimize(m.segmentDistance(a, b, limit));
+  }
+}
+BENCHMARK(BM_StaticSegmentAnywhere)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace gaplan
