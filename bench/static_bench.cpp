@@ -144,40 +144,18 @@ void BM_MapWay(benchmark::State& state) {
 BENCHMARK(BM_MapWay)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 // The static geometry query of the command check (planning/safety.cpp: a rollout's chord
-// against the map, looked at up to the robot's radius, a step and a metre), in the rooms
-// floor plan's 2 m corridor, where the walls are about a metre off: one chord a step
-// long at a random place and heading between x 9 and 19, y 5.2 and 6.8.
-void BM_StaticSegmentDistance(benchmark::State& state) {
+// against the map, looked at up to the robot's radius, a step and a metre, 1.3 m) on the
+// rooms floor plan: n chords `len` long, each at a random place in [lo, hi] and heading.
+void roomsSegmentQueries(benchmark::State& state, Vec2 lo, Vec2 hi, double len, std::size_t n,
+                         std::uint64_t seed) {
   const LoadedMap l = loadRosMap(std::string(GAPLAN_MAPS_DIR) + "/rooms.yaml");
   if (!l.grid) return state.SkipWithError("no rooms map");
   StaticMap m;
   m.grid = *l.grid;
-  Rng rng(1);
-  std::vector<std::pair<Vec2, Vec2>> chords(1024);
+  Rng rng(seed);
+  std::vector<std::pair<Vec2, Vec2>> chords(n);
   for (auto& [a, b] : chords) {
-    a = {rng.uniform(9.0, 19.0), rng.uniform(5.2, 6.8)};
-    const double h = rng.uniform(-3.14159, 3.14159);
-    b = a + Vec2{std::cos(h), std::sin(h)} * 0.1;
-  }
-  const double limit = 0.2 + 0.1 + 1.0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto& [a, b] = chords[k++ % chords.size()];
-    benchmark::DoNotOptimize(m.segmentDistance(a, b, limit));
-  }
-}
-BENCHMARK(BM_StaticSegmentDistance)->Unit(benchmark::kMicrosecond);
-
-void BM_StaticSegmentAnywhere(benchmark::State& state) {
-  const LoadedMap l = loadRosMap(std::string(GAPLAN_MAPS_DIR) + "/rooms.yaml");
-  if (!l.grid) return state.SkipWithError("no rooms map");
-  StaticMap m;
-  m.grid = *l.grid;
-  Rng rng(2);
-  std::vector<std::pair<Vec2, Vec2>> chords(4096);
-  const double len = state.range(0) / 100.0;
-  for (auto& [a, b] : chords) {
-    a = {rng.uniform(0.5, 19.5), rng.uniform(0.5, 11.5)};
+    a = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
     const double h = rng.uniform(-3.14159, 3.14159);
     b = a + Vec2{std::cos(h), std::sin(h)} * len;
   }
@@ -187,6 +165,18 @@ void BM_StaticSegmentAnywhere(benchmark::State& state) {
     const auto& [a, b] = chords[k++ % chords.size()];
     benchmark::DoNotOptimize(m.segmentDistance(a, b, limit));
   }
+}
+
+// In the 2 m corridor, where the walls are about a metre off: chords a step (0.1 m) long
+// between x 9 and 19, y 5.2 and 6.8.
+void BM_StaticSegmentDistance(benchmark::State& state) {
+  roomsSegmentQueries(state, {9.0, 5.2}, {19.0, 6.8}, 0.1, 1024, 1);
+}
+BENCHMARK(BM_StaticSegmentDistance)->Unit(benchmark::kMicrosecond);
+
+// Anywhere in the rooms, the chords state.range(0) / 100 m long.
+void BM_StaticSegmentAnywhere(benchmark::State& state) {
+  roomsSegmentQueries(state, {0.5, 0.5}, {19.5, 11.5}, state.range(0) / 100.0, 4096, 2);
 }
 BENCHMARK(BM_StaticSegmentAnywhere)
     ->Arg(5)
