@@ -28,6 +28,21 @@ struct OpenGreater {
   }
 };
 
+// Static geometry is never worth touching: a search does not take a move that touches
+// it, unless the robot already touches it where the move starts (so that it can get out).
+struct StaticGuard {
+  const StaticMap* map;  // null: no static geometry
+  double reach;          // the robot's radius and the margin
+  bool touches(double gap) const { return gap < reach || (reach == 0 && gap == 0); }
+  bool touchesAt(Vec2 p) const { return touches(map->distance(p, reach + 1.0)); }
+  bool touchesOn(Vec2 p, Vec2 q) const { return touches(map->segmentDistance(p, q, reach + 1.0)); }
+};
+
+// Whether the robot's disc at p stays inside the bounds.
+bool insideBounds(const Bounds& b, double r, Vec2 p) {
+  return p.x >= b.min.x + r && p.x <= b.max.x - r && p.y >= b.min.y + r && p.y <= b.max.y - r;
+}
+
 std::uint64_t hashKey(std::uint64_t k) {
   k ^= k >> 33;
   k *= 0xff51afd7ed558ccdULL;
@@ -235,6 +250,22 @@ void OraclePlanner::prepareLayers(int k0, int k1, double step, double robot_radi
             static_cast<std::uint32_t>(i);
 }
 
+// Every obstacle of the cycle's grid (`layer`) in p's cell and the 8 around it: those a
+// move from p may touch (the cells are at least a move and two radii wide).
+template <class F>
+void OraclePlanner::forObstaclesNear(Vec2 p, int layer, F&& f) const {
+  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
+  const int cx =
+      std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
+  const int cy =
+      std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
+  for (int y = std::max(0, cy - 1); y <= std::min(gy_ - 1, cy + 1); ++y)
+    for (int x = std::max(0, cx - 1); x <= std::min(gx_ - 1, cx + 1); ++x) {
+      const std::size_t c = plane * layer + static_cast<std::size_t>(y) * gx_ + x;
+      for (std::uint32_t j = grid_start_[c]; j < grid_start_[c + 1]; ++j) f(grid_items_[j]);
+    }
+}
+
 int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius) {
   const std::size_t n = know_.obstacles.size();
   const double t = k * dt_;
@@ -245,29 +276,17 @@ int OraclePlanner::moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_r
         .any;
   };
   int contacts = 0;
-  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
-  const int cx =
-      std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
-  const int cy =
-      std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
   const Vec2* now = pos_.data() + static_cast<std::size_t>(layer) * n;
   const Vec2* next = now + n;
   const std::uint8_t* exact = exact_.data() + static_cast<std::size_t>(layer) * n;
-  for (int y = std::max(0, cy - 1); y <= std::min(gy_ - 1, cy + 1); ++y) {
-    for (int x = std::max(0, cx - 1); x <= std::min(gx_ - 1, cx + 1); ++x) {
-      const std::size_t c = plane * layer + static_cast<std::size_t>(y) * gx_ + x;
-      for (std::uint32_t j = grid_start_[c]; j < grid_start_[c + 1]; ++j) {
-        const std::uint32_t i = grid_items_[j];
-        const Obstacle& o = know_.obstacles[i];
-        if (exact[i]) {
-          contacts += piecewise(o) ? 1 : 0;
-        } else if (sweepContact(now[i] - p, next[i] - q,
-                                robot_radius + o.radius + params_.margin)) {
-          ++contacts;
-        }
-      }
+  forObstaclesNear(p, layer, [&](std::uint32_t i) {
+    const Obstacle& o = know_.obstacles[i];
+    if (exact[i]) {
+      contacts += piecewise(o) ? 1 : 0;
+    } else if (sweepContact(now[i] - p, next[i] - q, robot_radius + o.radius + params_.margin)) {
+      ++contacts;
     }
-  }
+  });
   for (const std::uint32_t i : tracked_) contacts += piecewise(know_.obstacles[i]) ? 1 : 0;
   return contacts;
 }
@@ -282,18 +301,8 @@ int OraclePlanner::sweepContacts(std::span<const Vec2> points, double inflate, i
         .any;
   };
   int contacts = 0;
-  const Vec2 p = points.front();
-  const std::size_t plane = static_cast<std::size_t>(gx_) * gy_;
-  const int cx =
-      std::clamp(static_cast<int>(std::floor((p.x - grid_origin_.x) / grid_cell_)), 0, gx_ - 1);
-  const int cy =
-      std::clamp(static_cast<int>(std::floor((p.y - grid_origin_.y) / grid_cell_)), 0, gy_ - 1);
-  for (int y = std::max(0, cy - 1); y <= std::min(gy_ - 1, cy + 1); ++y)
-    for (int x = std::max(0, cx - 1); x <= std::min(gx_ - 1, cx + 1); ++x) {
-      const std::size_t c = plane * layer + static_cast<std::size_t>(y) * gx_ + x;
-      for (std::uint32_t j = grid_start_[c]; j < grid_start_[c + 1]; ++j)
-        contacts += touches(know_.obstacles[grid_items_[j]]) ? 1 : 0;
-    }
+  forObstaclesNear(points.front(), layer,
+                   [&](std::uint32_t i) { contacts += touches(know_.obstacles[i]) ? 1 : 0; });
   for (const std::uint32_t i : tracked_) contacts += touches(know_.obstacles[i]) ? 1 : 0;
   return contacts;
 }
@@ -327,6 +336,19 @@ bool OraclePlanner::visit(std::uint64_t key, int contacts) {
       return true;
     }
   }
+}
+
+int OraclePlanner::searchEnd(int k0) const {
+  const int k_end =
+      params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
+  return std::max(k0, k_end);
+}
+
+void OraclePlanner::pushNode(Vec2 p, int k, int parent, int contacts, int k0, double step) {
+  const int idx = static_cast<int>(nodes_.size());
+  nodes_.push_back({p, k, parent, contacts});
+  open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
+  std::push_heap(open_.begin(), open_.end(), OpenGreater{});
 }
 
 // The loop both searches share: the fewest contacts first, then the A* order; the
@@ -365,46 +387,27 @@ void OraclePlanner::runSearch(int k0, int k1, const Deadline& deadline, std::siz
 void OraclePlanner::search(Vec2 start, int k0, double step, double robot_radius, const Bounds& b,
                            const Deadline& deadline, std::size_t node_limit) {
   ++searches_;
-  const int k_end =
-      params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
-  const int k1 = std::max(k0, k_end);
+  const int k1 = searchEnd(k0);
   prepareLayers(k0, k1, step, robot_radius);
 
   const ClosedGrid closed{b, params_.resolution * step, k0};
-  auto inside = [&](Vec2 p) {
-    return p.x >= b.min.x + robot_radius && p.x <= b.max.x - robot_radius &&
-           p.y >= b.min.y + robot_radius && p.y <= b.max.y - robot_radius;
-  };
-  const StaticMap* statics = know_.world.hasStatics() ? know_.world.statics.get() : nullptr;
-  const double static_reach = robot_radius + params_.margin;
-  auto touches = [&](double gap) { return gap < static_reach || (static_reach == 0 && gap == 0); };
-  auto blocked = [&](Vec2 p, Vec2 q) {
-    return touches(statics->segmentDistance(p, q, static_reach + 1.0)) &&
-           !touches(statics->distance(p, static_reach + 1.0));
-  };
+  const StaticGuard statics{know_.world.hasStatics() ? know_.world.statics.get() : nullptr,
+                            robot_radius + params_.margin};
   clearSearch(node_limit);
-
-  auto push = [&](Vec2 p, int k, int parent, int contacts) {
-    const int idx = static_cast<int>(nodes_.size());
-    nodes_.push_back({p, k, parent, contacts});
-    open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
-    std::push_heap(open_.begin(), open_.end(), OpenGreater{});
-  };
   visit(closed.key(start, k0), 0);
-  push(start, k0, -1, 0);
+  pushNode(start, k0, -1, 0, k0, step);
 
   const int nd = params_.directions;
   runSearch(k0, k1, deadline, node_limit, static_cast<std::size_t>(nd) + 2,
             [&](const OpenItem& item, const Node& node) {
               const int layer = node.k - layer_k0_;
               auto expand = [&](Vec2 q) {
-                if (!inside(q)) return;
-                // Static geometry is never worth touching: such moves are not searched
-                // (unless the robot already touches it, so that it can get out).
-                if (statics && blocked(node.p, q)) return;
+                if (!insideBounds(b, robot_radius, q)) return;
+                if (statics.map && statics.touchesOn(node.p, q) && !statics.touchesAt(node.p))
+                  return;
                 const std::uint64_t key = closed.key(q, node.k + 1);
                 const int c = node.contacts + moveContacts(node.p, q, node.k, layer, robot_radius);
-                if (visit(key, c)) push(q, node.k + 1, item.node, c);
+                if (visit(key, c)) pushNode(q, node.k + 1, item.node, c, k0, step);
               };
               expand(node.p);  // wait
               if (item.left <= step) expand(know_.goal);
@@ -420,9 +423,7 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
   ++searches_;
   const double step = pr.step(), rr = pr.robot_radius, dt = pr.time_step;
   const Bounds& b = know_.world.bounds;
-  const int k_end =
-      params_.horizon > 0 ? std::min(know_.max_steps, k0 + params_.horizon) : know_.max_steps;
-  const int k1 = std::max(k0, k_end);
+  const int k1 = searchEnd(k0);
   prepareLayers(k0, k1, step, rr);
   const ClosedGrid closed{b, params_.resolution * step, k0};
   const RobotLimits& lim = pr.limits;
@@ -447,21 +448,14 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
         wmax > 0 ? std::clamp(static_cast<int>(std::lround((w / wmax + 1.0) * 2.0)), 0, 4) : 2);
     return ((closed.key(q, k) * 16 + hb) * nv + vb) * 5 + wb;
   };
-  auto inside = [&](Vec2 p) {
-    return p.x >= b.min.x + rr && p.x <= b.max.x - rr && p.y >= b.min.y + rr && p.y <= b.max.y - rr;
-  };
-  const StaticMap* statics = know_.world.hasStatics() ? know_.world.statics.get() : nullptr;
-  const double static_reach = rr + params_.margin;
-  auto touches = [&](double gap) { return gap < static_reach || (static_reach == 0 && gap == 0); };
+  auto inside = [&](Vec2 p) { return insideBounds(b, rr, p); };
+  const StaticGuard statics{know_.world.hasStatics() ? know_.world.statics.get() : nullptr,
+                            rr + params_.margin};
   clearSearch(node_limit);
-  drives_.clear();
   drives_.reserve(node_limit);
   auto push = [&](Vec2 p, int k, int parent, int contacts, const Drive& d) {
-    const int idx = static_cast<int>(nodes_.size());
-    nodes_.push_back({p, k, parent, contacts});
-    drives_.push_back(d);
-    open_.push_back({contacts, (k - k0) + lowerBound(p, step), distance(p, know_.goal), idx});
-    std::push_heap(open_.begin(), open_.end(), OpenGreater{});
+    drives_.push_back(d);  // before the node: pushNode heaps it, drives_ is read by index
+    pushNode(p, k, parent, contacts, k0, step);
   };
   const Drive d0{pr.heading, pr.velocity.v, pr.velocity.w};
   visit(driveKey(pr.robot, k0, d0.heading, d0.v, d0.w), 0);
@@ -478,6 +472,8 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
         was.v = from.v;
         was.w = from.w;
         const double w_lo = std::max(-wmax, from.w - dw), w_hi = std::min(wmax, from.w + dw);
+        // Where it starts is the same for every command (out of a contact, anything goes).
+        const bool guard = statics.map && !statics.touchesAt(node.p);
         for (int i = -1; i <= 1; ++i)
           for (int j = 0; j < kTurns; ++j) {
             VelocityCommand want;
@@ -487,11 +483,11 @@ void OraclePlanner::searchUnicycle(const PlanningProblem& pr, int k0, const Dead
             sweepOf(RobotModel::kUnicycle, at, c, dt, kSweepTolerance * step, sweep_);
             const std::vector<Vec2>& pts = sweep_.points;
             if (!std::all_of(pts.begin(), pts.end(), inside)) continue;
-            if (statics && !touches(statics->distance(node.p, static_reach + 1.0))) {
+            if (guard) {
               bool hit = false;
               for (std::size_t m = 0; m + 1 < pts.size() && !hit; ++m)
-                hit = touches(statics->segmentDistance(pts[m], pts[m + 1], static_reach + 1.0));
-              if (hit) continue;  // never worth touching (unless already touching: to get out)
+                hit = statics.touchesOn(pts[m], pts[m + 1]);
+              if (hit) continue;
             }
             const Vec2 q = pts.back();
             const double h = poseAfter(RobotModel::kUnicycle, at, c, dt).heading;

@@ -128,6 +128,13 @@ class OraclePlanner final : public Planner {
   void keepPath(int end, bool reaches_goal, int k0);
   void prepareLayers(int k0, int k1, double step, double robot_radius);
   int moveContacts(Vec2 p, Vec2 q, int k, int layer, double robot_radius);
+  // Calls f(index) for each obstacle of the cycle's grid near p (its cell and the 8 around).
+  template <class F>
+  void forObstaclesNear(Vec2 p, int layer, F&& f) const;
+  // The last cycle a search from cycle k0 looks at (the horizon, or max_steps).
+  int searchEnd(int k0) const;
+  // Appends the state (p at cycle k, from `parent`) and opens it, ordered from cycle k0.
+  void pushNode(Vec2 p, int k, int parent, int contacts, int k0, double step);
   int lowerBound(Vec2 p, double step) const;
   // Closed set: cell x cycle -> fewest contacts seen; returns true when (key, contacts) is new or
   // better.
