@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "gaplan/ga/ga_planner.hpp"
-#include "gaplan/geometry/numeric.hpp"
+#include "gaplan/geometry/bezier.hpp"
 
 namespace gaplan {
 namespace {
@@ -203,16 +203,15 @@ double GaPlanner::rollout(std::span<const Vec2> points, const std::vector<Cell>&
   // are: an escape arc that ends behind a wall from the path (in a hall beside the
   // goal's room, the room's path cells nearest across the wall) is not scored as if it
   // stepped through the wall. A rollout ending beside its path crosses none.
-  const Cell from = map_.toCell(pose.position), to = cells[j];
-  const int dx = to.x - from.x, dy = to.y - from.y;
-  const int m = std::max(std::abs(dx), std::abs(dy));
-  for (int i = 1; i < m; ++i) {  // appendLine's cells, bar the two ends
-    const double s = static_cast<double>(i) / m;
-    const Cell c{from.x + static_cast<int>(roundHalfAway(dx * s)),
-                 from.y + static_cast<int>(roundHalfAway(dy * s))};
+  const Cell to = cells[j];
+  bool over = false;
+  forEachLineCell(map_.toCell(pose.position), to, [&](Cell c) {
+    if (c == to) return false;  // the path's own cell: the rest below
     total += map_.inside(c) ? map_.cost(last, c) : params_.map.obstacle_cost;
-    if (total >= bound) return total;
-  }
+    over = total >= bound;
+    return !over;
+  });
+  if (over) return total;
   for (std::size_t i = j + 1; i < n; ++i) {
     const Cell a = cells[i - 1], c = cells[i];
     const double d = (a.x != c.x && a.y != c.y) ? 1.4142135623730951 : 1.0;

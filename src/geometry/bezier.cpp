@@ -69,14 +69,10 @@ bool rasterise(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size_t 
 }  // namespace
 
 void appendLine(Cell from, Cell to, std::vector<Cell>& out) {
-  const int dx = to.x - from.x, dy = to.y - from.y;
-  const int n = std::max(std::abs(dx), std::abs(dy));
-  for (int i = 1; i <= n; ++i) {
-    // Rounding the exact line at each of n evenly spaced steps moves at most one
-    // cell per axis per step, so the run is 8-connected.
-    const double s = static_cast<double>(i) / n;
-    out.push_back({from.x + roundInt(dx * s), from.y + roundInt(dy * s)});
-  }
+  forEachLineCell(from, to, [&](Cell c) {
+    out.push_back(c);
+    return true;
+  });
 }
 
 bool appendBezier(Cell p0, Vec2 ctrl, Cell p2, std::vector<Cell>& out, std::size_t max_size) {

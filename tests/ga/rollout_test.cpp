@@ -236,7 +236,9 @@ TEST(Rollout, TheWayFromItsEndToThePathPaysForTheWallBetween) {
     std::vector<Vec2> trace;
     const double c = ga.rollout(north, cells, 0, full(), &trace);
     EXPECT_EQ(trace.size(), 9u);
-    if (!trace.empty()) EXPECT_EQ(trace.back(), (Vec2{50, 59}));
+    if (!trace.empty()) {
+      EXPECT_EQ(trace.back(), (Vec2{50, 59}));
+    }
     return c;
   };
   EXPECT_NEAR(cost(55.0) - cost(80.0), 1060.0, 1e-6);
